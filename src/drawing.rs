@@ -1,0 +1,595 @@
+//! The page-space result every backend writes: page, layers with pens, polylines and fills.
+//!
+//! A [`Drawing`] is fully resolved: coordinates are millimetres on the page, origin at the
+//! bottom-left corner, y up (the PDF and HPGL convention; the SVG backend flips y). Layers keep
+//! the order in which they were added, and within a layer items keep their order, so a backend is
+//! a short, deterministic walk over the structure.
+
+use crate::error::{Error, Result};
+use crate::geom::{Point2, Transform2};
+use serde::{Deserialize, Serialize};
+use std::fmt;
+use std::str::FromStr;
+
+/// An sRGB colour.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub struct Color {
+    /// Red, 0–255.
+    pub r: u8,
+    /// Green, 0–255.
+    pub g: u8,
+    /// Blue, 0–255.
+    pub b: u8,
+}
+
+impl Color {
+    /// Black.
+    pub const BLACK: Color = Color::rgb(0, 0, 0);
+    /// White.
+    pub const WHITE: Color = Color::rgb(255, 255, 255);
+
+    /// A colour from its components.
+    pub const fn rgb(r: u8, g: u8, b: u8) -> Self {
+        Self { r, g, b }
+    }
+
+    /// `#rrggbb`.
+    pub fn hex(&self) -> String {
+        format!("#{:02x}{:02x}{:02x}", self.r, self.g, self.b)
+    }
+}
+
+impl FromStr for Color {
+    type Err = Error;
+
+    /// Parses `#rrggbb`, `rrggbb` or one of a few names (black, white, red, green, blue, grey).
+    fn from_str(s: &str) -> Result<Self> {
+        let named = match s.to_ascii_lowercase().as_str() {
+            "black" => Some(Color::BLACK),
+            "white" => Some(Color::WHITE),
+            "red" => Some(Color::rgb(220, 30, 30)),
+            "green" => Some(Color::rgb(30, 150, 50)),
+            "blue" => Some(Color::rgb(30, 70, 200)),
+            "grey" | "gray" => Some(Color::rgb(128, 128, 128)),
+            _ => None,
+        };
+        if let Some(c) = named {
+            return Ok(c);
+        }
+        let hex = s.strip_prefix('#').unwrap_or(s);
+        let bad = || {
+            Error::invalid(
+                "colour",
+                format!("'{s}': expected #rrggbb or a colour name"),
+            )
+        };
+        if hex.len() != 6 || !hex.chars().all(|c| c.is_ascii_hexdigit()) {
+            return Err(bad());
+        }
+        let byte = |i: usize| u8::from_str_radix(&hex[i..i + 2], 16).map_err(|_| bad());
+        Ok(Color::rgb(byte(0)?, byte(2)?, byte(4)?))
+    }
+}
+
+/// A plotter pen: its carousel number, the colour it draws and its line width.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Pen {
+    /// Pen number for plotters (`SP n`), 1-based.
+    pub number: u32,
+    /// Stroke colour.
+    pub color: Color,
+    /// Stroke width in mm.
+    pub width: f64,
+}
+
+impl Default for Pen {
+    fn default() -> Self {
+        Self {
+            number: 1,
+            color: Color::BLACK,
+            width: 0.35,
+        }
+    }
+}
+
+/// An open or closed chain of points.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Polyline {
+    /// The vertices, at least two.
+    pub points: Vec<Point2>,
+    /// Whether the last point joins the first.
+    #[serde(default)]
+    pub closed: bool,
+}
+
+impl Polyline {
+    /// An open polyline.
+    pub fn open(points: Vec<Point2>) -> Self {
+        Self {
+            points,
+            closed: false,
+        }
+    }
+
+    /// A closed polygon outline.
+    pub fn closed(points: Vec<Point2>) -> Self {
+        Self {
+            points,
+            closed: true,
+        }
+    }
+
+    /// Total length, including the closing side.
+    pub fn length(&self) -> f64 {
+        let open: f64 = self.points.windows(2).map(|w| (w[1] - w[0]).length()).sum();
+        match (self.closed, self.points.first(), self.points.last()) {
+            (true, Some(a), Some(b)) => open + (*a - *b).length(),
+            _ => open,
+        }
+    }
+
+    /// The segments, including the closing one.
+    pub fn segments(&self) -> impl Iterator<Item = (Point2, Point2)> + '_ {
+        let closing = match (
+            self.closed && self.points.len() > 2,
+            self.points.first(),
+            self.points.last(),
+        ) {
+            (true, Some(a), Some(b)) => Some((*b, *a)),
+            _ => None,
+        };
+        self.points.windows(2).map(|w| (w[0], w[1])).chain(closing)
+    }
+}
+
+/// A filled polygon (painter's output). Drawn in list order, each one over those before it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Fill {
+    /// The outline, implicitly closed.
+    pub points: Vec<Point2>,
+    /// Fill colour.
+    pub color: Color,
+    /// 1 = opaque; lower values let what lies behind show through.
+    #[serde(default = "one")]
+    pub opacity: f64,
+    /// Whether the outline is stroked with the layer's pen.
+    #[serde(default)]
+    pub outline: bool,
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+/// A named set of paths drawn with one pen and one style.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Layer {
+    /// Name shown by editors and plotter tools (Inkscape layer label).
+    pub name: String,
+    /// The pen.
+    pub pen: Pen,
+    /// Dash pattern in mm (on, off, …); empty for solid lines.
+    #[serde(default)]
+    pub dash: Vec<f64>,
+    /// Filled polygons, drawn before the layer's polylines.
+    #[serde(default)]
+    pub fills: Vec<Fill>,
+    /// Stroked paths.
+    #[serde(default)]
+    pub polylines: Vec<Polyline>,
+}
+
+impl Layer {
+    /// An empty layer.
+    pub fn new(name: impl Into<String>, pen: Pen) -> Self {
+        Self {
+            name: name.into(),
+            pen,
+            dash: Vec::new(),
+            fills: Vec::new(),
+            polylines: Vec::new(),
+        }
+    }
+
+    /// With a dash pattern (mm).
+    #[must_use]
+    pub fn with_dash(mut self, dash: Vec<f64>) -> Self {
+        self.dash = dash;
+        self
+    }
+
+    /// Whether the layer has nothing to draw.
+    pub fn is_empty(&self) -> bool {
+        self.fills.is_empty() && self.polylines.is_empty()
+    }
+}
+
+/// Paper sizes (portrait width × height in mm).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub enum PaperSize {
+    /// 297 × 420 mm.
+    A3,
+    /// 210 × 297 mm.
+    A4,
+    /// 148 × 210 mm.
+    A5,
+    /// 8.5 × 11 in.
+    Letter,
+    /// 8.5 × 14 in.
+    Legal,
+    /// 11 × 17 in.
+    Tabloid,
+    /// Any size, width × height in mm.
+    Custom {
+        /// Width in mm.
+        width: f64,
+        /// Height in mm.
+        height: f64,
+    },
+}
+
+impl PaperSize {
+    /// Portrait `(width, height)` in mm.
+    pub fn dimensions(&self) -> (f64, f64) {
+        match *self {
+            PaperSize::A3 => (297.0, 420.0),
+            PaperSize::A4 => (210.0, 297.0),
+            PaperSize::A5 => (148.0, 210.0),
+            PaperSize::Letter => (215.9, 279.4),
+            PaperSize::Legal => (215.9, 355.6),
+            PaperSize::Tabloid => (279.4, 431.8),
+            PaperSize::Custom { width, height } => (width, height),
+        }
+    }
+}
+
+impl FromStr for PaperSize {
+    type Err = Error;
+
+    /// `A3`, `A4`, `A5`, `letter`, `legal`, `tabloid` (any case) or `WxH` in mm, e.g. `100x80`.
+    fn from_str(s: &str) -> Result<Self> {
+        let size = match s.to_ascii_lowercase().as_str() {
+            "a3" => PaperSize::A3,
+            "a4" => PaperSize::A4,
+            "a5" => PaperSize::A5,
+            "letter" => PaperSize::Letter,
+            "legal" => PaperSize::Legal,
+            "tabloid" => PaperSize::Tabloid,
+            other => {
+                let bad = || {
+                    Error::invalid(
+                        "page",
+                        format!("'{s}': expected A3, A4, A5, letter, legal, tabloid or WxH in mm"),
+                    )
+                };
+                let (w, h) = other.split_once('x').ok_or_else(bad)?;
+                let w: f64 = w.trim().parse().map_err(|_| bad())?;
+                let h: f64 = h.trim().parse().map_err(|_| bad())?;
+                if !(w.is_finite() && h.is_finite() && w > 0.0 && h > 0.0 && w <= 1e5 && h <= 1e5) {
+                    return Err(bad());
+                }
+                PaperSize::Custom {
+                    width: w,
+                    height: h,
+                }
+            }
+        };
+        Ok(size)
+    }
+}
+
+impl fmt::Display for PaperSize {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            PaperSize::Custom { width, height } => write!(f, "{width}x{height}"),
+            other => write!(f, "{other:?}"),
+        }
+    }
+}
+
+/// Page size, orientation and margin: where a picture is fitted.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct PageSetup {
+    /// Paper size.
+    pub size: PaperSize,
+    /// Swap width and height.
+    #[serde(default)]
+    pub landscape: bool,
+    /// Margin on every side, mm.
+    #[serde(default = "default_margin")]
+    pub margin: f64,
+}
+
+fn default_margin() -> f64 {
+    10.0
+}
+
+impl Default for PageSetup {
+    /// A4 portrait with 10 mm margins.
+    fn default() -> Self {
+        Self {
+            size: PaperSize::A4,
+            landscape: false,
+            margin: default_margin(),
+        }
+    }
+}
+
+impl PageSetup {
+    /// With another paper size.
+    #[must_use]
+    pub fn with_size(mut self, size: PaperSize) -> Self {
+        self.size = size;
+        self
+    }
+
+    /// Landscape or portrait.
+    #[must_use]
+    pub fn with_landscape(mut self, landscape: bool) -> Self {
+        self.landscape = landscape;
+        self
+    }
+
+    /// With a margin in mm.
+    #[must_use]
+    pub fn with_margin(mut self, margin: f64) -> Self {
+        self.margin = margin;
+        self
+    }
+
+    /// `(width, height)` in mm after orientation.
+    pub fn dimensions(&self) -> (f64, f64) {
+        let (w, h) = self.size.dimensions();
+        if self.landscape {
+            (w.max(h), w.min(h))
+        } else {
+            (w.min(h), w.max(h))
+        }
+    }
+
+    /// Checks that the margin leaves a drawable area.
+    ///
+    /// # Errors
+    /// [`Error::Invalid`] when the margin is negative, not finite, or eats the whole page.
+    pub fn validate(&self) -> Result<()> {
+        let (w, h) = self.dimensions();
+        if !self.margin.is_finite() || self.margin < 0.0 || 2.0 * self.margin >= w.min(h) {
+            return Err(Error::invalid(
+                "margin",
+                format!(
+                    "{} mm: expected 0 ≤ margin < {} mm for this page",
+                    self.margin,
+                    w.min(h) / 2.0
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// The map that fits the box `min..max` (drawing units, y up) into the page inside the
+    /// margins, keeping the aspect ratio and centring it — the listings' 4:3 window logic
+    /// generalised to any page. A box with no extent is centred at scale 1.
+    pub fn fit(&self, min: Point2, max: Point2) -> Transform2 {
+        let (w, h) = self.dimensions();
+        let avail = Point2::new(w - 2.0 * self.margin, h - 2.0 * self.margin);
+        let size = max - min;
+        let scale = match (size.x > 0.0, size.y > 0.0) {
+            (true, true) => (avail.x / size.x).min(avail.y / size.y),
+            (true, false) => avail.x / size.x,
+            (false, true) => avail.y / size.y,
+            (false, false) => 1.0,
+        };
+        let centre = (min + max) * 0.5;
+        Transform2::translation(-centre.x, -centre.y)
+            .then(Transform2::scale(scale, scale))
+            .then(Transform2::translation(w / 2.0, h / 2.0))
+    }
+}
+
+/// The page size of a finished drawing, in mm.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Page {
+    /// Width in mm.
+    pub width: f64,
+    /// Height in mm.
+    pub height: f64,
+}
+
+/// A finished, page-space drawing.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Drawing {
+    /// Page size.
+    pub page: Page,
+    /// Layers, drawn in order.
+    pub layers: Vec<Layer>,
+}
+
+impl Drawing {
+    /// An empty drawing on a page of `width × height` mm.
+    pub fn new(width: f64, height: f64) -> Self {
+        Self {
+            page: Page { width, height },
+            layers: Vec::new(),
+        }
+    }
+
+    /// An empty drawing on the page of `setup`.
+    pub fn for_page(setup: &PageSetup) -> Self {
+        let (w, h) = setup.dimensions();
+        Self::new(w, h)
+    }
+
+    /// The layer named `name`, created with `pen` at the end if it does not exist yet.
+    pub fn layer_mut(&mut self, name: &str, pen: Pen) -> &mut Layer {
+        let index = match self.layers.iter().position(|l| l.name == name) {
+            Some(i) => i,
+            None => {
+                self.layers.push(Layer::new(name, pen));
+                self.layers.len() - 1
+            }
+        };
+        &mut self.layers[index]
+    }
+
+    /// The layer named `name`, if any.
+    pub fn layer(&self, name: &str) -> Option<&Layer> {
+        self.layers.iter().find(|l| l.name == name)
+    }
+
+    /// Checks that every coordinate, width and opacity is finite.
+    ///
+    /// # Errors
+    /// [`Error::Invalid`] naming the layer that holds a non-finite number.
+    pub fn validate(&self) -> Result<()> {
+        let page_ok = self.page.width.is_finite() && self.page.height.is_finite();
+        if !page_ok || self.page.width <= 0.0 || self.page.height <= 0.0 {
+            return Err(Error::invalid(
+                "drawing",
+                "the page size must be positive and finite",
+            ));
+        }
+        for layer in &self.layers {
+            let points_ok = layer
+                .polylines
+                .iter()
+                .flat_map(|p| &p.points)
+                .chain(layer.fills.iter().flat_map(|f| &f.points))
+                .all(|p| p.is_finite());
+            let style_ok = layer.pen.width.is_finite()
+                && layer.dash.iter().all(|d| d.is_finite() && *d >= 0.0)
+                && layer.fills.iter().all(|f| f.opacity.is_finite());
+            if !points_ok || !style_ok {
+                return Err(Error::invalid(
+                    "drawing",
+                    format!("layer '{}' holds a non-finite number", layer.name),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Total stroked length over all layers (mm).
+    pub fn total_length(&self) -> f64 {
+        self.layers
+            .iter()
+            .flat_map(|l| &l.polylines)
+            .map(Polyline::length)
+            .sum()
+    }
+
+    /// Number of stroked segments over all layers.
+    pub fn segment_count(&self) -> usize {
+        self.layers
+            .iter()
+            .flat_map(|l| &l.polylines)
+            .map(|p| p.segments().count())
+            .sum()
+    }
+
+    /// Bounding box of everything drawn, or `None` for an empty drawing.
+    pub fn bounds(&self) -> Option<(Point2, Point2)> {
+        let points = self.layers.iter().flat_map(|l| {
+            l.polylines
+                .iter()
+                .flat_map(|p| &p.points)
+                .chain(l.fills.iter().flat_map(|f| &f.points))
+        });
+        points.fold(None, |acc, p| match acc {
+            None => Some((*p, *p)),
+            Some((lo, hi)) => Some((lo.min(*p), hi.max(*p))),
+        })
+    }
+
+    /// Applies `t` to every point (for example to fit a drawing made in model units to a page).
+    pub fn transform(&mut self, t: &Transform2) {
+        for layer in &mut self.layers {
+            for p in layer.polylines.iter_mut().flat_map(|p| p.points.iter_mut()) {
+                *p = t.apply(*p);
+            }
+            for p in layer.fills.iter_mut().flat_map(|f| f.points.iter_mut()) {
+                *p = t.apply(*p);
+            }
+        }
+    }
+
+    /// Fits the drawing's content into `setup`'s page (keeping aspect, centred) and sets the page.
+    pub fn fit_to_page(&mut self, setup: &PageSetup) {
+        let (w, h) = setup.dimensions();
+        self.page = Page {
+            width: w,
+            height: h,
+        };
+        if let Some((lo, hi)) = self.bounds() {
+            let t = setup.fit(lo, hi);
+            self.transform(&t);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn paper_sizes_parse_and_orient() {
+        assert_eq!("A4".parse::<PaperSize>().unwrap(), PaperSize::A4);
+        assert_eq!(
+            "letter".parse::<PaperSize>().unwrap().dimensions(),
+            (215.9, 279.4)
+        );
+        assert_eq!(
+            "100x80".parse::<PaperSize>().unwrap(),
+            PaperSize::Custom {
+                width: 100.0,
+                height: 80.0
+            }
+        );
+        assert!("B7".parse::<PaperSize>().is_err());
+        assert!("0x10".parse::<PaperSize>().is_err());
+        assert!("nanx10".parse::<PaperSize>().is_err());
+        let setup = PageSetup::default().with_landscape(true);
+        assert_eq!(setup.dimensions(), (297.0, 210.0));
+        assert!(PageSetup::default().with_margin(200.0).validate().is_err());
+    }
+
+    #[test]
+    fn fit_keeps_aspect_and_centres() {
+        let setup = PageSetup::default()
+            .with_size(PaperSize::Custom {
+                width: 200.0,
+                height: 100.0,
+            })
+            .with_margin(10.0);
+        // A 4:3 box on a landscape-ish page of 200 × 100 mm (after portrait normalisation: 100 × 200).
+        let t = setup.fit(Point2::new(-2.0, -1.5), Point2::new(2.0, 1.5));
+        let lo = t.apply(Point2::new(-2.0, -1.5));
+        let hi = t.apply(Point2::new(2.0, 1.5));
+        let (w, h) = setup.dimensions();
+        assert_eq!((w, h), (100.0, 200.0));
+        assert!(
+            (hi.x - lo.x - 80.0).abs() < 1e-9,
+            "width fills the 80 mm available"
+        );
+        assert!((hi.y - lo.y - 60.0).abs() < 1e-9, "aspect kept: 80 × 60");
+        assert!(
+            ((lo + hi) * 0.5 - Point2::new(50.0, 100.0)).length() < 1e-9,
+            "centred"
+        );
+    }
+
+    #[test]
+    fn colours_parse() {
+        assert_eq!("#ff8000".parse::<Color>().unwrap(), Color::rgb(255, 128, 0));
+        assert_eq!("black".parse::<Color>().unwrap(), Color::BLACK);
+        assert!("#ff80".parse::<Color>().is_err());
+        assert_eq!(Color::rgb(1, 2, 255).hex(), "#0102ff");
+    }
+
+    #[test]
+    fn polyline_length_counts_the_closing_side() {
+        let square = vec![Point2::ZERO, Point2::X, Point2::ONE, Point2::Y];
+        assert_eq!(Polyline::open(square.clone()).length(), 3.0);
+        assert_eq!(Polyline::closed(square.clone()).length(), 4.0);
+        assert_eq!(Polyline::closed(square).segments().count(), 4);
+    }
+}
