@@ -5,5 +5,7 @@ pub mod backend;
 pub mod drawing;
 pub mod error;
 pub mod geom;
+pub mod model;
+pub mod view;
 
 pub use error::{Error, Location, Result};

@@ -1,0 +1,418 @@
+//! The seed's `.geo` object format (LISTADO 4 and 7).
+//!
+//! ```text
+//! NP NE NV          header: number of points, number of faces (elements), a third count
+//! x y z             NP lines, one point each
+//! n i1 i2 … in      NE lines, one face each: vertex count, then n 1-based point indices
+//! ```
+//!
+//! The third header count is read and ignored, as both listings do (LISTADO 4 calls it `DUMMY`,
+//! LISTADO 7 overwrites it). Numbers may be separated by spaces, tabs or commas (BASIC's `INPUT`
+//! accepts both). Blank lines and lines starting with `#` are skipped. Faces follow the seed's
+//! convention: **clockwise seen from outside** ([`Winding::Clockwise`]).
+//!
+//! Every error names the file, the line and what was expected there. Counts are checked against
+//! [`GeoLimits`] before anything is allocated for them.
+
+use super::mesh::{Mesh, Winding};
+use crate::error::{Error, Location, Result};
+use crate::geom::{Point3, Vector3};
+use std::path::Path;
+
+/// Limits on what a `.geo` file may ask for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct GeoLimits {
+    /// Most points accepted (default 10 million).
+    pub max_points: usize,
+    /// Most faces accepted (default 10 million).
+    pub max_faces: usize,
+    /// Most vertices in one face (default 65 536).
+    pub max_face_vertices: usize,
+}
+
+impl Default for GeoLimits {
+    fn default() -> Self {
+        Self {
+            max_points: 10_000_000,
+            max_faces: 10_000_000,
+            max_face_vertices: 65_536,
+        }
+    }
+}
+
+/// Reads a `.geo` file.
+///
+/// # Errors
+/// [`Error::Io`] if the file cannot be read; [`Error::Parse`] naming the line for bad content,
+/// including text that is not UTF-8.
+pub fn read_geo(path: &Path, limits: &GeoLimits) -> Result<Mesh> {
+    let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
+    let text = std::str::from_utf8(&bytes).map_err(|e| {
+        let line = bytes[..e.valid_up_to()]
+            .iter()
+            .filter(|&&b| b == b'\n')
+            .count()
+            + 1;
+        Error::parse(Location::new(path, line), "the file is not UTF-8 text")
+    })?;
+    parse_geo(text, path, limits)
+}
+
+/// Parses `.geo` text; `source` names it in error messages.
+///
+/// # Errors
+/// [`Error::Parse`] naming the line and what was expected.
+pub fn parse_geo(text: &str, source: &Path, limits: &GeoLimits) -> Result<Mesh> {
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .map(|(i, l)| (i + 1, l.trim()))
+        .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
+    let at = |line: usize| Location::new(source, line);
+    let last_line = text.lines().count();
+
+    let (hline, header) = lines.next().ok_or_else(|| {
+        Error::parse(
+            at(0),
+            "the file is empty: expected a header 'points faces count'",
+        )
+    })?;
+    let h = integers(header, hline, source, "the header 'points faces count'")?;
+    if h.len() != 3 {
+        return Err(Error::parse(
+            at(hline),
+            format!(
+                "header: expected 3 counts (points, faces, vertices), found {}",
+                h.len()
+            ),
+        ));
+    }
+    let (np, ne) = (h[0], h[1]);
+    if np > limits.max_points as u64 {
+        return Err(Error::parse(
+            at(hline),
+            format!(
+                "header asks for {np} points; the limit is {}",
+                limits.max_points
+            ),
+        ));
+    }
+    if ne > limits.max_faces as u64 {
+        return Err(Error::parse(
+            at(hline),
+            format!(
+                "header asks for {ne} faces; the limit is {}",
+                limits.max_faces
+            ),
+        ));
+    }
+    let (np, ne) = (np as usize, ne as usize);
+    // Never trust a count for allocation beyond what the text can hold.
+    let mut vertices = Vec::with_capacity(np.min(text.len() / 6 + 1));
+    for k in 0..np {
+        let (line, content) = lines.next().ok_or_else(|| {
+            Error::parse(
+                at(last_line),
+                format!(
+                    "unexpected end of file: expected point {} of {np} ('x y z')",
+                    k + 1
+                ),
+            )
+        })?;
+        let values = numbers(content, line, source)?;
+        if values.len() != 3 {
+            return Err(Error::parse(
+                at(line),
+                format!(
+                    "point {}: expected 3 coordinates 'x y z', found {} numbers",
+                    k + 1,
+                    values.len()
+                ),
+            ));
+        }
+        vertices.push(Point3::new(values[0], values[1], values[2]));
+    }
+    let mut faces = Vec::with_capacity(ne.min(text.len() / 8 + 1));
+    for k in 0..ne {
+        let (line, content) = lines.next().ok_or_else(|| {
+            Error::parse(
+                at(last_line),
+                format!(
+                    "unexpected end of file: expected face {} of {ne} ('n i1 … in')",
+                    k + 1
+                ),
+            )
+        })?;
+        faces.push(face(content, line, source, k, &vertices, limits)?);
+    }
+    if let Some((line, _)) = lines.next() {
+        return Err(Error::parse(
+            at(line),
+            format!("expected the end of the file after {np} points and {ne} faces"),
+        ));
+    }
+    Ok(Mesh {
+        vertices,
+        faces,
+        winding: Winding::Clockwise,
+    })
+}
+
+fn face(
+    content: &str,
+    line: usize,
+    source: &Path,
+    k: usize,
+    vertices: &[Point3],
+    limits: &GeoLimits,
+) -> Result<Vec<u32>> {
+    let at = || Location::new(source, line);
+    let v = integers(content, line, source, "a face 'n i1 … in'")?;
+    let n = v[0];
+    if n < 3 {
+        return Err(Error::parse(
+            at(),
+            format!(
+                "face {}: a face needs at least 3 vertices, the count is {n}",
+                k + 1
+            ),
+        ));
+    }
+    if n > limits.max_face_vertices as u64 {
+        return Err(Error::parse(
+            at(),
+            format!(
+                "face {}: {n} vertices; the limit is {}",
+                k + 1,
+                limits.max_face_vertices
+            ),
+        ));
+    }
+    if v.len() as u64 - 1 != n {
+        return Err(Error::parse(
+            at(),
+            format!(
+                "face {}: the count says {n} vertices but {} indices follow",
+                k + 1,
+                v.len() - 1
+            ),
+        ));
+    }
+    let mut indices = Vec::with_capacity(n as usize);
+    for &i in &v[1..] {
+        if i == 0 || i as usize > vertices.len() {
+            return Err(Error::parse(
+                at(),
+                format!(
+                    "face {}: index {i} is out of range; expected 1 to {}",
+                    k + 1,
+                    vertices.len()
+                ),
+            ));
+        }
+        indices.push(i as u32 - 1);
+    }
+    let mut distinct = indices.clone();
+    distinct.sort_unstable();
+    distinct.dedup();
+    if distinct.len() < 3 {
+        return Err(Error::parse(
+            at(),
+            format!("face {}: fewer than 3 distinct vertices", k + 1),
+        ));
+    }
+    if is_collinear(&indices, vertices) {
+        return Err(Error::parse(
+            at(),
+            format!("face {}: degenerate, its vertices are collinear", k + 1),
+        ));
+    }
+    Ok(indices)
+}
+
+fn is_collinear(face: &[u32], vertices: &[Point3]) -> bool {
+    let p: Vec<Point3> = face.iter().map(|&i| vertices[i as usize]).collect();
+    let mut area = Vector3::ZERO;
+    let mut size = 0.0f64;
+    for k in 1..p.len() - 1 {
+        area += (p[k] - p[0]).cross(p[k + 1] - p[0]);
+        size = size
+            .max((p[k] - p[0]).length())
+            .max((p[k + 1] - p[0]).length());
+    }
+    area.length() <= 1e-12 * size * size
+}
+
+fn tokens(content: &str) -> impl Iterator<Item = &str> {
+    content
+        .split(|c: char| c.is_whitespace() || c == ',')
+        .filter(|t| !t.is_empty())
+}
+
+fn numbers(content: &str, line: usize, source: &Path) -> Result<Vec<f64>> {
+    tokens(content)
+        .map(|t| {
+            let value: f64 = t.parse().map_err(|_| {
+                Error::parse(
+                    Location::new(source, line),
+                    format!("'{t}' is not a number; expected 'x y z'"),
+                )
+            })?;
+            if !value.is_finite() {
+                return Err(Error::parse(
+                    Location::new(source, line),
+                    format!("'{t}' is not a finite number"),
+                ));
+            }
+            Ok(value)
+        })
+        .collect()
+}
+
+fn integers(content: &str, line: usize, source: &Path, expected: &str) -> Result<Vec<u64>> {
+    let v: Vec<u64> = tokens(content)
+        .map(|t| {
+            t.parse::<u64>().map_err(|_| {
+                Error::parse(
+                    Location::new(source, line),
+                    format!("'{t}' is not a non-negative integer; expected {expected}"),
+                )
+            })
+        })
+        .collect::<Result<_>>()?;
+    if v.is_empty() {
+        return Err(Error::parse(
+            Location::new(source, line),
+            format!("expected {expected}"),
+        ));
+    }
+    Ok(v)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(text: &str) -> Result<Mesh> {
+        parse_geo(text, Path::new("t.geo"), &GeoLimits::default())
+    }
+
+    fn err(text: &str) -> String {
+        parse(text).unwrap_err().to_string()
+    }
+
+    const TETRA: &str = "4 4 12\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 1 2 3\n3 1 4 2\n3 2 4 3\n3 3 4 1\n";
+
+    #[test]
+    fn reads_the_seed_format() {
+        let m = parse(TETRA).unwrap();
+        assert_eq!(m.vertices.len(), 4);
+        assert_eq!(
+            m.faces,
+            vec![vec![0, 1, 2], vec![0, 3, 1], vec![1, 3, 2], vec![2, 3, 0]]
+        );
+        assert_eq!(m.edges().len(), 6);
+        let commas = parse("3,1,0\n0,0,0\n1,0,0\n0,1,0\n3,1,2,3\n").unwrap();
+        assert_eq!(commas.faces.len(), 1);
+    }
+
+    #[test]
+    fn every_bad_case_names_its_line() {
+        assert_eq!(
+            err(""),
+            "t.geo: the file is empty: expected a header 'points faces count'"
+        );
+        assert_eq!(
+            err("4 4\n"),
+            "t.geo:1: header: expected 3 counts (points, faces, vertices), found 2"
+        );
+        assert_eq!(
+            err("1000000000000 1 0\n"),
+            "t.geo:1: header asks for 1000000000000 points; the limit is 10000000"
+        );
+        assert_eq!(
+            err("3 1 0\n0 0 0\n1 0\n0 1 0\n3 1 2 3\n"),
+            "t.geo:3: point 2: expected 3 coordinates 'x y z', found 2 numbers"
+        );
+        assert_eq!(
+            err("3 1 0\n0 0 0\n1 0 0 7\n0 1 0\n3 1 2 3\n"),
+            "t.geo:3: point 2: expected 3 coordinates 'x y z', found 4 numbers"
+        );
+        assert_eq!(
+            err("3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 1 2 3\n"),
+            "t.geo:3: 'nan' is not a finite number"
+        );
+        assert_eq!(
+            err("3 1 0\n0 0 0\n1 inf 0\n0 1 0\n3 1 2 3\n"),
+            "t.geo:3: 'inf' is not a finite number"
+        );
+        assert_eq!(
+            err("3 1 0\n0 0 0\n1 x 0\n0 1 0\n3 1 2 3\n"),
+            "t.geo:3: 'x' is not a number; expected 'x y z'"
+        );
+        assert_eq!(
+            err("3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 1 2 4\n"),
+            "t.geo:5: face 1: index 4 is out of range; expected 1 to 3"
+        );
+        assert_eq!(
+            err("3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 2 3\n"),
+            "t.geo:5: face 1: index 0 is out of range; expected 1 to 3"
+        );
+        assert_eq!(
+            err("3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 1 2\n"),
+            "t.geo:5: face 1: a face needs at least 3 vertices, the count is 2"
+        );
+        assert_eq!(
+            err("3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 1 2 3\n"),
+            "t.geo:5: face 1: the count says 4 vertices but 3 indices follow"
+        );
+        assert_eq!(
+            err("3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 1 2 3 1\n"),
+            "t.geo:5: face 1: the count says 3 vertices but 4 indices follow"
+        );
+        assert_eq!(
+            err("3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 1 2 2\n"),
+            "t.geo:5: face 1: fewer than 3 distinct vertices"
+        );
+        assert_eq!(
+            err("3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 1 2 3\n"),
+            "t.geo:5: face 1: degenerate, its vertices are collinear"
+        );
+        assert_eq!(
+            err("3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 1 2 3\n"),
+            "t.geo:5: unexpected end of file: expected face 2 of 2 ('n i1 … in')"
+        );
+        assert_eq!(
+            err("4 1 0\n0 0 0\n1 0 0\n"),
+            "t.geo:3: unexpected end of file: expected point 3 of 4 ('x y z')"
+        );
+        assert_eq!(
+            err("3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 1 2 3\n3 1 2 3\n"),
+            "t.geo:6: expected the end of the file after 3 points and 1 faces"
+        );
+        assert_eq!(
+            err("3 -1 0\n"),
+            "t.geo:1: '-1' is not a non-negative integer; expected the header 'points faces count'"
+        );
+    }
+
+    #[test]
+    fn huge_counts_allocate_nothing() {
+        // 10 million points asked for, three given: fails at the end of the text, quickly.
+        let e = err("10000000 0 0\n0 0 0\n");
+        assert!(e.contains("expected point 2 of 10000000"), "{e}");
+    }
+
+    #[test]
+    fn non_utf8_is_reported_with_its_line() {
+        let dir = std::env::temp_dir().join(format!("trazo-geo-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("bad.geo");
+        std::fs::write(&path, b"3 1 0\n0 0 0\n1 \xff 0\n").unwrap();
+        let e = read_geo(&path, &GeoLimits::default())
+            .unwrap_err()
+            .to_string();
+        assert!(e.ends_with("bad.geo:3: the file is not UTF-8 text"), "{e}");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}
