@@ -5,7 +5,10 @@ pub mod backend;
 pub mod drawing;
 pub mod error;
 pub mod geom;
+pub mod hidden;
 pub mod model;
+pub mod render;
+pub mod scene;
 pub mod view;
 
 pub use error::{Error, Location, Result};

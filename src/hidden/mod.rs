@@ -1,0 +1,141 @@
+//! Hidden-line removal: back-face culling, triangulation, and the exact splitter.
+//!
+//! Occluders are the models' triangles; drawn lines are edges chosen separately (all polygon
+//! edges, or feature edges — see [`crate::render`]). [`split_edges`] cuts every drawn edge into
+//! the pieces no triangle hides, exactly (see [`splitter`] for the geometry). A uniform grid over
+//! the projected triangles ([`grid`]) keeps the work near-linear; edges are processed in parallel
+//! with rayon, and the result is collected in edge order, so the output is identical whatever the
+//! number of threads.
+
+pub mod cull;
+pub mod grid;
+pub mod splitter;
+pub mod triangulate;
+
+pub use splitter::{hidden_interval, visible_from_hidden, PreparedTriangle, Tolerance};
+
+use crate::geom::Point3;
+use rayon::prelude::*;
+
+/// Marks "no face" in [`ScreenEdge::faces`].
+pub const NO_FACE: u32 = u32::MAX;
+
+/// A drawn edge in screen space `(x, y, depth)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ScreenEdge {
+    /// Start.
+    pub a: Point3,
+    /// End.
+    pub b: Point3,
+    /// The (up to two) faces the edge belongs to, which never hide it; [`NO_FACE`] where absent.
+    pub faces: [u32; 2],
+}
+
+/// An occluding triangle in screen space, tagged with its face.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ScreenTriangle {
+    /// Vertices `(x, y, depth)`.
+    pub v: [Point3; 3],
+    /// The face it belongs to.
+    pub face: u32,
+}
+
+/// The tolerances for a set of edges and triangles, from their screen extent and depth range.
+pub fn scene_tolerance(edges: &[ScreenEdge], triangles: &[ScreenTriangle]) -> Tolerance {
+    let points = edges
+        .iter()
+        .flat_map(|e| [e.a, e.b])
+        .chain(triangles.iter().flat_map(|t| t.v));
+    let (mut lo, mut hi) = (
+        Point3::splat(f64::INFINITY),
+        Point3::splat(f64::NEG_INFINITY),
+    );
+    for p in points {
+        lo = lo.min(p);
+        hi = hi.max(p);
+    }
+    if lo.x > hi.x {
+        return Tolerance::for_scene(1.0, 1.0);
+    }
+    Tolerance::for_scene((hi - lo).truncate().length(), hi.z - lo.z)
+}
+
+/// The visible parameter intervals of every edge (`t` from 0 at `a` to 1 at `b`), in edge order.
+///
+/// Edges seen end-on (shorter on screen than [`Tolerance::merge`]) have no visible piece.
+pub fn split_edges(
+    edges: &[ScreenEdge],
+    triangles: &[ScreenTriangle],
+    tol: &Tolerance,
+) -> Vec<Vec<(f64, f64)>> {
+    let prepared: Vec<PreparedTriangle> = triangles
+        .iter()
+        .filter_map(|t| PreparedTriangle::new(t.v, t.face, tol))
+        .collect();
+    let grid = grid::Grid::new(&prepared);
+    edges
+        .par_iter()
+        .enumerate()
+        .map_init(
+            || vec![u32::MAX; prepared.len()],
+            |stamp, (index, edge)| visible_pieces(index as u32, edge, &prepared, &grid, stamp, tol),
+        )
+        .collect()
+}
+
+fn visible_pieces(
+    index: u32,
+    edge: &ScreenEdge,
+    prepared: &[PreparedTriangle],
+    grid: &grid::Grid,
+    stamp: &mut [u32],
+    tol: &Tolerance,
+) -> Vec<(f64, f64)> {
+    let (a2, b2) = (edge.a.truncate(), edge.b.truncate());
+    let len = (b2 - a2).length();
+    if !(len > tol.merge) {
+        return Vec::new();
+    }
+    let deepest = edge.a.z.max(edge.b.z);
+    let (lo, hi) = (a2.min(b2), a2.max(b2));
+    let mut hidden = Vec::new();
+    let mut fully = false;
+    grid.visit_segment(a2, b2, |id| {
+        if fully || stamp[id as usize] == index {
+            return;
+        }
+        stamp[id as usize] = index;
+        let t = &prepared[id as usize];
+        if t.face == edge.faces[0] || t.face == edge.faces[1] || t.min_depth > deepest + tol.depth {
+            return;
+        }
+        let (tlo, thi) = t.bounds();
+        if tlo.x > hi.x || tlo.y > hi.y || thi.x < lo.x || thi.y < lo.y {
+            return;
+        }
+        if let Some(h) = hidden_interval(edge.a, edge.b, t, tol) {
+            fully |= h == (0.0, 1.0);
+            hidden.push(h);
+        }
+    });
+    if fully {
+        return Vec::new();
+    }
+    visible_from_hidden(hidden, tol.merge / len)
+}
+
+/// The complement of visible intervals in `[0, 1]`: the hidden pieces of an edge.
+pub fn hidden_from_visible(visible: &[(f64, f64)]) -> Vec<(f64, f64)> {
+    let mut out = Vec::new();
+    let mut cursor = 0.0;
+    for &(s, e) in visible {
+        if s > cursor {
+            out.push((cursor, s));
+        }
+        cursor = e;
+    }
+    if cursor < 1.0 {
+        out.push((cursor, 1.0));
+    }
+    out
+}

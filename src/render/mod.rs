@@ -1,0 +1,380 @@
+//! The render pipeline: scene → view → screen primitives → hidden-line split → page drawing.
+//!
+//! ```text
+//! Scene ─ rotate ─▶ world ─ View ─▶ view space ─ near clip ─▶ screen (x, y, depth)
+//!   faces ─ triangulate ─▶ occluding triangles ─┐
+//!   edges ─ select (all / features) ───────────┴─▶ hidden::split_edges ─▶ visible pieces ─▶ Drawing
+//! ```
+
+mod edges;
+
+pub use edges::{mesh_edges, select_edges, MeshEdge};
+
+use crate::drawing::{Color, Drawing, PageSetup, Pen, Polyline};
+use crate::error::{Error, Result};
+use crate::geom::{Point3, Transform3};
+use crate::hidden::{self, cull, triangulate::triangulate, ScreenEdge, ScreenTriangle, NO_FACE};
+use crate::model::Mesh;
+use crate::scene::Scene;
+use crate::view::{View, ViewPreset};
+use std::str::FromStr;
+
+/// What happens to hidden lines.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum HiddenMode {
+    /// Draw every edge (wire frame).
+    None,
+    /// Drop hidden pieces (default).
+    #[default]
+    Remove,
+    /// Draw hidden pieces dashed on their own `hidden` layer, as in technical drawings.
+    Dashed,
+}
+
+impl FromStr for HiddenMode {
+    type Err = Error;
+
+    fn from_str(s: &str) -> Result<Self> {
+        match s {
+            "none" => Ok(HiddenMode::None),
+            "remove" => Ok(HiddenMode::Remove),
+            "dashed" => Ok(HiddenMode::Dashed),
+            _ => Err(Error::invalid(
+                "hidden mode",
+                format!("'{s}': expected remove, dashed or none"),
+            )),
+        }
+    }
+}
+
+/// The view: a named preset fitted to the scene, or an explicit camera and projection.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ViewChoice {
+    /// A preset fitted to the scene's bounding box.
+    Preset(ViewPreset),
+    /// An explicit view.
+    Custom(View),
+}
+
+/// Options of [`render`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct RenderOptions {
+    /// The view (default: isometric).
+    pub view: ViewChoice,
+    /// Rotations about x, then y, then z, in degrees, applied to the whole scene before viewing
+    /// (LISTADO 7's order).
+    pub rotate_degrees: [f64; 3],
+    /// Page, orientation and margins.
+    pub page: PageSetup,
+    /// Hidden-line handling.
+    pub hidden: HiddenMode,
+    /// Cull back faces of closed models (the seed's first test).
+    pub cull: bool,
+}
+
+impl Default for RenderOptions {
+    fn default() -> Self {
+        Self {
+            view: ViewChoice::Preset(ViewPreset::Isometric),
+            rotate_degrees: [0.0; 3],
+            page: PageSetup::default(),
+            hidden: HiddenMode::Remove,
+            cull: false,
+        }
+    }
+}
+
+impl RenderOptions {
+    /// With a view preset.
+    #[must_use]
+    pub fn with_preset(mut self, preset: ViewPreset) -> Self {
+        self.view = ViewChoice::Preset(preset);
+        self
+    }
+
+    /// With an explicit view.
+    #[must_use]
+    pub fn with_view(mut self, view: View) -> Self {
+        self.view = ViewChoice::Custom(view);
+        self
+    }
+
+    /// With a hidden-line mode.
+    #[must_use]
+    pub fn with_hidden(mut self, hidden: HiddenMode) -> Self {
+        self.hidden = hidden;
+        self
+    }
+
+    /// With rotations about x, y, z (degrees).
+    #[must_use]
+    pub fn with_rotation(mut self, degrees: [f64; 3]) -> Self {
+        self.rotate_degrees = degrees;
+        self
+    }
+
+    /// With a page.
+    #[must_use]
+    pub fn with_page(mut self, page: PageSetup) -> Self {
+        self.page = page;
+        self
+    }
+
+    /// With back-face culling on or off.
+    #[must_use]
+    pub fn with_cull(mut self, cull: bool) -> Self {
+        self.cull = cull;
+        self
+    }
+}
+
+/// Counts from one render.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct RenderStats {
+    /// Occluding triangles after near clipping.
+    pub triangles: usize,
+    /// Drawn edges after near clipping.
+    pub edges: usize,
+    /// Visible pieces written.
+    pub visible_pieces: usize,
+    /// Hidden pieces (drawn only in dashed mode).
+    pub hidden_pieces: usize,
+}
+
+/// A finished render.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Rendered {
+    /// The page drawing.
+    pub drawing: Drawing,
+    /// What went into it.
+    pub stats: RenderStats,
+    /// The view used.
+    pub view: View,
+}
+
+/// Screen-space primitives of a scene, before hiding: what [`render`] feeds the splitter.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ScreenScene {
+    /// Drawn edges.
+    pub edges: Vec<ScreenEdge>,
+    /// For each edge, the index of its (layer, pen) style in `styles`.
+    pub edge_style: Vec<u32>,
+    /// Occluders.
+    pub triangles: Vec<ScreenTriangle>,
+    /// Output styles: layer name and pen.
+    pub styles: Vec<(String, Pen)>,
+    /// The view used.
+    pub view: View,
+}
+
+/// Projects a scene to screen primitives (rotation, view, culling, triangulation, near clip).
+///
+/// # Errors
+/// [`Error::Invalid`] for non-finite rotations or an invalid view.
+pub fn project_scene(scene: &Scene, options: &RenderOptions) -> Result<ScreenScene> {
+    let [rx, ry, rz] = options.rotate_degrees;
+    if !(rx.is_finite() && ry.is_finite() && rz.is_finite()) {
+        return Err(Error::invalid("rotation", "angles must be finite"));
+    }
+    let rotation = Transform3::rotation_x(rx.to_radians())
+        .then(Transform3::rotation_y(ry.to_radians()))
+        .then(Transform3::rotation_z(rz.to_radians()));
+    let meshes: Vec<Mesh> = scene
+        .models
+        .iter()
+        .map(|m| m.mesh.transformed(&m.transform.then(rotation)))
+        .collect();
+    let lines: Vec<Vec<Point3>> = scene
+        .lines
+        .iter()
+        .map(|l| l.points.iter().map(|p| rotation.apply(*p)).collect())
+        .collect();
+    let view = match options.view {
+        ViewChoice::Custom(v) => v,
+        ViewChoice::Preset(p) => {
+            let all = meshes
+                .iter()
+                .flat_map(|m| m.vertices.iter())
+                .chain(lines.iter().flatten());
+            let (lo, hi) = bounds(all).unwrap_or((Point3::ZERO, Point3::ONE));
+            p.view(lo, hi)?
+        }
+    };
+    let mut out = ScreenScene {
+        edges: Vec::new(),
+        edge_style: Vec::new(),
+        triangles: Vec::new(),
+        styles: Vec::new(),
+        view,
+    };
+    let mut face_base = 0u32;
+    for (model, mesh) in scene.models.iter().zip(&meshes) {
+        let style = style_index(&mut out.styles, &model.layer, &model.pen);
+        let face_points = |f: &Vec<u32>| {
+            f.iter()
+                .map(|&i| mesh.vertices[i as usize])
+                .collect::<Vec<_>>()
+        };
+        let front: Vec<bool> = mesh
+            .faces
+            .iter()
+            .map(|f| {
+                let pts = face_points(f);
+                let centroid = pts.iter().fold(Point3::ZERO, |a, p| a + *p) / pts.len() as f64;
+                cull::is_front_facing(&pts, mesh.winding, view.toward_viewer(centroid))
+            })
+            .collect();
+        let culled = |f: u32| options.cull && model.closed && !front[f as usize];
+        if model.hides {
+            for (f, face) in mesh.faces.iter().enumerate() {
+                if culled(f as u32) {
+                    continue;
+                }
+                let pts = face_points(face);
+                for tri in triangulate(&pts) {
+                    let v: Vec<Point3> = tri.iter().map(|&k| view.to_view(pts[k])).collect();
+                    let clipped = view.clip_view_polygon(&v);
+                    for k in 1..clipped.len().saturating_sub(1) {
+                        let s = [clipped[0], clipped[k], clipped[k + 1]]
+                            .map(|p| view.view_to_screen(p));
+                        out.triangles.push(ScreenTriangle {
+                            v: s,
+                            face: face_base + f as u32,
+                        });
+                    }
+                }
+            }
+        }
+        for e in select_edges(mesh, model.edges, &front) {
+            if !e.faces.is_empty() && e.faces.iter().all(|&f| culled(f)) {
+                continue;
+            }
+            let faces = [
+                e.faces.first().map_or(NO_FACE, |f| face_base + f),
+                e.faces.get(1).map_or(NO_FACE, |f| face_base + f),
+            ];
+            push_segment(
+                &mut out,
+                mesh.vertices[e.a as usize],
+                mesh.vertices[e.b as usize],
+                faces,
+                style,
+            );
+        }
+        face_base += mesh.faces.len() as u32;
+    }
+    for (line, points) in scene.lines.iter().zip(&lines) {
+        let style = style_index(&mut out.styles, &line.layer, &line.pen);
+        for w in points.windows(2) {
+            push_segment(&mut out, w[0], w[1], [NO_FACE; 2], style);
+        }
+    }
+    Ok(out)
+}
+
+fn push_segment(out: &mut ScreenScene, a: Point3, b: Point3, faces: [u32; 2], style: u32) {
+    let view = out.view;
+    if let Some((va, vb)) = view.clip_view_segment(view.to_view(a), view.to_view(b)) {
+        out.edges.push(ScreenEdge {
+            a: view.view_to_screen(va),
+            b: view.view_to_screen(vb),
+            faces,
+        });
+        out.edge_style.push(style);
+    }
+}
+
+fn style_index(styles: &mut Vec<(String, Pen)>, layer: &str, pen: &Pen) -> u32 {
+    match styles.iter().position(|(l, p)| l == layer && p == pen) {
+        Some(i) => i as u32,
+        None => {
+            styles.push((layer.to_string(), pen.clone()));
+            (styles.len() - 1) as u32
+        }
+    }
+}
+
+fn bounds<'a>(points: impl Iterator<Item = &'a Point3>) -> Option<(Point3, Point3)> {
+    points.fold(None, |acc, p| match acc {
+        None => Some((*p, *p)),
+        Some((lo, hi)) => Some((lo.min(*p), hi.max(*p))),
+    })
+}
+
+/// The pen of the dashed `hidden` layer.
+pub fn hidden_pen() -> Pen {
+    Pen {
+        number: 2,
+        color: Color::rgb(120, 120, 120),
+        width: 0.18,
+    }
+}
+
+/// Renders a scene to a page drawing.
+///
+/// # Errors
+/// [`Error::Invalid`] for a bad page, rotation or view.
+pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Rendered> {
+    options.page.validate()?;
+    let screen = project_scene(scene, options)?;
+    let visible = match options.hidden {
+        HiddenMode::None => vec![vec![(0.0, 1.0)]; screen.edges.len()],
+        _ => {
+            let tol = hidden::scene_tolerance(&screen.edges, &screen.triangles);
+            hidden::split_edges(&screen.edges, &screen.triangles, &tol)
+        }
+    };
+    Ok(assemble(&screen, &visible, options))
+}
+
+/// Turns visible intervals into a page drawing fitted to `options.page`.
+pub fn assemble(
+    screen: &ScreenScene,
+    visible: &[Vec<(f64, f64)>],
+    options: &RenderOptions,
+) -> Rendered {
+    let mut drawing = Drawing::for_page(&options.page);
+    let mut stats = RenderStats {
+        triangles: screen.triangles.len(),
+        edges: screen.edges.len(),
+        ..Default::default()
+    };
+    let fit = bounds(screen.edges.iter().flat_map(|e| [&e.a, &e.b]))
+        .map(|(lo, hi)| options.page.fit(lo.truncate(), hi.truncate()))
+        .unwrap_or_default();
+    let dashed = options.hidden == HiddenMode::Dashed;
+    if dashed {
+        drawing
+            .layers
+            .push(crate::drawing::Layer::new("hidden", hidden_pen()).with_dash(vec![1.5, 1.0]));
+    }
+    for (layer, pen) in &screen.styles {
+        drawing.layer_mut(layer, pen.clone());
+    }
+    let piece = |e: &ScreenEdge, (s, t): (f64, f64)| {
+        let (a, b) = (e.a.truncate(), e.b.truncate());
+        Polyline::open(vec![fit.apply(a + (b - a) * s), fit.apply(a + (b - a) * t)])
+    };
+    for (i, e) in screen.edges.iter().enumerate() {
+        let (layer, pen) = &screen.styles[screen.edge_style[i] as usize];
+        let target = drawing.layer_mut(layer, pen.clone());
+        for &iv in &visible[i] {
+            target.polylines.push(piece(e, iv));
+            stats.visible_pieces += 1;
+        }
+        if dashed {
+            let len = (e.b - e.a).truncate().length();
+            for iv in hidden::hidden_from_visible(&visible[i]) {
+                if (iv.1 - iv.0) * len > 0.0 {
+                    drawing.layers[0].polylines.push(piece(e, iv));
+                    stats.hidden_pieces += 1;
+                }
+            }
+        }
+    }
+    Rendered {
+        drawing,
+        stats,
+        view: screen.view,
+    }
+}

@@ -1,0 +1,132 @@
+//! The scene: models with their transforms, edge choice and style, plus free 3D polylines.
+
+use crate::drawing::{Color, Pen};
+use crate::geom::{Point3, Transform3};
+use crate::model::Mesh;
+
+/// Which edges of a model are drawn (what hides is always the model's faces).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum EdgeSelection {
+    /// Every polygon edge (default for `.geo` models). Triangulation diagonals are never drawn.
+    All,
+    /// Feature edges for smooth or triangulated meshes: boundary and non-manifold edges, creases
+    /// whose dihedral angle exceeds `crease_degrees`, and silhouettes (between a front- and a
+    /// back-facing face).
+    Features {
+        /// Crease threshold in degrees (angle between the two face normals).
+        crease_degrees: f64,
+    },
+}
+
+impl EdgeSelection {
+    /// Feature edges with the default 30° crease threshold.
+    pub const FEATURES: EdgeSelection = EdgeSelection::Features {
+        crease_degrees: 30.0,
+    };
+}
+
+/// A mesh placed in the scene.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Model {
+    /// Name (used in messages and, with `layer`, to group output).
+    pub name: String,
+    /// The geometry, in model coordinates.
+    pub mesh: Mesh,
+    /// Model-to-world transform.
+    pub transform: Transform3,
+    /// Which edges are drawn.
+    pub edges: EdgeSelection,
+    /// Whether its faces hide other lines (false: a wire model that hides nothing).
+    pub hides: bool,
+    /// Whether the mesh is closed and consistently oriented, so that back faces may be culled.
+    pub closed: bool,
+    /// Output layer of its visible lines.
+    pub layer: String,
+    /// Pen of that layer.
+    pub pen: Pen,
+    /// Fill colour for filled output.
+    pub fill: Color,
+    /// Opacity of its faces in filled output (1 = opaque).
+    pub opacity: f64,
+}
+
+impl Model {
+    /// A model drawing all its edges on the `visible` layer with the default pen.
+    pub fn new(name: impl Into<String>, mesh: Mesh) -> Self {
+        Self {
+            name: name.into(),
+            mesh,
+            transform: Transform3::IDENTITY,
+            edges: EdgeSelection::All,
+            hides: true,
+            closed: true,
+            layer: "visible".into(),
+            pen: Pen::default(),
+            fill: Color::rgb(235, 235, 235),
+            opacity: 1.0,
+        }
+    }
+
+    /// With a transform.
+    #[must_use]
+    pub fn with_transform(mut self, transform: Transform3) -> Self {
+        self.transform = transform;
+        self
+    }
+
+    /// With an edge selection.
+    #[must_use]
+    pub fn with_edges(mut self, edges: EdgeSelection) -> Self {
+        self.edges = edges;
+        self
+    }
+
+    /// On another layer, with another pen.
+    #[must_use]
+    pub fn with_layer(mut self, layer: impl Into<String>, pen: Pen) -> Self {
+        self.layer = layer.into();
+        self.pen = pen;
+        self
+    }
+
+    /// Marks the mesh open (never culled) or closed.
+    #[must_use]
+    pub fn with_closed(mut self, closed: bool) -> Self {
+        self.closed = closed;
+        self
+    }
+}
+
+/// A 3D polyline that is drawn (and hidden by faces) but hides nothing itself.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Line3 {
+    /// Vertices in world coordinates.
+    pub points: Vec<Point3>,
+    /// Output layer.
+    pub layer: String,
+    /// Pen of that layer.
+    pub pen: Pen,
+}
+
+/// Everything to draw.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Scene {
+    /// Meshes.
+    pub models: Vec<Model>,
+    /// Free polylines.
+    pub lines: Vec<Line3>,
+}
+
+impl Scene {
+    /// An empty scene.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Adds a model.
+    #[must_use]
+    pub fn with_model(mut self, model: Model) -> Self {
+        self.models.push(model);
+        self
+    }
+}
