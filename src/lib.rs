@@ -5,5 +5,6 @@ pub mod backend;
 pub mod drawing;
 pub mod error;
 pub mod geom;
+pub mod text;
 
 pub use error::{Error, Location, Result};
