@@ -383,7 +383,7 @@ impl StrokeFont {
                 extra.push((c, self.accented(g, base_char, accent)));
             }
         }
-        extra.sort_by(|a, b| a.0.cmp(&b.0));
+        extra.sort_by_key(|e| e.0);
         extra
     }
 
