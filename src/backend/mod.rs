@@ -5,6 +5,8 @@
 //! only when everything succeeded, so an error never leaves half a file behind.
 
 pub mod number;
+pub mod png;
+pub mod raster;
 pub mod svg;
 
 use crate::error::{Error, Result};
