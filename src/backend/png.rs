@@ -96,7 +96,8 @@ impl PngOptions {
         };
         let hpx = (h * scale - 1e-6).ceil().max(1.0);
         let limit = self.max_pixels.min(u64::from(u32::MAX)) as f64;
-        if !(wpx * hpx <= limit) {
+        let pixels = wpx * hpx;
+        if pixels.is_nan() || pixels > limit {
             return Err(Error::invalid(
                 "PNG size",
                 format!(

@@ -19,9 +19,8 @@ use crate::geom::Point2;
 /// A non-finite or non-positive radius, or a non-finite angle, gives just the centre.
 /// The step count is capped at 2²⁰: callers bound the radius (a pen tip is a few pixels).
 pub fn dda_arc(centre: Point2, radius: f64, start: f64, sweep: f64) -> Vec<Point2> {
-    if !(radius.is_finite() && radius > 0.0 && start.is_finite() && sweep.is_finite())
-        || !centre.is_finite()
-    {
+    let valid = radius.is_finite() && radius > 0.0 && start.is_finite() && sweep.is_finite();
+    if !valid || !centre.is_finite() {
         return vec![centre];
     }
     let n = (sweep.abs() * radius / 0.9)
