@@ -17,6 +17,7 @@
 //! characters that are mapped or composed, and the placeholder used for the rest.
 
 mod anchor;
+mod compose;
 mod jhf;
 mod stroke_font;
 
