@@ -9,6 +9,7 @@ pub mod hidden;
 pub mod model;
 pub mod render;
 pub mod scene;
+pub mod text;
 pub mod view;
 
 pub use error::{Error, Location, Result};
