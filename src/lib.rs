@@ -2,6 +2,8 @@
 #![warn(missing_docs)]
 
 pub mod backend;
+pub mod clip;
+pub mod curve;
 pub mod drawing;
 pub mod error;
 pub mod geom;

@@ -1,0 +1,135 @@
+//! Curves of the seed (GENERACIÓN DE CURVAS, INTERPOLACIÓN, POLÍGONOS INTERPOLANTES, B-SPLINES),
+//! flattened to polylines with a guaranteed tolerance, and the axis tick helper of the plots.
+//!
+//! - [`dda_arc`]: the seed's digital differential analyser for circular arcs, with step pickers
+//!   for the raster preview ([`dda_step_for_pixels`]) and for vector output
+//!   ([`dda_step_for_tolerance`]); [`arc`] and [`circle`] flatten exact circles.
+//! - [`InterpolatingCurve`]: the seed's Lagrange blending functions (control at u = −1, 0, 1, 2),
+//!   open curves and rounded ("interpolating") polygons.
+//! - [`BSpline`]: uniform cubic B-splines with the seed's special end sections, closed B-spline
+//!   polygons, repeated control points.
+//! - [`nice_ticks`], [`nice_step`], [`nice_range`]: 1–2–5 axis ticks with exact decimal values.
+//!
+//! Everything except the arcs works in 2D and 3D through [`CurvePoint`], implemented for
+//! [`Point2`](crate::geom::Point2) and [`Point3`](crate::geom::Point3).
+//!
+//! # Tolerance
+//! A tolerance is a distance in the same units as the points. Flatten in output units: a curve
+//! fitted to the page in mm and flattened with `0.01` is within 0.01 mm of the true curve.
+//! Every polynomial section is split adaptively until the bound
+//! `h²/8 · max|C''|` on the distance between the section and its chord holds (see
+//! [`BSpline::flatten`]); arcs use the exact sagitta `r·(1 − cos(θ/2))`.
+
+mod arc;
+mod bspline;
+mod interpolate;
+mod poly;
+mod section;
+mod ticks;
+
+pub use arc::{arc, circle, dda_arc, dda_step_for_pixels, dda_step_for_tolerance, dda_steps};
+pub use bspline::{bspline, bspline_closed, repeat_point, BSpline};
+pub use interpolate::{interpolate, interpolate_closed, InterpolatingCurve};
+pub use poly::Poly3;
+pub use ticks::{nice_range, nice_step, nice_ticks};
+
+use crate::error::{Error, Result};
+use std::fmt::Debug;
+use std::ops::{Add, Mul, Sub};
+
+/// Default flattening tolerance: 0.01 in the units of the points (10 µm when the points are
+/// page millimetres, finer than any pen line). Flatten after fitting to the page so that the
+/// tolerance is in output units.
+pub const DEFAULT_TOLERANCE: f64 = 0.01;
+
+/// Most points any single flattening call produces; beyond this an error is returned instead of
+/// exhausting memory (a tolerance far too fine for the curve's size).
+pub const MAX_POINTS: usize = 10_000_000;
+
+/// A point the curves can be built from: 2D or 3D, f64.
+pub trait CurvePoint:
+    Copy + PartialEq + Debug + Add<Output = Self> + Sub<Output = Self> + Mul<f64, Output = Self>
+{
+    /// Number of coordinates.
+    const DIM: usize;
+    /// The origin.
+    const ZERO: Self;
+    /// Dot product.
+    fn dot(self, other: Self) -> f64;
+    /// Euclidean length.
+    fn length(self) -> f64 {
+        self.dot(self).sqrt()
+    }
+    /// Whether every coordinate is finite.
+    fn is_finite(self) -> bool;
+    /// Coordinate `axis` (0 = x, 1 = y, 2 = z); 0 for an axis the point does not have.
+    fn coord(self, axis: usize) -> f64;
+    /// Sets coordinate `axis`; ignored for an axis the point does not have.
+    fn set_coord(&mut self, axis: usize, value: f64);
+}
+
+impl CurvePoint for glam::DVec2 {
+    const DIM: usize = 2;
+    const ZERO: Self = glam::DVec2::ZERO;
+    fn dot(self, other: Self) -> f64 {
+        glam::DVec2::dot(self, other)
+    }
+    fn is_finite(self) -> bool {
+        glam::DVec2::is_finite(self)
+    }
+    fn coord(self, axis: usize) -> f64 {
+        self.to_array().get(axis).copied().unwrap_or(0.0)
+    }
+    fn set_coord(&mut self, axis: usize, value: f64) {
+        match axis {
+            0 => self.x = value,
+            1 => self.y = value,
+            _ => {}
+        }
+    }
+}
+
+impl CurvePoint for glam::DVec3 {
+    const DIM: usize = 3;
+    const ZERO: Self = glam::DVec3::ZERO;
+    fn dot(self, other: Self) -> f64 {
+        glam::DVec3::dot(self, other)
+    }
+    fn is_finite(self) -> bool {
+        glam::DVec3::is_finite(self)
+    }
+    fn coord(self, axis: usize) -> f64 {
+        self.to_array().get(axis).copied().unwrap_or(0.0)
+    }
+    fn set_coord(&mut self, axis: usize, value: f64) {
+        match axis {
+            0 => self.x = value,
+            1 => self.y = value,
+            2 => self.z = value,
+            _ => {}
+        }
+    }
+}
+
+/// Checks that a tolerance is positive and finite.
+pub(crate) fn check_tolerance(tolerance: f64) -> Result<()> {
+    if tolerance.is_finite() && tolerance > 0.0 {
+        Ok(())
+    } else {
+        Err(Error::invalid(
+            "tolerance",
+            format!("{tolerance}: expected a positive finite distance"),
+        ))
+    }
+}
+
+/// Checks that every point is finite.
+pub(crate) fn check_points<P: CurvePoint>(points: &[P]) -> Result<()> {
+    match points.iter().position(|p| !p.is_finite()) {
+        None => Ok(()),
+        Some(i) => Err(Error::invalid(
+            "control points",
+            format!("point {} is not finite: {:?}", i + 1, points[i]),
+        )),
+    }
+}
