@@ -57,7 +57,7 @@ impl<P: CurvePoint> ClipBox<P> {
     /// Liang–Barsky: the visible parameter interval and its exact end points.
     fn clip(&self, a: P, b: P) -> Option<Piece<P>> {
         let (mut t0, mut t1) = (0.0f64, 1.0f64);
-        let (mut enter, mut exit): (Option<(usize, f64)>, Option<(usize, f64)>) = (None, None);
+        let (mut enter, mut exit): (Snap, Snap) = (None, None);
         for i in 0..P::DIM {
             let (lo, hi, ai, d) = (
                 self.min.coord(i),
@@ -85,7 +85,7 @@ impl<P: CurvePoint> ClipBox<P> {
         if t0 > t1 || (t0 == t1 && a != b) {
             return None;
         }
-        let at = |t: f64, snap: Option<(usize, f64)>, exact: P| match snap {
+        let at = |t: f64, snap: Snap, exact: P| match snap {
             None => exact,
             Some((axis, value)) => {
                 let mut p = a + (b - a) * t;
@@ -145,6 +145,9 @@ impl<P: CurvePoint> HalfSpace<P> {
         self.normal.dot(p) <= self.offset
     }
 }
+
+/// The axis and side value a clipped end lies on (`None`: the input end itself).
+type Snap = Option<(usize, f64)>;
 
 /// A visible piece of one segment.
 struct Piece<P> {

@@ -165,6 +165,7 @@ mod tests {
     use crate::geom::{Point2, Point3};
 
     #[test]
+    #[allow(clippy::neg_multiply, clippy::identity_op)] // the seed's products, as printed
     fn blending_functions_match_seed_and_control_values() {
         let b = blending_functions();
         let seed = [
