@@ -19,6 +19,24 @@
 //! Every polynomial section is split adaptively until the bound
 //! `h²/8 · max|C''|` on the distance between the section and its chord holds (see
 //! [`BSpline::flatten`]); arcs use the exact sagitta `r·(1 − cos(θ/2))`.
+//!
+//! ```
+//! use trazo::curve::{bspline, interpolate, repeat_point, DEFAULT_TOLERANCE};
+//! use trazo::geom::Point2;
+//!
+//! let polygon = [(0.0, 0.0), (20.0, 40.0), (40.0, 10.0), (60.0, 50.0), (80.0, 0.0)]
+//!     .map(|(x, y)| Point2::new(x, y));
+//! // Tripling the middle point forces the B-spline through it.
+//! let controls = repeat_point(&polygon, 2, 3);
+//! let smooth = bspline(&controls, DEFAULT_TOLERANCE)?;
+//! assert_eq!(smooth.first(), polygon.first());
+//! assert_eq!(smooth.last(), polygon.last());
+//! assert!(smooth.iter().any(|p| (*p - polygon[2]).length() < 1e-9));
+//! // The interpolating curve passes through every point.
+//! let through = interpolate(&polygon, DEFAULT_TOLERANCE)?;
+//! assert!(polygon.iter().all(|p| through.contains(p)));
+//! # Ok::<(), trazo::Error>(())
+//! ```
 
 mod arc;
 mod bspline;
