@@ -64,6 +64,18 @@ pub enum Error {
         /// The operating system's error.
         source: std::io::Error,
     },
+    /// A user-typed expression or definition (gnuplot syntax, see [`crate::expr`]) that cannot be
+    /// parsed or compiled. `Display` shows the message, the column and the text with a caret.
+    #[error("{message} at column {column}\n  {expression}\n  {caret}", caret = caret_line(*column))]
+    Expression {
+        /// The text as the user typed it.
+        expression: String,
+        /// 1-based column (in characters) where the problem is; one past the end for a problem
+        /// at the end of the text.
+        column: usize,
+        /// What is wrong there.
+        message: String,
+    },
     /// Writing to an output stream failed.
     #[error("write failed: {0}")]
     Write(#[from] std::io::Error),
@@ -86,6 +98,19 @@ impl Error {
         }
     }
 
+    /// An expression error at 1-based `column` of `expression`.
+    pub fn expression(
+        expression: impl Into<String>,
+        column: usize,
+        message: impl Into<String>,
+    ) -> Self {
+        Error::Expression {
+            expression: expression.into(),
+            column,
+            message: message.into(),
+        }
+    }
+
     /// An I/O error on `path`.
     pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
         Error::Io {
@@ -93,6 +118,13 @@ impl Error {
             source,
         }
     }
+}
+
+/// A line with a caret under 1-based `column`.
+fn caret_line(column: usize) -> String {
+    let mut s = " ".repeat(column.saturating_sub(1));
+    s.push('^');
+    s
 }
 
 /// `Result` with the crate's [`Error`].

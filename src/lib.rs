@@ -4,6 +4,7 @@
 pub mod backend;
 pub mod drawing;
 pub mod error;
+pub mod expr;
 pub mod geom;
 
 pub use error::{Error, Location, Result};

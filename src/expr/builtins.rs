@@ -1,0 +1,436 @@
+//! Built-in functions, operator semantics and the `rand` generator.
+//!
+//! Everything is real-valued `f64`. Where gnuplot would return a complex number (`sqrt(-1)`,
+//! `log(-1)`, `(-8)**(1/3.)`, `asin(2)`) the result here is NaN; poles give ±inf (`1/0`,
+//! `log(0)`). Evaluation never fails: the caller treats non-finite values as undefined points.
+//!
+//! Special functions come from two pure-Rust crates: `libm` (the musl maths library: Bessel
+//! `j0 j1 y0 y1`, `erf`, `erfc`, `tgamma`, `lgamma`) and `puruspe` (regularised incomplete gamma
+//! `gammp` and beta `betai`, inverse error function `inverf`).
+
+use super::parser::{BinOp, UnOp};
+
+/// How a built-in is evaluated.
+#[derive(Clone, Copy)]
+pub(crate) enum Builtin {
+    /// A pure function of one argument.
+    F1(fn(f64) -> f64),
+    /// A pure function of two arguments.
+    F2(fn(f64, f64) -> f64),
+    /// A pure function of three arguments.
+    F3(fn(f64, f64, f64) -> f64),
+    /// `rand(x)`, which reads and advances a [`Rng`].
+    Rand,
+}
+
+impl Builtin {
+    /// Number of arguments.
+    pub(crate) fn arity(self) -> usize {
+        match self {
+            Builtin::F1(_) | Builtin::Rand => 1,
+            Builtin::F2(_) => 2,
+            Builtin::F3(_) => 3,
+        }
+    }
+}
+
+/// The built-in function called `name`, if any.
+pub(crate) fn builtin(name: &str) -> Option<Builtin> {
+    use Builtin::*;
+    Some(match name {
+        "abs" => F1(f64::abs),
+        "acos" => F1(f64::acos),
+        "acosh" => F1(f64::acosh),
+        "arg" => F1(arg),
+        "asin" => F1(f64::asin),
+        "asinh" => F1(f64::asinh),
+        "atan" => F1(f64::atan),
+        "atan2" => F2(f64::atan2),
+        "atanh" => F1(f64::atanh),
+        "besj0" => F1(libm::j0),
+        "besj1" => F1(libm::j1),
+        "besy0" => F1(libm::y0),
+        "besy1" => F1(libm::y1),
+        "ceil" => F1(f64::ceil),
+        "cos" => F1(f64::cos),
+        "cosh" => F1(f64::cosh),
+        "erf" => F1(libm::erf),
+        "erfc" => F1(libm::erfc),
+        "exp" => F1(f64::exp),
+        "floor" => F1(f64::floor),
+        "gamma" => F1(libm::tgamma),
+        "ibeta" => F3(ibeta),
+        "igamma" => F2(igamma),
+        "imag" => F1(imag),
+        "int" => F1(f64::trunc),
+        "inverf" => F1(inverf),
+        "invnorm" => F1(invnorm),
+        "lgamma" => F1(libm::lgamma),
+        "log" => F1(f64::ln),
+        "log10" => F1(f64::log10),
+        "norm" => F1(norm),
+        "rand" => Rand,
+        "real" => F1(real),
+        "sgn" => F1(sgn),
+        "sin" => F1(f64::sin),
+        "sinh" => F1(f64::sinh),
+        "sqrt" => F1(f64::sqrt),
+        "tan" => F1(f64::tan),
+        "tanh" => F1(f64::tanh),
+        _ => return None,
+    })
+}
+
+/// `arg(x)` of a real number: 0 for `x >= 0`, pi for `x < 0`.
+fn arg(x: f64) -> f64 {
+    if x.is_nan() {
+        x
+    } else if x < 0.0 {
+        std::f64::consts::PI
+    } else {
+        0.0
+    }
+}
+
+/// `imag(x)` of a real number: 0.
+fn imag(x: f64) -> f64 {
+    if x.is_nan() {
+        x
+    } else {
+        0.0
+    }
+}
+
+/// `real(x)` of a real number: `x`.
+fn real(x: f64) -> f64 {
+    x
+}
+
+/// `sgn(x)`: 1, 0 or -1 (gnuplot gives 0 for 0).
+fn sgn(x: f64) -> f64 {
+    if x > 0.0 {
+        1.0
+    } else if x < 0.0 {
+        -1.0
+    } else {
+        x * 0.0 // 0 for ±0, NaN for NaN
+    }
+}
+
+/// `norm(x)`: the standard normal cumulative distribution.
+fn norm(x: f64) -> f64 {
+    0.5 * libm::erfc(-x / std::f64::consts::SQRT_2)
+}
+
+/// `inverf(x)`: the inverse error function on (-1, 1); ±inf at ±1, NaN outside.
+fn inverf(x: f64) -> f64 {
+    if x.is_nan() || x.abs() > 1.0 {
+        f64::NAN
+    } else if x == 1.0 {
+        f64::INFINITY
+    } else if x == -1.0 {
+        f64::NEG_INFINITY
+    } else {
+        puruspe::inverf(x)
+    }
+}
+
+/// `invnorm(p)`: the inverse of [`norm`], `sqrt(2) * inverf(2p - 1)`.
+fn invnorm(p: f64) -> f64 {
+    std::f64::consts::SQRT_2 * inverf(2.0 * p - 1.0)
+}
+
+/// `igamma(a, x)`: regularised lower incomplete gamma `P(a, x)`, for `a > 0`, `x >= 0`.
+fn igamma(a: f64, x: f64) -> f64 {
+    if a.is_nan() || x.is_nan() || a <= 0.0 || x < 0.0 {
+        f64::NAN
+    } else if x == f64::INFINITY {
+        1.0
+    } else if a == f64::INFINITY {
+        f64::NAN
+    } else {
+        puruspe::gammp(a, x)
+    }
+}
+
+/// `ibeta(p, q, x)`: regularised incomplete beta `I_x(p, q)`, for `p, q > 0`, `0 <= x <= 1`.
+fn ibeta(p: f64, q: f64, x: f64) -> f64 {
+    if p.is_nan() || q.is_nan() || x.is_nan() || p <= 0.0 || q <= 0.0 || !(0.0..=1.0).contains(&x)
+    {
+        f64::NAN
+    } else if !p.is_finite() || !q.is_finite() {
+        f64::NAN
+    } else {
+        puruspe::betai(p, q, x)
+    }
+}
+
+/// `n!`: exact products for integers 0..=170, `gamma(n + 1)` otherwise (as gnuplot).
+pub(crate) fn factorial(n: f64) -> f64 {
+    if n >= 0.0 && n <= 170.0 && n.fract() == 0.0 {
+        let mut p = 1.0;
+        let mut k = 2.0;
+        while k <= n {
+            p *= k;
+            k += 1.0;
+        }
+        p
+    } else {
+        libm::tgamma(n + 1.0)
+    }
+}
+
+/// 1 or 0 for a truth value; NaN stays NaN.
+fn truth(b: bool) -> f64 {
+    if b {
+        1.0
+    } else {
+        0.0
+    }
+}
+
+/// A unary operator applied to `a`.
+pub(crate) fn unary(op: UnOp, a: f64) -> f64 {
+    match op {
+        UnOp::Neg => -a,
+        UnOp::Not => {
+            if a.is_nan() {
+                a
+            } else {
+                truth(a == 0.0)
+            }
+        }
+        UnOp::Fact => factorial(a),
+    }
+}
+
+/// A binary operator applied to `a` and `b`.
+///
+/// Comparisons give 1 or 0, and NaN when either side is NaN (an undefined point stays undefined).
+/// `/` is always real division (`1/2 = 0.5`); `%` is C's `fmod` (sign of the dividend).
+pub(crate) fn binary(op: BinOp, a: f64, b: f64) -> f64 {
+    let cmp = |r: bool| {
+        if a.is_nan() || b.is_nan() {
+            f64::NAN
+        } else {
+            truth(r)
+        }
+    };
+    match op {
+        BinOp::Add => a + b,
+        BinOp::Sub => a - b,
+        BinOp::Mul => a * b,
+        BinOp::Div => a / b,
+        BinOp::Rem => a % b,
+        BinOp::Pow => a.powf(b),
+        BinOp::Lt => cmp(a < b),
+        BinOp::Le => cmp(a <= b),
+        BinOp::Gt => cmp(a > b),
+        BinOp::Ge => cmp(a >= b),
+        BinOp::Eq => cmp(a == b),
+        BinOp::Ne => cmp(a != b),
+    }
+}
+
+/// A truth value for `&&`, `||` and `?:`: `None` for NaN, else whether it is non-zero.
+pub(crate) fn is_true(a: f64) -> Option<bool> {
+    if a.is_nan() {
+        None
+    } else {
+        Some(a != 0.0)
+    }
+}
+
+/// The deterministic generator behind `rand(x)`.
+///
+/// L'Ecuyer's combined multiplicative congruential generator (two 31-bit streams, period about
+/// 2.3e18), the kind gnuplot uses. Semantics of `rand(x)`, following gnuplot's documentation:
+/// `rand(0)` returns the next value in `(0, 1)`; `rand(x)` with `x < 0` resets both seeds to the
+/// standard values and returns the first value; `rand(x)` with `x > 0` seeds both streams from
+/// `int(x)` and returns the first value of the new sequence; `rand(NaN)` is NaN and leaves the
+/// state alone. The sequence is this crate's own and is not claimed to equal gnuplot's digits.
+///
+/// The state is a value the caller owns (see [`Compiled::eval_with`](super::Compiled::eval_with)),
+/// so results never depend on threads: a sequential caller threads one `Rng` through all points;
+/// a parallel caller gives point `i` its own [`Rng::stream`]`(i)`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Rng {
+    s1: i64,
+    s2: i64,
+}
+
+const M1: i64 = 2_147_483_563;
+const M2: i64 = 2_147_483_399;
+const SEED1: i64 = 12_345;
+const SEED2: i64 = 67_890;
+
+impl Default for Rng {
+    /// The standard seeds (what `rand(-1)` resets to).
+    fn default() -> Self {
+        Rng {
+            s1: SEED1,
+            s2: SEED2,
+        }
+    }
+}
+
+impl Rng {
+    /// A generator seeded from `index`: independent-looking streams for parallel callers, the
+    /// same for the same index on every run and thread count.
+    pub fn stream(index: u64) -> Self {
+        // splitmix64 scrambles the index into two seeds.
+        let mut z = index.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        Rng {
+            s1: 1 + ((z & 0xFFFF_FFFF) as i64) % (M1 - 1),
+            s2: 1 + ((z >> 32) as i64) % (M2 - 1),
+        }
+    }
+
+    /// Seeds both streams from `seed` (clamped into their valid ranges).
+    fn seed(&mut self, seed: f64) {
+        let s = seed.min(1e15) as i64;
+        self.s1 = 1 + (s - 1).rem_euclid(M1 - 1);
+        self.s2 = 1 + (s - 1).rem_euclid(M2 - 1);
+    }
+
+    /// The next value in `(0, 1)`.
+    pub fn next_value(&mut self) -> f64 {
+        self.s1 = (40_014 * self.s1) % M1;
+        self.s2 = (40_692 * self.s2) % M2;
+        let mut z = self.s1 - self.s2;
+        if z < 1 {
+            z += M1 - 1;
+        }
+        z as f64 / M1 as f64
+    }
+
+    /// `rand(x)` with gnuplot's seeding semantics (see the type's docs).
+    pub fn rand(&mut self, x: f64) -> f64 {
+        if x.is_nan() {
+            return x;
+        }
+        if x < 0.0 {
+            *self = Rng::default();
+        } else if x > 0.0 {
+            self.seed(x);
+        }
+        self.next_value()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn f1(name: &str) -> fn(f64) -> f64 {
+        match builtin(name) {
+            Some(Builtin::F1(f)) => f,
+            _ => panic!("{name} is not a one-argument built-in"),
+        }
+    }
+
+    fn close(a: f64, b: f64, tol: f64) {
+        assert!((a - b).abs() <= tol * b.abs().max(1.0), "{a} vs {b}");
+    }
+
+    #[test]
+    fn known_values() {
+        close(f1("besj0")(1.0), 0.765_197_686_557_966_6, 1e-15);
+        close(f1("besj1")(1.0), 0.440_050_585_744_933_5, 1e-15);
+        close(f1("besy0")(1.0), 0.088_256_964_215_676_96, 1e-14);
+        close(f1("besy1")(1.0), -0.781_212_821_300_288_7, 1e-14);
+        close(f1("erf")(1.0), 0.842_700_792_949_714_9, 1e-15);
+        close(f1("erfc")(1.0), 0.157_299_207_050_285_13, 1e-15);
+        assert_eq!(f1("gamma")(5.0), 24.0);
+        close(f1("gamma")(0.5), std::f64::consts::PI.sqrt(), 1e-15);
+        close(f1("lgamma")(10.0), 362_880f64.ln(), 1e-14);
+        close(f1("invnorm")(0.975), 1.959_963_984_540_054, 1e-9);
+        close(f1("norm")(1.959_963_984_540_054), 0.975, 1e-12);
+        close(f1("inverf")(0.5), 0.476_936_276_204_469_9, 1e-9);
+        close(f1("norm")(0.0), 0.5, 0.0);
+        let Some(Builtin::F2(ig)) = builtin("igamma") else {
+            panic!()
+        };
+        close(ig(1.0, 1.0), 1.0 - (-1.0f64).exp(), 1e-12);
+        close(ig(2.0, 3.0), 1.0 - 4.0 * (-3.0f64).exp(), 1e-12);
+        close(ig(0.5, 2.0), libm::erf(2f64.sqrt()), 1e-12);
+        assert!(ig(-1.0, 1.0).is_nan());
+        let Some(Builtin::F3(ib)) = builtin("ibeta") else {
+            panic!()
+        };
+        close(ib(2.0, 3.0, 0.4), 0.5248, 1e-12);
+        close(ib(1.0, 1.0, 0.3), 0.3, 1e-12);
+        close(ib(0.5, 0.5, 0.5), 0.5, 1e-12);
+        assert!(ib(1.0, 1.0, 1.5).is_nan());
+        assert_eq!(f1("sgn")(-3.0), -1.0);
+        assert_eq!(f1("sgn")(0.0), 0.0);
+        assert_eq!(f1("sgn")(2.0), 1.0);
+        assert_eq!(f1("int")(-2.7), -2.0);
+        assert_eq!(f1("int")(2.7), 2.0);
+        assert_eq!(f1("arg")(-2.0), std::f64::consts::PI);
+        assert_eq!(f1("arg")(2.0), 0.0);
+        assert_eq!(f1("imag")(2.0), 0.0);
+        assert_eq!(f1("real")(2.5), 2.5);
+        close(f1("acosh")(2.0), 1.316_957_896_924_816_7, 1e-15);
+        close(f1("asinh")(1.0), 0.881_373_587_019_543, 1e-15);
+        close(f1("atanh")(0.5), 0.549_306_144_334_054_8, 1e-15);
+        assert_eq!(f1("log10")(1000.0), 3.0);
+    }
+
+    #[test]
+    fn out_of_domain_is_non_finite_not_an_error() {
+        assert!(f1("sqrt")(-1.0).is_nan());
+        assert_eq!(f1("log")(0.0), f64::NEG_INFINITY);
+        assert!(f1("log")(-1.0).is_nan());
+        assert!(f1("acos")(2.0).is_nan());
+        assert!(f1("inverf")(2.0).is_nan());
+        assert!(!f1("gamma")(-1.0).is_finite());
+        assert_eq!(binary(BinOp::Div, 1.0, 0.0), f64::INFINITY);
+        assert!(binary(BinOp::Rem, 1.0, 0.0).is_nan());
+    }
+
+    #[test]
+    fn factorial_exact_and_via_gamma() {
+        assert_eq!(factorial(0.0), 1.0);
+        assert_eq!(factorial(5.0), 120.0);
+        assert_eq!(factorial(20.0), 2_432_902_008_176_640_000.0);
+        close(factorial(0.5), 0.886_226_925_452_758, 1e-14);
+        assert!(!factorial(-1.0).is_finite());
+        assert_eq!(factorial(171.0), f64::INFINITY);
+    }
+
+    #[test]
+    fn operators_and_nan_propagation() {
+        assert_eq!(binary(BinOp::Div, 1.0, 2.0), 0.5);
+        assert_eq!(binary(BinOp::Rem, -7.0, 3.0), -1.0);
+        assert_eq!(binary(BinOp::Lt, 1.0, 2.0), 1.0);
+        assert_eq!(binary(BinOp::Ge, 1.0, 2.0), 0.0);
+        assert!(binary(BinOp::Eq, f64::NAN, 2.0).is_nan());
+        assert_eq!(unary(UnOp::Not, 0.0), 1.0);
+        assert_eq!(unary(UnOp::Not, 3.0), 0.0);
+        assert!(unary(UnOp::Not, f64::NAN).is_nan());
+        assert_eq!(is_true(f64::NAN), None);
+    }
+
+    #[test]
+    fn rand_is_deterministic_and_reseedable() {
+        let mut r = Rng::default();
+        let a: Vec<f64> = (0..5).map(|_| r.rand(0.0)).collect();
+        assert!(a.iter().all(|v| *v > 0.0 && *v < 1.0));
+        assert!(a.windows(2).all(|w| w[0] != w[1]));
+        // rand(-1) resets to the standard seeds: the first value again.
+        assert_eq!(r.rand(-1.0), a[0]);
+        assert_eq!(r.rand(0.0), a[1]);
+        // rand(seed) restarts a reproducible sequence.
+        let s = r.rand(42.0);
+        let t = r.rand(0.0);
+        assert_eq!(r.rand(42.0), s);
+        assert_eq!(r.rand(0.0), t);
+        assert!(r.rand(f64::NAN).is_nan());
+        assert_ne!(Rng::stream(0), Rng::stream(1));
+        assert_eq!(Rng::stream(7), Rng::stream(7));
+    }
+}

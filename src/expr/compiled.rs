@@ -1,0 +1,416 @@
+//! The compiled form: an expanded, constant-folded tree lowered to a flat stack program.
+
+use super::builtins::{self, Rng};
+use super::parser::{BinOp, UnOp};
+
+/// A node of the expanded tree: user functions inlined, names resolved to slots or constants.
+#[derive(Debug, Clone)]
+pub(crate) enum Node {
+    Num(f64),
+    /// A local slot: a parameter of the compiled expression or an argument of an inlined call.
+    Slot(u32),
+    Un(UnOp, Box<Node>),
+    Bin(BinOp, Box<Node>, Box<Node>),
+    And(Box<Node>, Box<Node>),
+    Or(Box<Node>, Box<Node>),
+    Cond(Box<Node>, Box<Node>, Box<Node>),
+    F1(fn(f64) -> f64, Box<Node>),
+    F2(fn(f64, f64) -> f64, Box<Node>, Box<Node>),
+    F3(fn(f64, f64, f64) -> f64, Box<Node>, Box<Node>, Box<Node>),
+    Rand(Box<Node>),
+    /// Evaluate the value into the slot, then the body.
+    Let(u32, Box<Node>, Box<Node>),
+}
+
+fn num(n: &Node) -> Option<f64> {
+    match n {
+        Node::Num(v) => Some(v.to_owned()),
+        _ => None,
+    }
+}
+
+/// Smart constructors that fold constant operands with the same functions the program uses.
+impl Node {
+    pub(crate) fn un(op: UnOp, a: Node) -> Node {
+        match num(&a) {
+            Some(x) => Node::Num(builtins::unary(op, x)),
+            None => Node::Un(op, Box::new(a)),
+        }
+    }
+
+    pub(crate) fn bin(op: BinOp, a: Node, b: Node) -> Node {
+        match (num(&a), num(&b)) {
+            (Some(x), Some(y)) => Node::Num(builtins::binary(op, x, y)),
+            _ => Node::Bin(op, Box::new(a), Box::new(b)),
+        }
+    }
+
+    pub(crate) fn and(a: Node, b: Node) -> Node {
+        match num(&a).map(builtins::is_true) {
+            Some(None) => Node::Num(f64::NAN),
+            Some(Some(false)) => Node::Num(0.0),
+            Some(Some(true)) => Node::un(UnOp::Not, Node::un(UnOp::Not, b)),
+            None => Node::And(Box::new(a), Box::new(b)),
+        }
+    }
+
+    pub(crate) fn or(a: Node, b: Node) -> Node {
+        match num(&a).map(builtins::is_true) {
+            Some(None) => Node::Num(f64::NAN),
+            Some(Some(true)) => Node::Num(1.0),
+            Some(Some(false)) => Node::un(UnOp::Not, Node::un(UnOp::Not, b)),
+            None => Node::Or(Box::new(a), Box::new(b)),
+        }
+    }
+
+    pub(crate) fn cond(c: Node, a: Node, b: Node) -> Node {
+        match num(&c).map(builtins::is_true) {
+            Some(None) => Node::Num(f64::NAN),
+            Some(Some(true)) => a,
+            Some(Some(false)) => b,
+            None => Node::Cond(Box::new(c), Box::new(a), Box::new(b)),
+        }
+    }
+
+    pub(crate) fn f1(f: fn(f64) -> f64, a: Node) -> Node {
+        match num(&a) {
+            Some(x) => Node::Num(f(x)),
+            None => Node::F1(f, Box::new(a)),
+        }
+    }
+
+    pub(crate) fn f2(f: fn(f64, f64) -> f64, a: Node, b: Node) -> Node {
+        match (num(&a), num(&b)) {
+            (Some(x), Some(y)) => Node::Num(f(x, y)),
+            _ => Node::F2(f, Box::new(a), Box::new(b)),
+        }
+    }
+
+    pub(crate) fn f3(f: fn(f64, f64, f64) -> f64, a: Node, b: Node, c: Node) -> Node {
+        match (num(&a), num(&b), num(&c)) {
+            (Some(x), Some(y), Some(z)) => Node::Num(f(x, y, z)),
+            _ => Node::F3(f, Box::new(a), Box::new(b), Box::new(c)),
+        }
+    }
+}
+
+/// One instruction of the stack program.
+#[derive(Debug, Clone, Copy)]
+enum Op {
+    Const(f64),
+    Load(u32),
+    /// Pop into a slot.
+    Store(u32),
+    Un(UnOp),
+    Add,
+    Sub,
+    Mul,
+    Div,
+    Bin(BinOp),
+    F1(fn(f64) -> f64),
+    F2(fn(f64, f64) -> f64),
+    F3(fn(f64, f64, f64) -> f64),
+    Rand,
+    /// Pop a condition: NaN pushes NaN and jumps to `end`; false jumps to `else_`.
+    Branch { else_: u32, end: u32 },
+    Jump(u32),
+    /// `&&` after its left side: NaN pushes NaN, false pushes 0, and both jump to the target;
+    /// true falls through to the right side.
+    AndJump(u32),
+    /// `||` after its left side: NaN pushes NaN, true pushes 1, both jump; false falls through.
+    OrJump(u32),
+    /// Replace the top with its truth value (1, 0, or NaN).
+    Truth,
+}
+
+/// A compiled expression: a flat stack program, immutable, `Send + Sync`.
+///
+/// Built by [`Context::compile`](super::Context::compile). It captures the values of user
+/// variables at compile time; redefining a variable later does not change it.
+#[derive(Debug, Clone)]
+pub struct Compiled {
+    ops: Vec<Op>,
+    params: Vec<String>,
+    slots: usize,
+    max_stack: usize,
+    uses_rand: bool,
+}
+
+struct Emitter {
+    ops: Vec<Op>,
+    depth: usize,
+    max: usize,
+    uses_rand: bool,
+}
+
+impl Emitter {
+    fn push(&mut self, op: Op, delta: isize) {
+        self.ops.push(op);
+        self.depth = (self.depth as isize + delta) as usize;
+        self.max = self.max.max(self.depth);
+    }
+
+    fn patch(&mut self, at: usize, to: usize) {
+        let to = to as u32;
+        match &mut self.ops[at] {
+            Op::Jump(t) | Op::AndJump(t) | Op::OrJump(t) => *t = to,
+            Op::Branch { end, .. } => *end = to,
+            _ => {}
+        }
+    }
+
+    fn emit(&mut self, n: &Node) {
+        match n {
+            Node::Num(v) => self.push(Op::Const(*v), 1),
+            Node::Slot(s) => self.push(Op::Load(*s), 1),
+            Node::Un(op, a) => {
+                self.emit(a);
+                self.push(Op::Un(*op), 0);
+            }
+            Node::Bin(op, a, b) => {
+                self.emit(a);
+                self.emit(b);
+                let op = match op {
+                    BinOp::Add => Op::Add,
+                    BinOp::Sub => Op::Sub,
+                    BinOp::Mul => Op::Mul,
+                    BinOp::Div => Op::Div,
+                    other => Op::Bin(*other),
+                };
+                self.push(op, -1);
+            }
+            Node::F1(f, a) => {
+                self.emit(a);
+                self.push(Op::F1(*f), 0);
+            }
+            Node::F2(f, a, b) => {
+                self.emit(a);
+                self.emit(b);
+                self.push(Op::F2(*f), -1);
+            }
+            Node::F3(f, a, b, c) => {
+                self.emit(a);
+                self.emit(b);
+                self.emit(c);
+                self.push(Op::F3(*f), -2);
+            }
+            Node::Rand(a) => {
+                self.uses_rand = true;
+                self.emit(a);
+                self.push(Op::Rand, 0);
+            }
+            Node::Let(slot, value, body) => {
+                self.emit(value);
+                self.push(Op::Store(*slot), -1);
+                self.emit(body);
+            }
+            Node::And(a, b) | Node::Or(a, b) => {
+                self.emit(a);
+                let at = self.ops.len();
+                let jump = if matches!(n, Node::And(..)) {
+                    Op::AndJump(0)
+                } else {
+                    Op::OrJump(0)
+                };
+                self.push(jump, -1);
+                self.emit(b);
+                self.push(Op::Truth, 0);
+                let end = self.ops.len();
+                self.patch(at, end);
+            }
+            Node::Cond(c, a, b) => {
+                self.emit(c);
+                let at = self.ops.len();
+                self.push(Op::Branch { else_: 0, end: 0 }, -1);
+                let base = self.depth;
+                self.emit(a);
+                let jump = self.ops.len();
+                self.push(Op::Jump(0), 0);
+                let else_ = self.ops.len() as u32;
+                self.depth = base;
+                self.emit(b);
+                let end = self.ops.len();
+                if let Op::Branch { else_: e, .. } = &mut self.ops[at] {
+                    *e = else_;
+                }
+                self.patch(at, end);
+                self.patch(jump, end);
+            }
+        }
+    }
+}
+
+impl Compiled {
+    /// Lowers an expanded tree whose slots `0..params.len()` are the parameters.
+    pub(crate) fn new(node: &Node, params: Vec<String>, slots: usize) -> Compiled {
+        let mut e = Emitter {
+            ops: Vec::new(),
+            depth: 0,
+            max: 0,
+            uses_rand: false,
+        };
+        e.emit(node);
+        Compiled {
+            ops: e.ops,
+            params,
+            slots: slots.max(1),
+            max_stack: e.max.max(1),
+            uses_rand: e.uses_rand,
+        }
+    }
+
+    /// The parameter names, in the order [`eval`](Self::eval) takes their values.
+    pub fn params(&self) -> &[String] {
+        &self.params
+    }
+
+    /// Whether the program calls `rand` (and so depends on the [`Rng`] it is given).
+    pub fn uses_rand(&self) -> bool {
+        self.uses_rand
+    }
+
+    /// Number of instructions (after inlining and constant folding).
+    pub fn len(&self) -> usize {
+        self.ops.len()
+    }
+
+    /// Whether the program has no instructions (never true for a compiled expression).
+    pub fn is_empty(&self) -> bool {
+        self.ops.is_empty()
+    }
+
+    /// The value at `args` (one per parameter, in order); NaN when `args` has the wrong length.
+    ///
+    /// Pure: `rand` starts from the standard seeds at every call, so `rand(0)` gives the same
+    /// value each time. Use [`eval_with`](Self::eval_with) for a sequence.
+    pub fn eval(&self, args: &[f64]) -> f64 {
+        let mut rng = Rng::default();
+        self.eval_with(args, &mut rng)
+    }
+
+    /// The value at `args`, drawing `rand` values from `rng` (which it advances).
+    pub fn eval_with(&self, args: &[f64], rng: &mut Rng) -> f64 {
+        if args.len() != self.params.len() {
+            return f64::NAN;
+        }
+        let need = self.slots + self.max_stack;
+        if need <= 64 {
+            let mut buf = [0.0f64; 64];
+            self.run(args, &mut buf[..need], rng)
+        } else {
+            let mut buf = vec![0.0f64; need];
+            self.run(args, &mut buf, rng)
+        }
+    }
+
+    fn run(&self, args: &[f64], buf: &mut [f64], rng: &mut Rng) -> f64 {
+        let (locals, stack) = buf.split_at_mut(self.slots);
+        locals[..args.len()].copy_from_slice(args);
+        let mut sp = 0usize; // number of values on the stack
+        let mut pc = 0usize;
+        let ops = &self.ops[..];
+        while pc < ops.len() {
+            match ops[pc] {
+                Op::Const(v) => {
+                    stack[sp] = v;
+                    sp += 1;
+                }
+                Op::Load(s) => {
+                    stack[sp] = locals[s as usize];
+                    sp += 1;
+                }
+                Op::Store(s) => {
+                    sp -= 1;
+                    locals[s as usize] = stack[sp];
+                }
+                Op::Un(op) => stack[sp - 1] = builtins::unary(op, stack[sp - 1]),
+                Op::Add => {
+                    sp -= 1;
+                    stack[sp - 1] += stack[sp];
+                }
+                Op::Sub => {
+                    sp -= 1;
+                    stack[sp - 1] -= stack[sp];
+                }
+                Op::Mul => {
+                    sp -= 1;
+                    stack[sp - 1] *= stack[sp];
+                }
+                Op::Div => {
+                    sp -= 1;
+                    stack[sp - 1] /= stack[sp];
+                }
+                Op::Bin(op) => {
+                    sp -= 1;
+                    stack[sp - 1] = builtins::binary(op, stack[sp - 1], stack[sp]);
+                }
+                Op::F1(f) => stack[sp - 1] = f(stack[sp - 1]),
+                Op::F2(f) => {
+                    sp -= 1;
+                    stack[sp - 1] = f(stack[sp - 1], stack[sp]);
+                }
+                Op::F3(f) => {
+                    sp -= 2;
+                    stack[sp - 1] = f(stack[sp - 1], stack[sp], stack[sp + 1]);
+                }
+                Op::Rand => stack[sp - 1] = rng.rand(stack[sp - 1]),
+                Op::Branch { else_, end } => {
+                    sp -= 1;
+                    match builtins::is_true(stack[sp]) {
+                        None => {
+                            stack[sp] = f64::NAN;
+                            sp += 1;
+                            pc = end as usize;
+                            continue;
+                        }
+                        Some(false) => {
+                            pc = else_ as usize;
+                            continue;
+                        }
+                        Some(true) => {}
+                    }
+                }
+                Op::Jump(t) => {
+                    pc = t as usize;
+                    continue;
+                }
+                Op::AndJump(t) | Op::OrJump(t) => {
+                    let short = if matches!(ops[pc], Op::AndJump(_)) {
+                        false
+                    } else {
+                        true
+                    };
+                    sp -= 1;
+                    match builtins::is_true(stack[sp]) {
+                        None => {
+                            stack[sp] = f64::NAN;
+                            sp += 1;
+                            pc = t as usize;
+                            continue;
+                        }
+                        Some(v) if v == short => {
+                            stack[sp] = if short { 1.0 } else { 0.0 };
+                            sp += 1;
+                            pc = t as usize;
+                            continue;
+                        }
+                        Some(_) => {}
+                    }
+                }
+                Op::Truth => {
+                    stack[sp - 1] = match builtins::is_true(stack[sp - 1]) {
+                        None => f64::NAN,
+                        Some(true) => 1.0,
+                        Some(false) => 0.0,
+                    }
+                }
+            }
+            pc += 1;
+        }
+        if sp == 0 {
+            f64::NAN
+        } else {
+            stack[sp - 1]
+        }
+    }
+}

@@ -1,0 +1,562 @@
+//! [`Context`]: user constants and functions, definitions, compilation and a tree-walking
+//! interpreter (the simple reference the compiled programs are tested and benchmarked against).
+
+use super::builtins::{self, Builtin, Rng};
+use super::compiled::{Compiled, Node};
+use super::lexer::{tokenize, Tok};
+use super::parser::{Expr, ExprKind, Parser, UnOp};
+use crate::error::{Error, Result};
+use std::collections::BTreeMap;
+
+/// The most parameters a user function may have (gnuplot's limit).
+pub const MAX_PARAMS: usize = 5;
+
+/// Limits for parsing and compiling.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Options {
+    /// Deepest nesting accepted in a text (parentheses, operator chains, calls). Default 256.
+    /// After user functions are expanded the limit is four times this. Each level costs stack:
+    /// values in the tens of thousands can overflow a small thread's stack.
+    pub max_depth: usize,
+    /// Most nodes an expression may have after user functions are inlined (guards against
+    /// definitions that double in size at each level). Default 1,000,000.
+    pub max_nodes: usize,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            max_depth: 256,
+            max_nodes: 1_000_000,
+        }
+    }
+}
+
+impl Options {
+    /// Sets [`max_depth`](Self::max_depth).
+    pub fn with_max_depth(mut self, max_depth: usize) -> Self {
+        self.max_depth = max_depth;
+        self
+    }
+
+    /// Sets [`max_nodes`](Self::max_nodes).
+    pub fn with_max_nodes(mut self, max_nodes: usize) -> Self {
+        self.max_nodes = max_nodes;
+        self
+    }
+}
+
+/// A user function: its parameters, its body and the text it was defined in.
+#[derive(Debug, Clone)]
+struct Function {
+    params: Vec<String>,
+    body: Expr,
+    source: String,
+}
+
+/// User constants and functions, as gnuplot keeps them between commands.
+///
+/// ```
+/// # fn main() -> trazo::Result<()> {
+/// let mut ctx = trazo::expr::Context::new();
+/// ctx.define_all("w = 2; f(x) = sin(w*x)")?;
+/// let f = ctx.compile("f(x)/x", &["x"])?;
+/// assert!((f.eval(&[1.5]) - (3.0f64).sin() / 1.5).abs() < 1e-15);
+/// # Ok(()) }
+/// ```
+#[derive(Debug, Clone)]
+pub struct Context {
+    vars: BTreeMap<String, f64>,
+    funcs: BTreeMap<String, Function>,
+    options: Options,
+    rng: Rng,
+}
+
+impl Default for Context {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+fn is_ident(s: &str) -> bool {
+    let mut c = s.chars();
+    c.next().is_some_and(|c| c.is_alphabetic() || c == '_')
+        && c.all(|c| c.is_alphanumeric() || c == '_')
+}
+
+impl Context {
+    /// A context with the constant `pi` and default [`Options`].
+    pub fn new() -> Self {
+        Self::with_options(Options::default())
+    }
+
+    /// A context with the constant `pi` and the given limits.
+    pub fn with_options(options: Options) -> Self {
+        let mut vars = BTreeMap::new();
+        vars.insert("pi".to_string(), std::f64::consts::PI);
+        Context {
+            vars,
+            funcs: BTreeMap::new(),
+            options,
+            rng: Rng::default(),
+        }
+    }
+
+    /// The value of a user constant.
+    pub fn variable(&self, name: &str) -> Option<f64> {
+        self.vars.get(name).copied()
+    }
+
+    /// Sets a constant from code.
+    ///
+    /// # Errors
+    /// [`Error::Invalid`] when `name` is not a name or `value` is not finite.
+    pub fn set_variable(&mut self, name: &str, value: f64) -> Result<()> {
+        if !is_ident(name) {
+            return Err(Error::invalid("variable name", format!("`{name}`")));
+        }
+        if !value.is_finite() {
+            return Err(Error::invalid("variable value", format!("{name} = {value}")));
+        }
+        self.vars.insert(name.to_string(), value);
+        Ok(())
+    }
+
+    /// Parses `text` (no definitions) into a tree.
+    ///
+    /// # Errors
+    /// [`Error::Expression`] with the column of the problem.
+    pub fn parse(&self, text: &str) -> Result<Expr> {
+        let tokens = tokenize(text, 0, text)?;
+        Parser::new(&tokens, text, self.options.max_depth).parse_complete()
+    }
+
+    /// Runs every `;`-separated definition of `text` in order (empty pieces are skipped).
+    ///
+    /// # Errors
+    /// As [`define`](Self::define); columns count from the start of the whole `text`, and the
+    /// definitions before the failing one stay defined.
+    pub fn define_all(&mut self, text: &str) -> Result<()> {
+        let mut offset = 0;
+        for piece in text.split(';') {
+            if !piece.trim().is_empty() {
+                self.define_at(piece, offset, text)?;
+            }
+            offset += piece.chars().count() + 1;
+        }
+        Ok(())
+    }
+
+    /// Runs one definition: `name = expression` (evaluated now, as gnuplot does) or
+    /// `name(a, b, ...) = expression` with 1 to 5 parameters.
+    ///
+    /// # Errors
+    /// [`Error::Expression`]: bad syntax, a constant whose value is not finite, more than five
+    /// or repeated parameters, redefining a built-in function, a definition that would make a
+    /// function call itself (directly or through others), or, for a constant, any error of
+    /// [`compile`](Self::compile).
+    pub fn define(&mut self, text: &str) -> Result<()> {
+        self.define_at(text, 0, text)
+    }
+
+    fn define_at(&mut self, piece: &str, offset: usize, full: &str) -> Result<()> {
+        let tokens = tokenize(piece, offset, full)?;
+        let err = |column: usize, m: String| Error::expression(full, column, m);
+        let form = "expected `name = expression` or `name(a, b) = expression`";
+        let (name, name_col) = match &tokens[0].tok {
+            Tok::Ident(n) => (n.clone(), tokens[0].column),
+            _ => return Err(err(tokens[0].column, form.to_string())),
+        };
+        let max_depth = self.options.max_depth;
+        if tokens[1].tok == Tok::Op("=") {
+            let mut p = Parser::new(&tokens[2..], full, max_depth);
+            let body = p.parse_complete()?;
+            let compiled = self.compile_expr(&body, full, &[])?;
+            let value = compiled.eval_with(&[], &mut self.rng);
+            if !value.is_finite() {
+                return Err(err(
+                    tokens[2].column,
+                    format!("`{name}` would be {value}; constants must be finite"),
+                ));
+            }
+            self.vars.insert(name, value);
+            return Ok(());
+        }
+        if tokens[1].tok != Tok::Op("(") {
+            return Err(err(tokens[1].column, form.to_string()));
+        }
+        let mut params: Vec<String> = Vec::new();
+        let mut i = 2;
+        loop {
+            match &tokens[i].tok {
+                Tok::Ident(p) if params.contains(p) => {
+                    return Err(err(tokens[i].column, format!("parameter `{p}` repeated")))
+                }
+                Tok::Ident(p) => params.push(p.clone()),
+                _ => {
+                    return Err(err(
+                        tokens[i].column,
+                        "expected a parameter name".to_string(),
+                    ))
+                }
+            }
+            if params.len() > MAX_PARAMS {
+                return Err(err(
+                    tokens[i].column,
+                    format!("a function takes at most {MAX_PARAMS} parameters"),
+                ));
+            }
+            i += 1;
+            match tokens[i].tok {
+                Tok::Op(",") => i += 1,
+                Tok::Op(")") => break,
+                _ => return Err(err(tokens[i].column, "expected `,` or `)`".to_string())),
+            }
+        }
+        if tokens[i + 1].tok != Tok::Op("=") {
+            return Err(err(tokens[i + 1].column, form.to_string()));
+        }
+        if builtins::builtin(&name).is_some() {
+            return Err(err(
+                name_col,
+                format!("`{name}` is a built-in function and cannot be redefined"),
+            ));
+        }
+        let mut p = Parser::new(&tokens[i + 2..], full, max_depth);
+        let body = p.parse_complete()?;
+        if let Some((column, via)) = self.find_call(&body, &name, &mut Vec::new()) {
+            let how = if via.is_empty() {
+                String::new()
+            } else {
+                format!(" through {}", via.join(", "))
+            };
+            return Err(err(
+                column,
+                format!("recursive definition: `{name}` would call itself{how}"),
+            ));
+        }
+        self.funcs.insert(
+            name,
+            Function {
+                params,
+                body,
+                source: full.to_string(),
+            },
+        );
+        Ok(())
+    }
+
+    /// Whether evaluating `e` can reach a call to `target`: the column of the call in `e` that
+    /// leads there and the functions it goes through.
+    fn find_call(
+        &self,
+        e: &Expr,
+        target: &str,
+        seen: &mut Vec<String>,
+    ) -> Option<(usize, Vec<String>)> {
+        let mut found = None;
+        visit(e, &mut |n| {
+            if found.is_some() {
+                return;
+            }
+            if let ExprKind::Call(name, _) = &n.kind {
+                if name == target {
+                    found = Some((n.column, Vec::new()));
+                } else if !seen.contains(name) {
+                    seen.push(name.clone());
+                    if let Some(f) = self.funcs.get(name) {
+                        if let Some((_, mut via)) = self.find_call(&f.body, target, seen) {
+                            via.insert(0, name.clone());
+                            found = Some((n.column, via));
+                        }
+                    }
+                }
+            }
+        });
+        found
+    }
+
+    /// Compiles `text` as a function of `params` (their values are passed to
+    /// [`Compiled::eval`] in this order). User functions are inlined and constants folded.
+    ///
+    /// # Errors
+    /// [`Error::Expression`]: syntax errors, an unknown variable or function, a wrong number of
+    /// arguments, recursion, or an expression too deep or too large after expansion (the error
+    /// then quotes the definition where it was found). [`Error::Invalid`] for a bad or repeated
+    /// parameter name.
+    pub fn compile(&self, text: &str, params: &[&str]) -> Result<Compiled> {
+        for (i, p) in params.iter().enumerate() {
+            if !is_ident(p) || params[..i].contains(p) {
+                return Err(Error::invalid("parameter name", format!("`{p}`")));
+            }
+        }
+        let e = self.parse(text)?;
+        self.compile_expr(&e, text, params)
+    }
+
+    fn compile_expr(&self, e: &Expr, source: &str, params: &[&str]) -> Result<Compiled> {
+        let mut x = Expander {
+            ctx: self,
+            next_slot: params.len() as u32,
+            nodes: 0,
+            calling: Vec::new(),
+        };
+        let scope: Vec<(String, Node)> = params
+            .iter()
+            .enumerate()
+            .map(|(i, p)| (p.to_string(), Node::Slot(i as u32)))
+            .collect();
+        let node = x.expand(e, &scope, source, 0)?;
+        let names = params.iter().map(|p| p.to_string()).collect();
+        Ok(Compiled::new(&node, names, x.next_slot as usize))
+    }
+
+    /// Compiles and evaluates `text` with no parameters, drawing `rand` values from the
+    /// context's own generator (like gnuplot's `print`).
+    ///
+    /// # Errors
+    /// As [`compile`](Self::compile).
+    pub fn eval(&mut self, text: &str) -> Result<f64> {
+        let c = self.compile(text, &[])?;
+        Ok(c.eval_with(&[], &mut self.rng))
+    }
+
+    /// Evaluates a parsed tree by walking it, looking names up at every node: the simple
+    /// reference that [`Compiled`] is tested and benchmarked against. `args` are the values of
+    /// `params`.
+    ///
+    /// # Errors
+    /// The same name, arity and recursion errors as [`compile`](Self::compile), found while
+    /// walking (only on the branches taken).
+    pub fn interpret(
+        &self,
+        e: &Expr,
+        params: &[&str],
+        args: &[f64],
+        rng: &mut Rng,
+    ) -> Result<f64> {
+        let env: Vec<(&str, f64)> = params.iter().copied().zip(args.iter().copied()).collect();
+        self.walk(e, &env, rng, 0)
+    }
+
+    fn walk(&self, e: &Expr, env: &[(&str, f64)], rng: &mut Rng, calls: usize) -> Result<f64> {
+        let err = |m: String| Error::expression(e.to_string(), 1, m);
+        Ok(match &e.kind {
+            ExprKind::Num(v) => *v,
+            ExprKind::Var(name) => match env.iter().find(|(n, _)| n == name) {
+                Some((_, v)) => *v,
+                None => match self.vars.get(name) {
+                    Some(v) => *v,
+                    None => return Err(err(format!("unknown variable `{name}`"))),
+                },
+            },
+            ExprKind::Unary(op, a) => builtins::unary(*op, self.walk(a, env, rng, calls)?),
+            ExprKind::Binary(op, a, b) => {
+                let x = self.walk(a, env, rng, calls)?;
+                builtins::binary(*op, x, self.walk(b, env, rng, calls)?)
+            }
+            ExprKind::And(a, b) | ExprKind::Or(a, b) => {
+                let and = matches!(e.kind, ExprKind::And(..));
+                match builtins::is_true(self.walk(a, env, rng, calls)?) {
+                    None => f64::NAN,
+                    Some(v) if v != and => f64::from(u8::from(v)),
+                    Some(_) => {
+                        let b = self.walk(b, env, rng, calls)?;
+                        builtins::unary(UnOp::Not, builtins::unary(UnOp::Not, b))
+                    }
+                }
+            }
+            ExprKind::Cond(c, a, b) => match builtins::is_true(self.walk(c, env, rng, calls)?) {
+                None => f64::NAN,
+                Some(true) => self.walk(a, env, rng, calls)?,
+                Some(false) => self.walk(b, env, rng, calls)?,
+            },
+            ExprKind::Call(name, args) => {
+                let mut vals = Vec::with_capacity(args.len());
+                for a in args {
+                    vals.push(self.walk(a, env, rng, calls)?);
+                }
+                if let Some(b) = builtins::builtin(name) {
+                    if b.arity() != vals.len() {
+                        return Err(err(arity_message(name, b.arity(), vals.len())));
+                    }
+                    match b {
+                        Builtin::F1(f) => f(vals[0]),
+                        Builtin::F2(f) => f(vals[0], vals[1]),
+                        Builtin::F3(f) => f(vals[0], vals[1], vals[2]),
+                        Builtin::Rand => rng.rand(vals[0]),
+                    }
+                } else if let Some(f) = self.funcs.get(name) {
+                    if f.params.len() != vals.len() {
+                        return Err(err(arity_message(name, f.params.len(), vals.len())));
+                    }
+                    if calls > self.funcs.len() {
+                        return Err(err(format!("recursive call of `{name}`")));
+                    }
+                    let inner: Vec<(&str, f64)> =
+                        f.params.iter().map(|p| p.as_str()).zip(vals).collect();
+                    self.walk(&f.body, &inner, rng, calls + 1)?
+                } else {
+                    return Err(err(format!("unknown function `{name}`")));
+                }
+            }
+        })
+    }
+}
+
+fn arity_message(name: &str, expected: usize, got: usize) -> String {
+    format!("wrong number of arguments to `{name}`: expected {expected}, got {got}")
+}
+
+/// Calls `f` on every node of `e`, parents first.
+fn visit(e: &Expr, f: &mut dyn FnMut(&Expr)) {
+    f(e);
+    match &e.kind {
+        ExprKind::Num(_) | ExprKind::Var(_) => {}
+        ExprKind::Unary(_, a) => visit(a, f),
+        ExprKind::Binary(_, a, b) | ExprKind::And(a, b) | ExprKind::Or(a, b) => {
+            visit(a, f);
+            visit(b, f);
+        }
+        ExprKind::Cond(c, a, b) => {
+            visit(c, f);
+            visit(a, f);
+            visit(b, f);
+        }
+        ExprKind::Call(_, args) => args.iter().for_each(|a| visit(a, f)),
+    }
+}
+
+/// Expands a tree into a [`Node`] tree: names resolved, user functions inlined.
+struct Expander<'c> {
+    ctx: &'c Context,
+    next_slot: u32,
+    nodes: usize,
+    /// The user functions being expanded, outermost first.
+    calling: Vec<String>,
+}
+
+fn has_rand(n: &Node) -> bool {
+    match n {
+        Node::Num(_) | Node::Slot(_) => false,
+        Node::Rand(_) => true,
+        Node::Un(_, a) | Node::F1(_, a) => has_rand(a),
+        Node::Bin(_, a, b) | Node::And(a, b) | Node::Or(a, b) | Node::F2(_, a, b) => {
+            has_rand(a) || has_rand(b)
+        }
+        Node::Let(_, a, b) => has_rand(a) || has_rand(b),
+        Node::Cond(a, b, c) | Node::F3(_, a, b, c) => has_rand(a) || has_rand(b) || has_rand(c),
+    }
+}
+
+impl Expander<'_> {
+    fn expand(
+        &mut self,
+        e: &Expr,
+        scope: &[(String, Node)],
+        src: &str,
+        depth: usize,
+    ) -> Result<Node> {
+        let err = |m: String| Error::expression(src, e.column, m);
+        self.nodes += 1;
+        if self.nodes > self.ctx.options.max_nodes {
+            return Err(err(format!(
+                "expression has more than {} nodes after expanding user functions",
+                self.ctx.options.max_nodes
+            )));
+        }
+        if depth > 4 * self.ctx.options.max_depth {
+            return Err(err(format!(
+                "expression nested deeper than {} after expanding user functions",
+                4 * self.ctx.options.max_depth
+            )));
+        }
+        let d = depth + 1;
+        Ok(match &e.kind {
+            ExprKind::Num(v) => Node::Num(*v),
+            ExprKind::Var(name) => {
+                if let Some((_, n)) = scope.iter().find(|(p, _)| p == name) {
+                    n.clone()
+                } else if let Some(v) = self.ctx.vars.get(name) {
+                    Node::Num(*v)
+                } else if builtins::builtin(name).is_some() || self.ctx.funcs.contains_key(name)
+                {
+                    return Err(err(format!("`{name}` is a function: call it as `{name}(...)`")));
+                } else {
+                    return Err(err(format!("unknown variable `{name}`")));
+                }
+            }
+            ExprKind::Unary(op, a) => Node::un(*op, self.expand(a, scope, src, d)?),
+            ExprKind::Binary(op, a, b) => {
+                let a = self.expand(a, scope, src, d)?;
+                Node::bin(*op, a, self.expand(b, scope, src, d)?)
+            }
+            ExprKind::And(a, b) => {
+                let a = self.expand(a, scope, src, d)?;
+                Node::and(a, self.expand(b, scope, src, d)?)
+            }
+            ExprKind::Or(a, b) => {
+                let a = self.expand(a, scope, src, d)?;
+                Node::or(a, self.expand(b, scope, src, d)?)
+            }
+            ExprKind::Cond(c, a, b) => {
+                let c = self.expand(c, scope, src, d)?;
+                let a = self.expand(a, scope, src, d)?;
+                Node::cond(c, a, self.expand(b, scope, src, d)?)
+            }
+            ExprKind::Call(name, args) => {
+                let mut vals = Vec::with_capacity(args.len());
+                for a in args {
+                    vals.push(self.expand(a, scope, src, d)?);
+                }
+                if let Some(b) = builtins::builtin(name) {
+                    if b.arity() != vals.len() {
+                        return Err(err(arity_message(name, b.arity(), vals.len())));
+                    }
+                    let mut v = vals.into_iter();
+                    let mut next = || v.next().unwrap_or(Node::Num(f64::NAN));
+                    match b {
+                        Builtin::F1(f) => Node::f1(f, next()),
+                        Builtin::F2(f) => Node::f2(f, next(), next()),
+                        Builtin::F3(f) => Node::f3(f, next(), next(), next()),
+                        Builtin::Rand => Node::Rand(Box::new(next())),
+                    }
+                } else if let Some(f) = self.ctx.funcs.get(name) {
+                    if f.params.len() != vals.len() {
+                        return Err(err(arity_message(name, f.params.len(), vals.len())));
+                    }
+                    if self.calling.iter().any(|c| c == name) {
+                        return Err(err(format!("recursive call of `{name}`")));
+                    }
+                    // Arguments are evaluated once (call by value): simple ones are substituted,
+                    // the others stored in fresh slots.
+                    let mut inner = Vec::with_capacity(vals.len());
+                    let mut lets = Vec::new();
+                    for (p, v) in f.params.iter().zip(vals) {
+                        match v {
+                            Node::Num(_) | Node::Slot(_) => inner.push((p.clone(), v)),
+                            _ => {
+                                let s = self.next_slot;
+                                self.next_slot += 1;
+                                inner.push((p.clone(), Node::Slot(s)));
+                                lets.push((s, v));
+                            }
+                        }
+                    }
+                    self.calling.push(name.clone());
+                    let mut body = self.expand(&f.body, &inner, &f.source, d + lets.len())?;
+                    self.calling.pop();
+                    for (s, v) in lets.into_iter().rev() {
+                        if matches!(body, Node::Num(_)) && !has_rand(&v) {
+                            continue;
+                        }
+                        body = Node::Let(s, Box::new(v), Box::new(body));
+                    }
+                    body
+                } else {
+                    return Err(err(format!("unknown function `{name}`")));
+                }
+            }
+        })
+    }
+}
