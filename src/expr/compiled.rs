@@ -112,7 +112,10 @@ enum Op {
     F3(fn(f64, f64, f64) -> f64),
     Rand,
     /// Pop a condition: NaN pushes NaN and jumps to `end`; false jumps to `else_`.
-    Branch { else_: u32, end: u32 },
+    Branch {
+        else_: u32,
+        end: u32,
+    },
     Jump(u32),
     /// `&&` after its left side: NaN pushes NaN, false pushes 0, and both jump to the target;
     /// true falls through to the right side.

@@ -14,9 +14,10 @@ pub const MAX_PARAMS: usize = 5;
 /// Limits for parsing and compiling.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Options {
-    /// Deepest nesting accepted in a text (parentheses, operator chains, calls). Default 256.
-    /// After user functions are expanded the limit is four times this. Each level costs stack:
-    /// values in the tens of thousands can overflow a small thread's stack.
+    /// Deepest nesting accepted in a text (parentheses, operator chains, calls). Default 64.
+    /// After user functions are expanded the limit is four times this. Each level costs stack
+    /// (about 10 KB per parenthesis unoptimised): the default fits in a 2 MiB thread stack;
+    /// raise it only on threads with larger stacks.
     pub max_depth: usize,
     /// Most nodes an expression may have after user functions are inlined (guards against
     /// definitions that double in size at each level). Default 1,000,000.
@@ -26,7 +27,7 @@ pub struct Options {
 impl Default for Options {
     fn default() -> Self {
         Options {
-            max_depth: 256,
+            max_depth: 64,
             max_nodes: 1_000_000,
         }
     }
@@ -116,7 +117,10 @@ impl Context {
             return Err(Error::invalid("variable name", format!("`{name}`")));
         }
         if !value.is_finite() {
-            return Err(Error::invalid("variable value", format!("{name} = {value}")));
+            return Err(Error::invalid(
+                "variable value",
+                format!("{name} = {value}"),
+            ));
         }
         self.vars.insert(name.to_string(), value);
         Ok(())
@@ -328,13 +332,7 @@ impl Context {
     /// # Errors
     /// The same name, arity and recursion errors as [`compile`](Self::compile), found while
     /// walking (only on the branches taken).
-    pub fn interpret(
-        &self,
-        e: &Expr,
-        params: &[&str],
-        args: &[f64],
-        rng: &mut Rng,
-    ) -> Result<f64> {
+    pub fn interpret(&self, e: &Expr, params: &[&str], args: &[f64], rng: &mut Rng) -> Result<f64> {
         let env: Vec<(&str, f64)> = params.iter().copied().zip(args.iter().copied()).collect();
         self.walk(e, &env, rng, 0)
     }
@@ -479,9 +477,10 @@ impl Expander<'_> {
                     n.clone()
                 } else if let Some(v) = self.ctx.vars.get(name) {
                     Node::Num(*v)
-                } else if builtins::builtin(name).is_some() || self.ctx.funcs.contains_key(name)
-                {
-                    return Err(err(format!("`{name}` is a function: call it as `{name}(...)`")));
+                } else if builtins::builtin(name).is_some() || self.ctx.funcs.contains_key(name) {
+                    return Err(err(format!(
+                        "`{name}` is a function: call it as `{name}(...)`"
+                    )));
                 } else {
                     return Err(err(format!("unknown variable `{name}`")));
                 }
@@ -504,59 +503,87 @@ impl Expander<'_> {
                 let a = self.expand(a, scope, src, d)?;
                 Node::cond(c, a, self.expand(b, scope, src, d)?)
             }
-            ExprKind::Call(name, args) => {
-                let mut vals = Vec::with_capacity(args.len());
-                for a in args {
-                    vals.push(self.expand(a, scope, src, d)?);
-                }
-                if let Some(b) = builtins::builtin(name) {
-                    if b.arity() != vals.len() {
-                        return Err(err(arity_message(name, b.arity(), vals.len())));
+            ExprKind::Call(name, args) => self.expand_call(e, name, args, scope, src, d)?,
+        })
+    }
+
+    /// Expands a call: a built-in, or a user function inlined with its arguments bound.
+    #[inline(never)]
+    fn expand_call(
+        &mut self,
+        e: &Expr,
+        name: &str,
+        args: &[Expr],
+        scope: &[(String, Node)],
+        src: &str,
+        d: usize,
+    ) -> Result<Node> {
+        let mut vals = Vec::with_capacity(args.len());
+        for a in args {
+            vals.push(self.expand(a, scope, src, d)?);
+        }
+        Ok(if let Some(b) = builtins::builtin(name) {
+            if b.arity() != vals.len() {
+                return Err(Error::expression(
+                    src,
+                    e.column,
+                    arity_message(name, b.arity(), vals.len()),
+                ));
+            }
+            let mut v = vals.into_iter();
+            let mut next = || v.next().unwrap_or(Node::Num(f64::NAN));
+            match b {
+                Builtin::F1(f) => Node::f1(f, next()),
+                Builtin::F2(f) => Node::f2(f, next(), next()),
+                Builtin::F3(f) => Node::f3(f, next(), next(), next()),
+                Builtin::Rand => Node::Rand(Box::new(next())),
+            }
+        } else if let Some(f) = self.ctx.funcs.get(name) {
+            if f.params.len() != vals.len() {
+                return Err(Error::expression(
+                    src,
+                    e.column,
+                    arity_message(name, f.params.len(), vals.len()),
+                ));
+            }
+            if self.calling.iter().any(|c| c == name) {
+                return Err(Error::expression(
+                    src,
+                    e.column,
+                    format!("recursive call of `{name}`"),
+                ));
+            }
+            // Arguments are evaluated once (call by value): simple ones are substituted,
+            // the others stored in fresh slots.
+            let mut inner = Vec::with_capacity(vals.len());
+            let mut lets = Vec::new();
+            for (p, v) in f.params.iter().zip(vals) {
+                match v {
+                    Node::Num(_) | Node::Slot(_) => inner.push((p.clone(), v)),
+                    _ => {
+                        let s = self.next_slot;
+                        self.next_slot += 1;
+                        inner.push((p.clone(), Node::Slot(s)));
+                        lets.push((s, v));
                     }
-                    let mut v = vals.into_iter();
-                    let mut next = || v.next().unwrap_or(Node::Num(f64::NAN));
-                    match b {
-                        Builtin::F1(f) => Node::f1(f, next()),
-                        Builtin::F2(f) => Node::f2(f, next(), next()),
-                        Builtin::F3(f) => Node::f3(f, next(), next(), next()),
-                        Builtin::Rand => Node::Rand(Box::new(next())),
-                    }
-                } else if let Some(f) = self.ctx.funcs.get(name) {
-                    if f.params.len() != vals.len() {
-                        return Err(err(arity_message(name, f.params.len(), vals.len())));
-                    }
-                    if self.calling.iter().any(|c| c == name) {
-                        return Err(err(format!("recursive call of `{name}`")));
-                    }
-                    // Arguments are evaluated once (call by value): simple ones are substituted,
-                    // the others stored in fresh slots.
-                    let mut inner = Vec::with_capacity(vals.len());
-                    let mut lets = Vec::new();
-                    for (p, v) in f.params.iter().zip(vals) {
-                        match v {
-                            Node::Num(_) | Node::Slot(_) => inner.push((p.clone(), v)),
-                            _ => {
-                                let s = self.next_slot;
-                                self.next_slot += 1;
-                                inner.push((p.clone(), Node::Slot(s)));
-                                lets.push((s, v));
-                            }
-                        }
-                    }
-                    self.calling.push(name.clone());
-                    let mut body = self.expand(&f.body, &inner, &f.source, d + lets.len())?;
-                    self.calling.pop();
-                    for (s, v) in lets.into_iter().rev() {
-                        if matches!(body, Node::Num(_)) && !has_rand(&v) {
-                            continue;
-                        }
-                        body = Node::Let(s, Box::new(v), Box::new(body));
-                    }
-                    body
-                } else {
-                    return Err(err(format!("unknown function `{name}`")));
                 }
             }
+            self.calling.push(name.to_string());
+            let mut body = self.expand(&f.body, &inner, &f.source, d + lets.len())?;
+            self.calling.pop();
+            for (s, v) in lets.into_iter().rev() {
+                if matches!(body, Node::Num(_)) && !has_rand(&v) {
+                    continue;
+                }
+                body = Node::Let(s, Box::new(v), Box::new(body));
+            }
+            body
+        } else {
+            return Err(Error::expression(
+                src,
+                e.column,
+                format!("unknown function `{name}`"),
+            ));
         })
     }
 }
