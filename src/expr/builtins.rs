@@ -155,18 +155,17 @@ fn igamma(a: f64, x: f64) -> f64 {
 
 /// `ibeta(p, q, x)`: regularised incomplete beta `I_x(p, q)`, for `p, q > 0`, `0 <= x <= 1`.
 fn ibeta(p: f64, q: f64, x: f64) -> f64 {
-    if p.is_nan() || q.is_nan() || x.is_nan() || p <= 0.0 || q <= 0.0 || !(0.0..=1.0).contains(&x) {
-        f64::NAN
-    } else if !p.is_finite() || !q.is_finite() {
-        f64::NAN
-    } else {
+    let valid = p > 0.0 && q > 0.0 && p.is_finite() && q.is_finite() && (0.0..=1.0).contains(&x);
+    if valid {
         puruspe::betai(p, q, x)
+    } else {
+        f64::NAN
     }
 }
 
 /// `n!`: exact products for integers 0..=170, `gamma(n + 1)` otherwise (as gnuplot).
 pub(crate) fn factorial(n: f64) -> f64 {
-    if n >= 0.0 && n <= 170.0 && n.fract() == 0.0 {
+    if (0.0..=170.0).contains(&n) && n.fract() == 0.0 {
         let mut p = 1.0;
         let mut k = 2.0;
         while k <= n {

@@ -378,11 +378,7 @@ impl Compiled {
                     continue;
                 }
                 Op::AndJump(t) | Op::OrJump(t) => {
-                    let short = if matches!(ops[pc], Op::AndJump(_)) {
-                        false
-                    } else {
-                        true
-                    };
+                    let short = !matches!(ops[pc], Op::AndJump(_));
                     sp -= 1;
                     match builtins::is_true(stack[sp]) {
                         None => {
