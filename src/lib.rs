@@ -6,6 +6,7 @@ pub mod clip;
 pub mod curve;
 pub mod drawing;
 pub mod error;
+pub mod expr;
 pub mod geom;
 pub mod hidden;
 pub mod model;
