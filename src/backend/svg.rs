@@ -6,7 +6,7 @@
 //! crate's parser is used to read SVG files back (`trazo stats`, tests).
 //!
 //! Output is deterministic: layers in drawing order, items in layer order, numbers through
-//! [`push_fixed`](super::number::push_fixed), y flipped so that page y-up becomes SVG y-down.
+//! [`push_fixed`], y flipped so that page y-up becomes SVG y-down.
 
 use super::number::push_fixed;
 use crate::drawing::{Drawing, Layer};
