@@ -38,7 +38,7 @@ impl Grid {
         let size = (hi - lo).max(Point2::splat(1e-300));
         let target = (2 * triangles.len()).max(1) as f64;
         let mut cell = (size.x * size.y / target).sqrt();
-        if !(cell > 0.0) || !cell.is_finite() {
+        if cell.is_nan() || cell <= 0.0 || !cell.is_finite() {
             cell = size.x.max(size.y);
         }
         cell = cell.max(size.x / 4096.0).max(size.y / 4096.0);

@@ -93,7 +93,7 @@ fn visible_pieces(
 ) -> Vec<(f64, f64)> {
     let (a2, b2) = (edge.a.truncate(), edge.b.truncate());
     let len = (b2 - a2).length();
-    if !(len > tol.merge) {
+    if len.is_nan() || len <= tol.merge {
         return Vec::new();
     }
     let deepest = edge.a.z.max(edge.b.z);

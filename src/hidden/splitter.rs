@@ -5,9 +5,12 @@
 //! edges are straight and triangles planar there (see [`crate::view`]). For an edge `A + t·(B − A)`
 //! and a triangle:
 //!
-//! 1. the edge is clipped, in 2D, to the triangle's **open interior** — each side's half-plane
-//!    shrunk by the [`Tolerance::inside`] distance — which gives one interval `[t0, t1]` (the
-//!    seed's three cases: both ends inside, one inside, both outside and crossing);
+//! 1. the edge is clipped, in 2D, to the **closed** triangle — exactly at each side it crosses; an
+//!    edge within [`Tolerance::inside`] of a side's line over its whole length counts as on it —
+//!    which gives one interval `[t0, t1]` (the seed's three cases:
+//!    both ends inside, one inside, both outside and crossing). The boundary counts, so an edge
+//!    lying exactly behind another face's side (the back edges of a cube seen face-on) is hidden;
+//!    an edge along a side *in* the triangle's plane is not (step 2);
 //! 2. on that interval the depth difference `f(t) = depth_edge(t) − depth_plane(t)` is linear in
 //!    `t` (both are affine along a screen-space line), so the hidden part — where the edge lies
 //!    behind the triangle's plane by more than [`Tolerance::depth`] — is again one interval, cut at
@@ -15,8 +18,8 @@
 //!
 //! Because the test is made point by point against each triangle's plane, faces that pierce each
 //! other and cyclic overlaps (which the seed says its method cannot handle) come out right, and an
-//! edge lying in a triangle's plane (`f ≈ 0`) or along its side (outside the open interior) is not
-//! hidden by it.
+//! edge lying in a triangle's plane (`f ≈ 0`: a shared side, a T-junction, a box standing on a
+//! floor) is not hidden by it.
 
 use crate::geom::{Point2, Point3};
 
@@ -24,7 +27,7 @@ use crate::geom::{Point2, Point3};
 /// lose its lines).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Tolerance {
-    /// Screen distance by which a triangle's interior is shrunk before an edge counts as inside.
+    /// Screen distance by which a triangle is grown for the inside test (its boundary counts).
     pub inside: f64,
     /// Depth difference below which an edge is taken to lie in a triangle's plane.
     pub depth: f64,
@@ -84,7 +87,7 @@ impl PreparedTriangle {
             .length()
             .max((p[2] - p[1]).length())
             .max((p[0] - p[2]).length());
-        if !(area2 > 2.0 * tol.inside * longest) || !area2.is_finite() {
+        if area2.is_nan() || area2 <= 2.0 * tol.inside * longest || !area2.is_finite() {
             return None;
         }
         let min_depth = depth[0].min(depth[1]).min(depth[2]);
@@ -126,18 +129,19 @@ pub fn hidden_interval(
         g0[k] = side.perp_dot(a2 - s);
         gd[k] = side.perp_dot(d2);
         let need = tol.inside * side.length();
-        let c = g0[k] - need;
-        if gd[k] == 0.0 {
-            if c <= 0.0 {
-                return None;
-            }
+        let (ga, gb) = (g0[k], g0[k] + gd[k]);
+        if ga >= -need && gb >= -need {
+            continue; // the whole edge is inside this side's half-plane, or on its line
+        }
+        if ga < -need && gb < -need {
+            return None; // wholly outside
+        }
+        // A real crossing: cut exactly where the edge meets the side's line.
+        let t = -g0[k] / gd[k];
+        if gd[k] > 0.0 {
+            lo = lo.max(t);
         } else {
-            let t = -c / gd[k];
-            if gd[k] > 0.0 {
-                lo = lo.max(t);
-            } else {
-                hi = hi.min(t);
-            }
+            hi = hi.min(t);
         }
         if lo >= hi {
             return None;
@@ -157,7 +161,8 @@ pub fn hidden_interval(
         (true, true) => Some((lo, hi)),
         (false, false) => None,
         (lo_hidden, _) => {
-            let t = lo + (eps - f_lo) / (f_hi - f_lo) * (hi - lo);
+            // Cut where the edge pierces the plane (f = 0); eps only decides which side is hidden.
+            let t = lo + (0.0 - f_lo) / (f_hi - f_lo) * (hi - lo);
             let t = t.clamp(lo, hi);
             if lo_hidden {
                 (t > lo).then_some((lo, t))
@@ -169,19 +174,25 @@ pub fn hidden_interval(
 }
 
 /// The complement in `[0, 1]` of a set of hidden intervals: the visible pieces, maximal (pieces
-/// that touch are one piece), with gaps and pieces shorter than `merge_t` removed.
+/// that touch are one piece). Hidden intervals closer than `merge_t` are joined first; what is
+/// left hidden but shorter than `merge_t` (a sliver where an edge grazes a neighbour's corner) is
+/// ignored; visible pieces shorter than `merge_t` are dropped.
 pub fn visible_from_hidden(mut hidden: Vec<(f64, f64)>, merge_t: f64) -> Vec<(f64, f64)> {
     hidden.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.total_cmp(&y.1)));
-    let mut visible = Vec::new();
-    let mut cursor = 0.0f64;
+    let mut joined: Vec<(f64, f64)> = Vec::with_capacity(hidden.len());
     for (s, e) in hidden {
+        match joined.last_mut() {
+            Some(last) if s <= last.1 + merge_t => last.1 = last.1.max(e),
+            _ => joined.push((s, e)),
+        }
+    }
+    let mut visible: Vec<(f64, f64)> = Vec::new();
+    let mut cursor = 0.0f64;
+    for (s, e) in joined.into_iter().filter(|(s, e)| e - s >= merge_t) {
         if s > cursor + merge_t {
             visible.push((cursor, s));
         }
         cursor = cursor.max(e);
-        if cursor >= 1.0 {
-            break;
-        }
     }
     if cursor < 1.0 - merge_t {
         visible.push((cursor, 1.0));
@@ -249,42 +260,34 @@ mod tests {
     #[test]
     fn in_front_on_the_plane_and_along_a_side() {
         let t = tri(0.0);
-        assert!(hidden_interval(
-            Point3::new(0.5, 0.5, -1.0),
-            Point3::new(1.5, 1.0, -1.0),
-            &t,
-            &tol()
-        )
-        .is_none());
+        let tol = tol();
+        let hid = |a: Point3, b: Point3| hidden_interval(a, b, &t, &tol);
+        let p = Point3::new;
         assert!(
-            hidden_interval(
-                Point3::new(0.5, 0.5, 0.0),
-                Point3::new(1.5, 1.0, 0.0),
-                &t,
-                &tol()
-            )
-            .is_none(),
+            hid(p(0.5, 0.5, -1.0), p(1.5, 1.0, -1.0)).is_none(),
+            "in front"
+        );
+        assert!(
+            hid(p(0.5, 0.5, 0.0), p(1.5, 1.0, 0.0)).is_none(),
             "coplanar"
         );
-        assert!(
-            hidden_interval(
-                Point3::new(0.0, 0.0, 5.0),
-                Point3::new(4.0, 0.0, 5.0),
-                &t,
-                &tol()
-            )
-            .is_none(),
-            "along a side"
+        assert_eq!(
+            hid(p(0.0, 0.0, 5.0), p(4.0, 0.0, 5.0)),
+            Some((0.0, 1.0)),
+            "exactly behind a side"
         );
         assert!(
-            hidden_interval(
-                Point3::new(0.0, 0.0, 5.0),
-                Point3::new(-3.0, -3.0, 5.0),
-                &t,
-                &tol()
-            )
-            .is_none(),
-            "at a vertex"
+            hid(p(0.0, 0.0, 0.0), p(4.0, 0.0, 0.0)).is_none(),
+            "a side in the plane"
+        );
+        assert!(
+            hid(p(0.0, 0.0, -5.0), p(4.0, 0.0, -5.0)).is_none(),
+            "in front of a side"
+        );
+        let touch = hid(p(0.0, 0.0, 5.0), p(-3.0, -3.0, 5.0));
+        assert!(
+            touch.is_none_or(|(s, e)| e - s < 1e-9),
+            "a vertex touch hides no length: {touch:?}"
         );
     }
 
@@ -314,5 +317,14 @@ mod tests {
             vec![(0.0, 0.2)]
         );
         assert_eq!(visible_from_hidden(vec![(0.0, 1.0)], 1e-6), vec![]);
+        assert_eq!(
+            visible_from_hidden(vec![(0.3, 0.3 + 1e-9), (0.9999999, 1.0)], 1e-6),
+            vec![(0.0, 1.0)],
+            "slivers ignored"
+        );
+        assert_eq!(
+            visible_from_hidden(vec![(0.0, 0.4), (0.4 + 1e-8, 0.6)], 1e-6),
+            vec![(0.6, 1.0)]
+        );
     }
 }
