@@ -2,8 +2,11 @@
 #![warn(missing_docs)]
 
 pub mod backend;
+pub mod device;
 pub mod drawing;
 pub mod error;
 pub mod geom;
+pub mod optimize;
+pub mod stats;
 
 pub use error::{Error, Location, Result};

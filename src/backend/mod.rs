@@ -4,26 +4,46 @@
 //! atomically ([`write_file_atomic`]): into a temporary file beside the target, renamed over it
 //! only when everything succeeded, so an error never leaves half a file behind.
 
+pub mod hpgl;
+pub mod json;
 pub mod number;
+pub mod pdf;
 pub mod svg;
 
+use crate::drawing::Drawing;
 use crate::error::{Error, Result};
 use std::fs;
 use std::io::{BufWriter, Write};
 use std::path::Path;
 
+pub use hpgl::{write_hpgl, HpglOptions};
+pub use json::{read_json, write_json};
+pub use pdf::{write_pdf, PdfOptions};
 pub use svg::{svg_string, write_svg, SvgOptions};
 
 /// Output formats, by file extension.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum Format {
     /// `.svg`
     Svg,
+    /// `.pdf`
+    Pdf,
+    /// `.hpgl` or `.plt`: HP-GL for pen plotters.
+    Hpgl,
+    /// `.json`: the [`Drawing`] itself.
+    Json,
 }
 
 impl Format {
     /// All formats with the extensions that select them.
-    pub const EXTENSIONS: &'static [(&'static str, Format)] = &[("svg", Format::Svg)];
+    pub const EXTENSIONS: &'static [(&'static str, Format)] = &[
+        ("svg", Format::Svg),
+        ("pdf", Format::Pdf),
+        ("hpgl", Format::Hpgl),
+        ("plt", Format::Hpgl),
+        ("json", Format::Json),
+    ];
 
     /// The format selected by `path`'s extension (case-insensitive).
     ///
@@ -65,6 +85,84 @@ impl Format {
                 ),
             )),
         }
+    }
+}
+
+/// Options of every backend, for [`write`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Options {
+    /// SVG writer options.
+    pub svg: SvgOptions,
+    /// PDF writer options.
+    pub pdf: PdfOptions,
+    /// HP-GL writer options (device profile, paper, pens).
+    pub hpgl: HpglOptions,
+    /// Decimals kept in JSON coordinates (mm). Default 3, like the SVG writer.
+    pub json_precision: u32,
+}
+
+impl Default for Options {
+    /// Every backend's defaults; JSON precision 3 decimals.
+    fn default() -> Self {
+        Self {
+            svg: SvgOptions::default(),
+            pdf: PdfOptions::default(),
+            hpgl: HpglOptions::default(),
+            json_precision: 3,
+        }
+    }
+}
+
+impl Options {
+    /// With SVG options.
+    #[must_use]
+    pub fn with_svg(mut self, svg: SvgOptions) -> Self {
+        self.svg = svg;
+        self
+    }
+
+    /// With PDF options.
+    #[must_use]
+    pub fn with_pdf(mut self, pdf: PdfOptions) -> Self {
+        self.pdf = pdf;
+        self
+    }
+
+    /// With HP-GL options.
+    #[must_use]
+    pub fn with_hpgl(mut self, hpgl: HpglOptions) -> Self {
+        self.hpgl = hpgl;
+        self
+    }
+
+    /// With the decimal precision of the text formats (SVG and JSON coordinates, mm).
+    #[must_use]
+    pub fn with_precision(mut self, precision: u32) -> Self {
+        self.svg.precision = precision;
+        self.json_precision = precision;
+        self
+    }
+}
+
+/// Writes `drawing` in `format` to `out`.
+///
+/// Returns the warnings of the writer — for HP-GL, the geometry clipped at the plotter's
+/// range — which the caller should show; the other formats return none.
+///
+/// # Errors
+/// [`Error::Invalid`] for a drawing with non-finite numbers or unusable options (nothing is
+/// written then); [`Error::Write`] when `out` fails.
+pub fn write(
+    format: Format,
+    drawing: &Drawing,
+    options: &Options,
+    out: impl Write,
+) -> Result<Vec<String>> {
+    match format {
+        Format::Svg => write_svg(drawing, &options.svg, out).map(|()| Vec::new()),
+        Format::Pdf => write_pdf(drawing, &options.pdf, out).map(|()| Vec::new()),
+        Format::Hpgl => write_hpgl(drawing, &options.hpgl, out),
+        Format::Json => write_json(drawing, options.json_precision, out).map(|()| Vec::new()),
     }
 }
 
@@ -123,6 +221,10 @@ mod tests {
             "{err}"
         );
         assert!(Format::from_path(Path::new("noext")).is_err());
+        assert_eq!(Format::from_path(Path::new("x.plt")).unwrap(), Format::Hpgl);
+        assert_eq!(Format::from_path(Path::new("x.HPGL")).unwrap(), Format::Hpgl);
+        assert_eq!(Format::from_path(Path::new("x.pdf")).unwrap(), Format::Pdf);
+        assert_eq!(Format::from_path(Path::new("x.json")).unwrap(), Format::Json);
     }
 
     #[test]

@@ -1,0 +1,234 @@
+//! Path ordering to cut pen-up travel: greedy nearest neighbour over a grid of end points,
+//! with path reversal, and an optional windowed 2-opt pass.
+//!
+//! The grid has about one cell per path over the bounding box of the end points. A query scans
+//! rings of cells around the pen until the best candidate is closer than the next ring can be;
+//! used paths are removed from their cells lazily, when a scan meets them. Ties are broken by
+//! path index, so the order depends only on the input.
+
+use crate::drawing::Polyline;
+use crate::geom::Point2;
+
+/// Orders `paths` for short pen-up travel starting at `home`; paths may be reversed.
+pub fn order(paths: Vec<Polyline>, home: Point2, two_opt: bool) -> Vec<Polyline> {
+    let n = paths.len();
+    if n <= 1 {
+        return paths;
+    }
+    let ends: Vec<[Point2; 2]> = paths
+        .iter()
+        .map(|p| [p.points[0], if p.closed { p.points[0] } else { p.points[p.points.len() - 1] }])
+        .collect();
+    let grid = Grid::new(&ends);
+    let mut grid = grid;
+    let mut used = vec![false; n];
+    let mut seq: Vec<(u32, bool)> = Vec::with_capacity(n);
+    let mut at = home;
+    for _ in 0..n {
+        let Some(end_id) = grid.nearest(at, &ends, &used) else { break };
+        let path = (end_id / 2) as usize;
+        let reversed = end_id % 2 == 1;
+        used[path] = true;
+        seq.push((path as u32, reversed));
+        at = ends[path][usize::from(!reversed)];
+    }
+    if two_opt {
+        improve(&mut seq, &ends, home);
+    }
+    let mut slots: Vec<Option<Polyline>> = paths.into_iter().map(Some).collect();
+    seq.into_iter()
+        .filter_map(|(i, rev)| {
+            let mut p = slots[i as usize].take()?;
+            if rev {
+                if p.closed {
+                    p.points[1..].reverse();
+                } else {
+                    p.points.reverse();
+                }
+            }
+            Some(p)
+        })
+        .collect()
+}
+
+fn start_end(ends: &[[Point2; 2]], (i, rev): (u32, bool)) -> (Point2, Point2) {
+    let e = ends[i as usize];
+    if rev {
+        (e[1], e[0])
+    } else {
+        (e[0], e[1])
+    }
+}
+
+/// Windowed 2-opt: reverse a run of paths (each one flipped) when that shortens the travel.
+fn improve(seq: &mut [(u32, bool)], ends: &[[Point2; 2]], home: Point2) {
+    const WINDOW: usize = 32;
+    let n = seq.len();
+    for _pass in 0..3 {
+        let mut better = false;
+        for i in 0..n {
+            for j in i + 1..n.min(i + WINDOW) {
+                let prev = if i == 0 { home } else { start_end(ends, seq[i - 1]).1 };
+                let (si, _) = start_end(ends, seq[i]);
+                let (_, ej) = start_end(ends, seq[j]);
+                let next = (j + 1 < n).then(|| start_end(ends, seq[j + 1]).0);
+                let before = prev.distance(si) + next.map_or(0.0, |q| ej.distance(q));
+                let after = prev.distance(ej) + next.map_or(0.0, |q| si.distance(q));
+                if after < before - 1e-9 {
+                    seq[i..=j].reverse();
+                    for s in &mut seq[i..=j] {
+                        s.1 = !s.1;
+                    }
+                    better = true;
+                }
+            }
+        }
+        if !better {
+            break;
+        }
+    }
+}
+
+struct Grid {
+    min: Point2,
+    cell: f64,
+    nx: i64,
+    ny: i64,
+    /// Start of each cell's slice in `items`, and its live length.
+    offset: Vec<u32>,
+    len: Vec<u32>,
+    items: Vec<u32>,
+}
+
+impl Grid {
+    fn new(ends: &[[Point2; 2]]) -> Self {
+        let mut min = Point2::splat(f64::INFINITY);
+        let mut max = Point2::splat(f64::NEG_INFINITY);
+        for e in ends.iter().flatten() {
+            min = min.min(*e);
+            max = max.max(*e);
+        }
+        let size = (max - min).max(Point2::splat(1e-9));
+        let target = (ends.len() as f64).max(1.0);
+        let cell = ((size.x * size.y) / target).sqrt().max(size.x.max(size.y) / 4096.0);
+        let nx = ((size.x / cell).floor() as i64 + 1).max(1);
+        let ny = ((size.y / cell).floor() as i64 + 1).max(1);
+        let cells = (nx * ny) as usize;
+        let mut count = vec![0u32; cells + 1];
+        let key = |p: Point2| -> usize {
+            let cx = (((p.x - min.x) / cell) as i64).clamp(0, nx - 1);
+            let cy = (((p.y - min.y) / cell) as i64).clamp(0, ny - 1);
+            (cy * nx + cx) as usize
+        };
+        for e in ends.iter().flatten() {
+            count[key(*e) + 1] += 1;
+        }
+        for i in 0..cells {
+            count[i + 1] += count[i];
+        }
+        let offset = count[..cells].to_vec();
+        let mut fill = offset.clone();
+        let mut items = vec![0u32; ends.len() * 2];
+        for (i, e) in ends.iter().enumerate() {
+            for (k, p) in e.iter().enumerate() {
+                let c = key(*p);
+                items[fill[c] as usize] = (i * 2 + k) as u32;
+                fill[c] += 1;
+            }
+        }
+        let len = (0..cells).map(|c| count[c + 1] - count[c]).collect();
+        Self { min, cell, nx, ny, offset, len, items }
+    }
+
+    fn scan(&mut self, c: usize, p: Point2, ends: &[[Point2; 2]], used: &[bool], best: &mut Option<(f64, u32)>) {
+        let off = self.offset[c] as usize;
+        let mut k = 0;
+        while k < self.len[c] as usize {
+            let id = self.items[off + k];
+            if used[(id / 2) as usize] {
+                let last = off + self.len[c] as usize - 1;
+                self.items.swap(off + k, last);
+                self.len[c] -= 1;
+                continue;
+            }
+            let d = ends[(id / 2) as usize][(id % 2) as usize].distance_squared(p);
+            if best.is_none_or(|(bd, bi)| d < bd || (d == bd && id < bi)) {
+                *best = Some((d, id));
+            }
+            k += 1;
+        }
+    }
+
+    fn nearest(&mut self, p: Point2, ends: &[[Point2; 2]], used: &[bool]) -> Option<u32> {
+        let cx = (((p.x - self.min.x) / self.cell).floor()).clamp(-1e15, 1e15) as i64;
+        let cy = (((p.y - self.min.y) / self.cell).floor()).clamp(-1e15, 1e15) as i64;
+        let mut best: Option<(f64, u32)> = None;
+        // Distance from p to the grid box, so that rings before the grid are skipped cheaply.
+        let r_max = (cx.max(self.nx - 1 - cx).max(cy).max(self.ny - 1 - cy)).max(0);
+        let r_min = ((-cx).max(cx - (self.nx - 1)).max(-cy).max(cy - (self.ny - 1))).max(0);
+        for r in r_min..=r_max {
+            let (x0, x1, y0, y1) = (cx - r, cx + r, cy - r, cy + r);
+            for y in y0.max(0)..=y1.min(self.ny - 1) {
+                if y == y0 || y == y1 {
+                    for x in x0.max(0)..=x1.min(self.nx - 1) {
+                        self.scan((y * self.nx + x) as usize, p, ends, used, &mut best);
+                    }
+                } else {
+                    for x in [x0, x1] {
+                        if (0..self.nx).contains(&x) {
+                            self.scan((y * self.nx + x) as usize, p, ends, used, &mut best);
+                        }
+                    }
+                }
+            }
+            if let Some((d, _)) = best {
+                let reach = r as f64 * self.cell;
+                if d <= reach * reach {
+                    break;
+                }
+            }
+        }
+        best.map(|(_, id)| id)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn seg(a: (f64, f64), b: (f64, f64)) -> Polyline {
+        Polyline::open(vec![Point2::new(a.0, a.1), Point2::new(b.0, b.1)])
+    }
+
+    #[test]
+    fn nearest_first_and_reversed_when_closer() {
+        let paths = vec![seg((10.0, 0.0), (11.0, 0.0)), seg((3.0, 0.0), (1.0, 0.0)), seg((50.0, 50.0), (5.0, 0.0))];
+        let out = order(paths, Point2::ZERO, false);
+        assert_eq!(out[0], seg((1.0, 0.0), (3.0, 0.0)), "reversed to start near home");
+        assert_eq!(out[1], seg((5.0, 0.0), (50.0, 50.0)));
+        assert_eq!(out[2], seg((11.0, 0.0), (10.0, 0.0)), "entered from the end nearer (50, 50)");
+    }
+
+    #[test]
+    fn two_opt_never_lengthens() {
+        // A zig-zag the greedy pass handles badly.
+        let mut paths = Vec::new();
+        for i in 0..40 {
+            let x = (i * 7 % 40) as f64;
+            paths.push(seg((x, 0.0), (x, 1.0)));
+        }
+        let travel = |ps: &[Polyline]| {
+            let mut at = Point2::ZERO;
+            let mut t = 0.0;
+            for p in ps {
+                t += at.distance(p.points[0]);
+                at = *p.points.last().unwrap();
+            }
+            t
+        };
+        let greedy = order(paths.clone(), Point2::ZERO, false);
+        let opt = order(paths, Point2::ZERO, true);
+        assert!(travel(&opt) <= travel(&greedy) + 1e-9);
+        assert_eq!(opt.len(), 40);
+    }
+}

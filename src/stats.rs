@@ -1,0 +1,1 @@
+//! Statistics of a drawing file (placeholder, filled below).
