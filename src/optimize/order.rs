@@ -3,8 +3,8 @@
 //!
 //! The grid has about one cell per path over the bounding box of the end points. A query scans
 //! rings of cells around the pen until the best candidate is closer than the next ring can be;
-//! used paths are removed from their cells lazily, when a scan meets them. Ties are broken by
-//! path index, so the order depends only on the input.
+//! a used path's two ends are removed from their cells at once (cells hold the points, for
+//! locality). Ties are broken by end index, so the order depends only on the input.
 
 use crate::drawing::Polyline;
 use crate::geom::Point2;
@@ -19,16 +19,17 @@ pub fn order(paths: Vec<Polyline>, home: Point2, two_opt: bool) -> Vec<Polyline>
         .iter()
         .map(|p| [p.points[0], if p.closed { p.points[0] } else { p.points[p.points.len() - 1] }])
         .collect();
-    let grid = Grid::new(&ends);
-    let mut grid = grid;
+    let mut grid = Grid::new(&ends);
     let mut used = vec![false; n];
     let mut seq: Vec<(u32, bool)> = Vec::with_capacity(n);
     let mut at = home;
     for _ in 0..n {
-        let Some(end_id) = grid.nearest(at, &ends, &used) else { break };
+        let Some(end_id) = grid.nearest(at) else { break };
         let path = (end_id / 2) as usize;
         let reversed = end_id % 2 == 1;
         used[path] = true;
+        grid.remove(ends[path][0], path as u32 * 2);
+        grid.remove(ends[path][1], path as u32 * 2 + 1);
         seq.push((path as u32, reversed));
         at = ends[path][usize::from(!reversed)];
     }
@@ -97,7 +98,7 @@ struct Grid {
     /// Start of each cell's slice in `items`, and its live length.
     offset: Vec<u32>,
     len: Vec<u32>,
-    items: Vec<u32>,
+    items: Vec<(Point2, u32)>,
 }
 
 impl Grid {
@@ -110,60 +111,75 @@ impl Grid {
         }
         let size = (max - min).max(Point2::splat(1e-9));
         let target = (ends.len() as f64).max(1.0);
-        let cell = ((size.x * size.y) / target).sqrt().max(size.x.max(size.y) / 4096.0);
+        let cell = ((size.x * size.y) / target)
+            .sqrt()
+            .max(size.x.max(size.y) / 4096.0);
         let nx = ((size.x / cell).floor() as i64 + 1).max(1);
         let ny = ((size.y / cell).floor() as i64 + 1).max(1);
+        let mut grid = Self {
+            min,
+            cell,
+            nx,
+            ny,
+            offset: Vec::new(),
+            len: Vec::new(),
+            items: Vec::new(),
+        };
         let cells = (nx * ny) as usize;
         let mut count = vec![0u32; cells + 1];
-        let key = |p: Point2| -> usize {
-            let cx = (((p.x - min.x) / cell) as i64).clamp(0, nx - 1);
-            let cy = (((p.y - min.y) / cell) as i64).clamp(0, ny - 1);
-            (cy * nx + cx) as usize
-        };
         for e in ends.iter().flatten() {
-            count[key(*e) + 1] += 1;
+            count[grid.key(*e) + 1] += 1;
         }
         for i in 0..cells {
             count[i + 1] += count[i];
         }
-        let offset = count[..cells].to_vec();
-        let mut fill = offset.clone();
-        let mut items = vec![0u32; ends.len() * 2];
+        let mut fill = count[..cells].to_vec();
+        let mut items = vec![(Point2::ZERO, 0u32); ends.len() * 2];
         for (i, e) in ends.iter().enumerate() {
             for (k, p) in e.iter().enumerate() {
-                let c = key(*p);
-                items[fill[c] as usize] = (i * 2 + k) as u32;
+                let c = grid.key(*p);
+                items[fill[c] as usize] = (*p, (i * 2 + k) as u32);
                 fill[c] += 1;
             }
         }
-        let len = (0..cells).map(|c| count[c + 1] - count[c]).collect();
-        Self { min, cell, nx, ny, offset, len, items }
+        grid.len = (0..cells).map(|c| count[c + 1] - count[c]).collect();
+        count.truncate(cells);
+        grid.offset = count;
+        grid.items = items;
+        grid
     }
 
-    fn scan(&mut self, c: usize, p: Point2, ends: &[[Point2; 2]], used: &[bool], best: &mut Option<(f64, u32)>) {
+    fn key(&self, p: Point2) -> usize {
+        let cx = (((p.x - self.min.x) / self.cell) as i64).clamp(0, self.nx - 1);
+        let cy = (((p.y - self.min.y) / self.cell) as i64).clamp(0, self.ny - 1);
+        (cy * self.nx + cx) as usize
+    }
+
+    fn remove(&mut self, p: Point2, id: u32) {
+        let c = self.key(p);
         let off = self.offset[c] as usize;
-        let mut k = 0;
-        while k < self.len[c] as usize {
-            let id = self.items[off + k];
-            if used[(id / 2) as usize] {
-                let last = off + self.len[c] as usize - 1;
-                self.items.swap(off + k, last);
-                self.len[c] -= 1;
-                continue;
-            }
-            let d = ends[(id / 2) as usize][(id % 2) as usize].distance_squared(p);
-            if best.is_none_or(|(bd, bi)| d < bd || (d == bd && id < bi)) {
-                *best = Some((d, id));
-            }
-            k += 1;
+        let len = self.len[c] as usize;
+        if let Some(k) = self.items[off..off + len].iter().position(|it| it.1 == id) {
+            self.items.swap(off + k, off + len - 1);
+            self.len[c] -= 1;
         }
     }
 
-    fn nearest(&mut self, p: Point2, ends: &[[Point2; 2]], used: &[bool]) -> Option<u32> {
-        let cx = (((p.x - self.min.x) / self.cell).floor()).clamp(-1e15, 1e15) as i64;
-        let cy = (((p.y - self.min.y) / self.cell).floor()).clamp(-1e15, 1e15) as i64;
+    fn scan(&self, c: usize, p: Point2, best: &mut Option<(f64, u32)>) {
+        let off = self.offset[c] as usize;
+        for &(q, id) in &self.items[off..off + self.len[c] as usize] {
+            let d = q.distance_squared(p);
+            if best.is_none_or(|(bd, bi)| d < bd || (d == bd && id < bi)) {
+                *best = Some((d, id));
+            }
+        }
+    }
+
+    fn nearest(&self, p: Point2) -> Option<u32> {
+        let cx = ((p.x - self.min.x) / self.cell).floor().clamp(-1e15, 1e15) as i64;
+        let cy = ((p.y - self.min.y) / self.cell).floor().clamp(-1e15, 1e15) as i64;
         let mut best: Option<(f64, u32)> = None;
-        // Distance from p to the grid box, so that rings before the grid are skipped cheaply.
+        // Rings before r_min hold no cell of the grid; after r_max there are none left.
         let r_max = (cx.max(self.nx - 1 - cx).max(cy).max(self.ny - 1 - cy)).max(0);
         let r_min = ((-cx).max(cx - (self.nx - 1)).max(-cy).max(cy - (self.ny - 1))).max(0);
         for r in r_min..=r_max {
@@ -171,12 +187,12 @@ impl Grid {
             for y in y0.max(0)..=y1.min(self.ny - 1) {
                 if y == y0 || y == y1 {
                     for x in x0.max(0)..=x1.min(self.nx - 1) {
-                        self.scan((y * self.nx + x) as usize, p, ends, used, &mut best);
+                        self.scan((y * self.nx + x) as usize, p, &mut best);
                     }
                 } else {
                     for x in [x0, x1] {
                         if (0..self.nx).contains(&x) {
-                            self.scan((y * self.nx + x) as usize, p, ends, used, &mut best);
+                            self.scan((y * self.nx + x) as usize, p, &mut best);
                         }
                     }
                 }
