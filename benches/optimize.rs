@@ -28,9 +28,10 @@ fn random_segments(n: usize) -> Drawing {
         let a = Point2::new(10.0 + 400.0 * rng.next(), 10.0 + 277.0 * rng.next());
         let t = std::f64::consts::TAU * rng.next();
         let len = 0.5 + 1.5 * rng.next();
-        layer
-            .polylines
-            .push(Polyline::open(vec![a, a + Point2::new(t.cos(), t.sin()) * len]));
+        layer.polylines.push(Polyline::open(vec![
+            a,
+            a + Point2::new(t.cos(), t.sin()) * len,
+        ]));
     }
     d
 }
@@ -75,11 +76,24 @@ fn main() {
         run(&format!("random {n}"), &d, &default);
     }
     let big = random_segments(1_000_000);
-    let none = default.clone().with_merge(false).with_join(false).with_simplify(false).with_sort(false);
+    let none = default
+        .clone()
+        .with_merge(false)
+        .with_join(false)
+        .with_simplify(false)
+        .with_sort(false);
     run("1M: copy only", &big, &none);
     run("1M: merge", &big, &none.clone().with_merge(true));
-    run("1M: merge+join", &big, &none.clone().with_merge(true).with_join(true));
+    run(
+        "1M: merge+join",
+        &big,
+        &none.clone().with_merge(true).with_join(true),
+    );
     run("1M: sort only", &big, &none.clone().with_sort(true));
-    run("random 100000 + 2-opt", &random_segments(100_000), &default.clone().with_two_opt(true));
+    run(
+        "random 100000 + 2-opt",
+        &random_segments(100_000),
+        &default.clone().with_two_opt(true),
+    );
     run("grid 400x400 squares", &grid(400), &default);
 }

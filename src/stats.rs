@@ -214,7 +214,10 @@ pub fn hpgl_stats(text: &str, source: &Path, options: &StatsOptions) -> Result<S
                 format!("truncated command at offset {i}"),
             ));
         }
-        let cmd = [bytes[i].to_ascii_uppercase(), bytes[i + 1].to_ascii_uppercase()];
+        let cmd = [
+            bytes[i].to_ascii_uppercase(),
+            bytes[i + 1].to_ascii_uppercase(),
+        ];
         i += 2;
         let start = i;
         let known = matches!(&cmd, b"IN" | b"PU" | b"PD" | b"PA" | b"PR" | b"SP");
@@ -248,12 +251,18 @@ pub fn hpgl_stats(text: &str, source: &Path, options: &StatsOptions) -> Result<S
         if !known {
             // Skip other commands with their parameters (labels `LB` are not supported).
             if &cmd == b"LB" {
-                return Err(Error::parse(Location::new(source, cmd_line), "LB labels are not supported"));
+                return Err(Error::parse(
+                    Location::new(source, cmd_line),
+                    "LB labels are not supported",
+                ));
             }
             continue;
         }
         let params = parse_params(params_text).map_err(|m| {
-            Error::parse(Location::new(source, cmd_line), format!("{}{}: {m}", cmd[0] as char, cmd[1] as char))
+            Error::parse(
+                Location::new(source, cmd_line),
+                format!("{}{}: {m}", cmd[0] as char, cmd[1] as char),
+            )
         })?;
         match &cmd {
             b"IN" => {
@@ -279,7 +288,10 @@ pub fn hpgl_stats(text: &str, source: &Path, options: &StatsOptions) -> Result<S
                 if params.len() % 2 != 0 {
                     return Err(Error::parse(
                         Location::new(source, cmd_line),
-                        format!("{}{}: odd number of coordinates", cmd[0] as char, cmd[1] as char),
+                        format!(
+                            "{}{}: odd number of coordinates",
+                            cmd[0] as char, cmd[1] as char
+                        ),
                     ));
                 }
                 let drawing = &cmd == b"PD" || (matches!(&cmd, b"PA" | b"PR") && pen.down);
@@ -314,7 +326,9 @@ fn parse_params(s: &str) -> std::result::Result<Vec<f64>, String> {
     s.split(|c: char| c == ',' || c.is_ascii_whitespace())
         .filter(|t| !t.is_empty())
         .map(|t| {
-            let ok = t.bytes().all(|b| b.is_ascii_digit() || matches!(b, b'-' | b'+' | b'.'));
+            let ok = t
+                .bytes()
+                .all(|b| b.is_ascii_digit() || matches!(b, b'-' | b'+' | b'.'));
             match t.parse::<f64>() {
                 Ok(v) if ok && v.is_finite() => Ok(v),
                 _ => Err(format!("'{t}' is not a finite number")),
@@ -332,17 +346,25 @@ mod tests {
     use super::*;
 
     fn hp(text: &str) -> Result<Stats> {
-        let o = StatsOptions { hpgl_unit_mm: 1.0, ..StatsOptions::default() };
+        let o = StatsOptions {
+            hpgl_unit_mm: 1.0,
+            ..StatsOptions::default()
+        };
         hpgl_stats(text, Path::new("t.hpgl"), &o)
     }
 
     #[test]
     fn hpgl_absolute_and_relative() {
-        let s = hp("IN;SP1;PU0,0;PD10,0,10,10;PU20,10;PD20,0;SP2;PR;PU0,-0;PD-20,0;PA;PU0,0;SP0;\n").unwrap();
+        let s =
+            hp("IN;SP1;PU0,0;PD10,0,10,10;PU20,10;PD20,0;SP2;PR;PU0,-0;PD-20,0;PA;PU0,0;SP0;\n")
+                .unwrap();
         assert_eq!((s.layers, s.paths, s.segments, s.pen_lifts), (2, 3, 4, 3));
         assert_eq!(s.pen_down, 50.0);
         assert_eq!(s.pen_up, 10.0 + 0.0 + 0.0);
-        assert_eq!(s.bounds, Some((Point2::new(0.0, 0.0), Point2::new(20.0, 10.0))));
+        assert_eq!(
+            s.bounds,
+            Some((Point2::new(0.0, 0.0), Point2::new(20.0, 10.0)))
+        );
         let t = 50.0 / 40.0 + 10.0 / 200.0 + 3.0 * 0.1;
         assert!((s.plot_time - t).abs() < 1e-12);
     }
@@ -355,9 +377,16 @@ mod tests {
         assert!(hp("IN;P").is_err(), "truncated");
         assert!(hp("\u{1}\u{2}garbage").is_err());
         assert!(hp("IN;PD1e400,0;").is_err(), "exponent");
-        assert!(hp(&format!("IN;PD{},0;", "9".repeat(400))).is_err(), "overflow");
+        assert!(
+            hp(&format!("IN;PD{},0;", "9".repeat(400))).is_err(),
+            "overflow"
+        );
         // Unknown commands are skipped with their parameters.
-        assert_eq!(hp("IN;VS10;LBtext;\nSP1;PD3,4;").map(|s| s.pen_down).ok(), None, "LB refused");
+        assert_eq!(
+            hp("IN;VS10;LBtext;\nSP1;PD3,4;").map(|s| s.pen_down).ok(),
+            None,
+            "LB refused"
+        );
         assert_eq!(hp("IN;VS10;PS4;SP1;PD3,4;").unwrap().pen_down, 5.0);
         // A truncated last command without ';' is still read.
         assert_eq!(hp("IN;SP1;PD3,4").unwrap().pen_down, 5.0);

@@ -31,13 +31,17 @@ pub fn svg_stats(text: &str, source: &Path, options: &StatsOptions) -> Result<St
         let num = |key: &str| -> Result<f64> {
             match attrs.get(key) {
                 None => Ok(0.0),
-                Some(v) => parse_number(v).ok_or_else(|| err(format!("<{name}> {key}=\"{}\": not a finite number", &**v))),
+                Some(v) => parse_number(v).ok_or_else(|| {
+                    err(format!("<{name}> {key}=\"{}\": not a finite number", &**v))
+                }),
             }
         };
         if name == "g" {
             match kind {
                 Type::Start => {
-                    let layer = attrs.get("inkscape:groupmode").is_some_and(|v| &**v == "layer");
+                    let layer = attrs
+                        .get("inkscape:groupmode")
+                        .is_some_and(|v| &**v == "layer");
                     if layer {
                         pen.end_layer();
                     }
@@ -65,13 +69,23 @@ pub fn svg_stats(text: &str, source: &Path, options: &StatsOptions) -> Result<St
         match name {
             "svg" => {
                 if let Some(vb) = attrs.get("viewBox") {
-                    let v: Vec<f64> = vb.split([' ', ',']).filter(|t| !t.is_empty()).filter_map(parse_number).collect();
+                    let v: Vec<f64> = vb
+                        .split([' ', ','])
+                        .filter(|t| !t.is_empty())
+                        .filter_map(parse_number)
+                        .collect();
                     if v.len() != 4 || v[2] <= 0.0 || v[3] <= 0.0 {
                         return Err(err(format!("viewBox=\"{}\": expected four numbers", &**vb)));
                     }
                     origin = Point2::new(v[0], v[1]);
-                    let w = attrs.get("width").and_then(|w| length_mm(w)).unwrap_or(v[2] * PX);
-                    let h = attrs.get("height").and_then(|h| length_mm(h)).unwrap_or(v[3] * PX);
+                    let w = attrs
+                        .get("width")
+                        .and_then(|w| length_mm(w))
+                        .unwrap_or(v[2] * PX);
+                    let h = attrs
+                        .get("height")
+                        .and_then(|h| length_mm(h))
+                        .unwrap_or(v[3] * PX);
                     scale = Point2::new(w / v[2], h / v[3]);
                 } else {
                     scale = Point2::splat(PX);
@@ -91,9 +105,18 @@ pub fn svg_stats(text: &str, source: &Path, options: &StatsOptions) -> Result<St
                 }
             }
             "polyline" | "polygon" => {
-                let pts = attrs.get("points").map(|v| v.to_string()).unwrap_or_default();
-                let v: Option<Vec<f64>> = pts.split([' ', ',', '\n', '\t']).filter(|t| !t.is_empty()).map(parse_number).collect();
-                let v = v.filter(|v| v.len() % 2 == 0).ok_or_else(|| err(format!("<{name}> points: expected pairs of finite numbers")))?;
+                let pts = attrs
+                    .get("points")
+                    .map(|v| v.to_string())
+                    .unwrap_or_default();
+                let v: Option<Vec<f64>> = pts
+                    .split([' ', ',', '\n', '\t'])
+                    .filter(|t| !t.is_empty())
+                    .map(parse_number)
+                    .collect();
+                let v = v.filter(|v| v.len() % 2 == 0).ok_or_else(|| {
+                    err(format!("<{name}> points: expected pairs of finite numbers"))
+                })?;
                 let pts: Vec<Point2> = v.chunks(2).map(|c| map(c[0], c[1])).collect();
                 if let Some(first) = pts.first() {
                     pen.move_to(*first);
@@ -108,17 +131,22 @@ pub fn svg_stats(text: &str, source: &Path, options: &StatsOptions) -> Result<St
             "path" => {
                 let d = attrs.get("d").map(|v| v.to_string()).unwrap_or_default();
                 let data = Data::parse(&d).map_err(|e| err(format!("<path> d: {e}")))?;
-                path_stats(&data, &mut pen, &map, scale, &mut arcs).map_err(|m| err(format!("<path> d: {m}")))?;
+                path_stats(&data, &mut pen, &map, scale, &mut arcs)
+                    .map_err(|m| err(format!("<path> d: {m}")))?;
             }
             _ => {}
         }
     }
     let mut stats = pen.finish(options);
     if transforms > 0 {
-        stats.warnings.push(format!("{transforms} transform attribute(s) not applied"));
+        stats
+            .warnings
+            .push(format!("{transforms} transform attribute(s) not applied"));
     }
     if arcs > 0 {
-        stats.warnings.push(format!("{arcs} elliptical arc(s) counted as straight chords"));
+        stats.warnings.push(format!(
+            "{arcs} elliptical arc(s) counted as straight chords"
+        ));
     }
     Ok(stats)
 }
@@ -132,10 +160,16 @@ fn parse_number(s: &str) -> Option<f64> {
 
 fn length_mm(s: &str) -> Option<f64> {
     let s = s.trim();
-    let (num, factor) = [("mm", 1.0), ("cm", 10.0), ("in", 25.4), ("pt", 25.4 / 72.0), ("px", PX)]
-        .iter()
-        .find_map(|(u, f)| s.strip_suffix(u).map(|n| (n, *f)))
-        .unwrap_or((s, PX));
+    let (num, factor) = [
+        ("mm", 1.0),
+        ("cm", 10.0),
+        ("in", 25.4),
+        ("pt", 25.4 / 72.0),
+        ("px", PX),
+    ]
+    .iter()
+    .find_map(|(u, f)| s.strip_suffix(u).map(|n| (n, *f)))
+    .unwrap_or((s, PX));
     parse_number(num).map(|v| v * factor).filter(|v| *v > 0.0)
 }
 
@@ -176,7 +210,13 @@ fn path_stats(
         }
         let v: Vec<f64> = params.iter().map(|x| f64::from(*x)).collect();
         let rel = matches!(pos, Position::Relative);
-        let abs = |cur: Point2, x: f64, y: f64| if rel { cur + Point2::new(x, y) } else { Point2::new(x, y) };
+        let abs = |cur: Point2, x: f64, y: f64| {
+            if rel {
+                cur + Point2::new(x, y)
+            } else {
+                Point2::new(x, y)
+            }
+        };
         let arity = match letter {
             'M' | 'L' | 'T' => 2,
             'H' | 'V' => 1,
@@ -185,7 +225,10 @@ fn path_stats(
             _ => 7,
         };
         if v.is_empty() || v.len() % arity != 0 {
-            return Err(format!("{letter}: {} parameters, expected a multiple of {arity}", v.len()));
+            return Err(format!(
+                "{letter}: {} parameters, expected a multiple of {arity}",
+                v.len()
+            ));
         }
         for (k, a) in v.chunks(arity).enumerate() {
             let mut next_ctrl = None;
@@ -211,7 +254,12 @@ fn path_stats(
                     // Curves: control points, then 16 chords.
                     let reflect = last_ctrl.map_or(cur, |c| cur * 2.0 - c);
                     let (c1, c2, e, quad) = match letter {
-                        'C' => (abs(cur, a[0], a[1]), abs(cur, a[2], a[3]), abs(cur, a[4], a[5]), false),
+                        'C' => (
+                            abs(cur, a[0], a[1]),
+                            abs(cur, a[2], a[3]),
+                            abs(cur, a[4], a[5]),
+                            false,
+                        ),
                         'S' => (reflect, abs(cur, a[0], a[1]), abs(cur, a[2], a[3]), false),
                         'Q' => {
                             let c = abs(cur, a[0], a[1]);
@@ -225,7 +273,10 @@ fn path_stats(
                         let p = if quad {
                             cur * (u * u) + c1 * (2.0 * u * t) + e * (t * t)
                         } else {
-                            cur * (u * u * u) + c1 * (3.0 * u * u * t) + c2 * (3.0 * u * t * t) + e * (t * t * t)
+                            cur * (u * u * u)
+                                + c1 * (3.0 * u * u * t)
+                                + c2 * (3.0 * u * t * t)
+                                + e * (t * t * t)
                         };
                         pen.line_to(map(p.x, p.y));
                     }
@@ -256,15 +307,31 @@ mod tests {
         use crate::drawing::{Drawing, Pen as DPen, Polyline};
         let mut d = Drawing::new(100.0, 50.0);
         let l = d.layer_mut("a", DPen::default());
-        l.polylines.push(Polyline::closed(vec![Point2::new(10.0, 10.0), Point2::new(20.0, 10.0), Point2::new(20.0, 20.0)]));
-        d.layer_mut("b", DPen::default()).polylines.push(Polyline::open(vec![Point2::new(0.0, 0.0), Point2::new(3.0, 4.0)]));
+        l.polylines.push(Polyline::closed(vec![
+            Point2::new(10.0, 10.0),
+            Point2::new(20.0, 10.0),
+            Point2::new(20.0, 20.0),
+        ]));
+        d.layer_mut("b", DPen::default())
+            .polylines
+            .push(Polyline::open(vec![
+                Point2::new(0.0, 0.0),
+                Point2::new(3.0, 4.0),
+            ]));
         let text = crate::backend::svg_string(&d, &crate::backend::SvgOptions::default());
         let s = stats(&text).unwrap();
         assert_eq!((s.layers, s.paths, s.segments), (2, 2, 4));
-        assert!((s.pen_down - (20.0 + 200f64.sqrt() + 5.0)).abs() < 1e-4, "{s:?}");
+        assert!(
+            (s.pen_down - (20.0 + 200f64.sqrt() + 5.0)).abs() < 1e-4,
+            "{s:?}"
+        );
         // y is flipped in the SVG: bounds in SVG's frame.
         let (lo, hi) = s.bounds.unwrap();
-        assert!((lo - Point2::new(0.0, 30.0)).length() < 1e-6 && (hi - Point2::new(20.0, 50.0)).length() < 1e-6, "{lo} {hi}");
+        assert!(
+            (lo - Point2::new(0.0, 30.0)).length() < 1e-6
+                && (hi - Point2::new(20.0, 50.0)).length() < 1e-6,
+            "{lo} {hi}"
+        );
     }
 
     #[test]

@@ -114,7 +114,11 @@ impl HpglOptions {
 /// [`Error::Invalid`] for non-finite coordinates, an unknown paper, a pen number outside
 /// `1..=pens`, a bad velocity or a zero pair cap (nothing is written then);
 /// [`Error::Write`] when `out` fails.
-pub fn write_hpgl(drawing: &Drawing, options: &HpglOptions, mut out: impl Write) -> Result<Vec<String>> {
+pub fn write_hpgl(
+    drawing: &Drawing,
+    options: &HpglOptions,
+    mut out: impl Write,
+) -> Result<Vec<String>> {
     let (text, warnings) = hpgl_string(drawing, options)?;
     out.write_all(text.as_bytes())?;
     Ok(warnings)
@@ -130,7 +134,10 @@ pub fn hpgl_string(drawing: &Drawing, options: &HpglOptions) -> Result<(String, 
     dev.validate()?;
     let paper = dev.paper(options.paper.as_deref())?;
     if options.max_pairs_per_command == Some(0) {
-        return Err(Error::invalid("hpgl", "the cap on pairs per PD must be at least 1"));
+        return Err(Error::invalid(
+            "hpgl",
+            "the cap on pairs per PD must be at least 1",
+        ));
     }
     for (pen, v) in &options.velocities {
         if !(v.is_finite() && *v > 0.0 && *v <= 1000.0) {
@@ -162,7 +169,10 @@ pub fn hpgl_string(drawing: &Drawing, options: &HpglOptions) -> Result<(String, 
         if n == 0 || n > dev.pens {
             return Err(Error::invalid(
                 "pen",
-                format!("layer '{}': pen {n}, but {} has pens 1 to {}", layer.name, dev.name, dev.pens),
+                format!(
+                    "layer '{}': pen {n}, but {} has pens 1 to {}",
+                    layer.name, dev.name, dev.pens
+                ),
             ));
         }
         if !layer.fills.is_empty() {
@@ -349,13 +359,24 @@ mod tests {
             Point2::new(20.4, 10.0),
             Point2::new(20.4, 20.6),
         ]));
-        let l = d.layer_mut("b", Pen { number: 2, ..Pen::default() });
-        l.polylines.push(Polyline::open(vec![Point2::new(0.4, 0.4), Point2::new(1.4, 1.6)]));
+        let l = d.layer_mut(
+            "b",
+            Pen {
+                number: 2,
+                ..Pen::default()
+            },
+        );
+        l.polylines.push(Polyline::open(vec![
+            Point2::new(0.4, 0.4),
+            Point2::new(1.4, 1.6),
+        ]));
         d
     }
 
     fn opts() -> HpglOptions {
-        HpglOptions::default().with_device(mm_device()).with_park(0, 0)
+        HpglOptions::default()
+            .with_device(mm_device())
+            .with_park(0, 0)
     }
 
     #[test]
@@ -374,26 +395,42 @@ mod tests {
         // 0.6 mm steps: rounded points 0,1,1,2,2,3; differences of rounded points, never of
         // the exact ones (which would give 1,1,1,1,1 and end at 5 instead of 3).
         let pts = (0..6).map(|i| Point2::new(0.6 * i as f64, 0.0)).collect();
-        d.layer_mut("a", Pen::default()).polylines.push(Polyline::open(pts));
+        d.layer_mut("a", Pen::default())
+            .polylines
+            .push(Polyline::open(pts));
         let (text, _) = hpgl_string(&d, &opts().with_relative(true).with_max_pairs(2)).unwrap();
-        assert_eq!(text, "IN;\nPS4;\nPR;\nSP1;\nPU0,0;\nPD1,0,1,0;\nPD1,0;\nPU-3,0;\nSP0;\n");
+        assert_eq!(
+            text,
+            "IN;\nPS4;\nPR;\nSP1;\nPU0,0;\nPD1,0,1,0;\nPD1,0;\nPU-3,0;\nSP0;\n"
+        );
         let (abs, _) = hpgl_string(&d, &opts()).unwrap();
-        assert_eq!(abs, "IN;\nPS4;\nSP1;\nPU0,0;\nPD1,0,2,0,3,0;\nPU0,0;\nSP0;\n");
+        assert_eq!(
+            abs,
+            "IN;\nPS4;\nSP1;\nPU0,0;\nPD1,0,2,0,3,0;\nPU0,0;\nSP0;\n"
+        );
     }
 
     #[test]
     fn out_of_range_is_clipped_with_a_warning() {
         let mut d = Drawing::new(100.0, 50.0);
-        d.layer_mut("a", Pen::default()).polylines.push(Polyline::open(vec![
-            Point2::new(90.0, 10.0),
-            Point2::new(110.0, 10.0),
-            Point2::new(110.0, 20.0),
-            Point2::new(90.0, 20.0),
-        ]));
+        d.layer_mut("a", Pen::default())
+            .polylines
+            .push(Polyline::open(vec![
+                Point2::new(90.0, 10.0),
+                Point2::new(110.0, 10.0),
+                Point2::new(110.0, 20.0),
+                Point2::new(90.0, 20.0),
+            ]));
         let (text, warnings) = hpgl_string(&d, &opts()).unwrap();
-        assert_eq!(text, "IN;\nPS4;\nSP1;\nPU90,10;\nPD100,10;\nPU100,20;\nPD90,20;\nPU0,0;\nSP0;\n");
+        assert_eq!(
+            text,
+            "IN;\nPS4;\nSP1;\nPU90,10;\nPD100,10;\nPU100,20;\nPD90,20;\nPU0,0;\nSP0;\n"
+        );
         assert_eq!(warnings.len(), 1);
-        assert!(warnings[0].contains("3 segment(s)") && warnings[0].contains("30 mm"), "{warnings:?}");
+        assert!(
+            warnings[0].contains("3 segment(s)") && warnings[0].contains("30 mm"),
+            "{warnings:?}"
+        );
     }
 
     #[test]

@@ -119,14 +119,25 @@ mod tests {
 
     #[test]
     fn reader_rejects_garbage_and_names_the_line() {
-        let err = read_json("{\n\"page\": {\"width\": 1,\n\"height\": x}}", Path::new("bad.json"))
-            .unwrap_err()
-            .to_string();
+        let err = read_json(
+            "{\n\"page\": {\"width\": 1,\n\"height\": x}}",
+            Path::new("bad.json"),
+        )
+        .unwrap_err()
+        .to_string();
         assert!(err.starts_with("bad.json:3:"), "{err}");
         // A huge exponent parses to infinity in some readers; serde_json refuses it, and a
         // non-finite width would be caught by validate.
-        assert!(read_json("{\"page\":{\"width\":1e999,\"height\":1},\"layers\":[]}", Path::new("x")).is_err());
-        assert!(read_json("{\"page\":{\"width\":-1,\"height\":1},\"layers\":[]}", Path::new("x")).is_err());
+        assert!(read_json(
+            "{\"page\":{\"width\":1e999,\"height\":1},\"layers\":[]}",
+            Path::new("x")
+        )
+        .is_err());
+        assert!(read_json(
+            "{\"page\":{\"width\":-1,\"height\":1},\"layers\":[]}",
+            Path::new("x")
+        )
+        .is_err());
         assert!(read_json("", Path::new("x")).is_err());
     }
 }

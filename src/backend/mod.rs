@@ -222,9 +222,15 @@ mod tests {
         );
         assert!(Format::from_path(Path::new("noext")).is_err());
         assert_eq!(Format::from_path(Path::new("x.plt")).unwrap(), Format::Hpgl);
-        assert_eq!(Format::from_path(Path::new("x.HPGL")).unwrap(), Format::Hpgl);
+        assert_eq!(
+            Format::from_path(Path::new("x.HPGL")).unwrap(),
+            Format::Hpgl
+        );
         assert_eq!(Format::from_path(Path::new("x.pdf")).unwrap(), Format::Pdf);
-        assert_eq!(Format::from_path(Path::new("x.json")).unwrap(), Format::Json);
+        assert_eq!(
+            Format::from_path(Path::new("x.json")).unwrap(),
+            Format::Json
+        );
     }
 
     #[test]

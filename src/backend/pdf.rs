@@ -82,7 +82,10 @@ pub fn write_pdf(drawing: &Drawing, options: &PdfOptions, mut out: impl Write) -
 pub fn pdf_bytes(drawing: &Drawing, options: &PdfOptions) -> Result<Vec<u8>> {
     drawing.validate()?;
     if options.compression.is_some_and(|l| l > 9) {
-        return Err(Error::invalid("compression", "expected a zlib level 0 to 9"));
+        return Err(Error::invalid(
+            "compression",
+            "expected a zlib level 0 to 9",
+        ));
     }
     let mut doc = PdfDocument::new(&options.title);
     let mut ops = Vec::new();
@@ -102,7 +105,11 @@ pub fn pdf_bytes(drawing: &Drawing, options: &PdfOptions) -> Result<Vec<u8>> {
             ops.push(Op::EndLayer);
         }
     }
-    let page = PdfPage::new(Mm(drawing.page.width as f32), Mm(drawing.page.height as f32), ops);
+    let page = PdfPage::new(
+        Mm(drawing.page.width as f32),
+        Mm(drawing.page.height as f32),
+        ops,
+    );
     doc.with_pages(vec![page]);
     let save = PdfSaveOptions {
         optimize: false,
@@ -116,18 +123,29 @@ pub fn pdf_bytes(drawing: &Drawing, options: &PdfOptions) -> Result<Vec<u8>> {
             hash.write(&stream.content);
             if let Some(level) = options.compression {
                 if stream.dict.get(b"Filter").is_err() && stream.allows_compression {
-                    let mut z = flate2::write::ZlibEncoder::new(Vec::new(), flate2::Compression::new(level));
+                    let mut z = flate2::write::ZlibEncoder::new(
+                        Vec::new(),
+                        flate2::Compression::new(level),
+                    );
                     z.write_all(&stream.content)?;
                     let packed = z.finish()?;
-                    stream.dict.set("Filter", lopdf::Object::Name(b"FlateDecode".to_vec()));
+                    stream
+                        .dict
+                        .set("Filter", lopdf::Object::Name(b"FlateDecode".to_vec()));
                     stream.set_content(packed);
                 }
             }
         }
     }
-    let id = format!("{:016x}{:016x}", hash.0, hash.0.rotate_left(17) ^ 0x9e37_79b9_7f4a_7c15);
-    let id_string = || lopdf::Object::String(id.as_bytes().to_vec(), lopdf::StringFormat::Hexadecimal);
-    lo.trailer.set("ID", lopdf::Object::Array(vec![id_string(), id_string()]));
+    let id = format!(
+        "{:016x}{:016x}",
+        hash.0,
+        hash.0.rotate_left(17) ^ 0x9e37_79b9_7f4a_7c15
+    );
+    let id_string =
+        || lopdf::Object::String(id.as_bytes().to_vec(), lopdf::StringFormat::Hexadecimal);
+    lo.trailer
+        .set("ID", lopdf::Object::Array(vec![id_string(), id_string()]));
     let mut bytes = Vec::new();
     lo.save_to(&mut bytes)?;
     Ok(bytes)
@@ -156,29 +174,51 @@ const MM_TO_PT: f64 = 72.0 / 25.4;
 
 fn layer_ops(doc: &mut PdfDocument, layer: &Layer, ops: &mut Vec<Op>) {
     ops.push(Op::SaveGraphicsState);
-    ops.push(Op::SetOutlineColor { col: rgb(layer.pen.color) });
-    ops.push(Op::SetOutlineThickness { pt: Pt((layer.pen.width.max(0.0) * MM_TO_PT) as f32) });
-    ops.push(Op::SetLineCapStyle { cap: LineCapStyle::Round });
-    ops.push(Op::SetLineJoinStyle { join: LineJoinStyle::Round });
+    ops.push(Op::SetOutlineColor {
+        col: rgb(layer.pen.color),
+    });
+    ops.push(Op::SetOutlineThickness {
+        pt: Pt((layer.pen.width.max(0.0) * MM_TO_PT) as f32),
+    });
+    ops.push(Op::SetLineCapStyle {
+        cap: LineCapStyle::Round,
+    });
+    ops.push(Op::SetLineJoinStyle {
+        join: LineJoinStyle::Round,
+    });
     if !layer.dash.is_empty() && layer.dash.iter().any(|d| *d > 0.0) {
         let pattern: Vec<f32> = layer.dash.iter().map(|d| (d * MM_TO_PT) as f32).collect();
-        ops.push(Op::SetLineDashPattern { dash: LineDashPattern::new(0.0, &pattern) });
+        ops.push(Op::SetLineDashPattern {
+            dash: LineDashPattern::new(0.0, &pattern),
+        });
     }
     for fill in layer.fills.iter().filter(|f| f.points.len() >= 3) {
         ops.push(Op::SaveGraphicsState);
-        ops.push(Op::SetFillColor { col: rgb(fill.color) });
+        ops.push(Op::SetFillColor {
+            col: rgb(fill.color),
+        });
         let alpha = (fill.opacity.clamp(0.0, 1.0) * 1000.0).round() as u32;
         if alpha < 1000 {
             let gs = ExtendedGraphicsStateId(format!("GA{alpha}"));
-            doc.resources.extgstates.map.entry(gs.clone()).or_insert_with(|| {
-                ExtendedGraphicsState::default().with_current_fill_alpha(alpha as f32 / 1000.0)
-            });
+            doc.resources
+                .extgstates
+                .map
+                .entry(gs.clone())
+                .or_insert_with(|| {
+                    ExtendedGraphicsState::default().with_current_fill_alpha(alpha as f32 / 1000.0)
+                });
             ops.push(Op::LoadGraphicsState { gs });
         }
         ops.push(Op::DrawPolygon {
             polygon: Polygon {
-                rings: vec![PolygonRing { points: fill.points.iter().map(|p| point(*p)).collect() }],
-                mode: if fill.outline { PaintMode::FillStroke } else { PaintMode::Fill },
+                rings: vec![PolygonRing {
+                    points: fill.points.iter().map(|p| point(*p)).collect(),
+                }],
+                mode: if fill.outline {
+                    PaintMode::FillStroke
+                } else {
+                    PaintMode::Fill
+                },
                 winding_order: WindingOrder::NonZero,
             },
         });
@@ -225,14 +265,28 @@ mod tests {
             Point2::new(50.0, 40.0),
         ]));
         l.fills.push(Fill {
-            points: vec![Point2::new(20.0, 20.0), Point2::new(40.0, 20.0), Point2::new(30.0, 30.0)],
+            points: vec![
+                Point2::new(20.0, 20.0),
+                Point2::new(40.0, 20.0),
+                Point2::new(30.0, 30.0),
+            ],
             color: Color::rgb(200, 30, 30),
             opacity: 0.5,
             outline: false,
         });
-        let h = d.layer_mut("hidden", Pen { number: 2, color: Color::rgb(0, 0, 255), width: 0.2 });
+        let h = d.layer_mut(
+            "hidden",
+            Pen {
+                number: 2,
+                color: Color::rgb(0, 0, 255),
+                width: 0.2,
+            },
+        );
         h.dash = vec![2.0, 1.0];
-        h.polylines.push(Polyline::open(vec![Point2::new(10.0, 45.0), Point2::new(90.0, 45.0)]));
+        h.polylines.push(Polyline::open(vec![
+            Point2::new(10.0, 45.0),
+            Point2::new(90.0, 45.0),
+        ]));
         d
     }
 
@@ -246,7 +300,11 @@ mod tests {
         let pages = doc.get_pages();
         let page_id = *pages.get(&1).unwrap();
         let content = doc.get_and_decode_page_content(page_id).unwrap();
-        let ops: Vec<String> = content.operations.iter().map(|o| o.operator.clone()).collect();
+        let ops: Vec<String> = content
+            .operations
+            .iter()
+            .map(|o| o.operator.clone())
+            .collect();
         // Two layers, each in BDC … EMC; one fill with its graphics state; dash on the second.
         assert_eq!(ops.iter().filter(|o| *o == "BDC").count(), 2);
         assert_eq!(ops.iter().filter(|o| *o == "gs").count(), 1);

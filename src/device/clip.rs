@@ -77,14 +77,33 @@ mod tests {
     #[test]
     fn inside_crossing_and_outside() {
         let p = Point2::new;
-        assert_eq!(R.clip(p(1.0, 1.0), p(2.0, 3.0)), Some((p(1.0, 1.0), p(2.0, 3.0))));
-        assert_eq!(R.clip(p(-5.0, 5.0), p(15.0, 5.0)), Some((p(0.0, 5.0), p(10.0, 5.0))));
-        assert_eq!(R.clip(p(-2.0, -2.0), p(4.0, 4.0)), Some((p(0.0, 0.0), p(4.0, 4.0))));
+        assert_eq!(
+            R.clip(p(1.0, 1.0), p(2.0, 3.0)),
+            Some((p(1.0, 1.0), p(2.0, 3.0)))
+        );
+        assert_eq!(
+            R.clip(p(-5.0, 5.0), p(15.0, 5.0)),
+            Some((p(0.0, 5.0), p(10.0, 5.0)))
+        );
+        assert_eq!(
+            R.clip(p(-2.0, -2.0), p(4.0, 4.0)),
+            Some((p(0.0, 0.0), p(4.0, 4.0)))
+        );
         assert_eq!(R.clip(p(-1.0, 5.0), p(-1.0, 8.0)), None, "parallel outside");
-        assert_eq!(R.clip(p(-1.0, 9.5), p(3.0, 13.5)), None, "misses the corner");
-        assert_eq!(R.clip(p(5.0, 12.0), p(12.0, 5.0)), Some((p(7.0, 10.0), p(10.0, 7.0))));
+        assert_eq!(
+            R.clip(p(-1.0, 9.5), p(3.0, 13.5)),
+            None,
+            "misses the corner"
+        );
+        assert_eq!(
+            R.clip(p(5.0, 12.0), p(12.0, 5.0)),
+            Some((p(7.0, 10.0), p(10.0, 7.0)))
+        );
         assert_eq!(R.clip(p(5.0, 16.0), p(16.0, 5.0)), None);
         // Touching the corner exactly gives a degenerate piece.
-        assert_eq!(R.clip(p(8.0, 12.0), p(12.0, 8.0)), Some((p(10.0, 10.0), p(10.0, 10.0))));
+        assert_eq!(
+            R.clip(p(8.0, 12.0), p(12.0, 8.0)),
+            Some((p(10.0, 10.0), p(10.0, 10.0)))
+        );
     }
 }

@@ -285,7 +285,10 @@ mod tests {
         let paper = dev.paper(Some("A3")).unwrap().clone();
         let m = PlotterMap::new(&dev, &paper, 420.0, 297.0, false);
         assert_eq!(m.apply(Point2::new(210.0, 148.5)), Point2::ZERO);
-        assert_eq!(m.apply(Point2::new(420.0, 297.0)), Point2::new(16800.0, 11880.0) / 2.0);
+        assert_eq!(
+            m.apply(Point2::new(420.0, 297.0)),
+            Point2::new(16800.0, 11880.0) / 2.0
+        );
         dev.unit_mm = 1.0;
         dev.y_up = false;
         let mut p = paper.clone();
@@ -297,6 +300,8 @@ mod tests {
         assert_eq!(m.apply(Point2::new(0.0, 0.0)), Point2::new(0.0, 0.0));
         assert_eq!(m.apply(Point2::new(100.0, 0.0)), Point2::new(0.0, 100.0));
         assert_eq!(m.apply(Point2::new(0.0, 50.0)), Point2::new(50.0, 0.0));
-        assert!(PlotterMap::auto_rotate(&p, 210.0, 297.0) != PlotterMap::auto_rotate(&p, 297.0, 210.0));
+        assert!(
+            PlotterMap::auto_rotate(&p, 210.0, 297.0) != PlotterMap::auto_rotate(&p, 297.0, 210.0)
+        );
     }
 }

@@ -16,8 +16,9 @@ const NONE: u32 = u32::MAX;
 pub fn join(segments: &[Segment], tolerance: f64) -> Vec<Polyline> {
     let tol = tolerance.max(1e-12);
     let mut out = Vec::new();
-    let (segs, dots): (Vec<Segment>, Vec<Segment>) =
-        segments.iter().partition(|(a, b)| (*b - *a).length() > 1e-12);
+    let (segs, dots): (Vec<Segment>, Vec<Segment>) = segments
+        .iter()
+        .partition(|(a, b)| (*b - *a).length() > 1e-12);
     let end_point = |e: u32| {
         let s = segs[(e / 2) as usize];
         if e % 2 == 0 {
@@ -57,7 +58,9 @@ pub fn join(segments: &[Segment], tolerance: f64) -> Vec<Polyline> {
                     pairs.push((out_dir(x.2).dot(out_dir(y.2)), x.2, y.2));
                 }
             }
-            pairs.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)).then(a.2.cmp(&b.2)));
+            pairs.sort_unstable_by(|a, b| {
+                a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)).then(a.2.cmp(&b.2))
+            });
             for &(_, x, y) in &pairs {
                 if partner[x as usize] == NONE && partner[y as usize] == NONE && x / 2 != y / 2 {
                     partner[x as usize] = y;
@@ -188,7 +191,13 @@ mod tests {
 
     #[test]
     fn simplify_drops_only_collinear_vertices() {
-        let mut l = Polyline::open(vec![p(0.0, 0.0), p(1.0, 0.0), p(2.0, 1e-9), p(3.0, 0.0), p(3.0, 1.0)]);
+        let mut l = Polyline::open(vec![
+            p(0.0, 0.0),
+            p(1.0, 0.0),
+            p(2.0, 1e-9),
+            p(3.0, 0.0),
+            p(3.0, 1.0),
+        ]);
         simplify(&mut l, 1e-6);
         assert_eq!(l.points, vec![p(0.0, 0.0), p(3.0, 0.0), p(3.0, 1.0)]);
         let mut back = Polyline::open(vec![p(0.0, 0.0), p(2.0, 0.0), p(1.0, 0.0)]);

@@ -23,7 +23,11 @@ pub fn merge_collinear(segments: &[Segment], tolerance: f64) -> Vec<Segment> {
     let mut keyed: Vec<(i64, i64, u32)> = Vec::with_capacity(segments.len());
     let mut canon: Vec<Segment> = Vec::with_capacity(segments.len());
     for &(a, b) in segments {
-        let (a, b) = if (b.x, b.y) < (a.x, a.y) { (b, a) } else { (a, b) };
+        let (a, b) = if (b.x, b.y) < (a.x, a.y) {
+            (b, a)
+        } else {
+            (a, b)
+        };
         let d = b - a;
         let len = d.length();
         if len <= 1e-12 {
@@ -61,7 +65,11 @@ pub fn merge_collinear(segments: &[Segment], tolerance: f64) -> Vec<Segment> {
                 let (a, b) = canon[k.2 as usize];
                 (u.dot(a - o), u.dot(b - o), k.2)
             }));
-            intervals.sort_unstable_by(|x, y| x.0.total_cmp(&y.0).then(x.1.total_cmp(&y.1)).then(x.2.cmp(&y.2)));
+            intervals.sort_unstable_by(|x, y| {
+                x.0.total_cmp(&y.0)
+                    .then(x.1.total_cmp(&y.1))
+                    .then(x.2.cmp(&y.2))
+            });
             let (mut s, mut e, first) = intervals[0];
             let mut from = canon[first as usize].0;
             let mut to = canon[first as usize].1;
@@ -124,6 +132,9 @@ mod tests {
             (p(4.0, 4.0), p(4.0, 4.0)),
         ];
         let out = merge_collinear(&segs, 1e-6);
-        assert_eq!(out, vec![(p(0.0, 0.0), p(3.0, 3.0)), (p(4.0, 4.0), p(4.0, 4.0))]);
+        assert_eq!(
+            out,
+            vec![(p(0.0, 0.0), p(3.0, 3.0)), (p(4.0, 4.0), p(4.0, 4.0))]
+        );
     }
 }

@@ -121,7 +121,11 @@ impl PathStats {
             s.segments += p.segments().count();
             s.pen_down += p.length();
             s.pen_up += at.distance(p.points[0]);
-            at = if p.closed { p.points[0] } else { p.points[p.points.len() - 1] };
+            at = if p.closed {
+                p.points[0]
+            } else {
+                p.points[p.points.len() - 1]
+            };
         }
         s
     }
@@ -174,7 +178,10 @@ pub fn optimize(drawing: &Drawing, options: &OptimizeOptions) -> Result<(Drawing
         .par_iter()
         .map(|l| optimize_layer(l, options))
         .collect();
-    let mut out = Drawing { page: drawing.page, layers: Vec::with_capacity(results.len()) };
+    let mut out = Drawing {
+        page: drawing.page,
+        layers: Vec::with_capacity(results.len()),
+    };
     let mut report = OptimizeReport::default();
     for (layer, r) in results {
         report.before.add(&r.before);
@@ -190,17 +197,32 @@ fn optimize_layer(layer: &Layer, o: &OptimizeOptions) -> (Layer, LayerReport) {
     let mut paths: Vec<Polyline> = if o.merge || o.join {
         let segs: Vec<merge::Segment> = layer.polylines.iter().flat_map(|p| p.segments()).collect();
         // A single point is not a segment: keep such polylines as they are.
-        let singles = layer.polylines.iter().filter(|p| p.points.len() == 1).cloned();
-        let segs = if o.merge { merge::merge_collinear(&segs, o.tolerance) } else { segs };
+        let singles = layer
+            .polylines
+            .iter()
+            .filter(|p| p.points.len() == 1)
+            .cloned();
+        let segs = if o.merge {
+            merge::merge_collinear(&segs, o.tolerance)
+        } else {
+            segs
+        };
         let mut joined = if o.join {
             join::join(&segs, o.tolerance)
         } else {
-            segs.into_iter().map(|(a, b)| Polyline::open(vec![a, b])).collect()
+            segs.into_iter()
+                .map(|(a, b)| Polyline::open(vec![a, b]))
+                .collect()
         };
         joined.extend(singles);
         joined
     } else {
-        layer.polylines.iter().filter(|p| !p.points.is_empty()).cloned().collect()
+        layer
+            .polylines
+            .iter()
+            .filter(|p| !p.points.is_empty())
+            .cloned()
+            .collect()
     };
     if o.simplify {
         for p in &mut paths {
@@ -213,7 +235,14 @@ fn optimize_layer(layer: &Layer, o: &OptimizeOptions) -> (Layer, LayerReport) {
     let after = PathStats::of(&paths, o.home);
     let mut out = layer.clone();
     out.polylines = paths;
-    (out, LayerReport { name: layer.name.clone(), before, after })
+    (
+        out,
+        LayerReport {
+            name: layer.name.clone(),
+            before,
+            after,
+        },
+    )
 }
 
 #[cfg(test)]

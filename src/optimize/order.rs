@@ -17,14 +17,25 @@ pub fn order(paths: Vec<Polyline>, home: Point2, two_opt: bool) -> Vec<Polyline>
     }
     let ends: Vec<[Point2; 2]> = paths
         .iter()
-        .map(|p| [p.points[0], if p.closed { p.points[0] } else { p.points[p.points.len() - 1] }])
+        .map(|p| {
+            [
+                p.points[0],
+                if p.closed {
+                    p.points[0]
+                } else {
+                    p.points[p.points.len() - 1]
+                },
+            ]
+        })
         .collect();
     let mut grid = Grid::new(&ends);
     let mut used = vec![false; n];
     let mut seq: Vec<(u32, bool)> = Vec::with_capacity(n);
     let mut at = home;
     for _ in 0..n {
-        let Some(end_id) = grid.nearest(at) else { break };
+        let Some(end_id) = grid.nearest(at) else {
+            break;
+        };
         let path = (end_id / 2) as usize;
         let reversed = end_id % 2 == 1;
         used[path] = true;
@@ -69,7 +80,11 @@ fn improve(seq: &mut [(u32, bool)], ends: &[[Point2; 2]], home: Point2) {
         let mut better = false;
         for i in 0..n {
             for j in i + 1..n.min(i + WINDOW) {
-                let prev = if i == 0 { home } else { start_end(ends, seq[i - 1]).1 };
+                let prev = if i == 0 {
+                    home
+                } else {
+                    start_end(ends, seq[i - 1]).1
+                };
                 let (si, _) = start_end(ends, seq[i]);
                 let (_, ej) = start_end(ends, seq[j]);
                 let next = (j + 1 < n).then(|| start_end(ends, seq[j + 1]).0);
@@ -181,7 +196,11 @@ impl Grid {
         let mut best: Option<(f64, u32)> = None;
         // Rings before r_min hold no cell of the grid; after r_max there are none left.
         let r_max = (cx.max(self.nx - 1 - cx).max(cy).max(self.ny - 1 - cy)).max(0);
-        let r_min = ((-cx).max(cx - (self.nx - 1)).max(-cy).max(cy - (self.ny - 1))).max(0);
+        let r_min = ((-cx)
+            .max(cx - (self.nx - 1))
+            .max(-cy)
+            .max(cy - (self.ny - 1)))
+        .max(0);
         for r in r_min..=r_max {
             let (x0, x1, y0, y1) = (cx - r, cx + r, cy - r, cy + r);
             for y in y0.max(0)..=y1.min(self.ny - 1) {
@@ -218,11 +237,23 @@ mod tests {
 
     #[test]
     fn nearest_first_and_reversed_when_closer() {
-        let paths = vec![seg((10.0, 0.0), (11.0, 0.0)), seg((3.0, 0.0), (1.0, 0.0)), seg((50.0, 50.0), (5.0, 0.0))];
+        let paths = vec![
+            seg((10.0, 0.0), (11.0, 0.0)),
+            seg((3.0, 0.0), (1.0, 0.0)),
+            seg((50.0, 50.0), (5.0, 0.0)),
+        ];
         let out = order(paths, Point2::ZERO, false);
-        assert_eq!(out[0], seg((1.0, 0.0), (3.0, 0.0)), "reversed to start near home");
+        assert_eq!(
+            out[0],
+            seg((1.0, 0.0), (3.0, 0.0)),
+            "reversed to start near home"
+        );
         assert_eq!(out[1], seg((5.0, 0.0), (50.0, 50.0)));
-        assert_eq!(out[2], seg((11.0, 0.0), (10.0, 0.0)), "entered from the end nearer (50, 50)");
+        assert_eq!(
+            out[2],
+            seg((11.0, 0.0), (10.0, 0.0)),
+            "entered from the end nearer (50, 50)"
+        );
     }
 
     #[test]

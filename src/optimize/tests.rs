@@ -15,7 +15,12 @@ fn drawing(lines: Vec<Polyline>) -> Drawing {
 }
 
 fn square(x: f64, y: f64) -> Polyline {
-    Polyline::closed(vec![p(x, y), p(x + 1.0, y), p(x + 1.0, y + 1.0), p(x, y + 1.0)])
+    Polyline::closed(vec![
+        p(x, y),
+        p(x + 1.0, y),
+        p(x + 1.0, y + 1.0),
+        p(x, y + 1.0),
+    ])
 }
 
 #[test]
@@ -24,7 +29,14 @@ fn two_squares_sharing_an_edge_draw_it_once() {
     let (out, report) = optimize(&d, &OptimizeOptions::default()).unwrap();
     assert!((report.before.pen_down - 8.0).abs() < 1e-12);
     assert!((report.after.pen_down - 7.0).abs() < 1e-12, "{report:?}");
-    assert_eq!(out.layers[0].polylines.iter().map(|p| p.segments().count()).sum::<usize>(), 5);
+    assert_eq!(
+        out.layers[0]
+            .polylines
+            .iter()
+            .map(|p| p.segments().count())
+            .sum::<usize>(),
+        5
+    );
     assert!(same_ink(&d, &out, 1e-9));
 }
 
@@ -40,7 +52,10 @@ fn repeated_grid_lines_are_merged_into_one_per_line() {
     let d = drawing(lines);
     let (out, report) = optimize(&d, &OptimizeOptions::default()).unwrap();
     assert!((report.before.pen_down - 36.0).abs() < 1e-9);
-    assert!((report.after.pen_down - 24.0).abs() < 1e-9, "8 lines of 3: {report:?}");
+    assert!(
+        (report.after.pen_down - 24.0).abs() < 1e-9,
+        "8 lines of 3: {report:?}"
+    );
     // Simplified: each of the 8 straight lines is a single segment.
     assert_eq!(report.after.segments, 8, "{:?}", out.layers[0].polylines);
     assert!(same_ink(&d, &out, 1e-9));
@@ -57,7 +72,11 @@ fn reversed_duplicate_disappears_and_travel_shrinks() {
     assert_eq!(report.after.paths, 2);
     assert!((report.after.pen_down - (20.0 + 89.0 * 2f64.sqrt())).abs() < 1e-9);
     assert!(report.after.pen_up < report.before.pen_up, "{report:?}");
-    assert_eq!(out.layers[0].polylines[0].points[0], p(1.0, 1.0), "starts nearest home");
+    assert_eq!(
+        out.layers[0].polylines[0].points[0],
+        p(1.0, 1.0),
+        "starts nearest home"
+    );
     // Deterministic.
     let (again, _) = optimize(&d, &OptimizeOptions::default()).unwrap();
     assert_eq!(out, again);
@@ -73,7 +92,11 @@ fn bad_tolerance_is_refused() {
 /// Whether every sampled point of `a`'s ink lies within `tol` of `b`'s ink and vice versa.
 fn same_ink(a: &Drawing, b: &Drawing, tol: f64) -> bool {
     let segs = |d: &Drawing| -> Vec<(Point2, Point2)> {
-        d.layers.iter().flat_map(|l| &l.polylines).flat_map(|p| p.segments()).collect()
+        d.layers
+            .iter()
+            .flat_map(|l| &l.polylines)
+            .flat_map(|p| p.segments())
+            .collect()
     };
     let (sa, sb) = (segs(a), segs(b));
     covered(&sa, &sb, tol) && covered(&sb, &sa, tol)
@@ -91,7 +114,11 @@ fn covered(from: &[(Point2, Point2)], by: &[(Point2, Point2)], tol: f64) -> bool
 fn dist_to_segment(q: Point2, a: Point2, b: Point2) -> f64 {
     let d = b - a;
     let l2 = d.length_squared();
-    let t = if l2 == 0.0 { 0.0 } else { ((q - a).dot(d) / l2).clamp(0.0, 1.0) };
+    let t = if l2 == 0.0 {
+        0.0
+    } else {
+        ((q - a).dot(d) / l2).clamp(0.0, 1.0)
+    };
     (a + d * t).distance(q)
 }
 
