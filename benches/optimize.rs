@@ -96,4 +96,16 @@ fn main() {
         &default.clone().with_two_opt(true),
     );
     run("grid 400x400 squares", &grid(400), &default);
+    // PDF writing time and size by zlib level (printpdf's own `optimize` uses level 9).
+    for level in [None, Some(1), Some(6), Some(9)] {
+        let options = trazo::backend::PdfOptions::default().with_compression(level);
+        let start = Instant::now();
+        let mut out = Vec::new();
+        let ok = trazo::backend::write_pdf(&big, &options, &mut out).is_ok();
+        println!(
+            "pdf 1M segments, zlib {level:?}: {:.3} s, {} bytes, ok {ok}",
+            start.elapsed().as_secs_f64(),
+            out.len()
+        );
+    }
 }

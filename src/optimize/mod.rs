@@ -166,7 +166,7 @@ pub struct OptimizeReport {
 /// [`Error::Invalid`] for a non-finite or non-positive tolerance or a drawing with non-finite
 /// coordinates.
 pub fn optimize(drawing: &Drawing, options: &OptimizeOptions) -> Result<(Drawing, OptimizeReport)> {
-    if !(options.tolerance.is_finite() && options.tolerance > 0.0) || !options.home.is_finite() {
+    if !(options.tolerance.is_finite() && options.tolerance > 0.0 && options.home.is_finite()) {
         return Err(Error::invalid(
             "tolerance",
             format!("{}: expected a positive number of mm", options.tolerance),
