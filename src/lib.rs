@@ -4,14 +4,17 @@
 pub mod backend;
 pub mod clip;
 pub mod curve;
+pub mod device;
 pub mod drawing;
 pub mod error;
 pub mod expr;
 pub mod geom;
 pub mod hidden;
 pub mod model;
+pub mod optimize;
 pub mod render;
 pub mod scene;
+pub mod stats;
 pub mod text;
 pub mod view;
 

@@ -2,6 +2,7 @@
 
 mod output;
 mod render_cmd;
+mod stats_cmd;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -17,13 +18,16 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     /// Draw a 3D model (.geo) with hidden lines removed or dashed.
-    Render(render_cmd::RenderArgs),
+    Render(Box<render_cmd::RenderArgs>),
+    /// Report layers, paths, pen-down and pen-up length and plot time of an SVG, HPGL or JSON file.
+    Stats(stats_cmd::StatsArgs),
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Render(args) => render_cmd::run(args),
+        Command::Render(args) => render_cmd::run(*args),
+        Command::Stats(args) => stats_cmd::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

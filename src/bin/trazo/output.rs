@@ -2,15 +2,20 @@
 
 use clap::Args;
 use std::io::Write;
-use std::path::PathBuf;
-use trazo::backend::{write_file_atomic, write_svg, Format, SvgOptions};
+use std::path::{Path, PathBuf};
+use trazo::backend::{
+    self, write_file_atomic, Format, HpglOptions, Options, PngOptions, SvgOptions,
+};
+use trazo::device;
 use trazo::drawing::{Drawing, PageSetup, PaperSize};
-use trazo::Result;
+use trazo::optimize::{optimize, OptimizeOptions};
+use trazo::{Error, Result};
 
 /// Page and output options.
 #[derive(Args, Debug, Clone)]
 pub struct OutputArgs {
-    /// Output file; the format follows its extension (.svg). `-` writes SVG to standard output.
+    /// Output file; the format follows its extension: .svg, .pdf, .hpgl/.plt, .json, .png.
+    /// `-` writes SVG to standard output.
     #[arg(short, long)]
     pub output: PathBuf,
     /// Paper: A3, A4, A5, letter, legal, tabloid, or WxH in mm.
@@ -22,9 +27,30 @@ pub struct OutputArgs {
     /// Margin on every side, mm.
     #[arg(long, default_value_t = 10.0)]
     pub margin: f64,
-    /// Decimals in output coordinates (mm).
+    /// Decimals in output coordinates (mm) for SVG and JSON.
     #[arg(long, default_value_t = 3)]
     pub precision: u32,
+    /// Run the plotter stage (dedupe, join, simplify, sort). Default: on for HPGL, off otherwise.
+    #[arg(long, overrides_with = "no_optimize")]
+    pub optimize: bool,
+    /// Skip the plotter stage, even for HPGL.
+    #[arg(long)]
+    pub no_optimize: bool,
+    /// HPGL plotter: a built-in profile (hp7475a, hp7550a, roland-dxy, hp7585b) or NAME@FILE.json.
+    #[arg(long, default_value = "hp7475a")]
+    pub device: String,
+    /// HPGL paper name on the device (default: the device's first).
+    #[arg(long)]
+    pub paper: Option<String>,
+    /// HPGL relative coordinates (PR) instead of absolute.
+    #[arg(long)]
+    pub relative: bool,
+    /// HPGL: most coordinate pairs per PD command (small plotter buffers).
+    #[arg(long)]
+    pub max_pairs: Option<usize>,
+    /// PNG resolution, dots per inch.
+    #[arg(long, default_value_t = 96.0)]
+    pub dpi: f64,
 }
 
 impl OutputArgs {
@@ -39,18 +65,74 @@ impl OutputArgs {
         Ok(setup)
     }
 
-    /// Writes the drawing where `-o` says, atomically for files.
-    pub fn write(&self, drawing: &Drawing) -> Result<()> {
-        let svg = SvgOptions::default().with_precision(self.precision);
+    fn format(&self) -> Result<Format> {
         if self.output.as_os_str() == "-" {
+            Ok(Format::Svg)
+        } else {
+            Format::from_path(&self.output)
+        }
+    }
+
+    fn options(&self) -> Result<Options> {
+        if !(self.dpi.is_finite() && self.dpi > 0.0 && self.dpi <= 4800.0) {
+            return Err(Error::invalid(
+                "dpi",
+                format!("{}: expected 0 < dpi ≤ 4800", self.dpi),
+            ));
+        }
+        let profile = match self.device.split_once('@') {
+            Some((name, file)) => device::find(&device::load_profiles(Path::new(file))?, name)?,
+            None => device::builtin(&self.device)?,
+        };
+        let hpgl = HpglOptions {
+            device: profile,
+            paper: self.paper.clone(),
+            relative: self.relative,
+            max_pairs_per_command: self.max_pairs,
+            ..HpglOptions::default()
+        };
+        Ok(Options::default()
+            .with_svg(SvgOptions::default().with_precision(self.precision))
+            .with_precision(self.precision)
+            .with_hpgl(hpgl)
+            .with_png(PngOptions::default().with_dpi(self.dpi)))
+    }
+
+    /// Writes the drawing where `-o` says (atomically for files), after the plotter stage when
+    /// it is on, and prints the writer's warnings on standard error.
+    pub fn write(&self, drawing: &Drawing) -> Result<()> {
+        let format = self.format()?;
+        let options = self.options()?;
+        let run_optimizer = !self.no_optimize && (self.optimize || format == Format::Hpgl);
+        let optimized;
+        let drawing = if run_optimizer {
+            let (d, report) = optimize(drawing, &OptimizeOptions::default())?;
+            eprintln!(
+                "trazo: plotter stage: {} → {} paths, pen-up travel {:.1} → {:.1} mm",
+                report.before.paths, report.after.paths, report.before.pen_up, report.after.pen_up
+            );
+            optimized = d;
+            &optimized
+        } else {
+            drawing
+        };
+        let warnings = if self.output.as_os_str() == "-" {
             let stdout = std::io::stdout();
             let mut lock = stdout.lock();
-            write_svg(drawing, &svg, &mut lock)?;
+            let w = backend::write(format, drawing, &options, &mut lock)?;
             lock.flush()?;
-            return Ok(());
+            w
+        } else {
+            let mut warnings = Vec::new();
+            write_file_atomic(&self.output, |out| {
+                warnings = backend::write(format, drawing, &options, out)?;
+                Ok(())
+            })?;
+            warnings
+        };
+        for w in warnings {
+            eprintln!("trazo: warning: {w}");
         }
-        match Format::from_path(&self.output)? {
-            Format::Svg => write_file_atomic(&self.output, |w| write_svg(drawing, &svg, w)),
-        }
+        Ok(())
     }
 }
