@@ -97,6 +97,7 @@ fn visible_pieces(
         return Vec::new();
     }
     let deepest = edge.a.z.max(edge.b.z);
+    let merge_t = tol.merge / len;
     let (lo, hi) = (a2.min(b2), a2.max(b2));
     let mut hidden = Vec::new();
     let mut fully = false;
@@ -114,14 +115,32 @@ fn visible_pieces(
             return;
         }
         if let Some(h) = hidden_interval(edge.a, edge.b, t, tol) {
-            fully |= h == (0.0, 1.0);
             hidden.push(h);
+            // Stop as soon as the edge is known to be wholly hidden: checked on every new
+            // interval while there are few, then at each doubling, so the check stays cheap.
+            let n = hidden.len();
+            fully = h == (0.0, 1.0)
+                || ((n <= 8 || n.is_power_of_two()) && covers_all(&mut hidden, merge_t));
         }
     });
     if fully {
         return Vec::new();
     }
-    visible_from_hidden(hidden, tol.merge / len)
+    visible_from_hidden(hidden, merge_t)
+}
+
+/// Whether the hidden intervals (sorted here in place) cover all of `[0, 1]` with no gap longer
+/// than `merge_t`.
+fn covers_all(hidden: &mut [(f64, f64)], merge_t: f64) -> bool {
+    hidden.sort_unstable_by(|x, y| x.0.total_cmp(&y.0).then(x.1.total_cmp(&y.1)));
+    let mut reach = 0.0f64;
+    for &(s, e) in hidden.iter() {
+        if s > reach + merge_t {
+            return false;
+        }
+        reach = reach.max(e);
+    }
+    reach >= 1.0 - merge_t
 }
 
 /// The complement of visible intervals in `[0, 1]`: the hidden pieces of an edge.

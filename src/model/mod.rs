@@ -5,6 +5,8 @@
 
 mod geo;
 mod mesh;
+mod primitives;
 
 pub use geo::{parse_geo, read_geo, GeoLimits};
 pub use mesh::{Mesh, Winding};
+pub use primitives::{height_field, icosphere};

@@ -1,52 +1,71 @@
 //! Which mesh edges are drawn: all polygon edges, or the feature edges of a smooth mesh.
 
 use crate::hidden::triangulate::newell_normal;
+use crate::hidden::NO_FACE;
 use crate::model::Mesh;
 use crate::scene::EdgeSelection;
-use std::collections::HashMap;
+use rayon::prelude::*;
 
 /// A polygon edge with the faces that share it (local face indices).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct MeshEdge {
-    /// First vertex (index into the mesh).
+    /// First vertex (index into the mesh; the lower canonical index).
     pub a: u32,
     /// Second vertex.
     pub b: u32,
-    /// Faces having this edge, in face order.
-    pub faces: Vec<u32>,
+    /// The first two faces having this edge, in face order; [`NO_FACE`] where absent.
+    pub faces: [u32; 2],
+    /// How many faces have it: 1 on a boundary, 2 inside a manifold, more where non-manifold.
+    pub face_count: u32,
 }
 
 /// Every polygon edge once, with its faces, in order of first appearance. Vertices at the same
 /// position count as one (duplicated vertices neither double an edge nor break adjacency).
+///
+/// Built by a parallel sort of the faces' sides rather than a hash map (faster on a million
+/// faces); the order does not depend on the thread count.
 pub fn mesh_edges(mesh: &Mesh) -> Vec<MeshEdge> {
     let canonical = mesh.canonical_vertices();
-    let mut index: HashMap<(u32, u32), usize> = HashMap::new();
-    let mut edges: Vec<MeshEdge> = Vec::new();
+    // (canonical key, sequence number, face); sorting by (key, sequence) groups each edge's
+    // sides in face order.
+    let mut sides: Vec<(u64, u32, u32)> = Vec::with_capacity(mesh.faces.iter().map(Vec::len).sum());
     for (f, face) in mesh.faces.iter().enumerate() {
         for k in 0..face.len() {
             let (a, b) = (
                 canonical[face[k] as usize],
                 canonical[face[(k + 1) % face.len()] as usize],
             );
-            if a == b {
-                continue;
-            }
-            let key = (a.min(b), a.max(b));
-            let slot = *index.entry(key).or_insert_with(|| {
-                edges.push(MeshEdge {
-                    a: key.0,
-                    b: key.1,
-                    faces: Vec::new(),
-                });
-                edges.len() - 1
-            });
-            let faces = &mut edges[slot].faces;
-            if faces.last() != Some(&(f as u32)) {
-                faces.push(f as u32);
+            if a != b {
+                let seq = sides.len() as u32;
+                sides.push(((a.min(b) as u64) << 32 | a.max(b) as u64, seq, f as u32));
             }
         }
     }
-    edges
+    sides.par_sort_unstable_by_key(|&(key, seq, _)| (key, seq));
+    let mut edges: Vec<(u32, MeshEdge)> = Vec::new();
+    for &(key, seq, face) in &sides {
+        match edges.last_mut() {
+            Some((_, e)) if ((e.a as u64) << 32 | e.b as u64) == key => {
+                if e.faces[e.face_count.min(2) as usize - 1] != face {
+                    if e.face_count < 2 {
+                        e.faces[1] = face;
+                    }
+                    e.face_count += 1;
+                }
+            }
+            _ => edges.push((
+                seq,
+                MeshEdge {
+                    a: (key >> 32) as u32,
+                    b: key as u32,
+                    faces: [face, NO_FACE],
+                    face_count: 1,
+                },
+            )),
+        }
+    }
+    edges.par_sort_unstable_by_key(|(first, _)| *first);
+    edges.into_iter().map(|(_, e)| e).collect()
 }
 
 /// The edges to draw under `selection`. `front[f]` tells whether face `f` faces the viewer
@@ -66,14 +85,14 @@ pub fn select_edges(mesh: &Mesh, selection: EdgeSelection, front: &[bool]) -> Ve
         })
         .collect();
     all.into_iter()
-        .filter(|e| match e.faces.as_slice() {
-            [f1, f2] => {
-                let (f1, f2) = (*f1 as usize, *f2 as usize);
-                let silhouette = front[f1] != front[f2];
-                let crease = normals[f1].dot(normals[f2]) < cos_limit;
-                silhouette || crease
+        .filter(|e| {
+            if e.face_count != 2 {
+                return true; // boundary (one face) or non-manifold (three or more)
             }
-            _ => true, // boundary (one face) or non-manifold (three or more)
+            let (f1, f2) = (e.faces[0] as usize, e.faces[1] as usize);
+            let silhouette = front[f1] != front[f2];
+            let crease = normals[f1].dot(normals[f2]) < cos_limit;
+            silhouette || crease
         })
         .collect()
 }
@@ -115,7 +134,14 @@ mod tests {
             12,
             "diagonals of flat faces are not features"
         );
-        assert!(features.iter().all(|e| e.faces.len() == 2));
+        assert!(features.iter().all(|e| e.face_count == 2));
+        // Order of first appearance, faces in face order.
+        let all = mesh_edges(&cube);
+        assert_eq!(
+            (all[0].a, all[0].b, all[0].faces),
+            (0, 2, [0, 9]),
+            "side 0–2 of face 0 and of face 9 (quad 0-4-6-2)"
+        );
     }
 
     #[test]

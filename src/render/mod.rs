@@ -17,6 +17,7 @@ use crate::hidden::{self, cull, triangulate::triangulate, ScreenEdge, ScreenTria
 use crate::model::Mesh;
 use crate::scene::Scene;
 use crate::view::{View, ViewPreset};
+use rayon::prelude::*;
 use std::str::FromStr;
 
 /// What happens to hidden lines.
@@ -210,49 +211,44 @@ pub fn project_scene(scene: &Scene, options: &RenderOptions) -> Result<ScreenSce
     let mut face_base = 0u32;
     for (model, mesh) in scene.models.iter().zip(&meshes) {
         let style = style_index(&mut out.styles, &model.layer, &model.pen);
-        let face_points = |f: &Vec<u32>| {
-            f.iter()
-                .map(|&i| mesh.vertices[i as usize])
-                .collect::<Vec<_>>()
-        };
         let front: Vec<bool> = mesh
             .faces
-            .iter()
-            .map(|f| {
-                let pts = face_points(f);
+            .par_iter()
+            .map_init(Vec::new, |pts, f| {
+                pts.clear();
+                pts.extend(f.iter().map(|&i| mesh.vertices[i as usize]));
                 let centroid = pts.iter().fold(Point3::ZERO, |a, p| a + *p) / pts.len() as f64;
-                cull::is_front_facing(&pts, mesh.winding, view.toward_viewer(centroid))
+                cull::is_front_facing(pts, mesh.winding, view.toward_viewer(centroid))
             })
             .collect();
         let culled = |f: u32| options.cull && model.closed && !front[f as usize];
         if model.hides {
-            for (f, face) in mesh.faces.iter().enumerate() {
-                if culled(f as u32) {
-                    continue;
-                }
-                let pts = face_points(face);
-                for tri in triangulate(&pts) {
-                    let v: Vec<Point3> = tri.iter().map(|&k| view.to_view(pts[k])).collect();
-                    let clipped = view.clip_view_polygon(&v);
-                    for k in 1..clipped.len().saturating_sub(1) {
-                        let s = [clipped[0], clipped[k], clipped[k + 1]]
-                            .map(|p| view.view_to_screen(p));
-                        out.triangles.push(ScreenTriangle {
-                            v: s,
-                            face: face_base + f as u32,
-                        });
+            // Chunks of faces in parallel, concatenated in face order: deterministic.
+            let chunks: Vec<Vec<ScreenTriangle>> = mesh
+                .faces
+                .par_chunks(4096)
+                .enumerate()
+                .map(|(c, faces)| {
+                    let mut out = Vec::with_capacity(faces.len() * 2);
+                    for (k, face) in faces.iter().enumerate() {
+                        let f = (c * 4096 + k) as u32;
+                        if !culled(f) {
+                            occluders(mesh, face, &view, face_base + f, &mut out);
+                        }
                     }
-                }
-            }
+                    out
+                })
+                .collect();
+            out.triangles.extend(chunks.into_iter().flatten());
         }
         for e in select_edges(mesh, model.edges, &front) {
-            if !e.faces.is_empty() && e.faces.iter().all(|&f| culled(f)) {
+            let own = &e.faces[..e.face_count.min(2) as usize];
+            if e.face_count <= 2 && own.iter().all(|&f| culled(f)) {
                 continue;
             }
-            let faces = [
-                e.faces.first().map_or(NO_FACE, |f| face_base + f),
-                e.faces.get(1).map_or(NO_FACE, |f| face_base + f),
-            ];
+            let faces = e
+                .faces
+                .map(|f| if f == NO_FACE { NO_FACE } else { face_base + f });
             push_segment(
                 &mut out,
                 mesh.vertices[e.a as usize],
@@ -270,6 +266,35 @@ pub fn project_scene(scene: &Scene, options: &RenderOptions) -> Result<ScreenSce
         }
     }
     Ok(out)
+}
+
+/// The screen triangles of one face: triangulated, clipped at the near plane, projected.
+fn occluders(mesh: &Mesh, face: &[u32], view: &View, id: u32, out: &mut Vec<ScreenTriangle>) {
+    let pts: Vec<Point3> = face
+        .iter()
+        .map(|&i| view.to_view(mesh.vertices[i as usize]))
+        .collect();
+    let all_in_front = pts.iter().all(|p| view.in_front(*p));
+    let triangles = if pts.len() == 3 {
+        vec![[0, 1, 2]]
+    } else {
+        triangulate(&pts)
+    };
+    for tri in triangles {
+        let v = tri.map(|k| pts[k]);
+        if all_in_front {
+            out.push(ScreenTriangle {
+                v: v.map(|p| view.view_to_screen(p)),
+                face: id,
+            });
+            continue;
+        }
+        let clipped = view.clip_view_polygon(&v);
+        for k in 1..clipped.len().saturating_sub(1) {
+            let s = [clipped[0], clipped[k], clipped[k + 1]].map(|p| view.view_to_screen(p));
+            out.push(ScreenTriangle { v: s, face: id });
+        }
+    }
 }
 
 fn push_segment(out: &mut ScreenScene, a: Point3, b: Point3, faces: [u32; 2], style: u32) {
