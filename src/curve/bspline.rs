@@ -249,7 +249,7 @@ pub fn repeat_point<P: Copy>(points: &[P], index: usize, times: usize) -> Vec<P>
     let mut out = Vec::with_capacity(points.len() + times);
     for (i, p) in points.iter().enumerate() {
         let k = if i == index { times } else { 1 };
-        out.extend(std::iter::repeat(*p).take(k));
+        out.extend(std::iter::repeat_n(*p, k));
     }
     out
 }

@@ -184,7 +184,7 @@ impl Grid {
         let off = self.offset[c] as usize;
         for &(q, id) in &self.items[off..off + self.len[c] as usize] {
             let d = q.distance_squared(p);
-            if best.map_or(true, |(bd, bi)| d < bd || (d == bd && id < bi)) {
+            if best.is_none_or(|(bd, bi)| d < bd || (d == bd && id < bi)) {
                 *best = Some((d, id));
             }
         }
