@@ -606,3 +606,40 @@ fn culling_keeps_the_visible_answer_of_closed_solids() {
         }
     }
 }
+
+#[test]
+fn intersection_lines_of_piercing_faces() {
+    let options = RenderOptions::default()
+        .with_preset(ViewPreset::Isometric)
+        .with_intersections(true);
+    let s = screen_of(&scene_of("piercing.geo"), &options);
+    let cut = s
+        .styles
+        .iter()
+        .position(|(l, _)| l == "intersections")
+        .expect("an intersections style") as u32;
+    let cuts: Vec<&ScreenEdge> = s
+        .edges
+        .iter()
+        .zip(&s.edge_style)
+        .filter(|(_, st)| **st == cut)
+        .map(|(e, _)| e)
+        .collect();
+    assert_eq!(cuts.len(), 1);
+    // The common segment runs from (2,0,1) to (2,0,3): vertical, 2 long, seen at √(2/3).
+    let (a, b) = (
+        s.view.project(Point3::new(2.0, 0.0, 1.0)).unwrap(),
+        s.view.project(Point3::new(2.0, 0.0, 3.0)).unwrap(),
+    );
+    let e = cuts[0];
+    let matches = |p: Point3, q: Point3| (p - e.a).length() < 1e-9 && (q - e.b).length() < 1e-9;
+    assert!(matches(a, b) || matches(b, a), "{e:?}");
+    // It takes part in hidden-line removal and agrees with the oracle like every other edge.
+    assert_agree(&s.edges, &s.triangles, "piercing with intersections");
+    let drawing = render(&scene_of("piercing.geo"), &options).unwrap().drawing;
+    assert_eq!(
+        drawing.layer("intersections").unwrap().polylines.len(),
+        1,
+        "wholly visible from this side"
+    );
+}

@@ -133,6 +133,20 @@ impl Grid {
         }
     }
 
+    /// Calls `visit` with the id of every triangle in a cell overlapping the box `lo..hi`
+    /// (possibly more than once).
+    pub fn visit_box(&self, lo: Point2, hi: Point2, mut visit: impl FnMut(u32)) {
+        let (x0, y0, x1, y1) = self.cell_range((lo, hi));
+        for y in y0..=y1 {
+            for x in x0..=x1 {
+                let cell = y * self.nx + x;
+                for &id in &self.items[self.start[cell] as usize..self.start[cell + 1] as usize] {
+                    visit(id);
+                }
+            }
+        }
+    }
+
     /// Number of (triangle, cell) entries, for memory reports.
     pub fn entries(&self) -> usize {
         self.items.len()

@@ -9,6 +9,7 @@
 
 pub mod cull;
 pub mod grid;
+pub mod intersections;
 pub mod splitter;
 pub mod triangulate;
 
@@ -68,19 +69,40 @@ pub fn split_edges(
     triangles: &[ScreenTriangle],
     tol: &Tolerance,
 ) -> Vec<Vec<(f64, f64)>> {
+    split_edges_with_progress(edges, triangles, tol, &|_, _| {})
+}
+
+/// [`split_edges`], calling `progress(done, total)` after each block of edges (from the calling
+/// thread, in order). The result does not depend on the block size or the thread count.
+pub fn split_edges_with_progress(
+    edges: &[ScreenEdge],
+    triangles: &[ScreenTriangle],
+    tol: &Tolerance,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Vec<Vec<(f64, f64)>> {
+    const BLOCK: usize = 1 << 16;
     let prepared: Vec<PreparedTriangle> = triangles
         .iter()
         .filter_map(|t| PreparedTriangle::new(t.v, t.face, tol))
         .collect();
     let grid = grid::Grid::new(&prepared);
-    edges
-        .par_iter()
-        .enumerate()
-        .map_init(
-            || vec![u32::MAX; prepared.len()],
-            |stamp, (index, edge)| visible_pieces(index as u32, edge, &prepared, &grid, stamp, tol),
-        )
-        .collect()
+    let mut out = Vec::with_capacity(edges.len());
+    for (b, block) in edges.chunks(BLOCK).enumerate() {
+        let base = b * BLOCK;
+        let pieces: Vec<Vec<(f64, f64)>> = block
+            .par_iter()
+            .enumerate()
+            .map_init(
+                || vec![u32::MAX; prepared.len()],
+                |stamp, (i, edge)| {
+                    visible_pieces((base + i) as u32, edge, &prepared, &grid, stamp, tol)
+                },
+            )
+            .collect();
+        out.extend(pieces);
+        progress(out.len(), edges.len());
+    }
+    out
 }
 
 fn visible_pieces(

@@ -71,6 +71,8 @@ pub struct RenderOptions {
     pub hidden: HiddenMode,
     /// Cull back faces of closed models (the seed's first test).
     pub cull: bool,
+    /// Also draw the lines where faces pierce each other (on the `intersections` layer).
+    pub intersections: bool,
 }
 
 impl Default for RenderOptions {
@@ -81,6 +83,7 @@ impl Default for RenderOptions {
             page: PageSetup::default(),
             hidden: HiddenMode::Remove,
             cull: false,
+            intersections: false,
         }
     }
 }
@@ -118,6 +121,13 @@ impl RenderOptions {
     #[must_use]
     pub fn with_page(mut self, page: PageSetup) -> Self {
         self.page = page;
+        self
+    }
+
+    /// With or without the intersection lines of piercing faces.
+    #[must_use]
+    pub fn with_intersections(mut self, intersections: bool) -> Self {
+        self.intersections = intersections;
         self
     }
 
@@ -259,6 +269,20 @@ pub fn project_scene(scene: &Scene, options: &RenderOptions) -> Result<ScreenSce
         }
         face_base += mesh.faces.len() as u32;
     }
+    if options.intersections {
+        let tol = hidden::scene_tolerance(&out.edges, &out.triangles);
+        let cuts = hidden::intersections::intersection_edges(&out.triangles, &tol);
+        if !cuts.is_empty() {
+            let pen = scene
+                .models
+                .first()
+                .map_or_else(Pen::default, |m| m.pen.clone());
+            let style = style_index(&mut out.styles, "intersections", &pen);
+            out.edge_style
+                .extend(std::iter::repeat_n(style, cuts.len()));
+            out.edges.extend(cuts);
+        }
+    }
     for (line, points) in scene.lines.iter().zip(&lines) {
         let style = style_index(&mut out.styles, &line.layer, &line.pen);
         for w in points.windows(2) {
@@ -340,13 +364,25 @@ pub fn hidden_pen() -> Pen {
 /// # Errors
 /// [`Error::Invalid`] for a bad page, rotation or view.
 pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Rendered> {
+    render_with_progress(scene, options, &|_, _| {})
+}
+
+/// [`render`], reporting the hidden-line split's progress as `progress(done, total)` edges.
+///
+/// # Errors
+/// As [`render`].
+pub fn render_with_progress(
+    scene: &Scene,
+    options: &RenderOptions,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Result<Rendered> {
     options.page.validate()?;
     let screen = project_scene(scene, options)?;
     let visible = match options.hidden {
         HiddenMode::None => vec![vec![(0.0, 1.0)]; screen.edges.len()],
         _ => {
             let tol = hidden::scene_tolerance(&screen.edges, &screen.triangles);
-            hidden::split_edges(&screen.edges, &screen.triangles, &tol)
+            hidden::split_edges_with_progress(&screen.edges, &screen.triangles, &tol, progress)
         }
     };
     Ok(assemble(&screen, &visible, options))

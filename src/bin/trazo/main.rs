@@ -1,6 +1,7 @@
 //! The `trazo` command line: one subcommand per job, each a thin layer over the library.
 
 mod output;
+mod progress;
 mod render_cmd;
 mod stats_cmd;
 

@@ -4,7 +4,7 @@ use crate::output::OutputArgs;
 use clap::Args;
 use std::path::PathBuf;
 use trazo::model::{read_geo, GeoLimits};
-use trazo::render::{render, HiddenMode, RenderOptions};
+use trazo::render::{render_with_progress, HiddenMode, RenderOptions};
 use trazo::scene::{EdgeSelection, Model, Scene};
 use trazo::view::ViewPreset;
 use trazo::{Error, Result};
@@ -39,6 +39,9 @@ pub struct RenderArgs {
     /// Cull back faces (closed, consistently oriented models only).
     #[arg(long)]
     pub cull: bool,
+    /// Also draw the lines where faces pierce each other.
+    #[arg(long)]
+    pub intersections: bool,
     #[command(flatten)]
     pub out: OutputArgs,
 }
@@ -79,7 +82,8 @@ pub fn run(args: RenderArgs) -> Result<()> {
         .with_rotation([args.rotate_x, args.rotate_y, args.rotate_z])
         .with_page(page)
         .with_hidden(hidden)
-        .with_cull(args.cull);
-    let rendered = render(&scene, &options)?;
+        .with_cull(args.cull)
+        .with_intersections(args.intersections);
+    let rendered = render_with_progress(&scene, &options, &crate::progress::bar("hidden lines"))?;
     args.out.write(&rendered.drawing)
 }
