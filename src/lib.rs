@@ -10,6 +10,7 @@ pub mod expr;
 pub mod geom;
 pub mod hidden;
 pub mod model;
+pub mod plot;
 pub mod render;
 pub mod scene;
 pub mod text;

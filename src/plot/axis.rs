@@ -1,0 +1,137 @@
+//! One plot axis: its range (fixed, or autoscaled out to nice tick values) and its ticks.
+
+use crate::curve::{nice_range, nice_ticks};
+use crate::error::{Error, Result};
+use crate::expr::format_g;
+
+/// An axis of a 2D plot: the data range shown across the frame and the tick values in it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Axis {
+    /// Data value at the left (bottom) side of the frame.
+    pub min: f64,
+    /// Data value at the right (top) side. May be below `min` for a reversed fixed range.
+    pub max: f64,
+    /// Tick values, increasing, inside the range; exact decimals (`0.3`, never `-0`).
+    pub ticks: Vec<f64>,
+}
+
+/// Most ticks an axis of `length` mm gets when ticks are at least `spacing` mm apart.
+pub fn tick_count(length: f64, spacing: f64) -> usize {
+    if !(length.is_finite() && spacing.is_finite() && spacing > 0.0) {
+        return 2;
+    }
+    ((length / spacing).floor() as usize + 1).clamp(2, 21)
+}
+
+/// The text of a tick label: `%g` with 6 significant digits, as gnuplot's default format, and
+/// `0` for zero whatever its sign.
+pub fn tick_label(value: f64) -> String {
+    if value == 0.0 {
+        "0".to_string()
+    } else {
+        format_g(value, 6)
+    }
+}
+
+impl Axis {
+    /// The axis for the data extent `data` (ordered) drawn `length` mm long with at most
+    /// `max_ticks` ticks: `fixed` when given (kept as it is, reversed ranges included),
+    /// otherwise `data` widened with [`nice_range`] to tick values (gnuplot's autoscale,
+    /// `set autoscale` with `extend`).
+    ///
+    /// # Errors
+    /// [`Error::Invalid`] for a fixed range that is empty or not finite (`what` names the axis).
+    pub fn new(
+        what: &'static str,
+        fixed: Option<(f64, f64)>,
+        data: (f64, f64),
+        max_ticks: usize,
+    ) -> Result<Axis> {
+        let (min, max) = match fixed {
+            Some((a, b)) => {
+                if !(a.is_finite() && b.is_finite()) || a == b {
+                    return Err(Error::invalid(
+                        what,
+                        format!("[{a}:{b}]: expected two different finite bounds"),
+                    ));
+                }
+                (a, b)
+            }
+            None => nice_range(data.0, data.1, max_ticks),
+        };
+        if !(min.is_finite() && max.is_finite()) || min == max {
+            return Err(Error::invalid(
+                what,
+                format!("autoscaled to [{min}:{max}]; give the range explicitly"),
+            ));
+        }
+        let mut axis = Axis {
+            min,
+            max,
+            ticks: Vec::new(),
+        };
+        axis.retick(max_ticks);
+        Ok(axis)
+    }
+
+    /// Recomputes the ticks for at most `max_ticks` of them, keeping the range.
+    pub fn retick(&mut self, max_ticks: usize) {
+        self.ticks = nice_ticks(self.min, self.max, max_ticks);
+    }
+
+    /// The tick labels, one a tick.
+    pub fn labels(&self) -> Vec<String> {
+        self.ticks.iter().map(|v| tick_label(*v)).collect()
+    }
+
+    /// Where `value` falls, as a fraction of the axis: 0 at `min`, 1 at `max`.
+    pub fn fraction(&self, value: f64) -> f64 {
+        (value - self.min) / (self.max - self.min)
+    }
+
+    /// Whether `value` lies strictly inside the range (not on either end).
+    pub fn strictly_contains(&self, value: f64) -> bool {
+        let (lo, hi) = (self.min.min(self.max), self.min.max(self.max));
+        value > lo && value < hi
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn labels_are_clean_decimals() {
+        assert_eq!(tick_label(-0.0), "0");
+        assert_eq!(tick_label(0.1 + 0.2), "0.3");
+        assert_eq!(tick_label(1e6), "1e+06");
+        assert_eq!(tick_label(-2.5), "-2.5");
+        let a = Axis::new("y", None, (-0.27, 0.31), 8).unwrap();
+        assert_eq!((a.min, a.max), (-0.3, 0.4));
+        assert_eq!(
+            a.labels(),
+            ["-0.3", "-0.2", "-0.1", "0", "0.1", "0.2", "0.3", "0.4"]
+        );
+    }
+
+    #[test]
+    fn fixed_ranges_are_kept() {
+        let pi = std::f64::consts::PI;
+        let a = Axis::new("x", Some((-2.0 * pi, 2.0 * pi)), (0.0, 0.0), 11).unwrap();
+        assert_eq!(a.min, -2.0 * pi);
+        assert_eq!(a.ticks, [-6.0, -4.0, -2.0, 0.0, 2.0, 4.0, 6.0]);
+        let r = Axis::new("x", Some((10.0, -10.0)), (0.0, 0.0), 5).unwrap();
+        assert_eq!(r.fraction(10.0), 0.0);
+        assert_eq!(r.ticks, [-10.0, -5.0, 0.0, 5.0, 10.0]);
+        assert!(Axis::new("x", Some((1.0, 1.0)), (0.0, 1.0), 5).is_err());
+        assert!(Axis::new("x", Some((f64::NAN, 1.0)), (0.0, 1.0), 5).is_err());
+    }
+
+    #[test]
+    fn tick_counts_follow_the_length() {
+        assert_eq!(tick_count(250.0, 25.0), 11);
+        assert_eq!(tick_count(10.0, 25.0), 2);
+        assert_eq!(tick_count(f64::NAN, 25.0), 2);
+        assert_eq!(tick_count(1e9, 1.0), 21);
+    }
+}

@@ -1,0 +1,272 @@
+//! The plot frame on the page: its rectangle, the data ↔ page map, and the decoration drawn
+//! around it (border, tics, zero axes, tick labels, title, axis labels, key).
+//!
+//! Everything is in page millimetres, y up. Text is laid out with the Hershey stroke font so
+//! that a pen plotter can draw it.
+
+use super::axis::Axis;
+use crate::clip::Rect;
+use crate::error::Result;
+use crate::geom::Point2;
+use crate::text::{Anchor, HAlign, StrokeFont, VAlign};
+
+/// Sizes of the decoration, in mm.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FrameStyle {
+    /// Cap height of tick labels, axis labels and key entries.
+    pub font_size: f64,
+    /// Cap height of the title.
+    pub title_size: f64,
+    /// Length of the tics, drawn inwards from the border (mirrored on the top and right sides).
+    pub tic_length: f64,
+    /// Smallest distance between x tics.
+    pub x_tic_spacing: f64,
+    /// Smallest distance between y tics.
+    pub y_tic_spacing: f64,
+}
+
+impl Default for FrameStyle {
+    /// 3 mm labels, 4.5 mm title, 2 mm tics, x tics at least 25 mm and y tics 15 mm apart.
+    fn default() -> Self {
+        Self {
+            font_size: 3.0,
+            title_size: 4.5,
+            tic_length: 2.0,
+            x_tic_spacing: 25.0,
+            y_tic_spacing: 15.0,
+        }
+    }
+}
+
+impl FrameStyle {
+    /// Space between a label and what it labels.
+    pub(crate) fn gap(&self) -> f64 {
+        0.6 * self.font_size
+    }
+}
+
+/// The frame: where the data window sits on the page.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Frame {
+    /// The frame rectangle, page mm.
+    pub rect: Rect,
+    /// The horizontal axis.
+    pub x: Axis,
+    /// The vertical axis.
+    pub y: Axis,
+}
+
+/// Polylines of decoration, sorted by the layer they go to.
+#[derive(Debug, Default)]
+pub(crate) struct Decoration {
+    pub border: Vec<Vec<Point2>>,
+    pub axes: Vec<Vec<Point2>>,
+    pub text: Vec<Vec<Point2>>,
+}
+
+/// Texts placed around the frame.
+#[derive(Debug, Default)]
+pub(crate) struct Labels<'a> {
+    pub title: Option<&'a str>,
+    pub x_label: Option<&'a str>,
+    pub y_label: Option<&'a str>,
+}
+
+impl Frame {
+    /// The page point of data point `d`.
+    pub fn to_page(&self, d: Point2) -> Point2 {
+        let (lo, hi) = (self.rect.min, self.rect.max);
+        Point2::new(
+            lo.x + self.x.fraction(d.x) * (hi.x - lo.x),
+            lo.y + self.y.fraction(d.y) * (hi.y - lo.y),
+        )
+    }
+
+    /// The data point at page point `p` (the inverse of [`to_page`](Self::to_page)).
+    pub fn to_data(&self, p: Point2) -> Point2 {
+        let (lo, hi) = (self.rect.min, self.rect.max);
+        let u = (p.x - lo.x) / (hi.x - lo.x);
+        let v = (p.y - lo.y) / (hi.y - lo.y);
+        Point2::new(
+            self.x.min + u * (self.x.max - self.x.min),
+            self.y.min + v * (self.y.max - self.y.min),
+        )
+    }
+
+    /// Border, tics, zero axes (when `zero_axes` and 0 is strictly inside a range), tick labels
+    /// and the texts around the frame.
+    pub(crate) fn decorate(
+        &self,
+        style: &FrameStyle,
+        labels: &Labels<'_>,
+        zero_axes: bool,
+    ) -> Result<Decoration> {
+        let font = StrokeFont::roman_simplex();
+        let (lo, hi) = (self.rect.min, self.rect.max);
+        let mut d = Decoration::default();
+        d.border.push(vec![
+            lo,
+            Point2::new(hi.x, lo.y),
+            hi,
+            Point2::new(lo.x, hi.y),
+            lo,
+        ]);
+        let tic = style.tic_length.min(0.25 * (hi - lo).min_element());
+        let gap = style.gap();
+        for (v, text) in self.x.ticks.iter().zip(self.x.labels()) {
+            let x = self.to_page(Point2::new(*v, self.y.min)).x;
+            d.border
+                .push(vec![Point2::new(x, lo.y), Point2::new(x, lo.y + tic)]);
+            d.border
+                .push(vec![Point2::new(x, hi.y), Point2::new(x, hi.y - tic)]);
+            let at = Point2::new(x, lo.y - gap);
+            d.text
+                .extend(font.layout(&text, style.font_size, at, Anchor::CENTRE_TOP, 0.0)?);
+        }
+        for (v, text) in self.y.ticks.iter().zip(self.y.labels()) {
+            let y = self.to_page(Point2::new(self.x.min, *v)).y;
+            d.border
+                .push(vec![Point2::new(lo.x, y), Point2::new(lo.x + tic, y)]);
+            d.border
+                .push(vec![Point2::new(hi.x, y), Point2::new(hi.x - tic, y)]);
+            let at = Point2::new(lo.x - gap, y);
+            d.text
+                .extend(font.layout(&text, style.font_size, at, Anchor::RIGHT_MIDDLE, 0.0)?);
+        }
+        if zero_axes && self.y.strictly_contains(0.0) {
+            let y = self.to_page(Point2::ZERO).y;
+            d.axes
+                .push(vec![Point2::new(lo.x, y), Point2::new(hi.x, y)]);
+        }
+        if zero_axes && self.x.strictly_contains(0.0) {
+            let x = self.to_page(Point2::ZERO).x;
+            d.axes
+                .push(vec![Point2::new(x, lo.y), Point2::new(x, hi.y)]);
+        }
+        let centre_x = 0.5 * (lo.x + hi.x);
+        if let Some(title) = labels.title {
+            let at = Point2::new(centre_x, hi.y + 2.0 * gap);
+            let anchor = Anchor::new(HAlign::Centre, VAlign::Baseline);
+            d.text
+                .extend(font.layout(title, style.title_size, at, anchor, 0.0)?);
+        }
+        if let Some(label) = labels.x_label {
+            let at = Point2::new(centre_x, lo.y - 3.0 * gap - style.font_size);
+            d.text
+                .extend(font.layout(label, style.font_size, at, Anchor::CENTRE_TOP, 0.0)?);
+        }
+        if let Some(label) = labels.y_label {
+            let widest = self
+                .y
+                .labels()
+                .iter()
+                .map(|t| font.width(t, style.font_size))
+                .fold(0.0, f64::max);
+            let at = Point2::new(lo.x - 3.0 * gap - widest, 0.5 * (lo.y + hi.y));
+            // Turned a quarter turn counter-clockwise, its top faces left.
+            let anchor = Anchor::new(HAlign::Centre, VAlign::Baseline);
+            let angle = std::f64::consts::FRAC_PI_2;
+            d.text
+                .extend(font.layout(label, style.font_size, at, anchor, angle)?);
+        }
+        Ok(d)
+    }
+
+    /// The key inside the frame's top-right corner: for entry `i`, the text polylines and the
+    /// sample line drawn with the curve's pen.
+    pub(crate) fn key(
+        &self,
+        style: &FrameStyle,
+        titles: &[&str],
+    ) -> Result<Vec<(Vec<Vec<Point2>>, Vec<Point2>)>> {
+        let font = StrokeFont::roman_simplex();
+        let size = style.font_size;
+        let pad = style.tic_length + style.gap();
+        let sample = 4.0 * size;
+        let right = self.rect.max.x - pad;
+        let mut out = Vec::new();
+        for (i, title) in titles.iter().enumerate() {
+            let y = self.rect.max.y - pad - 0.5 * size - 1.6 * size * i as f64;
+            let at = Point2::new(right - sample - style.gap(), y);
+            let text = font.layout(title, size, at, Anchor::RIGHT_MIDDLE, 0.0)?;
+            let line = vec![Point2::new(right - sample, y), Point2::new(right, y)];
+            out.push((text, line));
+        }
+        Ok(out)
+    }
+}
+
+/// The space the decoration needs outside the frame, mm: `(left, bottom, right, top)`.
+pub(crate) fn margins(
+    style: &FrameStyle,
+    labels: &Labels<'_>,
+    x: &Axis,
+    y: &Axis,
+) -> (f64, f64, f64, f64) {
+    let font = StrokeFont::roman_simplex();
+    let size = style.font_size;
+    let gap = style.gap();
+    let widest = |a: &Axis| {
+        a.labels()
+            .iter()
+            .map(|t| font.width(t, size))
+            .fold(0.0, f64::max)
+    };
+    let mut left = gap + widest(y);
+    if labels.y_label.is_some() {
+        left += 2.0 * gap + size;
+    }
+    let mut bottom = gap + size;
+    if labels.x_label.is_some() {
+        bottom += 2.0 * gap + size;
+    }
+    let right = (0.5 * widest(x)).max(0.5 * size);
+    let top = match labels.title {
+        Some(_) => 3.0 * gap + style.title_size,
+        None => 0.5 * size,
+    };
+    (left, bottom, right, top)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn frame() -> Frame {
+        Frame {
+            rect: Rect::new(Point2::new(20.0, 10.0), Point2::new(120.0, 60.0)).unwrap(),
+            x: Axis::new("x", Some((-1.0, 3.0)), (0.0, 0.0), 5).unwrap(),
+            y: Axis::new("y", Some((10.0, 0.0)), (0.0, 0.0), 3).unwrap(),
+        }
+    }
+
+    #[test]
+    fn page_and_data_maps_are_inverse() {
+        let f = frame();
+        assert_eq!(f.to_page(Point2::new(-1.0, 10.0)), Point2::new(20.0, 10.0));
+        assert_eq!(f.to_page(Point2::new(3.0, 0.0)), Point2::new(120.0, 60.0));
+        let d = Point2::new(0.7, 2.5);
+        assert!((f.to_data(f.to_page(d)) - d).length() < 1e-12);
+    }
+
+    #[test]
+    fn decoration_has_border_tics_and_axes() {
+        let f = frame();
+        let d = f
+            .decorate(&FrameStyle::default(), &Labels::default(), true)
+            .unwrap();
+        // Border + 2 tics for each of the 5 x ticks and 3 y ticks.
+        assert_eq!(d.border.len(), 1 + 2 * 5 + 2 * 3);
+        // Only x = 0 is strictly inside; y = 0 is the top end of the reversed range.
+        assert_eq!(
+            d.axes,
+            vec![vec![Point2::new(45.0, 10.0), Point2::new(45.0, 60.0)]]
+        );
+        assert!(!d.text.is_empty());
+        let (lo, hi) = (f.rect.min, f.rect.max);
+        for p in d.text.iter().flatten() {
+            let outside = p.x < lo.x || p.y < lo.y || p.x > hi.x || p.y > hi.y;
+            assert!(outside, "tick label inside the frame at {p:?}");
+        }
+    }
+}

@@ -1,0 +1,449 @@
+//! [`Plot2d`]: the builder of a 2D plot, and [`PlotDrawing`], what it builds.
+
+use super::axis::{tick_count, Axis};
+use super::frame::{margins, Frame, FrameStyle, Labels};
+use super::sampler::Sampler;
+use crate::clip::{clip_polyline, Rect};
+use crate::drawing::{Color, Drawing, PageSetup, Pen, Polyline};
+use crate::error::{Error, Result};
+use crate::expr::Context;
+use crate::geom::Point2;
+
+/// gnuplot's default `xrange` for function plots.
+pub const DEFAULT_X_RANGE: (f64, f64) = (-10.0, 10.0);
+/// gnuplot's default `trange` for parametric plots.
+pub const DEFAULT_T_RANGE: (f64, f64) = (-5.0, 5.0);
+
+/// Curve colours in order (pens 2, 3, …): gnuplot's default line colours.
+const PALETTE: [Color; 6] = [
+    Color::rgb(148, 0, 211),
+    Color::rgb(0, 158, 115),
+    Color::rgb(86, 180, 233),
+    Color::rgb(230, 159, 0),
+    Color::rgb(0, 114, 178),
+    Color::rgb(229, 30, 16),
+];
+
+/// How the data window is shaped on the page.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Aspect {
+    /// The frame fills the page inside the margins and the decoration (gnuplot's default).
+    #[default]
+    Fill,
+    /// One data unit is as long across as up: the listings' window logic (a 4:3 screen around
+    /// the data box at equal scale) generalised to the page, the frame centred in the space.
+    Equal,
+}
+
+type Function = Box<dyn Fn(f64) -> f64>;
+
+/// What one curve of the plot draws.
+enum Curve {
+    /// `y = f(x)` over the x range.
+    Function(Function),
+    /// `x = f(t)`, `y = g(t)` over the t range.
+    Parametric(Function, Function),
+}
+
+struct Series {
+    title: String,
+    curve: Curve,
+}
+
+impl Series {
+    fn point(&self, t: f64) -> Point2 {
+        match &self.curve {
+            Curve::Function(f) => Point2::new(t, f(t)),
+            Curve::Parametric(fx, fy) => Point2::new(fx(t), fy(t)),
+        }
+    }
+}
+
+/// A 2D plot in the manner of gnuplot's `plot`: functions `y = f(x)` and parametric curves,
+/// a frame with tics and labels, zero axes, a title and a key, built into a [`Drawing`].
+///
+/// Layers, in order: `frame` (border and tics), `axes` (the zero axes), one `curve N: title`
+/// layer per curve (pens 2, 3, … in gnuplot's colours, the key's sample line included) and
+/// `text` (every label, as Hershey stroke polylines). Curves are broken at undefined points and
+/// poles and refined on the page (see [`Sampler`]), then clipped exactly to the frame.
+///
+/// ```
+/// use trazo::expr::Context;
+/// use trazo::plot::Plot2d;
+/// let ctx = Context::new();
+/// let plot = Plot2d::new()
+///     .with_expression(&ctx, "sin(x)")?
+///     .with_x_range(-6.0, 6.0)
+///     .with_title("y = sin x")
+///     .build()?;
+/// assert_eq!(plot.frame.y.ticks.first(), Some(&-1.0));
+/// assert!(plot.drawing.layer("curve 1: sin(x)").is_some());
+/// # Ok::<(), trazo::Error>(())
+/// ```
+pub struct Plot2d {
+    series: Vec<Series>,
+    x_range: Option<(f64, f64)>,
+    y_range: Option<(f64, f64)>,
+    t_range: (f64, f64),
+    sampler: Sampler,
+    title: Option<String>,
+    x_label: Option<String>,
+    y_label: Option<String>,
+    key: bool,
+    zero_axes: bool,
+    page: PageSetup,
+    aspect: Aspect,
+    style: FrameStyle,
+}
+
+impl Default for Plot2d {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl std::fmt::Debug for Plot2d {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let titles: Vec<&str> = self.series.iter().map(|s| s.title.as_str()).collect();
+        f.debug_struct("Plot2d")
+            .field("series", &titles)
+            .field("x_range", &self.x_range)
+            .field("y_range", &self.y_range)
+            .field("t_range", &self.t_range)
+            .field("sampler", &self.sampler)
+            .field("page", &self.page)
+            .field("aspect", &self.aspect)
+            .finish_non_exhaustive()
+    }
+}
+
+/// A built plot: the drawing and the frame it was laid out in (for mapping page points back to
+/// data).
+#[derive(Debug, Clone)]
+pub struct PlotDrawing {
+    /// The finished drawing.
+    pub drawing: Drawing,
+    /// The frame: its page rectangle and the axes' ranges and ticks.
+    pub frame: Frame,
+}
+
+impl Plot2d {
+    /// An empty plot: x in [−10, 10], t in [−5, 5], y autoscaled, 100 samples, key and zero
+    /// axes on, A4 portrait with 10 mm margins, [`Aspect::Fill`].
+    pub fn new() -> Self {
+        Self {
+            series: Vec::new(),
+            x_range: None,
+            y_range: None,
+            t_range: DEFAULT_T_RANGE,
+            sampler: Sampler::default(),
+            title: None,
+            x_label: None,
+            y_label: None,
+            key: true,
+            zero_axes: true,
+            page: PageSetup::default(),
+            aspect: Aspect::Fill,
+            style: FrameStyle::default(),
+        }
+    }
+
+    /// Adds the curve `y = f(x)`, named `title` in the key.
+    #[must_use]
+    pub fn with_function(
+        mut self,
+        title: impl Into<String>,
+        f: impl Fn(f64) -> f64 + 'static,
+    ) -> Self {
+        self.series.push(Series {
+            title: title.into(),
+            curve: Curve::Function(Box::new(f)),
+        });
+        self
+    }
+
+    /// Adds the parametric curve `x = fx(t)`, `y = fy(t)`, named `title` in the key.
+    #[must_use]
+    pub fn with_parametric(
+        mut self,
+        title: impl Into<String>,
+        fx: impl Fn(f64) -> f64 + 'static,
+        fy: impl Fn(f64) -> f64 + 'static,
+    ) -> Self {
+        self.series.push(Series {
+            title: title.into(),
+            curve: Curve::Parametric(Box::new(fx), Box::new(fy)),
+        });
+        self
+    }
+
+    /// Adds `y = text` (an expression in `x`, gnuplot syntax, compiled in `ctx`), titled with
+    /// its text as gnuplot does.
+    ///
+    /// # Errors
+    /// [`Error::Expression`] with the column of the problem.
+    pub fn with_expression(self, ctx: &Context, text: &str) -> Result<Self> {
+        let f = ctx.compile(text, &["x"])?;
+        Ok(self.with_function(text.trim(), move |x| f.eval(&[x])))
+    }
+
+    /// Adds `x = fx`, `y = fy` (expressions in `t`), titled `fx, fy`.
+    ///
+    /// # Errors
+    /// [`Error::Expression`] with the column of the problem in the expression that has it.
+    pub fn with_parametric_expressions(self, ctx: &Context, fx: &str, fy: &str) -> Result<Self> {
+        let cx = ctx.compile(fx, &["t"])?;
+        let cy = ctx.compile(fy, &["t"])?;
+        let title = format!("{}, {}", fx.trim(), fy.trim());
+        Ok(self.with_parametric(title, move |t| cx.eval(&[t]), move |t| cy.eval(&[t])))
+    }
+
+    /// With a fixed x range (function plots sample it; default [−10, 10]). `min > max` reverses
+    /// the axis.
+    #[must_use]
+    pub fn with_x_range(mut self, min: f64, max: f64) -> Self {
+        self.x_range = Some((min, max));
+        self
+    }
+
+    /// With a fixed y range instead of autoscaling.
+    #[must_use]
+    pub fn with_y_range(mut self, min: f64, max: f64) -> Self {
+        self.y_range = Some((min, max));
+        self
+    }
+
+    /// With the parameter range of parametric curves (default [−5, 5]).
+    #[must_use]
+    pub fn with_t_range(mut self, min: f64, max: f64) -> Self {
+        self.t_range = (min, max);
+        self
+    }
+
+    /// With `samples` grid points a curve (gnuplot's `set samples`; default 100).
+    #[must_use]
+    pub fn with_samples(mut self, samples: usize) -> Self {
+        self.sampler.samples = samples;
+        self
+    }
+
+    /// With sampling settings (grid, refinement tolerance in mm, depth).
+    #[must_use]
+    pub fn with_sampler(mut self, sampler: Sampler) -> Self {
+        self.sampler = sampler;
+        self
+    }
+
+    /// With a title above the frame.
+    #[must_use]
+    pub fn with_title(mut self, title: impl Into<String>) -> Self {
+        self.title = Some(title.into());
+        self
+    }
+
+    /// With a label under the x axis.
+    #[must_use]
+    pub fn with_x_label(mut self, label: impl Into<String>) -> Self {
+        self.x_label = Some(label.into());
+        self
+    }
+
+    /// With a label left of the y axis, turned a quarter turn.
+    #[must_use]
+    pub fn with_y_label(mut self, label: impl Into<String>) -> Self {
+        self.y_label = Some(label.into());
+        self
+    }
+
+    /// With or without the key (default with).
+    #[must_use]
+    pub fn with_key(mut self, key: bool) -> Self {
+        self.key = key;
+        self
+    }
+
+    /// With or without the zero axes (default with).
+    #[must_use]
+    pub fn with_zero_axes(mut self, zero_axes: bool) -> Self {
+        self.zero_axes = zero_axes;
+        self
+    }
+
+    /// With a page, orientation and margin.
+    #[must_use]
+    pub fn with_page(mut self, page: PageSetup) -> Self {
+        self.page = page;
+        self
+    }
+
+    /// With an aspect rule.
+    #[must_use]
+    pub fn with_aspect(mut self, aspect: Aspect) -> Self {
+        self.aspect = aspect;
+        self
+    }
+
+    /// With decoration sizes.
+    #[must_use]
+    pub fn with_style(mut self, style: FrameStyle) -> Self {
+        self.style = style;
+        self
+    }
+
+    /// The parameter range of a series: x for functions, t for parametric curves.
+    fn parameter_range(&self, s: &Series) -> (f64, f64) {
+        match s.curve {
+            Curve::Function(_) => self.x_range.unwrap_or(DEFAULT_X_RANGE),
+            Curve::Parametric(..) => self.t_range,
+        }
+    }
+
+    /// The data extent to autoscale from: `(x, y)` ranges.
+    fn data_extent(&self) -> Result<((f64, f64), (f64, f64))> {
+        let mut bounds: Option<(Point2, Point2)> = None;
+        for s in &self.series {
+            let (t0, t1) = self.parameter_range(s);
+            let b = self.sampler.data_bounds(&|t| s.point(t), t0, t1)?;
+            if let Some((lo, hi)) = b {
+                bounds = Some(match bounds {
+                    None => (lo, hi),
+                    Some((a, b)) => (a.min(lo), b.max(hi)),
+                });
+            }
+        }
+        let needs_data = self.y_range.is_none() || self.x_range.is_none();
+        match bounds {
+            Some((lo, hi)) => Ok(((lo.x, hi.x), (lo.y, hi.y))),
+            None if needs_data && !self.series.is_empty() => Err(Error::invalid(
+                "plot",
+                "all points undefined: no curve has a finite value in its range; give the ranges explicitly",
+            )),
+            None => Ok(((-1.0, 1.0), (-1.0, 1.0))),
+        }
+    }
+
+    /// Lays out the frame: axes from the data, space for the labels, the aspect rule.
+    fn layout(&self, labels: &Labels<'_>) -> Result<Frame> {
+        self.page.validate()?;
+        let ((x0, x1), y_data) = self.data_extent()?;
+        let x_fixed = match (
+            self.x_range,
+            self.series
+                .iter()
+                .all(|s| matches!(s.curve, Curve::Function(_))),
+        ) {
+            (Some(r), _) => Some(r),
+            (None, true) => Some(DEFAULT_X_RANGE),
+            (None, false) => None,
+        };
+        let st = &self.style;
+        let (w, h) = self.page.dimensions();
+        let m = self.page.margin;
+        let (area_lo, area_hi) = (Point2::new(m, m), Point2::new(w - m, h - m));
+        let probe = Axis::new("x range", x_fixed, (x0, x1), 2)?;
+        let (_, bottom, _, top) = margins(st, labels, &probe, &probe);
+        let height = (area_hi.y - area_lo.y - bottom - top).max(1.0);
+        let y = Axis::new(
+            "y range",
+            self.y_range,
+            y_data,
+            tick_count(height, st.y_tic_spacing),
+        )?;
+        let (left, ..) = margins(st, labels, &probe, &y);
+        let first_width = (area_hi.x - area_lo.x - left - 0.5 * st.font_size).max(1.0);
+        let x = Axis::new(
+            "x range",
+            x_fixed,
+            (x0, x1),
+            tick_count(first_width, st.x_tic_spacing),
+        )?;
+        let (_, _, right, _) = margins(st, labels, &x, &y);
+        let width = (area_hi.x - area_lo.x - left - right).max(1.0);
+        let mut x = Axis::new(
+            "x range",
+            x_fixed,
+            (x0, x1),
+            tick_count(width, st.x_tic_spacing),
+        )?;
+        let mut y = y;
+        let mut lo = Point2::new(area_lo.x + left, area_lo.y + bottom);
+        let mut hi = Point2::new(area_hi.x - right, area_hi.y - top);
+        if self.aspect == Aspect::Equal {
+            let span = Point2::new((x.max - x.min).abs(), (y.max - y.min).abs());
+            let scale = (width / span.x).min(height / span.y);
+            let size = span * scale;
+            let centre = (lo + hi) * 0.5;
+            lo = centre - size * 0.5;
+            hi = centre + size * 0.5;
+            x.retick(tick_count(size.x, st.x_tic_spacing));
+            y.retick(tick_count(size.y, st.y_tic_spacing));
+        }
+        Ok(Frame {
+            rect: Rect::new(lo, hi)?,
+            x,
+            y,
+        })
+    }
+
+    /// Builds the plot.
+    ///
+    /// # Errors
+    /// [`Error::Invalid`] for a bad page, sample count, tolerance or range, or when every point
+    /// is undefined and a range has to be autoscaled.
+    pub fn build(&self) -> Result<PlotDrawing> {
+        let labels = Labels {
+            title: self.title.as_deref(),
+            x_label: self.x_label.as_deref(),
+            y_label: self.y_label.as_deref(),
+        };
+        let frame = self.layout(&labels)?;
+        let mut drawing = Drawing::for_page(&self.page);
+        let deco = frame.decorate(&self.style, &labels, self.zero_axes)?;
+        let thin = |width: f64| Pen {
+            number: 1,
+            color: Color::BLACK,
+            width,
+        };
+        let border = drawing.layer_mut("frame", thin(0.25));
+        border
+            .polylines
+            .extend(deco.border.into_iter().map(Polyline::open));
+        let axes = drawing.layer_mut("axes", thin(0.18));
+        axes.polylines
+            .extend(deco.axes.into_iter().map(Polyline::open));
+        let mut text = deco.text;
+        let titles: Vec<&str> = self.series.iter().map(|s| s.title.as_str()).collect();
+        let key = if self.key {
+            frame.key(&self.style, &titles)?
+        } else {
+            Vec::new()
+        };
+        let to_page = |d: Point2| frame.to_page(d);
+        for (i, s) in self.series.iter().enumerate() {
+            let (t0, t1) = self.parameter_range(s);
+            let runs = self
+                .sampler
+                .trace(&|t| s.point(t), t0, t1, &to_page, &frame.rect)?;
+            let pen = Pen {
+                number: i as u32 + 2,
+                color: PALETTE[i % PALETTE.len()],
+                width: 0.35,
+            };
+            let layer = drawing.layer_mut(&format!("curve {}: {}", i + 1, s.title), pen);
+            for run in runs {
+                let pieces = clip_polyline(&run, &frame.rect);
+                layer
+                    .polylines
+                    .extend(pieces.into_iter().map(Polyline::open));
+            }
+            if let Some((label, line)) = key.get(i) {
+                layer.polylines.push(Polyline::open(line.clone()));
+                text.extend(label.iter().cloned());
+            }
+        }
+        let layer = drawing.layer_mut("text", thin(0.25));
+        layer.polylines.extend(text.into_iter().map(Polyline::open));
+        drawing.layers.retain(|l| !l.is_empty());
+        Ok(PlotDrawing { drawing, frame })
+    }
+}
