@@ -64,6 +64,9 @@ pub(crate) struct Decoration {
     pub text: Vec<Vec<Point2>>,
 }
 
+/// One key entry: the title's text polylines and the sample line.
+pub(crate) type KeyEntry = (Vec<Vec<Point2>>, Vec<Point2>);
+
 /// Texts placed around the frame.
 #[derive(Debug, Default)]
 pub(crate) struct Labels<'a> {
@@ -174,11 +177,7 @@ impl Frame {
 
     /// The key inside the frame's top-right corner: for entry `i`, the text polylines and the
     /// sample line drawn with the curve's pen.
-    pub(crate) fn key(
-        &self,
-        style: &FrameStyle,
-        titles: &[&str],
-    ) -> Result<Vec<(Vec<Vec<Point2>>, Vec<Point2>)>> {
+    pub(crate) fn key(&self, style: &FrameStyle, titles: &[&str]) -> Result<Vec<KeyEntry>> {
         let font = StrokeFont::roman_simplex();
         let size = style.font_size;
         let pad = style.tic_length + style.gap();

@@ -127,9 +127,10 @@ impl Sampler {
         (0..n).map(move |i| if i + 1 == n { t1 } else { t0 + i as f64 * step })
     }
 
-    /// The bounding box of the defined grid samples in data units, leaving out the samples on
-    /// either side of a pole (their size depends only on how close the grid happens to come to
-    /// it). `None` when no sample is defined.
+    /// The bounding box of the defined grid samples in data units, with the edges of undefined
+    /// stretches (found by bisection, as [`trace`](Self::trace) draws them) and without the
+    /// samples on either side of a pole (their size depends only on how close the grid happens
+    /// to come to it). `None` when no sample is defined.
     ///
     /// # Errors
     /// As [`validate`](Self::validate).
@@ -144,24 +145,41 @@ impl Sampler {
         let mut tracer = Tracer::new(curve, &identity, self, None);
         let samples: Vec<Sample> = self.grid(t0, t1).map(|t| tracer.eval(t)).collect();
         let mut near_pole = vec![false; samples.len()];
+        // Edges of undefined stretches, with the defined grid sample they were reached from.
+        let mut edges = Vec::new();
         for (i, w) in samples.windows(2).enumerate() {
-            if w[0].v.is_some() && w[1].v.is_some() && tracer.pole(&w[0], &w[1]).is_some() {
-                near_pole[i] = true;
-                near_pole[i + 1] = true;
+            match (w[0].data(), w[1].data()) {
+                (Some(_), Some(_)) => {
+                    if tracer.pole(&w[0], &w[1]).is_some() {
+                        near_pole[i] = true;
+                        near_pole[i + 1] = true;
+                    }
+                }
+                (Some(from), None) => edges.push((tracer.approach(&w[0], w[1].t), from)),
+                (None, Some(from)) => edges.push((tracer.approach(&w[1], w[0].t), from)),
+                (None, None) => {}
             }
         }
-        let bounds = |skip_poles: bool| {
+        let grid = |skip_poles: bool| {
             samples
                 .iter()
                 .zip(&near_pole)
                 .filter(|(_, near)| !(skip_poles && **near))
                 .filter_map(|(s, _)| s.data())
-                .fold(None, |acc: Option<(Point2, Point2)>, d| match acc {
-                    None => Some((d, d)),
-                    Some((lo, hi)) => Some((lo.min(d), hi.max(d))),
-                })
+                .fold(None, extend)
         };
-        Ok(bounds(true).or_else(|| bounds(false)))
+        let Some((lo, hi)) = grid(true).or_else(|| grid(false)) else {
+            return Ok(None);
+        };
+        // An edge counts when it lies within one grid extent of the sample it was reached
+        // from: `sqrt(x)` at 0 does, `1/x` or `log(x)` running off towards a pole does not.
+        let span = hi - lo;
+        let near = edges.iter().filter_map(|(edge, from)| {
+            let d = edge.data()?;
+            let off = (d - *from).abs();
+            (off.x <= span.x && off.y <= span.y).then_some(d)
+        });
+        Ok(near.fold(Some((lo, hi)), extend))
     }
 
     /// The curve from `t0` to `t1` as page-space polylines (each of at least two points), broken
@@ -195,6 +213,14 @@ impl Sampler {
         }
         tracer.finish();
         Ok(tracer.runs)
+    }
+}
+
+/// `acc` grown to hold `d`.
+fn extend(acc: Option<(Point2, Point2)>, d: Point2) -> Option<(Point2, Point2)> {
+    match acc {
+        None => Some((d, d)),
+        Some((lo, hi)) => Some((lo.min(d), hi.max(d))),
     }
 }
 

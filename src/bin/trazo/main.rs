@@ -1,7 +1,9 @@
 //! The `trazo` command line: one subcommand per job, each a thin layer over the library.
 
 mod output;
+mod plot_cmd;
 mod render_cmd;
+mod table_cmd;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -18,12 +20,18 @@ struct Cli {
 enum Command {
     /// Draw a 3D model (.geo) with hidden lines removed or dashed.
     Render(render_cmd::RenderArgs),
+    /// Plot functions y = f(x) and parametric curves (gnuplot's plot).
+    Plot(plot_cmd::PlotArgs),
+    /// Print sampled values of functions (gnuplot's table terminal).
+    Table(table_cmd::TableArgs),
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Render(args) => render_cmd::run(args),
+        Command::Plot(args) => plot_cmd::run(args),
+        Command::Table(args) => table_cmd::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
