@@ -336,7 +336,17 @@ fn cli_errors_point_at_the_column() {
         svg,
     ]);
     assert!(ok, "{err}");
+    // The command draws exactly what the library draws for the same settings.
     let text = std::fs::read_to_string(svg).unwrap();
-    assert!(text.starts_with("<?xml"));
+    let same = Plot2d::new()
+        .with_parametric_expressions(&Context::new(), "t*sin(t)", "t*cos(t)")
+        .unwrap()
+        .with_t_range(-2.0 * PI, 2.0 * PI)
+        .with_x_range(-10.0, 10.0)
+        .with_y_range(-10.0, 10.0)
+        .with_aspect(Aspect::Equal)
+        .build()
+        .unwrap();
+    assert_eq!(text, svg_string(&same.drawing, &SvgOptions::default()));
     std::fs::remove_dir_all(&dir).unwrap();
 }

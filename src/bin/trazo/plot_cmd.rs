@@ -108,7 +108,7 @@ pub fn parse_range(what: &'static str, text: &str, ctx: &mut Context) -> Result<
             '(' => depth += 1,
             ')' => depth -= 1,
             '?' => questions += 1,
-            ':' if depth == 0 && questions > 0 => questions -= 1,
+            ':' if questions > 0 => questions -= 1,
             ':' if depth == 0 => {
                 split = Some(i);
                 break;
@@ -200,4 +200,31 @@ pub fn run(args: PlotArgs) -> Result<()> {
     }
     let built = plot.build()?;
     args.out.write(&built.drawing)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ranges_split_at_the_right_colon() {
+        let mut ctx = Context::new();
+        let pi = std::f64::consts::PI;
+        assert_eq!(
+            parse_range("x", "-2*pi:2*pi", &mut ctx).unwrap(),
+            (-2.0 * pi, 2.0 * pi)
+        );
+        assert_eq!(parse_range("x", "[0:pi]", &mut ctx).unwrap(), (0.0, pi));
+        assert_eq!(
+            parse_range("x", "pi>3 ? 1 : 2:5", &mut ctx).unwrap(),
+            (1.0, 5.0)
+        );
+        assert_eq!(parse_range("x", "(1?2:3):4", &mut ctx).unwrap(), (2.0, 4.0));
+        assert!(parse_range("x", "1", &mut ctx).is_err());
+        assert!(parse_range("x", "0:1/0", &mut ctx).is_err());
+        match parse_range("x", "[0:pj]", &mut ctx) {
+            Err(Error::Expression { column, .. }) => assert_eq!(column, 4),
+            other => panic!("{other:?}"),
+        }
+    }
 }
