@@ -12,6 +12,7 @@ pub mod geom;
 pub mod hidden;
 pub mod model;
 pub mod optimize;
+pub mod plot;
 pub mod render;
 pub mod scene;
 pub mod stats;

@@ -1,9 +1,11 @@
 //! The `trazo` command line: one subcommand per job, each a thin layer over the library.
 
 mod output;
+mod plot_cmd;
 mod progress;
 mod render_cmd;
 mod stats_cmd;
+mod table_cmd;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -20,6 +22,10 @@ struct Cli {
 enum Command {
     /// Draw a 3D model (.geo) with hidden lines removed or dashed.
     Render(Box<render_cmd::RenderArgs>),
+    /// Plot functions y = f(x) and parametric curves (gnuplot's plot).
+    Plot(Box<plot_cmd::PlotArgs>),
+    /// Print sampled values of functions (gnuplot's table terminal).
+    Table(table_cmd::TableArgs),
     /// Report layers, paths, pen-down and pen-up length and plot time of an SVG, HPGL or JSON file.
     Stats(stats_cmd::StatsArgs),
 }
@@ -28,6 +34,8 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Render(args) => render_cmd::run(*args),
+        Command::Plot(args) => plot_cmd::run(*args),
+        Command::Table(args) => table_cmd::run(args),
         Command::Stats(args) => stats_cmd::run(args),
     };
     match result {
