@@ -10,8 +10,10 @@ pub mod expr;
 pub mod geom;
 pub mod hidden;
 pub mod model;
+pub mod painter;
 pub mod render;
 pub mod scene;
+pub mod shade;
 pub mod text;
 pub mod view;
 
