@@ -3,6 +3,7 @@
 use clap::Args;
 use std::io::Write;
 use std::path::PathBuf;
+use trazo::backend::png::{write_png, PngOptions};
 use trazo::backend::{write_file_atomic, write_svg, Format, SvgOptions};
 use trazo::drawing::{Drawing, PageSetup, PaperSize};
 use trazo::Result;
@@ -10,7 +11,7 @@ use trazo::Result;
 /// Page and output options.
 #[derive(Args, Debug, Clone)]
 pub struct OutputArgs {
-    /// Output file; the format follows its extension (.svg). `-` writes SVG to standard output.
+    /// Output file; the format follows its extension (.svg, .png for the raster preview). `-` writes SVG to standard output.
     #[arg(short, long)]
     pub output: PathBuf,
     /// Paper: A3, A4, A5, letter, legal, tabloid, or WxH in mm.
@@ -25,6 +26,9 @@ pub struct OutputArgs {
     /// Decimals in output coordinates (mm).
     #[arg(long, default_value_t = 3)]
     pub precision: u32,
+    /// Resolution of a .png preview, dots per inch.
+    #[arg(long, default_value_t = 96.0)]
+    pub dpi: f64,
 }
 
 impl OutputArgs {
@@ -48,6 +52,15 @@ impl OutputArgs {
             write_svg(drawing, &svg, &mut lock)?;
             lock.flush()?;
             return Ok(());
+        }
+        let is_png = self
+            .output
+            .extension()
+            .and_then(|e| e.to_str())
+            .is_some_and(|e| e.eq_ignore_ascii_case("png"));
+        if is_png {
+            let png = PngOptions::default().with_dpi(self.dpi);
+            return write_file_atomic(&self.output, |w| write_png(drawing, &png, w));
         }
         match Format::from_path(&self.output)? {
             Format::Svg => write_file_atomic(&self.output, |w| write_svg(drawing, &svg, w)),

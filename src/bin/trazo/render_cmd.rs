@@ -3,9 +3,13 @@
 use crate::output::OutputArgs;
 use clap::Args;
 use std::path::PathBuf;
+use trazo::drawing::Color;
+use trazo::geom::Point3;
 use trazo::model::{read_geo, GeoLimits};
+use trazo::painter::render_filled;
 use trazo::render::{render, HiddenMode, RenderOptions};
 use trazo::scene::{EdgeSelection, Model, Scene};
+use trazo::shade::Lighting;
 use trazo::view::ViewPreset;
 use trazo::{Error, Result};
 
@@ -39,6 +43,19 @@ pub struct RenderArgs {
     /// Cull back faces (closed, consistently oriented models only).
     #[arg(long)]
     pub cull: bool,
+    /// Fill the faces, painted far to near (BSP painter's algorithm), with this colour
+    /// (#rrggbb or a name; default light grey). Implied by --light, --lighting and --opacity.
+    #[arg(long, num_args = 0..=1, default_missing_value = "#ebebeb", value_name = "COLOUR")]
+    pub fill: Option<String>,
+    /// A point light at x,y,z (world coordinates); repeat for several. Shades the faces.
+    #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true)]
+    pub light: Vec<String>,
+    /// Lighting description (ambient, constant, lights, material) as JSON. Shades the faces.
+    #[arg(long, value_name = "FILE.json")]
+    pub lighting: Option<PathBuf>,
+    /// Opacity of the filled faces, 0 to 1.
+    #[arg(long)]
+    pub opacity: Option<f64>,
     #[command(flatten)]
     pub out: OutputArgs,
 }
@@ -73,13 +90,68 @@ pub fn run(args: RenderArgs) -> Result<()> {
         .model
         .file_stem()
         .map_or("model".to_string(), |s| s.to_string_lossy().into_owned());
-    let scene = Scene::new().with_model(Model::new(name, mesh).with_edges(edges));
+    let mut model = Model::new(name, mesh).with_edges(edges);
     let options = RenderOptions::default()
         .with_preset(preset)
         .with_rotation([args.rotate_x, args.rotate_y, args.rotate_z])
         .with_page(page)
         .with_hidden(hidden)
         .with_cull(args.cull);
-    let rendered = render(&scene, &options)?;
-    args.out.write(&rendered.drawing)
+    let filled = args.fill.is_some()
+        || !args.light.is_empty()
+        || args.lighting.is_some()
+        || args.opacity.is_some();
+    if !filled {
+        let scene = Scene::new().with_model(model);
+        let rendered = render(&scene, &options)?;
+        return args.out.write(&rendered.drawing);
+    }
+    if let Some(colour) = &args.fill {
+        model.fill = colour.parse::<Color>()?;
+    }
+    if let Some(opacity) = args.opacity {
+        if !(opacity.is_finite() && (0.0..=1.0).contains(&opacity)) {
+            return Err(Error::invalid(
+                "opacity",
+                format!("{opacity}: expected 0 to 1"),
+            ));
+        }
+        model.opacity = opacity;
+    }
+    let mut lighting = match &args.lighting {
+        Some(path) => Some(Lighting::read(path)?),
+        None => None,
+    };
+    if !args.light.is_empty() {
+        let positions = args
+            .light
+            .iter()
+            .map(|s| parse_point(s))
+            .collect::<Result<Vec<_>>>()?;
+        let centre = model.mesh.bounds().map_or(Point3::ZERO, |(lo, hi)| (lo + hi) / 2.0);
+        let simple = Lighting::simple(&positions, centre);
+        lighting = Some(match lighting {
+            Some(mut l) => {
+                l.lights.extend(simple.lights);
+                l
+            }
+            None => simple,
+        });
+    }
+    let scene = Scene::new().with_model(model);
+    let painted = render_filled(&scene, &options, lighting.as_ref())?;
+    args.out.write(&painted.drawing)
+}
+
+/// `x,y,z` with finite numbers.
+fn parse_point(s: &str) -> Result<Point3> {
+    let bad = || Error::invalid("light", format!("'{s}': expected x,y,z (three finite numbers)"));
+    let parts: Vec<f64> = s
+        .split(',')
+        .map(|p| p.trim().parse::<f64>().map_err(|_| bad()))
+        .collect::<Result<_>>()?;
+    match parts.as_slice() {
+        [x, y, z] if parts.iter().all(|v| v.is_finite()) => Ok(Point3::new(*x, *y, *z)),
+        _ => Err(bad()),
+    }
 }
