@@ -222,7 +222,10 @@ impl Lighting {
         let bad = |what: String| Err(Error::invalid("lighting", what));
         let ok = |v: f64| v.is_finite() && v >= 0.0;
         if !ok(self.ambient) {
-            return bad(format!("ambient {}: expected a finite number ≥ 0", self.ambient));
+            return bad(format!(
+                "ambient {}: expected a finite number ≥ 0",
+                self.ambient
+            ));
         }
         if !(self.constant.is_finite() && self.constant > 0.0) {
             return bad(format!(
@@ -375,7 +378,12 @@ mod tests {
         let expect = 15f64.to_radians().cos().powf(50.0) / 5.0;
         assert!((spec(0.0) - expect).abs() < 1e-12);
         // Specular light is white: the same amount on every channel, even a black surface.
-        let black = l.tone(Vector3::Z, Point3::ZERO, Vector3::Z, Reflectivity::Grey(0.0));
+        let black = l.tone(
+            Vector3::Z,
+            Point3::ZERO,
+            Vector3::Z,
+            Reflectivity::Grey(0.0),
+        );
         assert!(black.iter().all(|&c| (c - expect).abs() < 1e-12));
     }
 
@@ -403,14 +411,23 @@ mod tests {
             "specular": 0.5}], "material": {"reflectivity": [0.9, 0.5, 0.2], "exponent": 8}}"#;
         let l = Lighting::from_json(text, path).unwrap();
         assert_eq!(l.lights[0].position, [1.0, 2.0, 3.0]);
-        assert_eq!(l.material.reflectivity, Some(Reflectivity::Rgb([0.9, 0.5, 0.2])));
+        assert_eq!(
+            l.material.reflectivity,
+            Some(Reflectivity::Rgb([0.9, 0.5, 0.2]))
+        );
         assert_eq!(l.constant, 1.0);
         let grey = Lighting::from_json(r#"{"material": {"reflectivity": 0.5}}"#, path).unwrap();
         assert_eq!(grey.material.reflectivity, Some(Reflectivity::Grey(0.5)));
         let unknown = Lighting::from_json("{\n\"ambient\": 0.1,\n\"colour\": 1}", path);
         let msg = unknown.unwrap_err().to_string();
-        assert!(msg.starts_with("lights.json:3:") && msg.contains("colour"), "{msg}");
-        let huge = Lighting::from_json(r#"{"lights": [{"position": [1e999, 0, 0], "power": 1}]}"#, path);
+        assert!(
+            msg.starts_with("lights.json:3:") && msg.contains("colour"),
+            "{msg}"
+        );
+        let huge = Lighting::from_json(
+            r#"{"lights": [{"position": [1e999, 0, 0], "power": 1}]}"#,
+            path,
+        );
         assert!(huge.is_err());
         let negative = Lighting::from_json(r#"{"constant": 0}"#, path).unwrap_err();
         assert!(negative.to_string().contains("lights.json"), "{negative}");

@@ -138,10 +138,7 @@ pub fn render_filled_ordered(
             let pts: Vec<Point3> = face.iter().map(|&i| mesh.vertices[i as usize]).collect();
             let centroid = pts.iter().fold(Point3::ZERO, |a, p| a + *p) / pts.len() as f64;
             let toward = view.toward_viewer(centroid);
-            if options.cull
-                && model.closed
-                && !cull::is_front_facing(&pts, mesh.winding, toward)
-            {
+            if options.cull && model.closed && !cull::is_front_facing(&pts, mesh.winding, toward) {
                 stats.culled += 1;
                 continue;
             }
@@ -328,7 +325,11 @@ fn assemble(
         let Some(layer) = drawing.layers.last_mut() else {
             continue;
         };
-        let points: Vec<Point2> = poly.points.iter().map(|p| fit.apply(p.truncate())).collect();
+        let points: Vec<Point2> = poly
+            .points
+            .iter()
+            .map(|p| fit.apply(p.truncate()))
+            .collect();
         let whole = poly.is_whole();
         layer.fills.push(Fill {
             points: points.clone(),

@@ -128,7 +128,10 @@ pub fn run(args: RenderArgs) -> Result<()> {
             .iter()
             .map(|s| parse_point(s))
             .collect::<Result<Vec<_>>>()?;
-        let centre = model.mesh.bounds().map_or(Point3::ZERO, |(lo, hi)| (lo + hi) / 2.0);
+        let centre = model
+            .mesh
+            .bounds()
+            .map_or(Point3::ZERO, |(lo, hi)| (lo + hi) / 2.0);
         let simple = Lighting::simple(&positions, centre);
         lighting = Some(match lighting {
             Some(mut l) => {
@@ -145,7 +148,12 @@ pub fn run(args: RenderArgs) -> Result<()> {
 
 /// `x,y,z` with finite numbers.
 fn parse_point(s: &str) -> Result<Point3> {
-    let bad = || Error::invalid("light", format!("'{s}': expected x,y,z (three finite numbers)"));
+    let bad = || {
+        Error::invalid(
+            "light",
+            format!("'{s}': expected x,y,z (three finite numbers)"),
+        )
+    };
     let parts: Vec<f64> = s
         .split(',')
         .map(|p| p.trim().parse::<f64>().map_err(|_| bad()))
