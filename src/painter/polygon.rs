@@ -78,7 +78,7 @@ impl ScreenPolygon {
             .iter()
             .map(|p| (*p - centroid).length())
             .fold(0.0, f64::max);
-        if !(len > 1e-12 * diameter * diameter) {
+        if len.is_nan() || len <= 1e-12 * diameter * diameter {
             return None;
         }
         let normal = normal / len;
@@ -149,7 +149,7 @@ impl ScreenPolygon {
             }
         }
         dedupe(&mut points, &mut original);
-        (points.len() >= 3).then(|| ScreenPolygon {
+        (points.len() >= 3).then_some(ScreenPolygon {
             points,
             original,
             face: self.face,
