@@ -1,0 +1,198 @@
+//! The 3D axes of a surface plot: the base box, the vertical z axis, tic marks and tic labels.
+//!
+//! Everything here works in the *box space* of [`BoxMap`]: gnuplot's normalised cube, x and y
+//! from −1 to 1, z from −1 to 1 times `scale_z`, with the base plane `ticslevel` z-ranges below
+//! the bottom of the z range (gnuplot's `set xyplane relative`, 0.5 by default). Box edges and
+//! tic marks are 3D segments that the surface may hide; tic labels are placed after projection.
+
+use crate::curve::nice_ticks;
+use crate::expr::format_g;
+use crate::geom::{Point2, Point3, Vector3};
+use crate::view::View;
+
+/// Maps data coordinates into the normalised plot box.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BoxMap {
+    /// Lower corner of the data box (x, y, z ranges).
+    pub lo: Point3,
+    /// Upper corner.
+    pub hi: Point3,
+    /// Height of the z range in box units, over 2 (gnuplot's `scale_z`).
+    pub scale_z: f64,
+    /// Base plane below `lo.z`, in z ranges (gnuplot's `ticslevel`).
+    pub ticslevel: f64,
+}
+
+impl BoxMap {
+    /// Box coordinates of data point `p`.
+    pub fn apply(&self, p: Point3) -> Point3 {
+        let n = |v: f64, lo: f64, hi: f64| 2.0 * (v - lo) / (hi - lo) - 1.0;
+        Point3::new(
+            n(p.x, self.lo.x, self.hi.x),
+            n(p.y, self.lo.y, self.hi.y),
+            self.scale_z * n(p.z, self.lo.z, self.hi.z),
+        )
+    }
+
+    /// Data z of the base plane.
+    pub fn base_z(&self) -> f64 {
+        self.lo.z - self.ticslevel * (self.hi.z - self.lo.z)
+    }
+
+    /// Centre of the box from the base plane to the top, in box coordinates.
+    pub fn centre(&self) -> Point3 {
+        Point3::new(0.0, 0.0, -self.ticslevel * self.scale_z)
+    }
+}
+
+/// A tic label: text anchored at a box-space point, pushed outward on the page.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TicLabel {
+    /// The tic's position in box space.
+    pub at: Point3,
+    /// Box-space direction (from the tic) the label is pushed along, once projected.
+    pub outward: Vector3,
+    /// The text.
+    pub text: String,
+}
+
+/// Box edges, tic marks (box-space segments) and tic labels.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Axes {
+    /// Segments to draw (hidden by the surface).
+    pub segments: Vec<[Point3; 2]>,
+    /// Labels, drawn on top.
+    pub labels: Vec<TicLabel>,
+}
+
+/// Tic count asked of [`nice_ticks`] on each axis.
+const TICS: usize = 7;
+/// Tic mark length in box units.
+const TIC: f64 = 0.04;
+
+/// The base box at the base plane, the vertical z axis at the corner leftmost on the screen
+/// (gnuplot's default `border 31`), and tics: x tics on the x edge nearer the viewer, y tics on
+/// the nearer y edge, z tics on the vertical axis, all at nice values of the data ranges.
+pub fn axes(map: &BoxMap, view: &View) -> Axes {
+    let zb = -(1.0 + 2.0 * map.ticslevel) * map.scale_z;
+    let corner = |sx: f64, sy: f64| Point3::new(sx, sy, zb);
+    let corners = [
+        corner(-1.0, -1.0),
+        corner(1.0, -1.0),
+        corner(1.0, 1.0),
+        corner(-1.0, 1.0),
+    ];
+    let mut out = Axes::default();
+    for k in 0..4 {
+        out.segments.push([corners[k], corners[(k + 1) % 4]]);
+    }
+    let toward = view.toward_viewer(map.centre());
+    let nearer = |a: Point3, b: Point3| {
+        if (a - b).dot(toward) >= 0.0 {
+            a
+        } else {
+            b
+        }
+    };
+    let screen_x = |p: Point3| view.project(p).map_or(0.0, |s| s.x);
+    // x tics: along the edge y = ±1 nearer the viewer.
+    let y_side = nearer(Point3::new(0.0, -1.0, zb), Point3::new(0.0, 1.0, zb)).y;
+    for v in nice_ticks(map.lo.x, map.hi.x, TICS) {
+        let x = map.apply(Point3::new(v, map.lo.y, map.lo.z)).x;
+        let at = Point3::new(x, y_side, zb);
+        out.segments
+            .push([at, at - Vector3::new(0.0, y_side * TIC, 0.0)]);
+        out.labels.push(TicLabel {
+            at,
+            outward: Vector3::new(0.0, y_side, 0.0),
+            text: format_g(v, 6),
+        });
+    }
+    let x_side = nearer(Point3::new(-1.0, 0.0, zb), Point3::new(1.0, 0.0, zb)).x;
+    for v in nice_ticks(map.lo.y, map.hi.y, TICS) {
+        let y = map.apply(Point3::new(map.lo.x, v, map.lo.z)).y;
+        let at = Point3::new(x_side, y, zb);
+        out.segments
+            .push([at, at - Vector3::new(x_side * TIC, 0.0, 0.0)]);
+        out.labels.push(TicLabel {
+            at,
+            outward: Vector3::new(x_side, 0.0, 0.0),
+            text: format_g(v, 6),
+        });
+    }
+    // The z axis at the leftmost base corner, from the base plane to the top of the z range.
+    let left = corners
+        .iter()
+        .copied()
+        .min_by(|a, b| screen_x(*a).total_cmp(&screen_x(*b)))
+        .unwrap_or(corners[0]);
+    let top = Point3::new(left.x, left.y, map.scale_z);
+    out.segments.push([left, top]);
+    let inward = Vector3::new(-left.x, -left.y, 0.0).normalize_or_zero();
+    for v in nice_ticks(map.lo.z, map.hi.z, TICS) {
+        let z = map.apply(Point3::new(map.lo.x, map.lo.y, v)).z;
+        let at = Point3::new(left.x, left.y, z);
+        out.segments.push([at, at + inward * TIC]);
+        out.labels.push(TicLabel {
+            at,
+            outward: -inward,
+            text: format_g(v, 6),
+        });
+    }
+    out
+}
+
+/// The page-space direction (unit) of box-space direction `d` at box point `at`.
+pub fn screen_direction(view: &View, at: Point3, d: Vector3) -> Point2 {
+    match (view.project(at), view.project(at + d * 1e-3)) {
+        (Some(a), Some(b)) => (b - a).truncate().normalize_or_zero(),
+        _ => Point2::ZERO,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::surface::GnuplotView;
+
+    #[test]
+    fn box_map_normalises_and_places_the_base_below() {
+        let m = BoxMap {
+            lo: Point3::new(-3.0, -3.0, 0.0),
+            hi: Point3::new(3.0, 3.0, 1.0),
+            scale_z: 1.0,
+            ticslevel: 0.5,
+        };
+        assert_eq!(
+            m.apply(Point3::new(3.0, -3.0, 0.5)),
+            Point3::new(1.0, -1.0, 0.0)
+        );
+        assert_eq!(m.base_z(), -0.5);
+        assert_eq!(m.apply(Point3::new(0.0, 0.0, m.base_z())).z, -2.0);
+    }
+
+    #[test]
+    fn default_view_puts_tics_where_gnuplot_does() {
+        let m = BoxMap {
+            lo: Point3::new(-10.0, -10.0, -1.0),
+            hi: Point3::new(10.0, 10.0, 1.0),
+            scale_z: 1.0,
+            ticslevel: 0.5,
+        };
+        let view = GnuplotView::default().view(m.centre(), None).unwrap();
+        let a = axes(&m, &view);
+        // x tics on y = ymin (front), y tics on x = xmax (front right), z axis at (−1, −1)
+        // (the leftmost corner at 60, 30).
+        let x_labels: Vec<&TicLabel> = a.labels.iter().filter(|l| l.outward.y != 0.0).collect();
+        assert!(x_labels.iter().all(|l| l.at.y == -1.0));
+        assert_eq!(x_labels.first().unwrap().text, "-10");
+        let y_labels: Vec<&TicLabel> = a.labels.iter().filter(|l| l.outward.x > 0.0).collect();
+        assert!(!y_labels.is_empty() && y_labels.iter().all(|l| l.at.x == 1.0));
+        let vertical = a
+            .segments
+            .iter()
+            .find(|s| s[0].z != s[1].z && s[0].x == s[1].x && s[0].y == s[1].y);
+        let v = vertical.unwrap();
+        assert_eq!((v[0].x, v[0].y, v[0].z, v[1].z), (-1.0, -1.0, -2.0, 1.0));
+    }
+}

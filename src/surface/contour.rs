@@ -1,0 +1,357 @@
+//! Contour lines (gnuplot's `set contour`, `set cntrparam levels`): marching triangles over the
+//! grid's cell triangles with exact linear interpolation, joined into continuous polylines.
+//!
+//! Each cell is split into the two triangles of [`SurfaceGrid::cell_triangles`]; on each, the
+//! level set of the linear interpolant of z is a straight segment between two triangle sides.
+//! A crossing point is computed once per grid edge (always from its lower-numbered node), so the
+//! two triangles sharing an edge meet at the identical point, and segments are chained through
+//! those shared points. A node exactly at the level counts as above it. The points lie on the
+//! surface's triangles (z = level exactly), so contours drawn on the surface are hidden exactly
+//! where the surface hides them.
+
+use super::SurfaceGrid;
+use crate::curve::nice_ticks;
+use crate::error::{Error, Result};
+use crate::geom::Point3;
+use std::collections::HashMap;
+use std::str::FromStr;
+
+/// Which z values get a contour (gnuplot's `set cntrparam levels ...`).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Levels {
+    /// About `n` levels at nice values (1, 2 or 5 × 10^k steps) inside the z range.
+    Auto(usize),
+    /// Exactly these levels.
+    Discrete(Vec<f64>),
+    /// `start, start + step, …` up to `end` (inclusive).
+    Incremental {
+        /// First level.
+        start: f64,
+        /// Step (positive).
+        step: f64,
+        /// Last level at most.
+        end: f64,
+    },
+}
+
+impl Default for Levels {
+    /// gnuplot's default: `auto 5`.
+    fn default() -> Self {
+        Levels::Auto(5)
+    }
+}
+
+impl Levels {
+    /// The level values for data spanning `zmin..=zmax`: increasing, finite, each once.
+    ///
+    /// # Errors
+    /// [`Error::Invalid`] for a non-finite value, a non-positive step, or more than 10 000
+    /// levels.
+    pub fn values(&self, zmin: f64, zmax: f64) -> Result<Vec<f64>> {
+        let mut v = match self {
+            Levels::Auto(n) => nice_ticks(zmin, zmax, (*n).max(1)),
+            Levels::Discrete(list) => list.clone(),
+            Levels::Incremental { start, step, end } => {
+                if !(start.is_finite() && end.is_finite() && step.is_finite() && *step > 0.0) {
+                    return Err(Error::invalid(
+                        "contour levels",
+                        "incremental needs finite start and end and a positive step",
+                    ));
+                }
+                let count = ((end - start) / step + 1e-9).floor();
+                if count > 10_000.0 {
+                    return Err(Error::invalid("contour levels", "more than 10000 levels"));
+                }
+                (0..=count.max(-1.0) as i64)
+                    .map(|k| start + step * k as f64)
+                    .collect()
+            }
+        };
+        if v.iter().any(|z| !z.is_finite()) || v.len() > 10_000 {
+            return Err(Error::invalid(
+                "contour levels",
+                "levels must be finite, at most 10000",
+            ));
+        }
+        v.sort_by(f64::total_cmp);
+        v.dedup();
+        Ok(v)
+    }
+}
+
+impl FromStr for Levels {
+    type Err = Error;
+
+    /// `auto:N`, `discrete:z1,z2,…` or `incremental:start,step,end` (also `auto` alone: 5).
+    fn from_str(s: &str) -> Result<Self> {
+        let bad = |m: &str| Error::invalid("contour levels", format!("'{s}': {m}"));
+        let (kind, rest) = s.split_once(':').unwrap_or((s, ""));
+        let numbers = || -> Result<Vec<f64>> {
+            rest.split(',')
+                .map(|t| {
+                    t.trim()
+                        .parse::<f64>()
+                        .ok()
+                        .filter(|v| v.is_finite())
+                        .ok_or_else(|| bad("expected finite numbers separated by commas"))
+                })
+                .collect()
+        };
+        match kind.trim() {
+            "auto" if rest.trim().is_empty() => Ok(Levels::Auto(5)),
+            "auto" => rest
+                .trim()
+                .parse::<usize>()
+                .ok()
+                .filter(|n| (1..=1000).contains(n))
+                .map(Levels::Auto)
+                .ok_or_else(|| bad("expected auto:N with N from 1 to 1000")),
+            "discrete" => Ok(Levels::Discrete(numbers()?)),
+            "incremental" => match numbers()?.as_slice() {
+                &[start, step, end] => Ok(Levels::Incremental { start, step, end }),
+                _ => Err(bad("expected incremental:start,step,end")),
+            },
+            _ => Err(bad(
+                "expected auto:N, discrete:z1,z2,... or incremental:start,step,end",
+            )),
+        }
+    }
+}
+
+/// One contour polyline.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ContourLine {
+    /// The level (z of every point).
+    pub level: f64,
+    /// The points, on the surface's triangles; a closed line does not repeat its first point.
+    pub points: Vec<Point3>,
+    /// Whether the line closes on itself.
+    pub closed: bool,
+}
+
+/// Where a crossing lies: on a grid node or inside a grid edge (nodes by index, lower first).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+enum Key {
+    Node(usize),
+    Edge(usize, usize),
+}
+
+/// The contour lines of `grid` at each level, level by level (in the order given), each level's
+/// lines in the order their first segment appears scanning the cells row by row.
+pub fn contour_lines(grid: &SurfaceGrid, levels: &[f64]) -> Vec<ContourLine> {
+    levels
+        .iter()
+        .filter(|l| l.is_finite())
+        .flat_map(|&level| level_lines(grid, level))
+        .collect()
+}
+
+fn level_lines(grid: &SurfaceGrid, level: f64) -> Vec<ContourLine> {
+    let (nu, nv) = grid.size();
+    let mut points: HashMap<Key, Point3> = HashMap::new();
+    let mut segments: Vec<(Key, Key)> = Vec::new();
+    let mut crossing = |a: (usize, usize), b: (usize, usize)| -> Key {
+        let (ia, ib) = (grid.node_index(a.0, a.1), grid.node_index(b.0, b.1));
+        let (lo, hi, pl, ph) = if ia < ib {
+            (ia, ib, grid.point(a.0, a.1), grid.point(b.0, b.1))
+        } else {
+            (ib, ia, grid.point(b.0, b.1), grid.point(a.0, a.1))
+        };
+        let (pl, ph) = (pl.unwrap_or_default(), ph.unwrap_or_default());
+        let t = (level - pl.z) / (ph.z - pl.z);
+        let key = if t <= 0.0 {
+            Key::Node(lo)
+        } else if t >= 1.0 {
+            Key::Node(hi)
+        } else {
+            Key::Edge(lo, hi)
+        };
+        points.entry(key).or_insert_with(|| {
+            let p = match key {
+                Key::Node(_) if t <= 0.0 => pl,
+                Key::Node(_) => ph,
+                Key::Edge(..) => pl + (ph - pl) * t,
+            };
+            Point3::new(p.x, p.y, level)
+        });
+        key
+    };
+    for j in 0..nv - 1 {
+        for i in 0..nu - 1 {
+            if !grid.cell_defined(i, j) {
+                continue;
+            }
+            for tri in SurfaceGrid::cell_triangles(i, j) {
+                let z = tri.map(|(a, b)| grid.point(a, b).map_or(0.0, |p| p.z));
+                let above = z.map(|v| v >= level);
+                // The vertex alone on its side, if any: the segment joins its two sides.
+                let lone = match above {
+                    [a, b, c] if a == b && b == c => continue,
+                    [a, b, _] if a == b => 2,
+                    [a, _, c] if a == c => 1,
+                    _ => 0,
+                };
+                let (p, q, r) = (tri[lone], tri[(lone + 1) % 3], tri[(lone + 2) % 3]);
+                let (k1, k2) = (crossing(p, q), crossing(r, p));
+                // Oriented so that the higher ground is on the left.
+                let seg = if above[lone] { (k1, k2) } else { (k2, k1) };
+                if seg.0 != seg.1 {
+                    segments.push(seg);
+                }
+            }
+        }
+    }
+    chain(&segments, &points, level)
+}
+
+/// Joins segments sharing end keys into polylines (each segment used once).
+fn chain(segments: &[(Key, Key)], points: &HashMap<Key, Point3>, level: f64) -> Vec<ContourLine> {
+    let mut at: HashMap<Key, Vec<usize>> = HashMap::new();
+    for (s, &(a, b)) in segments.iter().enumerate() {
+        at.entry(a).or_default().push(s);
+        at.entry(b).or_default().push(s);
+    }
+    let mut used = vec![false; segments.len()];
+    let next_from = |key: Key, used: &mut Vec<bool>| -> Option<Key> {
+        let s = *at.get(&key)?.iter().find(|&&s| !used[s])?;
+        used[s] = true;
+        let (a, b) = segments[s];
+        Some(if a == key { b } else { a })
+    };
+    let mut lines = Vec::new();
+    for s in 0..segments.len() {
+        if used[s] {
+            continue;
+        }
+        used[s] = true;
+        let (start, second) = segments[s];
+        let mut forward = vec![start, second];
+        let mut closed = false;
+        while let Some(k) = next_from(*forward.last().expect("non-empty"), &mut used) {
+            if k == start {
+                closed = true;
+                break;
+            }
+            forward.push(k);
+        }
+        if !closed {
+            let mut backward = Vec::new();
+            let mut cur = start;
+            while let Some(k) = next_from(cur, &mut used) {
+                backward.push(k);
+                cur = k;
+            }
+            backward.reverse();
+            backward.extend(forward);
+            forward = backward;
+        }
+        let mut pts: Vec<Point3> = forward.iter().map(|k| points[k]).collect();
+        pts.dedup();
+        if closed && pts.len() > 1 && pts.first() == pts.last() {
+            pts.pop();
+        }
+        if pts.len() >= 2 {
+            lines.push(ContourLine {
+                level,
+                points: pts,
+                closed: closed && forward.len() >= 3,
+            });
+        }
+    }
+    lines
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn circles_of_x2_plus_y2_are_closed_loops_at_the_level() {
+        let g =
+            SurfaceGrid::function(|x, y| x * x + y * y, (-2.0, 2.0), (-2.0, 2.0), 41, 41).unwrap();
+        let lines = contour_lines(&g, &[1.0, 2.0]);
+        assert_eq!(lines.len(), 2, "one loop per level");
+        let h = 0.1;
+        for (line, r2) in lines.iter().zip([1.0, 2.0]) {
+            assert!(line.closed);
+            assert_eq!(line.level, r2);
+            assert!(line.points.len() > 40);
+            for p in &line.points {
+                assert_eq!(p.z, r2);
+                // Linear interpolation overshoots a convex function's level set by O(h²).
+                let r = (p.x * p.x + p.y * p.y).sqrt();
+                assert!(r <= r2.sqrt() + 1e-12 && r > r2.sqrt() - h * h, "{r}");
+            }
+            // The loop really closes: last point next to the first, as far as any two others.
+            let gap = (line.points[0] - *line.points.last().unwrap()).length();
+            assert!(gap < 2.0 * h, "{gap}");
+        }
+    }
+
+    #[test]
+    fn lines_of_x_plus_y_are_exact_and_open() {
+        let f = |x: f64, y: f64| x + 2.0 * y;
+        let g = SurfaceGrid::function(f, (0.0, 1.0), (0.0, 1.0), 13, 9).unwrap();
+        let levels = Levels::Incremental {
+            start: 0.25,
+            step: 0.5,
+            end: 2.9,
+        }
+        .values(0.0, 3.0)
+        .unwrap();
+        assert_eq!(levels, vec![0.25, 0.75, 1.25, 1.75, 2.25, 2.75]);
+        let lines = contour_lines(&g, &levels);
+        assert_eq!(lines.len(), levels.len(), "one straight line per level");
+        for l in &lines {
+            assert!(!l.closed);
+            for p in &l.points {
+                assert!((f(p.x, p.y) - l.level).abs() < 1e-9);
+            }
+            // It runs from border to border.
+            let on_border = |p: &Point3| {
+                [p.x, p.y]
+                    .iter()
+                    .any(|c| c.abs() < 1e-12 || (c - 1.0).abs() < 1e-12)
+            };
+            assert!(on_border(&l.points[0]) && on_border(l.points.last().unwrap()));
+        }
+    }
+
+    #[test]
+    fn undefined_nodes_cut_contours_and_levels_parse() {
+        let g = SurfaceGrid::function(
+            |x, y| {
+                if x.abs() < 0.3 {
+                    f64::NAN
+                } else {
+                    x * x + y * y
+                }
+            },
+            (-2.0, 2.0),
+            (-2.0, 2.0),
+            21,
+            21,
+        )
+        .unwrap();
+        let lines = contour_lines(&g, &[1.0]);
+        assert_eq!(lines.len(), 2, "the hole cuts the circle in two arcs");
+        assert!(lines
+            .iter()
+            .all(|l| !l.closed && l.points.iter().all(|p| p.x.abs() > 0.2)));
+        assert_eq!("auto:7".parse::<Levels>().unwrap(), Levels::Auto(7));
+        assert_eq!(
+            "discrete:1,0.5"
+                .parse::<Levels>()
+                .unwrap()
+                .values(0.0, 1.0)
+                .unwrap(),
+            vec![0.5, 1.0]
+        );
+        assert!("incremental:1,2".parse::<Levels>().is_err());
+        assert!("discrete:1,nan".parse::<Levels>().is_err());
+        assert_eq!(
+            Levels::Auto(5).values(-0.2, 1.0).unwrap(),
+            vec![0.0, 0.5, 1.0]
+        );
+    }
+}

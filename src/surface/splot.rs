@@ -1,0 +1,773 @@
+//! [`splot`]: gnuplot's `splot` with exact hidden lines — surfaces drawn as iso lines, hidden
+//! by every surface's cell triangles, with contours, 3D axes and a key.
+//!
+//! ```text
+//! grids ─ box map (cube) ─ zrange clip ─▶ cell triangles ─┐ (occluders, hidden3d only)
+//!       ─ iso segments (clipped) ───────────────────────┤
+//!       ─ contours: on the surface (Line3-like) / base ──┼─▶ hidden::split_edges ─▶ Drawing
+//! axes: base box, z axis, tic marks ─────────────────────┘      + tic labels and key (text)
+//! ```
+//!
+//! An iso segment carries the faces of the (up to two) cells beside it, so its own cells never
+//! hide it; contours and axes carry none, so the surface hides them where it covers them. Open
+//! surfaces are never culled: both sides show. With a back pen, the iso segments whose cells
+//! all face away from the viewer go to the `surface back` layer.
+
+use super::axes::{axes, screen_direction, BoxMap};
+use super::contour::{contour_lines, Levels};
+use super::{GnuplotView, SurfaceGrid};
+use crate::curve::{bspline, bspline_closed, nice_range};
+use crate::drawing::{Color, Drawing, PageSetup, Pen, Polyline};
+use crate::error::{Error, Result};
+use crate::geom::{Point2, Point3, Transform2};
+use crate::hidden::{self, ScreenEdge, ScreenTriangle, NO_FACE};
+use crate::render::RenderStats;
+use crate::text::{Anchor, HAlign, StrokeFont, VAlign};
+use crate::view::View;
+use rayon::prelude::*;
+
+/// Which iso lines of a surface are drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum IsoLines {
+    /// Lines along u and along v (default).
+    #[default]
+    Both,
+    /// Only the lines along u (one per grid row, v fixed).
+    AlongU,
+    /// Only the lines along v.
+    AlongV,
+    /// None (a surface that only hides, or only carries contours).
+    None,
+}
+
+/// One surface of a plot.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SurfacePlot {
+    /// The sampled surface.
+    pub grid: SurfaceGrid,
+    /// Which iso lines are drawn.
+    pub lines: IsoLines,
+    /// Whether its cells hide lines (with `hidden3d`).
+    pub hides: bool,
+    /// Whether contours are traced on it (when the options ask for contours).
+    pub contours: bool,
+}
+
+impl SurfacePlot {
+    /// A surface drawing both iso-line families, hiding, with contours.
+    pub fn new(grid: SurfaceGrid) -> Self {
+        Self {
+            grid,
+            lines: IsoLines::Both,
+            hides: true,
+            contours: true,
+        }
+    }
+
+    /// With another iso-line choice.
+    #[must_use]
+    pub fn with_lines(mut self, lines: IsoLines) -> Self {
+        self.lines = lines;
+        self
+    }
+
+    /// Hiding or not.
+    #[must_use]
+    pub fn with_hides(mut self, hides: bool) -> Self {
+        self.hides = hides;
+        self
+    }
+
+    /// With or without contours.
+    #[must_use]
+    pub fn with_contours(mut self, contours: bool) -> Self {
+        self.contours = contours;
+        self
+    }
+}
+
+/// Where contours are drawn (gnuplot's `set contour base|surface|both`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ContourPlace {
+    /// On the base plane (default).
+    #[default]
+    Base,
+    /// On the surface, hidden where the surface covers them.
+    Surface,
+    /// Both.
+    Both,
+}
+
+impl std::str::FromStr for ContourPlace {
+    type Err = Error;
+
+    fn from_str(s: &str) -> Result<Self> {
+        match s {
+            "base" => Ok(ContourPlace::Base),
+            "surface" => Ok(ContourPlace::Surface),
+            "both" => Ok(ContourPlace::Both),
+            _ => Err(Error::invalid(
+                "contour",
+                format!("'{s}': expected base, surface or both"),
+            )),
+        }
+    }
+}
+
+/// Contour options.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct ContourOptions {
+    /// Where.
+    pub place: ContourPlace,
+    /// Which levels (default `auto 5`).
+    pub levels: Levels,
+    /// One layer (and pen) per level, with a key; otherwise one `contours` layer for all.
+    pub per_level: bool,
+    /// Smooth base contours with cubic B-splines (surface contours stay on the surface facets,
+    /// where a smoothed curve would dip under them and be hidden).
+    pub smooth: bool,
+}
+
+/// Options of [`splot`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct SplotOptions {
+    /// View angles and scales (default 60, 30, 1, 1).
+    pub view: GnuplotView,
+    /// Central projection from this distance (in half box widths) instead of gnuplot's
+    /// orthographic one.
+    pub perspective: Option<f64>,
+    /// Remove hidden lines (gnuplot's `set hidden3d`); off: a wire frame.
+    pub hidden3d: bool,
+    /// x range of the box (default: the data's, widened to nice values).
+    pub xrange: Option<(f64, f64)>,
+    /// y range of the box.
+    pub yrange: Option<(f64, f64)>,
+    /// z range; when given, the surfaces are cut exactly at its planes.
+    pub zrange: Option<(f64, f64)>,
+    /// Base plane below the z range, in z ranges (gnuplot's default 0.5).
+    pub ticslevel: f64,
+    /// Contours, if any.
+    pub contour: Option<ContourOptions>,
+    /// Draw the base box, z axis, tics and labels.
+    pub axes: bool,
+    /// Page.
+    pub page: PageSetup,
+    /// Pen of the surface lines.
+    pub pen: Pen,
+    /// Pen for the iso lines on back-facing cells (own layer `surface back`), if any.
+    pub back_pen: Option<Pen>,
+}
+
+impl Default for SplotOptions {
+    fn default() -> Self {
+        Self {
+            view: GnuplotView::default(),
+            perspective: None,
+            hidden3d: false,
+            xrange: None,
+            yrange: None,
+            zrange: None,
+            ticslevel: 0.5,
+            contour: None,
+            axes: true,
+            page: PageSetup::default(),
+            pen: Pen::default(),
+            back_pen: None,
+        }
+    }
+}
+
+/// A finished surface plot.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Splotted {
+    /// The page drawing.
+    pub drawing: Drawing,
+    /// Counts.
+    pub stats: RenderStats,
+    /// The view (in box space).
+    pub view: View,
+    /// The data-to-box map.
+    pub map: BoxMap,
+    /// Screen-to-page map.
+    pub fit: Transform2,
+    /// The contour levels drawn.
+    pub levels: Vec<f64>,
+}
+
+impl Splotted {
+    /// Where data point `p` lands on the page (`None` behind the eye).
+    pub fn to_page(&self, p: Point3) -> Option<Point2> {
+        let s = self.view.project(self.map.apply(p))?;
+        Some(self.fit.apply(s.truncate()))
+    }
+}
+
+/// Layer names.
+const SURFACE: &str = "surface";
+const BACK: &str = "surface back";
+const AXES: &str = "axes";
+const LABELS: &str = "labels";
+
+struct Screen {
+    view: View,
+    edges: Vec<ScreenEdge>,
+    style: Vec<u32>,
+    triangles: Vec<ScreenTriangle>,
+    styles: Vec<(String, Pen)>,
+}
+
+impl Screen {
+    fn style(&mut self, layer: &str, pen: &Pen) -> u32 {
+        match self.styles.iter().position(|(l, _)| l == layer) {
+            Some(i) => i as u32,
+            None => {
+                self.styles.push((layer.to_string(), pen.clone()));
+                (self.styles.len() - 1) as u32
+            }
+        }
+    }
+
+    fn segment(&mut self, a: Point3, b: Point3, faces: [u32; 2], style: u32) {
+        if let Some(e) = project_segment(&self.view, a, b, faces) {
+            self.edges.push(e);
+            self.style.push(style);
+        }
+    }
+}
+
+fn project_segment(view: &View, a: Point3, b: Point3, faces: [u32; 2]) -> Option<ScreenEdge> {
+    let (va, vb) = view.clip_view_segment(view.to_view(a), view.to_view(b))?;
+    Some(ScreenEdge {
+        a: view.view_to_screen(va),
+        b: view.view_to_screen(vb),
+        faces,
+    })
+}
+
+/// Sutherland–Hodgman against `z ≥ lo` and `z ≤ hi` (data coordinates).
+fn clip_polygon_z(poly: &[Point3], lo: f64, hi: f64) -> Vec<Point3> {
+    let cut = |poly: &[Point3], keep: &dyn Fn(f64) -> bool, plane: f64| {
+        let mut out = Vec::with_capacity(poly.len() + 2);
+        for (k, &a) in poly.iter().enumerate() {
+            let b = poly[(k + 1) % poly.len()];
+            if keep(a.z) {
+                out.push(a);
+            }
+            if keep(a.z) != keep(b.z) {
+                let t = (plane - a.z) / (b.z - a.z);
+                let p = a + (b - a) * t;
+                out.push(Point3::new(p.x, p.y, plane));
+            }
+        }
+        out
+    };
+    let once = cut(poly, &|z| z >= lo, lo);
+    let mut out = cut(&once, &|z| z <= hi, hi);
+    out.dedup();
+    while out.len() > 1 && out.first() == out.last() {
+        out.pop();
+    }
+    out
+}
+
+/// The part of `a → b` with `lo ≤ z ≤ hi`.
+fn clip_segment_z(a: Point3, b: Point3, lo: f64, hi: f64) -> Option<(Point3, Point3)> {
+    let (mut t0, mut t1) = (0.0f64, 1.0f64);
+    let dz = b.z - a.z;
+    for (bound, sign) in [(lo, 1.0), (hi, -1.0)] {
+        // sign·(a.z + t·dz − bound) ≥ 0
+        let (c, d) = (sign * (a.z - bound), sign * dz);
+        if d == 0.0 {
+            if c < 0.0 {
+                return None;
+            }
+        } else if d > 0.0 {
+            t0 = t0.max(-c / d);
+        } else {
+            t1 = t1.min(-c / d);
+        }
+    }
+    if t0 >= t1 {
+        return None;
+    }
+    let at = |t: f64| {
+        if t == 0.0 {
+            a
+        } else if t == 1.0 {
+            b
+        } else {
+            let p = a + (b - a) * t;
+            Point3::new(p.x, p.y, p.z.clamp(lo, hi))
+        }
+    };
+    Some((at(t0), at(t1)))
+}
+
+fn range_of(given: Option<(f64, f64)>, lo: f64, hi: f64, what: &'static str) -> Result<(f64, f64)> {
+    let (a, b) = match given {
+        Some((a, b)) => (a.min(b), a.max(b)),
+        None => nice_range(lo, hi, 7),
+    };
+    if !(a.is_finite() && b.is_finite()) {
+        return Err(Error::invalid(what, "the range is not finite"));
+    }
+    if a == b {
+        let h = if a == 0.0 { 1.0 } else { a.abs() * 0.1 };
+        return Ok((a - h, b + h));
+    }
+    Ok((a, b))
+}
+
+const PALETTE: [Color; 6] = [
+    Color::rgb(200, 30, 30),
+    Color::rgb(30, 130, 50),
+    Color::rgb(30, 70, 200),
+    Color::rgb(200, 120, 0),
+    Color::rgb(140, 40, 160),
+    Color::rgb(0, 140, 150),
+];
+
+/// Draws surfaces as gnuplot's `splot` does, with exact hidden lines when `hidden3d` is set.
+///
+/// # Errors
+/// [`Error::Invalid`] for a bad view, page, range or level list, or when no surface has a
+/// defined node.
+pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotted> {
+    options.page.validate()?;
+    options.view.validate()?;
+    if !(options.ticslevel.is_finite() && options.ticslevel >= 0.0) {
+        return Err(Error::invalid("ticslevel", "expected a number ≥ 0"));
+    }
+    let data = surfaces
+        .iter()
+        .filter_map(|s| s.grid.bounds())
+        .reduce(|(l1, h1), (l2, h2)| (l1.min(l2), h1.max(h2)))
+        .ok_or_else(|| Error::invalid("surface", "no defined point to draw"))?;
+    let x = range_of(options.xrange, data.0.x, data.1.x, "x range")?;
+    let y = range_of(options.yrange, data.0.y, data.1.y, "y range")?;
+    let z = range_of(options.zrange, data.0.z, data.1.z, "z range")?;
+    let map = BoxMap {
+        lo: Point3::new(x.0, y.0, z.0),
+        hi: Point3::new(x.1, y.1, z.1),
+        scale_z: options.view.scale_z,
+        ticslevel: options.ticslevel,
+    };
+    let distance = match options.perspective {
+        Some(d) if d.is_finite() && d > 1.0 => Some(d),
+        Some(d) => {
+            return Err(Error::invalid(
+                "perspective",
+                format!("{d}: expected an eye distance above 1 (half box widths)"),
+            ))
+        }
+        None => None,
+    };
+    let view = options.view.view(map.centre(), distance)?;
+    let clip = options.zrange.map(|_| z);
+    let mut screen = Screen {
+        view,
+        edges: Vec::new(),
+        style: Vec::new(),
+        triangles: Vec::new(),
+        styles: Vec::new(),
+    };
+    let front_style = screen.style(SURFACE, &options.pen);
+    let back_style = options
+        .back_pen
+        .as_ref()
+        .map(|p| screen.style(BACK, p))
+        .unwrap_or(front_style);
+    let mut face_base = 0u32;
+    for s in surfaces {
+        surface_primitives(
+            &mut screen,
+            s,
+            &map,
+            clip,
+            options.hidden3d,
+            face_base,
+            [front_style, back_style],
+        );
+        let (nu, nv) = s.grid.size();
+        face_base += ((nu - 1) * (nv - 1)) as u32;
+    }
+    let levels = match &options.contour {
+        Some(c) => add_contours(&mut screen, surfaces, &map, c)?,
+        None => Vec::new(),
+    };
+    let mut texts: Vec<(u32, Vec<Vec<Point2>>)> = Vec::new();
+    if options.axes {
+        add_axes(&mut screen, &map, &options.pen, &mut texts)?;
+    }
+    if let Some(c) = &options.contour {
+        if c.per_level && !levels.is_empty() {
+            add_key(&mut screen, &levels, &mut texts)?;
+        }
+    }
+    let visible = if options.hidden3d {
+        let tol = hidden::scene_tolerance(&screen.edges, &screen.triangles);
+        hidden::split_edges(&screen.edges, &screen.triangles, &tol)
+    } else {
+        vec![vec![(0.0, 1.0)]; screen.edges.len()]
+    };
+    Ok(assemble(screen, &visible, texts, map, levels, options))
+}
+
+#[allow(clippy::too_many_arguments)]
+fn surface_primitives(
+    screen: &mut Screen,
+    s: &SurfacePlot,
+    map: &BoxMap,
+    clip: Option<(f64, f64)>,
+    hidden3d: bool,
+    face_base: u32,
+    [front_style, back_style]: [u32; 2],
+) {
+    let g = &s.grid;
+    let (nu, nv) = g.size();
+    let view = screen.view;
+    let face = |i: usize, j: usize| face_base + (j * (nu - 1) + i) as u32;
+    // Facing of every cell, from its diagonals in box space.
+    let facing: Vec<Option<bool>> = (0..(nu - 1) * (nv - 1))
+        .into_par_iter()
+        .map(|k| {
+            let (i, j) = (k % (nu - 1), k / (nu - 1));
+            if !g.cell_defined(i, j) {
+                return None;
+            }
+            let p = |a, b| map.apply(g.point(a, b).unwrap_or_default());
+            let (p00, p10, p01, p11) = (p(i, j), p(i + 1, j), p(i, j + 1), p(i + 1, j + 1));
+            let n = (p11 - p00).cross(p01 - p10);
+            let centre = (p00 + p10 + p01 + p11) * 0.25;
+            Some(n.dot(view.toward_viewer(centre)) >= 0.0)
+        })
+        .collect();
+    let cell = |i: usize, j: usize| -> Option<bool> {
+        (i + 1 < nu && j + 1 < nv)
+            .then(|| facing[j * (nu - 1) + i])
+            .flatten()
+    };
+    if hidden3d && s.hides {
+        let rows: Vec<Vec<ScreenTriangle>> = (0..nv - 1)
+            .into_par_iter()
+            .map(|j| {
+                let mut out = Vec::new();
+                for i in 0..nu - 1 {
+                    if cell(i, j).is_none() {
+                        continue;
+                    }
+                    for tri in SurfaceGrid::cell_triangles(i, j) {
+                        let pts: Vec<Point3> = tri
+                            .iter()
+                            .map(|&(a, b)| g.point(a, b).unwrap_or_default())
+                            .collect();
+                        let pts = match clip {
+                            Some((lo, hi)) => clip_polygon_z(&pts, lo, hi),
+                            None => pts,
+                        };
+                        if pts.len() < 3 {
+                            continue;
+                        }
+                        let v: Vec<Point3> =
+                            pts.iter().map(|p| view.to_view(map.apply(*p))).collect();
+                        let c = view.clip_view_polygon(&v);
+                        for k in 1..c.len().saturating_sub(1) {
+                            out.push(ScreenTriangle {
+                                v: [c[0], c[k], c[k + 1]].map(|p| view.view_to_screen(p)),
+                                face: face(i, j),
+                            });
+                        }
+                    }
+                }
+                out
+            })
+            .collect();
+        screen.triangles.extend(rows.into_iter().flatten());
+    }
+    let along_u = matches!(s.lines, IsoLines::Both | IsoLines::AlongU);
+    let along_v = matches!(s.lines, IsoLines::Both | IsoLines::AlongV);
+    // One iso segment: its faces and its layer (back only if every cell beside it faces away).
+    let seg = |a: (usize, usize), b: (usize, usize), cells: [(usize, usize, bool); 2]| {
+        let (pa, pb) = (g.point(a.0, a.1)?, g.point(b.0, b.1)?);
+        let (pa, pb) = match clip {
+            Some((lo, hi)) => clip_segment_z(pa, pb, lo, hi)?,
+            None => (pa, pb),
+        };
+        let mut faces = [NO_FACE; 2];
+        let mut any = false;
+        let mut all_back = true;
+        for (k, &(i, j, exists)) in cells.iter().enumerate() {
+            if let Some(front) = exists.then(|| cell(i, j)).flatten() {
+                faces[k] = face(i, j);
+                any = true;
+                all_back &= !front;
+            }
+        }
+        let style = if any && all_back {
+            back_style
+        } else {
+            front_style
+        };
+        let e = project_segment(&view, map.apply(pa), map.apply(pb), faces)?;
+        Some((e, style))
+    };
+    let rows: Vec<Vec<(ScreenEdge, u32)>> = (0..nv)
+        .into_par_iter()
+        .map(|j| {
+            let mut out = Vec::new();
+            if along_u {
+                for i in 0..nu - 1 {
+                    let below = (i, j.wrapping_sub(1), j > 0);
+                    out.extend(seg((i, j), (i + 1, j), [below, (i, j, true)]));
+                }
+            }
+            if along_v && j + 1 < nv {
+                for i in 0..nu {
+                    let left = (i.wrapping_sub(1), j, i > 0);
+                    out.extend(seg((i, j), (i, j + 1), [left, (i, j, true)]));
+                }
+            }
+            out
+        })
+        .collect();
+    for (e, style) in rows.into_iter().flatten() {
+        screen.edges.push(e);
+        screen.style.push(style);
+    }
+}
+
+fn add_contours(
+    screen: &mut Screen,
+    surfaces: &[SurfacePlot],
+    map: &BoxMap,
+    c: &ContourOptions,
+) -> Result<Vec<f64>> {
+    let levels: Vec<f64> = c
+        .levels
+        .values(map.lo.z, map.hi.z)?
+        .into_iter()
+        .filter(|l| (map.lo.z..=map.hi.z).contains(l))
+        .collect();
+    let base_z = map.apply(Point3::new(0.0, 0.0, map.base_z())).z;
+    let layer = |k: usize| -> (String, Pen) {
+        if c.per_level {
+            (
+                format!("contour {}", crate::expr::format_g(levels[k], 6)),
+                Pen {
+                    number: 2 + k as u32,
+                    color: PALETTE[k % PALETTE.len()],
+                    width: 0.25,
+                },
+            )
+        } else {
+            (
+                "contours".into(),
+                Pen {
+                    number: 2,
+                    color: PALETTE[0],
+                    width: 0.25,
+                },
+            )
+        }
+    };
+    let styles: Vec<u32> = (0..levels.len())
+        .map(|k| {
+            let (name, pen) = layer(k);
+            screen.style(&name, &pen)
+        })
+        .collect();
+    for s in surfaces.iter().filter(|s| s.contours) {
+        for line in contour_lines(&s.grid, &levels) {
+            let k = levels.iter().position(|l| *l == line.level).unwrap_or(0);
+            let style = styles[k];
+            let pts: Vec<Point3> = line.points.iter().map(|p| map.apply(*p)).collect();
+            let mut draw = |pts: &[Point3], closed: bool| {
+                for w in pts.windows(2) {
+                    screen.segment(w[0], w[1], [NO_FACE; 2], style);
+                }
+                if closed && pts.len() > 2 {
+                    screen.segment(pts[pts.len() - 1], pts[0], [NO_FACE; 2], style);
+                }
+            };
+            if matches!(c.place, ContourPlace::Surface | ContourPlace::Both) {
+                draw(&pts, line.closed);
+            }
+            if matches!(c.place, ContourPlace::Base | ContourPlace::Both) {
+                let flat: Vec<Point3> = pts.iter().map(|p| Point3::new(p.x, p.y, base_z)).collect();
+                if c.smooth && flat.len() >= 4 {
+                    let smooth = if line.closed {
+                        bspline_closed(&flat, 1e-3)?
+                    } else {
+                        bspline(&flat, 1e-3)?
+                    };
+                    draw(&smooth, false);
+                } else {
+                    draw(&flat, line.closed);
+                }
+            }
+        }
+    }
+    Ok(levels)
+}
+
+const LABEL_HEIGHT: f64 = 0.06;
+
+fn add_axes(
+    screen: &mut Screen,
+    map: &BoxMap,
+    pen: &Pen,
+    texts: &mut Vec<(u32, Vec<Vec<Point2>>)>,
+) -> Result<()> {
+    let view = screen.view;
+    let a = axes(map, &view);
+    let style = screen.style(AXES, pen);
+    for [p, q] in a.segments {
+        screen.segment(p, q, [NO_FACE; 2], style);
+    }
+    let label_style = screen.style(LABELS, pen);
+    let font = StrokeFont::roman_simplex();
+    for l in &a.labels {
+        let Some(at) = view.project(l.at) else {
+            continue;
+        };
+        let d = screen_direction(&view, l.at, l.outward);
+        let h = if d.x > 0.35 {
+            HAlign::Left
+        } else if d.x < -0.35 {
+            HAlign::Right
+        } else {
+            HAlign::Centre
+        };
+        let v = if d.y > 0.5 {
+            VAlign::Baseline
+        } else if d.y < -0.5 {
+            VAlign::Top
+        } else {
+            VAlign::Middle
+        };
+        let origin = at.truncate() + d * (1.2 * LABEL_HEIGHT);
+        let strokes = font.layout(&l.text, LABEL_HEIGHT, origin, Anchor::new(h, v), 0.0)?;
+        texts.push((label_style, strokes));
+    }
+    Ok(())
+}
+
+/// A key: for each level a line sample on its layer and the level value, right of the plot.
+fn add_key(
+    screen: &mut Screen,
+    levels: &[f64],
+    texts: &mut Vec<(u32, Vec<Vec<Point2>>)>,
+) -> Result<()> {
+    let (lo, hi) = screen_bounds(&screen.edges).unwrap_or((Point2::ZERO, Point2::ONE));
+    let x0 = hi.x + 0.15;
+    let font = StrokeFont::roman_simplex();
+    for (k, level) in levels.iter().enumerate().rev() {
+        let row = (levels.len() - 1 - k) as f64;
+        let y = hi.y - row * 1.8 * LABEL_HEIGHT;
+        if y < lo.y {
+            break;
+        }
+        let style = screen
+            .styles
+            .iter()
+            .position(|(l, _)| *l == format!("contour {}", crate::expr::format_g(*level, 6)))
+            .unwrap_or(0) as u32;
+        let line = vec![Point2::new(x0, y), Point2::new(x0 + 0.2, y)];
+        texts.push((style, vec![line]));
+        let text = crate::expr::format_g(*level, 6);
+        let strokes = font.layout(
+            &text,
+            LABEL_HEIGHT,
+            Point2::new(x0 + 0.27, y),
+            Anchor::new(HAlign::Left, VAlign::Middle),
+            0.0,
+        )?;
+        let label_style = screen.style(LABELS, &Pen::default());
+        texts.push((label_style, strokes));
+    }
+    Ok(())
+}
+
+fn screen_bounds(edges: &[ScreenEdge]) -> Option<(Point2, Point2)> {
+    edges
+        .iter()
+        .flat_map(|e| [e.a.truncate(), e.b.truncate()])
+        .fold(None, |acc, p| match acc {
+            None => Some((p, p)),
+            Some((lo, hi)) => Some((lo.min(p), hi.max(p))),
+        })
+}
+
+fn assemble(
+    screen: Screen,
+    visible: &[Vec<(f64, f64)>],
+    texts: Vec<(u32, Vec<Vec<Point2>>)>,
+    map: BoxMap,
+    levels: Vec<f64>,
+    options: &SplotOptions,
+) -> Splotted {
+    let mut drawing = Drawing::for_page(&options.page);
+    let mut stats = RenderStats {
+        triangles: screen.triangles.len(),
+        edges: screen.edges.len(),
+        ..Default::default()
+    };
+    let text_points = texts.iter().flat_map(|(_, s)| s.iter().flatten().copied());
+    let bounds = screen_bounds(&screen.edges)
+        .into_iter()
+        .flat_map(|(a, b)| [a, b]);
+    let (lo, hi) = bounds
+        .chain(text_points)
+        .fold(None, |acc: Option<(Point2, Point2)>, p| match acc {
+            None => Some((p, p)),
+            Some((lo, hi)) => Some((lo.min(p), hi.max(p))),
+        })
+        .unwrap_or((Point2::ZERO, Point2::ONE));
+    let (w, h) = options.page.dimensions();
+    let fit = options.page.fit(lo, hi).then(
+        Transform2::translation(-w / 2.0, -h / 2.0)
+            .then(Transform2::scale(options.view.scale, options.view.scale))
+            .then(Transform2::translation(w / 2.0, h / 2.0)),
+    );
+    for (layer, pen) in &screen.styles {
+        drawing.layer_mut(layer, pen.clone());
+    }
+    let mut last_end: Vec<Option<Point2>> = vec![None; screen.styles.len()];
+    for (i, e) in screen.edges.iter().enumerate() {
+        let style = screen.style[i] as usize;
+        let (layer, pen) = &screen.styles[style];
+        let (a, b) = (e.a.truncate(), e.b.truncate());
+        for &(s, t) in &visible[i] {
+            let (p, q) = (fit.apply(a + (b - a) * s), fit.apply(a + (b - a) * t));
+            stats.visible_pieces += 1;
+            let target = drawing.layer_mut(layer, pen.clone());
+            match (last_end[style], target.polylines.last_mut()) {
+                (Some(end), Some(line)) if end == p => line.points.push(q),
+                _ => target.polylines.push(Polyline::open(vec![p, q])),
+            }
+            last_end[style] = Some(q);
+        }
+    }
+    for (style, strokes) in texts {
+        let (layer, pen) = &screen.styles[style as usize];
+        let target = drawing.layer_mut(layer, pen.clone());
+        for s in strokes {
+            target
+                .polylines
+                .push(Polyline::open(s.iter().map(|p| fit.apply(*p)).collect()));
+        }
+    }
+    drawing.layers.retain(|l| !l.is_empty());
+    Splotted {
+        drawing,
+        stats,
+        view: screen.view,
+        map,
+        fit,
+        levels,
+    }
+}
+
+#[cfg(test)]
+#[path = "splot_tests.rs"]
+mod tests;
