@@ -19,7 +19,11 @@ fn main() -> trazo::Result<()> {
         .nth(1)
         .unwrap_or_else(|| "target/listado6.svg".to_string());
     let sphere = |u: f64, v: f64| {
-        Point3::new(5.0 * v.cos() * u.cos(), 5.0 * v.cos() * u.sin(), 5.0 * v.sin())
+        Point3::new(
+            5.0 * v.cos() * u.cos(),
+            5.0 * v.cos() * u.sin(),
+            5.0 * v.sin(),
+        )
     };
     let grid = SurfaceGrid::parametric(sphere, (-PI, PI), (-FRAC_PI_2, FRAC_PI_2), 21, 21)?;
     let scene = Scene::new().with_model(grid.to_model("listado6"));

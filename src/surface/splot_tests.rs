@@ -34,8 +34,8 @@ fn distance_to(drawing: &Drawing, layer_prefix: &str, p: Point2) -> f64 {
 
 #[test]
 fn a_surface_contour_behind_the_hill_is_hidden() {
-    let level = 0.2;
-    let r = (-(level as f64).ln()).sqrt();
+    let level: f64 = 0.2;
+    let r = (-level.ln()).sqrt();
     let options = SplotOptions {
         view: GnuplotView {
             rot_x: 80.0,

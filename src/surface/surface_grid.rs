@@ -321,7 +321,7 @@ mod tests {
         );
         assert!(g.point(0, 0).is_none(), "y = 0");
         assert!(!g.cell_defined(0, 1) && !g.cell_defined(1, 2));
-        assert!(g.cell_defined(0, 3) == false, "(1, 3) has x = 0");
+        assert!(!g.cell_defined(0, 3), "(1, 3) has x = 0");
         let m = g.to_mesh();
         assert!(m.faces.is_empty(), "every cell touches x = 0 or y = 0");
     }
@@ -335,7 +335,7 @@ mod tests {
             let n = m.face_normal(f);
             assert!(n.z > 0.0, "{n}");
         }
-        assert_eq!(g.to_model("s").closed, false);
+        assert!(!g.to_model("s").closed);
     }
 
     #[test]

@@ -20,14 +20,14 @@ enum Command {
     /// Draw a 3D model (.geo) with hidden lines removed or dashed.
     Render(render_cmd::RenderArgs),
     /// Draw a surface (gnuplot's splot) with exact hidden lines, contours and 3D axes.
-    Splot(splot_cmd::SplotArgs),
+    Splot(Box<splot_cmd::SplotArgs>),
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Render(args) => render_cmd::run(args),
-        Command::Splot(args) => splot_cmd::run(args),
+        Command::Splot(args) => splot_cmd::run(*args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -130,7 +130,10 @@ fn parse_pair(text: &str, what: &'static str) -> Result<(usize, usize)> {
 fn surfaces(args: &SplotArgs, ctx: &mut Context, contours: bool) -> Result<Vec<SurfacePlot>> {
     if let Some(path) = &args.data {
         if !args.expressions.is_empty() {
-            return Err(Error::invalid("splot", "give expressions or --data, not both"));
+            return Err(Error::invalid(
+                "splot",
+                "give expressions or --data, not both",
+            ));
         }
         let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
         let grid = SurfaceGrid::from_data(&text, &path.to_string_lossy())?;
@@ -149,8 +152,14 @@ fn surfaces(args: &SplotArgs, ctx: &mut Context, contours: bool) -> Result<Vec<S
             .map(|e| ctx.compile(e, &["u", "v"]))
             .into_iter()
             .collect::<Result<Vec<_>>>()?;
-        let u = args.urange.as_deref().map_or(Ok((-5.0, 5.0)), |r| parse_range(ctx, r, "u range"))?;
-        let v = args.vrange.as_deref().map_or(Ok((-5.0, 5.0)), |r| parse_range(ctx, r, "v range"))?;
+        let u = args
+            .urange
+            .as_deref()
+            .map_or(Ok((-5.0, 5.0)), |r| parse_range(ctx, r, "u range"))?;
+        let v = args
+            .vrange
+            .as_deref()
+            .map_or(Ok((-5.0, 5.0)), |r| parse_range(ctx, r, "v range"))?;
         Box::new(move |nu, nv| {
             let xyz = |a: f64, b: f64| {
                 let args = [a, b];
@@ -166,8 +175,14 @@ fn surfaces(args: &SplotArgs, ctx: &mut Context, contours: bool) -> Result<Vec<S
             ));
         };
         let f = ctx.compile(e, &["x", "y"])?;
-        let x = args.xrange.as_deref().map_or(Ok((-10.0, 10.0)), |r| parse_range(ctx, r, "x range"))?;
-        let y = args.yrange.as_deref().map_or(Ok((-10.0, 10.0)), |r| parse_range(ctx, r, "y range"))?;
+        let x = args
+            .xrange
+            .as_deref()
+            .map_or(Ok((-10.0, 10.0)), |r| parse_range(ctx, r, "x range"))?;
+        let y = args
+            .yrange
+            .as_deref()
+            .map_or(Ok((-10.0, 10.0)), |r| parse_range(ctx, r, "y range"))?;
         Box::new(move |nx, ny| SurfaceGrid::function(|a, b| f.eval(&[a, b]), x, y, nx, ny))
     };
     if args.hidden3d {
