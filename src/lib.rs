@@ -18,6 +18,7 @@ pub mod render;
 pub mod scene;
 pub mod shade;
 pub mod stats;
+pub mod surface;
 pub mod text;
 pub mod view;
 

@@ -4,6 +4,7 @@ mod output;
 mod plot_cmd;
 mod progress;
 mod render_cmd;
+mod splot_cmd;
 mod stats_cmd;
 mod table_cmd;
 
@@ -24,6 +25,8 @@ enum Command {
     Render(Box<render_cmd::RenderArgs>),
     /// Plot functions y = f(x) and parametric curves (gnuplot's plot).
     Plot(Box<plot_cmd::PlotArgs>),
+    /// Draw a surface (gnuplot's splot) with exact hidden lines, contours and 3D axes.
+    Splot(Box<splot_cmd::SplotArgs>),
     /// Print sampled values of functions (gnuplot's table terminal).
     Table(table_cmd::TableArgs),
     /// Report layers, paths, pen-down and pen-up length and plot time of an SVG, HPGL or JSON file.
@@ -35,6 +38,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Render(args) => render_cmd::run(*args),
         Command::Plot(args) => plot_cmd::run(*args),
+        Command::Splot(args) => splot_cmd::run(*args),
         Command::Table(args) => table_cmd::run(args),
         Command::Stats(args) => stats_cmd::run(args),
     };
