@@ -102,33 +102,34 @@ impl Grid {
     }
 
     /// Calls `visit` with the id of every triangle in a cell that the segment `a → b` crosses
-    /// (a triangle may be visited more than once; callers de-duplicate).
+    /// (a triangle may be visited more than once; callers de-duplicate). Cell borders are widened
+    /// by a billionth of a cell so that rounding never skips a cell the segment touches.
     pub fn visit_segment(&self, a: Point2, b: Point2, mut visit: impl FnMut(u32)) {
-        let (ax, ay) = self.cell_of(a);
-        let (bx, by) = self.cell_of(b);
-        let (y0, y1) = (ay.min(by), ay.max(by));
+        let eps = self.cell * 1e-9;
+        let (_, y0) = self.cell_of(Point2::new(a.x, a.y.min(b.y) - eps));
+        let (_, y1) = self.cell_of(Point2::new(a.x, a.y.max(b.y) + eps));
         let dy = b.y - a.y;
         for y in y0..=y1 {
-            // The x extent of the segment inside this row's band.
-            let (xa, xb) = if y0 == y1 || dy == 0.0 {
-                (ax.min(bx), ax.max(bx))
+            // The x extent of the part of the segment inside this row's band.
+            let (x_min, x_max) = if y0 == y1 || dy == 0.0 {
+                (a.x.min(b.x), a.x.max(b.x))
             } else {
-                let band_lo = self.origin.y + y as f64 * self.cell;
-                let band_hi = band_lo + self.cell;
-                let t_lo = ((band_lo - a.y) / dy).clamp(0.0, 1.0);
-                let t_hi = ((band_hi - a.y) / dy).clamp(0.0, 1.0);
-                let x_lo = a.x + (b.x - a.x) * t_lo.min(t_hi);
-                let x_hi = a.x + (b.x - a.x) * t_lo.max(t_hi);
-                let (c0, _) = self.cell_of(Point2::new(x_lo.min(x_hi), band_lo));
-                let (c1, _) = self.cell_of(Point2::new(x_lo.max(x_hi), band_lo));
-                // One cell of slack either way absorbs rounding at cell borders.
-                (c0.saturating_sub(1), (c1 + 1).min(self.nx - 1))
+                let band_lo = self.origin.y + y as f64 * self.cell - eps;
+                let band_hi = band_lo + self.cell + 2.0 * eps;
+                let t0 = ((band_lo - a.y) / dy).clamp(0.0, 1.0);
+                let t1 = ((band_hi - a.y) / dy).clamp(0.0, 1.0);
+                let (xa, xb) = (a.x + (b.x - a.x) * t0, a.x + (b.x - a.x) * t1);
+                (xa.min(xb), xa.max(xb))
             };
-            for x in xa..=xb {
-                let cell = y * self.nx + x;
-                for &id in &self.items[self.start[cell] as usize..self.start[cell + 1] as usize] {
-                    visit(id);
-                }
+            let (c0, _) = self.cell_of(Point2::new(x_min - eps, self.origin.y));
+            let (c1, _) = self.cell_of(Point2::new(x_max + eps, self.origin.y));
+            let row = y * self.nx;
+            let (first, last) = (
+                self.start[row + c0] as usize,
+                self.start[row + c1 + 1] as usize,
+            );
+            for &id in &self.items[first..last] {
+                visit(id);
             }
         }
     }

@@ -87,17 +87,12 @@ pub fn split_edges_with_progress(
         .collect();
     let grid = grid::Grid::new(&prepared);
     let mut out = Vec::with_capacity(edges.len());
-    for (b, block) in edges.chunks(BLOCK).enumerate() {
-        let base = b * BLOCK;
+    for block in edges.chunks(BLOCK) {
         let pieces: Vec<Vec<(f64, f64)>> = block
             .par_iter()
-            .enumerate()
-            .map_init(
-                || vec![u32::MAX; prepared.len()],
-                |stamp, (i, edge)| {
-                    visible_pieces((base + i) as u32, edge, &prepared, &grid, stamp, tol)
-                },
-            )
+            .map_init(Vec::new, |candidates, edge| {
+                visible_pieces(edge, &prepared, &grid, candidates, tol)
+            })
             .collect();
         out.extend(pieces);
         progress(out.len(), edges.len());
@@ -106,11 +101,10 @@ pub fn split_edges_with_progress(
 }
 
 fn visible_pieces(
-    index: u32,
     edge: &ScreenEdge,
     prepared: &[PreparedTriangle],
     grid: &grid::Grid,
-    stamp: &mut [u32],
+    candidates: &mut Vec<u32>,
     tol: &Tolerance,
 ) -> Vec<(f64, f64)> {
     let (a2, b2) = (edge.a.truncate(), edge.b.truncate());
@@ -118,35 +112,39 @@ fn visible_pieces(
     if len.is_nan() || len <= tol.merge {
         return Vec::new();
     }
-    let deepest = edge.a.z.max(edge.b.z);
+    let deepest = edge.a.z.max(edge.b.z) + tol.depth;
     let merge_t = tol.merge / len;
     let (lo, hi) = (a2.min(b2), a2.max(b2));
-    let mut hidden = Vec::new();
-    let mut fully = false;
+    // Candidates: triangles in the cells the edge crosses whose box meets the edge's box and
+    // which are not wholly behind it; sorted and de-duplicated, so the work is the same
+    // whatever the thread count.
+    candidates.clear();
     grid.visit_segment(a2, b2, |id| {
-        if fully || stamp[id as usize] == index {
-            return;
-        }
-        stamp[id as usize] = index;
         let t = &prepared[id as usize];
-        if t.face == edge.faces[0] || t.face == edge.faces[1] || t.min_depth > deepest + tol.depth {
+        if t.min_depth > deepest || t.face == edge.faces[0] || t.face == edge.faces[1] {
             return;
         }
         let (tlo, thi) = t.bounds();
         if tlo.x > hi.x || tlo.y > hi.y || thi.x < lo.x || thi.y < lo.y {
             return;
         }
-        if let Some(h) = hidden_interval(edge.a, edge.b, t, tol) {
+        candidates.push(id);
+    });
+    candidates.sort_unstable();
+    candidates.dedup();
+    let mut hidden = Vec::new();
+    for &id in candidates.iter() {
+        if let Some(h) = hidden_interval(edge.a, edge.b, &prepared[id as usize], tol) {
             hidden.push(h);
             // Stop as soon as the edge is known to be wholly hidden: checked on every new
             // interval while there are few, then at each doubling, so the check stays cheap.
             let n = hidden.len();
-            fully = h == (0.0, 1.0)
-                || ((n <= 8 || n.is_power_of_two()) && covers_all(&mut hidden, merge_t));
+            if h == (0.0, 1.0)
+                || ((n <= 8 || n.is_power_of_two()) && covers_all(&mut hidden, merge_t))
+            {
+                return Vec::new();
+            }
         }
-    });
-    if fully {
-        return Vec::new();
     }
     visible_from_hidden(hidden, merge_t)
 }

@@ -1,0 +1,159 @@
+//! Every fixture in every output format passes its validator, output is byte-identical across
+//! runs, and golden SVG files pin the exact text (`TRAZO_BLESS=1 cargo test` rewrites them).
+
+mod common;
+
+use common::{check_hpgl, check_pdf, check_svg, fixture, scratch};
+use std::path::Path;
+use trazo::backend::{self, Format, Options};
+use trazo::drawing::Drawing;
+use trazo::model::{read_geo, GeoLimits};
+use trazo::render::{render, HiddenMode, RenderOptions};
+use trazo::scene::{Model, Scene};
+use trazo::view::ViewPreset;
+
+const FIXTURES: &[&str] = &[
+    "cube.geo",
+    "house.geo",
+    "prism.geo",
+    "bracket.geo",
+    "tetrahedron.geo",
+    "star.geo",
+    "two-boxes.geo",
+    "piercing.geo",
+    "cyclic-bars.geo",
+];
+
+fn drawing(name: &str, view: ViewPreset, hidden: HiddenMode) -> Drawing {
+    let mesh = read_geo(&fixture(name), &GeoLimits::default()).unwrap();
+    let scene = Scene::new().with_model(Model::new(name, mesh));
+    render(
+        &scene,
+        &RenderOptions::default()
+            .with_preset(view)
+            .with_hidden(hidden),
+    )
+    .unwrap()
+    .drawing
+}
+
+fn bytes(d: &Drawing, format: Format) -> Vec<u8> {
+    let mut out = Vec::new();
+    backend::write(format, d, &Options::default(), &mut out).unwrap();
+    out
+}
+
+#[test]
+fn every_fixture_passes_every_validator() {
+    let dir = scratch("every-format");
+    for name in FIXTURES {
+        let d = drawing(name, ViewPreset::Isometric, HiddenMode::Dashed);
+        let stem = name.trim_end_matches(".geo");
+        for (ext, format) in [
+            ("svg", Format::Svg),
+            ("pdf", Format::Pdf),
+            ("hpgl", Format::Hpgl),
+            ("json", Format::Json),
+            ("png", Format::Png),
+        ] {
+            let path = dir.join(format!("{stem}.{ext}"));
+            let data = bytes(&d, format);
+            assert_eq!(data, bytes(&d, format), "{name} .{ext}: two writes differ");
+            std::fs::write(&path, &data).unwrap();
+            match format {
+                Format::Svg => {
+                    check_svg(&path);
+                }
+                Format::Pdf => check_pdf(&path),
+                Format::Hpgl => check_hpgl(&path),
+                Format::Json => {
+                    let back =
+                        backend::read_json(std::str::from_utf8(&data).unwrap(), &path).unwrap();
+                    assert_eq!(back.layers.len(), d.layers.len());
+                    assert_eq!(
+                        back.segment_count(),
+                        d.segment_count(),
+                        "{name}: JSON keeps every segment"
+                    );
+                }
+                _ => {
+                    let decoder = png::Decoder::new(std::io::Cursor::new(&data));
+                    let info = decoder.read_info().unwrap().info().clone();
+                    assert_eq!((info.width, info.height), (794, 1123), "A4 at 96 dpi");
+                }
+            }
+        }
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+fn golden(name: &str, text: &str) {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests")
+        .join("golden")
+        .join(name);
+    if std::env::var_os("TRAZO_BLESS").is_some() {
+        std::fs::write(&path, text).unwrap();
+        return;
+    }
+    let expected = std::fs::read_to_string(&path).unwrap_or_else(|_| {
+        panic!(
+            "{} is missing: run TRAZO_BLESS=1 cargo test --test every_format",
+            path.display()
+        )
+    });
+    if expected != text {
+        let line = expected
+            .lines()
+            .zip(text.lines())
+            .position(|(a, b)| a != b)
+            .map_or(0, |i| i + 1);
+        panic!("{name} differs from the golden file (first difference at line {line}); rerun with TRAZO_BLESS=1 if the change is intended");
+    }
+}
+
+#[test]
+fn golden_svg_files() {
+    let cases = [
+        (
+            "house-isometric.svg",
+            "house.geo",
+            ViewPreset::Isometric,
+            HiddenMode::Remove,
+        ),
+        (
+            "bracket-dimetric-dashed.svg",
+            "bracket.geo",
+            ViewPreset::Dimetric,
+            HiddenMode::Dashed,
+        ),
+        (
+            "star-cabinet.svg",
+            "star.geo",
+            ViewPreset::Cabinet,
+            HiddenMode::Remove,
+        ),
+        (
+            "two-boxes-perspective2.svg",
+            "two-boxes.geo",
+            ViewPreset::Perspective2,
+            HiddenMode::Dashed,
+        ),
+        (
+            "cube-wireframe-perspective.svg",
+            "cube.geo",
+            ViewPreset::Perspective,
+            HiddenMode::None,
+        ),
+    ];
+    let dir = scratch("golden");
+    for (golden_name, fixture_name, view, hidden) in cases {
+        let text =
+            String::from_utf8(bytes(&drawing(fixture_name, view, hidden), Format::Svg)).unwrap();
+        let path = dir.join(golden_name);
+        std::fs::write(&path, &text).unwrap();
+        check_svg(&path);
+        golden(golden_name, &text);
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
