@@ -1,20 +1,23 @@
 //! LISTADO 7 (OCULTACIÓN DE CARAS EN OBJETOS TRIDIMENSIONALES): an object read from a `.geo`
-//! file, turned about x, then y, then z by the user's angles and seen from above as the listing
-//! projects it (x right, y up); first its wire frame, then its faces filled far to near and
-//! outlined, as `fillpoly` does with the background colour.
+//! file, turned by the user's angles and seen from above as the listing projects it (x right, y
+//! up); first its wire frame, then its faces filled far to near and outlined, as `fillpoly` does
+//! with the background colour. The listing asks for the angles X, Y, Z, but its matrix product
+//! (`mmat(matr, matp)` with row vectors) turns about z first, then y, then x: this example applies
+//! exactly that composite (see `tests/seed_listings.rs`).
 //!
 //! The listing orders faces by mean depth; this example paints them in trazo's BSP order (always
 //! right) and also writes the listing's mean-depth order for comparison.
 //!
 //! ```text
 //! cargo run --example listado7 [model.geo] [angx angy angz] [wire.svg filled.svg mean.svg]
-//! # defaults: fixtures/house.geo, -110 0 30, target/listado7-{wire,filled,mean}.svg
+//! # defaults: fixtures/house.geo, -60 0 30, target/listado7-{wire,filled,mean}.svg
 //! ```
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 use trazo::backend::{write_file_atomic, write_svg, SvgOptions};
 use trazo::drawing::{Color, Drawing};
+use trazo::geom::Transform3;
 use trazo::model::{read_geo, GeoLimits};
 use trazo::painter::{render_filled_ordered, PaintOrder};
 use trazo::render::{render, HiddenMode, RenderOptions};
@@ -38,7 +41,7 @@ fn main() -> trazo::Result<()> {
         }
     };
     // "Ang X: ", "Ang Y: ", "Ang Z: " — the listing asks for them in this order.
-    let angles = [angle(1, -110.0)?, angle(2, 0.0)?, angle(3, 30.0)?];
+    let angles = [angle(1, -60.0)?, angle(2, 0.0)?, angle(3, 30.0)?];
     let out = |k: usize, name: &str| {
         args.get(k).map_or_else(
             || PathBuf::from(format!("target/listado7-{name}.svg")),
@@ -47,12 +50,14 @@ fn main() -> trazo::Result<()> {
     };
 
     let mesh = read_geo(&model, &GeoLimits::default())?;
-    let mut object = Model::new("objeto", mesh);
+    let [ax, ay, az] = angles.map(f64::to_radians);
+    let listing = Transform3::rotation_z(az)
+        .then(Transform3::rotation_y(ay))
+        .then(Transform3::rotation_x(ax));
+    let mut object = Model::new("objeto", mesh).with_transform(listing);
     object.fill = Color::WHITE; // setfillstyle(SOLID_FILL, getbkcolor())
     let scene = Scene::new().with_model(object);
-    let options = RenderOptions::default()
-        .with_preset(ViewPreset::Top)
-        .with_rotation(angles);
+    let options = RenderOptions::default().with_preset(ViewPreset::Top);
 
     let wire = render(&scene, &options.clone().with_hidden(HiddenMode::None))?;
     save(&wire.drawing, &out(4, "wire"))?;
