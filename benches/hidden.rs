@@ -11,9 +11,9 @@ use std::process::Command;
 use std::time::Instant;
 use trazo::backend::{svg_string, SvgOptions};
 use trazo::geom::{Point3, Vector3};
-use trazo::hidden::{scene_tolerance, split_edges};
+
 use trazo::model::{height_field, icosphere};
-use trazo::render::{assemble, project_scene, RenderOptions};
+use trazo::render::{assemble, project_scene, split_screen, RenderOptions};
 use trazo::scene::{Model, Scene};
 use trazo::view::{Camera, Projection, View, ViewPreset};
 
@@ -57,8 +57,7 @@ fn run_case(name: &str) {
     let start = Instant::now();
     let screen = project_scene(&scene, &options).unwrap();
     let t_project = start.elapsed().as_secs_f64();
-    let tol = scene_tolerance(&screen.edges, &screen.triangles);
-    let visible = split_edges(&screen.edges, &screen.triangles, &tol);
+    let visible = split_screen(&screen, &|_, _| {});
     let t_hide = start.elapsed().as_secs_f64() - t_project;
     let rendered = assemble(&screen, &visible, &options);
     let render_time = start.elapsed().as_secs_f64();

@@ -643,3 +643,47 @@ fn intersection_lines_of_piercing_faces() {
         "wholly visible from this side"
     );
 }
+
+#[test]
+fn leaving_out_the_back_faces_of_solids_changes_nothing() {
+    // Closed solids seen from outside skip their back faces as occluders; marking the models open
+    // turns that off. Both must give the same visible pieces.
+    for name in [
+        "cube.geo",
+        "house.geo",
+        "bracket.geo",
+        "star.geo",
+        "two-boxes.geo",
+        "cyclic-bars.geo",
+        "tetrahedron.geo",
+    ] {
+        for view in [
+            ViewPreset::Isometric,
+            ViewPreset::Perspective,
+            ViewPreset::Cavalier,
+            ViewPreset::Perspective1,
+        ] {
+            let options = RenderOptions::default()
+                .with_preset(view)
+                .with_rotation([15.0, -25.0, 40.0]);
+            let solid = scene_of(name);
+            let mut open = solid.clone();
+            open.models[0].closed = false;
+            let (a, b) = (screen_of(&solid, &options), screen_of(&open, &options));
+            assert!(
+                a.triangles.len() < b.triangles.len(),
+                "{name} {view}: back faces left out"
+            );
+            let pa = trazo::render::split_screen(&a, &|_, _| {});
+            let pb = trazo::render::split_screen(&b, &|_, _| {});
+            assert_eq!(a.edges, b.edges);
+            let (la, lb) = (total_length(&a.edges, &pa), total_length(&b.edges, &pb));
+            assert!((la - lb).abs() < 1e-9 * lb, "{name} {view}: {la} vs {lb}");
+            assert_eq!(
+                pa.iter().map(Vec::len).sum::<usize>(),
+                pb.iter().map(Vec::len).sum::<usize>(),
+                "{name} {view}"
+            );
+        }
+    }
+}

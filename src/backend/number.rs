@@ -34,24 +34,30 @@ pub fn push_fixed(out: &mut String, value: f64, precision: u32) {
     let n = n.unsigned_abs();
     let int = n / scale as u64;
     let mut frac = n % scale as u64;
-    out.push_str(itoa(int).as_str());
+    push_digits(out, int, 1);
     if frac != 0 {
         let mut digits = precision as usize;
         while frac % 10 == 0 {
             frac /= 10;
             digits -= 1;
         }
-        let s = itoa(frac);
         out.push('.');
-        for _ in s.len()..digits {
-            out.push('0');
-        }
-        out.push_str(&s);
+        push_digits(out, frac, digits);
     }
 }
 
-fn itoa(n: u64) -> String {
-    n.to_string()
+/// Appends the decimal digits of `n`, left-padded with zeros to at least `width` digits.
+fn push_digits(out: &mut String, mut n: u64, width: usize) {
+    let mut buf = [b'0'; 20];
+    let mut i = buf.len();
+    while n > 0 {
+        i -= 1;
+        buf[i] = b'0' + (n % 10) as u8;
+        n /= 10;
+    }
+    let start = i.min(buf.len() - width.clamp(1, buf.len()));
+    // The buffer holds ASCII digits only.
+    out.push_str(std::str::from_utf8(&buf[start..]).unwrap_or("0"));
 }
 
 /// `value` formatted with [`push_fixed`].

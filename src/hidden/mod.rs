@@ -90,8 +90,9 @@ pub fn split_edges_with_progress(
     for block in edges.chunks(BLOCK) {
         let pieces: Vec<Vec<(f64, f64)>> = block
             .par_iter()
-            .map_init(Vec::new, |candidates, edge| {
-                visible_pieces(edge, &prepared, &grid, candidates, tol)
+            .map(|edge| {
+                SCRATCH
+                    .with_borrow_mut(|scratch| visible_pieces(edge, &prepared, &grid, scratch, tol))
             })
             .collect();
         out.extend(pieces);
@@ -100,11 +101,27 @@ pub fn split_edges_with_progress(
     out
 }
 
+thread_local! {
+    /// One set of buffers per worker thread, kept across edges and calls (rayon's `map_init`
+    /// would build a fresh one — a triangle-sized array — for every job it splits off).
+    static SCRATCH: std::cell::RefCell<Scratch> = std::cell::RefCell::default();
+}
+
+/// Per-thread buffers of the splitter, reused from edge to edge.
+#[derive(Default)]
+struct Scratch {
+    /// `seen[t] == generation` marks triangle `t` as already collected for the current edge.
+    seen: Vec<u32>,
+    generation: u32,
+    candidates: Vec<u32>,
+    hidden: Vec<(f64, f64)>,
+}
+
 fn visible_pieces(
     edge: &ScreenEdge,
     prepared: &[PreparedTriangle],
     grid: &grid::Grid,
-    candidates: &mut Vec<u32>,
+    scratch: &mut Scratch,
     tol: &Tolerance,
 ) -> Vec<(f64, f64)> {
     let (a2, b2) = (edge.a.truncate(), edge.b.truncate());
@@ -115,11 +132,31 @@ fn visible_pieces(
     let deepest = edge.a.z.max(edge.b.z) + tol.depth;
     let merge_t = tol.merge / len;
     let (lo, hi) = (a2.min(b2), a2.max(b2));
+    if scratch.seen.len() != prepared.len() {
+        scratch.seen = vec![0; prepared.len()];
+        scratch.generation = 0;
+    }
+    scratch.generation = scratch.generation.wrapping_add(1);
+    if scratch.generation == 0 {
+        scratch.seen.fill(0);
+        scratch.generation = 1;
+    }
     // Candidates: triangles in the cells the edge crosses whose box meets the edge's box and
-    // which are not wholly behind it; sorted and de-duplicated, so the work is the same
-    // whatever the thread count.
+    // which are not wholly behind it; taken in index order, so the work and the result are the
+    // same whatever the thread count.
+    let Scratch {
+        seen,
+        generation,
+        candidates,
+        hidden,
+    } = scratch;
     candidates.clear();
     grid.visit_segment(a2, b2, |id| {
+        let mark = &mut seen[id as usize];
+        if *mark == *generation {
+            return;
+        }
+        *mark = *generation;
         let t = &prepared[id as usize];
         if t.min_depth > deepest || t.face == edge.faces[0] || t.face == edge.faces[1] {
             return;
@@ -131,22 +168,19 @@ fn visible_pieces(
         candidates.push(id);
     });
     candidates.sort_unstable();
-    candidates.dedup();
-    let mut hidden = Vec::new();
+    hidden.clear();
     for &id in candidates.iter() {
         if let Some(h) = hidden_interval(edge.a, edge.b, &prepared[id as usize], tol) {
             hidden.push(h);
             // Stop as soon as the edge is known to be wholly hidden: checked on every new
             // interval while there are few, then at each doubling, so the check stays cheap.
             let n = hidden.len();
-            if h == (0.0, 1.0)
-                || ((n <= 8 || n.is_power_of_two()) && covers_all(&mut hidden, merge_t))
-            {
+            if h == (0.0, 1.0) || ((n <= 8 || n.is_power_of_two()) && covers_all(hidden, merge_t)) {
                 return Vec::new();
             }
         }
     }
-    visible_from_hidden(hidden, merge_t)
+    visible_from_hidden(std::mem::take(hidden), merge_t)
 }
 
 /// Whether the hidden intervals (sorted here in place) cover all of `[0, 1]` with no gap longer

@@ -4,7 +4,6 @@ use crate::hidden::triangulate::newell_normal;
 use crate::hidden::NO_FACE;
 use crate::model::Mesh;
 use crate::scene::EdgeSelection;
-use rayon::prelude::*;
 
 /// A polygon edge with the faces that share it (local face indices).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -17,18 +16,22 @@ pub struct MeshEdge {
     pub faces: [u32; 2],
     /// How many faces have it: 1 on a boundary, 2 inside a manifold, more where non-manifold.
     pub face_count: u32,
+    /// How many of its faces run along it from `a` to `b` (1 of 2 in a consistently oriented
+    /// manifold).
+    pub forward: u32,
 }
 
 /// Every polygon edge once, with its faces, in order of first appearance. Vertices at the same
 /// position count as one (duplicated vertices neither double an edge nor break adjacency).
 ///
-/// Built by a parallel sort of the faces' sides rather than a hash map (faster on a million
-/// faces); the order does not depend on the thread count.
+/// Linear time: the faces' sides are bucketed by their lower vertex (a counting sort), each
+/// small bucket is sorted, and the edges are then listed in order of first appearance — no hash
+/// map, and nothing that depends on the thread count.
 pub fn mesh_edges(mesh: &Mesh) -> Vec<MeshEdge> {
     let canonical = mesh.canonical_vertices();
-    // (canonical key, sequence number, face); sorting by (key, sequence) groups each edge's
-    // sides in face order.
-    let mut sides: Vec<(u64, u32, u32)> = Vec::with_capacity(mesh.faces.iter().map(Vec::len).sum());
+    let side_count: usize = mesh.faces.iter().map(Vec::len).sum();
+    // Per side, in order: lower vertex, upper vertex, face, and whether it runs lower → upper.
+    let mut sides: Vec<(u32, u32, u32, bool)> = Vec::with_capacity(side_count);
     for (f, face) in mesh.faces.iter().enumerate() {
         for k in 0..face.len() {
             let (a, b) = (
@@ -36,42 +39,80 @@ pub fn mesh_edges(mesh: &Mesh) -> Vec<MeshEdge> {
                 canonical[face[(k + 1) % face.len()] as usize],
             );
             if a != b {
-                let seq = sides.len() as u32;
-                sides.push(((a.min(b) as u64) << 32 | a.max(b) as u64, seq, f as u32));
+                sides.push((a.min(b), a.max(b), f as u32, a < b));
             }
         }
     }
-    sides.par_sort_unstable_by_key(|&(key, seq, _)| (key, seq));
-    let mut edges: Vec<(u32, MeshEdge)> = Vec::new();
-    for &(key, seq, face) in &sides {
-        match edges.last_mut() {
-            Some((_, e)) if ((e.a as u64) << 32 | e.b as u64) == key => {
-                if e.faces[e.face_count.min(2) as usize - 1] != face {
-                    if e.face_count < 2 {
-                        e.faces[1] = face;
+    let mut start = vec![0u32; mesh.vertices.len() + 1];
+    for s in &sides {
+        start[s.0 as usize + 1] += 1;
+    }
+    for v in 0..mesh.vertices.len() {
+        start[v + 1] += start[v];
+    }
+    // Bucket entries: (upper vertex, sequence number).
+    let mut bucket = vec![(0u32, 0u32); sides.len()];
+    let mut fill = start.clone();
+    for (seq, s) in sides.iter().enumerate() {
+        let slot = &mut fill[s.0 as usize];
+        bucket[*slot as usize] = (s.1, seq as u32);
+        *slot += 1;
+    }
+    let mut edge_of_side = vec![0u32; sides.len()];
+    let mut edges: Vec<MeshEdge> = Vec::new();
+    for v in 0..mesh.vertices.len() {
+        let group = &mut bucket[start[v] as usize..start[v + 1] as usize];
+        group.sort_unstable();
+        for &(b, seq) in group.iter() {
+            let (_, _, face, forward) = sides[seq as usize];
+            match edges.last_mut() {
+                Some(e) if e.a == v as u32 && e.b == b => {
+                    if e.faces[e.face_count.min(2) as usize - 1] != face {
+                        if e.face_count < 2 {
+                            e.faces[1] = face;
+                        }
+                        e.face_count += 1;
                     }
-                    e.face_count += 1;
+                    e.forward += u32::from(forward);
                 }
-            }
-            _ => edges.push((
-                seq,
-                MeshEdge {
-                    a: (key >> 32) as u32,
-                    b: key as u32,
+                _ => edges.push(MeshEdge {
+                    a: v as u32,
+                    b,
                     faces: [face, NO_FACE],
                     face_count: 1,
-                },
-            )),
+                    forward: u32::from(forward),
+                }),
+            }
+            edge_of_side[seq as usize] = (edges.len() - 1) as u32;
         }
     }
-    edges.par_sort_unstable_by_key(|(first, _)| *first);
-    edges.into_iter().map(|(_, e)| e).collect()
+    // List the edges in order of their first side.
+    let mut placed = vec![false; edges.len()];
+    let mut ordered = Vec::with_capacity(edges.len());
+    for &e in &edge_of_side {
+        if !std::mem::replace(&mut placed[e as usize], true) {
+            ordered.push(edges[e as usize]);
+        }
+    }
+    ordered
+}
+
+/// Whether the mesh is closed and consistently oriented: every edge has exactly two faces, which
+/// run along it in opposite directions.
+pub fn is_closed_oriented(edges: &[MeshEdge]) -> bool {
+    !edges.is_empty() && edges.iter().all(|e| e.face_count == 2 && e.forward == 1)
 }
 
 /// The edges to draw under `selection`. `front[f]` tells whether face `f` faces the viewer
 /// (for silhouettes).
-pub fn select_edges(mesh: &Mesh, selection: EdgeSelection, front: &[bool]) -> Vec<MeshEdge> {
-    let all = mesh_edges(mesh);
+///
+/// `all` is the mesh's [`mesh_edges`].
+pub fn select_edges(
+    mesh: &Mesh,
+    all: Vec<MeshEdge>,
+    selection: EdgeSelection,
+    front: &[bool],
+) -> Vec<MeshEdge> {
     let EdgeSelection::Features { crease_degrees } = selection else {
         return all;
     };
@@ -128,7 +169,7 @@ mod tests {
         let cube = triangle_cube();
         assert_eq!(mesh_edges(&cube).len(), 18, "12 edges + 6 diagonals");
         let front = vec![true; 12];
-        let features = select_edges(&cube, EdgeSelection::FEATURES, &front);
+        let features = select_edges(&cube, mesh_edges(&cube), EdgeSelection::FEATURES, &front);
         assert_eq!(
             features.len(),
             12,
@@ -160,12 +201,12 @@ mod tests {
         )
         .unwrap();
         assert_eq!(
-            select_edges(&m, EdgeSelection::FEATURES, &[true, true]).len(),
+            select_edges(&m, mesh_edges(&m), EdgeSelection::FEATURES, &[true, true]).len(),
             4
         );
         // ...unless one triangle faces away: then the diagonal is a silhouette.
         assert_eq!(
-            select_edges(&m, EdgeSelection::FEATURES, &[true, false]).len(),
+            select_edges(&m, mesh_edges(&m), EdgeSelection::FEATURES, &[true, false]).len(),
             5
         );
     }

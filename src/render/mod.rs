@@ -8,7 +8,7 @@
 
 mod edges;
 
-pub use edges::{mesh_edges, select_edges, MeshEdge};
+pub use edges::{is_closed_oriented, mesh_edges, select_edges, MeshEdge};
 
 use crate::drawing::{Color, Drawing, PageSetup, Pen, Polyline};
 use crate::error::{Error, Result};
@@ -170,6 +170,9 @@ pub struct ScreenScene {
     pub edges: Vec<ScreenEdge>,
     /// For each edge, the index of its (layer, pen) style in `styles`.
     pub edge_style: Vec<u32>,
+    /// For each edge, whether it is known to be hidden without testing (it lies between two
+    /// back faces of a closed solid seen from outside).
+    pub known_hidden: Vec<bool>,
     /// Occluders.
     pub triangles: Vec<ScreenTriangle>,
     /// Output styles: layer name and pen.
@@ -214,6 +217,7 @@ pub fn project_scene(scene: &Scene, options: &RenderOptions) -> Result<ScreenSce
     let mut out = ScreenScene {
         edges: Vec::new(),
         edge_style: Vec::new(),
+        known_hidden: Vec::new(),
         triangles: Vec::new(),
         styles: Vec::new(),
         view,
@@ -231,7 +235,14 @@ pub fn project_scene(scene: &Scene, options: &RenderOptions) -> Result<ScreenSce
                 cull::is_front_facing(pts, mesh.winding, view.toward_viewer(centroid))
             })
             .collect();
-        let culled = |f: u32| options.cull && model.closed && !front[f as usize];
+        let all_edges = mesh_edges(mesh);
+        let cull = options.cull && model.closed;
+        // Back faces of a closed, consistently oriented solid seen from outside never hide
+        // anything its front faces do not hide already: leave them out of the occluders (and
+        // mark the edges between two of them hidden) without changing the result.
+        let skip_back = cull
+            || (model.closed && model.hides && solid_seen_from_outside(mesh, &all_edges, &view));
+        let culled = |f: u32| skip_back && !front[f as usize];
         if model.hides {
             // Chunks of faces in parallel, concatenated in face order: deterministic.
             let chunks: Vec<Vec<ScreenTriangle>> = mesh
@@ -251,9 +262,10 @@ pub fn project_scene(scene: &Scene, options: &RenderOptions) -> Result<ScreenSce
                 .collect();
             out.triangles.extend(chunks.into_iter().flatten());
         }
-        for e in select_edges(mesh, model.edges, &front) {
+        for e in select_edges(mesh, all_edges, model.edges, &front) {
             let own = &e.faces[..e.face_count.min(2) as usize];
-            if e.face_count <= 2 && own.iter().all(|&f| culled(f)) {
+            let back = e.face_count <= 2 && own.iter().all(|&f| culled(f));
+            if back && cull {
                 continue;
             }
             let faces = e
@@ -261,10 +273,10 @@ pub fn project_scene(scene: &Scene, options: &RenderOptions) -> Result<ScreenSce
                 .map(|f| if f == NO_FACE { NO_FACE } else { face_base + f });
             push_segment(
                 &mut out,
-                mesh.vertices[e.a as usize],
-                mesh.vertices[e.b as usize],
+                (mesh.vertices[e.a as usize], mesh.vertices[e.b as usize]),
                 faces,
                 style,
+                back,
             );
         }
         face_base += mesh.faces.len() as u32;
@@ -280,13 +292,15 @@ pub fn project_scene(scene: &Scene, options: &RenderOptions) -> Result<ScreenSce
             let style = style_index(&mut out.styles, "intersections", &pen);
             out.edge_style
                 .extend(std::iter::repeat_n(style, cuts.len()));
+            out.known_hidden
+                .extend(std::iter::repeat_n(false, cuts.len()));
             out.edges.extend(cuts);
         }
     }
     for (line, points) in scene.lines.iter().zip(&lines) {
         let style = style_index(&mut out.styles, &line.layer, &line.pen);
         for w in points.windows(2) {
-            push_segment(&mut out, w[0], w[1], [NO_FACE; 2], style);
+            push_segment(&mut out, (w[0], w[1]), [NO_FACE; 2], style, false);
         }
     }
     Ok(out)
@@ -321,7 +335,46 @@ fn occluders(mesh: &Mesh, face: &[u32], view: &View, id: u32, out: &mut Vec<Scre
     }
 }
 
-fn push_segment(out: &mut ScreenScene, a: Point3, b: Point3, faces: [u32; 2], style: u32) {
+/// Whether `mesh` bounds a solid — closed, consistently oriented, its declared winding agreeing
+/// with its signed volume — and the eye is outside its bounding box.
+fn solid_seen_from_outside(mesh: &Mesh, edges: &[MeshEdge], view: &View) -> bool {
+    if !is_closed_oriented(edges) {
+        return false;
+    }
+    let Some((lo, hi)) = mesh.bounds() else {
+        return false;
+    };
+    if view.is_perspective() {
+        let eye = view.camera.eye();
+        let margin = (hi - lo).length() * 1e-6;
+        if eye.cmpge(lo - margin).all() && eye.cmple(hi + margin).all() {
+            return false;
+        }
+    }
+    // Divergence theorem: Σ (outward normal · centroid) is 3 × (2 × volume) > 0 for a solid whose
+    // faces are wound as declared.
+    let centre = (lo + hi) * 0.5;
+    let volume: f64 = (0..mesh.faces.len())
+        .map(|f| {
+            let face = &mesh.faces[f];
+            let c = face
+                .iter()
+                .fold(Point3::ZERO, |a, &i| a + mesh.vertices[i as usize])
+                / face.len() as f64;
+            mesh.face_normal(f).dot(c - centre)
+        })
+        .sum();
+    volume > 0.0
+}
+
+/// Projects and near-clips a world segment and appends it (unless nothing is left of it).
+fn push_segment(
+    out: &mut ScreenScene,
+    (a, b): (Point3, Point3),
+    faces: [u32; 2],
+    style: u32,
+    known_hidden: bool,
+) {
     let view = out.view;
     if let Some((va, vb)) = view.clip_view_segment(view.to_view(a), view.to_view(b)) {
         out.edges.push(ScreenEdge {
@@ -330,6 +383,7 @@ fn push_segment(out: &mut ScreenScene, a: Point3, b: Point3, faces: [u32; 2], st
             faces,
         });
         out.edge_style.push(style);
+        out.known_hidden.push(known_hidden);
     }
 }
 
@@ -380,12 +434,37 @@ pub fn render_with_progress(
     let screen = project_scene(scene, options)?;
     let visible = match options.hidden {
         HiddenMode::None => vec![vec![(0.0, 1.0)]; screen.edges.len()],
-        _ => {
-            let tol = hidden::scene_tolerance(&screen.edges, &screen.triangles);
-            hidden::split_edges_with_progress(&screen.edges, &screen.triangles, &tol, progress)
-        }
+        _ => split_screen(&screen, progress),
     };
     Ok(assemble(&screen, &visible, options))
+}
+
+/// The visible pieces of every edge of a screen scene (edges known to be hidden get none).
+pub fn split_screen(
+    screen: &ScreenScene,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Vec<Vec<(f64, f64)>> {
+    let tol = hidden::scene_tolerance(&screen.edges, &screen.triangles);
+    let open: Vec<ScreenEdge> = screen
+        .edges
+        .iter()
+        .zip(&screen.known_hidden)
+        .filter(|(_, &k)| !k)
+        .map(|(e, _)| *e)
+        .collect();
+    let mut pieces =
+        hidden::split_edges_with_progress(&open, &screen.triangles, &tol, progress).into_iter();
+    screen
+        .known_hidden
+        .iter()
+        .map(|&k| {
+            if k {
+                Vec::new()
+            } else {
+                pieces.next().unwrap_or_default()
+            }
+        })
+        .collect()
 }
 
 /// Turns visible intervals into a page drawing fitted to `options.page`.
