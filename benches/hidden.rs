@@ -12,9 +12,10 @@ use std::time::Instant;
 use trazo::backend::{svg_string, SvgOptions};
 use trazo::geom::{Point3, Vector3};
 
-use trazo::model::{height_field, icosphere};
+use trazo::model::icosphere;
 use trazo::render::{assemble, project_scene, split_screen, RenderOptions};
 use trazo::scene::{Model, Scene};
+use trazo::surface::SurfaceGrid;
 use trazo::view::{Camera, Projection, View, ViewPreset};
 
 fn sinc2(x: f64, y: f64) -> f64 {
@@ -29,8 +30,8 @@ fn sinc2(x: f64, y: f64) -> f64 {
 fn run_case(name: &str) {
     let (scene, options) = if let Some(n) = name.strip_prefix("heightfield-") {
         let n: usize = n.parse().expect("cells");
-        let mesh = height_field(sinc2, (-3.0, 3.0), (-3.0, 3.0), n, n);
-        let scene = Scene::new().with_model(Model::new("surface", mesh).with_closed(false));
+        let grid = SurfaceGrid::function(sinc2, (-3.0, 3.0), (-3.0, 3.0), n + 1, n + 1).unwrap();
+        let scene = Scene::new().with_model(grid.to_model("surface"));
         let (rx, rz) = (60f64.to_radians(), 30f64.to_radians());
         let normal = Vector3::new(rx.sin() * rz.sin(), -rx.sin() * rz.cos(), rx.cos());
         let camera = Camera::new(Point3::new(0.0, 0.0, 0.3), normal, 20.0, Vector3::Z).unwrap();

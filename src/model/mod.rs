@@ -9,4 +9,4 @@ mod primitives;
 
 pub use geo::{parse_geo, read_geo, GeoLimits};
 pub use mesh::{Mesh, Winding};
-pub use primitives::{height_field, icosphere};
+pub use primitives::icosphere;

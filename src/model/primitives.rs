@@ -1,4 +1,4 @@
-//! Generated meshes: the icosphere (benchmarks, tests) and the height-field grid.
+//! Generated meshes: the icosphere (benchmarks, tests). Surfaces are in [`crate::surface`].
 
 use super::mesh::{Mesh, Winding};
 use crate::geom::Point3;
@@ -73,46 +73,6 @@ pub fn icosphere(level: u32, radius: f64) -> Mesh {
     }
 }
 
-/// The grid `z = f(x, y)` over `[x0, x1] × [y0, y1]` with `nx × ny` quad cells, counter-clockwise
-/// seen from +z. Cells with a non-finite corner are left out (holes, not spikes).
-pub fn height_field(
-    f: impl Fn(f64, f64) -> f64,
-    (x0, x1): (f64, f64),
-    (y0, y1): (f64, f64),
-    nx: usize,
-    ny: usize,
-) -> Mesh {
-    let mut vertices = Vec::with_capacity((nx + 1) * (ny + 1));
-    for j in 0..=ny {
-        for i in 0..=nx {
-            let x = x0 + (x1 - x0) * i as f64 / nx as f64;
-            let y = y0 + (y1 - y0) * j as f64 / ny as f64;
-            vertices.push(Point3::new(x, y, f(x, y)));
-        }
-    }
-    let id = |i: usize, j: usize| (j * (nx + 1) + i) as u32;
-    let mut faces = Vec::with_capacity(nx * ny);
-    for j in 0..ny {
-        for i in 0..nx {
-            let cell = vec![id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)];
-            if cell.iter().all(|&k| vertices[k as usize].z.is_finite()) {
-                faces.push(cell);
-            }
-        }
-    }
-    // Vertices of undefined points stay in the list (unused) so indices remain a plain grid.
-    for v in &mut vertices {
-        if !v.z.is_finite() {
-            v.z = 0.0;
-        }
-    }
-    Mesh {
-        vertices,
-        faces,
-        winding: Winding::CounterClockwise,
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -131,29 +91,5 @@ mod tests {
                 .fold(Point3::ZERO, |a, &i| a + m.vertices[i as usize]);
             m.face_normal(f).dot(c) > 0.0
         }));
-    }
-
-    #[test]
-    fn height_field_leaves_holes_for_undefined_points() {
-        let m = height_field(
-            |x, y| {
-                if x == 0.0 && y == 0.0 {
-                    f64::NAN
-                } else {
-                    x + y
-                }
-            },
-            (-1.0, 1.0),
-            (-1.0, 1.0),
-            2,
-            2,
-        );
-        assert_eq!(
-            m.faces.len(),
-            0,
-            "every cell of a 2×2 grid touches the centre"
-        );
-        let m = height_field(|x, y| x * y, (0.0, 1.0), (0.0, 1.0), 3, 2);
-        assert_eq!((m.vertices.len(), m.faces.len()), (12, 6));
     }
 }

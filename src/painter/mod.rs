@@ -36,9 +36,9 @@ pub mod polygon;
 
 use crate::drawing::{Color, Drawing, Fill, Layer, Pen};
 use crate::error::{Error, Result};
-use crate::geom::{Point2, Point3, Transform3, Vector3};
+use crate::geom::{Point2, Point3, Vector3};
 use crate::hidden::{cull, triangulate::triangulate};
-use crate::render::{RenderOptions, ViewChoice};
+use crate::render::{scene_view, RenderOptions};
 use crate::scene::Scene;
 use crate::shade::Lighting;
 use crate::view::View;
@@ -191,37 +191,6 @@ struct FaceStyle {
     style: u32,
     color: Color,
     opacity: f64,
-}
-
-/// The whole-scene rotation and the view (a preset is fitted to the rotated scene).
-fn scene_view(scene: &Scene, options: &RenderOptions) -> Result<(Transform3, View)> {
-    let [rx, ry, rz] = options.rotate_degrees;
-    if !(rx.is_finite() && ry.is_finite() && rz.is_finite()) {
-        return Err(Error::invalid("rotation", "angles must be finite"));
-    }
-    let rotation = Transform3::rotation_x(rx.to_radians())
-        .then(Transform3::rotation_y(ry.to_radians()))
-        .then(Transform3::rotation_z(rz.to_radians()));
-    let view = match options.view {
-        ViewChoice::Custom(v) => v,
-        ViewChoice::Preset(p) => {
-            let mut bounds: Option<(Point3, Point3)> = None;
-            for m in &scene.models {
-                let t = m.transform.then(rotation);
-                for v in &m.mesh.vertices {
-                    let w = t.apply(*v);
-                    bounds = Some(bounds.map_or((w, w), |(lo, hi)| (lo.min(w), hi.max(w))));
-                }
-            }
-            for w in scene.lines.iter().flat_map(|l| &l.points) {
-                let w = rotation.apply(*w);
-                bounds = Some(bounds.map_or((w, w), |(lo, hi)| (lo.min(w), hi.max(w))));
-            }
-            let (lo, hi) = bounds.unwrap_or((Point3::ZERO, Point3::ONE));
-            p.view(lo, hi)?
-        }
-    };
-    Ok((rotation, view))
 }
 
 /// The face as planar polygons (world space): itself, or its triangles when it is not planar.

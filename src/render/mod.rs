@@ -181,11 +181,12 @@ pub struct ScreenScene {
     pub view: View,
 }
 
-/// Projects a scene to screen primitives (rotation, view, culling, triangulation, near clip).
+/// The whole-scene rotation of `options` (about x, then y, then z) and the view (a preset is
+/// fitted to the rotated scene, free lines included).
 ///
 /// # Errors
-/// [`Error::Invalid`] for non-finite rotations or an invalid view.
-pub fn project_scene(scene: &Scene, options: &RenderOptions) -> Result<ScreenScene> {
+/// [`Error::Invalid`] for non-finite angles or an invalid view.
+pub fn scene_view(scene: &Scene, options: &RenderOptions) -> Result<(Transform3, View)> {
     let [rx, ry, rz] = options.rotate_degrees;
     if !(rx.is_finite() && ry.is_finite() && rz.is_finite()) {
         return Err(Error::invalid("rotation", "angles must be finite"));
@@ -193,6 +194,34 @@ pub fn project_scene(scene: &Scene, options: &RenderOptions) -> Result<ScreenSce
     let rotation = Transform3::rotation_x(rx.to_radians())
         .then(Transform3::rotation_y(ry.to_radians()))
         .then(Transform3::rotation_z(rz.to_radians()));
+    let view = match options.view {
+        ViewChoice::Custom(v) => v,
+        ViewChoice::Preset(p) => {
+            let mut bounds: Option<(Point3, Point3)> = None;
+            for m in &scene.models {
+                let t = m.transform.then(rotation);
+                for v in &m.mesh.vertices {
+                    let w = t.apply(*v);
+                    bounds = Some(bounds.map_or((w, w), |(lo, hi)| (lo.min(w), hi.max(w))));
+                }
+            }
+            for w in scene.lines.iter().flat_map(|l| &l.points) {
+                let w = rotation.apply(*w);
+                bounds = Some(bounds.map_or((w, w), |(lo, hi)| (lo.min(w), hi.max(w))));
+            }
+            let (lo, hi) = bounds.unwrap_or((Point3::ZERO, Point3::ONE));
+            p.view(lo, hi)?
+        }
+    };
+    Ok((rotation, view))
+}
+
+/// Projects a scene to screen primitives (rotation, view, culling, triangulation, near clip).
+///
+/// # Errors
+/// [`Error::Invalid`] for non-finite rotations or an invalid view.
+pub fn project_scene(scene: &Scene, options: &RenderOptions) -> Result<ScreenScene> {
+    let (rotation, view) = scene_view(scene, options)?;
     let meshes: Vec<Mesh> = scene
         .models
         .iter()
@@ -203,17 +232,6 @@ pub fn project_scene(scene: &Scene, options: &RenderOptions) -> Result<ScreenSce
         .iter()
         .map(|l| l.points.iter().map(|p| rotation.apply(*p)).collect())
         .collect();
-    let view = match options.view {
-        ViewChoice::Custom(v) => v,
-        ViewChoice::Preset(p) => {
-            let all = meshes
-                .iter()
-                .flat_map(|m| m.vertices.iter())
-                .chain(lines.iter().flatten());
-            let (lo, hi) = bounds(all).unwrap_or((Point3::ZERO, Point3::ONE));
-            p.view(lo, hi)?
-        }
-    };
     let mut out = ScreenScene {
         edges: Vec::new(),
         edge_style: Vec::new(),
