@@ -1,0 +1,403 @@
+//! STL, ASCII and binary: reader and writers.
+//!
+//! STL stores independent triangles; the reader welds their corners ([`super::weld`]) so that
+//! neighbouring triangles share vertices. Triangles are **counter-clockwise seen from outside**
+//! ([`Winding::CounterClockwise`]), as the format specifies; the stored facet normals are
+//! ignored (they are often wrong or zero) and recomputed from the winding.
+//!
+//! Which kind a file is: a file whose size is exactly `84 + 50 × count` (the count read at byte
+//! 80) is binary, even when its header starts with `solid` (many exporters write that); other
+//! files starting with `solid` are ASCII; everything else is binary, and a size that does not
+//! match its triangle count is an error naming both sizes. Binary errors give a byte offset,
+//! ASCII errors a line. This is trazo's own reader: `stl_io` does not report where a file is
+//! wrong, and trusts the triangle count for allocation.
+
+use super::load::LoadOptions;
+use super::mesh::{Mesh, Winding};
+use super::weld::{degenerate, weld};
+use crate::error::{Error, Location, Result};
+use crate::geom::Point3;
+use std::io::Write;
+use std::path::Path;
+
+/// Parses STL bytes; `source` names them in messages. Returns `(solid name, mesh)` for every
+/// solid (one for binary files; ASCII files may hold several).
+///
+/// # Errors
+/// [`Error::Parse`] naming the line (ASCII) or byte offset (binary) and what was expected.
+pub fn parse_stl(bytes: &[u8], source: &Path, options: &LoadOptions) -> Result<Vec<(String, Mesh)>> {
+    let at = |line| Location::new(source, line);
+    if bytes.is_empty() {
+        return Err(Error::parse(
+            at(0),
+            "the file is empty: expected an ASCII STL ('solid name') or a binary STL (80-byte header and a triangle count)",
+        ));
+    }
+    let binary_size = (bytes.len() >= 84).then(|| {
+        let count = u32::from_le_bytes([bytes[80], bytes[81], bytes[82], bytes[83]]);
+        (count, 84 + 50 * count as u64)
+    });
+    if let Some((count, size)) = binary_size {
+        if size == bytes.len() as u64 {
+            return Ok(vec![(String::new(), binary(bytes, count, source, options)?)]);
+        }
+    }
+    let trimmed = bytes.trim_ascii_start();
+    if trimmed.len() >= 5 && trimmed[..5].eq_ignore_ascii_case(b"solid") {
+        return ascii(bytes, source, options);
+    }
+    match binary_size {
+        None => Err(Error::parse(
+            at(0),
+            format!(
+                "binary STL: expected at least 84 bytes (80-byte header and triangle count), found {}",
+                bytes.len()
+            ),
+        )),
+        Some((count, size)) => Err(Error::parse(
+            at(0),
+            format!(
+                "binary STL: the header says {count} triangles, which take {size} bytes, but the file has {} bytes",
+                bytes.len()
+            ),
+        )),
+    }
+}
+
+fn binary(bytes: &[u8], count: u32, source: &Path, options: &LoadOptions) -> Result<Mesh> {
+    let at = || Location::new(source, 0);
+    let n = count as usize;
+    if n > options.max_faces || n.saturating_mul(3) > options.max_vertices {
+        return Err(Error::parse(
+            at(),
+            format!(
+                "binary STL: {count} triangles; the limits are {} faces and {} vertices",
+                options.max_faces, options.max_vertices
+            ),
+        ));
+    }
+    let mut vertices = Vec::with_capacity(3 * n);
+    let mut faces = Vec::with_capacity(n);
+    for t in 0..n {
+        let base = 84 + 50 * t;
+        let mut corner = [Point3::ZERO; 3];
+        for (k, c) in corner.iter_mut().enumerate() {
+            let off = base + 12 + 12 * k;
+            let f = |i: usize| {
+                let o = off + 4 * i;
+                f32::from_le_bytes([bytes[o], bytes[o + 1], bytes[o + 2], bytes[o + 3]]) as f64
+            };
+            *c = Point3::new(f(0), f(1), f(2));
+            if !c.is_finite() {
+                return Err(Error::parse(
+                    at(),
+                    format!(
+                        "binary STL: triangle {} (byte offset {off}): vertex {} is not finite; expected three finite numbers",
+                        t + 1,
+                        k + 1
+                    ),
+                ));
+            }
+        }
+        let first = vertices.len() as u32;
+        vertices.extend_from_slice(&corner);
+        let face = vec![first, first + 1, first + 2];
+        if let Some(why) = degenerate(&face, &vertices) {
+            if options.skip_degenerate {
+                vertices.truncate(first as usize);
+                continue;
+            }
+            return Err(Error::parse(
+                at(),
+                format!("binary STL: triangle {} (byte offset {base}): {why}", t + 1),
+            ));
+        }
+        faces.push(face);
+    }
+    finish(vertices, faces, source, options)
+}
+
+fn finish(vertices: Vec<Point3>, faces: Vec<Vec<u32>>, source: &Path, options: &LoadOptions) -> Result<Mesh> {
+    let w = weld(&vertices, &faces, options.weld_tolerance);
+    Mesh::new(w.vertices, w.faces, Winding::CounterClockwise).map_err(|e| {
+        Error::parse(Location::new(source, 0), format!("after welding: {e}"))
+    })
+}
+
+/// ASCII grammar, one keyword group per line (as every exporter writes it):
+/// `solid [name]`, then per facet `facet normal nx ny nz`, `outer loop`, three `vertex x y z`,
+/// `endloop`, `endfacet`, and `endsolid [name]`.
+fn ascii(bytes: &[u8], source: &Path, options: &LoadOptions) -> Result<Vec<(String, Mesh)>> {
+    let at = |line| Location::new(source, line);
+    let mut solids = Vec::new();
+    let mut state = State::Outside;
+    let mut name = String::new();
+    let mut vertices: Vec<Point3> = Vec::new();
+    let mut faces: Vec<Vec<u32>> = Vec::new();
+    let mut corners: Vec<Point3> = Vec::with_capacity(3);
+    let mut facet_line = 0;
+    let mut last = 0;
+    for (i, raw) in bytes.split(|&b| b == b'\n').enumerate() {
+        let line = i + 1;
+        let text = std::str::from_utf8(raw)
+            .map_err(|_| Error::parse(at(line), "the file is not UTF-8 text"))?;
+        let mut words = text.split_whitespace();
+        let Some(word) = words.next() else { continue };
+        last = line;
+        let word = word.to_ascii_lowercase();
+        let expect = |what: &str| {
+            Error::parse(at(line), format!("expected {what}, found '{}'", text.trim()))
+        };
+        state = match (state, word.as_str()) {
+            (State::Outside, "solid") => {
+                name = words.collect::<Vec<_>>().join(" ");
+                State::Solid
+            }
+            (State::Outside, _) => return Err(expect("'solid name'")),
+            (State::Solid, "facet") => {
+                if words.next().map(str::to_ascii_lowercase).as_deref() != Some("normal") {
+                    return Err(expect("'facet normal nx ny nz'"));
+                }
+                facet_line = line;
+                State::Facet
+            }
+            (State::Solid, "endsolid") => {
+                let mesh = finish(
+                    std::mem::take(&mut vertices),
+                    std::mem::take(&mut faces),
+                    source,
+                    options,
+                )?;
+                solids.push((std::mem::take(&mut name), mesh));
+                State::Outside
+            }
+            (State::Solid, _) => return Err(expect("'facet normal nx ny nz' or 'endsolid'")),
+            (State::Facet, "outer") => {
+                if words.next().map(str::to_ascii_lowercase).as_deref() != Some("loop") {
+                    return Err(expect("'outer loop'"));
+                }
+                corners.clear();
+                State::Loop
+            }
+            (State::Facet, _) => return Err(expect("'outer loop'")),
+            (State::Loop, "vertex") => {
+                if corners.len() == 3 {
+                    return Err(expect("'endloop' after three vertices"));
+                }
+                corners.push(point(words, line, source)?);
+                State::Loop
+            }
+            (State::Loop, "endloop") => {
+                if corners.len() != 3 {
+                    return Err(Error::parse(
+                        at(line),
+                        format!("expected 3 vertices in the loop, found {}", corners.len()),
+                    ));
+                }
+                State::EndLoop
+            }
+            (State::Loop, _) => return Err(expect("'vertex x y z' or 'endloop'")),
+            (State::EndLoop, "endfacet") => {
+                if faces.len() >= options.max_faces || vertices.len() + 3 > options.max_vertices {
+                    return Err(Error::parse(
+                        at(facet_line),
+                        format!(
+                            "too many triangles; the limits are {} faces and {} vertices",
+                            options.max_faces, options.max_vertices
+                        ),
+                    ));
+                }
+                let first = vertices.len() as u32;
+                vertices.extend_from_slice(&corners);
+                let face = vec![first, first + 1, first + 2];
+                match degenerate(&face, &vertices) {
+                    Some(_) if options.skip_degenerate => vertices.truncate(first as usize),
+                    Some(why) => {
+                        return Err(Error::parse(at(facet_line), format!("facet: {why}")))
+                    }
+                    None => faces.push(face),
+                }
+                State::Solid
+            }
+            (State::EndLoop, _) => return Err(expect("'endfacet'")),
+        };
+    }
+    if state != State::Outside {
+        return Err(Error::parse(
+            at(last),
+            format!("unexpected end of file: expected {}", state.expected()),
+        ));
+    }
+    Ok(solids)
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum State {
+    Outside,
+    Solid,
+    Facet,
+    Loop,
+    EndLoop,
+}
+
+impl State {
+    fn expected(self) -> &'static str {
+        match self {
+            State::Outside => "'solid name'",
+            State::Solid => "'facet normal' or 'endsolid'",
+            State::Facet => "'outer loop'",
+            State::Loop => "'vertex x y z' or 'endloop'",
+            State::EndLoop => "'endfacet'",
+        }
+    }
+}
+
+fn point<'a>(words: impl Iterator<Item = &'a str>, line: usize, source: &Path) -> Result<Point3> {
+    let at = || Location::new(source, line);
+    let mut v = Vec::with_capacity(3);
+    for w in words {
+        let x: f64 = w
+            .parse()
+            .map_err(|_| Error::parse(at(), format!("'{w}' is not a number; expected 'vertex x y z'")))?;
+        if !x.is_finite() {
+            return Err(Error::parse(at(), format!("'{w}' is not a finite number")));
+        }
+        v.push(x);
+    }
+    if v.len() != 3 {
+        return Err(Error::parse(
+            at(),
+            format!("expected 3 coordinates 'vertex x y z', found {} numbers", v.len()),
+        ));
+    }
+    Ok(Point3::new(v[0], v[1], v[2]))
+}
+
+/// Triangles of a mesh for STL output: polygons fanned from their first vertex, wound
+/// counter-clockwise seen from outside (a clockwise mesh is reversed).
+fn triangles(mesh: &Mesh) -> impl Iterator<Item = [Point3; 3]> + '_ {
+    mesh.faces.iter().flat_map(move |f| {
+        (1..f.len().saturating_sub(1)).map(move |k| {
+            let p = |i: u32| mesh.vertices[i as usize];
+            match mesh.winding {
+                Winding::CounterClockwise => [p(f[0]), p(f[k]), p(f[k + 1])],
+                Winding::Clockwise => [p(f[0]), p(f[k + 1]), p(f[k])],
+            }
+        })
+    })
+}
+
+fn normal(t: &[Point3; 3]) -> Point3 {
+    (t[1] - t[0]).cross(t[2] - t[0]).normalize_or_zero()
+}
+
+/// Writes a binary STL (coordinates rounded to f32, as the format stores them).
+///
+/// # Errors
+/// [`Error::Write`] when the writer fails; [`Error::Invalid`] for more than `u32::MAX` triangles.
+pub fn write_stl_binary(mesh: &Mesh, mut out: impl Write) -> Result<()> {
+    let tris: Vec<[Point3; 3]> = triangles(mesh).collect();
+    let count = u32::try_from(tris.len())
+        .map_err(|_| Error::invalid("mesh", "too many triangles for binary STL"))?;
+    let mut header = [b' '; 80];
+    header[..20].copy_from_slice(b"binary STL by trazo ");
+    out.write_all(&header)?;
+    out.write_all(&count.to_le_bytes())?;
+    for t in &tris {
+        for p in std::iter::once(normal(t)).chain(t.iter().copied()) {
+            for c in [p.x, p.y, p.z] {
+                out.write_all(&(c as f32).to_le_bytes())?;
+            }
+        }
+        out.write_all(&[0, 0])?;
+    }
+    Ok(())
+}
+
+/// Writes an ASCII STL named `name`, numbers with up to 9 significant digits.
+///
+/// # Errors
+/// [`Error::Write`] when the writer fails.
+pub fn write_stl_ascii(mesh: &Mesh, name: &str, mut out: impl Write) -> Result<()> {
+    let num = |x: f64| {
+        let s = format!("{:.6}", x + 0.0);
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    };
+    writeln!(out, "solid {name}")?;
+    for t in triangles(mesh) {
+        let n = normal(&t);
+        writeln!(out, "  facet normal {} {} {}", num(n.x), num(n.y), num(n.z))?;
+        writeln!(out, "    outer loop")?;
+        for p in t {
+            writeln!(out, "      vertex {} {} {}", num(p.x), num(p.y), num(p.z))?;
+        }
+        writeln!(out, "    endloop")?;
+        writeln!(out, "  endfacet")?;
+    }
+    writeln!(out, "endsolid {name}")?;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn cube() -> Mesh {
+        let v: Vec<Point3> = (0..8)
+            .map(|i| Point3::new((i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64))
+            .collect();
+        let quads = vec![
+            vec![0, 2, 3, 1],
+            vec![4, 5, 7, 6],
+            vec![0, 1, 5, 4],
+            vec![2, 6, 7, 3],
+            vec![0, 4, 6, 2],
+            vec![1, 3, 7, 5],
+        ];
+        Mesh::new(v, quads, Winding::CounterClockwise).unwrap()
+    }
+
+    fn parse(bytes: &[u8]) -> Result<Vec<(String, Mesh)>> {
+        parse_stl(bytes, Path::new("t.stl"), &LoadOptions::default())
+    }
+
+    #[test]
+    fn binary_and_ascii_round_trip_and_weld() {
+        let mut bin = Vec::new();
+        write_stl_binary(&cube(), &mut bin).unwrap();
+        assert_eq!(bin.len(), 84 + 50 * 12);
+        let mut asc = Vec::new();
+        write_stl_ascii(&cube(), "cube", &mut asc).unwrap();
+        for bytes in [&bin, &asc] {
+            let solids = parse(bytes).unwrap();
+            assert_eq!(solids.len(), 1);
+            let m = &solids[0].1;
+            assert_eq!(m.vertices.len(), 8, "welded");
+            assert_eq!(m.faces.len(), 12);
+            assert!(super::super::weld::is_closed(&m.faces));
+        }
+        assert_eq!(parse(&asc).unwrap()[0].0, "cube");
+        // A binary header starting with "solid" is still binary when the size matches.
+        bin[..5].copy_from_slice(b"solid");
+        assert_eq!(parse(&bin).unwrap()[0].1.faces.len(), 12);
+    }
+
+    #[test]
+    fn bad_files_say_where() {
+        let mut bin = Vec::new();
+        write_stl_binary(&cube(), &mut bin).unwrap();
+        let e = parse(&bin[..bin.len() - 1]).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "t.stl: binary STL: the header says 12 triangles, which take 684 bytes, but the file has 683 bytes"
+        );
+        let e = parse(b"solid x\n facet normal 0 0 1\n outer loop\n vertex 0 0 0\n")
+            .unwrap_err()
+            .to_string();
+        assert_eq!(e, "t.stl:4: unexpected end of file: expected 'vertex x y z' or 'endloop'");
+        let e = parse(b"solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 nan 0\n")
+            .unwrap_err()
+            .to_string();
+        assert_eq!(e, "t.stl:4: 'nan' is not a finite number");
+    }
+}

@@ -1,0 +1,249 @@
+//! Welding: merging vertices at the same (or nearly the same) position, so that faces which
+//! touch share vertex indices and their common edges are found.
+//!
+//! STL stores every triangle with its own three corners, and OBJ exporters often duplicate
+//! vertices along seams. [`weld`] maps every vertex to the first earlier vertex within the
+//! tolerance (exact equality for a tolerance of 0, with `-0.0 == 0.0`), keeps the survivors in
+//! their original order and rewrites the faces. The result depends only on the input order, so
+//! it is deterministic.
+//!
+//! # Tolerance
+//! With a tolerance `tol > 0`, vertex `j` is merged into the first earlier surviving vertex `i`
+//! with `|p_i − p_j| ≤ tol` (Euclidean distance). Chains are not followed: a vertex is compared
+//! with survivors only, so merging never drifts by more than `tol`. A face that loses vertices
+//! by welding (two corners merged) keeps its distinct corners in order; one left with fewer than
+//! three is dropped and counted in [`Welded::collapsed`].
+
+use crate::geom::{Point3, Vector3};
+use std::collections::HashMap;
+
+/// The result of [`weld`].
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Welded {
+    /// Surviving vertices, in order of first appearance.
+    pub vertices: Vec<Point3>,
+    /// Faces rewritten to the surviving vertices.
+    pub faces: Vec<Vec<u32>>,
+    /// For each input face, its index in `faces`, or `None` if it collapsed.
+    pub face_map: Vec<Option<u32>>,
+    /// Faces dropped because welding left them fewer than three distinct vertices.
+    pub collapsed: usize,
+}
+
+/// Merges vertices closer than `tolerance` (0: exactly equal) and rewrites `faces`.
+///
+/// Indices in `faces` must be valid for `vertices` (readers check them first); an invalid index
+/// makes the face collapse rather than panic. A negative or non-finite tolerance is treated as 0.
+pub fn weld(vertices: &[Point3], faces: &[Vec<u32>], tolerance: f64) -> Welded {
+    let remap = if tolerance > 0.0 && tolerance.is_finite() {
+        near_map(vertices, tolerance)
+    } else {
+        exact_map(vertices)
+    };
+    // Survivors in order; new index of each survivor.
+    let mut new_index = vec![u32::MAX; vertices.len()];
+    let mut out = Welded::default();
+    for (i, &r) in remap.iter().enumerate() {
+        if r as usize == i {
+            new_index[i] = out.vertices.len() as u32;
+            out.vertices.push(vertices[i]);
+        }
+    }
+    for face in faces {
+        let mut f: Vec<u32> = Vec::with_capacity(face.len());
+        let mut valid = true;
+        for &i in face {
+            let Some(&r) = remap.get(i as usize) else {
+                valid = false;
+                break;
+            };
+            let n = new_index[r as usize];
+            if f.last() != Some(&n) {
+                f.push(n);
+            }
+        }
+        while f.len() > 1 && f.first() == f.last() {
+            f.pop();
+        }
+        if valid && distinct(&f) >= 3 {
+            out.face_map.push(Some(out.faces.len() as u32));
+            out.faces.push(f);
+        } else {
+            out.face_map.push(None);
+            out.collapsed += 1;
+        }
+    }
+    out
+}
+
+fn key(p: Point3) -> [u64; 3] {
+    [p.x, p.y, p.z].map(|c| (c + 0.0).to_bits())
+}
+
+fn exact_map(vertices: &[Point3]) -> Vec<u32> {
+    let mut first: HashMap<[u64; 3], u32> = HashMap::with_capacity(vertices.len());
+    vertices
+        .iter()
+        .enumerate()
+        .map(|(i, v)| *first.entry(key(*v)).or_insert(i as u32))
+        .collect()
+}
+
+fn near_map(vertices: &[Point3], tol: f64) -> Vec<u32> {
+    let cell = |p: Point3| -> [i64; 3] {
+        // Saturating float-to-int casts: huge coordinates land in the edge cells, still correct
+        // (only slower) because the distance test decides.
+        [p.x, p.y, p.z].map(|c| (c / tol).floor() as i64)
+    };
+    let mut grid: HashMap<[i64; 3], Vec<u32>> = HashMap::new();
+    let mut remap = Vec::with_capacity(vertices.len());
+    let tol2 = tol * tol;
+    for (i, &p) in vertices.iter().enumerate() {
+        let c = cell(p);
+        let mut found = None;
+        'search: for dx in -1i64..=1 {
+            for dy in -1i64..=1 {
+                for dz in -1i64..=1 {
+                    let k = [
+                        c[0].saturating_add(dx),
+                        c[1].saturating_add(dy),
+                        c[2].saturating_add(dz),
+                    ];
+                    if let Some(list) = grid.get(&k) {
+                        for &j in list {
+                            if (vertices[j as usize] - p).length_squared() <= tol2 {
+                                found = Some(found.map_or(j, |f: u32| f.min(j)));
+                            }
+                        }
+                    }
+                    if found == Some(0) {
+                        break 'search;
+                    }
+                }
+            }
+        }
+        match found {
+            Some(j) => remap.push(j),
+            None => {
+                grid.entry(c).or_default().push(i as u32);
+                remap.push(i as u32);
+            }
+        }
+    }
+    remap
+}
+
+fn distinct(face: &[u32]) -> usize {
+    let mut v = face.to_vec();
+    v.sort_unstable();
+    v.dedup();
+    v.len()
+}
+
+/// Why a face is degenerate, or `None` when it is a proper polygon: fewer than three distinct
+/// vertices, or all vertices collinear (zero area relative to the face's size, 1e-12 relative).
+pub fn degenerate(face: &[u32], vertices: &[Point3]) -> Option<&'static str> {
+    if distinct(face) < 3 {
+        return Some("fewer than 3 distinct vertices");
+    }
+    let p: Vec<Point3> = face.iter().map(|&i| vertices[i as usize]).collect();
+    let mut area = Vector3::ZERO;
+    let mut size = 0.0f64;
+    for k in 1..p.len() - 1 {
+        area += (p[k] - p[0]).cross(p[k + 1] - p[0]);
+        size = size
+            .max((p[k] - p[0]).length())
+            .max((p[k + 1] - p[0]).length());
+    }
+    if area.length() <= 1e-12 * size * size {
+        Some("degenerate, its vertices are collinear")
+    } else {
+        None
+    }
+}
+
+/// Whether every edge is shared by exactly two faces that run through it in opposite
+/// directions: a closed, consistently oriented surface (back faces may then be culled).
+pub fn is_closed(faces: &[Vec<u32>]) -> bool {
+    if faces.is_empty() {
+        return false;
+    }
+    let mut directed: HashMap<(u32, u32), i32> = HashMap::new();
+    for f in faces {
+        for k in 0..f.len() {
+            let (a, b) = (f[k], f[(k + 1) % f.len()]);
+            *directed.entry((a, b)).or_insert(0) += 1;
+        }
+    }
+    directed
+        .iter()
+        .all(|(&(a, b), &n)| n == 1 && directed.get(&(b, a)) == Some(&1))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn p(x: f64, y: f64, z: f64) -> Point3 {
+        Point3::new(x, y, z)
+    }
+
+    #[test]
+    fn exact_weld_merges_equal_positions_only() {
+        let v = vec![
+            p(0.0, 0.0, 0.0),
+            p(1.0, 0.0, 0.0),
+            p(0.0, 1.0, 0.0),
+            p(1.0, 0.0, 0.0),
+            p(-0.0, 0.0, 0.0),
+            p(1.0, 1.0, 1e-9),
+        ];
+        let w = weld(&v, &[vec![0, 1, 2], vec![3, 4, 5]], 0.0);
+        assert_eq!(w.vertices.len(), 4);
+        assert_eq!(w.faces, vec![vec![0, 1, 2], vec![1, 0, 3]]);
+        assert_eq!(w.collapsed, 0);
+    }
+
+    #[test]
+    fn tolerance_weld_merges_close_points_and_drops_collapsed_faces() {
+        let v = vec![
+            p(0.0, 0.0, 0.0),
+            p(1.0, 0.0, 0.0),
+            p(0.0, 1.0, 0.0),
+            p(1.0 + 1e-7, 0.0, 0.0),
+            p(1e-7, -1e-7, 0.0),
+            p(1.0, 1.0, 0.0),
+            p(1.0, 2e-7, 0.0),
+        ];
+        let faces = vec![vec![0, 1, 2], vec![3, 4, 5], vec![1, 3, 6]];
+        let w = weld(&v, &faces, 1e-6);
+        assert_eq!(w.vertices.len(), 4);
+        assert_eq!(w.faces, vec![vec![0, 1, 2], vec![1, 0, 3]]);
+        assert_eq!(w.face_map, vec![Some(0), Some(1), None]);
+        assert_eq!(w.collapsed, 1);
+        // With no tolerance nothing merges.
+        assert_eq!(weld(&v, &faces, 0.0).vertices.len(), 7);
+    }
+
+    #[test]
+    fn bad_indices_collapse_instead_of_panicking() {
+        let w = weld(&[p(0.0, 0.0, 0.0)], &[vec![0, 5, 9]], 0.0);
+        assert_eq!(w.collapsed, 1);
+        let w = weld(&[p(0.0, 0.0, 0.0)], &[vec![0, 5, 9]], 0.5);
+        assert_eq!(w.collapsed, 1);
+    }
+
+    #[test]
+    fn degenerate_and_closed() {
+        let v = vec![p(0.0, 0.0, 0.0), p(1.0, 0.0, 0.0), p(2.0, 0.0, 0.0), p(0.0, 1.0, 0.0)];
+        assert!(degenerate(&[0, 1, 2], &v).unwrap().contains("collinear"));
+        assert!(degenerate(&[0, 1, 1], &v).unwrap().contains("distinct"));
+        assert_eq!(degenerate(&[0, 1, 3], &v), None);
+        let tetra = vec![vec![0, 2, 1], vec![0, 1, 3], vec![1, 2, 3], vec![2, 0, 3]];
+        assert!(is_closed(&tetra));
+        assert!(!is_closed(&tetra[..3]));
+        let mut flipped = tetra.clone();
+        flipped[0].reverse();
+        assert!(!is_closed(&flipped));
+    }
+}
