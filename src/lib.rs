@@ -12,6 +12,7 @@ pub mod hidden;
 pub mod model;
 pub mod render;
 pub mod scene;
+pub mod scene_file;
 pub mod text;
 pub mod view;
 

@@ -153,10 +153,7 @@ pub fn load(path: &Path, options: &LoadOptions) -> Result<Vec<Model>> {
         };
         return Err(Error::invalid(
             "model file",
-            format!(
-                "{}: {found}; expected .geo, .obj or .stl",
-                path.display()
-            ),
+            format!("{}: {found}; expected .geo, .obj or .stl", path.display()),
         ));
     }
     let bytes = read_limited(path, options.max_bytes)?;
@@ -168,7 +165,12 @@ pub fn load(path: &Path, options: &LoadOptions) -> Result<Vec<Model>> {
 ///
 /// # Errors
 /// As [`load`].
-pub fn load_bytes(bytes: &[u8], ext: &str, source: &Path, options: &LoadOptions) -> Result<Vec<Model>> {
+pub fn load_bytes(
+    bytes: &[u8],
+    ext: &str,
+    source: &Path,
+    options: &LoadOptions,
+) -> Result<Vec<Model>> {
     options.validate()?;
     let stem = file_stem(source);
     match ext {
@@ -186,7 +188,9 @@ pub fn load_bytes(bytes: &[u8], ext: &str, source: &Path, options: &LoadOptions)
             .collect()),
         "stl" => Ok(stl::parse_stl(bytes, source, options)?
             .into_iter()
-            .map(|(name, mesh)| triangle_model(if name.is_empty() { stem.clone() } else { name }, mesh))
+            .map(|(name, mesh)| {
+                triangle_model(if name.is_empty() { stem.clone() } else { name }, mesh)
+            })
             .collect()),
         other => Err(Error::invalid(
             "model file",

@@ -25,7 +25,11 @@ use std::path::Path;
 ///
 /// # Errors
 /// [`Error::Parse`] naming the line and what was expected.
-pub fn parse_obj(bytes: &[u8], source: &Path, options: &LoadOptions) -> Result<Vec<(String, Mesh)>> {
+pub fn parse_obj(
+    bytes: &[u8],
+    source: &Path,
+    options: &LoadOptions,
+) -> Result<Vec<(String, Mesh)>> {
     let text = utf8(bytes, source)?;
     let faces = check(text, source, options)?;
     if faces == 0 {
@@ -41,10 +45,9 @@ pub fn parse_obj(bytes: &[u8], source: &Path, options: &LoadOptions) -> Result<V
         ignore_lines: true,
     };
     let mut reader = std::io::Cursor::new(bytes);
-    let (models, _materials) = tobj::load_obj_buf(&mut reader, &load, |_| {
-        Err(tobj::LoadError::OpenFileFailed)
-    })
-    .map_err(|e| Error::parse(Location::new(source, 0), format!("OBJ: {e}")))?;
+    let (models, _materials) =
+        tobj::load_obj_buf(&mut reader, &load, |_| Err(tobj::LoadError::OpenFileFailed))
+            .map_err(|e| Error::parse(Location::new(source, 0), format!("OBJ: {e}")))?;
     let mut out = Vec::new();
     for m in models {
         let mesh = &m.mesh;
@@ -147,7 +150,10 @@ fn check(text: &str, source: &Path, options: &LoadOptions) -> Result<usize> {
                     if face.len() >= options.max_face_vertices {
                         return Err(Error::parse(
                             at(),
-                            format!("a face with more than {} vertices (the limit)", options.max_face_vertices),
+                            format!(
+                                "a face with more than {} vertices (the limit)",
+                                options.max_face_vertices
+                            ),
                         ));
                     }
                     face.push(index(w, positions.len(), line, source)?);
@@ -191,7 +197,9 @@ fn index(token: &str, count: usize, line: usize, source: &Path) -> Result<u32> {
     let v: i64 = parts[0].parse().map_err(|_| {
         Error::parse(
             at(),
-            format!("'{token}' is not a face vertex; expected an integer index i, i/t, i//n or i/t/n"),
+            format!(
+                "'{token}' is not a face vertex; expected an integer index i, i/t, i//n or i/t/n"
+            ),
         )
     })?;
     let n = count as i64;
@@ -215,11 +223,18 @@ fn index(token: &str, count: usize, line: usize, source: &Path) -> Result<u32> {
 ///
 /// # Errors
 /// [`Error::Write`] when the writer fails.
-pub fn write_obj<'a>(groups: impl IntoIterator<Item = (&'a str, &'a Mesh)>, mut out: impl Write) -> Result<()> {
+pub fn write_obj<'a>(
+    groups: impl IntoIterator<Item = (&'a str, &'a Mesh)>,
+    mut out: impl Write,
+) -> Result<()> {
     let num = |x: f64| {
         let s = format!("{:.9}", x + 0.0);
         let s = s.trim_end_matches('0').trim_end_matches('.');
-        if s == "-0" { "0".to_string() } else { s.to_string() }
+        if s == "-0" {
+            "0".to_string()
+        } else {
+            s.to_string()
+        }
     };
     writeln!(out, "# OBJ by trazo")?;
     let mut base = 1usize;
@@ -268,7 +283,12 @@ mod tests {
     #[test]
     fn round_trip_through_the_writer() {
         let v = vec![Point3::ZERO, Point3::X, Point3::Y, Point3::Z];
-        let m = Mesh::new(v, vec![vec![0, 2, 1], vec![0, 1, 3]], Winding::CounterClockwise).unwrap();
+        let m = Mesh::new(
+            v,
+            vec![vec![0, 2, 1], vec![0, 1, 3]],
+            Winding::CounterClockwise,
+        )
+        .unwrap();
         let mut out = Vec::new();
         write_obj([("a", &m), ("b", &m)], &mut out).unwrap();
         let back = parse(std::str::from_utf8(&out).unwrap()).unwrap();
@@ -287,10 +307,22 @@ mod tests {
     #[test]
     fn errors_name_the_line() {
         let e = |t: &str| parse(t).unwrap_err().to_string();
-        assert_eq!(e("v 0 0 0\nv 1 0 0\nf 1 2 3\n"), "t.obj:3: vertex index 3 is out of range; expected 1 to 2 or -1 to -2");
-        assert_eq!(e("v 0 0\n"), "t.obj:1: expected 'v x y z' (3 coordinates, optionally w or r g b), found 2 numbers");
+        assert_eq!(
+            e("v 0 0 0\nv 1 0 0\nf 1 2 3\n"),
+            "t.obj:3: vertex index 3 is out of range; expected 1 to 2 or -1 to -2"
+        );
+        assert_eq!(
+            e("v 0 0\n"),
+            "t.obj:1: expected 'v x y z' (3 coordinates, optionally w or r g b), found 2 numbers"
+        );
         assert_eq!(e("v 0 0 inf\n"), "t.obj:1: 'inf' is not a finite number");
-        assert_eq!(e("v 0 0 0\nf 0 1 1\n"), "t.obj:2: vertex index 0 is out of range; expected 1 to 1 or -1 to -1");
-        assert_eq!(e("v 0 0 0\n"), "t.obj: no faces: expected at least one 'f i j k' line");
+        assert_eq!(
+            e("v 0 0 0\nf 0 1 1\n"),
+            "t.obj:2: vertex index 0 is out of range; expected 1 to 1 or -1 to -1"
+        );
+        assert_eq!(
+            e("v 0 0 0\n"),
+            "t.obj: no faces: expected at least one 'f i j k' line"
+        );
     }
 }

@@ -25,7 +25,11 @@ use std::path::Path;
 ///
 /// # Errors
 /// [`Error::Parse`] naming the line (ASCII) or byte offset (binary) and what was expected.
-pub fn parse_stl(bytes: &[u8], source: &Path, options: &LoadOptions) -> Result<Vec<(String, Mesh)>> {
+pub fn parse_stl(
+    bytes: &[u8],
+    source: &Path,
+    options: &LoadOptions,
+) -> Result<Vec<(String, Mesh)>> {
     let at = |line| Location::new(source, line);
     if bytes.is_empty() {
         return Err(Error::parse(
@@ -39,7 +43,10 @@ pub fn parse_stl(bytes: &[u8], source: &Path, options: &LoadOptions) -> Result<V
     });
     if let Some((count, size)) = binary_size {
         if size == bytes.len() as u64 {
-            return Ok(vec![(String::new(), binary(bytes, count, source, options)?)]);
+            return Ok(vec![(
+                String::new(),
+                binary(bytes, count, source, options)?,
+            )]);
         }
     }
     let trimmed = bytes.trim_ascii_start();
@@ -117,11 +124,15 @@ fn binary(bytes: &[u8], count: u32, source: &Path, options: &LoadOptions) -> Res
     finish(vertices, faces, source, options)
 }
 
-fn finish(vertices: Vec<Point3>, faces: Vec<Vec<u32>>, source: &Path, options: &LoadOptions) -> Result<Mesh> {
+fn finish(
+    vertices: Vec<Point3>,
+    faces: Vec<Vec<u32>>,
+    source: &Path,
+    options: &LoadOptions,
+) -> Result<Mesh> {
     let w = weld(&vertices, &faces, options.weld_tolerance);
-    Mesh::new(w.vertices, w.faces, Winding::CounterClockwise).map_err(|e| {
-        Error::parse(Location::new(source, 0), format!("after welding: {e}"))
-    })
+    Mesh::new(w.vertices, w.faces, Winding::CounterClockwise)
+        .map_err(|e| Error::parse(Location::new(source, 0), format!("after welding: {e}")))
 }
 
 /// ASCII grammar, one keyword group per line (as every exporter writes it):
@@ -146,7 +157,10 @@ fn ascii(bytes: &[u8], source: &Path, options: &LoadOptions) -> Result<Vec<(Stri
         last = line;
         let word = word.to_ascii_lowercase();
         let expect = |what: &str| {
-            Error::parse(at(line), format!("expected {what}, found '{}'", text.trim()))
+            Error::parse(
+                at(line),
+                format!("expected {what}, found '{}'", text.trim()),
+            )
         };
         state = match (state, word.as_str()) {
             (State::Outside, "solid") => {
@@ -212,9 +226,7 @@ fn ascii(bytes: &[u8], source: &Path, options: &LoadOptions) -> Result<Vec<(Stri
                 let face = vec![first, first + 1, first + 2];
                 match degenerate(&face, &vertices) {
                     Some(_) if options.skip_degenerate => vertices.truncate(first as usize),
-                    Some(why) => {
-                        return Err(Error::parse(at(facet_line), format!("facet: {why}")))
-                    }
+                    Some(why) => return Err(Error::parse(at(facet_line), format!("facet: {why}"))),
                     None => faces.push(face),
                 }
                 State::Solid
@@ -256,9 +268,12 @@ fn point<'a>(words: impl Iterator<Item = &'a str>, line: usize, source: &Path) -
     let at = || Location::new(source, line);
     let mut v = Vec::with_capacity(3);
     for w in words {
-        let x: f64 = w
-            .parse()
-            .map_err(|_| Error::parse(at(), format!("'{w}' is not a number; expected 'vertex x y z'")))?;
+        let x: f64 = w.parse().map_err(|_| {
+            Error::parse(
+                at(),
+                format!("'{w}' is not a number; expected 'vertex x y z'"),
+            )
+        })?;
         if !x.is_finite() {
             return Err(Error::parse(at(), format!("'{w}' is not a finite number")));
         }
@@ -267,7 +282,10 @@ fn point<'a>(words: impl Iterator<Item = &'a str>, line: usize, source: &Path) -
     if v.len() != 3 {
         return Err(Error::parse(
             at(),
-            format!("expected 3 coordinates 'vertex x y z', found {} numbers", v.len()),
+            format!(
+                "expected 3 coordinates 'vertex x y z', found {} numbers",
+                v.len()
+            ),
         ));
     }
     Ok(Point3::new(v[0], v[1], v[2]))
@@ -394,7 +412,10 @@ mod tests {
         let e = parse(b"solid x\n facet normal 0 0 1\n outer loop\n vertex 0 0 0\n")
             .unwrap_err()
             .to_string();
-        assert_eq!(e, "t.stl:4: unexpected end of file: expected 'vertex x y z' or 'endloop'");
+        assert_eq!(
+            e,
+            "t.stl:4: unexpected end of file: expected 'vertex x y z' or 'endloop'"
+        );
         let e = parse(b"solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 nan 0\n")
             .unwrap_err()
             .to_string();

@@ -235,7 +235,12 @@ mod tests {
 
     #[test]
     fn degenerate_and_closed() {
-        let v = vec![p(0.0, 0.0, 0.0), p(1.0, 0.0, 0.0), p(2.0, 0.0, 0.0), p(0.0, 1.0, 0.0)];
+        let v = vec![
+            p(0.0, 0.0, 0.0),
+            p(1.0, 0.0, 0.0),
+            p(2.0, 0.0, 0.0),
+            p(0.0, 1.0, 0.0),
+        ];
         assert!(degenerate(&[0, 1, 2], &v).unwrap().contains("collinear"));
         assert!(degenerate(&[0, 1, 1], &v).unwrap().contains("distinct"));
         assert_eq!(degenerate(&[0, 1, 3], &v), None);
