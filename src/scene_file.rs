@@ -394,7 +394,7 @@ impl ModelEntry {
                     .then(Transform3::rotation_y(y.to_radians()))
                     .then(Transform3::rotation_z(z.to_radians())),
                 Step::Scale(v) => {
-                    if v.iter().any(|&x| x == 0.0) {
+                    if v.contains(&0.0) {
                         return Err(Error::invalid("transform", "a scale factor is zero"));
                     }
                     Transform3::scale(v[0], v[1], v[2])

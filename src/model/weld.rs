@@ -141,12 +141,15 @@ fn distinct(face: &[u32]) -> usize {
 }
 
 /// Why a face is degenerate, or `None` when it is a proper polygon: fewer than three distinct
-/// vertices, or all vertices collinear (zero area relative to the face's size, 1e-12 relative).
+/// vertices (by index or by position), or all vertices collinear (zero area relative to the face's size, 1e-12 relative).
 pub fn degenerate(face: &[u32], vertices: &[Point3]) -> Option<&'static str> {
-    if distinct(face) < 3 {
+    let p: Vec<Point3> = face.iter().map(|&i| vertices[i as usize]).collect();
+    let mut keys: Vec<[u64; 3]> = p.iter().map(|v| key(*v)).collect();
+    keys.sort_unstable();
+    keys.dedup();
+    if distinct(face) < 3 || keys.len() < 3 {
         return Some("fewer than 3 distinct vertices");
     }
-    let p: Vec<Point3> = face.iter().map(|&i| vertices[i as usize]).collect();
     let mut area = Vector3::ZERO;
     let mut size = 0.0f64;
     for k in 1..p.len() - 1 {
