@@ -16,6 +16,7 @@ pub mod painter;
 pub mod plot;
 pub mod render;
 pub mod scene;
+pub mod scene_file;
 pub mod shade;
 pub mod stats;
 pub mod surface;

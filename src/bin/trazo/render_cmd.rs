@@ -2,13 +2,14 @@
 
 use crate::output::OutputArgs;
 use clap::Args;
+use std::path::Path;
 use std::path::PathBuf;
 use trazo::drawing::Color;
 use trazo::geom::Point3;
-use trazo::model::{read_geo, GeoLimits};
 use trazo::painter::render_filled;
-use trazo::render::{render_with_progress, HiddenMode, RenderOptions};
-use trazo::scene::{EdgeSelection, Model, Scene};
+use trazo::render::render_with_progress;
+use trazo::scene::Scene;
+use trazo::scene_file::{load_scene, CameraEntry, EdgesEntry, ModelEntry, PageEntry, SceneFile};
 use trazo::shade::Lighting;
 use trazo::view::ViewPreset;
 use trazo::{Error, Result};
@@ -16,13 +17,14 @@ use trazo::{Error, Result};
 /// Arguments of `trazo render`.
 #[derive(Args, Debug)]
 pub struct RenderArgs {
-    /// The model: a .geo file (the seed's format).
+    /// The model: a .geo (the seed's format), .obj or .stl file, or a .json scene file (which
+    /// then sets the view, rotations, page, hidden mode and culling itself).
     pub model: PathBuf,
     /// front, top, side, isometric, dimetric, trimetric, cavalier, cabinet, perspective,
     /// perspective1, perspective2, perspective3.
     #[arg(long, default_value = "isometric")]
     pub view: String,
-    /// Rotation about x, degrees (applied first, as in LISTADO 7).
+    /// Rotation about x, degrees (applied first; LISTADO 7 asks for its angles in this order).
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     pub rotate_x: f64,
     /// Rotation about y, degrees (applied second).
@@ -34,8 +36,9 @@ pub struct RenderArgs {
     /// Hidden lines: remove, dashed (own layer) or none (wire frame).
     #[arg(long, default_value = "remove")]
     pub hidden: String,
-    /// Edges drawn: all (every polygon edge) or features (boundaries, creases, silhouettes).
-    #[arg(long, default_value = "all")]
+    /// Edges drawn: auto (features for triangle meshes, all for polygon meshes), all (every
+    /// polygon edge) or features (boundaries, creases, silhouettes).
+    #[arg(long, default_value = "auto")]
     pub edges: String,
     /// Crease angle for --edges features, degrees.
     #[arg(long, default_value_t = 30.0)]
@@ -59,60 +62,66 @@ pub struct RenderArgs {
     /// Opacity of the filled faces, 0 to 1.
     #[arg(long)]
     pub opacity: Option<f64>,
+    /// Weld vertices closer than this distance (model units); 0 welds equal positions only.
+    #[arg(long, default_value_t = 0.0)]
+    pub weld: f64,
+    /// Print the JSON scene this command line describes and exit (-o is then not written).
+    #[arg(long)]
+    pub dump_scene: bool,
     #[command(flatten)]
     pub out: OutputArgs,
 }
 
 /// Runs the command.
 pub fn run(args: RenderArgs) -> Result<()> {
-    let page = args.out.page_setup()?;
-    let preset: ViewPreset = args.view.parse()?;
-    let hidden: HiddenMode = args.hidden.parse()?;
-    let edges = match args.edges.as_str() {
-        "all" => EdgeSelection::All,
-        "features" => {
-            if !(args.crease.is_finite() && (0.0..=180.0).contains(&args.crease)) {
-                return Err(Error::invalid(
-                    "crease",
-                    format!("{}: expected 0 to 180 degrees", args.crease),
-                ));
-            }
-            EdgeSelection::Features {
-                crease_degrees: args.crease,
-            }
-        }
-        other => {
-            return Err(Error::invalid(
-                "edges",
-                format!("'{other}': expected all or features"),
-            ))
-        }
-    };
-    let mesh = read_geo(&args.model, &GeoLimits::default())?;
-    let name = args
+    let is_scene = args
         .model
-        .file_stem()
-        .map_or("model".to_string(), |s| s.to_string_lossy().into_owned());
-    let mut model = Model::new(name, mesh).with_edges(edges);
-    let options = RenderOptions::default()
-        .with_preset(preset)
-        .with_rotation([args.rotate_x, args.rotate_y, args.rotate_z])
-        .with_page(page)
-        .with_hidden(hidden)
-        .with_cull(args.cull)
-        .with_intersections(args.intersections);
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("json"));
+    let (scene, options) = if is_scene {
+        load_scene(&args.model)?
+    } else {
+        let file = scene_file(&args)?;
+        if args.dump_scene {
+            print!("{}", file.to_json());
+            return Ok(());
+        }
+        file.build(Path::new("<command line>"), Some(Path::new("")))?
+    };
+    if args.dump_scene {
+        return Err(Error::invalid(
+            "--dump-scene",
+            "the input is already a scene file",
+        ));
+    }
+    let options = options.with_intersections(args.intersections);
+    match lighting_of(&args, &scene)? {
+        None => {
+            let rendered =
+                render_with_progress(&scene, &options, &crate::progress::bar("hidden lines"))?;
+            args.out.write(&rendered.drawing)
+        }
+        Some((scene, lighting)) => {
+            let painted = render_filled(&scene, &options, lighting.as_ref())?;
+            args.out.write(&painted.drawing)
+        }
+    }
+}
+
+/// For filled output (`--fill`, `--light`, `--lighting`, `--opacity`): the scene with the fill
+/// colour and opacity applied, and the lighting; `None` for line drawings.
+fn lighting_of(args: &RenderArgs, scene: &Scene) -> Result<Option<(Scene, Option<Lighting>)>> {
     let filled = args.fill.is_some()
         || !args.light.is_empty()
         || args.lighting.is_some()
         || args.opacity.is_some();
     if !filled {
-        let scene = Scene::new().with_model(model);
-        let rendered =
-            render_with_progress(&scene, &options, &crate::progress::bar("hidden lines"))?;
-        return args.out.write(&rendered.drawing);
+        return Ok(None);
     }
+    let mut scene = scene.clone();
     if let Some(colour) = &args.fill {
-        model.fill = colour.parse::<Color>()?;
+        let colour = colour.parse::<Color>()?;
+        scene.models.iter_mut().for_each(|m| m.fill = colour);
     }
     if let Some(opacity) = args.opacity {
         if !(opacity.is_finite() && (0.0..=1.0).contains(&opacity)) {
@@ -121,7 +130,7 @@ pub fn run(args: RenderArgs) -> Result<()> {
                 format!("{opacity}: expected 0 to 1"),
             ));
         }
-        model.opacity = opacity;
+        scene.models.iter_mut().for_each(|m| m.opacity = opacity);
     }
     let mut lighting = match &args.lighting {
         Some(path) => Some(Lighting::read(path)?),
@@ -133,10 +142,12 @@ pub fn run(args: RenderArgs) -> Result<()> {
             .iter()
             .map(|s| parse_point(s))
             .collect::<Result<Vec<_>>>()?;
-        let centre = model
-            .mesh
-            .bounds()
-            .map_or(Point3::ZERO, |(lo, hi)| (lo + hi) / 2.0);
+        let bounds = scene
+            .models
+            .iter()
+            .filter_map(|m| m.mesh.bounds())
+            .reduce(|a, b| (a.0.min(b.0), a.1.max(b.1)));
+        let centre = bounds.map_or(Point3::ZERO, |(lo, hi)| (lo + hi) / 2.0);
         let simple = Lighting::simple(&positions, centre);
         lighting = Some(match lighting {
             Some(mut l) => {
@@ -146,9 +157,54 @@ pub fn run(args: RenderArgs) -> Result<()> {
             None => simple,
         });
     }
-    let scene = Scene::new().with_model(model);
-    let painted = render_filled(&scene, &options, lighting.as_ref())?;
-    args.out.write(&painted.drawing)
+    Ok(Some((scene, lighting)))
+}
+
+/// The scene file this command line describes (model path made absolute, so the dump works
+/// from any folder).
+fn scene_file(args: &RenderArgs) -> Result<SceneFile> {
+    args.out.page_setup()?;
+    let edges = match args.edges.as_str() {
+        "auto" => None,
+        "all" => Some(EdgesEntry::All),
+        "features" => Some(EdgesEntry::Features),
+        other => {
+            return Err(Error::invalid(
+                "edges",
+                format!("'{other}': expected auto, all or features"),
+            ))
+        }
+    };
+    if !(args.weld.is_finite() && args.weld >= 0.0) {
+        return Err(Error::invalid(
+            "weld",
+            format!("{}: expected a finite number ≥ 0", args.weld),
+        ));
+    }
+    let file = std::path::absolute(&args.model).map_err(|e| Error::io(&args.model, e))?;
+    let model = ModelEntry {
+        file: Some(file),
+        weld: args.weld,
+        edges,
+        crease: (edges != Some(EdgesEntry::All) && args.crease != 30.0).then_some(args.crease),
+        ..Default::default()
+    };
+    let preset: ViewPreset = args.view.parse()?;
+    Ok(SceneFile {
+        models: vec![model],
+        camera: CameraEntry {
+            preset: Some(preset.to_string()),
+            ..Default::default()
+        },
+        rotate: [args.rotate_x, args.rotate_y, args.rotate_z],
+        page: PageEntry {
+            size: args.out.page.clone(),
+            landscape: args.out.landscape,
+            margin: args.out.margin,
+        },
+        hidden: args.hidden.clone(),
+        cull: args.cull,
+    })
 }
 
 /// `x,y,z` with finite numbers.
