@@ -1,4 +1,49 @@
 //! trazo: exact vector line drawings from 2D and 3D geometry.
+//!
+//! Geometry stays as exact line segments through transform and projection; a triangle-based
+//! hidden-line splitter cuts every edge into its visible pieces; backends write SVG, PDF, HPGL,
+//! JSON and a PNG preview of the resulting page-space [`drawing::Drawing`].
+//!
+//! ```text
+//! input ──▶ Scene ──▶ View ──▶ screen (x, y, depth) ──▶ hidden ──▶ Drawing ──▶ optimize ──▶ backend
+//! model     scene     view     render::project_scene     hidden     drawing     optimize     backend
+//! ```
+//!
+//! - [`geom`]: the seed's points, lines, planes and 2D/3D transforms; [`curve`], [`clip`].
+//! - [`model`], [`scene`], [`scene_file`]: meshes and their readers (`.geo`, OBJ, STL), scenes.
+//! - [`view`]: the seed's viewing parameters and every projection it describes.
+//! - [`render`] + [`hidden`]: the line pipeline; [`painter`] + [`shade`]: filled, lit faces.
+//! - [`expr`], [`plot`], [`surface`]: gnuplot's expressions, `plot` and `splot`; [`text`].
+//! - [`drawing`], [`optimize`], [`device`], [`backend`], [`stats`]: the page, plotters, output.
+//!
+//! # Example
+//!
+//! A tetrahedron from the seed's `.geo` format, seen in isometric view with its hidden edge
+//! dashed, written as SVG:
+//!
+//! ```
+//! use trazo::backend::{svg_string, SvgOptions};
+//! use trazo::model::{parse_geo, GeoLimits};
+//! use trazo::render::{render, HiddenMode, RenderOptions};
+//! use trazo::scene::{Model, Scene};
+//! use trazo::view::ViewPreset;
+//!
+//! let geo = "4 4 12\n0 0 0\n3 0 0\n1.5 2.6 0\n1.5 0.87 2.45\n\
+//!            3 1 3 2\n3 1 2 4\n3 2 3 4\n3 3 1 4\n";
+//! let mesh = parse_geo(geo, "tetra.geo".as_ref(), &GeoLimits::default())?;
+//! let scene = Scene::new().with_model(Model::new("tetra", mesh));
+//! let options = RenderOptions::default()
+//!     .with_preset(ViewPreset::Isometric)
+//!     .with_hidden(HiddenMode::Dashed);
+//! let rendered = render(&scene, &options)?;
+//! assert_eq!(rendered.stats.edges, 6);
+//! let visible = rendered.drawing.layer("visible").unwrap().polylines.len();
+//! let hidden = rendered.drawing.layer("hidden").unwrap().polylines.len();
+//! assert_eq!(visible + hidden, 6, "every edge is either seen or dashed, here whole");
+//! let svg = svg_string(&rendered.drawing, &SvgOptions::default());
+//! assert!(svg.starts_with("<?xml"));
+//! # Ok::<(), trazo::Error>(())
+//! ```
 #![warn(missing_docs)]
 
 pub mod backend;

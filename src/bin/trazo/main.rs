@@ -21,7 +21,7 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Draw a 3D model (.geo) with hidden lines removed or dashed.
+    /// Draw a 3D model (.geo, .obj, .stl or a .json scene) with hidden lines removed or dashed.
     Render(Box<render_cmd::RenderArgs>),
     /// Plot functions y = f(x) and parametric curves (gnuplot's plot).
     Plot(Box<plot_cmd::PlotArgs>),
