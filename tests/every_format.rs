@@ -157,3 +157,55 @@ fn golden_svg_files() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn hp2xx_draws_what_our_preview_draws() {
+    if !common::tool("hp2xx") || !common::tool("timeout") {
+        return;
+    }
+    let dir = scratch("hp2xx-vs-preview");
+    for name in ["house.geo", "bracket.geo", "star.geo", "cyclic-bars.geo"] {
+        let mesh = read_geo(&fixture(name), &GeoLimits::default()).unwrap();
+        let scene = Scene::new().with_model(Model::new(name, mesh));
+        let page = trazo::drawing::PageSetup::default()
+            .with_landscape(true)
+            .with_margin(20.0);
+        let d = render(
+            &scene,
+            &RenderOptions::default()
+                .with_preset(ViewPreset::Dimetric)
+                .with_page(page),
+        )
+        .unwrap()
+        .drawing;
+        let hpgl = dir.join(name.replace(".geo", ".hpgl"));
+        std::fs::write(&hpgl, bytes(&d, Format::Hpgl)).unwrap();
+        check_hpgl(&hpgl);
+        let theirs = common::ink_mask(&std::fs::read(hpgl.with_extension("hp2xx.png")).unwrap());
+        let ours = common::ink_mask(&bytes(&d, Format::Png));
+        let (a, b) = (
+            common::normalised(&ours, 120),
+            common::normalised(&theirs, 120),
+        );
+        let (ab, ba) = (common::ink_agreement(&a, &b), common::ink_agreement(&b, &a));
+        eprintln!("{name}: preview vs hp2xx agreement {ab:.3} / {ba:.3}");
+        assert!(
+            ab > 0.95 && ba > 0.95,
+            "{name}: preview vs hp2xx agreement {ab:.3} / {ba:.3}"
+        );
+        // The comparison can fail: the same picture upside down does not match.
+        let flipped = (
+            b.0,
+            b.1,
+            (0..b.1)
+                .rev()
+                .flat_map(|y| b.2[y * b.0..(y + 1) * b.0].to_vec())
+                .collect(),
+        );
+        assert!(
+            common::ink_agreement(&a, &flipped) < 0.8,
+            "{name}: the check must tell a flipped picture apart"
+        );
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

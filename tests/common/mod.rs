@@ -146,3 +146,71 @@ pub fn check_hpgl(hpgl: &Path) {
         hpgl.display()
     );
 }
+
+/// A PNG as an ink mask (any pixel darker than light grey), expanded from palette or grey.
+pub fn ink_mask(png_bytes: &[u8]) -> (usize, usize, Vec<bool>) {
+    let mut decoder = png::Decoder::new(std::io::Cursor::new(png_bytes));
+    decoder.set_transformations(png::Transformations::EXPAND | png::Transformations::STRIP_16);
+    let mut reader = decoder.read_info().unwrap();
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    let channels = info.color_type.samples();
+    let (w, h) = (info.width as usize, info.height as usize);
+    let ink = (0..w * h)
+        .map(|i| {
+            let px = &buf[i * channels..i * channels + channels.min(3)];
+            px.iter().map(|&v| v as u32).sum::<u32>() < 200 * px.len() as u32
+        })
+        .collect();
+    (w, h, ink)
+}
+
+/// The mask cropped to its ink and resampled to `cells` columns (a cell has ink when any pixel
+/// in it has), so pictures drawn at different scales can be compared.
+pub fn normalised(mask: &(usize, usize, Vec<bool>), cells: usize) -> (usize, usize, Vec<bool>) {
+    let (w, h, ink) = mask;
+    let (mut x0, mut y0, mut x1, mut y1) = (usize::MAX, usize::MAX, 0, 0);
+    for y in 0..*h {
+        for x in 0..*w {
+            if ink[y * w + x] {
+                (x0, y0, x1, y1) = (x0.min(x), y0.min(y), x1.max(x), y1.max(y));
+            }
+        }
+    }
+    assert!(x0 <= x1, "an empty picture");
+    let scale = (x1 - x0 + 1) as f64 / cells as f64;
+    let rows = (((y1 - y0 + 1) as f64 / scale).ceil() as usize).max(1);
+    let mut out = vec![false; cells * rows];
+    for y in y0..=y1 {
+        for x in x0..=x1 {
+            if ink[y * w + x] {
+                let (cx, cy) = (
+                    ((x - x0) as f64 / scale) as usize,
+                    ((y - y0) as f64 / scale) as usize,
+                );
+                out[cy.min(rows - 1) * cells + cx.min(cells - 1)] = true;
+            }
+        }
+    }
+    (cells, rows, out)
+}
+
+/// The fraction of ink cells of `a` that have ink within one cell in `b`.
+pub fn ink_agreement(a: &(usize, usize, Vec<bool>), b: &(usize, usize, Vec<bool>)) -> f64 {
+    let (w, h) = (a.0.min(b.0) as i64, a.1.min(b.1) as i64);
+    let at = |m: &(usize, usize, Vec<bool>), x: i64, y: i64| {
+        x >= 0 && y >= 0 && x < m.0 as i64 && y < m.1 as i64 && m.2[y as usize * m.0 + x as usize]
+    };
+    let (mut total, mut matched) = (0usize, 0usize);
+    for y in 0..h {
+        for x in 0..w {
+            if at(a, x, y) {
+                total += 1;
+                if (-1..=1).any(|dy| (-1..=1).any(|dx| at(b, x + dx, y + dy))) {
+                    matched += 1;
+                }
+            }
+        }
+    }
+    matched as f64 / total.max(1) as f64
+}
