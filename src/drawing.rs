@@ -500,6 +500,53 @@ impl Drawing {
         })
     }
 
+    /// Puts every layer's polylines in a canonical form and order: each open polyline runs from
+    /// its lexicographically smaller end, each closed one starts at its smallest vertex, and the
+    /// polylines are sorted. Two drawings with the same lines listed in different orders (a mesh
+    /// whose faces or windings were listed differently) then give the same bytes. Fills keep
+    /// their order: for filled output the order is the painting order.
+    pub fn canonicalize(&mut self) {
+        let less = |a: &Point2, b: &Point2| {
+            (a.x, a.y).partial_cmp(&(b.x, b.y)) == Some(std::cmp::Ordering::Less)
+        };
+        for layer in &mut self.layers {
+            for line in &mut layer.polylines {
+                let n = line.points.len();
+                if n < 2 {
+                    continue;
+                }
+                if line.closed {
+                    let start = (0..n)
+                        .min_by(|&i, &j| {
+                            line.points[i]
+                                .x
+                                .total_cmp(&line.points[j].x)
+                                .then(line.points[i].y.total_cmp(&line.points[j].y))
+                        })
+                        .unwrap_or(0);
+                    line.points.rotate_left(start);
+                    // Of the two directions round the ring, take the one whose second point is smaller.
+                    if less(&line.points[n - 1], &line.points[1]) {
+                        line.points[1..].reverse();
+                    }
+                } else if less(&line.points[n - 1], &line.points[0]) {
+                    line.points.reverse();
+                }
+            }
+            layer.polylines.sort_by(|a, b| {
+                let points = a
+                    .points
+                    .iter()
+                    .zip(&b.points)
+                    .map(|(p, q)| p.x.total_cmp(&q.x).then(p.y.total_cmp(&q.y)));
+                points
+                    .fold(std::cmp::Ordering::Equal, std::cmp::Ordering::then)
+                    .then(a.points.len().cmp(&b.points.len()))
+                    .then(a.closed.cmp(&b.closed))
+            });
+        }
+    }
+
     /// Applies `t` to every point (for example to fit a drawing made in model units to a page).
     pub fn transform(&mut self, t: &Transform2) {
         for layer in &mut self.layers {
@@ -583,6 +630,42 @@ mod tests {
         assert_eq!("black".parse::<Color>().unwrap(), Color::BLACK);
         assert!("#ff80".parse::<Color>().is_err());
         assert_eq!(Color::rgb(1, 2, 255).hex(), "#0102ff");
+    }
+
+    #[test]
+    fn canonical_form_ignores_order_and_direction() {
+        let p = |x: f64, y: f64| Point2::new(x, y);
+        let mut a = Drawing::new(10.0, 10.0);
+        let la = a.layer_mut("l", Pen::default());
+        la.polylines
+            .push(Polyline::open(vec![p(1.0, 1.0), p(0.0, 0.0)]));
+        la.polylines.push(Polyline::closed(vec![
+            p(5.0, 5.0),
+            p(6.0, 5.0),
+            p(6.0, 6.0),
+        ]));
+        la.polylines
+            .push(Polyline::open(vec![p(-1.0, 2.0), p(3.0, 3.0)]));
+        let mut b = Drawing::new(10.0, 10.0);
+        let lb = b.layer_mut("l", Pen::default());
+        lb.polylines.push(Polyline::closed(vec![
+            p(6.0, 6.0),
+            p(6.0, 5.0),
+            p(5.0, 5.0),
+        ]));
+        lb.polylines
+            .push(Polyline::open(vec![p(3.0, 3.0), p(-1.0, 2.0)]));
+        lb.polylines
+            .push(Polyline::open(vec![p(0.0, 0.0), p(1.0, 1.0)]));
+        assert_ne!(a, b);
+        a.canonicalize();
+        b.canonicalize();
+        assert_eq!(a, b);
+        assert_eq!(
+            a.layers[0].polylines[0].points,
+            vec![p(-1.0, 2.0), p(3.0, 3.0)],
+            "sorted, smaller end first"
+        );
     }
 
     #[test]

@@ -209,3 +209,35 @@ fn hp2xx_draws_what_our_preview_draws() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn canonical_output_ignores_the_order_of_faces_and_of_their_vertices() {
+    for name in ["house.geo", "bracket.geo", "two-boxes.geo"] {
+        let mesh = read_geo(&fixture(name), &GeoLimits::default()).unwrap();
+        let mut shuffled = mesh.clone();
+        shuffled.faces.reverse();
+        for face in &mut shuffled.faces {
+            face.rotate_left(1); // same polygon, same winding, another first vertex
+        }
+        let svg = |m: trazo::model::Mesh| {
+            let scene = Scene::new().with_model(Model::new(name, m));
+            let mut d = render(
+                &scene,
+                &RenderOptions::default()
+                    .with_preset(ViewPreset::Trimetric)
+                    .with_hidden(HiddenMode::Dashed),
+            )
+            .unwrap()
+            .drawing;
+            let plain = bytes(&d, Format::Svg);
+            d.canonicalize();
+            (plain, bytes(&d, Format::Svg))
+        };
+        let ((plain_a, canon_a), (plain_b, canon_b)) = (svg(mesh), svg(shuffled));
+        assert_ne!(
+            plain_a, plain_b,
+            "{name}: without --canonical the order follows the faces"
+        );
+        assert_eq!(canon_a, canon_b, "{name}: canonical output is the same");
+    }
+}

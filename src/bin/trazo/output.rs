@@ -48,6 +48,10 @@ pub struct OutputArgs {
     /// HPGL: most coordinate pairs per PD command (small plotter buffers).
     #[arg(long)]
     pub max_pairs: Option<usize>,
+    /// Canonical output: each layer's lines in a fixed direction and sorted, so the bytes do not
+    /// depend on the order in which a model lists its faces (for snapshot tests).
+    #[arg(long)]
+    pub canonical: bool,
     /// PNG resolution, dots per inch.
     #[arg(long, default_value_t = 96.0)]
     pub dpi: f64,
@@ -104,6 +108,15 @@ impl OutputArgs {
         let format = self.format()?;
         let options = self.options()?;
         let run_optimizer = !self.no_optimize && (self.optimize || format == Format::Hpgl);
+        let canonical;
+        let drawing = if self.canonical {
+            let mut d = drawing.clone();
+            d.canonicalize();
+            canonical = d;
+            &canonical
+        } else {
+            drawing
+        };
         let optimized;
         let drawing = if run_optimizer {
             let (d, report) = optimize(drawing, &OptimizeOptions::default())?;
