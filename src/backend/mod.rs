@@ -1,4 +1,4 @@
-//! Backends: each one a short walk over a finished [`Drawing`](crate::drawing::Drawing).
+//! Backends: each one a short walk over a finished [`Drawing`].
 //!
 //! The output format is chosen from the file extension ([`Format::from_path`]). Files are written
 //! atomically ([`write_file_atomic`]): into a temporary file beside the target, renamed over it
@@ -94,7 +94,7 @@ impl Format {
     }
 }
 
-/// Options of every backend, for [`write`].
+/// Options of every backend, for [`write()`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct Options {
     /// SVG writer options.

@@ -1,5 +1,5 @@
 //! PDF backend through `printpdf` 0.12: one page of the drawing's size, one optional-content
-//! group (a layer viewers can hide) per [`Layer`](crate::drawing::Layer).
+//! group (a layer viewers can hide) per [`Layer`].
 //!
 //! Each layer sets its stroke colour, width, dash pattern, round caps and joins inside a saved
 //! graphics state; fills are painted first (non-zero rule), with their opacity through an
