@@ -241,3 +241,49 @@ fn canonical_output_ignores_the_order_of_faces_and_of_their_vertices() {
         assert_eq!(canon_a, canon_b, "{name}: canonical output is the same");
     }
 }
+
+#[test]
+fn hpgl_from_the_command_line_fits_the_plotter_without_clipping() {
+    let dir = scratch("hpgl-cli");
+    let out = dir.join("house.hpgl");
+    let run = std::process::Command::new(env!("CARGO_BIN_EXE_trazo"))
+        .args([
+            "render",
+            fixture("house.geo").to_str().unwrap(),
+            "--hidden",
+            "dashed",
+            "-o",
+            out.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(run.status.success(), "{stderr}");
+    assert!(
+        !stderr.contains("clipped"),
+        "the default margin is raised to the plotter's range: {stderr}"
+    );
+    // Every coordinate within the HP 7475A's A4 range (0..11040 × 0..7721 units).
+    let text = std::fs::read_to_string(&out).unwrap();
+    let numbers: Vec<i64> = text
+        .split(';')
+        .map(str::trim_start)
+        .filter(|c| c.starts_with("PU") || c.starts_with("PD") || c.starts_with("PA"))
+        .flat_map(|c| {
+            c[2..]
+                .split(',')
+                .filter(|s| !s.trim().is_empty())
+                .map(|s| s.trim().parse::<i64>().unwrap())
+                .collect::<Vec<_>>()
+        })
+        .collect();
+    assert!(numbers.len() > 10);
+    for pair in numbers.chunks(2) {
+        assert!(
+            (0..=11040).contains(&pair[0]) && (0..=7721).contains(&pair[1]),
+            "{pair:?} outside the range"
+        );
+    }
+    check_hpgl(&out);
+    std::fs::remove_dir_all(&dir).unwrap();
+}

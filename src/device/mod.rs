@@ -240,6 +240,43 @@ impl PlotterMap {
             && page_width != page_height
     }
 
+    /// The smallest uniform page margin (mm) that keeps a drawing fitted inside it — centred on a
+    /// `page_width × page_height` page — within the plotter's range; `None` when not even the
+    /// page centre is inside the range.
+    pub fn margin_to_fit(&self, page_width: f64, page_height: f64) -> Option<f64> {
+        let inside = |m: f64| {
+            [
+                Point2::new(m, m),
+                Point2::new(page_width - m, page_height - m),
+            ]
+            .iter()
+            .all(|p| {
+                let q = self.apply(*p);
+                q.x >= self.range.min.x
+                    && q.x <= self.range.max.x
+                    && q.y >= self.range.min.y
+                    && q.y <= self.range.max.y
+            })
+        };
+        let half = page_width.min(page_height) / 2.0;
+        if inside(0.0) {
+            return Some(0.0);
+        }
+        if !inside(half) {
+            return None;
+        }
+        let (mut lo, mut hi) = (0.0, half);
+        for _ in 0..60 {
+            let mid = 0.5 * (lo + hi);
+            if inside(mid) {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        Some(hi)
+    }
+
     /// Page point (mm) to plotter units, not rounded.
     pub fn apply(&self, p: Point2) -> Point2 {
         let mut q = if self.rotate {
@@ -257,6 +294,19 @@ impl PlotterMap {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn margin_to_fit_the_hp7475a_a4_range() {
+        let dev = builtin("hp7475a").unwrap();
+        let paper = dev.paper(Some("A4")).unwrap().clone();
+        // A portrait A4 page turned onto landscape paper: the range is 274.7 × 192.1 mm from the
+        // lower-left corner, so the page must lose 297 − 274.7 mm on its long side.
+        let map = PlotterMap::new(&dev, &paper, 210.0, 297.0, true);
+        let m = map.margin_to_fit(210.0, 297.0).unwrap();
+        assert!((m - (297.0 - 11040.0 * 0.02488)).abs() < 1e-6, "{m}");
+        let small = PlotterMap::new(&dev, &paper, 100.0, 80.0, false);
+        assert_eq!(small.margin_to_fit(100.0, 80.0), Some(0.0));
+    }
 
     #[test]
     fn builtins_parse_and_validate() {

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use trazo::backend::{
     self, write_file_atomic, Format, HpglOptions, Options, PngOptions, SvgOptions,
 };
-use trazo::device;
+use trazo::device::{self, PlotterMap};
 use trazo::drawing::{Drawing, PageSetup, PaperSize};
 use trazo::optimize::{optimize, OptimizeOptions};
 use trazo::{Error, Result};
@@ -58,14 +58,34 @@ pub struct OutputArgs {
 }
 
 impl OutputArgs {
-    /// The page setup these options describe.
+    /// The page setup these options describe. For HPGL the margin grows, if needed, until the
+    /// fitted drawing lies within the plotter's range (with a note on standard error), so that a
+    /// plot is never clipped by default.
     pub fn page_setup(&self) -> Result<PageSetup> {
         let size: PaperSize = self.page.parse()?;
-        let setup = PageSetup::default()
+        let mut setup = PageSetup::default()
             .with_size(size)
             .with_landscape(self.landscape)
             .with_margin(self.margin);
         setup.validate()?;
+        if self.format()? == Format::Hpgl {
+            let hpgl = self.options()?.hpgl;
+            let paper = hpgl.device.paper(hpgl.paper.as_deref())?;
+            let (w, h) = setup.dimensions();
+            let rotate = hpgl
+                .rotate
+                .unwrap_or_else(|| PlotterMap::auto_rotate(paper, w, h));
+            let needed = PlotterMap::new(&hpgl.device, paper, w, h, rotate).margin_to_fit(w, h);
+            if let Some(m) = needed.filter(|m| *m > self.margin) {
+                let m = (m * 100.0).ceil() / 100.0;
+                eprintln!(
+                    "trazo: margin raised to {m} mm to fit the {} {} range",
+                    hpgl.device.name, paper.name
+                );
+                setup = setup.with_margin(m);
+                setup.validate()?;
+            }
+        }
         Ok(setup)
     }
 

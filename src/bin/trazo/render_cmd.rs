@@ -163,7 +163,7 @@ fn lighting_of(args: &RenderArgs, scene: &Scene) -> Result<Option<(Scene, Option
 /// The scene file this command line describes (model path made absolute, so the dump works
 /// from any folder).
 fn scene_file(args: &RenderArgs) -> Result<SceneFile> {
-    args.out.page_setup()?;
+    let page_setup = args.out.page_setup()?;
     let edges = match args.edges.as_str() {
         "auto" => None,
         "all" => Some(EdgesEntry::All),
@@ -200,7 +200,7 @@ fn scene_file(args: &RenderArgs) -> Result<SceneFile> {
         page: PageEntry {
             size: args.out.page.clone(),
             landscape: args.out.landscape,
-            margin: args.out.margin,
+            margin: page_setup.margin,
         },
         hidden: args.hidden.clone(),
         cull: args.cull,
