@@ -17,7 +17,7 @@ pub struct OutputArgs {
     /// Output file; the format follows its extension: .svg, .pdf, .hpgl/.plt, .json, .png.
     /// `-` writes SVG to standard output.
     #[arg(short, long)]
-    pub output: PathBuf,
+    pub output: Option<PathBuf>,
     /// Paper: A3, A4, A5, letter, legal, tabloid, or WxH in mm.
     #[arg(long, default_value = "A4")]
     pub page: String,
@@ -68,7 +68,7 @@ impl OutputArgs {
             .with_landscape(self.landscape)
             .with_margin(self.margin);
         setup.validate()?;
-        if self.format()? == Format::Hpgl {
+        if self.output.is_some() && self.format()? == Format::Hpgl {
             let hpgl = self.options()?.hpgl;
             let paper = hpgl.device.paper(hpgl.paper.as_deref())?;
             let (w, h) = setup.dimensions();
@@ -89,11 +89,22 @@ impl OutputArgs {
         Ok(setup)
     }
 
+    /// The output path; `-o` is required by every command that draws.
+    fn path(&self) -> Result<&Path> {
+        self.output.as_deref().ok_or_else(|| {
+            Error::invalid(
+                "output",
+                "no output file: give -o FILE (.svg, .pdf, .hpgl, .plt, .json, .png) or -o -",
+            )
+        })
+    }
+
     fn format(&self) -> Result<Format> {
-        if self.output.as_os_str() == "-" {
+        let path = self.path()?;
+        if path.as_os_str() == "-" {
             Ok(Format::Svg)
         } else {
-            Format::from_path(&self.output)
+            Format::from_path(path)
         }
     }
 
@@ -149,7 +160,8 @@ impl OutputArgs {
         } else {
             drawing
         };
-        let warnings = if self.output.as_os_str() == "-" {
+        let path = self.path()?;
+        let warnings = if path.as_os_str() == "-" {
             let stdout = std::io::stdout();
             let mut lock = stdout.lock();
             let w = backend::write(format, drawing, &options, &mut lock)?;
@@ -157,7 +169,7 @@ impl OutputArgs {
             w
         } else {
             let mut warnings = Vec::new();
-            write_file_atomic(&self.output, |out| {
+            write_file_atomic(path, |out| {
                 warnings = backend::write(format, drawing, &options, out)?;
                 Ok(())
             })?;

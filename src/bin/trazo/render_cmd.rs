@@ -65,7 +65,7 @@ pub struct RenderArgs {
     /// Weld vertices closer than this distance (model units); 0 welds equal positions only.
     #[arg(long, default_value_t = 0.0)]
     pub weld: f64,
-    /// Print the JSON scene this command line describes and exit (-o is then not written).
+    /// Print the JSON scene this command line describes and exit (no -o needed).
     #[arg(long)]
     pub dump_scene: bool,
     #[command(flatten)]
