@@ -287,3 +287,37 @@ fn hpgl_from_the_command_line_fits_the_plotter_without_clipping() {
     check_hpgl(&out);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn golden_pdf_content_stream() {
+    use trazo::backend::pdf::{pdf_bytes, PdfOptions};
+    let d = drawing("house.geo", ViewPreset::Isometric, HiddenMode::Dashed);
+    let raw = pdf_bytes(&d, &PdfOptions::default().with_compression(None)).unwrap();
+    let doc = lopdf::Document::load_mem(&raw).unwrap();
+    let page = *doc.get_pages().get(&1).unwrap();
+    let content = doc.get_page_content(page);
+    golden(
+        "house-isometric-dashed.pdf-content",
+        &String::from_utf8(content).unwrap(),
+    );
+    // The compressed file carries the same stream.
+    let packed = pdf_bytes(&d, &PdfOptions::default()).unwrap();
+    let doc = lopdf::Document::load_mem(&packed).unwrap();
+    let page = *doc.get_pages().get(&1).unwrap();
+    let decoded = doc
+        .get_and_decode_page_content(page)
+        .unwrap()
+        .encode()
+        .unwrap();
+    let plain = lopdf::content::Content::decode(
+        &std::fs::read(
+            Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("tests/golden/house-isometric-dashed.pdf-content"),
+        )
+        .unwrap(),
+    )
+    .unwrap()
+    .encode()
+    .unwrap();
+    assert_eq!(decoded, plain, "compression does not change the drawing");
+}
