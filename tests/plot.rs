@@ -350,3 +350,15 @@ fn cli_errors_point_at_the_column() {
     assert_eq!(text, svg_string(&same.drawing, &SvgOptions::default()));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_parametric_circle_autoscales_without_ranges() {
+    let plot =
+        trazo::plot::Plot2d::new().with_parametric("circle", |t: f64| t.cos(), |t: f64| t.sin());
+    let built = plot.build().expect("autoscaled from the curve");
+    assert!(
+        built.frame.x.min <= -1.0 && built.frame.x.max >= 1.0,
+        "{:?}",
+        built.frame.x
+    );
+}

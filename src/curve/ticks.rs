@@ -145,16 +145,32 @@ pub fn nice_range(min: f64, max: f64, max_count: usize) -> (f64, f64) {
     if max_count < 2 {
         return unchanged;
     }
-    let step = choose(lo, hi, max_count, |s| k_ceil(hi, s) - k_floor(lo, s) + 1.0);
-    match step {
-        Some(s) => (s.multiple(k_floor(lo, s)), s.multiple(k_ceil(hi, s))),
-        None => unchanged,
+    // A range straddling zero needs at least three tick values; asking for fewer would find no
+    // step, so widen the request until a step covers the data.
+    for count in max_count..max_count + 4 {
+        let step = choose(lo, hi, count, |s| k_ceil(hi, s) - k_floor(lo, s) + 1.0);
+        if let Some(s) = step {
+            let (a, b) = (s.multiple(k_floor(lo, s)), s.multiple(k_ceil(hi, s)));
+            if a < b && a <= lo && b >= hi {
+                return (a, b);
+            }
+        }
     }
+    unchanged
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_range_across_zero_with_few_ticks_still_covers_the_data() {
+        for n in [2, 3, 5] {
+            let (a, b) = nice_range(-1.0, 1.0, n);
+            assert!(a <= -1.0 && b >= 1.0 && a < b, "{n}: {a} {b}");
+        }
+        assert_eq!(nice_range(-0.99, 0.99, 2), (-1.0, 1.0));
+    }
 
     #[test]
     fn ticks_are_exact_decimals() {
