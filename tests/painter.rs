@@ -515,3 +515,45 @@ fn through_rsvg(d: &Drawing, dir: &Path) -> (u32, u32, Vec<[u8; 3]>) {
         .collect();
     (w, h, pixels)
 }
+
+#[test]
+fn a_filled_triangle_mesh_is_outlined_along_its_features_only() {
+    // The STL cube (12 triangles, feature edges) must paint like the .geo cube (6 quads): the
+    // diagonals of its square faces are not outlined.
+    let dark = |d: &Drawing| {
+        let fb = rasterise(d, &PngOptions::default()).unwrap();
+        fb.rgb_top_down()
+            .chunks(3)
+            .filter(|p| p.iter().map(|&v| v as u32).sum::<u32>() < 300)
+            .count()
+    };
+    let options = RenderOptions::default().with_preset(ViewPreset::Isometric);
+    let stl = trazo::model::load(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/cube-ascii.stl"),
+        &Default::default(),
+    )
+    .unwrap();
+    let triangles = render_filled(
+        &Scene {
+            models: stl,
+            lines: Vec::new(),
+        },
+        &options,
+        None,
+    )
+    .unwrap()
+    .drawing;
+    let quads = render_filled(
+        &Scene::new().with_model(Model::new("cube", fixture("cube.geo"))),
+        &options,
+        None,
+    )
+    .unwrap()
+    .drawing;
+    let (t, q) = (dark(&triangles), dark(&quads));
+    assert!(q > 500, "the quads' outlines are drawn: {q}");
+    assert!(
+        (t as f64 - q as f64).abs() < 0.03 * q as f64,
+        "outline ink: triangles {t} vs quads {q}"
+    );
+}

@@ -38,11 +38,13 @@ use crate::drawing::{Color, Drawing, Fill, Layer, Pen};
 use crate::error::{Error, Result};
 use crate::geom::{Point2, Point3, Vector3};
 use crate::hidden::{cull, triangulate::triangulate};
-use crate::render::{scene_view, RenderOptions};
-use crate::scene::Scene;
+use crate::model::Mesh;
+use crate::render::{mesh_edges, scene_view, select_edges, RenderOptions};
+use crate::scene::{EdgeSelection, Scene};
 use crate::shade::Lighting;
 use crate::view::View;
 use polygon::{ScreenPolygon, Side, SplitPlane};
+use std::collections::HashSet;
 
 /// How faces are ordered for painting.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -133,6 +135,7 @@ pub fn render_filled_ordered(
         };
         let opacity = if model.hides { model.opacity } else { 0.0 };
         let mesh = model.mesh.transformed(&model.transform.then(rotation));
+        let drawn = drawn_sides(&mesh, model.edges, &view);
         for (f, face) in mesh.faces.iter().enumerate() {
             stats.faces += 1;
             let pts: Vec<Point3> = face.iter().map(|&i| mesh.vertices[i as usize]).collect();
@@ -152,7 +155,19 @@ pub fn render_filled_ordered(
                 color,
                 opacity,
             });
-            for piece in planar_pieces(&pts, id) {
+            let sides: Vec<bool> = match &drawn {
+                None => vec![true; face.len()],
+                Some((canonical, set)) => (0..face.len())
+                    .map(|k| {
+                        let (a, b) = (
+                            canonical[face[k] as usize],
+                            canonical[face[(k + 1) % face.len()] as usize],
+                        );
+                        set.contains(&(a.min(b), a.max(b)))
+                    })
+                    .collect(),
+            };
+            for piece in planar_pieces(&pts, &sides, id) {
                 if let Some(p) = project(&view, piece) {
                     polygons.push(p);
                 }
@@ -194,8 +209,11 @@ struct FaceStyle {
 }
 
 /// The face as planar polygons (world space): itself, or its triangles when it is not planar.
-fn planar_pieces(pts: &[Point3], face: u32) -> Vec<ScreenPolygon> {
-    let whole = ScreenPolygon::new(pts.to_vec(), face);
+///
+/// `outlined[k]` tells whether side `k` (from vertex `k` to `k + 1`) is a drawn edge.
+fn planar_pieces(pts: &[Point3], outlined: &[bool], face: u32) -> Vec<ScreenPolygon> {
+    let mut whole = ScreenPolygon::new(pts.to_vec(), face);
+    whole.original = outlined.to_vec();
     let Some(plane) = whole.plane() else {
         return vec![whole]; // no area: a line, drawn as such
     };
@@ -212,10 +230,39 @@ fn planar_pieces(pts: &[Point3], face: u32) -> Vec<ScreenPolygon> {
         .map(|t| ScreenPolygon {
             points: t.iter().map(|&k| pts[k]).collect(),
             // Side (i, j) is a polygon edge when j follows i in the face.
-            original: (0..3).map(|s| t[(s + 1) % 3] == (t[s] + 1) % n).collect(),
+            original: (0..3)
+                .map(|s| t[(s + 1) % 3] == (t[s] + 1) % n && outlined[t[s]])
+                .collect(),
             face,
         })
         .collect()
+}
+
+/// For a model that draws only feature edges: each vertex's canonical index and the set of drawn
+/// edges (canonical vertex pairs), so that a triangulated smooth mesh is outlined along its
+/// creases, boundaries and silhouettes only, as in line output. `None` when every edge is drawn.
+fn drawn_sides(
+    mesh: &Mesh,
+    edges: EdgeSelection,
+    view: &View,
+) -> Option<(Vec<u32>, HashSet<(u32, u32)>)> {
+    if edges == EdgeSelection::All {
+        return None;
+    }
+    let front: Vec<bool> = mesh
+        .faces
+        .iter()
+        .map(|f| {
+            let pts: Vec<Point3> = f.iter().map(|&i| mesh.vertices[i as usize]).collect();
+            let centroid = pts.iter().fold(Point3::ZERO, |a, p| a + *p) / pts.len() as f64;
+            cull::is_front_facing(&pts, mesh.winding, view.toward_viewer(centroid))
+        })
+        .collect();
+    let set = select_edges(mesh, mesh_edges(mesh), edges, &front)
+        .into_iter()
+        .map(|e| (e.a, e.b))
+        .collect();
+    Some((mesh.canonical_vertices(), set))
 }
 
 /// World polygon → clipped to the near plane → screen polygon.
@@ -377,7 +424,7 @@ mod tests {
             Point3::new(1.0, 1.0, 0.5),
             Point3::new(0.0, 1.0, 0.0),
         ];
-        let pieces = planar_pieces(&quad, 3);
+        let pieces = planar_pieces(&quad, &[true; 4], 3);
         assert_eq!(pieces.len(), 2);
         let outlined: usize = pieces
             .iter()
@@ -385,6 +432,6 @@ mod tests {
             .sum();
         assert_eq!(outlined, 4, "the four edges, not the diagonal");
         let flat = [quad[0], quad[1], Point3::new(1.0, 1.0, 0.0), quad[3]];
-        assert_eq!(planar_pieces(&flat, 0).len(), 1);
+        assert_eq!(planar_pieces(&flat, &[true; 4], 0).len(), 1);
     }
 }
