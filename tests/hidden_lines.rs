@@ -315,11 +315,19 @@ fn a_cube_in_isometric_view_shows_nine_edges() {
         &options.clone().with_hidden(HiddenMode::Dashed),
     )
     .unwrap();
+    // The three hidden edges meet at the hidden corner: joined for the dash pattern, they are
+    // one polyline through two of them plus the third, 3 edges' worth of length in all.
+    let hidden = rendered.drawing.layer("hidden").unwrap();
+    assert_eq!(hidden.polylines.len(), 2);
     assert_eq!(
-        rendered.drawing.layer("hidden").unwrap().polylines.len(),
-        3,
-        "three hidden edges, dashed"
+        hidden
+            .polylines
+            .iter()
+            .map(|p| p.segments().count())
+            .sum::<usize>(),
+        3
     );
+    assert_eq!(rendered.stats.hidden_pieces, 3);
     assert_eq!(
         rendered.drawing.layer("visible").unwrap().polylines.len(),
         9

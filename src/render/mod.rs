@@ -422,6 +422,20 @@ fn bounds<'a>(points: impl Iterator<Item = &'a Point3>) -> Option<(Point3, Point
     })
 }
 
+/// Joins the hidden pieces into continuous polylines (and merges pieces that lie on top of each
+/// other), so that the dash pattern runs on along a hidden outline instead of restarting on every
+/// short piece. Page tolerance 1 µm, the SVG writer's default precision.
+fn join_dashed(layer: &mut crate::drawing::Layer) {
+    use crate::optimize::{join, merge};
+    let segments: Vec<merge::Segment> = layer.polylines.iter().flat_map(|p| p.segments()).collect();
+    let merged = merge::merge_collinear(&segments, 1e-3);
+    let mut joined = join::join(&merged, 1e-3);
+    for line in &mut joined {
+        join::simplify(line, 1e-3);
+    }
+    layer.polylines = joined;
+}
+
 /// The pen of the dashed `hidden` layer.
 pub fn hidden_pen() -> Pen {
     Pen {
@@ -529,6 +543,9 @@ pub fn assemble(
                 }
             }
         }
+    }
+    if dashed {
+        join_dashed(&mut drawing.layers[0]);
     }
     Rendered {
         drawing,
