@@ -49,7 +49,12 @@ impl Levels {
     /// levels.
     pub fn values(&self, zmin: f64, zmax: f64) -> Result<Vec<f64>> {
         let mut v = match self {
-            Levels::Auto(n) => nice_ticks(zmin, zmax, (*n).max(1)),
+            // About `n` levels at nice values strictly inside the data's range (a level at an
+            // extreme would be a point), as gnuplot's `cntrparam levels auto n`.
+            Levels::Auto(n) => nice_ticks(zmin, zmax, (*n).max(1) + 2)
+                .into_iter()
+                .filter(|z| *z > zmin && *z < zmax)
+                .collect(),
             Levels::Discrete(list) => list.clone(),
             Levels::Incremental { start, step, end } => {
                 if !(start.is_finite() && end.is_finite() && step.is_finite() && *step > 0.0) {
@@ -349,9 +354,11 @@ mod tests {
         );
         assert!("incremental:1,2".parse::<Levels>().is_err());
         assert!("discrete:1,nan".parse::<Levels>().is_err());
+        // The sinc demo's data range: levels every 0.2 inside it, none at or beyond the extremes.
         assert_eq!(
-            Levels::Auto(5).values(-0.2, 1.0).unwrap(),
-            vec![0.0, 0.5, 1.0]
+            Levels::Auto(5).values(-0.22, 1.0).unwrap(),
+            vec![-0.2, 0.0, 0.2, 0.4, 0.6, 0.8]
         );
+        assert_eq!(Levels::Auto(3).values(0.0, 3.0).unwrap(), vec![1.0, 2.0]);
     }
 }

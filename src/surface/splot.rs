@@ -541,9 +541,25 @@ fn add_contours(
     map: &BoxMap,
     c: &ContourOptions,
 ) -> Result<Vec<f64>> {
+    // Automatic levels come from the data's z extent (within the z range), not from the box,
+    // which is widened to tick values.
+    let (mut zmin, mut zmax) = (f64::INFINITY, f64::NEG_INFINITY);
+    for (lo, hi) in surfaces
+        .iter()
+        .filter(|s| s.contours)
+        .filter_map(|s| s.grid.bounds())
+    {
+        zmin = zmin.min(lo.z);
+        zmax = zmax.max(hi.z);
+    }
+    let (zmin, zmax) = if zmin < zmax {
+        (zmin.max(map.lo.z), zmax.min(map.hi.z))
+    } else {
+        (map.lo.z, map.hi.z)
+    };
     let levels: Vec<f64> = c
         .levels
-        .values(map.lo.z, map.hi.z)?
+        .values(zmin, zmax)?
         .into_iter()
         .filter(|l| (map.lo.z..=map.hi.z).contains(l))
         .collect();
