@@ -695,3 +695,49 @@ fn leaving_out_the_back_faces_of_solids_changes_nothing() {
         }
     }
 }
+
+#[test]
+fn geometry_running_past_the_eye_is_cut_to_the_field_of_view() {
+    // A 200-unit floor runs under and behind a perspective camera looking at a cube.
+    let floor = Mesh::new(
+        vec![
+            Point3::new(-100.0, -100.0, 0.0),
+            Point3::new(100.0, -100.0, 0.0),
+            Point3::new(100.0, 100.0, 0.0),
+            Point3::new(-100.0, 100.0, 0.0),
+        ],
+        vec![vec![0, 1, 2, 3]],
+        Winding::CounterClockwise,
+    )
+    .unwrap();
+    let cube = Model::new("cube", fixture("cube.geo")).with_layer("cube", Pen::default());
+    let scene = Scene::new()
+        .with_model(Model::new("floor", floor).with_closed(false))
+        .with_model(cube);
+    let camera = trazo::view::Camera::new(
+        Point3::new(1.0, 1.0, 1.0),
+        Vector3::new(0.2, -1.0, 0.4),
+        6.0,
+        Vector3::Z,
+    )
+    .unwrap();
+    let view = trazo::view::View::new(camera, trazo::view::Projection::Perspective).unwrap();
+    let options = RenderOptions::default().with_view(view);
+    let s = screen_of(&scene, &options);
+    assert!(s.edges.iter().all(|e| [e.a, e.b]
+        .iter()
+        .all(|p| p.x.abs() <= 12.0 + 1e-9 && p.y.abs() <= 12.0 + 1e-9)));
+    let drawing = render(&scene, &options).unwrap().drawing;
+    let cube_layer = drawing.layer("cube").unwrap();
+    let xs: Vec<f64> = cube_layer
+        .polylines
+        .iter()
+        .flat_map(|p| p.points.iter().map(|q| q.x))
+        .collect();
+    let width = xs.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
+        - xs.iter().cloned().fold(f64::INFINITY, f64::min);
+    assert!(
+        width > 20.0,
+        "the cube keeps a usable size on the page: {width} mm"
+    );
+}

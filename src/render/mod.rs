@@ -385,7 +385,10 @@ fn solid_seen_from_outside(mesh: &Mesh, edges: &[MeshEdge], view: &View) -> bool
     volume > 0.0
 }
 
-/// Projects and near-clips a world segment and appends it (unless nothing is left of it).
+/// Projects and near-clips a world segment and appends it (unless nothing is left of it). In
+/// perspective the segment is also clipped to the field of view — the square of half-size twice
+/// the view distance on the view plane, about 127° across — so that geometry running past the eye
+/// does not stretch the picture to infinity.
 fn push_segment(
     out: &mut ScreenScene,
     (a, b): (Point3, Point3),
@@ -394,15 +397,52 @@ fn push_segment(
     known_hidden: bool,
 ) {
     let view = out.view;
-    if let Some((va, vb)) = view.clip_view_segment(view.to_view(a), view.to_view(b)) {
-        out.edges.push(ScreenEdge {
-            a: view.view_to_screen(va),
-            b: view.view_to_screen(vb),
-            faces,
-        });
-        out.edge_style.push(style);
-        out.known_hidden.push(known_hidden);
+    let Some((va, vb)) = view.clip_view_segment(view.to_view(a), view.to_view(b)) else {
+        return;
+    };
+    let (mut sa, mut sb) = (view.view_to_screen(va), view.view_to_screen(vb));
+    if view.is_perspective() {
+        let limit = 2.0 * view.camera.distance;
+        let Some((t0, t1)) = clip_to_square(sa, sb, limit) else {
+            return;
+        };
+        let d = sb - sa;
+        (sa, sb) = (sa + d * t0, sa + d * t1);
     }
+    out.edges.push(ScreenEdge {
+        a: sa,
+        b: sb,
+        faces,
+    });
+    out.edge_style.push(style);
+    out.known_hidden.push(known_hidden);
+}
+
+/// The parameter range of the screen segment `a → b` inside `|x|, |y| ≤ limit` (Liang–Barsky);
+/// depth is affine along a screen segment, so cutting by parameter keeps it exact.
+fn clip_to_square(a: Point3, b: Point3, limit: f64) -> Option<(f64, f64)> {
+    let (mut t0, mut t1) = (0.0f64, 1.0f64);
+    let d = b - a;
+    for (p, q) in [
+        (-d.x, a.x + limit),
+        (d.x, limit - a.x),
+        (-d.y, a.y + limit),
+        (d.y, limit - a.y),
+    ] {
+        if p == 0.0 {
+            if q < 0.0 {
+                return None;
+            }
+        } else {
+            let r = q / p;
+            if p < 0.0 {
+                t0 = t0.max(r);
+            } else {
+                t1 = t1.min(r);
+            }
+        }
+    }
+    (t0 < t1).then_some((t0, t1))
 }
 
 fn style_index(styles: &mut Vec<(String, Pen)>, layer: &str, pen: &Pen) -> u32 {
