@@ -238,14 +238,13 @@ fn planar_pieces(pts: &[Point3], outlined: &[bool], face: u32) -> Vec<ScreenPoly
         .collect()
 }
 
+/// Each vertex's canonical index, and the drawn edges as canonical vertex pairs.
+type DrawnSides = (Vec<u32>, HashSet<(u32, u32)>);
+
 /// For a model that draws only feature edges: each vertex's canonical index and the set of drawn
 /// edges (canonical vertex pairs), so that a triangulated smooth mesh is outlined along its
 /// creases, boundaries and silhouettes only, as in line output. `None` when every edge is drawn.
-fn drawn_sides(
-    mesh: &Mesh,
-    edges: EdgeSelection,
-    view: &View,
-) -> Option<(Vec<u32>, HashSet<(u32, u32)>)> {
+fn drawn_sides(mesh: &Mesh, edges: EdgeSelection, view: &View) -> Option<DrawnSides> {
     if edges == EdgeSelection::All {
         return None;
     }
