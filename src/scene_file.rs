@@ -95,6 +95,9 @@ pub struct ModelEntry {
     /// Weld tolerance for a file (default 0: exact).
     #[serde(default, skip_serializing_if = "is_zero")]
     pub weld: f64,
+    /// Drop degenerate faces of a file (collinear or repeated vertices) instead of refusing it.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub skip_degenerate: bool,
     /// Transform steps, applied in order.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub transform: Vec<Step>,
@@ -418,7 +421,9 @@ impl ModelEntry {
                 let base = base
                     .ok_or_else(|| Error::invalid("model", "model files are not allowed here"))?;
                 let path = base.join(file);
-                let options = LoadOptions::default().with_weld_tolerance(self.weld);
+                let options = LoadOptions::default()
+                    .with_weld_tolerance(self.weld)
+                    .with_skip_degenerate(self.skip_degenerate);
                 let mut models = load(&path, &options)?;
                 if let Some(name) = &self.name {
                     let several = models.len() > 1;

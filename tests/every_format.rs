@@ -321,3 +321,51 @@ fn golden_pdf_content_stream() {
     .unwrap();
     assert_eq!(decoded, plain, "compression does not change the drawing");
 }
+
+#[test]
+fn degenerate_faces_are_refused_or_skipped_on_request() {
+    let dir = scratch("degenerate");
+    let stl = dir.join("deg.stl");
+    let facet = |v: [[f64; 3]; 3]| {
+        let vs: String = v
+            .iter()
+            .map(|p| format!("vertex {} {} {}\n", p[0], p[1], p[2]))
+            .collect();
+        format!("facet normal 0 0 1\nouter loop\n{vs}endloop\nendfacet\n")
+    };
+    let text = format!(
+        "solid t\n{}{}endsolid t\n",
+        facet([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]),
+        facet([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [2.0, 0.0, 0.0]])
+    );
+    std::fs::write(&stl, text).unwrap();
+    let out = dir.join("deg.svg");
+    let run = |extra: &[&str]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_trazo"))
+            .args(["render", stl.to_str().unwrap(), "-o", out.to_str().unwrap()])
+            .args(extra)
+            .output()
+            .unwrap()
+    };
+    let refused = run(&[]);
+    assert!(!refused.status.success());
+    assert!(
+        String::from_utf8_lossy(&refused.stderr).contains("deg.stl:9: facet: degenerate"),
+        "{}",
+        String::from_utf8_lossy(&refused.stderr)
+    );
+    assert!(!out.exists());
+    let skipped = run(&["--skip-degenerate"]);
+    assert!(
+        skipped.status.success(),
+        "{}",
+        String::from_utf8_lossy(&skipped.stderr)
+    );
+    let svg = std::fs::read_to_string(&out).unwrap();
+    assert_eq!(
+        svg.matches("<path").count(),
+        3,
+        "the good triangle's three edges"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

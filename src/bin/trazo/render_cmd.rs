@@ -65,6 +65,10 @@ pub struct RenderArgs {
     /// Weld vertices closer than this distance (model units); 0 welds equal positions only.
     #[arg(long, default_value_t = 0.0)]
     pub weld: f64,
+    /// Drop degenerate faces (collinear or repeated vertices, common in exported STL) instead of
+    /// refusing the file.
+    #[arg(long)]
+    pub skip_degenerate: bool,
     /// Print the JSON scene this command line describes and exit (no -o needed).
     #[arg(long)]
     pub dump_scene: bool,
@@ -185,6 +189,7 @@ fn scene_file(args: &RenderArgs) -> Result<SceneFile> {
     let model = ModelEntry {
         file: Some(file),
         weld: args.weld,
+        skip_degenerate: args.skip_degenerate,
         edges,
         crease: (edges != Some(EdgesEntry::All) && args.crease != 30.0).then_some(args.crease),
         ..Default::default()
