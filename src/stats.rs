@@ -148,6 +148,12 @@ pub fn stats_from_file_with(path: &Path, options: &StatsOptions) -> Result<Stats
     }
     use crate::backend::Format;
     let format = Format::from_path(path)?;
+    if !matches!(format, Format::Svg | Format::Hpgl | Format::Json) {
+        return Err(Error::invalid(
+            "stats",
+            format!("{}: stats reads SVG, HPGL (.hpgl, .plt) and trazo JSON drawings, not this format", path.display()),
+        ));
+    }
     let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
     let text = String::from_utf8(bytes).map_err(|e| {
         let line = 1 + e.as_bytes()[..e.utf8_error().valid_up_to()]
