@@ -151,7 +151,10 @@ pub fn stats_from_file_with(path: &Path, options: &StatsOptions) -> Result<Stats
     if !matches!(format, Format::Svg | Format::Hpgl | Format::Json) {
         return Err(Error::invalid(
             "stats",
-            format!("{}: stats reads SVG, HPGL (.hpgl, .plt) and trazo JSON drawings, not this format", path.display()),
+            format!(
+                "{}: stats reads SVG, HPGL (.hpgl, .plt) and trazo JSON drawings, not this format",
+                path.display()
+            ),
         ));
     }
     let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;

@@ -1,7 +1,8 @@
 //! HP-GL backend for pen plotters.
 //!
 //! The program is `IN;`, an optional `PS n;` (paper select, from the device profile), then per
-//! non-empty layer `SP n;` (the layer's pen number), an optional `VS v;` and its polylines as
+//! non-empty layer `SP n;` (the layer's pen number), an optional `VS v;`, `LT2,len;` … `LT;`
+//! around a dashed layer, and its polylines as
 //! `PU x,y;` followed by `PD x,y,…;` — absolute coordinates, or with
 //! [`HpglOptions::relative`] `PR;` and differences. Each point is first rounded to the plotter
 //! grid and differences are taken between rounded points, so relative output cannot drift. The
@@ -184,9 +185,26 @@ pub fn hpgl_string(drawing: &Drawing, options: &HpglOptions) -> Result<(String, 
             super::number::push_fixed(&mut s, *v, 2);
             pen.cmd(&s);
         }
+        // A dashed layer (hidden lines) plots dashed: line type 2, its pattern length given, as
+        // HP-GL wants, in percent of the P1–P2 diagonal (the paper's range by default).
+        let dashed = !layer.dash.is_empty();
+        if dashed {
+            let pattern: f64 = layer.dash.iter().sum();
+            let (dx, dy) = (
+                (paper.x_max - paper.x_min) as f64,
+                (paper.y_max - paper.y_min) as f64,
+            );
+            let diagonal = dx.hypot(dy) * dev.unit_mm;
+            let mut s = String::from("LT2,");
+            super::number::push_fixed(&mut s, (100.0 * pattern / diagonal).clamp(0.01, 100.0), 2);
+            pen.cmd(&s);
+        }
         let mut clipped = Clipped::default();
         for line in &layer.polylines {
             plot_polyline(&mut pen, line, &map, &mut clipped);
+        }
+        if dashed {
+            pen.cmd("LT");
         }
         if clipped.segments > 0 {
             warnings.push(format!(
@@ -377,6 +395,18 @@ mod tests {
         HpglOptions::default()
             .with_device(mm_device())
             .with_park(0, 0)
+    }
+
+    #[test]
+    fn golden_dashed_layer() {
+        let mut d = drawing();
+        // Pattern 1.5 + 1.0 mm on a 100 × 50 mm range: 2.5 / 111.80 = 2.24 % of the diagonal.
+        d.layers[1].dash = vec![1.5, 1.0];
+        let (text, _) = hpgl_string(&d, &opts()).unwrap();
+        assert_eq!(
+            text,
+            "IN;\nPS4;\nSP1;\nPU10,10;\nPD20,10,20,21,10,10;\nSP2;\nLT2,2.24;\nPU0,0;\nPD1,2;\nLT;\nPU0,0;\nSP0;\n"
+        );
     }
 
     #[test]
