@@ -95,9 +95,19 @@ pub fn axes(map: &BoxMap, view: &View) -> Axes {
         }
     };
     let screen_x = |p: Point3| view.project(p).map_or(0.0, |s| s.x);
+    // An axis seen (nearly) end-on would pile all its labels on one spot: it gets no tics.
+    let seen = |a: Point3, b: Point3| match (view.project(a), view.project(b)) {
+        (Some(pa), Some(pb)) => (pb - pa).truncate().length() > 0.2 * (b - a).length(),
+        _ => false,
+    };
+    let x_seen = seen(Point3::new(-1.0, 0.0, zb), Point3::new(1.0, 0.0, zb));
+    let y_seen = seen(Point3::new(0.0, -1.0, zb), Point3::new(0.0, 1.0, zb));
     // x tics: along the edge y = ±1 nearer the viewer.
     let y_side = nearer(Point3::new(0.0, -1.0, zb), Point3::new(0.0, 1.0, zb)).y;
-    for v in nice_ticks(map.lo.x, map.hi.x, TICS) {
+    for v in nice_ticks(map.lo.x, map.hi.x, TICS)
+        .into_iter()
+        .filter(|_| x_seen)
+    {
         let x = map.apply(Point3::new(v, map.lo.y, map.lo.z)).x;
         let at = Point3::new(x, y_side, zb);
         out.segments
@@ -109,7 +119,10 @@ pub fn axes(map: &BoxMap, view: &View) -> Axes {
         });
     }
     let x_side = nearer(Point3::new(-1.0, 0.0, zb), Point3::new(1.0, 0.0, zb)).x;
-    for v in nice_ticks(map.lo.y, map.hi.y, TICS) {
+    for v in nice_ticks(map.lo.y, map.hi.y, TICS)
+        .into_iter()
+        .filter(|_| y_seen)
+    {
         let y = map.apply(Point3::new(map.lo.x, v, map.lo.z)).y;
         let at = Point3::new(x_side, y, zb);
         out.segments
@@ -129,7 +142,11 @@ pub fn axes(map: &BoxMap, view: &View) -> Axes {
     let top = Point3::new(left.x, left.y, map.scale_z);
     out.segments.push([left, top]);
     let inward = Vector3::new(-left.x, -left.y, 0.0).normalize_or_zero();
-    for v in nice_ticks(map.lo.z, map.hi.z, TICS) {
+    let z_seen = seen(left, top);
+    for v in nice_ticks(map.lo.z, map.hi.z, TICS)
+        .into_iter()
+        .filter(|_| z_seen)
+    {
         let z = map.apply(Point3::new(map.lo.x, map.lo.y, v)).z;
         let at = Point3::new(left.x, left.y, z);
         out.segments.push([at, at + inward * TIC]);
@@ -169,6 +186,31 @@ mod tests {
         );
         assert_eq!(m.base_z(), -0.5);
         assert_eq!(m.apply(Point3::new(0.0, 0.0, m.base_z())).z, -2.0);
+    }
+
+    #[test]
+    fn an_axis_seen_end_on_gets_no_tic_labels() {
+        let m = BoxMap {
+            lo: Point3::new(-10.0, -10.0, -1.0),
+            hi: Point3::new(10.0, 10.0, 1.0),
+            scale_z: 1.0,
+            ticslevel: 0.5,
+        };
+        let count = |view: &str| {
+            let v: GnuplotView = view.parse().unwrap();
+            let a = axes(&m, &v.view(m.centre(), None).unwrap());
+            let z = a
+                .labels
+                .iter()
+                .filter(|l| l.outward.x != 0.0 && l.outward.y != 0.0)
+                .count();
+            (a.labels.len(), z)
+        };
+        let (all, z) = count("60,30");
+        assert!(z > 0 && all > z, "the default view labels all three axes");
+        // view 0,0 looks straight down the z axis: no z labels piled on one corner.
+        let (_, z_top) = count("0,0");
+        assert_eq!(z_top, 0);
     }
 
     #[test]
