@@ -302,8 +302,11 @@ fn clip_segment_z(a: Point3, b: Point3, lo: f64, hi: f64) -> Option<(Point3, Poi
     Some((at(t0), at(t1)))
 }
 
+/// The plotted range: the given one or the data's widened to tick values. A given x or y range
+/// keeps its order, so `--xrange 2:-2` mirrors the plot as in gnuplot (`reversed`); z is sorted.
 fn range_of(given: Option<(f64, f64)>, lo: f64, hi: f64, what: &'static str) -> Result<(f64, f64)> {
     let (a, b) = match given {
+        Some((a, b)) if what != "z range" => (a, b),
         Some((a, b)) => (a.min(b), a.max(b)),
         None => nice_range(lo, hi, 7),
     };

@@ -191,3 +191,22 @@ fn clip_helpers() {
     assert_eq!((a.z, b.z), (0.5, 1.5));
     assert!(clip_segment_z(tri[0], tri[1], 2.0, 3.0).is_none());
 }
+
+#[test]
+fn a_reversed_x_range_mirrors_the_plot() {
+    let forward = SplotOptions {
+        xrange: Some((-3.0, 3.0)),
+        ..Default::default()
+    };
+    let reversed = SplotOptions {
+        xrange: Some((3.0, -3.0)),
+        ..Default::default()
+    };
+    let a = splot(&[SurfacePlot::new(hill(11))], &forward).unwrap();
+    let b = splot(&[SurfacePlot::new(hill(11))], &reversed).unwrap();
+    let (p, q) = (Point3::new(-3.0, 0.0, 0.0), Point3::new(3.0, 0.0, 0.0));
+    let (ap, aq) = (a.to_page(p).unwrap(), a.to_page(q).unwrap());
+    let (bp, bq) = (b.to_page(p).unwrap(), b.to_page(q).unwrap());
+    assert!(ap.x < aq.x, "x grows to the right at view 60,30");
+    assert!(bp.x > bq.x, "with xrange 3:-3 it grows to the left");
+}
