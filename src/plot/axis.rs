@@ -80,7 +80,26 @@ impl Axis {
     }
 
     /// The tick labels, one a tick.
+    ///
+    /// Six significant digits, as gnuplot's `%g`, or more when six would print two ticks alike
+    /// (a narrow range far from zero, such as 1e6 to 1e6 + 1).
     pub fn labels(&self) -> Vec<String> {
+        for digits in 6..=15 {
+            let labels: Vec<String> = self
+                .ticks
+                .iter()
+                .map(|v| {
+                    if *v == 0.0 {
+                        "0".to_string()
+                    } else {
+                        format_g(*v, digits)
+                    }
+                })
+                .collect();
+            if labels.windows(2).all(|w| w[0] != w[1]) {
+                return labels;
+            }
+        }
         self.ticks.iter().map(|v| tick_label(*v)).collect()
     }
 
@@ -106,6 +125,10 @@ mod tests {
         assert_eq!(tick_label(0.1 + 0.2), "0.3");
         assert_eq!(tick_label(1e6), "1e+06");
         assert_eq!(tick_label(-2.5), "-2.5");
+        // A narrow range far from zero: six digits would print every tick "1e+06".
+        let narrow = Axis::new("x range", Some((1e6, 1e6 + 1.0)), (0.0, 1.0), 3).unwrap();
+        let labels = narrow.labels();
+        assert!(labels.windows(2).all(|w| w[0] != w[1]), "{labels:?}");
         let a = Axis::new("y", None, (-0.27, 0.31), 8).unwrap();
         assert_eq!((a.min, a.max), (-0.3, 0.4));
         assert_eq!(
