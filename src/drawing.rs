@@ -337,13 +337,14 @@ impl PageSetup {
         self
     }
 
-    /// `(width, height)` in mm after orientation.
+    /// `(width, height)` in mm after orientation. Named sizes are portrait unless `landscape`; a
+    /// custom `W×H` page is taken as given, and `landscape` turns it so that it is wider than tall.
     pub fn dimensions(&self) -> (f64, f64) {
         let (w, h) = self.size.dimensions();
-        if self.landscape {
-            (w.max(h), w.min(h))
-        } else {
-            (w.min(h), w.max(h))
+        match (self.size, self.landscape) {
+            (_, true) => (w.max(h), w.min(h)),
+            (PaperSize::Custom { .. }, false) => (w, h),
+            (_, false) => (w.min(h), w.max(h)),
         }
     }
 
@@ -607,21 +608,35 @@ mod tests {
                 height: 100.0,
             })
             .with_margin(10.0);
-        // A 4:3 box on a landscape-ish page of 200 × 100 mm (after portrait normalisation: 100 × 200).
+        // A 4:3 box on a custom page of 200 × 100 mm (taken as given).
         let t = setup.fit(Point2::new(-2.0, -1.5), Point2::new(2.0, 1.5));
         let lo = t.apply(Point2::new(-2.0, -1.5));
         let hi = t.apply(Point2::new(2.0, 1.5));
         let (w, h) = setup.dimensions();
-        assert_eq!((w, h), (100.0, 200.0));
+        assert_eq!((w, h), (200.0, 100.0));
         assert!(
-            (hi.x - lo.x - 80.0).abs() < 1e-9,
-            "width fills the 80 mm available"
+            (hi.y - lo.y - 80.0).abs() < 1e-9,
+            "height fills the 80 mm available"
         );
-        assert!((hi.y - lo.y - 60.0).abs() < 1e-9, "aspect kept: 80 × 60");
+        assert!((hi.x - lo.x - 80.0 * 4.0 / 3.0).abs() < 1e-9, "aspect kept");
         assert!(
-            ((lo + hi) * 0.5 - Point2::new(50.0, 100.0)).length() < 1e-9,
+            ((lo + hi) * 0.5 - Point2::new(100.0, 50.0)).length() < 1e-9,
             "centred"
         );
+        let custom = PageSetup::default().with_size(PaperSize::Custom {
+            width: 100.0,
+            height: 80.0,
+        });
+        assert_eq!(
+            custom.dimensions(),
+            (100.0, 80.0),
+            "a custom page is as given"
+        );
+        let tall = PageSetup::default().with_size(PaperSize::Custom {
+            width: 80.0,
+            height: 100.0,
+        });
+        assert_eq!(tall.with_landscape(true).dimensions(), (100.0, 80.0));
     }
 
     #[test]

@@ -369,3 +369,61 @@ fn degenerate_faces_are_refused_or_skipped_on_request() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn stats_of_hpgl_in_device_units_agree_with_the_svg() {
+    let dir = scratch("stats-units");
+    let (hpgl, svg) = (dir.join("h.hpgl"), dir.join("h.svg"));
+    let trazo = |args: &[&str]| {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_trazo"))
+            .args(args)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let house = fixture("house.geo");
+    let house = house.to_str().unwrap();
+    trazo(&[
+        "render",
+        house,
+        "--no-optimize",
+        "--margin",
+        "25",
+        "-o",
+        hpgl.to_str().unwrap(),
+    ]);
+    trazo(&[
+        "render",
+        house,
+        "--margin",
+        "25",
+        "-o",
+        svg.to_str().unwrap(),
+    ]);
+    let pen_down = |report: &str| -> f64 {
+        let line = report.lines().find(|l| l.starts_with("pen-down")).unwrap();
+        line.split_whitespace().nth(1).unwrap().parse().unwrap()
+    };
+    let from_svg = pen_down(&trazo(&["stats", svg.to_str().unwrap()]));
+    let from_hpgl = pen_down(&trazo(&[
+        "stats",
+        hpgl.to_str().unwrap(),
+        "--device",
+        "hp7475a",
+    ]));
+    let nominal = pen_down(&trazo(&["stats", hpgl.to_str().unwrap()]));
+    assert!(
+        (from_hpgl - from_svg).abs() < 1e-3 * from_svg,
+        "{from_hpgl} vs {from_svg}"
+    );
+    assert!(
+        (nominal - from_svg).abs() > 2e-3 * from_svg,
+        "the nominal 0.025 mm unit is off by 0.5 %"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -146,6 +146,8 @@ pub fn pdf_bytes(drawing: &Drawing, options: &PdfOptions) -> Result<Vec<u8>> {
         || lopdf::Object::String(id.as_bytes().to_vec(), lopdf::StringFormat::Hexadecimal);
     lo.trailer
         .set("ID", lopdf::Object::Array(vec![id_string(), id_string()]));
+    // Optional content (one group per layer) and transparency need PDF 1.5 / 1.4.
+    lo.version = "1.5".to_string();
     let mut bytes = Vec::new();
     lo.save_to(&mut bytes)?;
     Ok(bytes)

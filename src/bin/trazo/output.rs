@@ -75,7 +75,13 @@ impl OutputArgs {
             let rotate = hpgl
                 .rotate
                 .unwrap_or_else(|| PlotterMap::auto_rotate(paper, w, h));
-            let needed = PlotterMap::new(&hpgl.device, paper, w, h, rotate).margin_to_fit(w, h);
+            // Only a page that fits on the paper is brought within the range by its margin; a
+            // larger page (A3 on A4 paper) is the user's choice and is clipped with a warning.
+            let (pw, ph) = if rotate { (h, w) } else { (w, h) };
+            let fits = pw <= paper.width_mm + 1e-6 && ph <= paper.height_mm + 1e-6;
+            let needed = PlotterMap::new(&hpgl.device, paper, w, h, rotate)
+                .margin_to_fit(w, h)
+                .filter(|_| fits);
             if let Some(m) = needed.filter(|m| *m > self.margin) {
                 let m = (m * 100.0).ceil() / 100.0;
                 eprintln!(
@@ -97,6 +103,11 @@ impl OutputArgs {
                 "no output file: give -o FILE (.svg, .pdf, .hpgl, .plt, .json, .png) or -o -",
             )
         })
+    }
+
+    /// Whether the output goes to a pen plotter (HPGL), which cannot paint fills over lines.
+    pub fn is_plotter(&self) -> bool {
+        self.output.is_some() && matches!(self.format(), Ok(Format::Hpgl))
     }
 
     fn format(&self) -> Result<Format> {

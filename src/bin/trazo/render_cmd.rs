@@ -87,6 +87,16 @@ pub fn run(args: RenderArgs) -> Result<()> {
     } else {
         let file = scene_file(&args)?;
         if args.dump_scene {
+            let unsaved = [
+                (args.fill.is_some(), "--fill"),
+                (!args.light.is_empty(), "--light"),
+                (args.lighting.is_some(), "--lighting"),
+                (args.opacity.is_some(), "--opacity"),
+                (args.intersections, "--intersections"),
+            ];
+            for (_, flag) in unsaved.iter().filter(|(given, _)| *given) {
+                eprintln!("trazo: {flag} is not part of a scene file and is not in the dump");
+            }
             print!("{}", file.to_json());
             return Ok(());
         }
@@ -121,6 +131,18 @@ fn lighting_of(args: &RenderArgs, scene: &Scene) -> Result<Option<(Scene, Option
         || args.opacity.is_some();
     if !filled {
         return Ok(None);
+    }
+    if args.out.is_plotter() {
+        eprintln!(
+            "trazo: a pen plotter cannot paint fills: plotting the hidden-line drawing instead"
+        );
+        return Ok(None);
+    }
+    if args.hidden != "remove" {
+        eprintln!(
+            "trazo: --hidden {} has no effect on filled output (faces paint over what they hide)",
+            args.hidden
+        );
     }
     let mut scene = scene.clone();
     if let Some(colour) = &args.fill {

@@ -19,6 +19,10 @@ pub struct StatsArgs {
     /// Time of one pen lift and drop, s.
     #[arg(long, default_value_t = 0.1)]
     pub pen_lift_time: f64,
+    /// For HPGL: the plotter whose units the file uses (hp7475a: 0.02488 mm; default: the
+    /// nominal 0.025 mm, 40 units per mm), a built-in profile or NAME@FILE.json.
+    #[arg(long)]
+    pub device: Option<String>,
 }
 
 /// Runs the command.
@@ -37,11 +41,24 @@ pub fn run(args: StatsArgs) -> Result<()> {
     if !(args.pen_lift_time.is_finite() && args.pen_lift_time >= 0.0) {
         return Err(Error::invalid("pen lift time", "expected a number ≥ 0"));
     }
+    let hpgl_unit_mm = match args.device.as_deref() {
+        None => StatsOptions::default().hpgl_unit_mm,
+        Some(d) => match d.split_once('@') {
+            Some((name, file)) => {
+                trazo::device::find(
+                    &trazo::device::load_profiles(std::path::Path::new(file))?,
+                    name,
+                )?
+                .unit_mm
+            }
+            None => trazo::device::builtin(d)?.unit_mm,
+        },
+    };
     let options = StatsOptions {
         pen_down_speed: args.pen_down_speed,
         pen_up_speed: args.pen_up_speed,
         pen_lift_time: args.pen_lift_time,
-        ..StatsOptions::default()
+        hpgl_unit_mm,
     };
     let s = stats_from_file_with(&args.file, &options)?;
     println!("file        {}", args.file.display());
