@@ -741,3 +741,24 @@ fn geometry_running_past_the_eye_is_cut_to_the_field_of_view() {
         "the cube keeps a usable size on the page: {width} mm"
     );
 }
+
+#[test]
+fn the_classic_splot_demo_agrees_with_the_oracle() {
+    // sin(x²+y²)/(x²+y²) on [−3, 3]² at 20 isosamples (the oracle is quadratic), seen like gnuplot's `view 60,30`.
+    let f = |x: f64, y: f64| {
+        let r2 = x * x + y * y;
+        if r2 == 0.0 {
+            1.0
+        } else {
+            r2.sin() / r2
+        }
+    };
+    let grid = trazo::surface::SurfaceGrid::function(f, (-3.0, 3.0), (-3.0, 3.0), 20, 20).unwrap();
+    let scene = Scene::new().with_model(grid.to_model("sinc"));
+    let view: trazo::surface::GnuplotView = "60,30".parse().unwrap();
+    let options =
+        RenderOptions::default().with_view(view.view(Point3::new(0.0, 0.0, 0.4), None).unwrap());
+    let s = screen_of(&scene, &options);
+    assert!(s.edges.len() > 700 && s.triangles.len() > 700);
+    assert_agree(&s.edges, &s.triangles, "splot sinc 20");
+}
