@@ -326,8 +326,10 @@ impl SceneFile {
         let mut scene = Scene::new();
         for (k, entry) in self.models.iter().enumerate() {
             let what = format!("models[{k}]");
+            // A model file's own parse errors already name that file and line; anything else
+            // (a missing file, an invalid inline mesh) is placed in the scene file.
             for m in entry.models(k, base).map_err(|e| match e {
-                e @ (Error::Parse { .. } | Error::Io { .. }) => e,
+                e @ Error::Parse { .. } => e,
                 e => bad(what.clone(), e),
             })? {
                 scene.models.push(m);
@@ -438,6 +440,15 @@ impl ModelEntry {
                 models
             }
             (None, Some(v), Some(f)) => {
+                // Inline faces are 0-based: say so in the message rather than Mesh's 1-based one.
+                for (i, face) in f.iter().enumerate() {
+                    if let Some(bad) = face.iter().find(|&&x| x as usize >= v.len()) {
+                        return Err(Error::invalid(
+                            "mesh",
+                            format!("faces[{i}] uses vertex index {bad}, but there are {} vertices (indices start at 0)", v.len()),
+                        ));
+                    }
+                }
                 let vertices = v.iter().map(|p| Point3::from(*p)).collect();
                 let mesh = Mesh::new(
                     vertices,

@@ -17,6 +17,7 @@
 //! input (garbage, truncated files, `NaN`) gives an [`Error::Parse`] naming the file and line;
 //! nothing here panics on input.
 
+use crate::drawing::Polyline;
 use crate::error::{Error, Location, Result};
 use crate::geom::Point2;
 use std::path::Path;
@@ -172,7 +173,18 @@ pub fn stats_from_file_with(path: &Path, options: &StatsOptions) -> Result<Stats
             let d = crate::backend::json::read_json(&text, path)?;
             let mut pen = Pen::default();
             for layer in &d.layers {
-                for line in layer.polylines.iter().filter(|l| l.points.len() >= 2) {
+                // Outlined fills are stroked like closed polylines (as the SVG reader counts them).
+                let outlines = layer
+                    .fills
+                    .iter()
+                    .filter(|f| f.outline && f.points.len() >= 2)
+                    .map(|f| Polyline::closed(f.points.clone()));
+                let lines = layer
+                    .polylines
+                    .iter()
+                    .filter(|l| l.points.len() >= 2)
+                    .cloned();
+                for line in outlines.chain(lines) {
                     pen.move_to(line.points[0]);
                     for (_, b) in line.segments() {
                         pen.line_to(b);

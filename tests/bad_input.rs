@@ -78,8 +78,8 @@ cases! {
     scene_unknown_field: scene_err("unknown-field.json") == "unknown-field.json:2: column 10: unknown field `colour`, expected one of `models`, `camera`, `rotate`, `page`, `hidden`, `cull`";
     scene_wrong_type: scene_err("wrong-type.json") == "wrong-type.json:2: column 14: invalid type: string \"yes\", expected a boolean";
     scene_truncated: scene_err("truncated.json") == "truncated.json:2: column 0: EOF while parsing a list";
-    scene_inline_index_out_of_range: scene_err("inline-out-of-range.json") == "inline-out-of-range.json: models[0]: invalid mesh: face 1 uses vertex 8 but there are 3 vertices";
-    scene_missing_model_file: scene_err("missing-file.json") == "missing.stl: No such file or directory (os error 2)";
+    scene_inline_index_out_of_range: scene_err("inline-out-of-range.json") == "inline-out-of-range.json: models[0]: invalid mesh: faces[0] uses vertex index 7, but there are 3 vertices (indices start at 0)";
+    scene_missing_model_file: scene_err("missing-file.json") == "missing-file.json: models[0]: missing.stl: No such file or directory (os error 2)";
     scene_bad_model_file: scene_err("bad-model-file.json") == "nan.obj:2: 'nan' is not a finite number";
     scene_bad_preset: scene_err("bad-preset.json") == "bad-preset.json: camera: invalid view: 'sideways': expected one of front, top, side, isometric, dimetric, trimetric, cavalier, cabinet, perspective, perspective1, perspective2, perspective3";
     // Nesting stops at the first level the schema does not allow (no recursion at all).

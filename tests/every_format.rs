@@ -427,3 +427,31 @@ fn stats_of_hpgl_in_device_units_agree_with_the_svg() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn stats_count_outlined_fills_in_json_as_in_svg() {
+    let dir = scratch("stats-fills");
+    let mesh = read_geo(&fixture("house.geo"), &GeoLimits::default()).unwrap();
+    let scene = Scene::new().with_model(Model::new("house", mesh));
+    let d = trazo::painter::render_filled(&scene, &RenderOptions::default(), None)
+        .unwrap()
+        .drawing;
+    let (json, svg) = (dir.join("f.json"), dir.join("f.svg"));
+    std::fs::write(&json, bytes(&d, Format::Json)).unwrap();
+    std::fs::write(&svg, bytes(&d, Format::Svg)).unwrap();
+    let (a, b) = (
+        trazo::stats::stats_from_file(&json).unwrap(),
+        trazo::stats::stats_from_file(&svg).unwrap(),
+    );
+    assert!(
+        a.paths > 0 && a.paths == b.paths && a.segments == b.segments,
+        "{a:?} vs {b:?}"
+    );
+    assert!(
+        (a.pen_down - b.pen_down).abs() < 1e-2,
+        "{} vs {}",
+        a.pen_down,
+        b.pen_down
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
