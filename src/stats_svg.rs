@@ -104,6 +104,26 @@ pub fn svg_stats(text: &str, source: &Path, options: &StatsOptions) -> Result<St
                     }
                 }
             }
+            "circle" | "ellipse" => {
+                // Counted as a 64-sided polygon: under 0.13 % short of the true perimeter.
+                let (cx, cy) = (num("cx").unwrap_or(0.0), num("cy").unwrap_or(0.0));
+                let (rx, ry) = if name == "circle" {
+                    let r = num("r")?;
+                    (r, r)
+                } else {
+                    (num("rx")?, num("ry")?)
+                };
+                if rx > 0.0 && ry > 0.0 {
+                    let at = |k: usize| {
+                        let a = k as f64 * std::f64::consts::TAU / 64.0;
+                        map(cx + rx * a.cos(), cy + ry * a.sin())
+                    };
+                    pen.move_to(at(0));
+                    for k in 1..=64 {
+                        pen.line_to(at(k));
+                    }
+                }
+            }
             "polyline" | "polygon" => {
                 let pts = attrs
                     .get("points")
@@ -300,6 +320,20 @@ mod tests {
 
     fn stats(text: &str) -> Result<Stats> {
         svg_stats(text, Path::new("t.svg"), &StatsOptions::default())
+    }
+
+    #[test]
+    fn circles_and_ellipses_count_their_perimeter() {
+        let svg = r#"<svg xmlns="http://www.w3.org/2000/svg" width="100mm" height="100mm" viewBox="0 0 100 100">
+<circle cx="50" cy="50" r="10"/><ellipse cx="20" cy="20" rx="5" ry="5"/></svg>"#;
+        let s = stats(svg).unwrap();
+        let exact = std::f64::consts::TAU * 15.0;
+        assert_eq!(s.paths, 2);
+        assert!(
+            (s.pen_down - exact).abs() < 2e-3 * exact,
+            "{} vs {exact}",
+            s.pen_down
+        );
     }
 
     #[test]
