@@ -216,8 +216,16 @@ impl PlotterMap {
         } else {
             (page_width, page_height)
         };
+        // The page is centred on the plotting range (a plotter's range sits inside the sheet with
+        // a border on every side), so a page the size of the paper loses the same strip all round.
         let offset = match paper.origin {
-            Origin::LowerLeft => Point2::new(paper.x_min as f64, paper.y_min as f64),
+            Origin::LowerLeft => {
+                let centre = Point2::new(
+                    (paper.x_min + paper.x_max) as f64,
+                    (paper.y_min + paper.y_max) as f64,
+                ) * 0.5;
+                centre - Point2::new(w / 2.0, h / 2.0) / device.unit_mm
+            }
             Origin::Centre => Point2::new(-w / 2.0, -h / 2.0) / device.unit_mm,
         };
         Self {
@@ -299,11 +307,11 @@ mod tests {
     fn margin_to_fit_the_hp7475a_a4_range() {
         let dev = builtin("hp7475a").unwrap();
         let paper = dev.paper(Some("A4")).unwrap().clone();
-        // A portrait A4 page turned onto landscape paper: the range is 274.7 × 192.1 mm from the
-        // lower-left corner, so the page must lose 297 − 274.7 mm on its long side.
+        // A portrait A4 page turned onto landscape paper and centred on the 274.7 × 192.1 mm range:
+        // the page loses half of 297 − 274.7 mm at each end of its long side.
         let map = PlotterMap::new(&dev, &paper, 210.0, 297.0, true);
         let m = map.margin_to_fit(210.0, 297.0).unwrap();
-        assert!((m - (297.0 - 11040.0 * 0.02488)).abs() < 1e-6, "{m}");
+        assert!((m - (297.0 - 11040.0 * 0.02488) / 2.0).abs() < 1e-6, "{m}");
         let small = PlotterMap::new(&dev, &paper, 100.0, 80.0, false);
         assert_eq!(small.margin_to_fit(100.0, 80.0), Some(0.0));
     }
@@ -345,6 +353,16 @@ mod tests {
         p.origin = Origin::LowerLeft;
         p.x_min = 0;
         p.y_min = 0;
+        // A small page is centred on a large range.
+        let small = PlotterMap::new(&dev, &p, 100.0, 50.0, false);
+        let centre = Point2::new(p.x_max as f64, p.y_max as f64) / 2.0;
+        assert_eq!(
+            small.apply(Point2::new(50.0, 25.0)),
+            Point2::new(centre.x, p.y_max as f64 - centre.y)
+        );
+        // A range the size of the rotated page: corners map to corners.
+        p.x_max = 50;
+        p.y_max = 100;
         let m = PlotterMap::new(&dev, &p, 100.0, 50.0, true);
         // Rotated page is 50 wide, 100 high; page (0,0) → (0, 100) → flipped to (0, 0).
         assert_eq!(m.apply(Point2::new(0.0, 0.0)), Point2::new(0.0, 0.0));
