@@ -296,18 +296,7 @@ fn bracket() -> Mesh {
 }
 
 fn cube() -> Mesh {
-    let v: Vec<Point3> = (0..8)
-        .map(|i| Point3::new((i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64))
-        .collect();
-    let quads = vec![
-        vec![0, 2, 3, 1],
-        vec![4, 5, 7, 6],
-        vec![0, 1, 5, 4],
-        vec![2, 6, 7, 3],
-        vec![0, 4, 6, 2],
-        vec![1, 3, 7, 5],
-    ];
-    let m = Mesh::new(v, quads, Winding::CounterClockwise).unwrap();
+    let m = trazo::model::unit_cube();
     assert!(signed_volume(&m) > 0.0);
     triangulated(&m)
 }

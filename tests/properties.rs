@@ -7,7 +7,7 @@ use std::path::Path;
 use trazo::backend::{write_svg, SvgOptions};
 use trazo::geom::{Point3, Transform3, Vector3};
 use trazo::hidden::{scene_tolerance, split_edges, ScreenEdge, ScreenTriangle, NO_FACE};
-use trazo::model::{load, LoadOptions, Mesh, Winding};
+use trazo::model::{load, LoadOptions, Mesh};
 use trazo::render::{render, RenderOptions};
 use trazo::scene::{Model, Scene};
 use trazo::view::{Camera, Projection, View, ViewPreset};
@@ -147,18 +147,7 @@ proptest! {
 }
 
 fn unit_cube() -> Mesh {
-    let v: Vec<Point3> = (0..8)
-        .map(|i| Point3::new((i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64))
-        .collect();
-    let quads = vec![
-        vec![0, 2, 3, 1],
-        vec![4, 5, 7, 6],
-        vec![0, 1, 5, 4],
-        vec![2, 6, 7, 3],
-        vec![0, 4, 6, 2],
-        vec![1, 3, 7, 5],
-    ];
-    Mesh::new(v, quads, Winding::CounterClockwise).unwrap()
+    trazo::model::unit_cube()
 }
 
 fn svg_in_pool(scene: &Scene, options: &RenderOptions, threads: usize) -> Vec<u8> {

@@ -1,8 +1,30 @@
-//! Generated meshes: the icosphere (benchmarks, tests). Surfaces are in [`crate::surface`].
+//! Generated meshes: the unit cube and the icosphere (benchmarks, tests, examples). Surfaces are
+//! in [`crate::surface`].
 
 use super::mesh::{Mesh, Winding};
 use crate::geom::Point3;
 use std::collections::HashMap;
+
+/// The unit cube `[0, 1]³` as six quads, counter-clockwise seen from outside. Vertex `i` is
+/// `(i & 1, i >> 1 & 1, i >> 2 & 1)`.
+pub fn unit_cube() -> Mesh {
+    let vertices = (0..8u32)
+        .map(|i| Point3::new((i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64))
+        .collect();
+    let quads = [
+        [0, 2, 3, 1],
+        [4, 5, 7, 6],
+        [0, 1, 5, 4],
+        [2, 6, 7, 3],
+        [0, 4, 6, 2],
+        [1, 3, 7, 5],
+    ];
+    Mesh {
+        vertices,
+        faces: quads.iter().map(|q| q.to_vec()).collect(),
+        winding: Winding::CounterClockwise,
+    }
+}
 
 /// A sphere of `radius` made by subdividing an icosahedron `level` times: `20·4^level`
 /// triangles, counter-clockwise seen from outside.
@@ -76,6 +98,19 @@ pub fn icosphere(level: u32, radius: f64) -> Mesh {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_unit_cube_is_closed_and_faces_outward() {
+        let m = unit_cube();
+        assert!(Mesh::new(m.vertices.clone(), m.faces.clone(), m.winding).is_ok());
+        assert!((0..6).all(|f| {
+            let c = m.faces[f]
+                .iter()
+                .fold(Point3::ZERO, |a, &i| a + m.vertices[i as usize])
+                / 4.0;
+            m.face_normal(f).dot(c - Point3::splat(0.5)) > 0.0
+        }));
+    }
 
     #[test]
     fn icosphere_counts_and_radius() {

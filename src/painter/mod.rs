@@ -37,9 +37,9 @@ pub mod polygon;
 use crate::drawing::{Color, Drawing, Fill, Layer, Pen};
 use crate::error::{Error, Result};
 use crate::geom::{Point2, Point3, Vector3};
-use crate::hidden::{cull, triangulate::triangulate};
+use crate::hidden::triangulate::triangulate;
 use crate::model::Mesh;
-use crate::render::{mesh_edges, scene_view, select_edges, RenderOptions};
+use crate::render::{front_facing, mesh_edges, scene_view, select_edges, RenderOptions};
 use crate::scene::{EdgeSelection, Scene};
 use crate::shade::Lighting;
 use crate::view::View;
@@ -135,13 +135,14 @@ pub fn render_filled_ordered(
         };
         let opacity = if model.hides { model.opacity } else { 0.0 };
         let mesh = model.mesh.transformed(&model.transform.then(rotation));
-        let drawn = drawn_sides(&mesh, model.edges, &view);
+        let front = front_facing(&mesh, &view);
+        let drawn = drawn_sides(&mesh, model.edges, &front);
         for (f, face) in mesh.faces.iter().enumerate() {
             stats.faces += 1;
             let pts: Vec<Point3> = face.iter().map(|&i| mesh.vertices[i as usize]).collect();
             let centroid = pts.iter().fold(Point3::ZERO, |a, p| a + *p) / pts.len() as f64;
             let toward = view.toward_viewer(centroid);
-            if options.cull && model.closed && !cull::is_front_facing(&pts, mesh.winding, toward) {
+            if options.cull && model.closed && !front[f] {
                 stats.culled += 1;
                 continue;
             }
@@ -244,20 +245,11 @@ type DrawnSides = (Vec<u32>, HashSet<(u32, u32)>);
 /// For a model that draws only feature edges: each vertex's canonical index and the set of drawn
 /// edges (canonical vertex pairs), so that a triangulated smooth mesh is outlined along its
 /// creases, boundaries and silhouettes only, as in line output. `None` when every edge is drawn.
-fn drawn_sides(mesh: &Mesh, edges: EdgeSelection, view: &View) -> Option<DrawnSides> {
+fn drawn_sides(mesh: &Mesh, edges: EdgeSelection, front: &[bool]) -> Option<DrawnSides> {
     if edges == EdgeSelection::All {
         return None;
     }
-    let front: Vec<bool> = mesh
-        .faces
-        .iter()
-        .map(|f| {
-            let pts: Vec<Point3> = f.iter().map(|&i| mesh.vertices[i as usize]).collect();
-            let centroid = pts.iter().fold(Point3::ZERO, |a, p| a + *p) / pts.len() as f64;
-            cull::is_front_facing(&pts, mesh.winding, view.toward_viewer(centroid))
-        })
-        .collect();
-    let set = select_edges(mesh, mesh_edges(mesh), edges, &front)
+    let set = select_edges(mesh, mesh_edges(mesh), edges, front)
         .into_iter()
         .map(|e| (e.a, e.b))
         .collect();

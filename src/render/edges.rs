@@ -146,22 +146,13 @@ mod tests {
 
     /// A unit cube as 12 triangles (counter-clockwise from outside).
     fn triangle_cube() -> Mesh {
-        let v: Vec<Point3> = (0..8)
-            .map(|i| Point3::new((i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64))
-            .collect();
-        let quads = [
-            [0, 2, 3, 1],
-            [4, 5, 7, 6],
-            [0, 1, 5, 4],
-            [2, 6, 7, 3],
-            [0, 4, 6, 2],
-            [1, 3, 7, 5],
-        ];
+        let quads = crate::model::unit_cube();
         let faces = quads
+            .faces
             .iter()
             .flat_map(|q| [vec![q[0], q[1], q[2]], vec![q[0], q[2], q[3]]])
             .collect();
-        Mesh::new(v, faces, Winding::CounterClockwise).unwrap()
+        Mesh::new(quads.vertices, faces, Winding::CounterClockwise).unwrap()
     }
 
     #[test]

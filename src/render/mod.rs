@@ -243,16 +243,7 @@ pub fn project_scene(scene: &Scene, options: &RenderOptions) -> Result<ScreenSce
     let mut face_base = 0u32;
     for (model, mesh) in scene.models.iter().zip(&meshes) {
         let style = style_index(&mut out.styles, &model.layer, &model.pen);
-        let front: Vec<bool> = mesh
-            .faces
-            .par_iter()
-            .map_init(Vec::new, |pts, f| {
-                pts.clear();
-                pts.extend(f.iter().map(|&i| mesh.vertices[i as usize]));
-                let centroid = pts.iter().fold(Point3::ZERO, |a, p| a + *p) / pts.len() as f64;
-                cull::is_front_facing(pts, mesh.winding, view.toward_viewer(centroid))
-            })
-            .collect();
+        let front = front_facing(mesh, &view);
         let all_edges = mesh_edges(mesh);
         let cull = options.cull && model.closed;
         // Back faces of a closed, consistently oriented solid seen from outside never hide
@@ -351,6 +342,20 @@ fn occluders(mesh: &Mesh, face: &[u32], view: &View, id: u32, out: &mut Vec<Scre
             out.push(ScreenTriangle { v: s, face: id });
         }
     }
+}
+
+/// For each face of `mesh` (world space), whether it faces the viewer — the seed's back-face
+/// test at the face's centroid. Shared by the line renderer and the painter.
+pub fn front_facing(mesh: &Mesh, view: &View) -> Vec<bool> {
+    mesh.faces
+        .par_iter()
+        .map_init(Vec::new, |pts, f| {
+            pts.clear();
+            pts.extend(f.iter().map(|&i| mesh.vertices[i as usize]));
+            let centroid = pts.iter().fold(Point3::ZERO, |a, p| a + *p) / pts.len() as f64;
+            cull::is_front_facing(pts, mesh.winding, view.toward_viewer(centroid))
+        })
+        .collect()
 }
 
 /// Whether `mesh` bounds a solid — closed, consistently oriented, its declared winding agreeing
