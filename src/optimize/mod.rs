@@ -11,11 +11,9 @@
 //! segments lie within it of the originals, gaps up to it are bridged, ends within it (in one
 //! grid cell) are joined, and dropped vertices lie within it of the new line.
 
-pub mod join;
-pub mod merge;
 pub mod order;
 
-use crate::drawing::{Drawing, Layer, Polyline};
+use crate::drawing::{join, merge, Drawing, Layer, Polyline};
 use crate::error::{Error, Result};
 use crate::geom::Point2;
 use rayon::prelude::*;

@@ -471,7 +471,7 @@ fn bounds<'a>(points: impl Iterator<Item = &'a Point3>) -> Option<(Point3, Point
 /// other), so that the dash pattern runs on along a hidden outline instead of restarting on every
 /// short piece. Page tolerance 1 µm, the SVG writer's default precision.
 fn join_dashed(layer: &mut crate::drawing::Layer) {
-    use crate::optimize::{join, merge};
+    use crate::drawing::{join, merge};
     let segments: Vec<merge::Segment> = layer.polylines.iter().flat_map(|p| p.segments()).collect();
     let merged = merge::merge_collinear(&segments, 1e-3);
     let mut joined = join::join(&merged, 1e-3);
