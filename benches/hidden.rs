@@ -13,7 +13,7 @@ use trazo::backend::{svg_string, SvgOptions};
 use trazo::geom::{Point3, Vector3};
 
 use trazo::model::icosphere;
-use trazo::render::{assemble, project_scene, split_screen, RenderOptions};
+use trazo::render::{assemble_render, project_scene, split_screen, RenderOptions};
 use trazo::scene::{Model, Scene};
 use trazo::surface::SurfaceGrid;
 use trazo::view::{Camera, Projection, View, ViewPreset};
@@ -60,7 +60,7 @@ fn run_case(name: &str) {
     let t_project = start.elapsed().as_secs_f64();
     let visible = split_screen(&screen, &|_, _| {});
     let t_hide = start.elapsed().as_secs_f64() - t_project;
-    let rendered = assemble(&screen, &visible, &options);
+    let rendered = assemble_render(&screen, &visible, &options);
     let render_time = start.elapsed().as_secs_f64();
     let t_assemble = render_time - t_project - t_hide;
     let start = Instant::now();

@@ -9,7 +9,7 @@
 //! model     scene     view     render::project_scene     hidden     drawing     optimize     backend
 //! ```
 //!
-//! - [`geom`]: the seed's points, lines, planes and 2D/3D transforms; [`curve`], [`clip`].
+//! - [`geom`]: the seed's points, lines, planes and 2D/3D transforms; [`curve`], [`geom::clip`].
 //! - [`model`], [`scene`], [`scene_file`]: meshes and their readers (`.geo`, OBJ, STL), scenes.
 //! - [`view`]: the seed's viewing parameters and every projection it describes.
 //! - [`render`] + [`hidden`]: the line pipeline; [`painter`] + [`shade`]: filled, lit faces.
@@ -47,7 +47,6 @@
 #![warn(missing_docs)]
 
 pub mod backend;
-pub mod clip;
 pub mod curve;
 pub mod device;
 pub mod drawing;

@@ -17,6 +17,7 @@
 use crate::device::{self, DeviceProfile, PlotterMap};
 use crate::drawing::{Drawing, Polyline};
 use crate::error::{Error, Result};
+use crate::geom::clip::clip_segment;
 use crate::geom::Point2;
 use std::fmt::Write as _;
 use std::io::Write;
@@ -245,7 +246,7 @@ fn plot_polyline(pen: &mut Program<'_>, line: &Polyline, map: &PlotterMap, clipp
     let mut run: Vec<(i64, i64)> = Vec::new();
     let segs = line.segments().map(|(a, b)| (map.apply(a), map.apply(b)));
     for (a, b) in segs {
-        match map.range.clip(a, b) {
+        match clip_segment(a, b, &map.range) {
             Some((ca, cb)) => {
                 let lost = (b - a).length() - (cb - ca).length();
                 if lost > 1e-9 * (1.0 + (b - a).length()) {

@@ -20,6 +20,7 @@
 use super::raster::{dash_polyline, dda_arc, dda_line, fill_polygon, FillRule, FrameBuffer};
 use crate::drawing::{Color, Drawing, Layer};
 use crate::error::{Error, Result};
+use crate::geom::clip::{clip_segment, Rect};
 use crate::geom::Point2;
 use std::f64::consts::TAU;
 use std::io::Write;
@@ -222,8 +223,13 @@ impl Pen {
 
     fn thin(&self, fb: &mut FrameBuffer, piece: &[Point2]) {
         let (w, h) = (f64::from(fb.width()), f64::from(fb.height()));
+        // Two pixels beyond the frame, so that lines along its border keep their pixels.
+        let raster = Rect {
+            min: Point2::splat(-2.0),
+            max: Point2::new(w + 2.0, h + 2.0),
+        };
         for seg in piece.windows(2) {
-            if let Some((a, b)) = clip(seg[0], seg[1], -2.0, -2.0, w + 2.0, h + 2.0) {
+            if let Some((a, b)) = clip_segment(seg[0], seg[1], &raster) {
                 dda_line(a.x - 0.5, a.y - 0.5, b.x - 0.5, b.y - 0.5, |i, j| {
                     fb.set(i, j, self.color);
                 });
@@ -256,31 +262,6 @@ impl Pen {
 }
 
 /// Liang–Barsky clipping of segment `a–b` to the box `[x0, x1] × [y0, y1]`.
-fn clip(a: Point2, b: Point2, x0: f64, y0: f64, x1: f64, y1: f64) -> Option<(Point2, Point2)> {
-    let d = b - a;
-    let (mut t0, mut t1) = (0.0f64, 1.0f64);
-    for (p, q) in [
-        (-d.x, a.x - x0),
-        (d.x, x1 - a.x),
-        (-d.y, a.y - y0),
-        (d.y, y1 - a.y),
-    ] {
-        if p == 0.0 {
-            if q < 0.0 {
-                return None;
-            }
-        } else {
-            let t = q / p;
-            if p < 0.0 {
-                t0 = t0.max(t);
-            } else {
-                t1 = t1.min(t);
-            }
-        }
-    }
-    (t0 <= t1).then(|| (a + d * t0, a + d * t1))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -460,13 +441,5 @@ mod tests {
         );
         let fb = render(&d, &PngOptions::default()).unwrap();
         assert_eq!(ink(&fb, Color::WHITE), fb.width() as usize, "one full row");
-        assert_eq!(
-            clip(Point2::ZERO, Point2::new(10.0, 0.0), 2.0, -1.0, 5.0, 1.0),
-            Some((Point2::new(2.0, 0.0), Point2::new(5.0, 0.0)))
-        );
-        assert_eq!(
-            clip(Point2::ZERO, Point2::new(10.0, 0.0), 2.0, 1.0, 5.0, 3.0),
-            None
-        );
     }
 }

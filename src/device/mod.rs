@@ -10,11 +10,9 @@
 //! [`PlotterMap`] maps page millimetres (origin bottom-left, y up) to plotter units, with the
 //! paper's origin (lower-left or centre), y-axis direction and an optional 90° rotation.
 
-pub mod clip;
-
 use crate::error::{Error, Location, Result};
+use crate::geom::clip::Rect;
 use crate::geom::Point2;
-use clip::ClipRect;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -198,7 +196,7 @@ pub struct PlotterMap {
     flip_y: Option<f64>,
     offset: Point2,
     /// The admissible range in plotter units.
-    pub range: ClipRect,
+    pub range: Rect,
 }
 
 impl PlotterMap {
@@ -234,7 +232,7 @@ impl PlotterMap {
             rotate,
             flip_y: (!device.y_up).then_some(h),
             offset,
-            range: ClipRect {
+            range: Rect {
                 min: Point2::new(paper.x_min as f64, paper.y_min as f64),
                 max: Point2::new(paper.x_max as f64, paper.y_max as f64),
             },
@@ -258,13 +256,7 @@ impl PlotterMap {
                 Point2::new(page_width - m, page_height - m),
             ]
             .iter()
-            .all(|p| {
-                let q = self.apply(*p);
-                q.x >= self.range.min.x
-                    && q.x <= self.range.max.x
-                    && q.y >= self.range.min.y
-                    && q.y <= self.range.max.y
-            })
+            .all(|p| self.range.contains(self.apply(*p)))
         };
         let half = page_width.min(page_height) / 2.0;
         if inside(0.0) {

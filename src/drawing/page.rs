@@ -189,7 +189,6 @@ impl PageSetup {
     }
 }
 
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -254,5 +253,4 @@ mod tests {
         });
         assert_eq!(tall.with_landscape(true).dimensions(), (100.0, 80.0));
     }
-
 }

@@ -8,6 +8,7 @@
 //! layout so that tests compare against the text's matrices entry by entry. Composition reads in
 //! the order the operations happen: `a.then(b)` applies `a` first.
 
+pub mod clip;
 mod line2;
 mod plane;
 mod transform2;

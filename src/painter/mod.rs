@@ -34,12 +34,11 @@
 pub mod bsp;
 pub mod polygon;
 
-use crate::drawing::{Color, Drawing, Fill, Layer, Pen};
+use crate::drawing::{Color, Drawing, Fill, Layer};
 use crate::error::{Error, Result};
 use crate::geom::{Point2, Point3, Vector3};
 use crate::hidden::triangulate::triangulate;
-use crate::model::Mesh;
-use crate::render::{front_facing, mesh_edges, scene_view, select_edges, RenderOptions};
+use crate::render::{world_models, RenderOptions, Styles, WorldModel};
 use crate::scene::{EdgeSelection, Scene};
 use crate::shade::Lighting;
 use crate::view::View;
@@ -111,32 +110,22 @@ pub fn render_filled_ordered(
     if let Some(l) = lighting {
         l.validate()?;
     }
-    let (rotation, view) = scene_view(scene, options)?;
-    let mut styles: Vec<(String, Pen)> = Vec::new();
+    let (_, view, models) = world_models(scene, options)?;
+    let mut styles = Styles::default();
     let mut faces: Vec<FaceStyle> = Vec::new();
     let mut polygons: Vec<ScreenPolygon> = Vec::new();
     let mut stats = PainterStats::default();
-    for model in &scene.models {
+    for world in &models {
+        let (model, mesh, front) = (world.model, &world.mesh, &world.front);
         if !(model.opacity.is_finite() && (0.0..=1.0).contains(&model.opacity)) {
             return Err(Error::invalid(
                 "opacity",
                 format!("model '{}': {}: expected 0 to 1", model.name, model.opacity),
             ));
         }
-        let style = match styles
-            .iter()
-            .position(|(l, p)| *l == model.layer && *p == model.pen)
-        {
-            Some(i) => i as u32,
-            None => {
-                styles.push((model.layer.clone(), model.pen.clone()));
-                (styles.len() - 1) as u32
-            }
-        };
+        let style = styles.index(&model.layer, &model.pen);
         let opacity = if model.hides { model.opacity } else { 0.0 };
-        let mesh = model.mesh.transformed(&model.transform.then(rotation));
-        let front = front_facing(&mesh, &view);
-        let drawn = drawn_sides(&mesh, model.edges, &front);
+        let drawn = drawn_sides(world);
         for (f, face) in mesh.faces.iter().enumerate() {
             stats.faces += 1;
             let pts: Vec<Point3> = face.iter().map(|&i| mesh.vertices[i as usize]).collect();
@@ -245,15 +234,16 @@ type DrawnSides = (Vec<u32>, HashSet<(u32, u32)>);
 /// For a model that draws only feature edges: each vertex's canonical index and the set of drawn
 /// edges (canonical vertex pairs), so that a triangulated smooth mesh is outlined along its
 /// creases, boundaries and silhouettes only, as in line output. `None` when every edge is drawn.
-fn drawn_sides(mesh: &Mesh, edges: EdgeSelection, front: &[bool]) -> Option<DrawnSides> {
-    if edges == EdgeSelection::All {
+fn drawn_sides(world: &WorldModel<'_>) -> Option<DrawnSides> {
+    if world.model.edges == EdgeSelection::All {
         return None;
     }
-    let set = select_edges(mesh, mesh_edges(mesh), edges, front)
+    let set = world
+        .drawn_edges(world.all_edges())
         .into_iter()
         .map(|e| (e.a, e.b))
         .collect();
-    Some((mesh.canonical_vertices(), set))
+    Some((world.mesh.canonical_vertices(), set))
 }
 
 /// World polygon → clipped to the near plane → screen polygon.
@@ -307,7 +297,7 @@ fn normalise_depth(polygons: &mut [ScreenPolygon]) -> f64 {
 fn assemble(
     ordered: &[ScreenPolygon],
     faces: &[FaceStyle],
-    styles: &[(String, Pen)],
+    styles: &Styles,
     options: &RenderOptions,
 ) -> Drawing {
     let mut drawing = Drawing::for_page(&options.page);
@@ -325,8 +315,8 @@ fn assemble(
     for poly in ordered {
         let face = &faces[poly.face as usize];
         if current != Some(face.style) {
-            let (name, pen) = &styles[face.style as usize];
-            drawing.layers.push(Layer::new(name.clone(), pen.clone()));
+            let (name, pen) = styles.get(face.style);
+            drawing.layers.push(Layer::new(name, pen.clone()));
             current = Some(face.style);
         }
         let Some(layer) = drawing.layers.last_mut() else {

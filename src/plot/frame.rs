@@ -5,8 +5,8 @@
 //! that a pen plotter can draw it.
 
 use super::axis::Axis;
-use crate::clip::Rect;
 use crate::error::Result;
+use crate::geom::clip::Rect;
 use crate::geom::Point2;
 use crate::text::{Anchor, HAlign, StrokeFont, VAlign};
 

@@ -3,10 +3,10 @@
 use super::axis::{tick_count, Axis};
 use super::frame::{margins, Frame, FrameStyle, Labels};
 use super::sampler::Sampler;
-use crate::clip::{clip_polyline, Rect};
 use crate::drawing::{Color, Drawing, PageSetup, Pen, Polyline};
 use crate::error::{Error, Result};
 use crate::expr::Context;
+use crate::geom::clip::{clip_polyline, Rect};
 use crate::geom::Point2;
 
 /// gnuplot's default `xrange` for function plots.

@@ -23,8 +23,8 @@
 //!
 //! The result is page-space polylines, not yet clipped: [`clip_polyline`](crate::clip) does that.
 
-use crate::clip::Rect;
 use crate::error::{Error, Result};
+use crate::geom::clip::Rect;
 use crate::geom::Point2;
 
 /// Most grid samples a curve may ask for.

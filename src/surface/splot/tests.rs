@@ -178,18 +178,19 @@ fn output_is_the_same_on_one_thread() {
 }
 
 #[test]
-fn clip_helpers() {
+fn z_range_clipping_of_cells_and_iso_segments() {
     let tri = [
         Point3::new(0.0, 0.0, 0.0),
         Point3::new(1.0, 0.0, 1.0),
         Point3::new(0.0, 1.0, 2.0),
     ];
-    let c = clip_polygon_z(&tri, 0.5, 1.5);
+    let slab = ClipBox::slab_z(0.5, 1.5);
+    let c = slab.clip_polygon(&tri);
     assert!(c.iter().all(|p| (0.5..=1.5).contains(&p.z)));
     assert_eq!(c.len(), 5, "a pentagon: one corner kept, four cut points");
-    let (a, b) = clip_segment_z(tri[0], tri[2], 0.5, 1.5).unwrap();
+    let (a, b) = clip_segment(tri[0], tri[2], &slab).unwrap();
     assert_eq!((a.z, b.z), (0.5, 1.5));
-    assert!(clip_segment_z(tri[0], tri[1], 2.0, 3.0).is_none());
+    assert!(clip_segment(tri[0], tri[1], &ClipBox::slab_z(2.0, 3.0)).is_none());
 }
 
 #[test]

@@ -19,9 +19,15 @@ use super::{GnuplotView, SurfaceGrid};
 use crate::curve::{bspline, bspline_closed, nice_range};
 use crate::drawing::{Color, Drawing, PageSetup, Pen};
 use crate::error::{Error, Result};
+mod page;
+
+use page::{add_axes, add_key, page_drawing};
+
+use crate::geom::clip::{clip_segment, ClipBox};
 use crate::geom::{Point2, Point3, Transform2};
-use crate::hidden::{self, ScreenEdge, ScreenTriangle, NO_FACE};
-use crate::render::RenderStats;
+use crate::hidden::{ScreenEdge, ScreenTriangle, NO_FACE};
+use crate::render::screen::{project_segment, push_view_triangle};
+use crate::render::{all_visible, split_screen, RenderStats, ScreenScene};
 use crate::view::View;
 use rayon::prelude::*;
 
@@ -207,101 +213,6 @@ const BACK: &str = "surface back";
 const AXES: &str = "axes";
 const LABELS: &str = "labels";
 
-struct Screen {
-    view: View,
-    edges: Vec<ScreenEdge>,
-    style: Vec<u32>,
-    triangles: Vec<ScreenTriangle>,
-    styles: Vec<(String, Pen)>,
-}
-
-impl Screen {
-    fn style(&mut self, layer: &str, pen: &Pen) -> u32 {
-        match self.styles.iter().position(|(l, _)| l == layer) {
-            Some(i) => i as u32,
-            None => {
-                self.styles.push((layer.to_string(), pen.clone()));
-                (self.styles.len() - 1) as u32
-            }
-        }
-    }
-
-    fn segment(&mut self, a: Point3, b: Point3, faces: [u32; 2], style: u32) {
-        if let Some(e) = project_segment(&self.view, a, b, faces) {
-            self.edges.push(e);
-            self.style.push(style);
-        }
-    }
-}
-
-fn project_segment(view: &View, a: Point3, b: Point3, faces: [u32; 2]) -> Option<ScreenEdge> {
-    let (va, vb) = view.clip_view_segment(view.to_view(a), view.to_view(b))?;
-    Some(ScreenEdge {
-        a: view.view_to_screen(va),
-        b: view.view_to_screen(vb),
-        faces,
-    })
-}
-
-/// Sutherland–Hodgman against `z ≥ lo` and `z ≤ hi` (data coordinates).
-fn clip_polygon_z(poly: &[Point3], lo: f64, hi: f64) -> Vec<Point3> {
-    let cut = |poly: &[Point3], keep: &dyn Fn(f64) -> bool, plane: f64| {
-        let mut out = Vec::with_capacity(poly.len() + 2);
-        for (k, &a) in poly.iter().enumerate() {
-            let b = poly[(k + 1) % poly.len()];
-            if keep(a.z) {
-                out.push(a);
-            }
-            if keep(a.z) != keep(b.z) {
-                let t = (plane - a.z) / (b.z - a.z);
-                let p = a + (b - a) * t;
-                out.push(Point3::new(p.x, p.y, plane));
-            }
-        }
-        out
-    };
-    let once = cut(poly, &|z| z >= lo, lo);
-    let mut out = cut(&once, &|z| z <= hi, hi);
-    out.dedup();
-    while out.len() > 1 && out.first() == out.last() {
-        out.pop();
-    }
-    out
-}
-
-/// The part of `a → b` with `lo ≤ z ≤ hi`.
-fn clip_segment_z(a: Point3, b: Point3, lo: f64, hi: f64) -> Option<(Point3, Point3)> {
-    let (mut t0, mut t1) = (0.0f64, 1.0f64);
-    let dz = b.z - a.z;
-    for (bound, sign) in [(lo, 1.0), (hi, -1.0)] {
-        // sign·(a.z + t·dz − bound) ≥ 0
-        let (c, d) = (sign * (a.z - bound), sign * dz);
-        if d == 0.0 {
-            if c < 0.0 {
-                return None;
-            }
-        } else if d > 0.0 {
-            t0 = t0.max(-c / d);
-        } else {
-            t1 = t1.min(-c / d);
-        }
-    }
-    if t0 >= t1 {
-        return None;
-    }
-    let at = |t: f64| {
-        if t == 0.0 {
-            a
-        } else if t == 1.0 {
-            b
-        } else {
-            let p = a + (b - a) * t;
-            Point3::new(p.x, p.y, p.z.clamp(lo, hi))
-        }
-    };
-    Some((at(t0), at(t1)))
-}
-
 /// The plotted range: the given one or the data's widened to tick values. A given x or y range
 /// keeps its order, so `--xrange 2:-2` mirrors the plot as in gnuplot (`reversed`); z is sorted.
 fn range_of(given: Option<(f64, f64)>, lo: f64, hi: f64, what: &'static str) -> Result<(f64, f64)> {
@@ -365,14 +276,8 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
         None => None,
     };
     let view = options.view.view(map.centre(), distance)?;
-    let clip = options.zrange.map(|_| z);
-    let mut screen = Screen {
-        view,
-        edges: Vec::new(),
-        style: Vec::new(),
-        triangles: Vec::new(),
-        styles: Vec::new(),
-    };
+    let clip = options.zrange.map(|_| ClipBox::slab_z(z.0, z.1));
+    let mut screen = ScreenScene::new(view);
     let front_style = screen.style(SURFACE, &options.pen);
     let back_style = options
         .back_pen
@@ -397,30 +302,28 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
         Some(c) => add_contours(&mut screen, surfaces, &map, c)?,
         None => Vec::new(),
     };
-    let mut texts: Vec<(u32, Vec<Vec<Point2>>)> = Vec::new();
     if options.axes {
-        add_axes(&mut screen, &map, &options.pen, &mut texts)?;
+        add_axes(&mut screen, &map, &options.pen)?;
     }
     if let Some(c) = &options.contour {
         if c.per_level && !levels.is_empty() {
-            add_key(&mut screen, &levels, &mut texts)?;
+            add_key(&mut screen, &levels)?;
         }
     }
     let visible = if options.hidden3d {
-        let tol = hidden::scene_tolerance(&screen.edges, &screen.triangles);
-        hidden::split_edges(&screen.edges, &screen.triangles, &tol)
+        split_screen(&screen, &|_, _| {})
     } else {
-        vec![vec![(0.0, 1.0)]; screen.edges.len()]
+        all_visible(&screen)
     };
-    Ok(assemble(screen, &visible, texts, map, levels, options))
+    Ok(page_drawing(screen, &visible, map, levels, options))
 }
 
 #[allow(clippy::too_many_arguments)]
 fn surface_primitives(
-    screen: &mut Screen,
+    screen: &mut ScreenScene,
     s: &SurfacePlot,
     map: &BoxMap,
-    clip: Option<(f64, f64)>,
+    clip: Option<ClipBox<Point3>>,
     hidden3d: bool,
     face_base: u32,
     [front_style, back_style]: [u32; 2],
@@ -463,8 +366,8 @@ fn surface_primitives(
                             .iter()
                             .map(|&(a, b)| g.point(a, b).unwrap_or_default())
                             .collect();
-                        let pts = match clip {
-                            Some((lo, hi)) => clip_polygon_z(&pts, lo, hi),
+                        let pts = match &clip {
+                            Some(slab) => slab.clip_polygon(&pts),
                             None => pts,
                         };
                         if pts.len() < 3 {
@@ -472,12 +375,10 @@ fn surface_primitives(
                         }
                         let v: Vec<Point3> =
                             pts.iter().map(|p| view.to_view(map.apply(*p))).collect();
-                        let c = view.clip_view_polygon(&v);
-                        for k in 1..c.len().saturating_sub(1) {
-                            out.push(ScreenTriangle {
-                                v: [c[0], c[k], c[k + 1]].map(|p| view.view_to_screen(p)),
-                                face: face(i, j),
-                            });
+                        // A z-cut cell can be a polygon of up to five corners: a fan of
+                        // triangles, each near-clipped.
+                        for k in 1..v.len() - 1 {
+                            push_view_triangle(&view, [v[0], v[k], v[k + 1]], face(i, j), &mut out);
                         }
                     }
                 }
@@ -491,8 +392,8 @@ fn surface_primitives(
     // One iso segment: its faces and its layer (back only if every cell beside it faces away).
     let seg = |a: (usize, usize), b: (usize, usize), cells: [(usize, usize, bool); 2]| {
         let (pa, pb) = (g.point(a.0, a.1)?, g.point(b.0, b.1)?);
-        let (pa, pb) = match clip {
-            Some((lo, hi)) => clip_segment_z(pa, pb, lo, hi)?,
+        let (pa, pb) = match &clip {
+            Some(slab) => clip_segment(pa, pb, slab)?,
             None => (pa, pb),
         };
         let mut faces = [NO_FACE; 2];
@@ -533,13 +434,12 @@ fn surface_primitives(
         })
         .collect();
     for (e, style) in rows.into_iter().flatten() {
-        screen.edges.push(e);
-        screen.style.push(style);
+        screen.push_edge(e, style, false);
     }
 }
 
 fn add_contours(
-    screen: &mut Screen,
+    screen: &mut ScreenScene,
     surfaces: &[SurfacePlot],
     map: &BoxMap,
     c: &ContourOptions,
@@ -601,10 +501,10 @@ fn add_contours(
             let pts: Vec<Point3> = line.points.iter().map(|p| map.apply(*p)).collect();
             let mut draw = |pts: &[Point3], closed: bool| {
                 for w in pts.windows(2) {
-                    screen.segment(w[0], w[1], [NO_FACE; 2], style);
+                    screen.push_segment(w[0], w[1], [NO_FACE; 2], style);
                 }
                 if closed && pts.len() > 2 {
-                    screen.segment(pts[pts.len() - 1], pts[0], [NO_FACE; 2], style);
+                    screen.push_segment(pts[pts.len() - 1], pts[0], [NO_FACE; 2], style);
                 }
             };
             if matches!(c.place, ContourPlace::Surface | ContourPlace::Both) {
@@ -628,10 +528,5 @@ fn add_contours(
     Ok(levels)
 }
 
-#[path = "splot_page.rs"]
-mod page;
-use page::{add_axes, add_key, assemble};
-
 #[cfg(test)]
-#[path = "splot_tests.rs"]
 mod tests;

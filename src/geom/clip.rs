@@ -1,8 +1,9 @@
-//! Exact clipping of segments and polylines to an axis-aligned box (Liang–Barsky) and to
-//! convex sets of half-planes / half-spaces (Cyrus–Beck), in 2D and 3D.
+//! Exact clipping to an axis-aligned box (Liang–Barsky for segments and polylines,
+//! Sutherland–Hodgman for polygons), in 2D and 3D: the one clipper of the crate.
 //!
-//! Used to clip plot lines to their frame, drawings to a plotter's device range, and surfaces
-//! to a z-range (a slab, see [`HalfSpace::slab`]).
+//! Used to clip plot lines to their frame, drawings to a plotter's device range and to the
+//! raster, perspective edges to the field of view, and surfaces to a z-range (a box whose x and y
+//! sides are infinite, see [`ClipBox::slab_z`]).
 //!
 //! # Conventions
 //! - Regions are closed: a point on the boundary is inside, and a segment lying along an edge
@@ -17,7 +18,7 @@
 
 use crate::curve::CurvePoint;
 use crate::error::{Error, Result};
-use crate::geom::Point2;
+use crate::geom::{Point2, Point3};
 
 /// An axis-aligned box (a rectangle in 2D), `min ≤ p ≤ max` on every axis.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -54,8 +55,18 @@ impl<P: CurvePoint> ClipBox<P> {
         (0..P::DIM).all(|i| p.coord(i) >= self.min.coord(i) && p.coord(i) <= self.max.coord(i))
     }
 
+    /// The parameter interval `(t0, t1)`, `0 ≤ t0 ≤ t1 ≤ 1`, of the part of `a + t (b − a)`
+    /// inside the box, or `None` when nothing (or only one point of a proper segment) is inside.
+    pub fn params(&self, a: P, b: P) -> Option<(f64, f64)> {
+        self.clip_with_params(a, b).map(|(_, t0, t1)| (t0, t1))
+    }
+
     /// Liang–Barsky: the visible parameter interval and its exact end points.
     fn clip(&self, a: P, b: P) -> Option<Piece<P>> {
+        self.clip_with_params(a, b).map(|(piece, _, _)| piece)
+    }
+
+    fn clip_with_params(&self, a: P, b: P) -> Option<(Piece<P>, f64, f64)> {
         let (mut t0, mut t1) = (0.0f64, 1.0f64);
         let (mut enter, mut exit): (Snap, Snap) = (None, None);
         for i in 0..P::DIM {
@@ -96,53 +107,65 @@ impl<P: CurvePoint> ClipBox<P> {
                 p
             }
         };
-        Some(Piece {
+        let piece = Piece {
             p: at(t0, enter, a),
             q: at(t1, exit, b),
             starts_at_a: enter.is_none(),
             ends_at_b: exit.is_none(),
-        })
+        };
+        Some((piece, t0, t1))
+    }
+
+    /// Sutherland–Hodgman: the part of the closed polygon `points` inside the box (the box is
+    /// convex, so one polygon or nothing). A point cut on a side has that coordinate set exactly
+    /// to the side's value; consecutive repeated points are dropped. Fewer than three points
+    /// come back when nothing with area is left.
+    pub fn clip_polygon(&self, points: &[P]) -> Vec<P> {
+        let mut poly = points.to_vec();
+        for axis in 0..P::DIM {
+            for (bound, keep_below) in [(self.min.coord(axis), false), (self.max.coord(axis), true)]
+            {
+                if !bound.is_finite() || poly.is_empty() {
+                    continue;
+                }
+                let inside = |p: &P| {
+                    if keep_below {
+                        p.coord(axis) <= bound
+                    } else {
+                        p.coord(axis) >= bound
+                    }
+                };
+                let mut out = Vec::with_capacity(poly.len() + 2);
+                for (k, &a) in poly.iter().enumerate() {
+                    let b = poly[(k + 1) % poly.len()];
+                    if inside(&a) {
+                        out.push(a);
+                    }
+                    if inside(&a) != inside(&b) {
+                        let t = (bound - a.coord(axis)) / (b.coord(axis) - a.coord(axis));
+                        let mut cut = a + (b - a) * t;
+                        cut.set_coord(axis, bound);
+                        out.push(cut);
+                    }
+                }
+                poly = out;
+            }
+        }
+        poly.dedup();
+        while poly.len() > 1 && poly.first() == poly.last() {
+            poly.pop();
+        }
+        poly
     }
 }
 
-/// The half-space `normal · p ≤ offset` (a half-plane in 2D).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct HalfSpace<P> {
-    /// Outward normal (need not be unit length).
-    pub normal: P,
-    /// Offset along the normal.
-    pub offset: f64,
-}
-
-impl<P: CurvePoint> HalfSpace<P> {
-    /// The points with `normal · p ≤ offset`.
-    ///
-    /// # Errors
-    /// [`Error::Invalid`] for a zero or non-finite normal or a non-finite offset.
-    pub fn new(normal: P, offset: f64) -> Result<Self> {
-        if !normal.is_finite() || normal == P::ZERO || !offset.is_finite() {
-            return Err(Error::invalid(
-                "half-space",
-                "expected a finite non-zero normal and a finite offset",
-            ));
+impl ClipBox<Point3> {
+    /// The slab `lo ≤ z ≤ hi`, unbounded in x and y (a surface's z range).
+    pub fn slab_z(lo: f64, hi: f64) -> Self {
+        Self {
+            min: Point3::new(f64::NEG_INFINITY, f64::NEG_INFINITY, lo.min(hi)),
+            max: Point3::new(f64::INFINITY, f64::INFINITY, lo.max(hi)),
         }
-        Ok(Self { normal, offset })
-    }
-
-    /// The slab `lo ≤ normal · p ≤ hi` as two half-spaces (for example a z-range).
-    ///
-    /// # Errors
-    /// As [`HalfSpace::new`], and when `lo > hi`.
-    pub fn slab(normal: P, lo: f64, hi: f64) -> Result<[Self; 2]> {
-        if lo > hi {
-            return Err(Error::invalid("slab", format!("{lo} > {hi}")));
-        }
-        Ok([Self::new(normal * -1.0, -lo)?, Self::new(normal, hi)?])
-    }
-
-    /// Whether `p` is inside or on the boundary.
-    pub fn contains(&self, p: P) -> bool {
-        self.normal.dot(p) <= self.offset
     }
 }
 
@@ -155,29 +178,6 @@ struct Piece<P> {
     q: P,
     starts_at_a: bool,
     ends_at_b: bool,
-}
-
-/// Cyrus–Beck against the intersection of `planes`.
-fn clip_half_spaces<P: CurvePoint>(a: P, b: P, planes: &[HalfSpace<P>]) -> Option<Piece<P>> {
-    let (mut t0, mut t1) = (0.0f64, 1.0f64);
-    for h in planes {
-        let (fa, fb) = (h.normal.dot(a) - h.offset, h.normal.dot(b) - h.offset);
-        match (fa > 0.0, fb > 0.0) {
-            (true, true) => return None,
-            (false, false) => {}
-            (true, false) => t0 = t0.max(fa / (fa - fb)),
-            (false, true) => t1 = t1.min(fa / (fa - fb)),
-        }
-    }
-    if t0 > t1 || (t0 == t1 && a != b) {
-        return None;
-    }
-    Some(Piece {
-        p: if t0 == 0.0 { a } else { a + (b - a) * t0 },
-        q: if t1 == 1.0 { b } else { a + (b - a) * t1 },
-        starts_at_a: t0 == 0.0,
-        ends_at_b: t1 == 1.0,
-    })
 }
 
 /// The visible part of the segment `a..b` inside `bounds`, if any.
@@ -195,23 +195,6 @@ pub fn clip_polyline<P: CurvePoint>(points: &[P], bounds: &ClipBox<P>) -> Vec<Ve
 /// throughout comes back as one polyline ending on its first point again.
 pub fn clip_closed_polyline<P: CurvePoint>(points: &[P], bounds: &ClipBox<P>) -> Vec<Vec<P>> {
     assemble_closed(points, |a, b| bounds.clip(a, b))
-}
-
-/// The visible part of `a..b` inside every half-space of `planes`.
-pub fn clip_segment_half_spaces<P: CurvePoint>(
-    a: P,
-    b: P,
-    planes: &[HalfSpace<P>],
-) -> Option<(P, P)> {
-    clip_half_spaces(a, b, planes).map(|c| (c.p, c.q))
-}
-
-/// The visible pieces of a polyline inside every half-space of `planes` (a convex region).
-pub fn clip_polyline_half_spaces<P: CurvePoint>(
-    points: &[P],
-    planes: &[HalfSpace<P>],
-) -> Vec<Vec<P>> {
-    assemble(points, |a, b| clip_half_spaces(a, b, planes))
 }
 
 fn assemble<P: CurvePoint>(points: &[P], clip: impl Fn(P, P) -> Option<Piece<P>>) -> Vec<Vec<P>> {
@@ -269,5 +252,4 @@ fn assemble_closed<P: CurvePoint>(
 }
 
 #[cfg(test)]
-#[path = "clip_tests.rs"]
 mod tests;

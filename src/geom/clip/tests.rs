@@ -146,27 +146,16 @@ fn closed_polyline_joins_through_its_first_vertex() {
 }
 
 #[test]
-fn half_planes_and_slabs() {
-    // Keep x + y ≤ 2.
-    let h = HalfSpace::new(p(1.0, 1.0), 2.0).unwrap();
-    assert_eq!(
-        clip_segment_half_spaces(p(0.0, 0.0), p(4.0, 0.0), &[h]),
-        Some((p(0.0, 0.0), p(2.0, 0.0)))
-    );
-    assert_eq!(
-        clip_segment_half_spaces(p(3.0, 0.0), p(0.0, 3.0), &[h]),
-        None
-    );
-    assert!(HalfSpace::new(p(0.0, 0.0), 1.0).is_err());
-    // A z-range slab on a 3D polyline: 0 ≤ z ≤ 1.
-    let slab = HalfSpace::slab(Point3::Z, 0.0, 1.0).unwrap();
+fn z_slabs_cut_polylines_exactly_on_their_planes() {
+    // 0 ≤ z ≤ 1, unbounded in x and y.
+    let slab = ClipBox::slab_z(1.0, 0.0);
     let line = [
         Point3::new(0.0, 0.0, -1.0),
         Point3::new(0.0, 0.0, 0.5),
         Point3::new(2.0, 0.0, 2.5),
         Point3::new(4.0, 0.0, 0.5),
     ];
-    let pieces = clip_polyline_half_spaces(&line, &slab);
+    let pieces = clip_polyline(&line, &slab);
     let want = [
         vec![
             Point3::new(0.0, 0.0, 0.0),
@@ -175,14 +164,48 @@ fn half_planes_and_slabs() {
         ],
         vec![Point3::new(3.5, 0.0, 1.0), Point3::new(4.0, 0.0, 0.5)],
     ];
-    assert_eq!(pieces.len(), want.len());
-    for (got, want) in pieces.iter().zip(&want) {
-        assert_eq!(got.len(), want.len());
-        for (g, w) in got.iter().zip(want) {
-            assert!((*g - *w).length() < 1e-12, "{g} vs {w}");
-        }
+    assert_eq!(pieces, want, "cut ends lie exactly on z = 0 and z = 1");
+    assert_eq!(
+        slab.params(Point3::new(5.0, 1e300, 0.5), Point3::new(-5.0, -1e300, 2.0)),
+        Some((0.0, 1.0 / 3.0))
+    );
+}
+
+#[test]
+fn polygons_are_cut_to_the_box() {
+    let square = [p(-1.0, -1.0), p(3.0, -1.0), p(3.0, 3.0), p(-1.0, 3.0)];
+    let b = Rect::new(p(0.0, 0.0), p(2.0, 2.0)).unwrap();
+    let got = b.clip_polygon(&square);
+    assert_eq!(got.len(), 4);
+    for q in [p(0.0, 0.0), p(2.0, 0.0), p(2.0, 2.0), p(0.0, 2.0)] {
+        assert!(got.contains(&q), "{q} in {got:?}");
     }
-    assert!(HalfSpace::slab(Point3::Z, 1.0, 0.0).is_err());
+    // A triangle with one corner above z = 1: a quadrilateral, cut exactly at the plane.
+    let tri = [
+        Point3::new(0.0, 0.0, 0.0),
+        Point3::new(2.0, 0.0, 0.0),
+        Point3::new(0.0, 0.0, 2.0),
+    ];
+    let cut = ClipBox::slab_z(0.0, 1.0).clip_polygon(&tri);
+    assert_eq!(cut.len(), 4);
+    assert_eq!(cut.iter().filter(|q| q.z == 1.0).count(), 2);
+    // Wholly outside: nothing; inside: itself.
+    assert!(b
+        .clip_polygon(&[p(5.0, 5.0), p(6.0, 5.0), p(6.0, 6.0)])
+        .is_empty());
+    let inner = [p(0.5, 0.5), p(1.5, 0.5), p(1.0, 1.5)];
+    assert_eq!(b.clip_polygon(&inner), inner.to_vec());
+}
+
+#[test]
+fn parameters_of_the_inside_part() {
+    let b = frame();
+    assert_eq!(
+        b.params(p(-10.0, 1.0), p(20.0, 1.0)),
+        Some((1.0 / 3.0, 2.0 / 3.0))
+    );
+    assert_eq!(b.params(p(-10.0, 9.0), p(20.0, 9.0)), None);
+    assert_eq!(b.params(p(1.0, 1.0), p(2.0, 2.0)), Some((0.0, 1.0)));
 }
 
 #[test]

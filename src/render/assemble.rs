@@ -1,0 +1,150 @@
+//! The last two steps of the pipeline: the hidden-line split of a [`ScreenScene`], and the walk
+//! from visible intervals to a page [`Drawing`].
+
+use super::screen::ScreenScene;
+use super::RenderStats;
+use crate::drawing::{join, merge, Drawing, Layer, Polyline};
+use crate::geom::{Point2, Transform2};
+use crate::hidden::{self, ScreenEdge};
+
+/// The visible pieces of every edge of a screen scene as parameter intervals (edges known to be
+/// hidden get none), in edge order.
+pub fn split_screen(
+    screen: &ScreenScene,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Vec<Vec<(f64, f64)>> {
+    let tol = hidden::scene_tolerance(&screen.edges, &screen.triangles);
+    let open: Vec<ScreenEdge> = screen
+        .edges
+        .iter()
+        .zip(&screen.known_hidden)
+        .filter(|(_, &k)| !k)
+        .map(|(e, _)| *e)
+        .collect();
+    let mut pieces =
+        hidden::split_edges_with_progress(&open, &screen.triangles, &tol, progress).into_iter();
+    screen
+        .known_hidden
+        .iter()
+        .map(|&k| {
+            if k {
+                Vec::new()
+            } else {
+                pieces.next().unwrap_or_default()
+            }
+        })
+        .collect()
+}
+
+/// Every edge whole: the visible intervals of a wire frame.
+pub fn all_visible(screen: &ScreenScene) -> Vec<Vec<(f64, f64)>> {
+    vec![vec![(0.0, 1.0)]; screen.edges.len()]
+}
+
+/// How visible intervals become page polylines.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Assembly {
+    /// Screen to page.
+    pub fit: Transform2,
+    /// The layer that receives the hidden pieces (dashed in technical drawings); `None` drops
+    /// them. It is the drawing's first layer.
+    pub hidden_layer: Option<Layer>,
+    /// Join a piece to the previous one of the same style when it starts where that one ended
+    /// (an iso line of a surface becomes one polyline); otherwise every piece is its own line.
+    pub join_runs: bool,
+    /// Leave out the layers that received nothing.
+    pub drop_empty_layers: bool,
+}
+
+impl Assembly {
+    /// Every piece its own polyline, hidden pieces dropped, empty layers kept.
+    pub fn new(fit: Transform2) -> Self {
+        Self {
+            fit,
+            hidden_layer: None,
+            join_runs: false,
+            drop_empty_layers: false,
+        }
+    }
+}
+
+/// Turns the visible intervals of `screen`'s edges, and its text, into the layers of `drawing`
+/// (an empty drawing of the right page), in style order.
+pub fn assemble(
+    screen: &ScreenScene,
+    visible: &[Vec<(f64, f64)>],
+    mut drawing: Drawing,
+    how: &Assembly,
+) -> (Drawing, RenderStats) {
+    let mut stats = RenderStats {
+        triangles: screen.triangles.len(),
+        edges: screen.edges.len(),
+        ..Default::default()
+    };
+    let fit = &how.fit;
+    let hidden = how.hidden_layer.is_some();
+    if let Some(layer) = &how.hidden_layer {
+        drawing.layers.push(layer.clone());
+    }
+    for (layer, pen) in screen.styles.iter() {
+        drawing.layer_mut(layer, pen.clone());
+    }
+    let mut last_end: Vec<Option<Point2>> = vec![None; screen.styles.len()];
+    for (i, e) in screen.edges.iter().enumerate() {
+        let style = screen.edge_style[i];
+        let (layer, pen) = screen.styles.get(style);
+        let (a, b) = (e.a.truncate(), e.b.truncate());
+        let at = |s: f64| fit.apply(a + (b - a) * s);
+        let target = drawing.layer_mut(layer, pen.clone());
+        for &(s, t) in &visible[i] {
+            let (p, q) = (at(s), at(t));
+            stats.visible_pieces += 1;
+            let end = &mut last_end[style as usize];
+            match target.polylines.last_mut() {
+                Some(line) if how.join_runs && *end == Some(p) => line.points.push(q),
+                _ => target.polylines.push(Polyline::open(vec![p, q])),
+            }
+            *end = Some(q);
+        }
+        if hidden {
+            let len = (b - a).length();
+            for (s, t) in hidden::hidden_from_visible(&visible[i]) {
+                if (t - s) * len > 0.0 {
+                    drawing.layers[0]
+                        .polylines
+                        .push(Polyline::open(vec![at(s), at(t)]));
+                    stats.hidden_pieces += 1;
+                }
+            }
+        }
+    }
+    for (style, strokes) in &screen.texts {
+        let (layer, pen) = screen.styles.get(*style);
+        let target = drawing.layer_mut(layer, pen.clone());
+        for s in strokes {
+            target
+                .polylines
+                .push(Polyline::open(s.iter().map(|p| fit.apply(*p)).collect()));
+        }
+    }
+    if hidden {
+        join_hidden(&mut drawing.layers[0]);
+    }
+    if how.drop_empty_layers {
+        drawing.layers.retain(|l| !l.is_empty());
+    }
+    (drawing, stats)
+}
+
+/// Joins the hidden pieces into continuous polylines (and merges pieces that lie on top of each
+/// other), so that the dash pattern runs on along a hidden outline instead of restarting on every
+/// short piece. Page tolerance 1 µm, the SVG writer's default precision.
+fn join_hidden(layer: &mut Layer) {
+    let segments: Vec<merge::Segment> = layer.polylines.iter().flat_map(|p| p.segments()).collect();
+    let merged = merge::merge_collinear(&segments, 1e-3);
+    let mut joined = join::join(&merged, 1e-3);
+    for line in &mut joined {
+        join::simplify(line, 1e-3);
+    }
+    layer.polylines = joined;
+}

@@ -1,0 +1,131 @@
+//! The line front-end of the pipeline: a scene's models and free lines as a [`ScreenScene`] —
+//! occluding triangles from every face that hides, drawn edges (all, or feature edges), and the
+//! intersection lines of piercing faces when asked for.
+
+use super::edges::{is_closed_oriented, MeshEdge};
+use super::screen::{project_segment, push_face_occluders, ScreenScene};
+use super::world::world_models;
+use super::RenderOptions;
+use crate::drawing::Pen;
+use crate::error::Result;
+use crate::geom::Point3;
+use crate::hidden::{self, ScreenTriangle, NO_FACE};
+use crate::model::Mesh;
+use crate::scene::Scene;
+use crate::view::View;
+use rayon::prelude::*;
+
+/// Faces per parallel chunk when building occluders.
+const CHUNK: usize = 4096;
+
+/// Projects a scene to screen primitives (rotation, view, culling, triangulation, near clip).
+///
+/// # Errors
+/// [`Error::Invalid`](crate::Error::Invalid) for non-finite rotations or an invalid view.
+pub fn project_scene(scene: &Scene, options: &RenderOptions) -> Result<ScreenScene> {
+    let (rotation, view, models) = world_models(scene, options)?;
+    let mut out = ScreenScene::new(view);
+    let mut face_base = 0u32;
+    for world in &models {
+        let (model, mesh) = (world.model, &world.mesh);
+        let style = out.style(&model.layer, &model.pen);
+        let all_edges = world.all_edges();
+        let cull = options.cull && model.closed;
+        // Back faces of a closed, consistently oriented solid seen from outside never hide
+        // anything its front faces do not hide already: leave them out of the occluders (and
+        // mark the edges between two of them hidden) without changing the result.
+        let skip_back = cull
+            || (model.closed && model.hides && solid_seen_from_outside(mesh, &all_edges, &view));
+        let culled = |f: u32| skip_back && !world.front[f as usize];
+        if model.hides {
+            // Chunks of faces in parallel, concatenated in face order: deterministic.
+            let chunks: Vec<Vec<ScreenTriangle>> = mesh
+                .faces
+                .par_chunks(CHUNK)
+                .enumerate()
+                .map_init(Vec::new, |pts, (c, faces)| {
+                    let mut tris = Vec::with_capacity(faces.len() * 2);
+                    for (k, face) in faces.iter().enumerate() {
+                        let f = (c * CHUNK + k) as u32;
+                        if !culled(f) {
+                            pts.clear();
+                            pts.extend(face.iter().map(|&i| mesh.vertices[i as usize]));
+                            push_face_occluders(&view, pts, face_base + f, &mut tris);
+                        }
+                    }
+                    tris
+                })
+                .collect();
+            out.triangles.extend(chunks.into_iter().flatten());
+        }
+        for e in world.drawn_edges(all_edges) {
+            let own = &e.faces[..e.face_count.min(2) as usize];
+            let back = e.face_count <= 2 && own.iter().all(|&f| culled(f));
+            if back && cull {
+                continue;
+            }
+            let faces = e
+                .faces
+                .map(|f| if f == NO_FACE { NO_FACE } else { face_base + f });
+            let (a, b) = (mesh.vertices[e.a as usize], mesh.vertices[e.b as usize]);
+            if let Some(edge) = project_segment(&view, a, b, faces) {
+                out.push_edge(edge, style, back);
+            }
+        }
+        face_base += mesh.faces.len() as u32;
+    }
+    if options.intersections {
+        let tol = hidden::scene_tolerance(&out.edges, &out.triangles);
+        let cuts = hidden::intersections::intersection_edges(&out.triangles, &tol);
+        if !cuts.is_empty() {
+            let pen = scene
+                .models
+                .first()
+                .map_or_else(Pen::default, |m| m.pen.clone());
+            let style = out.style("intersections", &pen);
+            for cut in cuts {
+                out.push_edge(cut, style, false);
+            }
+        }
+    }
+    for line in &scene.lines {
+        let style = out.style(&line.layer, &line.pen);
+        let points: Vec<Point3> = line.points.iter().map(|p| rotation.apply(*p)).collect();
+        for w in points.windows(2) {
+            out.push_segment(w[0], w[1], [NO_FACE; 2], style);
+        }
+    }
+    Ok(out)
+}
+
+/// Whether `mesh` bounds a solid — closed, consistently oriented, its declared winding agreeing
+/// with its signed volume — and the eye is outside its bounding box.
+fn solid_seen_from_outside(mesh: &Mesh, edges: &[MeshEdge], view: &View) -> bool {
+    if !is_closed_oriented(edges) {
+        return false;
+    }
+    let Some((lo, hi)) = mesh.bounds() else {
+        return false;
+    };
+    if view.is_perspective() {
+        let eye = view.camera.eye();
+        let margin = (hi - lo).length() * 1e-6;
+        if eye.cmpge(lo - margin).all() && eye.cmple(hi + margin).all() {
+            return false;
+        }
+    }
+    // Divergence theorem: Σ (outward normal · centroid) is 3 × (2 × volume) > 0 for a solid whose
+    // faces are wound as declared.
+    let centre = (lo + hi) * 0.5;
+    let volume: f64 = (0..mesh.faces.len())
+        .map(|f| {
+            let face = &mesh.faces[f];
+            let c = face
+                .iter()
+                .fold(Point3::ZERO, |a, &i| a + mesh.vertices[i as usize])
+                / face.len() as f64;
+            mesh.face_normal(f).dot(c - centre)
+        })
+        .sum();
+    volume > 0.0
+}
