@@ -14,10 +14,10 @@ use trazo::backend::{write_file_atomic, write_svg, SvgOptions};
 use trazo::drawing::{Color, Pen};
 use trazo::geom::Point3;
 use trazo::model::{Mesh, Winding};
+use trazo::painter::shade::{Light, Lighting, Material};
 use trazo::painter::{render_filled_ordered, PaintOrder};
 use trazo::render::RenderOptions;
 use trazo::scene::{Model, Scene};
-use trazo::shade::{Light, Lighting, Material};
 use trazo::view::ViewPreset;
 use trazo::Error;
 

@@ -10,9 +10,9 @@
 //! ```
 //!
 //! - [`geom`]: the seed's points, lines, planes and 2D/3D transforms; [`curve`], [`geom::clip`].
-//! - [`model`], [`scene`], [`scene_file`]: meshes and their readers (`.geo`, OBJ, STL), scenes.
+//! - [`model`], [`scene`]: meshes and their readers (`.geo`, OBJ, STL); scenes and scene files.
 //! - [`view`]: the seed's viewing parameters and every projection it describes.
-//! - [`render`] + [`hidden`]: the line pipeline; [`painter`] + [`shade`]: filled, lit faces.
+//! - [`render`] + [`hidden`]: the line pipeline; [`painter`] (with [`painter::shade`]): filled, lit faces.
 //! - [`expr`], [`plot`], [`surface`]: gnuplot's expressions, `plot` and `splot`; [`text`].
 //! - [`drawing`], [`optimize`], [`device`], [`backend`], [`stats`]: the page, plotters, output.
 //!
@@ -60,8 +60,6 @@ pub mod painter;
 pub mod plot;
 pub mod render;
 pub mod scene;
-pub mod scene_file;
-pub mod shade;
 pub mod stats;
 pub mod surface;
 pub mod text;

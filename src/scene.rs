@@ -1,5 +1,7 @@
 //! The scene: models with their transforms, edge choice and style, plus free 3D polylines.
 
+pub mod file;
+
 use crate::drawing::{Color, Pen};
 use crate::geom::{Point3, Transform3};
 use crate::model::Mesh;

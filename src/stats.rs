@@ -358,9 +358,8 @@ fn parse_params(s: &str) -> std::result::Result<Vec<f64>, String> {
         .collect()
 }
 
-#[path = "stats_svg.rs"]
-mod svg_reader;
-pub use svg_reader::svg_stats;
+mod svg;
+pub use svg::svg_stats;
 
 #[cfg(test)]
 mod tests {

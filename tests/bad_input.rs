@@ -20,7 +20,7 @@ fn model_err(name: &str) -> String {
 }
 
 fn scene_err(name: &str) -> String {
-    let e = trazo::scene_file::load_scene(&case(name))
+    let e = trazo::scene::file::load_scene(&case(name))
         .expect_err("bad scene must be refused")
         .to_string();
     strip(&e)

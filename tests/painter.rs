@@ -15,10 +15,10 @@ use trazo::backend::{write_svg, SvgOptions};
 use trazo::drawing::{Color, Drawing};
 use trazo::geom::{Point2, Point3, Transform2};
 use trazo::model::{read_geo, GeoLimits, Mesh, Winding};
+use trazo::painter::shade::{Light, Lighting};
 use trazo::painter::{render_filled, render_filled_ordered, PaintOrder, Painted};
 use trazo::render::RenderOptions;
 use trazo::scene::{Model, Scene};
-use trazo::shade::{Light, Lighting};
 use trazo::view::{View, ViewPreset};
 
 const DPI: f64 = 72.0;

@@ -272,5 +272,4 @@ pub fn bspline_closed<P: CurvePoint>(points: &[P], tolerance: f64) -> Result<Vec
 }
 
 #[cfg(test)]
-#[path = "bspline_tests.rs"]
 mod tests;

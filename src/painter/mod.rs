@@ -13,7 +13,7 @@
 //!
 //! 1. back faces of closed models are dropped when [`RenderOptions::cull`] is set;
 //! 2. the colour: the model's fill colour, or with a [`Lighting`] the seed's flat shading from
-//!    the world-space face normal and centroid (see [`crate::shade`]);
+//!    the world-space face normal and centroid (see [`shade`]);
 //! 3. a non-planar face is triangulated (its diagonals are not outlined); the face is clipped to
 //!    the near plane (the cut side is not outlined) and projected;
 //! 4. depth is rescaled to the extent of x, y (an affine change, so planes stay planes and the
@@ -33,6 +33,7 @@
 
 pub mod bsp;
 pub mod polygon;
+pub mod shade;
 
 use crate::drawing::{Color, Drawing, Fill, Layer};
 use crate::error::{Error, Result};
@@ -40,9 +41,9 @@ use crate::geom::{Point2, Point3, Vector3};
 use crate::hidden::triangulate::triangulate;
 use crate::render::{world_models, RenderOptions, Styles, WorldModel};
 use crate::scene::{EdgeSelection, Scene};
-use crate::shade::Lighting;
 use crate::view::View;
 use polygon::{ScreenPolygon, Side, SplitPlane};
+use shade::Lighting;
 use std::collections::HashSet;
 
 /// How faces are ordered for painting.

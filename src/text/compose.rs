@@ -1,7 +1,7 @@
 //! Glyphs composed from a font's own strokes for characters outside its file: `×`, `±`, `°`,
 //! the diameter sign, `¿`, `¡` and the accented Latin-1 letters.
 
-use super::stroke_font::{Glyph, StrokeFont};
+use super::glyph::{Glyph, GlyphTable};
 use crate::geom::Point2;
 
 #[derive(Clone, Copy)]
@@ -72,7 +72,7 @@ const ACCENTED: &[(char, char, Accent)] = {
     ]
 };
 
-pub(super) fn extras(font: &StrokeFont) -> Vec<(char, Glyph)> {
+pub(super) fn extras(font: &GlyphTable) -> Vec<(char, Glyph)> {
     let mut extra = Vec::new();
     let line = |pts: &[(f64, f64)]| pts.iter().map(|&(x, y)| Point2::new(x, y)).collect();
     let (cap, base) = (font.cap_line(), font.baseline());
@@ -150,7 +150,7 @@ pub(super) fn extras(font: &StrokeFont) -> Vec<(char, Glyph)> {
     extra
 }
 
-fn accented(font: &StrokeFont, base: &Glyph, base_char: char, accent: Accent) -> Glyph {
+fn accented(font: &GlyphTable, base: &Glyph, base_char: char, accent: Accent) -> Glyph {
     let mut g = base.clone();
     if base_char == 'i' {
         // Dotless i: keep only the strokes that reach down to the baseline (the stem).

@@ -18,8 +18,10 @@
 
 mod anchor;
 mod compose;
+mod glyph;
 mod jhf;
 mod stroke_font;
 
 pub use anchor::{Anchor, HAlign, VAlign};
-pub use stroke_font::{Glyph, StrokeFont};
+pub use glyph::Glyph;
+pub use stroke_font::StrokeFont;

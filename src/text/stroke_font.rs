@@ -1,6 +1,7 @@
 //! [`StrokeFont`]: glyph lookup, measuring and laying out a line of single-stroke text.
 
 use super::anchor::Anchor;
+use super::glyph::{Glyph, GlyphTable};
 use super::jhf;
 use crate::error::{Error, Result};
 use crate::geom::Point2;
@@ -9,35 +10,13 @@ use std::sync::OnceLock;
 /// The Roman Simplex font as shipped by Debian's `hershey-fonts-data` (see `HERSHEY-LICENSE`).
 const FUTURAL: &str = include_str!("futural.jhf");
 
-/// One glyph in font units: y **down** as in the `.jhf` file, the baseline and cap line at the
-/// font's [`StrokeFont::baseline`] and [`StrokeFont::cap_line`].
-#[derive(Debug, Clone, PartialEq)]
-pub struct Glyph {
-    /// Where the advance starts (x).
-    pub left: f64,
-    /// Where the advance ends (x); the advance width is `right − left`.
-    pub right: f64,
-    /// Pen-down strokes, each at least one point.
-    pub strokes: Vec<Vec<Point2>>,
-}
-
-impl Glyph {
-    /// The advance width in font units.
-    pub fn advance(&self) -> f64 {
-        self.right - self.left
-    }
-}
-
 /// A single-stroke (engraving, plotter) font.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StrokeFont {
-    /// Glyphs for consecutive characters from `first`.
-    glyphs: Vec<Glyph>,
-    first: u32,
+    /// The font file's glyphs and metrics.
+    table: GlyphTable,
     /// Non-ASCII glyphs composed from the ASCII ones, sorted by character.
     extra: Vec<(char, Glyph)>,
-    baseline: f64,
-    cap_line: f64,
 }
 
 /// Characters drawn with another character's glyph.
@@ -101,50 +80,48 @@ impl StrokeFont {
                     .collect(),
             })
             .collect();
-        let mut font = StrokeFont {
+        let mut table = GlyphTable {
             glyphs,
             first: first as u32,
-            extra: Vec::new(),
             baseline: 9.0,
             cap_line: -12.0,
         };
-        if let Some(h) = font.direct('H') {
+        if let Some(h) = table.direct('H') {
             let ys = h.strokes.iter().flatten().map(|p| p.y);
             let (lo, hi) = ys.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), y| {
                 (lo.min(y), hi.max(y))
             });
             if lo < hi {
-                font.cap_line = lo;
-                font.baseline = hi;
+                table.cap_line = lo;
+                table.baseline = hi;
             }
         }
-        font.extra = super::compose::extras(&font);
-        Ok(font)
+        let extra = super::compose::extras(&table);
+        Ok(StrokeFont { table, extra })
     }
 
     /// The baseline's y in font units (y down).
     pub fn baseline(&self) -> f64 {
-        self.baseline
+        self.table.baseline
     }
 
     /// The cap line's y (top of capital letters) in font units (y down).
     pub fn cap_line(&self) -> f64 {
-        self.cap_line
+        self.table.cap_line
     }
 
     /// Cap height in font units.
     pub fn cap_height(&self) -> f64 {
-        self.baseline - self.cap_line
+        self.table.baseline - self.table.cap_line
     }
 
     /// Number of glyphs read from the font file.
     pub fn glyph_count(&self) -> usize {
-        self.glyphs.len()
+        self.table.glyphs.len()
     }
 
     pub(super) fn direct(&self, c: char) -> Option<&Glyph> {
-        let i = (c as u32).checked_sub(self.first)?;
-        self.glyphs.get(i as usize)
+        self.table.direct(c)
     }
 
     /// The glyph drawn for `c`.
@@ -171,7 +148,7 @@ impl StrokeFont {
         if let Ok(i) = self.extra.binary_search_by(|(k, _)| k.cmp(&c)) {
             return &self.extra[i].1;
         }
-        self.direct('?').unwrap_or(&self.glyphs[0])
+        self.direct('?').unwrap_or(&self.table.glyphs[0])
     }
 
     /// Advance width of `text` drawn with cap height `height`, in the units of `height`.
@@ -229,7 +206,7 @@ impl StrokeFont {
             for stroke in &g.strokes {
                 let mut line: Vec<Point2> = stroke
                     .iter()
-                    .map(|p| place(cursor + p.x - g.left, self.baseline - p.y))
+                    .map(|p| place(cursor + p.x - g.left, self.table.baseline - p.y))
                     .collect();
                 if line.len() == 1 {
                     line.push(line[0]);

@@ -7,10 +7,10 @@ use std::path::PathBuf;
 use trazo::drawing::Color;
 use trazo::geom::Point3;
 use trazo::painter::render_filled;
+use trazo::painter::shade::Lighting;
 use trazo::render::render_with_progress;
+use trazo::scene::file::{load_scene, CameraEntry, EdgesEntry, ModelEntry, PageEntry, SceneFile};
 use trazo::scene::Scene;
-use trazo::scene_file::{load_scene, CameraEntry, EdgesEntry, ModelEntry, PageEntry, SceneFile};
-use trazo::shade::Lighting;
 use trazo::view::ViewPreset;
 use trazo::{Error, Result};
 
