@@ -53,7 +53,7 @@ fn run_case(name: &str) {
     let triangles: usize = scene
         .models
         .iter()
-        .map(|m| m.mesh.faces.iter().map(|f| f.len() - 2).sum::<usize>())
+        .map(|m| m.mesh.faces().iter().map(|f| f.len() - 2).sum::<usize>())
         .sum();
     let start = Instant::now();
     let screen = project_scene(&scene, &options).unwrap();

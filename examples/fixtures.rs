@@ -46,35 +46,40 @@ impl Builder {
         self.faces.push(f);
     }
 
-    fn mesh(self) -> Mesh {
-        let mut m = Mesh::new(self.vertices, self.faces, Winding::CounterClockwise).unwrap();
-        if signed_volume(&m) < 0.0 {
-            m.faces.iter_mut().for_each(|f| f.reverse());
+    fn mesh(mut self) -> Mesh {
+        let m = Mesh::new(
+            self.vertices.clone(),
+            self.faces.clone(),
+            Winding::CounterClockwise,
+        );
+        if signed_volume(&m.unwrap()) < 0.0 {
+            self.faces.iter_mut().for_each(|f| f.reverse());
         }
-        assert!(is_closed(&m.faces), "not closed");
+        let m = Mesh::new(self.vertices, self.faces, Winding::CounterClockwise).unwrap();
+        assert!(is_closed(m.faces()), "not closed");
         assert!(signed_volume(&m) > 0.0);
         m
     }
 }
 
 fn signed_volume(m: &Mesh) -> f64 {
-    m.faces
+    m.faces()
         .iter()
         .flat_map(|f| (1..f.len() - 1).map(move |k| [f[0], f[k], f[k + 1]]))
         .map(|[a, b, c]| {
-            let p = |i: u32| m.vertices[i as usize];
+            let p = |i: u32| m.vertices()[i as usize];
             p(a).dot(p(b).cross(p(c))) / 6.0
         })
         .sum()
 }
 
 fn triangulated(m: &Mesh) -> Mesh {
-    let faces = m
-        .faces
+    let faces: Vec<Vec<u32>> = m
+        .faces()
         .iter()
         .flat_map(|f| (1..f.len() - 1).map(move |k| vec![f[0], f[k], f[k + 1]]))
         .collect();
-    Mesh::new(m.vertices.clone(), faces, m.winding).unwrap()
+    Mesh::new(m.vertices().to_vec(), faces, m.winding()).unwrap()
 }
 
 /// Rings of points (each `around` long) joined into a tube, each end closed by a fan to `caps`.
@@ -316,18 +321,22 @@ fn main() {
         let mut f = Vec::new();
         for (_, m) in &pot {
             let base = v.len() as u32;
-            v.extend_from_slice(&m.vertices);
-            f.extend(m.faces.iter().map(|x| x.iter().map(|i| i + base).collect()));
+            v.extend_from_slice(m.vertices());
+            f.extend(
+                m.faces()
+                    .iter()
+                    .map(|x| x.iter().map(|i| i + base).collect::<Vec<u32>>()),
+            );
         }
         Mesh::new(v, f, Winding::CounterClockwise).unwrap()
     };
-    println!("teapot: {} triangles", all.faces.len());
+    println!("teapot: {} triangles", all.faces().len());
     write(&dir.join("teapot.obj"), |w| {
         write_obj(pot.iter().map(|(n, m)| (*n, m)), w)
     });
     write(&dir.join("teapot.stl"), |w| write_stl_binary(&all, w));
     let br = bracket();
-    println!("bracket: {} triangles", br.faces.len());
+    println!("bracket: {} triangles", br.faces().len());
     write(&dir.join("bracket.stl"), |w| write_stl_binary(&br, w));
     write(&dir.join("bracket.obj"), |w| {
         write_obj([("bracket", &br)], w)

@@ -35,7 +35,7 @@ fn main() -> std::process::ExitCode {
     };
     match result {
         Ok(()) => {
-            println!("{}: {} triangles", out.display(), mesh.faces.len());
+            println!("{}: {} triangles", out.display(), mesh.faces().len());
             std::process::ExitCode::SUCCESS
         }
         Err(e) => {

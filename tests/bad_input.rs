@@ -106,7 +106,7 @@ fn deeply_nested_expression() {
 fn skip_degenerate_loads_what_is_left() {
     let options = LoadOptions::default().with_skip_degenerate(true);
     let models = load(&case("collinear-binary.stl"), &options).unwrap();
-    assert_eq!(models[0].mesh.faces.len(), 1);
+    assert_eq!(models[0].mesh.faces().len(), 1);
 }
 
 #[test]

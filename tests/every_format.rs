@@ -214,11 +214,13 @@ fn hp2xx_draws_what_our_preview_draws() {
 fn canonical_output_ignores_the_order_of_faces_and_of_their_vertices() {
     for name in ["house.geo", "bracket.geo", "two-boxes.geo"] {
         let mesh = read_geo(&fixture(name), &GeoLimits::default()).unwrap();
-        let mut shuffled = mesh.clone();
-        shuffled.faces.reverse();
-        for face in &mut shuffled.faces {
+        let mut faces = mesh.faces().to_nested();
+        faces.reverse();
+        for face in &mut faces {
             face.rotate_left(1); // same polygon, same winding, another first vertex
         }
+        let shuffled =
+            trazo::model::Mesh::new(mesh.vertices().to_vec(), faces, mesh.winding()).unwrap();
         let svg = |m: trazo::model::Mesh| {
             let scene = Scene::new().with_model(Model::new(name, m));
             let mut d = render(

@@ -504,7 +504,7 @@ fn a_fine_dome_seen_from_above_loses_no_line() {
         }
     }
     let id = |i: usize, j: usize| (j * (n + 1) + i) as u32;
-    let faces = (0..n)
+    let faces: Vec<Vec<u32>> = (0..n)
         .flat_map(|j| {
             (0..n).map(move |i| vec![id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)])
         })

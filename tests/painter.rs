@@ -42,9 +42,14 @@ fn face_color(k: usize) -> Color {
 fn scene_of_faces(meshes: &[Mesh]) -> Scene {
     let mut scene = Scene::new();
     for mesh in meshes {
-        for face in &mesh.faces {
+        for face in mesh.faces() {
             let k = scene.models.len();
-            let m = Mesh::new(mesh.vertices.clone(), vec![face.clone()], mesh.winding).unwrap();
+            let m = Mesh::new(
+                mesh.vertices().to_vec(),
+                vec![face.to_vec()],
+                mesh.winding(),
+            )
+            .unwrap();
             let mut model = Model::new(format!("f{k}"), m).with_closed(false);
             model.fill = face_color(k);
             scene.models.push(model);
@@ -73,10 +78,10 @@ impl Oracle {
             .models
             .iter()
             .map(|m| {
-                m.mesh.faces[0]
+                m.mesh.faces()[0]
                     .iter()
                     .map(|&i| {
-                        view.project(m.transform.apply(m.mesh.vertices[i as usize]))
+                        view.project(m.transform.apply(m.mesh.vertices()[i as usize]))
                             .unwrap()
                     })
                     .collect()
@@ -96,7 +101,7 @@ impl Oracle {
                     .iter()
                     .map(|p| fit.apply(p.truncate()).extend(p.z))
                     .collect();
-                let n = trazo::hidden::triangulate::newell_normal(&page);
+                let n = trazo::geom::newell_normal(page.iter().copied());
                 let c = page.iter().fold(Point3::ZERO, |a, p| a + *p) / page.len() as f64;
                 let depth = (n.z.abs() > 1e-9 * n.length())
                     .then(|| (-n.x / n.z, -n.y / n.z, n.dot(c) / n.z));
@@ -329,7 +334,7 @@ fn pinwheel() -> Mesh {
         Point3::new(1.0, 3.0, 0.0),
         Point3::new(0.0, 3.0, 0.0),
     ];
-    let faces = (0..4)
+    let faces: Vec<Vec<u32>> = (0..4)
         .map(|k| (0..4).map(|i| 4 * k + i).collect())
         .collect();
     Mesh::new(v, faces, Winding::CounterClockwise).unwrap()

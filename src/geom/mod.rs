@@ -32,3 +32,24 @@ pub type Vector3 = glam::DVec3;
 pub(crate) fn near_zero(value: f64, scale: f64) -> bool {
     value.abs() <= 1e-12 * scale.abs().max(f64::MIN_POSITIVE)
 }
+
+/// The (unnormalised) normal of a polygon by Newell's method: robust for non-planar and
+/// non-convex polygons, pointing toward the side from which the polygon runs counter-clockwise;
+/// twice the polygon's area long for a planar one. Zero for fewer than three points.
+pub fn newell_normal(polygon: impl IntoIterator<Item = Point3>) -> Vector3 {
+    let mut points = polygon.into_iter();
+    let Some(first) = points.next() else {
+        return Vector3::ZERO;
+    };
+    let mut n = Vector3::ZERO;
+    let mut a = first;
+    for b in points.chain(std::iter::once(first)) {
+        n += Vector3::new(
+            (a.y - b.y) * (a.z + b.z),
+            (a.z - b.z) * (a.x + b.x),
+            (a.x - b.x) * (a.y + b.y),
+        );
+        a = b;
+    }
+    n
+}

@@ -61,7 +61,7 @@ pub fn outward_normal(face: &[Point3], winding: Winding) -> Option<Vector3> {
 /// A vertex reached after skipping collinear neighbours may be reflex; align its cross product
 /// with the polygon's own (Newell) orientation so the sign stays right.
 fn orient_like_area(face: &[Point3], cross: Vector3) -> Vector3 {
-    let newell = super::triangulate::newell_normal(face);
+    let newell = crate::geom::newell_normal(face.iter().copied());
     // Newell's normal, like the convex-vertex cross product, points toward the side from which
     // the face runs counter-clockwise.
     if cross.dot(newell) < 0.0 {

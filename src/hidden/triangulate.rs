@@ -5,7 +5,7 @@
 //! polygon. A self-intersecting polygon that has no ear left falls back to a fan of what remains,
 //! so every face is always covered.
 
-use crate::geom::{Point2, Point3, Vector3};
+use crate::geom::{newell_normal, Point2, Point3, Vector3};
 
 /// Triangulates a simple polygon (convex or not). Returns index triples into `polygon`.
 pub fn triangulate(polygon: &[Point3]) -> Vec<[usize; 3]> {
@@ -16,7 +16,7 @@ pub fn triangulate(polygon: &[Point3]) -> Vec<[usize; 3]> {
     if n == 3 {
         return vec![[0, 1, 2]];
     }
-    let normal = newell_normal(polygon);
+    let normal = newell_normal(polygon.iter().copied());
     let flat: Vec<Point2> = polygon.iter().map(|p| drop_axis(*p, normal)).collect();
     // Orientation of the flattened polygon: make it counter-clockwise for the ear test.
     let area: f64 = (0..n).map(|i| flat[i].perp_dot(flat[(i + 1) % n])).sum();
@@ -79,19 +79,6 @@ fn inside_or_on(p: Point2, a: Point2, b: Point2, c: Point2) -> bool {
     let has_neg = d1 < 0.0 || d2 < 0.0 || d3 < 0.0;
     let has_pos = d1 > 0.0 || d2 > 0.0 || d3 > 0.0;
     !(has_neg && has_pos)
-}
-
-/// Newell's normal of a polygon (length = twice its area).
-pub fn newell_normal(polygon: &[Point3]) -> Vector3 {
-    let n = polygon.len();
-    (0..n).fold(Vector3::ZERO, |acc, i| {
-        let (a, b) = (polygon[i], polygon[(i + 1) % n]);
-        acc + Vector3::new(
-            (a.y - b.y) * (a.z + b.z),
-            (a.z - b.z) * (a.x + b.x),
-            (a.x - b.x) * (a.y + b.y),
-        )
-    })
 }
 
 fn drop_axis(p: Point3, normal: Vector3) -> Point2 {

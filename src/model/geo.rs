@@ -151,11 +151,11 @@ pub fn parse_geo(text: &str, source: &Path, limits: &GeoLimits) -> Result<Mesh> 
             format!("expected the end of the file after {np} points and {ne} faces"),
         ));
     }
-    Ok(Mesh {
+    Ok(Mesh::from_valid_parts(
         vertices,
-        faces,
-        winding: Winding::Clockwise,
-    })
+        faces.into(),
+        Winding::Clockwise,
+    ))
 }
 
 fn face(
@@ -306,14 +306,14 @@ mod tests {
     #[test]
     fn reads_the_seed_format() {
         let m = parse(TETRA).unwrap();
-        assert_eq!(m.vertices.len(), 4);
+        assert_eq!(m.vertices().len(), 4);
         assert_eq!(
-            m.faces,
+            m.faces().to_nested(),
             vec![vec![0, 1, 2], vec![0, 3, 1], vec![1, 3, 2], vec![2, 3, 0]]
         );
         assert_eq!(m.edges().len(), 6);
         let commas = parse("3,1,0\n0,0,0\n1,0,0\n0,1,0\n3,1,2,3\n").unwrap();
-        assert_eq!(commas.faces.len(), 1);
+        assert_eq!(commas.faces().len(), 1);
     }
 
     #[test]

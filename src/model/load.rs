@@ -202,8 +202,8 @@ pub fn load_bytes(
 /// A model for a mesh from OBJ or STL: feature edges when all faces are triangles, closed when
 /// every edge has two faces running through it in opposite directions.
 fn triangle_model(name: String, mesh: Mesh) -> Model {
-    let triangles = mesh.faces.iter().all(|f| f.len() == 3);
-    let closed = weld::is_closed(&mesh.faces);
+    let triangles = mesh.faces().iter().all(|f| f.len() == 3);
+    let closed = weld::is_closed(mesh.faces());
     let edges = if triangles {
         EdgeSelection::FEATURES
     } else {
@@ -213,8 +213,8 @@ fn triangle_model(name: String, mesh: Mesh) -> Model {
 }
 
 fn welded(mesh: Mesh, tolerance: f64) -> Result<Mesh> {
-    let w = weld::weld(&mesh.vertices, &mesh.faces, tolerance);
-    Mesh::new(w.vertices, w.faces, mesh.winding)
+    let w = weld::weld(mesh.vertices(), mesh.faces(), tolerance);
+    Mesh::new(w.vertices, w.faces, mesh.winding())
 }
 
 /// The text of `bytes`, or an error naming the first line that is not UTF-8.

@@ -1,7 +1,7 @@
 //! The polygon mesh.
 
 use crate::error::{Error, Result};
-use crate::geom::{Point3, Transform3, Vector3};
+use crate::geom::{newell_normal, Point3, Transform3, Vector3};
 use std::collections::HashMap;
 
 /// The order in which a face's vertices run when the face is seen from outside.
@@ -15,24 +15,150 @@ pub enum Winding {
     CounterClockwise,
 }
 
-/// Vertices and polygon faces (1 face = a list of vertex indices, at least three).
+/// The faces of a mesh: each a list of vertex indices, stored flat (one allocation for all the
+/// faces, not one per face).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Faces {
+    indices: Vec<u32>,
+    /// Face `f` is `indices[starts[f]..starts[f + 1]]`; one more entry than faces.
+    starts: Vec<u32>,
+}
+
+impl Default for Faces {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Faces {
+    /// No faces.
+    pub fn new() -> Self {
+        Self {
+            indices: Vec::new(),
+            starts: vec![0],
+        }
+    }
+
+    /// Room for `faces` faces of `indices` indices in all.
+    pub fn with_capacity(faces: usize, indices: usize) -> Self {
+        let mut starts = Vec::with_capacity(faces + 1);
+        starts.push(0);
+        Self {
+            indices: Vec::with_capacity(indices),
+            starts,
+        }
+    }
+
+    /// Appends a face.
+    ///
+    /// # Panics
+    /// When the total number of indices passes `u32::MAX`.
+    pub fn push(&mut self, face: &[u32]) {
+        self.indices.extend_from_slice(face);
+        let end = u32::try_from(self.indices.len()).expect("fewer than 2^32 face indices");
+        self.starts.push(end);
+    }
+
+    /// How many faces.
+    pub fn len(&self) -> usize {
+        self.starts.len() - 1
+    }
+
+    /// Whether there is none.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Face `f`'s vertex indices, or `None` past the end.
+    pub fn get(&self, f: usize) -> Option<&[u32]> {
+        let (a, b) = (*self.starts.get(f)?, *self.starts.get(f + 1)?);
+        Some(&self.indices[a as usize..b as usize])
+    }
+
+    /// Every face in order.
+    pub fn iter(&self) -> impl ExactSizeIterator<Item = &[u32]> + Clone + '_ {
+        self.starts
+            .windows(2)
+            .map(|w| &self.indices[w[0] as usize..w[1] as usize])
+    }
+
+    /// Every vertex index of every face, face after face.
+    pub fn indices(&self) -> &[u32] {
+        &self.indices
+    }
+
+    /// The faces as nested lists.
+    pub fn to_nested(&self) -> Vec<Vec<u32>> {
+        self.iter().map(<[u32]>::to_vec).collect()
+    }
+}
+
+impl std::ops::Index<usize> for Faces {
+    type Output = [u32];
+
+    fn index(&self, f: usize) -> &[u32] {
+        let (a, b) = (self.starts[f], self.starts[f + 1]);
+        &self.indices[a as usize..b as usize]
+    }
+}
+
+impl<'a> IntoIterator for &'a Faces {
+    type Item = &'a [u32];
+    type IntoIter = Box<dyn ExactSizeIterator<Item = &'a [u32]> + 'a>;
+
+    fn into_iter(self) -> Self::IntoIter {
+        Box::new(self.iter())
+    }
+}
+
+impl FromIterator<Vec<u32>> for Faces {
+    fn from_iter<I: IntoIterator<Item = Vec<u32>>>(iter: I) -> Self {
+        let mut faces = Faces::new();
+        iter.into_iter().for_each(|f| faces.push(&f));
+        faces
+    }
+}
+
+impl From<Vec<Vec<u32>>> for Faces {
+    fn from(nested: Vec<Vec<u32>>) -> Self {
+        let total = nested.iter().map(Vec::len).sum();
+        let mut faces = Faces::with_capacity(nested.len(), total);
+        nested.iter().for_each(|f| faces.push(f));
+        faces
+    }
+}
+
+/// Vertices and polygon faces (a face is a list of vertex indices with at least three distinct
+/// vertices). The fields are private: every mesh has passed [`Mesh::new`]'s checks, so an index
+/// is always in range and every coordinate finite.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Mesh {
-    /// Vertex positions.
-    pub vertices: Vec<Point3>,
-    /// Faces as indices into `vertices`.
-    pub faces: Vec<Vec<u32>>,
-    /// Winding of the faces seen from outside.
-    pub winding: Winding,
+    vertices: Vec<Point3>,
+    faces: Faces,
+    winding: Winding,
 }
 
 impl Mesh {
-    /// A mesh, checking indices, face sizes and coordinates.
+    /// A mesh, checking indices, face sizes and coordinates. `faces` is a [`Faces`] or nested
+    /// lists (`Vec<Vec<u32>>`).
     ///
     /// # Errors
     /// [`Error::Invalid`] for a non-finite vertex, an index out of range or a face with fewer
     /// than three distinct vertices.
-    pub fn new(vertices: Vec<Point3>, faces: Vec<Vec<u32>>, winding: Winding) -> Result<Self> {
+    ///
+    /// # Example
+    /// ```
+    /// use trazo::geom::Point3;
+    /// use trazo::model::{Mesh, Winding};
+    ///
+    /// let v = vec![Point3::ZERO, Point3::X, Point3::Y];
+    /// let triangle = Mesh::new(v.clone(), vec![vec![0, 1, 2]], Winding::CounterClockwise)?;
+    /// assert_eq!(triangle.faces().len(), 1);
+    /// assert!(Mesh::new(v, vec![vec![0, 1, 3]], Winding::CounterClockwise).is_err());
+    /// # Ok::<(), trazo::Error>(())
+    /// ```
+    pub fn new(vertices: Vec<Point3>, faces: impl Into<Faces>, winding: Winding) -> Result<Self> {
+        let faces = faces.into();
         if let Some(i) = vertices.iter().position(|v| !v.is_finite()) {
             return Err(Error::invalid(
                 "mesh",
@@ -51,7 +177,7 @@ impl Mesh {
                     ),
                 ));
             }
-            if distinct_count(face) < 3 {
+            if !has_three_distinct(face) {
                 return Err(Error::invalid(
                     "mesh",
                     format!("face {} has fewer than 3 distinct vertices", f + 1),
@@ -63,6 +189,53 @@ impl Mesh {
             faces,
             winding,
         })
+    }
+
+    /// A mesh from parts its maker has already checked (a reader that validated every index and
+    /// coordinate with its own line-numbered errors, or a generator valid by construction); the
+    /// checks of [`Mesh::new`] run in debug builds only.
+    pub(crate) fn from_valid_parts(vertices: Vec<Point3>, faces: Faces, winding: Winding) -> Self {
+        debug_assert!(
+            Mesh::new(vertices.clone(), faces.clone(), winding).is_ok(),
+            "invalid mesh parts"
+        );
+        Self {
+            vertices,
+            faces,
+            winding,
+        }
+    }
+
+    /// Vertex positions.
+    pub fn vertices(&self) -> &[Point3] {
+        &self.vertices
+    }
+
+    /// The faces, as indices into [`Mesh::vertices`].
+    pub fn faces(&self) -> &Faces {
+        &self.faces
+    }
+
+    /// The winding of the faces seen from outside.
+    pub fn winding(&self) -> Winding {
+        self.winding
+    }
+
+    /// The same mesh declared with another winding.
+    #[must_use]
+    pub fn with_winding(mut self, winding: Winding) -> Self {
+        self.winding = winding;
+        self
+    }
+
+    /// The positions of face `f`'s corners.
+    pub fn face_points(&self, f: usize) -> impl ExactSizeIterator<Item = Point3> + '_ {
+        self.faces[f].iter().map(|&i| self.vertices[i as usize])
+    }
+
+    /// The vertices and faces, taken apart.
+    pub fn into_parts(self) -> (Vec<Point3>, Faces, Winding) {
+        (self.vertices, self.faces, self.winding)
     }
 
     /// The axis-aligned bounding box, or `None` for a mesh without vertices.
@@ -98,7 +271,7 @@ impl Mesh {
         let canonical = self.canonical_vertices();
         let mut seen = HashMap::new();
         let mut edges = Vec::new();
-        for face in &self.faces {
+        for face in self.faces.iter() {
             for k in 0..face.len() {
                 let (a, b) = (
                     canonical[face[k] as usize],
@@ -132,17 +305,7 @@ impl Mesh {
     /// The (unnormalised) outward normal of face `f` by Newell's method, following the winding:
     /// it points out of the solid for a consistently oriented closed mesh.
     pub fn face_normal(&self, f: usize) -> Vector3 {
-        let face = &self.faces[f];
-        let mut n = Vector3::ZERO;
-        for k in 0..face.len() {
-            let a = self.vertices[face[k] as usize];
-            let b = self.vertices[face[(k + 1) % face.len()] as usize];
-            n += Vector3::new(
-                (a.y - b.y) * (a.z + b.z),
-                (a.z - b.z) * (a.x + b.x),
-                (a.x - b.x) * (a.y + b.y),
-            );
-        }
+        let n = newell_normal(self.face_points(f));
         // Newell's normal points toward the side from which the face runs counter-clockwise.
         match self.winding {
             Winding::CounterClockwise => n,
@@ -151,11 +314,17 @@ impl Mesh {
     }
 }
 
-fn distinct_count(face: &[u32]) -> usize {
-    let mut v = face.to_vec();
-    v.sort_unstable();
-    v.dedup();
-    v.len()
+/// Whether a face has at least three distinct vertices (without allocating for triangles).
+fn has_three_distinct(face: &[u32]) -> bool {
+    match *face {
+        [a, b, c] => a != b && b != c && a != c,
+        _ => {
+            let mut v = face.to_vec();
+            v.sort_unstable();
+            v.dedup();
+            v.len() >= 3
+        }
+    }
 }
 
 #[cfg(test)]
@@ -210,12 +379,26 @@ mod tests {
 
     #[test]
     fn normals_follow_the_winding() {
-        let mut m = square();
+        let m = square();
         assert!(m.face_normal(0).z > 0.0);
-        m.winding = Winding::Clockwise;
+        let m = m.with_winding(Winding::Clockwise);
         assert!(m.face_normal(0).z < 0.0);
         let mirrored = m.transformed(&Transform3::scale(1.0, 1.0, -1.0));
         assert_eq!(mirrored.winding, Winding::CounterClockwise);
+    }
+
+    #[test]
+    fn faces_are_stored_flat_and_read_back_whole() {
+        let nested = vec![vec![0, 1, 2], vec![2, 3, 4, 5], vec![5, 6, 7]];
+        let faces = Faces::from(nested.clone());
+        assert_eq!(faces.len(), 3);
+        assert_eq!(&faces[1], &[2, 3, 4, 5]);
+        assert_eq!(faces.get(2), Some(&[5, 6, 7][..]));
+        assert_eq!(faces.get(3), None);
+        assert_eq!(faces.indices().len(), 10);
+        assert_eq!(faces.to_nested(), nested);
+        assert!(Faces::default().is_empty());
+        assert_eq!(nested.into_iter().collect::<Faces>(), faces);
     }
 
     #[test]

@@ -84,7 +84,11 @@ pub fn parse_obj(
         if faces.is_empty() {
             continue;
         }
-        let w = weld(&vertices, &faces, options.weld_tolerance);
+        let w = weld(
+            &vertices,
+            faces.iter().map(Vec::as_slice),
+            options.weld_tolerance,
+        );
         let mesh = Mesh::new(w.vertices, w.faces, Winding::CounterClockwise).map_err(|e| {
             Error::parse(Location::new(source, 0), format!("group '{}': {e}", m.name))
         })?;
@@ -240,13 +244,13 @@ pub fn write_obj<'a>(
     let mut base = 1usize;
     for (name, mesh) in groups {
         writeln!(out, "o {name}")?;
-        for v in &mesh.vertices {
+        for v in mesh.vertices() {
             writeln!(out, "v {} {} {}", num(v.x), num(v.y), num(v.z))?;
         }
-        for f in &mesh.faces {
+        for f in mesh.faces() {
             write!(out, "f")?;
-            let mut idx: Vec<u32> = f.clone();
-            if mesh.winding == Winding::Clockwise {
+            let mut idx: Vec<u32> = f.to_vec();
+            if mesh.winding() == Winding::Clockwise {
                 idx.reverse();
             }
             for i in idx {
@@ -254,7 +258,7 @@ pub fn write_obj<'a>(
             }
             writeln!(out)?;
         }
-        base += mesh.vertices.len();
+        base += mesh.vertices().len();
     }
     Ok(())
 }
@@ -274,10 +278,10 @@ mod tests {
         let groups = parse(text).unwrap();
         assert_eq!(groups.len(), 2);
         assert_eq!(groups[0].0, "quad");
-        assert_eq!(groups[0].1.faces, vec![vec![0, 1, 2, 3]]);
+        assert_eq!(groups[0].1.faces().to_nested(), vec![vec![0, 1, 2, 3]]);
         assert_eq!(groups[1].0, "tri");
-        assert_eq!(groups[1].1.vertices[0], Point3::new(0.0, 0.0, 1.0));
-        assert_eq!(groups[1].1.winding, Winding::CounterClockwise);
+        assert_eq!(groups[1].1.vertices()[0], Point3::new(0.0, 0.0, 1.0));
+        assert_eq!(groups[1].1.winding(), Winding::CounterClockwise);
     }
 
     #[test]
@@ -295,13 +299,13 @@ mod tests {
         assert_eq!(back.len(), 2);
         // tobj numbers vertices in order of first use: compare the faces' corner positions.
         let corners = |m: &Mesh| -> Vec<Vec<Point3>> {
-            m.faces
+            m.faces()
                 .iter()
-                .map(|f| f.iter().map(|&i| m.vertices[i as usize]).collect())
+                .map(|f| f.iter().map(|&i| m.vertices()[i as usize]).collect())
                 .collect()
         };
         assert_eq!(corners(&back[1].1), corners(&m));
-        assert_eq!(back[1].1.vertices.len(), 4);
+        assert_eq!(back[1].1.vertices().len(), 4);
     }
 
     #[test]

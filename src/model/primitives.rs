@@ -19,11 +19,8 @@ pub fn unit_cube() -> Mesh {
         [0, 4, 6, 2],
         [1, 3, 7, 5],
     ];
-    Mesh {
-        vertices,
-        faces: quads.iter().map(|q| q.to_vec()).collect(),
-        winding: Winding::CounterClockwise,
-    }
+    let faces = quads.iter().map(|q| q.to_vec()).collect();
+    Mesh::from_valid_parts(vertices, faces, Winding::CounterClockwise)
 }
 
 /// A sphere of `radius` made by subdividing an icosahedron `level` times: `20·4^level`
@@ -88,11 +85,11 @@ pub fn icosphere(level: u32, radius: f64) -> Mesh {
         }
         faces = next;
     }
-    Mesh {
-        vertices: vertices.into_iter().map(|v| v * radius).collect(),
-        faces: faces.into_iter().map(|f| f.to_vec()).collect(),
-        winding: Winding::CounterClockwise,
-    }
+    Mesh::from_valid_parts(
+        vertices.into_iter().map(|v| v * radius).collect(),
+        faces.into_iter().map(|f| f.to_vec()).collect(),
+        Winding::CounterClockwise,
+    )
 }
 
 #[cfg(test)]
@@ -102,11 +99,11 @@ mod tests {
     #[test]
     fn the_unit_cube_is_closed_and_faces_outward() {
         let m = unit_cube();
-        assert!(Mesh::new(m.vertices.clone(), m.faces.clone(), m.winding).is_ok());
+        assert!(Mesh::new(m.vertices().to_vec(), m.faces().clone(), m.winding()).is_ok());
         assert!((0..6).all(|f| {
-            let c = m.faces[f]
+            let c = m.faces()[f]
                 .iter()
-                .fold(Point3::ZERO, |a, &i| a + m.vertices[i as usize])
+                .fold(Point3::ZERO, |a, &i| a + m.vertices()[i as usize])
                 / 4.0;
             m.face_normal(f).dot(c - Point3::splat(0.5)) > 0.0
         }));
@@ -115,15 +112,18 @@ mod tests {
     #[test]
     fn icosphere_counts_and_radius() {
         let m = icosphere(2, 3.0);
-        assert_eq!(m.faces.len(), 320);
-        assert_eq!(m.vertices.len(), 162);
-        assert!(m.vertices.iter().all(|v| (v.length() - 3.0).abs() < 1e-12));
-        assert!(Mesh::new(m.vertices.clone(), m.faces.clone(), m.winding).is_ok());
+        assert_eq!(m.faces().len(), 320);
+        assert_eq!(m.vertices().len(), 162);
+        assert!(m
+            .vertices()
+            .iter()
+            .all(|v| (v.length() - 3.0).abs() < 1e-12));
+        assert!(Mesh::new(m.vertices().to_vec(), m.faces().clone(), m.winding()).is_ok());
         // Outward normals: counter-clockwise from outside.
-        assert!((0..m.faces.len()).all(|f| {
-            let c = m.faces[f]
+        assert!((0..m.faces().len()).all(|f| {
+            let c = m.faces()[f]
                 .iter()
-                .fold(Point3::ZERO, |a, &i| a + m.vertices[i as usize]);
+                .fold(Point3::ZERO, |a, &i| a + m.vertices()[i as usize]);
             m.face_normal(f).dot(c) > 0.0
         }));
     }

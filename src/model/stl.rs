@@ -130,7 +130,11 @@ fn finish(
     source: &Path,
     options: &LoadOptions,
 ) -> Result<Mesh> {
-    let w = weld(&vertices, &faces, options.weld_tolerance);
+    let w = weld(
+        &vertices,
+        faces.iter().map(Vec::as_slice),
+        options.weld_tolerance,
+    );
     Mesh::new(w.vertices, w.faces, Winding::CounterClockwise)
         .map_err(|e| Error::parse(Location::new(source, 0), format!("after welding: {e}")))
 }
@@ -294,10 +298,10 @@ fn point<'a>(words: impl Iterator<Item = &'a str>, line: usize, source: &Path) -
 /// Triangles of a mesh for STL output: polygons fanned from their first vertex, wound
 /// counter-clockwise seen from outside (a clockwise mesh is reversed).
 fn triangles(mesh: &Mesh) -> impl Iterator<Item = [Point3; 3]> + '_ {
-    mesh.faces.iter().flat_map(move |f| {
+    mesh.faces().iter().flat_map(move |f| {
         (1..f.len().saturating_sub(1)).map(move |k| {
-            let p = |i: u32| mesh.vertices[i as usize];
-            match mesh.winding {
+            let p = |i: u32| mesh.vertices()[i as usize];
+            match mesh.winding() {
                 Winding::CounterClockwise => [p(f[0]), p(f[k]), p(f[k + 1])],
                 Winding::Clockwise => [p(f[0]), p(f[k + 1]), p(f[k])],
             }
@@ -379,14 +383,14 @@ mod tests {
             let solids = parse(bytes).unwrap();
             assert_eq!(solids.len(), 1);
             let m = &solids[0].1;
-            assert_eq!(m.vertices.len(), 8, "welded");
-            assert_eq!(m.faces.len(), 12);
-            assert!(super::super::weld::is_closed(&m.faces));
+            assert_eq!(m.vertices().len(), 8, "welded");
+            assert_eq!(m.faces().len(), 12);
+            assert!(super::super::weld::is_closed(m.faces()));
         }
         assert_eq!(parse(&asc).unwrap()[0].0, "cube");
         // A binary header starting with "solid" is still binary when the size matches.
         bin[..5].copy_from_slice(b"solid");
-        assert_eq!(parse(&bin).unwrap()[0].1.faces.len(), 12);
+        assert_eq!(parse(&bin).unwrap()[0].1.faces().len(), 12);
     }
 
     #[test]

@@ -14,6 +14,7 @@
 //! by welding (two corners merged) keeps its distinct corners in order; one left with fewer than
 //! three is dropped and counted in [`Welded::collapsed`].
 
+use super::mesh::Faces;
 use crate::geom::{Point3, Vector3};
 use std::collections::HashMap;
 
@@ -23,7 +24,7 @@ pub struct Welded {
     /// Surviving vertices, in order of first appearance.
     pub vertices: Vec<Point3>,
     /// Faces rewritten to the surviving vertices.
-    pub faces: Vec<Vec<u32>>,
+    pub faces: Faces,
     /// For each input face, its index in `faces`, or `None` if it collapsed.
     pub face_map: Vec<Option<u32>>,
     /// Faces dropped because welding left them fewer than three distinct vertices.
@@ -34,7 +35,11 @@ pub struct Welded {
 ///
 /// Indices in `faces` must be valid for `vertices` (readers check them first); an invalid index
 /// makes the face collapse rather than panic. A negative or non-finite tolerance is treated as 0.
-pub fn weld(vertices: &[Point3], faces: &[Vec<u32>], tolerance: f64) -> Welded {
+pub fn weld<'a>(
+    vertices: &[Point3],
+    faces: impl IntoIterator<Item = &'a [u32]>,
+    tolerance: f64,
+) -> Welded {
     let remap = if tolerance > 0.0 && tolerance.is_finite() {
         near_map(vertices, tolerance)
     } else {
@@ -49,8 +54,9 @@ pub fn weld(vertices: &[Point3], faces: &[Vec<u32>], tolerance: f64) -> Welded {
             out.vertices.push(vertices[i]);
         }
     }
+    let mut f: Vec<u32> = Vec::new();
     for face in faces {
-        let mut f: Vec<u32> = Vec::with_capacity(face.len());
+        f.clear();
         let mut valid = true;
         for &i in face {
             let Some(&r) = remap.get(i as usize) else {
@@ -67,7 +73,7 @@ pub fn weld(vertices: &[Point3], faces: &[Vec<u32>], tolerance: f64) -> Welded {
         }
         if valid && distinct(&f) >= 3 {
             out.face_map.push(Some(out.faces.len() as u32));
-            out.faces.push(f);
+            out.faces.push(&f);
         } else {
             out.face_map.push(None);
             out.collapsed += 1;
@@ -167,10 +173,7 @@ pub fn degenerate(face: &[u32], vertices: &[Point3]) -> Option<&'static str> {
 
 /// Whether every edge is shared by exactly two faces that run through it in opposite
 /// directions: a closed, consistently oriented surface (back faces may then be culled).
-pub fn is_closed(faces: &[Vec<u32>]) -> bool {
-    if faces.is_empty() {
-        return false;
-    }
+pub fn is_closed<'a>(faces: impl IntoIterator<Item = &'a [u32]>) -> bool {
     let mut directed: HashMap<(u32, u32), i32> = HashMap::new();
     for f in faces {
         for k in 0..f.len() {
@@ -178,9 +181,10 @@ pub fn is_closed(faces: &[Vec<u32>]) -> bool {
             *directed.entry((a, b)).or_insert(0) += 1;
         }
     }
-    directed
-        .iter()
-        .all(|(&(a, b), &n)| n == 1 && directed.get(&(b, a)) == Some(&1))
+    !directed.is_empty()
+        && directed
+            .iter()
+            .all(|(&(a, b), &n)| n == 1 && directed.get(&(b, a)) == Some(&1))
 }
 
 #[cfg(test)]
@@ -201,9 +205,9 @@ mod tests {
             p(-0.0, 0.0, 0.0),
             p(1.0, 1.0, 1e-9),
         ];
-        let w = weld(&v, &[vec![0, 1, 2], vec![3, 4, 5]], 0.0);
+        let w = weld(&v, [&[0, 1, 2][..], &[3, 4, 5]], 0.0);
         assert_eq!(w.vertices.len(), 4);
-        assert_eq!(w.faces, vec![vec![0, 1, 2], vec![1, 0, 3]]);
+        assert_eq!(w.faces.to_nested(), vec![vec![0, 1, 2], vec![1, 0, 3]]);
         assert_eq!(w.collapsed, 0);
     }
 
@@ -218,21 +222,34 @@ mod tests {
             p(1.0, 1.0, 0.0),
             p(1.0, 2e-7, 0.0),
         ];
-        let faces = vec![vec![0, 1, 2], vec![3, 4, 5], vec![1, 3, 6]];
-        let w = weld(&v, &faces, 1e-6);
+        let faces = [vec![0, 1, 2], vec![3, 4, 5], vec![1, 3, 6]];
+        let w = weld(&v, faces.iter().map(Vec::as_slice), 1e-6);
         assert_eq!(w.vertices.len(), 4);
-        assert_eq!(w.faces, vec![vec![0, 1, 2], vec![1, 0, 3]]);
+        assert_eq!(w.faces.to_nested(), vec![vec![0, 1, 2], vec![1, 0, 3]]);
         assert_eq!(w.face_map, vec![Some(0), Some(1), None]);
         assert_eq!(w.collapsed, 1);
         // With no tolerance nothing merges.
-        assert_eq!(weld(&v, &faces, 0.0).vertices.len(), 7);
+        assert_eq!(
+            weld(&v, faces.iter().map(Vec::as_slice), 0.0)
+                .vertices
+                .len(),
+            7
+        );
     }
 
     #[test]
     fn bad_indices_collapse_instead_of_panicking() {
-        let w = weld(&[p(0.0, 0.0, 0.0)], &[vec![0, 5, 9]], 0.0);
+        let w = weld(
+            &[p(0.0, 0.0, 0.0)],
+            [vec![0, 5, 9]].iter().map(Vec::as_slice),
+            0.0,
+        );
         assert_eq!(w.collapsed, 1);
-        let w = weld(&[p(0.0, 0.0, 0.0)], &[vec![0, 5, 9]], 0.5);
+        let w = weld(
+            &[p(0.0, 0.0, 0.0)],
+            [vec![0, 5, 9]].iter().map(Vec::as_slice),
+            0.5,
+        );
         assert_eq!(w.collapsed, 1);
     }
 
@@ -248,10 +265,10 @@ mod tests {
         assert!(degenerate(&[0, 1, 1], &v).unwrap().contains("distinct"));
         assert_eq!(degenerate(&[0, 1, 3], &v), None);
         let tetra = vec![vec![0, 2, 1], vec![0, 1, 3], vec![1, 2, 3], vec![2, 0, 3]];
-        assert!(is_closed(&tetra));
-        assert!(!is_closed(&tetra[..3]));
+        assert!(is_closed(tetra.iter().map(Vec::as_slice)));
+        assert!(!is_closed(tetra[..3].iter().map(Vec::as_slice)));
         let mut flipped = tetra.clone();
         flipped[0].reverse();
-        assert!(!is_closed(&flipped));
+        assert!(!is_closed(flipped.iter().map(Vec::as_slice)));
     }
 }

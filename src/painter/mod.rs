@@ -127,9 +127,9 @@ pub fn render_filled_ordered(
         let style = styles.index(&model.layer, &model.pen);
         let opacity = if model.hides { model.opacity } else { 0.0 };
         let drawn = drawn_sides(world);
-        for (f, face) in mesh.faces.iter().enumerate() {
+        for (f, face) in mesh.faces().iter().enumerate() {
             stats.faces += 1;
-            let pts: Vec<Point3> = face.iter().map(|&i| mesh.vertices[i as usize]).collect();
+            let pts: Vec<Point3> = face.iter().map(|&i| mesh.vertices()[i as usize]).collect();
             let centroid = pts.iter().fold(Point3::ZERO, |a, p| a + *p) / pts.len() as f64;
             let toward = view.toward_viewer(centroid);
             if options.cull && model.closed && !front[f] {

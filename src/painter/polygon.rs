@@ -71,7 +71,7 @@ impl ScreenPolygon {
     pub fn plane(&self) -> Option<SplitPlane> {
         let n = self.points.len();
         let centroid = self.points.iter().fold(Point3::ZERO, |a, p| a + *p) / n as f64;
-        let normal = crate::hidden::triangulate::newell_normal(&self.points);
+        let normal = crate::geom::newell_normal(self.points.iter().copied());
         let len = normal.length();
         let diameter = self
             .points
@@ -197,7 +197,7 @@ mod tests {
     }
 
     fn area(p: &ScreenPolygon) -> f64 {
-        crate::hidden::triangulate::newell_normal(&p.points).length() / 2.0
+        crate::geom::newell_normal(p.points.iter().copied()).length() / 2.0
     }
 
     #[test]

@@ -1,6 +1,6 @@
 //! Which mesh edges are drawn: all polygon edges, or the feature edges of a smooth mesh.
 
-use crate::hidden::triangulate::newell_normal;
+use crate::geom::newell_normal;
 use crate::hidden::NO_FACE;
 use crate::model::Mesh;
 use crate::scene::EdgeSelection;
@@ -29,10 +29,10 @@ pub struct MeshEdge {
 /// map, and nothing that depends on the thread count.
 pub fn mesh_edges(mesh: &Mesh) -> Vec<MeshEdge> {
     let canonical = mesh.canonical_vertices();
-    let side_count: usize = mesh.faces.iter().map(Vec::len).sum();
+    let side_count: usize = mesh.faces().indices().len();
     // Per side, in order: lower vertex, upper vertex, face, and whether it runs lower → upper.
     let mut sides: Vec<(u32, u32, u32, bool)> = Vec::with_capacity(side_count);
-    for (f, face) in mesh.faces.iter().enumerate() {
+    for (f, face) in mesh.faces().iter().enumerate() {
         for k in 0..face.len() {
             let (a, b) = (
                 canonical[face[k] as usize],
@@ -43,11 +43,11 @@ pub fn mesh_edges(mesh: &Mesh) -> Vec<MeshEdge> {
             }
         }
     }
-    let mut start = vec![0u32; mesh.vertices.len() + 1];
+    let mut start = vec![0u32; mesh.vertices().len() + 1];
     for s in &sides {
         start[s.0 as usize + 1] += 1;
     }
-    for v in 0..mesh.vertices.len() {
+    for v in 0..mesh.vertices().len() {
         start[v + 1] += start[v];
     }
     // Bucket entries: (upper vertex, sequence number).
@@ -60,7 +60,7 @@ pub fn mesh_edges(mesh: &Mesh) -> Vec<MeshEdge> {
     }
     let mut edge_of_side = vec![0u32; sides.len()];
     let mut edges: Vec<MeshEdge> = Vec::new();
-    for v in 0..mesh.vertices.len() {
+    for v in 0..mesh.vertices().len() {
         let group = &mut bucket[start[v] as usize..start[v + 1] as usize];
         group.sort_unstable();
         for &(b, seq) in group.iter() {
@@ -117,13 +117,8 @@ pub fn select_edges(
         return all;
     };
     let cos_limit = crease_degrees.to_radians().cos();
-    let normals: Vec<_> = mesh
-        .faces
-        .iter()
-        .map(|face| {
-            let pts: Vec<_> = face.iter().map(|&i| mesh.vertices[i as usize]).collect();
-            newell_normal(&pts).normalize_or_zero()
-        })
+    let normals: Vec<_> = (0..mesh.faces().len())
+        .map(|f| newell_normal(mesh.face_points(f)).normalize_or_zero())
         .collect();
     all.into_iter()
         .filter(|e| {
@@ -147,12 +142,12 @@ mod tests {
     /// A unit cube as 12 triangles (counter-clockwise from outside).
     fn triangle_cube() -> Mesh {
         let quads = crate::model::unit_cube();
-        let faces = quads
-            .faces
+        let faces: Vec<Vec<u32>> = quads
+            .faces()
             .iter()
             .flat_map(|q| [vec![q[0], q[1], q[2]], vec![q[0], q[2], q[3]]])
             .collect();
-        Mesh::new(quads.vertices, faces, Winding::CounterClockwise).unwrap()
+        Mesh::new(quads.vertices().to_vec(), faces, Winding::CounterClockwise).unwrap()
     }
 
     #[test]

@@ -39,18 +39,17 @@ pub fn project_scene(scene: &Scene, options: &RenderOptions) -> Result<ScreenSce
         let culled = |f: u32| skip_back && !world.front[f as usize];
         if model.hides {
             // Chunks of faces in parallel, concatenated in face order: deterministic.
-            let chunks: Vec<Vec<ScreenTriangle>> = mesh
-                .faces
-                .par_chunks(CHUNK)
-                .enumerate()
-                .map_init(Vec::new, |pts, (c, faces)| {
+            let face_count = mesh.faces().len();
+            let chunks: Vec<Vec<ScreenTriangle>> = (0..face_count.div_ceil(CHUNK))
+                .into_par_iter()
+                .map_init(Vec::new, |pts, c| {
+                    let faces = c * CHUNK..((c + 1) * CHUNK).min(face_count);
                     let mut tris = Vec::with_capacity(faces.len() * 2);
-                    for (k, face) in faces.iter().enumerate() {
-                        let f = (c * CHUNK + k) as u32;
-                        if !culled(f) {
+                    for f in faces {
+                        if !culled(f as u32) {
                             pts.clear();
-                            pts.extend(face.iter().map(|&i| mesh.vertices[i as usize]));
-                            push_face_occluders(&view, pts, face_base + f, &mut tris);
+                            pts.extend(mesh.face_points(f));
+                            push_face_occluders(&view, pts, face_base + f as u32, &mut tris);
                         }
                     }
                     tris
@@ -67,12 +66,12 @@ pub fn project_scene(scene: &Scene, options: &RenderOptions) -> Result<ScreenSce
             let faces = e
                 .faces
                 .map(|f| if f == NO_FACE { NO_FACE } else { face_base + f });
-            let (a, b) = (mesh.vertices[e.a as usize], mesh.vertices[e.b as usize]);
+            let (a, b) = (mesh.vertices()[e.a as usize], mesh.vertices()[e.b as usize]);
             if let Some(edge) = project_segment(&view, a, b, faces) {
                 out.push_edge(edge, style, back);
             }
         }
-        face_base += mesh.faces.len() as u32;
+        face_base += mesh.faces().len() as u32;
     }
     if options.intersections {
         let tol = hidden::scene_tolerance(&out.edges, &out.triangles);
@@ -117,12 +116,12 @@ fn solid_seen_from_outside(mesh: &Mesh, edges: &[MeshEdge], view: &View) -> bool
     // Divergence theorem: Σ (outward normal · centroid) is 3 × (2 × volume) > 0 for a solid whose
     // faces are wound as declared.
     let centre = (lo + hi) * 0.5;
-    let volume: f64 = (0..mesh.faces.len())
+    let volume: f64 = (0..mesh.faces().len())
         .map(|f| {
-            let face = &mesh.faces[f];
+            let face = &mesh.faces()[f];
             let c = face
                 .iter()
-                .fold(Point3::ZERO, |a, &i| a + mesh.vertices[i as usize])
+                .fold(Point3::ZERO, |a, &i| a + mesh.vertices()[i as usize])
                 / face.len() as f64;
             mesh.face_normal(f).dot(c - centre)
         })

@@ -57,7 +57,7 @@ pub fn scene_view(scene: &Scene, options: &RenderOptions) -> Result<(Transform3,
             };
             for m in &scene.models {
                 let t = m.transform.then(rotation);
-                m.mesh.vertices.iter().for_each(|v| add(t.apply(*v)));
+                m.mesh.vertices().iter().for_each(|v| add(t.apply(*v)));
             }
             for w in scene.lines.iter().flat_map(|l| &l.points) {
                 add(rotation.apply(*w));
@@ -93,13 +93,13 @@ pub fn world_models<'a>(
 /// For each face of `mesh` (world space), whether it faces the viewer — the seed's back-face
 /// test at the face's centroid.
 pub fn front_facing(mesh: &Mesh, view: &View) -> Vec<bool> {
-    mesh.faces
-        .par_iter()
+    (0..mesh.faces().len())
+        .into_par_iter()
         .map_init(Vec::new, |pts, f| {
             pts.clear();
-            pts.extend(f.iter().map(|&i| mesh.vertices[i as usize]));
+            pts.extend(mesh.face_points(f));
             let centroid = pts.iter().fold(Point3::ZERO, |a, p| a + *p) / pts.len() as f64;
-            cull::is_front_facing(pts, mesh.winding, view.toward_viewer(centroid))
+            cull::is_front_facing(pts, mesh.winding(), view.toward_viewer(centroid))
         })
         .collect()
 }

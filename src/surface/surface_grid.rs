@@ -290,11 +290,7 @@ impl SurfaceGrid {
                 }
             }
         }
-        Mesh {
-            vertices,
-            faces,
-            winding: Winding::CounterClockwise,
-        }
+        Mesh::from_valid_parts(vertices, faces.into(), Winding::CounterClockwise)
     }
 
     /// The surface as a scene model for [`crate::render`]: every cell edge (the iso lines)
@@ -323,14 +319,14 @@ mod tests {
         assert!(!g.cell_defined(0, 1) && !g.cell_defined(1, 2));
         assert!(!g.cell_defined(0, 3), "(1, 3) has x = 0");
         let m = g.to_mesh();
-        assert!(m.faces.is_empty(), "every cell touches x = 0 or y = 0");
+        assert!(m.faces().is_empty(), "every cell touches x = 0 or y = 0");
     }
 
     #[test]
     fn mesh_faces_point_up_for_z_of_x_y() {
         let g = SurfaceGrid::function(|x, y| x + y, (0.0, 1.0), (0.0, 1.0), 3, 3).unwrap();
         let m = g.to_mesh();
-        assert_eq!(m.faces.len(), 4);
+        assert_eq!(m.faces().len(), 4);
         for f in 0..4 {
             let n = m.face_normal(f);
             assert!(n.z > 0.0, "{n}");
