@@ -5,7 +5,7 @@
 use super::edges::{is_closed_oriented, MeshEdge};
 use super::screen::{project_segment, push_face_occluders, ScreenScene};
 use super::world::world_models;
-use super::RenderOptions;
+use super::{HiddenMode, RenderOptions};
 use crate::drawing::Pen;
 use crate::error::Result;
 use crate::geom::Point3;
@@ -37,7 +37,10 @@ pub fn project_scene(scene: &Scene, options: &RenderOptions) -> Result<ScreenSce
         let skip_back = cull
             || (model.closed && model.hides && solid_seen_from_outside(mesh, &all_edges, &view));
         let culled = |f: u32| skip_back && !world.front[f as usize];
-        if model.hides {
+        // A wire frame (`HiddenMode::None`) hides nothing: no occluders to build, unless the
+        // intersection lines of piercing faces are asked for.
+        let occluders_needed = options.hidden != HiddenMode::None || options.intersections;
+        if model.hides && occluders_needed {
             // Chunks of faces in parallel, concatenated in face order: deterministic.
             let face_count = mesh.faces().len();
             let chunks: Vec<Vec<ScreenTriangle>> = (0..face_count.div_ceil(CHUNK))
