@@ -51,6 +51,7 @@ pub mod clip;
 pub mod curve;
 pub mod device;
 pub mod drawing;
+pub mod drawing_scale;
 pub mod error;
 pub mod expr;
 pub mod geom;

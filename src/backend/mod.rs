@@ -4,6 +4,7 @@
 //! atomically ([`write_file_atomic`]): into a temporary file beside the target, renamed over it
 //! only when everything succeeded, so an error never leaves half a file behind.
 
+pub mod dxf;
 pub mod hpgl;
 pub mod json;
 pub mod number;
@@ -18,6 +19,7 @@ use std::fs;
 use std::io::{BufWriter, Write};
 use std::path::Path;
 
+pub use dxf::{write_dxf, DxfOptions};
 pub use hpgl::{write_hpgl, HpglOptions};
 pub use json::{read_json, write_json};
 pub use pdf::{write_pdf, PdfOptions};
@@ -38,6 +40,8 @@ pub enum Format {
     Json,
     /// `.png`: the DDA raster preview.
     Png,
+    /// `.dxf`: DXF R2000 for CAD programs.
+    Dxf,
 }
 
 impl Format {
@@ -49,6 +53,7 @@ impl Format {
         ("plt", Format::Hpgl),
         ("json", Format::Json),
         ("png", Format::Png),
+        ("dxf", Format::Dxf),
     ];
 
     /// The format selected by `path`'s extension (case-insensitive).
@@ -107,6 +112,8 @@ pub struct Options {
     pub json_precision: u32,
     /// Raster preview options.
     pub png: PngOptions,
+    /// DXF writer options.
+    pub dxf: DxfOptions,
 }
 
 impl Default for Options {
@@ -118,6 +125,7 @@ impl Default for Options {
             hpgl: HpglOptions::default(),
             json_precision: 3,
             png: PngOptions::default(),
+            dxf: DxfOptions::default(),
         }
     }
 }
@@ -180,6 +188,7 @@ pub fn write(
         Format::Hpgl => write_hpgl(drawing, &options.hpgl, out),
         Format::Json => write_json(drawing, options.json_precision, out).map(|()| Vec::new()),
         Format::Png => write_png(drawing, &options.png, out).map(|()| Vec::new()),
+        Format::Dxf => write_dxf(drawing, &options.dxf, out).map(|()| Vec::new()),
     }
 }
 

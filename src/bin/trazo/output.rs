@@ -14,7 +14,7 @@ use trazo::{Error, Result};
 /// Page and output options.
 #[derive(Args, Debug, Clone)]
 pub struct OutputArgs {
-    /// Output file; the format follows its extension: .svg, .pdf, .hpgl/.plt, .json, .png.
+    /// Output file; the format follows its extension: .svg, .pdf, .hpgl/.plt, .json, .png, .dxf.
     /// `-` writes SVG to standard output.
     #[arg(short, long)]
     pub output: Option<PathBuf>,
@@ -100,7 +100,7 @@ impl OutputArgs {
         self.output.as_deref().ok_or_else(|| {
             Error::invalid(
                 "output",
-                "no output file: give -o FILE (.svg, .pdf, .hpgl, .plt, .json, .png) or -o -",
+                "no output file: give -o FILE (.svg, .pdf, .hpgl, .plt, .json, .png, .dxf) or -o -",
             )
         })
     }
