@@ -11,8 +11,9 @@ mod edges;
 pub use edges::{is_closed_oriented, mesh_edges, select_edges, MeshEdge};
 
 use crate::drawing::{Color, Drawing, PageSetup, Pen, Polyline};
+use crate::drawing_scale::{self, ScaleChoice, Units};
 use crate::error::{Error, Result};
-use crate::geom::{Point3, Transform3};
+use crate::geom::{Point2, Point3, Transform2, Transform3};
 use crate::hidden::{self, cull, triangulate::triangulate, ScreenEdge, ScreenTriangle, NO_FACE};
 use crate::model::Mesh;
 use crate::scene::Scene;
@@ -73,6 +74,10 @@ pub struct RenderOptions {
     pub cull: bool,
     /// Also draw the lines where faces pierce each other (on the `intersections` layer).
     pub intersections: bool,
+    /// `None` (default): fit the picture to the page. Otherwise draw it at this scale (the
+    /// largest standard one that fits for [`ScaleChoice::Auto`]), model coordinates read in
+    /// these units, centred on the page; too big a picture is an error.
+    pub scale: Option<(ScaleChoice, Units)>,
 }
 
 impl Default for RenderOptions {
@@ -84,6 +89,7 @@ impl Default for RenderOptions {
             hidden: HiddenMode::Remove,
             cull: false,
             intersections: false,
+            scale: None,
         }
     }
 }
@@ -128,6 +134,13 @@ impl RenderOptions {
     #[must_use]
     pub fn with_intersections(mut self, intersections: bool) -> Self {
         self.intersections = intersections;
+        self
+    }
+
+    /// At a true scale instead of fitted to the page.
+    #[must_use]
+    pub fn with_scale(mut self, scale: ScaleChoice, units: Units) -> Self {
+        self.scale = Some((scale, units));
         self
     }
 
@@ -509,11 +522,51 @@ pub fn render_with_progress(
 ) -> Result<Rendered> {
     options.page.validate()?;
     let screen = project_scene(scene, options)?;
+    let map = page_map(&screen, options)?;
     let visible = match options.hidden {
         HiddenMode::None => vec![vec![(0.0, 1.0)]; screen.edges.len()],
         _ => split_screen(&screen, progress),
     };
-    Ok(assemble(&screen, &visible, options))
+    Ok(assemble_mapped(&screen, &visible, options, &map))
+}
+
+/// The map from screen to page: the fit to `options.page`, or the true scale of
+/// `options.scale` centred on the page.
+///
+/// # Errors
+/// [`Error::Invalid`] when the picture does not fit inside the page's margins at the requested
+/// scale (naming the largest standard scale that fits), or no standard scale fits.
+pub fn page_map(screen: &ScreenScene, options: &RenderOptions) -> Result<Transform2> {
+    let extent = bounds(screen.edges.iter().flat_map(|e| [&e.a, &e.b]))
+        .map(|(lo, hi)| (lo.truncate(), hi.truncate()));
+    let Some((choice, units)) = options.scale else {
+        return Ok(extent
+            .map(|(lo, hi)| options.page.fit(lo, hi))
+            .unwrap_or_default());
+    };
+    let (w, h) = options.page.dimensions();
+    let m = options.page.margin;
+    let area = (Point2::new(m, m), Point2::new(w - m, h - m));
+    let extent = extent.unwrap_or((Point2::ZERO, Point2::ZERO));
+    let scale = match choice {
+        ScaleChoice::Fixed(s) => s,
+        ScaleChoice::Auto => {
+            let size = (extent.1 - extent.0) * units.mm();
+            let avail = area.1 - area.0;
+            let per = |s: f64, a: f64| if s > 0.0 { a / s } else { f64::INFINITY };
+            let max_ratio = per(size.x, avail.x).min(per(size.y, avail.y));
+            drawing_scale::largest_standard_fitting(max_ratio).ok_or_else(|| {
+                Error::invalid("scale", "no standard scale fits the picture on this page")
+            })?
+        }
+    };
+    let name = format!(
+        "the {} {} page inside its {} mm margins",
+        options.page.size,
+        if w > h { "landscape" } else { "portrait" },
+        m
+    );
+    drawing_scale::place_at_scale(extent, scale, scale.mm_per_unit(units), area, &name)
 }
 
 /// The visible pieces of every edge of a screen scene (edges known to be hidden get none).
@@ -550,15 +603,25 @@ pub fn assemble(
     visible: &[Vec<(f64, f64)>],
     options: &RenderOptions,
 ) -> Rendered {
+    let fit = bounds(screen.edges.iter().flat_map(|e| [&e.a, &e.b]))
+        .map(|(lo, hi)| options.page.fit(lo.truncate(), hi.truncate()))
+        .unwrap_or_default();
+    assemble_mapped(screen, visible, options, &fit)
+}
+
+/// Turns visible intervals into a page drawing, screen points mapped to the page by `fit`.
+pub fn assemble_mapped(
+    screen: &ScreenScene,
+    visible: &[Vec<(f64, f64)>],
+    options: &RenderOptions,
+    fit: &Transform2,
+) -> Rendered {
     let mut drawing = Drawing::for_page(&options.page);
     let mut stats = RenderStats {
         triangles: screen.triangles.len(),
         edges: screen.edges.len(),
         ..Default::default()
     };
-    let fit = bounds(screen.edges.iter().flat_map(|e| [&e.a, &e.b]))
-        .map(|(lo, hi)| options.page.fit(lo.truncate(), hi.truncate()))
-        .unwrap_or_default();
     let dashed = options.hidden == HiddenMode::Dashed;
     if dashed {
         drawing

@@ -159,19 +159,30 @@ impl StrokeFont {
     /// - Anything else (control characters included) draws as `?`, or, for a font without `?`,
     ///   as its first glyph.
     pub fn glyph_for(&self, c: char) -> &Glyph {
+        self.own_glyph(c)
+            .unwrap_or_else(|| self.direct('?').unwrap_or(&self.glyphs[0]))
+    }
+
+    /// Whether `c` has a glyph of its own (from the file, aliased or composed) rather than the
+    /// placeholder of [`StrokeFont::glyph_for`].
+    pub fn has_glyph(&self, c: char) -> bool {
+        self.own_glyph(c).is_some()
+    }
+
+    fn own_glyph(&self, c: char) -> Option<&Glyph> {
         let c = ALIASES
             .iter()
             .find(|(from, _)| *from == c)
             .map_or(c, |(_, to)| *to);
         if let Some(g) = self.direct(c) {
             if !c.is_control() {
-                return g;
+                return Some(g);
             }
         }
-        if let Ok(i) = self.extra.binary_search_by(|(k, _)| k.cmp(&c)) {
-            return &self.extra[i].1;
-        }
-        self.direct('?').unwrap_or(&self.glyphs[0])
+        self.extra
+            .binary_search_by(|(k, _)| k.cmp(&c))
+            .ok()
+            .map(|i| &self.extra[i].1)
     }
 
     /// Advance width of `text` drawn with cap height `height`, in the units of `height`.

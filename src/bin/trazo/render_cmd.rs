@@ -5,6 +5,7 @@ use clap::Args;
 use std::path::Path;
 use std::path::PathBuf;
 use trazo::drawing::Color;
+use trazo::drawing_scale::{ScaleChoice, Units};
 use trazo::geom::Point3;
 use trazo::painter::render_filled;
 use trazo::render::render_with_progress;
@@ -69,6 +70,13 @@ pub struct RenderArgs {
     /// refusing the file.
     #[arg(long)]
     pub skip_degenerate: bool,
+    /// Drawing scale PAPER:MODEL (1:2, 2:1, …), `auto` (the largest ISO 5455 scale that fits)
+    /// or `fit` (default: fill the page at whatever scale that takes).
+    #[arg(long, default_value = "fit")]
+    pub scale: String,
+    /// Units of the model's coordinates for --scale: mm, cm, m or in.
+    #[arg(long, default_value = "mm")]
+    pub units: String,
     /// Print the JSON scene this command line describes and exit (no -o needed).
     #[arg(long)]
     pub dump_scene: bool,
@@ -108,8 +116,19 @@ pub fn run(args: RenderArgs) -> Result<()> {
             "the input is already a scene file",
         ));
     }
-    let options = options.with_intersections(args.intersections);
-    match lighting_of(&args, &scene)? {
+    let mut options = options.with_intersections(args.intersections);
+    let units: Units = args.units.parse()?;
+    if args.scale != "fit" {
+        options = options.with_scale(args.scale.parse::<ScaleChoice>()?, units);
+    }
+    let lit = lighting_of(&args, &scene)?;
+    if lit.is_some() && options.scale.is_some() {
+        return Err(Error::invalid(
+            "scale",
+            "--scale is not supported for filled output yet; draw lines only or use --scale fit",
+        ));
+    }
+    match lit {
         None => {
             let rendered =
                 render_with_progress(&scene, &options, &crate::progress::bar("hidden lines"))?;
