@@ -209,10 +209,23 @@ pub fn largest_standard_fitting(max_ratio: f64) -> Option<Scale> {
 }
 
 /// The error for a picture that does not fit at `scale`: what it needs, what there is, and the
-/// largest standard scale that fits.
+/// largest standard scale that fits (computed as if the whole picture scaled with the drawing).
 pub fn too_big_error(scale: Scale, needed: (f64, f64), available: (f64, f64), area: &str) -> Error {
-    let max_ratio = max_ratio_for(needed, available, scale.ratio());
-    let hint = match max_ratio.and_then(largest_standard_fitting) {
+    let largest =
+        max_ratio_for(needed, available, scale.ratio()).and_then(largest_standard_fitting);
+    too_big_error_naming(scale, needed, available, area, largest)
+}
+
+/// [`too_big_error`] with the largest fitting standard scale given by the caller (for pictures
+/// with parts that do not scale, such as the gaps between views).
+pub fn too_big_error_naming(
+    scale: Scale,
+    needed: (f64, f64),
+    available: (f64, f64),
+    area: &str,
+    largest: Option<Scale>,
+) -> Error {
+    let hint = match largest {
         Some(s) => format!("the largest standard scale that fits is {s}"),
         None => "no standard scale fits".to_string(),
     };

@@ -64,6 +64,7 @@ pub mod render;
 pub mod scene;
 pub mod scene_file;
 pub mod shade;
+pub mod sheet;
 pub mod stats;
 pub mod surface;
 pub mod text;

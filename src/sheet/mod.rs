@@ -1,0 +1,341 @@
+//! Technical drawing sheets: standard views of a model at one true scale on an ISO 5457 sheet
+//! with an ISO 7200 title block, lines after ISO 128.
+//!
+//! ```text
+//! Scene ─▶ for each view: render::project_scene ─▶ split_screen ─▶ assemble_mapped (true scale)
+//!        └▶ layout: grid cells by projection method, one scale (ISO 5455), even gaps
+//! frame (ISO 5457) + title block (ISO 7200) + views ─▶ Drawing with layers
+//!   visible (0.5 mm), hidden (0.25 mm, dashed 3 / 0.75 mm), frame (0.7 mm), title (0.35 mm)
+//! ```
+//!
+//! Line types after ISO 128-2 / 128-20: visible edges are continuous wide lines, hidden edges
+//! dashed narrow lines (type 02: dashes 12 d long with gaps of 3 d, d the line width), the frame
+//! and the title block's outline wide (0.7 mm) and the title block's dividers and lettering
+//! narrow. Each line type has its own layer, so that a plotter takes one pen for each. Where a
+//! hidden piece lies along a visible line (the back edges of a box seen face-on) the visible line
+//! has priority and the hidden piece is left out, as ISO 128 asks.
+
+pub mod frame;
+mod overlap;
+pub mod title_block;
+pub mod views;
+
+pub use frame::{SheetFormat, SheetSize};
+pub use title_block::{TitleBlock, TitleFields};
+pub use views::{parse_views, Method, ViewName};
+
+use crate::drawing::{Color, Drawing, Pen, Polyline};
+use crate::drawing_scale::{self, Scale, ScaleChoice, Units};
+use crate::error::{Error, Result};
+use crate::geom::{Point2, Point3, Transform2};
+use crate::render::{self, HiddenMode, RenderOptions, RenderStats};
+use crate::scene::Scene;
+
+/// Smallest gap between two views and between a view and the drawing area's edge, mm.
+pub const MIN_GAP: f64 = 10.0;
+
+/// Options of [`make_sheet`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct SheetOptions {
+    /// The views, in any order (default front, top, the side view and iso).
+    pub views: Vec<ViewName>,
+    /// First- or third-angle placement.
+    pub method: Method,
+    /// The scale of every view.
+    pub scale: ScaleChoice,
+    /// Units of the model's coordinates.
+    pub units: Units,
+    /// Sheet size and orientation.
+    pub format: SheetFormat,
+    /// Draw hidden edges (dashed) on the `hidden` layer.
+    pub hidden: bool,
+    /// The title block's fields.
+    pub fields: TitleFields,
+}
+
+impl Default for SheetOptions {
+    /// Front, top, left (side) and isometric in first angle, auto scale, mm, A3 landscape,
+    /// hidden edges dashed.
+    fn default() -> Self {
+        Self {
+            views: vec![
+                ViewName::Front,
+                ViewName::Top,
+                ViewName::Left,
+                ViewName::Iso,
+            ],
+            method: Method::First,
+            scale: ScaleChoice::Auto,
+            units: Units::Millimetre,
+            format: SheetFormat::standard(SheetSize::A3),
+            hidden: true,
+            fields: TitleFields::default(),
+        }
+    }
+}
+
+/// The pens of the sheet's layers: visible, hidden, frame, title.
+pub fn pens() -> [(&'static str, Pen); 4] {
+    let pen = |number, width| Pen {
+        number,
+        color: Color::BLACK,
+        width,
+    };
+    [
+        ("visible", pen(1, 0.5)),
+        ("hidden", pen(2, 0.25)),
+        ("frame", pen(3, 0.7)),
+        ("title", pen(4, 0.35)),
+    ]
+}
+
+/// The ISO 128-2 dashed line (type 02) for a line of width `d`: dash 12 d, gap 3 d.
+pub fn iso_dash(d: f64) -> Vec<f64> {
+    vec![12.0 * d, 3.0 * d]
+}
+
+/// One view as placed on the sheet.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlacedView {
+    /// Which view.
+    pub name: ViewName,
+    /// Its (column, row) cell: the front view is (0, 0), rows grow downward.
+    pub cell: (i32, i32),
+    /// The model's outline box on paper, mm.
+    pub paper_box: (Point2, Point2),
+    /// The screen-to-paper map used.
+    pub map: Transform2,
+    /// Counts of its hidden-line pass.
+    pub stats: RenderStats,
+}
+
+/// A finished sheet.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sheet {
+    /// The page drawing.
+    pub drawing: Drawing,
+    /// The scale of the views.
+    pub scale: Scale,
+    /// The views.
+    pub views: Vec<PlacedView>,
+    /// Notes for the user (shrunk title fields, missing glyphs).
+    pub notes: Vec<String>,
+    /// Hidden length left out because a visible line covers it, mm.
+    pub hidden_under_visible: f64,
+}
+
+/// World-space points of a scene: model vertices after their transforms, and free lines.
+fn world_points(scene: &Scene) -> Vec<Point3> {
+    let mut out = Vec::new();
+    for m in &scene.models {
+        out.extend(m.mesh.vertices.iter().map(|v| m.transform.apply(*v)));
+    }
+    out.extend(scene.lines.iter().flat_map(|l| l.points.iter().copied()));
+    out
+}
+
+fn box_of(points: impl Iterator<Item = Point2>) -> Option<(Point2, Point2)> {
+    points.fold(None, |acc, p| match acc {
+        None => Some((p, p)),
+        Some((lo, hi)) => Some((lo.min(p), hi.max(p))),
+    })
+}
+
+/// Draws the sheet.
+///
+/// # Errors
+/// [`Error::Invalid`] for a model with no extent, an empty view list, views that do not fit at
+/// the requested scale (naming the largest standard scale that fits), or a title block value
+/// too long for its field.
+pub fn make_sheet(scene: &Scene, options: &SheetOptions) -> Result<Sheet> {
+    if options.views.is_empty() {
+        return Err(Error::invalid("views", "no views: give at least one"));
+    }
+    let points = world_points(scene);
+    if points.iter().any(|p| !p.is_finite()) {
+        return Err(Error::invalid("model", "non-finite coordinates"));
+    }
+    let (lo, hi) = points
+        .iter()
+        .fold(None, |acc: Option<(Point3, Point3)>, p| {
+            Some(acc.map_or((*p, *p), |(lo, hi)| (lo.min(*p), hi.max(*p))))
+        })
+        .ok_or_else(|| Error::invalid("model", "the model has no points"))?;
+    let size = hi - lo;
+    if size.max_element() <= 1e-12 * lo.abs().max(hi.abs()).max_element().max(1.0) {
+        return Err(Error::invalid(
+            "model",
+            "the model has no extent (all its points coincide): nothing to draw at a scale",
+        ));
+    }
+    // Each view, its screen box and its cell.
+    let mut planned = Vec::new();
+    for &name in &options.views {
+        let view = name.view(lo, hi)?;
+        let b = box_of(
+            points
+                .iter()
+                .filter_map(|p| view.project(*p))
+                .map(|s| s.truncate()),
+        )
+        .unwrap_or((Point2::ZERO, Point2::ZERO));
+        planned.push((
+            name,
+            view,
+            b,
+            views::cell(name, options.method, &options.views),
+        ));
+    }
+    let mut columns: Vec<(i32, f64)> = Vec::new();
+    let mut rows: Vec<(i32, f64)> = Vec::new();
+    for (_, _, (a, b), (c, r)) in &planned {
+        let grow = |list: &mut Vec<(i32, f64)>, key: i32, v: f64| match list
+            .iter_mut()
+            .find(|(k, _)| *k == key)
+        {
+            Some(e) => e.1 = e.1.max(v),
+            None => list.push((key, v)),
+        };
+        grow(&mut columns, *c, b.x - a.x);
+        grow(&mut rows, *r, b.y - a.y);
+    }
+    columns.sort_by_key(|(k, _)| *k);
+    rows.sort_by_key(|(k, _)| *k);
+    let sum_w: f64 = columns.iter().map(|(_, w)| w).sum();
+    let sum_h: f64 = rows.iter().map(|(_, h)| h).sum();
+    let (frame_lo, frame_hi) = options.format.frame();
+    let area_lo = Point2::new(frame_lo.x, frame_lo.y + title_block::HEIGHT);
+    let area_hi = frame_hi;
+    let avail = area_hi - area_lo;
+    let gaps_x = (columns.len() + 1) as f64 * MIN_GAP;
+    let gaps_y = (rows.len() + 1) as f64 * MIN_GAP;
+    let per = |room: f64, need: f64| {
+        if need > 0.0 {
+            room / need
+        } else {
+            f64::INFINITY
+        }
+    };
+    let max_ratio =
+        per(avail.x - gaps_x, sum_w).min(per(avail.y - gaps_y, sum_h)) / options.units.mm();
+    let largest = (max_ratio > 0.0)
+        .then(|| drawing_scale::largest_standard_fitting(max_ratio))
+        .flatten();
+    let area_name = format!(
+        "the drawing area of {} (inside the frame, above the title block)",
+        options.format
+    );
+    let scale = match options.scale {
+        ScaleChoice::Auto => largest.ok_or_else(|| {
+            Error::invalid(
+                "scale",
+                format!("no standard scale fits the views in {area_name}"),
+            )
+        })?,
+        ScaleChoice::Fixed(s) => {
+            let f = s.mm_per_unit(options.units);
+            let needed = (sum_w * f + gaps_x, sum_h * f + gaps_y);
+            if needed.0 > avail.x + 1e-9 || needed.1 > avail.y + 1e-9 {
+                return Err(drawing_scale::too_big_error_naming(
+                    s,
+                    needed,
+                    (avail.x, avail.y),
+                    &area_name,
+                    largest,
+                ));
+            }
+            s
+        }
+    };
+    let f = scale.mm_per_unit(options.units);
+    let gap_x = (avail.x - sum_w * f) / (columns.len() + 1) as f64;
+    let gap_y = (avail.y - sum_h * f) / (rows.len() + 1) as f64;
+    let centre_of = |list: &[(i32, f64)], key: i32, start: f64, gap: f64, sign: f64| {
+        let mut at = start + sign * gap;
+        for (k, w) in list {
+            if *k == key {
+                return at + sign * w * f / 2.0;
+            }
+            at += sign * (w * f + gap);
+        }
+        at
+    };
+
+    let (w, h) = options.format.dimensions();
+    let mut drawing = Drawing::new(w, h);
+    for (name, pen) in pens() {
+        let layer = drawing.layer_mut(name, pen.clone());
+        if name == "hidden" {
+            layer.dash = iso_dash(pen.width);
+        }
+    }
+    let mut placed = Vec::new();
+    let mut visible_lines: Vec<Polyline> = Vec::new();
+    let mut hidden_lines: Vec<Polyline> = Vec::new();
+    for (name, view, (a, b), cell) in planned {
+        let cx = centre_of(&columns, cell.0, area_lo.x, gap_x, 1.0);
+        let cy = centre_of(&rows, cell.1, area_hi.y, gap_y, -1.0);
+        let mid = (a + b) * 0.5;
+        let map = Transform2::translation(-mid.x, -mid.y)
+            .then(Transform2::scale(f, f))
+            .then(Transform2::translation(cx, cy));
+        let render_options =
+            RenderOptions::default()
+                .with_view(view)
+                .with_hidden(if options.hidden {
+                    HiddenMode::Dashed
+                } else {
+                    HiddenMode::Remove
+                });
+        let screen = render::project_scene(scene, &render_options)?;
+        let visible = render::split_screen(&screen, &|_, _| {});
+        let rendered = render::assemble_mapped(&screen, &visible, &render_options, &map);
+        for layer in rendered.drawing.layers {
+            if layer.name == "hidden" {
+                hidden_lines.extend(layer.polylines);
+            } else {
+                visible_lines.extend(layer.polylines);
+            }
+        }
+        placed.push(PlacedView {
+            name,
+            cell,
+            paper_box: (map.apply(a), map.apply(b)),
+            map,
+            stats: rendered.stats,
+        });
+    }
+    let (hidden_lines, hidden_under_visible) =
+        overlap::drop_covered(&hidden_lines, &visible_lines, 1e-3);
+    let layer =
+        |d: &mut Drawing, name: &str| d.layers.iter().position(|l| l.name == name).unwrap_or(0);
+    let (vi, hi_, fi, ti) = (
+        layer(&mut drawing, "visible"),
+        layer(&mut drawing, "hidden"),
+        layer(&mut drawing, "frame"),
+        layer(&mut drawing, "title"),
+    );
+    drawing.layers[vi].polylines = visible_lines;
+    drawing.layers[hi_].polylines = hidden_lines;
+    drawing.layers[fi].polylines = options.format.frame_lines();
+    let block = TitleBlock {
+        fields: options.fields.clone(),
+        scale: scale.to_string(),
+        size: options.format.size.to_string(),
+        units: options.units.to_string(),
+        method: options.method,
+    };
+    let drawn = block.draw(Point2::new(frame_hi.x, frame_lo.y))?;
+    drawing.layers[fi].polylines.push(drawn.outline);
+    drawing.layers[ti].polylines = drawn.lines;
+    if !options.hidden {
+        drawing.layers.retain(|l| l.name != "hidden");
+    }
+    Ok(Sheet {
+        drawing,
+        scale,
+        views: placed,
+        notes: drawn.notes,
+        hidden_under_visible,
+    })
+}
