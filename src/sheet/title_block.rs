@@ -3,7 +3,7 @@
 //! sheet number, every word in the Hershey stroke font at ISO 3098 heights.
 //!
 //! ```text
-//! ┌──────────────┬──────────┬───────┬───────┬───────┐  10 mm  labels 2.5 mm, values 3.5 mm
+//! ┌──────────────┬──────────┬───────┬───────┬───────┐  10 mm  labels 1.8 mm, values 3.5 mm
 //! │ Drawn by     │ Date     │ Scale │ Units │ Size  │
 //! ├──────────────┴──────────┴───────┴───┬───┴───────┤
 //! │ Title                               │ (symbol)  │  14 mm  title 7 mm
@@ -30,10 +30,12 @@ pub const WIDTH: f64 = 180.0;
 pub const HEIGHT: f64 = 36.0;
 /// The ISO 3098 lettering heights, mm, largest first.
 pub const HEIGHTS: [f64; 4] = [7.0, 5.0, 3.5, 2.5];
-/// Height of the field labels, mm.
-const LABEL: f64 = 2.5;
+/// Height of the field labels, mm (ISO 3098's smallest, 1.8 mm).
+const LABEL: f64 = 1.8;
 /// Padding of text inside a field, mm.
 const PAD: f64 = 1.5;
+/// Distance of a label's cap line below its field's top, mm.
+const LABEL_TOP: f64 = 1.2;
 
 /// The fields a user fills in (`--title` … or a JSON file with these keys).
 #[derive(Debug, Clone, PartialEq, Eq, Default, Deserialize)]
@@ -125,6 +127,8 @@ pub struct DrawnBlock {
     pub notes: Vec<String>,
     /// For each field label, the bounding box of its value's strokes (for tests and checks).
     pub value_boxes: Vec<(&'static str, (Point2, Point2))>,
+    /// For each field, the bounding box of its label's strokes.
+    pub label_boxes: Vec<(&'static str, (Point2, Point2))>,
 }
 
 impl TitleBlock {
@@ -146,6 +150,7 @@ impl TitleBlock {
             lines: Vec::new(),
             notes: Vec::new(),
             value_boxes: Vec::new(),
+            label_boxes: Vec::new(),
         };
         let seg = |a: Point2, b: Point2| Polyline::open(vec![a, b]);
         out.lines.push(seg(p(0.0, 12.0), p(WIDTH, 12.0)));
@@ -218,10 +223,13 @@ impl TitleBlock {
             let label = font.layout(
                 f.label,
                 LABEL,
-                Point2::new(f.lo.x + PAD, f.hi.y - PAD),
+                Point2::new(f.lo.x + PAD, f.hi.y - LABEL_TOP),
                 Anchor::new(crate::text::HAlign::Left, crate::text::VAlign::Top),
                 0.0,
             )?;
+            if let Some(b) = bounds(&label) {
+                out.label_boxes.push((f.label, b));
+            }
             out.lines.extend(label.into_iter().map(Polyline::open));
             if f.value.is_empty() {
                 continue;
@@ -259,7 +267,7 @@ impl TitleBlock {
             let strokes = font.layout(
                 f.value,
                 height,
-                Point2::new(f.lo.x + PAD, f.lo.y + 2.0),
+                Point2::new(f.lo.x + PAD, f.lo.y + PAD),
                 Anchor::LEFT,
                 0.0,
             )?;
@@ -334,7 +342,7 @@ mod tests {
             fields: TitleFields {
                 title: title.into(),
                 number: "TRZ-0001".into(),
-                author: "A. Pérez".into(),
+                author: "Á. Pérez".into(),
                 date: "2026-12-16".into(),
                 sheet: "1/1".into(),
             },
@@ -357,8 +365,9 @@ mod tests {
             .find(|(l, _)| *l == "Title")
             .unwrap()
             .1;
-        // 7 mm capitals; the accent of í rises above the cap line, inside the 14 mm row.
-        assert!(title.1.y - (10.0 + 14.0) > 7.0 - 1e-9 && title.1.y < 10.0 + 26.0);
+        // 7 mm capitals on a baseline 1.5 mm above the row's foot (y = 10 + 12); the accent of
+        // í rises above the cap line but stays inside the 14 mm row.
+        assert!(title.1.y >= 10.0 + 12.0 + PAD + 7.0 - 1e-9 && title.1.y < 10.0 + 26.0);
         assert!(title.0.x >= 230.0 + PAD - 0.5 && title.1.x <= 230.0 + 140.0);
         for (label, (lo, hi)) in &drawn.value_boxes {
             assert!(
@@ -367,6 +376,14 @@ mod tests {
             );
         }
         assert_eq!(drawn.value_boxes.len(), 8);
+        for (label, value) in drawn.label_boxes.iter().zip(&drawn.value_boxes) {
+            assert_eq!(label.0, value.0);
+            assert!(
+                label.1 .0.y > value.1 .1.y + 0.2,
+                "{}: the label's strokes clear the value's (accents included)",
+                label.0
+            );
+        }
     }
 
     #[test]

@@ -4,6 +4,7 @@ mod output;
 mod plot_cmd;
 mod progress;
 mod render_cmd;
+mod sheet_cmd;
 mod splot_cmd;
 mod stats_cmd;
 mod table_cmd;
@@ -23,6 +24,8 @@ struct Cli {
 enum Command {
     /// Draw a 3D model (.geo, .obj, .stl or a .json scene) with hidden lines removed or dashed.
     Render(Box<render_cmd::RenderArgs>),
+    /// A technical drawing sheet: standard views at a true scale, ISO line types, title block.
+    Sheet(Box<sheet_cmd::SheetArgs>),
     /// Plot functions y = f(x) and parametric curves (gnuplot's plot).
     Plot(Box<plot_cmd::PlotArgs>),
     /// Draw a surface (gnuplot's splot) with exact hidden lines, contours and 3D axes.
@@ -37,6 +40,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Render(args) => render_cmd::run(*args),
+        Command::Sheet(args) => sheet_cmd::run(*args),
         Command::Plot(args) => plot_cmd::run(*args),
         Command::Splot(args) => splot_cmd::run(*args),
         Command::Table(args) => table_cmd::run(args),

@@ -1,0 +1,186 @@
+//! `trazo sheet MODEL -o OUT`: a technical drawing sheet with the standard views at a true scale.
+
+use crate::output::OutputArgs;
+use clap::Args;
+use std::path::PathBuf;
+use std::time::{SystemTime, UNIX_EPOCH};
+use trazo::drawing_scale::{ScaleChoice, Units};
+use trazo::model::{load, LoadOptions};
+use trazo::scene::Scene;
+use trazo::sheet::{
+    make_sheet, parse_views, Method, SheetFormat, SheetOptions, SheetSize, TitleFields,
+};
+use trazo::{Error, Result};
+
+/// Arguments of `trazo sheet`. The sheet size is `--page` (A4 … A0), in the ISO 5457 orientation
+/// (A4 portrait, larger sizes landscape) unless `--landscape` or `--portrait` says otherwise.
+#[derive(Args, Debug)]
+pub struct SheetArgs {
+    /// The model: a .geo, .obj or .stl file.
+    pub model: PathBuf,
+    /// Views, comma-separated: front, top, left, right, bottom, rear, side (the side view right
+    /// of the front), iso.
+    #[arg(long, default_value = "front,top,side,iso")]
+    pub views: String,
+    /// Projection method: first (ISO first angle, European) or third (third angle, American).
+    #[arg(long, default_value = "first")]
+    pub method: String,
+    /// Scale of the views: auto (the largest ISO 5455 scale at which they fit) or PAPER:MODEL.
+    #[arg(long, default_value = "auto")]
+    pub scale: String,
+    /// Units of the model's coordinates: mm, cm, m or in.
+    #[arg(long, default_value = "mm")]
+    pub units: String,
+    /// Portrait orientation (default: A4 portrait, A3 … A0 landscape).
+    #[arg(long, conflicts_with = "landscape")]
+    pub portrait: bool,
+    /// Hidden edges: dashed (default, own layer) or none.
+    #[arg(long, default_value = "dashed")]
+    pub hidden: String,
+    /// Title (title block).
+    #[arg(long)]
+    pub title: Option<String>,
+    /// Drawing number.
+    #[arg(long)]
+    pub number: Option<String>,
+    /// Who drew it.
+    #[arg(long)]
+    pub author: Option<String>,
+    /// Date of issue (default: today, UTC, or the date of SOURCE_DATE_EPOCH when set).
+    #[arg(long)]
+    pub date: Option<String>,
+    /// Sheet number, `n/m` (default 1/1).
+    #[arg(long)]
+    pub sheet_number: Option<String>,
+    /// Title block fields from a JSON object (title, number, author, date, sheet); flags win.
+    #[arg(long, value_name = "FILE.json")]
+    pub fields: Option<PathBuf>,
+    /// Weld vertices closer than this distance (model units).
+    #[arg(long, default_value_t = 0.0)]
+    pub weld: f64,
+    /// Drop degenerate faces instead of refusing the file.
+    #[arg(long)]
+    pub skip_degenerate: bool,
+    #[command(flatten)]
+    pub out: OutputArgs,
+}
+
+/// Runs the command.
+pub fn run(args: SheetArgs) -> Result<()> {
+    let method: Method = args.method.parse()?;
+    let views = parse_views(&args.views, method)?;
+    let scale: ScaleChoice = args.scale.parse()?;
+    let units: Units = args.units.parse()?;
+    let size: SheetSize = args.out.page.parse()?;
+    let mut format = SheetFormat::standard(size);
+    if args.out.landscape {
+        format.landscape = true;
+    }
+    if args.portrait {
+        format.landscape = false;
+    }
+    let hidden = match args.hidden.as_str() {
+        "dashed" => true,
+        "none" => false,
+        other => {
+            return Err(Error::invalid(
+                "hidden",
+                format!("'{other}': expected dashed or none"),
+            ))
+        }
+    };
+    let mut fields = match &args.fields {
+        Some(path) => TitleFields::read(path)?,
+        None => TitleFields::default(),
+    };
+    let flags = TitleFields {
+        title: args.title.clone().unwrap_or_default(),
+        number: args.number.clone().unwrap_or_default(),
+        author: args.author.clone().unwrap_or_default(),
+        date: args.date.clone().unwrap_or_default(),
+        sheet: args.sheet_number.clone().unwrap_or_default(),
+    };
+    fields = fields.overridden_by(&flags);
+    if fields.date.is_empty() {
+        fields.date = today()?;
+    }
+    if fields.sheet.is_empty() {
+        fields.sheet = "1/1".into();
+    }
+    if !(args.weld.is_finite() && args.weld >= 0.0) {
+        return Err(Error::invalid(
+            "weld",
+            format!("{}: expected a finite number ≥ 0", args.weld),
+        ));
+    }
+    let load_options = LoadOptions::default()
+        .with_weld_tolerance(args.weld)
+        .with_skip_degenerate(args.skip_degenerate);
+    let mut scene = Scene::new();
+    for model in load(&args.model, &load_options)? {
+        scene = scene.with_model(model);
+    }
+    let options = SheetOptions {
+        views,
+        method,
+        scale,
+        units,
+        format,
+        hidden,
+        fields,
+    };
+    let sheet = make_sheet(&scene, &options).map_err(|e| match e {
+        Error::Invalid { what, message } => {
+            Error::invalid(what, format!("{}: {message}", args.model.display()))
+        }
+        other => other,
+    })?;
+    for note in &sheet.notes {
+        eprintln!("trazo: note: {note}");
+    }
+    args.out.write(&sheet.drawing)
+}
+
+/// Today's date (UTC) as YYYY-MM-DD, or that of `SOURCE_DATE_EPOCH` when set (reproducible
+/// builds' convention), so that a build can fix the bytes of its sheets.
+fn today() -> Result<String> {
+    let seconds = match std::env::var("SOURCE_DATE_EPOCH") {
+        Ok(v) => v.trim().parse::<i64>().map_err(|_| {
+            Error::invalid(
+                "SOURCE_DATE_EPOCH",
+                format!("'{v}': expected whole seconds since 1970"),
+            )
+        })?,
+        Err(_) => SystemTime::now()
+            .duration_since(UNIX_EPOCH)
+            .map_or(0, |d| d.as_secs() as i64),
+    };
+    let (y, m, d) = civil_from_days(seconds.div_euclid(86_400));
+    Ok(format!("{y:04}-{m:02}-{d:02}"))
+}
+
+/// The proleptic Gregorian date of a day count from 1970-01-01 (H. Hinnant's algorithm).
+fn civil_from_days(z: i64) -> (i64, u32, u32) {
+    let z = z + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z.rem_euclid(146_097);
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let d = (doy - (153 * mp + 2) / 5 + 1) as u32;
+    let m = if mp < 10 { mp + 3 } else { mp - 9 } as u32;
+    let y = yoe + era * 400 + i64::from(m <= 2);
+    (y, m, d)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::civil_from_days;
+
+    #[test]
+    fn dates() {
+        assert_eq!(civil_from_days(0), (1970, 1, 1));
+        assert_eq!(civil_from_days(20_803), (2026, 12, 16));
+        assert_eq!(civil_from_days(11_016), (2000, 2, 29));
+    }
+}
