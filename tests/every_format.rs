@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{check_hpgl, check_pdf, check_svg, fixture, scratch};
+use common::{check_hpgl, check_pdf, check_svg, fixture, golden, scratch};
 use std::path::Path;
 use trazo::backend::{self, Format, Options};
 use trazo::drawing::Drawing;
@@ -85,31 +85,6 @@ fn every_fixture_passes_every_validator() {
         }
     }
     std::fs::remove_dir_all(&dir).unwrap();
-}
-
-fn golden(name: &str, text: &str) {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("tests")
-        .join("golden")
-        .join(name);
-    if std::env::var_os("TRAZO_BLESS").is_some() {
-        std::fs::write(&path, text).unwrap();
-        return;
-    }
-    let expected = std::fs::read_to_string(&path).unwrap_or_else(|_| {
-        panic!(
-            "{} is missing: run TRAZO_BLESS=1 cargo test --test every_format",
-            path.display()
-        )
-    });
-    if expected != text {
-        let line = expected
-            .lines()
-            .zip(text.lines())
-            .position(|(a, b)| a != b)
-            .map_or(0, |i| i + 1);
-        panic!("{name} differs from the golden file (first difference at line {line}); rerun with TRAZO_BLESS=1 if the change is intended");
-    }
 }
 
 #[test]

@@ -216,3 +216,62 @@ pub fn ink_agreement(a: &(usize, usize, Vec<bool>), b: &(usize, usize, Vec<bool>
     }
     matched as f64 / total.max(1) as f64
 }
+
+/// Compares `text` with `tests/golden/NAME` (`TRAZO_BLESS=1` rewrites the file instead).
+pub fn golden(name: &str, text: &str) {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests")
+        .join("golden")
+        .join(name);
+    if std::env::var_os("TRAZO_BLESS").is_some() {
+        std::fs::write(&path, text).unwrap();
+        return;
+    }
+    let expected = std::fs::read_to_string(&path).unwrap_or_else(|_| {
+        panic!(
+            "{} is missing: run TRAZO_BLESS=1 cargo test",
+            path.display()
+        )
+    });
+    if expected != text {
+        let line = expected
+            .lines()
+            .zip(text.lines())
+            .position(|(a, b)| a != b)
+            .map_or(0, |i| i + 1);
+        panic!("{name} differs from the golden file (first difference at line {line}); rerun with TRAZO_BLESS=1 if the change is intended");
+    }
+}
+
+/// Whether Python with ezdxf is available (`pip install ezdxf`). Under CI a missing one fails.
+pub fn ezdxf() -> bool {
+    let found = Command::new("python3")
+        .args(["-c", "import ezdxf"])
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !found {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "python3 with ezdxf is required under CI (.ci/run installs it)"
+        );
+        eprintln!("notice: ezdxf not installed; skipping its check");
+    }
+    found
+}
+
+/// Runs a Python script with `args` and returns its standard output; panics with its standard
+/// error when it fails.
+pub fn python(script: &str, args: &[&Path]) -> String {
+    let out = Command::new("python3")
+        .arg("-c")
+        .arg(script)
+        .args(args)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "python failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}

@@ -72,7 +72,7 @@ pub struct RenderArgs {
     pub skip_degenerate: bool,
     /// Drawing scale PAPER:MODEL (1:2, 2:1, …), `auto` (the largest ISO 5455 scale that fits)
     /// or `fit` (default: fill the page at whatever scale that takes).
-    #[arg(long, default_value = "fit")]
+    #[arg(long, default_value = "fit", allow_hyphen_values = true)]
     pub scale: String,
     /// Units of the model's coordinates for --scale: mm, cm, m or in.
     #[arg(long, default_value = "mm")]

@@ -26,7 +26,7 @@ pub struct SheetArgs {
     #[arg(long, default_value = "first")]
     pub method: String,
     /// Scale of the views: auto (the largest ISO 5455 scale at which they fit) or PAPER:MODEL.
-    #[arg(long, default_value = "auto")]
+    #[arg(long, default_value = "auto", allow_hyphen_values = true)]
     pub scale: String,
     /// Units of the model's coordinates: mm, cm, m or in.
     #[arg(long, default_value = "mm")]
