@@ -692,7 +692,7 @@ fn bad_input_gives_one_clear_line_and_no_file() {
         "sheet",
         m,
         "--title",
-        "Soporte en L con taladro pasante, vistas normalizadas",
+        "Soporte en L con taladro pasante, vistas",
         "--date",
         "2026-12-16",
         "-o",

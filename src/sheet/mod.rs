@@ -160,7 +160,12 @@ pub fn make_sheet(scene: &Scene, options: &SheetOptions) -> Result<Sheet> {
         .fold(None, |acc: Option<(Point3, Point3)>, p| {
             Some(acc.map_or((*p, *p), |(lo, hi)| (lo.min(*p), hi.max(*p))))
         })
-        .ok_or_else(|| Error::invalid("model", "the model has no extent (it has no points): nothing to draw"))?;
+        .ok_or_else(|| {
+            Error::invalid(
+                "model",
+                "the model has no extent (it has no points): nothing to draw",
+            )
+        })?;
     let size = hi - lo;
     if size.max_element() <= 1e-12 * lo.abs().max(hi.abs()).max_element().max(1.0) {
         return Err(Error::invalid(
