@@ -876,3 +876,141 @@ fn hidden_none_drops_the_hidden_layer() {
     assert_eq!(names, ["visible", "frame", "title"]);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+type Seg = ((f64, f64), (f64, f64));
+
+/// The length of `s` not covered by any of `cover` lying on the same line (within `tol` mm):
+/// brute force over every pair, independent of the sheet's own priority code.
+fn uncovered_length(s: Seg, cover: &[Seg], tol: f64) -> f64 {
+    let (a, b) = s;
+    let d = (b.0 - a.0, b.1 - a.1);
+    let len2 = d.0 * d.0 + d.1 * d.1;
+    if len2 == 0.0 {
+        return 0.0;
+    }
+    let len = len2.sqrt();
+    let off = |p: (f64, f64)| ((p.0 - a.0) * d.1 - (p.1 - a.1) * d.0).abs() / len;
+    let along = |p: (f64, f64)| ((p.0 - a.0) * d.0 + (p.1 - a.1) * d.1) / len2;
+    let mut spans: Vec<(f64, f64)> = cover
+        .iter()
+        .filter(|(p, q)| off(*p) <= tol && off(*q) <= tol)
+        .map(|(p, q)| {
+            let (s, t) = (along(*p), along(*q));
+            (s.min(t).max(0.0), s.max(t).min(1.0))
+        })
+        .filter(|(s, t)| t > s)
+        .collect();
+    spans.sort_by(|x, y| x.0.total_cmp(&y.0));
+    let (mut covered, mut at) = (0.0, 0.0f64);
+    for (s, t) in spans {
+        if t > at {
+            covered += t - s.max(at);
+            at = t;
+        }
+    }
+    (1.0 - covered) * len
+}
+
+#[test]
+fn the_bracket_views_agree_with_the_brute_force_oracle() {
+    use trazo::drawing_scale::{ScaleChoice, Units};
+    use trazo::hidden::scene_tolerance;
+    use trazo::model::{read_geo, GeoLimits};
+    use trazo::render::{project_scene, HiddenMode, RenderOptions};
+    use trazo::scene::{Model, Scene};
+    use trazo::sheet::{make_sheet, SheetOptions, ViewName};
+
+    let mesh = read_geo(&fixture("bracket.geo"), &GeoLimits::default()).unwrap();
+    let (lo, hi) = mesh.bounds().unwrap();
+    let scene = Scene::new().with_model(Model::new("bracket", mesh));
+    let options = SheetOptions {
+        views: vec![ViewName::Front, ViewName::Top, ViewName::Left],
+        scale: ScaleChoice::Fixed("5:1".parse().unwrap()),
+        units: Units::Millimetre,
+        ..SheetOptions::default()
+    };
+    let sheet = make_sheet(&scene, &options).unwrap();
+    let layer_segments = |name: &str| -> Vec<Seg> {
+        sheet
+            .drawing
+            .layer(name)
+            .unwrap()
+            .polylines
+            .iter()
+            .flat_map(|l| l.segments())
+            .map(|(a, b)| ((a.x, a.y), (b.x, b.y)))
+            .collect()
+    };
+    let (sheet_visible, sheet_hidden) = (layer_segments("visible"), layer_segments("hidden"));
+    let mut removed_expected = 0.0;
+    for placed in &sheet.views {
+        let view = placed.name.view(lo, hi).unwrap();
+        let render_options = RenderOptions::default()
+            .with_view(view)
+            .with_hidden(HiddenMode::Dashed);
+        let screen = project_scene(&scene, &render_options).unwrap();
+        let tol = scene_tolerance(&screen.edges, &screen.triangles);
+        let pieces =
+            common::oracle::oracle(&screen.edges, &screen.triangles, tol.depth, tol.inside);
+        let on_paper = |e: &trazo::hidden::ScreenEdge, (s, t): (f64, f64)| -> Seg {
+            let (a, b) = (e.a.truncate(), e.b.truncate());
+            let p = placed.map.apply(a + (b - a) * s);
+            let q = placed.map.apply(a + (b - a) * t);
+            ((p.x, p.y), (q.x, q.y))
+        };
+        let mut visible: Vec<Seg> = Vec::new();
+        let mut hidden: Vec<Seg> = Vec::new();
+        for (e, vis) in screen.edges.iter().zip(&pieces) {
+            let mut at = 0.0;
+            for &(s, t) in vis {
+                if s > at {
+                    hidden.push(on_paper(e, (at, s)));
+                }
+                visible.push(on_paper(e, (s, t)));
+                at = t;
+            }
+            if at < 1.0 {
+                hidden.push(on_paper(e, (at, 1.0)));
+            }
+        }
+        let length = |s: &Seg| ((s.1 .0 - s.0 .0).powi(2) + (s.1 .1 - s.0 .1).powi(2)).sqrt();
+        // The sheet's lines inside this view's box.
+        let (blo, bhi) = placed.paper_box;
+        let inside = |s: &&Seg| {
+            [s.0, s.1].iter().all(|p| {
+                p.0 >= blo.x - 1e-3
+                    && p.0 <= bhi.x + 1e-3
+                    && p.1 >= blo.y - 1e-3
+                    && p.1 <= bhi.y + 1e-3
+            })
+        };
+        let drawn_visible: f64 = sheet_visible.iter().filter(inside).map(length).sum();
+        let drawn_hidden: f64 = sheet_hidden.iter().filter(inside).map(length).sum();
+        let oracle_visible: f64 = visible.iter().map(length).sum();
+        assert!(
+            (drawn_visible - oracle_visible).abs() < 1e-6 * oracle_visible,
+            "{}: visible {drawn_visible} mm drawn, oracle {oracle_visible} mm",
+            placed.name
+        );
+        // ISO 128 priority: a hidden piece is drawn where no visible line and no hidden piece
+        // listed before it lies on it.
+        let mut expected_hidden = 0.0;
+        for (i, h) in hidden.iter().enumerate() {
+            let mut cover = visible.clone();
+            cover.extend_from_slice(&hidden[..i]);
+            expected_hidden += uncovered_length(*h, &cover, 1e-6);
+            removed_expected += length(h) - uncovered_length(*h, &visible, 1e-6);
+        }
+        assert!(
+            (drawn_hidden - expected_hidden).abs() < 1e-3,
+            "{}: hidden {drawn_hidden} mm drawn, oracle {expected_hidden} mm",
+            placed.name
+        );
+        assert!(oracle_visible > 0.0 && (placed.name != ViewName::Left || expected_hidden > 0.0));
+    }
+    assert!(
+        (sheet.hidden_under_visible - removed_expected).abs() < 1e-3,
+        "hidden under visible lines: {} vs {removed_expected}",
+        sheet.hidden_under_visible
+    );
+}
