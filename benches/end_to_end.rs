@@ -46,7 +46,11 @@ fn time_runs(args: &[&str]) -> (f64, f64) {
         .map(|_| {
             let start = Instant::now();
             let out = Command::new(exe).args(args).output().unwrap();
-            assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+            assert!(
+                out.status.success(),
+                "{}",
+                String::from_utf8_lossy(&out.stderr)
+            );
             start.elapsed().as_secs_f64()
         })
         .collect();

@@ -60,6 +60,7 @@ pub mod painter;
 pub mod plot;
 pub mod render;
 pub mod scene;
+pub mod sheet;
 pub mod stats;
 pub mod surface;
 pub mod text;

@@ -12,6 +12,7 @@
 pub mod join;
 pub mod merge;
 mod page;
+pub mod scale;
 
 pub use page::{PageSetup, PaperSize};
 

@@ -27,8 +27,10 @@ pub use screen::ScreenScene;
 pub use styles::{StyleId, Styles};
 pub use world::{front_facing, scene_view, world_models, WorldModel};
 
+use crate::drawing::scale::{self, ScaleChoice, Units};
 use crate::drawing::{Color, Drawing, Layer, PageSetup, Pen};
 use crate::error::{Error, Result};
+use crate::geom::{Point2, Transform2};
 use crate::scene::Scene;
 use crate::view::{View, ViewPreset};
 use std::str::FromStr;
@@ -86,6 +88,10 @@ pub struct RenderOptions {
     pub cull: bool,
     /// Also draw the lines where faces pierce each other (on the `intersections` layer).
     pub intersections: bool,
+    /// `None` (default): fit the picture to the page. Otherwise draw it at this scale (the
+    /// largest standard one that fits for [`ScaleChoice::Auto`]), model coordinates read in
+    /// these units, centred on the page; too big a picture is an error.
+    pub scale: Option<(ScaleChoice, Units)>,
 }
 
 impl Default for RenderOptions {
@@ -97,6 +103,7 @@ impl Default for RenderOptions {
             hidden: HiddenMode::Remove,
             cull: false,
             intersections: false,
+            scale: None,
         }
     }
 }
@@ -141,6 +148,13 @@ impl RenderOptions {
     #[must_use]
     pub fn with_intersections(mut self, intersections: bool) -> Self {
         self.intersections = intersections;
+        self
+    }
+
+    /// At a true scale instead of fitted to the page.
+    #[must_use]
+    pub fn with_scale(mut self, scale: ScaleChoice, units: Units) -> Self {
+        self.scale = Some((scale, units));
         self
     }
 
@@ -204,11 +218,50 @@ pub fn render_with_progress(
 ) -> Result<Rendered> {
     options.page.validate()?;
     let screen = project_scene(scene, options)?;
+    let map = page_map(&screen, options)?;
     let visible = match options.hidden {
         HiddenMode::None => all_visible(&screen),
         _ => split_screen(&screen, progress),
     };
-    Ok(assemble_render(&screen, &visible, options))
+    Ok(assemble_mapped(&screen, &visible, options, &map))
+}
+
+/// The map from screen to page: the fit to `options.page`, or the true scale of
+/// `options.scale` centred on the page.
+///
+/// # Errors
+/// [`Error::Invalid`] when the picture does not fit inside the page's margins at the requested
+/// scale (naming the largest standard scale that fits), or no standard scale fits.
+pub fn page_map(screen: &ScreenScene, options: &RenderOptions) -> Result<Transform2> {
+    let extent = screen.edge_bounds();
+    let Some((choice, units)) = options.scale else {
+        return Ok(extent
+            .map(|(lo, hi)| options.page.fit(lo, hi))
+            .unwrap_or_default());
+    };
+    let (w, h) = options.page.dimensions();
+    let m = options.page.margin;
+    let area = (Point2::new(m, m), Point2::new(w - m, h - m));
+    let extent = extent.unwrap_or((Point2::ZERO, Point2::ZERO));
+    let scale = match choice {
+        ScaleChoice::Fixed(s) => s,
+        ScaleChoice::Auto => {
+            let size = (extent.1 - extent.0) * units.mm();
+            let avail = area.1 - area.0;
+            let per = |s: f64, a: f64| if s > 0.0 { a / s } else { f64::INFINITY };
+            let max_ratio = per(size.x, avail.x).min(per(size.y, avail.y));
+            scale::largest_standard_fitting(max_ratio).ok_or_else(|| {
+                Error::invalid("scale", "no standard scale fits the picture on this page")
+            })?
+        }
+    };
+    let name = format!(
+        "the {} {} page inside its {} mm margins",
+        options.page.size,
+        if w > h { "landscape" } else { "portrait" },
+        m
+    );
+    scale::place_at_scale(extent, scale, scale.mm_per_unit(units), area, &name)
 }
 
 /// The last step of [`render`]: the visible pieces of a projected scene ([`project_scene`],
@@ -223,7 +276,18 @@ pub fn assemble_render(
         .edge_bounds()
         .map(|(lo, hi)| options.page.fit(lo, hi))
         .unwrap_or_default();
-    let mut how = Assembly::new(fit);
+    assemble_mapped(screen, visible, options, &fit)
+}
+
+/// Turns visible intervals into a page drawing, screen points mapped to the page by `fit`;
+/// hidden pieces dashed on their own layer when `options.hidden` is [`HiddenMode::Dashed`].
+pub fn assemble_mapped(
+    screen: &ScreenScene,
+    visible: &[Vec<(f64, f64)>],
+    options: &RenderOptions,
+    fit: &Transform2,
+) -> Rendered {
+    let mut how = Assembly::new(*fit);
     if options.hidden == HiddenMode::Dashed {
         how.hidden_layer = Some(Layer::new("hidden", hidden_pen()).with_dash(vec![1.5, 1.0]));
     }
