@@ -5,16 +5,21 @@
 //! no per-triangle intervals. For each edge it collects every candidate breakpoint (crossings with
 //! every triangle side, the points where the edge pierces every triangle's plane), then classifies
 //! the midpoint of each sub-interval against every triangle with a point-in-triangle test and the
-//! plane depth computed from the plane's normal.
+//! plane depth computed from the plane's normal. It uses its own tolerances, and for fixtures and
+//! the splot demo its own input built from the raw models (`tests/common/raw_scene.rs`: no
+//! culling, its own triangulation and edge list), so agreement covers the whole line pipeline —
+//! `render::project_scene` and `surface::splot` — not only the splitter.
 
 mod common;
 
 use std::path::Path;
 use trazo::drawing::Pen;
-use trazo::geom::{Point3, Transform3, Vector3};
+use trazo::geom::{Point2, Point3, Transform3, Vector3};
 use trazo::hidden::{scene_tolerance, split_edges, ScreenEdge, ScreenTriangle, NO_FACE};
 use trazo::model::{read_geo, GeoLimits, Mesh, Winding};
-use trazo::render::{project_scene, render, HiddenMode, RenderOptions, ScreenScene};
+use trazo::render::{
+    project_scene, render, scene_view, split_screen, HiddenMode, RenderOptions, ScreenScene,
+};
 use trazo::scene::{Line3, Model, Scene};
 use trazo::view::ViewPreset;
 
@@ -36,11 +41,13 @@ fn scene_of(name: &str) -> Scene {
 // The oracle.
 
 use common::oracle::{oracle, total_length};
+use common::raw_scene::{oracle_tolerances, raw_screen};
 
 fn assert_agree(screen_edges: &[ScreenEdge], triangles: &[ScreenTriangle], what: &str) {
     let tol = scene_tolerance(screen_edges, triangles);
     let fast = split_edges(screen_edges, triangles, &tol);
-    let slow = oracle(screen_edges, triangles, tol.depth, tol.inside);
+    let (depth_eps, inside_eps) = oracle_tolerances(screen_edges, triangles);
+    let slow = oracle(screen_edges, triangles, depth_eps, inside_eps);
     let (lf, ls) = (
         total_length(screen_edges, &fast),
         total_length(screen_edges, &slow),
@@ -631,7 +638,9 @@ fn geometry_running_past_the_eye_is_cut_to_the_field_of_view() {
 
 #[test]
 fn the_classic_splot_demo_agrees_with_the_oracle() {
-    // sin(x²+y²)/(x²+y²) on [−3, 3]² at 20 isosamples (the oracle is quadratic), seen like gnuplot's `view 60,30`.
+    // sin(x²+y²)/(x²+y²) on [−3, 3]² at 20 isosamples (the oracle is quadratic), drawn by
+    // `surface::splot` with hidden3d at gnuplot's `view 60,30`; the oracle sees the raw grid.
+    use trazo::surface::{splot, SplotOptions, SurfaceGrid, SurfacePlot};
     let f = |x: f64, y: f64| {
         let r2 = x * x + y * y;
         if r2 == 0.0 {
@@ -640,12 +649,109 @@ fn the_classic_splot_demo_agrees_with_the_oracle() {
             r2.sin() / r2
         }
     };
-    let grid = trazo::surface::SurfaceGrid::function(f, (-3.0, 3.0), (-3.0, 3.0), 20, 20).unwrap();
-    let scene = Scene::new().with_model(grid.to_model("sinc"));
-    let view: trazo::surface::GnuplotView = "60,30".parse().unwrap();
-    let options =
-        RenderOptions::default().with_view(view.view(Point3::new(0.0, 0.0, 0.4), None).unwrap());
-    let s = screen_of(&scene, &options);
-    assert!(s.edges.len() > 700 && s.triangles.len() > 700);
-    assert_agree(&s.edges, &s.triangles, "splot sinc 20");
+    let grid = SurfaceGrid::function(f, (-3.0, 3.0), (-3.0, 3.0), 20, 20).unwrap();
+    let options = SplotOptions {
+        hidden3d: true,
+        axes: false,
+        ..Default::default()
+    };
+    let plot = splot(&[SurfacePlot::new(grid.clone())], &options).unwrap();
+    let drawn: f64 = plot
+        .drawing
+        .layer("surface")
+        .unwrap()
+        .polylines
+        .iter()
+        .map(|p| p.length())
+        .sum();
+    // The oracle's scene: every cell as its two triangles, every grid segment with its cells.
+    let screen = |i: usize, j: usize| {
+        plot.view
+            .project(plot.map.apply(grid.point(i, j).unwrap()))
+            .unwrap()
+    };
+    let (nu, nv) = grid.size();
+    let cell = |i: usize, j: usize| (j * (nu - 1) + i) as u32;
+    let mut triangles = Vec::new();
+    for j in 0..nv - 1 {
+        for i in 0..nu - 1 {
+            for tri in SurfaceGrid::cell_triangles(i, j) {
+                triangles.push(ScreenTriangle {
+                    v: tri.map(|(a, b)| screen(a, b)),
+                    face: cell(i, j),
+                });
+            }
+        }
+    }
+    let mut edges = Vec::new();
+    for j in 0..nv {
+        for i in 0..nu {
+            if i + 1 < nu {
+                let below = if j > 0 { cell(i, j - 1) } else { NO_FACE };
+                let above = if j + 1 < nv { cell(i, j) } else { NO_FACE };
+                edges.push(ScreenEdge {
+                    a: screen(i, j),
+                    b: screen(i + 1, j),
+                    faces: [below, above],
+                });
+            }
+            if j + 1 < nv {
+                let left = if i > 0 { cell(i - 1, j) } else { NO_FACE };
+                let right = if i + 1 < nu { cell(i, j) } else { NO_FACE };
+                edges.push(ScreenEdge {
+                    a: screen(i, j),
+                    b: screen(i, j + 1),
+                    faces: [left, right],
+                });
+            }
+        }
+    }
+    assert!(edges.len() > 700 && triangles.len() > 700);
+    let (depth_eps, inside_eps) = oracle_tolerances(&edges, &triangles);
+    let expected = total_length(&edges, &oracle(&edges, &triangles, depth_eps, inside_eps));
+    // Screen to page is a uniform scale.
+    let (p, q) = (plot.fit.apply(Point2::ZERO), plot.fit.apply(Point2::X));
+    let scale = (q - p).length();
+    assert!(
+        (drawn - expected * scale).abs() <= 1e-6 * drawn,
+        "splot draws {drawn} mm of surface, the oracle {} mm",
+        expected * scale
+    );
+}
+
+#[test]
+fn the_whole_line_pipeline_agrees_with_the_oracle_on_raw_fixtures() {
+    // The oracle sees every face and edge of the raw models (no culling, its own triangulation
+    // and tolerances); the fast path goes through project_scene and split_screen as render does.
+    for name in [
+        "cube.geo",
+        "house.geo",
+        "prism.geo",
+        "bracket.geo",
+        "star.geo",
+        "two-boxes.geo",
+        "piercing.geo",
+        "cyclic-bars.geo",
+    ] {
+        for view in [
+            ViewPreset::Isometric,
+            ViewPreset::Cabinet,
+            ViewPreset::Perspective,
+        ] {
+            let scene = scene_of(name);
+            let options = RenderOptions::default()
+                .with_preset(view)
+                .with_rotation([10.0, -20.0, 35.0]);
+            let screen = project_scene(&scene, &options).unwrap();
+            let fast = total_length(&screen.edges, &split_screen(&screen, &|_, _| {}));
+            let (rotation, v) = scene_view(&scene, &options).unwrap();
+            let (edges, triangles) = raw_screen(&scene, rotation, &v);
+            let (depth_eps, inside_eps) = oracle_tolerances(&edges, &triangles);
+            let slow = total_length(&edges, &oracle(&edges, &triangles, depth_eps, inside_eps));
+            assert!(
+                (fast - slow).abs() <= 1e-7 * slow,
+                "{name} {view}: render draws {fast}, the oracle {slow}"
+            );
+        }
+    }
 }
