@@ -1,90 +1,55 @@
-//! A uniform grid over the projected triangles: the spatial index of the splitter.
+//! A multi-level uniform grid over the projected triangles: the spatial index of the splitter.
 //!
-//! The grid is sized from the data (about two cells per triangle over the triangles' screen
-//! bounding box, at most 4096 × 4096 cells) and stored compactly (counts, prefix sums, one flat
-//! index array), so memory stays a few bytes per triangle-cell pair. A query walks exactly the
-//! cells a segment passes through, row by row.
+//! Level 0 is sized from the data (about two cells per triangle over the triangles' screen
+//! bounding box, at most 4096 cells a side); every level above has cells twice as wide, up to a
+//! single cell covering everything. A triangle is stored once, at the finest level where its
+//! bounding box spans at most two cells each way, so it has at most four entries whatever its
+//! size and however many triangles overlap it: memory is linear in the number of triangles (a flat
+//! grid stores a big triangle in every cell its box covers — quadratic for stacked or identical
+//! triangles). Within a cell the triangles are ordered nearest first (smallest depth, then index),
+//! so a query can leave a cell at the first triangle wholly behind the segment, and a segment that
+//! a near triangle hides meets that triangle first. A query walks exactly the cells a segment
+//! passes through, row by row, on every level that holds triangles.
 
 use super::splitter::PreparedTriangle;
 use crate::geom::Point2;
 
-/// Triangles bucketed by the cells their bounding boxes overlap.
+/// Most cells a side of the finest level.
+const MAX_CELLS_PER_SIDE: usize = 4096;
+
+/// What a query does after visiting a triangle.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Visit {
+    /// Go on with the next triangle.
+    Next,
+    /// Skip the rest of this cell (its triangles are ordered nearest first, so when this one is
+    /// wholly behind the segment, so are the ones after it).
+    SkipCell,
+    /// End the query.
+    Stop,
+}
+
+/// Triangles bucketed by cells, on levels of doubling cell size.
 #[derive(Debug, Clone)]
 pub struct Grid {
     origin: Point2,
+    levels: Vec<Level>,
+}
+
+/// One level: `nx × ny` square cells of side `cell`, stored compactly (prefix sums of the counts
+/// and one flat index array).
+#[derive(Debug, Clone)]
+struct Level {
     cell: f64,
     nx: usize,
     ny: usize,
-    start: Vec<u32>,
+    start: Vec<usize>,
     items: Vec<u32>,
 }
 
-impl Grid {
-    /// Builds the grid over `triangles`.
-    pub fn new(triangles: &[PreparedTriangle]) -> Self {
-        let (mut lo, mut hi) = (
-            Point2::splat(f64::INFINITY),
-            Point2::splat(f64::NEG_INFINITY),
-        );
-        for t in triangles {
-            let (a, b) = t.bounds();
-            lo = lo.min(a);
-            hi = hi.max(b);
-        }
-        if triangles.is_empty() {
-            lo = Point2::ZERO;
-            hi = Point2::ONE;
-        }
-        let size = (hi - lo).max(Point2::splat(1e-300));
-        let target = (2 * triangles.len()).max(1) as f64;
-        let mut cell = (size.x * size.y / target).sqrt();
-        if cell.is_nan() || cell <= 0.0 || !cell.is_finite() {
-            cell = size.x.max(size.y);
-        }
-        cell = cell.max(size.x / 4096.0).max(size.y / 4096.0);
-        let nx = ((size.x / cell).ceil() as usize).clamp(1, 4096);
-        let ny = ((size.y / cell).ceil() as usize).clamp(1, 4096);
-        let mut grid = Self {
-            origin: lo,
-            cell,
-            nx,
-            ny,
-            start: vec![0; nx * ny + 1],
-            items: Vec::new(),
-        };
-        // Counting pass, then fill (two passes over the triangles keep it compact).
-        let mut counts = vec![0u32; nx * ny];
-        for t in triangles {
-            let (x0, y0, x1, y1) = grid.cell_range(t.bounds());
-            for y in y0..=y1 {
-                for x in x0..=x1 {
-                    counts[y * nx + x] += 1;
-                }
-            }
-        }
-        let mut acc = 0u32;
-        for (i, c) in counts.iter().enumerate() {
-            grid.start[i] = acc;
-            acc += c;
-        }
-        grid.start[nx * ny] = acc;
-        grid.items = vec![0; acc as usize];
-        let mut fill = grid.start[..nx * ny].to_vec();
-        for (id, t) in triangles.iter().enumerate() {
-            let (x0, y0, x1, y1) = grid.cell_range(t.bounds());
-            for y in y0..=y1 {
-                for x in x0..=x1 {
-                    let slot = &mut fill[y * nx + x];
-                    grid.items[*slot as usize] = id as u32;
-                    *slot += 1;
-                }
-            }
-        }
-        grid
-    }
-
-    fn cell_of(&self, p: Point2) -> (usize, usize) {
-        let c = (p - self.origin) / self.cell;
+impl Level {
+    fn cell_of(&self, origin: Point2, p: Point2) -> (usize, usize) {
+        let c = (p - origin) / self.cell;
         let clamp = |v: f64, n: usize| {
             if v.is_nan() || v < 0.0 {
                 0
@@ -95,61 +60,268 @@ impl Grid {
         (clamp(c.x, self.nx), clamp(c.y, self.ny))
     }
 
-    fn cell_range(&self, (lo, hi): (Point2, Point2)) -> (usize, usize, usize, usize) {
-        let (x0, y0) = self.cell_of(lo);
-        let (x1, y1) = self.cell_of(hi);
+    fn cell_range(
+        &self,
+        origin: Point2,
+        (lo, hi): (Point2, Point2),
+    ) -> (usize, usize, usize, usize) {
+        let (x0, y0) = self.cell_of(origin, lo);
+        let (x1, y1) = self.cell_of(origin, hi);
         (x0, y0, x1, y1)
     }
 
-    /// Calls `visit` with the id of every triangle in a cell that the segment `a → b` crosses
-    /// (a triangle may be visited more than once; callers de-duplicate). Cell borders are widened
-    /// by a billionth of a cell so that rounding never skips a cell the segment touches.
-    pub fn visit_segment(&self, a: Point2, b: Point2, mut visit: impl FnMut(u32)) {
-        let eps = self.cell * 1e-9;
-        let (_, y0) = self.cell_of(Point2::new(a.x, a.y.min(b.y) - eps));
-        let (_, y1) = self.cell_of(Point2::new(a.x, a.y.max(b.y) + eps));
-        let dy = b.y - a.y;
-        for y in y0..=y1 {
-            // The x extent of the part of the segment inside this row's band.
-            let (x_min, x_max) = if y0 == y1 || dy == 0.0 {
-                (a.x.min(b.x), a.x.max(b.x))
-            } else {
-                let band_lo = self.origin.y + y as f64 * self.cell - eps;
-                let band_hi = band_lo + self.cell + 2.0 * eps;
-                let t0 = ((band_lo - a.y) / dy).clamp(0.0, 1.0);
-                let t1 = ((band_hi - a.y) / dy).clamp(0.0, 1.0);
-                let (xa, xb) = (a.x + (b.x - a.x) * t0, a.x + (b.x - a.x) * t1);
-                (xa.min(xb), xa.max(xb))
+    fn cell_items(&self, cell: usize) -> &[u32] {
+        &self.items[self.start[cell]..self.start[cell + 1]]
+    }
+}
+
+/// The depth by which cells are ordered; a NaN depth sorts first, so it is never skipped.
+fn depth_key(t: &PreparedTriangle) -> f64 {
+    if t.min_depth.is_nan() {
+        f64::NEG_INFINITY
+    } else {
+        t.min_depth
+    }
+}
+
+impl Grid {
+    /// Builds the grid over `triangles` (ids are their indices, so at most `u32::MAX` of them).
+    pub fn new(triangles: &[PreparedTriangle]) -> Self {
+        let (mut lo, mut hi) = (
+            Point2::splat(f64::INFINITY),
+            Point2::splat(f64::NEG_INFINITY),
+        );
+        for t in triangles {
+            let (a, b) = t.bounds();
+            lo = lo.min(a);
+            hi = hi.max(b);
+        }
+        if triangles.is_empty() || !(lo.is_finite() && hi.is_finite()) {
+            lo = Point2::ZERO;
+            hi = Point2::ONE;
+        }
+        let size = (hi - lo).max(Point2::splat(1e-300));
+        let target = (2 * triangles.len()).max(1) as f64;
+        let mut cell = (size.x * size.y / target).sqrt();
+        if cell.is_nan() || cell <= 0.0 || !cell.is_finite() {
+            cell = size.x.max(size.y);
+        }
+        let side = MAX_CELLS_PER_SIDE as f64;
+        cell = cell.max(size.x / side).max(size.y / side);
+        let nx = ((size.x / cell).ceil() as usize).clamp(1, MAX_CELLS_PER_SIDE);
+        let ny = ((size.y / cell).ceil() as usize).clamp(1, MAX_CELLS_PER_SIDE);
+        let mut levels = vec![Level {
+            cell,
+            nx,
+            ny,
+            start: Vec::new(),
+            items: Vec::new(),
+        }];
+        while let Some(last) = levels.last().filter(|l| l.nx > 1 || l.ny > 1) {
+            let next = Level {
+                cell: last.cell * 2.0,
+                nx: last.nx.div_ceil(2),
+                ny: last.ny.div_ceil(2),
+                start: Vec::new(),
+                items: Vec::new(),
             };
-            let (c0, _) = self.cell_of(Point2::new(x_min - eps, self.origin.y));
-            let (c1, _) = self.cell_of(Point2::new(x_max + eps, self.origin.y));
-            let row = y * self.nx;
-            let (first, last) = (
-                self.start[row + c0] as usize,
-                self.start[row + c1 + 1] as usize,
-            );
-            for &id in &self.items[first..last] {
-                visit(id);
+            levels.push(next);
+        }
+        let mut grid = Self { origin: lo, levels };
+        // Counting pass, then fill (two passes over the triangles keep it compact).
+        let mut counts: Vec<Vec<usize>> =
+            grid.levels.iter().map(|l| vec![0; l.nx * l.ny]).collect();
+        for t in triangles {
+            let (level, (x0, y0, x1, y1)) = grid.place(t);
+            let nx = grid.levels[level].nx;
+            for y in y0..=y1 {
+                for x in x0..=x1 {
+                    counts[level][y * nx + x] += 1;
+                }
             }
         }
+        for (level, counts) in grid.levels.iter_mut().zip(&counts) {
+            level.start = Vec::with_capacity(counts.len() + 1);
+            let mut acc = 0usize;
+            for &c in counts {
+                level.start.push(acc);
+                acc += c;
+            }
+            level.start.push(acc);
+            level.items = vec![0; acc];
+        }
+        let mut fill: Vec<Vec<usize>> = grid
+            .levels
+            .iter()
+            .map(|l| l.start[..l.nx * l.ny].to_vec())
+            .collect();
+        for (id, t) in triangles.iter().enumerate() {
+            let (level, (x0, y0, x1, y1)) = grid.place(t);
+            let l = &mut grid.levels[level];
+            for y in y0..=y1 {
+                for x in x0..=x1 {
+                    let slot = &mut fill[level][y * l.nx + x];
+                    l.items[*slot] = id as u32;
+                    *slot += 1;
+                }
+            }
+        }
+        // Nearest first within each cell (ids are already increasing, which breaks ties).
+        for l in &mut grid.levels {
+            for cell in 0..l.nx * l.ny {
+                let items = &mut l.items[l.start[cell]..l.start[cell + 1]];
+                let key = |id: &u32| depth_key(&triangles[*id as usize]);
+                if !items.is_sorted_by(|a, b| key(a) <= key(b)) {
+                    items.sort_by(|a, b| key(a).total_cmp(&key(b)).then(a.cmp(b)));
+                }
+            }
+        }
+        grid
+    }
+
+    /// The finest level where the triangle's box spans at most two cells each way, and its cells.
+    fn place(&self, t: &PreparedTriangle) -> (usize, (usize, usize, usize, usize)) {
+        let bounds = t.bounds();
+        for (i, level) in self.levels.iter().enumerate() {
+            let r = level.cell_range(self.origin, bounds);
+            if r.2 - r.0 <= 1 && r.3 - r.1 <= 1 {
+                return (i, r);
+            }
+        }
+        // The top level has one cell: never reached.
+        (self.levels.len() - 1, (0, 0, 0, 0))
+    }
+
+    /// Calls `visit` with the id of every triangle in a cell that the segment `a → b` crosses
+    /// (a triangle may be visited more than once; callers de-duplicate), level by level, row by
+    /// row, each cell nearest first; `visit` may skip the rest of a cell or end the query. Cell
+    /// borders are widened by a billionth of a cell so that rounding never skips a cell the
+    /// segment touches. Returns whether `visit` ended the query.
+    pub fn visit_segment(&self, a: Point2, b: Point2, mut visit: impl FnMut(u32) -> Visit) -> bool {
+        let dy = b.y - a.y;
+        for level in self.levels.iter().filter(|l| !l.items.is_empty()) {
+            let eps = level.cell * 1e-9;
+            let (_, y0) = level.cell_of(self.origin, Point2::new(a.x, a.y.min(b.y) - eps));
+            let (_, y1) = level.cell_of(self.origin, Point2::new(a.x, a.y.max(b.y) + eps));
+            for y in y0..=y1 {
+                // The x extent of the part of the segment inside this row's band.
+                let (x_min, x_max) = if y0 == y1 || dy == 0.0 {
+                    (a.x.min(b.x), a.x.max(b.x))
+                } else {
+                    let band_lo = self.origin.y + y as f64 * level.cell - eps;
+                    let band_hi = band_lo + level.cell + 2.0 * eps;
+                    let t0 = ((band_lo - a.y) / dy).clamp(0.0, 1.0);
+                    let t1 = ((band_hi - a.y) / dy).clamp(0.0, 1.0);
+                    let (xa, xb) = (a.x + (b.x - a.x) * t0, a.x + (b.x - a.x) * t1);
+                    (xa.min(xb), xa.max(xb))
+                };
+                let (c0, _) = level.cell_of(self.origin, Point2::new(x_min - eps, self.origin.y));
+                let (c1, _) = level.cell_of(self.origin, Point2::new(x_max + eps, self.origin.y));
+                for cell in y * level.nx + c0..=y * level.nx + c1 {
+                    for &id in level.cell_items(cell) {
+                        match visit(id) {
+                            Visit::Next => {}
+                            Visit::SkipCell => break,
+                            Visit::Stop => return true,
+                        }
+                    }
+                }
+            }
+        }
+        false
     }
 
     /// Calls `visit` with the id of every triangle in a cell overlapping the box `lo..hi`
     /// (possibly more than once).
     pub fn visit_box(&self, lo: Point2, hi: Point2, mut visit: impl FnMut(u32)) {
-        let (x0, y0, x1, y1) = self.cell_range((lo, hi));
-        for y in y0..=y1 {
-            for x in x0..=x1 {
-                let cell = y * self.nx + x;
-                for &id in &self.items[self.start[cell] as usize..self.start[cell + 1] as usize] {
-                    visit(id);
+        for level in self.levels.iter().filter(|l| !l.items.is_empty()) {
+            let (x0, y0, x1, y1) = level.cell_range(self.origin, (lo, hi));
+            for y in y0..=y1 {
+                for x in x0..=x1 {
+                    level
+                        .cell_items(y * level.nx + x)
+                        .iter()
+                        .for_each(|&id| visit(id));
                 }
             }
         }
     }
 
-    /// Number of (triangle, cell) entries, for memory reports.
+    /// Number of (triangle, cell) entries, for memory reports: at most four per triangle.
     pub fn entries(&self) -> usize {
-        self.items.len()
+        self.levels.iter().map(|l| l.items.len()).sum()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geom::Point3;
+    use crate::hidden::Tolerance;
+
+    fn triangle(x: f64, y: f64, size: f64, depth: f64, face: u32) -> PreparedTriangle {
+        let v = [
+            Point3::new(x, y, depth),
+            Point3::new(x + size, y, depth),
+            Point3::new(x, y + size, depth),
+        ];
+        PreparedTriangle::new(v, face, &Tolerance::for_scene(100.0, 100.0)).unwrap()
+    }
+
+    #[test]
+    fn identical_triangles_take_linear_memory() {
+        // A flat grid stored each of these in every cell (about 2n² entries).
+        let triangles: Vec<_> = (0..20_000)
+            .map(|i| triangle(0.0, 0.0, 10.0, 1.0, i))
+            .collect();
+        let grid = Grid::new(&triangles);
+        assert!(grid.entries() <= 4 * triangles.len(), "{}", grid.entries());
+    }
+
+    #[test]
+    fn big_and_small_triangles_each_take_at_most_four_entries() {
+        let mut triangles = vec![triangle(0.0, 0.0, 1000.0, 5.0, 0)];
+        for i in 0..10_000 {
+            let (x, y) = ((i % 100) as f64 * 10.0, (i / 100) as f64 * 10.0);
+            triangles.push(triangle(x, y, 3.0, 1.0, i + 1));
+        }
+        let grid = Grid::new(&triangles);
+        assert!(grid.entries() <= 4 * triangles.len(), "{}", grid.entries());
+        // The segment crosses the big triangle and two small ones; all are found.
+        let mut seen = Vec::new();
+        grid.visit_segment(Point2::new(0.5, 1.0), Point2::new(11.0, 1.0), |id| {
+            seen.push(id);
+            Visit::Next
+        });
+        seen.sort_unstable();
+        seen.dedup();
+        for id in [0, 1, 2] {
+            assert!(seen.contains(&id), "{id} not visited: {seen:?}");
+        }
+        let mut boxed = Vec::new();
+        grid.visit_box(Point2::new(995.0, 995.0), Point2::new(996.0, 996.0), |id| {
+            boxed.push(id)
+        });
+        assert!(boxed.contains(&0) && boxed.contains(&10_000), "{boxed:?}");
+    }
+
+    #[test]
+    fn cells_are_nearest_first_and_a_query_can_stop() {
+        // Stacked copies, farthest first in index order: the nearest (the last) comes first.
+        let triangles: Vec<_> = (0..100)
+            .map(|i| triangle(0.0, 0.0, 10.0, 100.0 - i as f64, i))
+            .collect();
+        let grid = Grid::new(&triangles);
+        let mut order = Vec::new();
+        let stopped = grid.visit_segment(Point2::new(1.0, 1.0), Point2::new(2.0, 2.0), |id| {
+            order.push(id);
+            if order.len() == 3 {
+                Visit::Stop
+            } else {
+                Visit::Next
+            }
+        });
+        assert!(stopped);
+        assert_eq!(order, vec![99, 98, 97]);
     }
 }

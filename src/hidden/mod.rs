@@ -15,6 +15,8 @@ pub mod triangulate;
 
 pub use splitter::{hidden_interval, visible_from_hidden, PreparedTriangle, Tolerance};
 
+use grid::Visit;
+
 use crate::geom::Point3;
 use rayon::prelude::*;
 
@@ -113,7 +115,6 @@ struct Scratch {
     /// `seen[t] == generation` marks triangle `t` as already collected for the current edge.
     seen: Vec<u32>,
     generation: u32,
-    candidates: Vec<u32>,
     hidden: Vec<(f64, f64)>,
 }
 
@@ -141,44 +142,48 @@ fn visible_pieces(
         scratch.seen.fill(0);
         scratch.generation = 1;
     }
-    // Candidates: triangles in the cells the edge crosses whose box meets the edge's box and
-    // which are not wholly behind it; taken in index order, so the work and the result are the
-    // same whatever the thread count.
+    // Every triangle in the cells the edge crosses whose box meets the edge's box and which is
+    // not wholly behind it hides an interval. Cells are visited nearest first, so the rest of a
+    // cell is skipped at its first triangle wholly behind the edge, and the query ends as soon as
+    // the edge is known to be wholly hidden. The visiting order is fixed by the grid, and the
+    // union of the intervals does not depend on it, so the result is the same whatever the
+    // thread count.
     let Scratch {
         seen,
         generation,
-        candidates,
         hidden,
     } = scratch;
-    candidates.clear();
-    grid.visit_segment(a2, b2, |id| {
+    hidden.clear();
+    let wholly_hidden = grid.visit_segment(a2, b2, |id| {
+        let t = &prepared[id as usize];
+        if t.min_depth > deepest {
+            return Visit::SkipCell;
+        }
         let mark = &mut seen[id as usize];
         if *mark == *generation {
-            return;
+            return Visit::Next;
         }
         *mark = *generation;
-        let t = &prepared[id as usize];
-        if t.min_depth > deepest || t.face == edge.faces[0] || t.face == edge.faces[1] {
-            return;
+        if t.face == edge.faces[0] || t.face == edge.faces[1] {
+            return Visit::Next;
         }
         let (tlo, thi) = t.bounds();
         if tlo.x > hi.x || tlo.y > hi.y || thi.x < lo.x || thi.y < lo.y {
-            return;
+            return Visit::Next;
         }
-        candidates.push(id);
-    });
-    candidates.sort_unstable();
-    hidden.clear();
-    for &id in candidates.iter() {
-        if let Some(h) = hidden_interval(edge.a, edge.b, &prepared[id as usize], tol) {
+        if let Some(h) = hidden_interval(edge.a, edge.b, t, tol) {
             hidden.push(h);
-            // Stop as soon as the edge is known to be wholly hidden: checked on every new
-            // interval while there are few, then at each doubling, so the check stays cheap.
+            // Checked on every new interval while there are few, then at each doubling, so the
+            // check stays cheap.
             let n = hidden.len();
             if h == (0.0, 1.0) || ((n <= 8 || n.is_power_of_two()) && covers_all(hidden, merge_t)) {
-                return Vec::new();
+                return Visit::Stop;
             }
         }
+        Visit::Next
+    });
+    if wholly_hidden {
+        return Vec::new();
     }
     visible_from_hidden(std::mem::take(hidden), merge_t)
 }

@@ -3,9 +3,16 @@
 //! The polygon is projected on the coordinate plane most perpendicular to its Newell normal and
 //! ears are clipped there. Triangles come back as index triples into the polygon, wound like the
 //! polygon. A self-intersecting polygon that has no ear left falls back to a fan of what remains,
-//! so every face is always covered.
+//! so every face is always covered. A convex polygon (the common big face: a disc, a cylinder's
+//! cap) skips the quadratic ear search: ears of every other vertex are cut round after round, in
+//! linear time, which also keeps the triangles compact — a fan's long slivers would all cross the
+//! middle of the face and crowd the hidden-line index.
 
 use crate::geom::{Point2, Point3, Vector3};
+
+/// Polygons with more vertices take the linear path when convex; smaller ones keep the ear
+/// search (cheap for them, and the triangles that existing drawings were made from).
+const LARGE_POLYGON: usize = 32;
 
 /// Triangulates a simple polygon (convex or not). Returns index triples into `polygon`.
 pub fn triangulate(polygon: &[Point3]) -> Vec<[usize; 3]> {
@@ -21,6 +28,9 @@ pub fn triangulate(polygon: &[Point3]) -> Vec<[usize; 3]> {
     // Orientation of the flattened polygon: make it counter-clockwise for the ear test.
     let area: f64 = (0..n).map(|i| flat[i].perp_dot(flat[(i + 1) % n])).sum();
     let ccw = area >= 0.0;
+    if n > LARGE_POLYGON && is_convex(&flat, ccw) {
+        return alternate_ears(n);
+    }
     let mut remaining: Vec<usize> = (0..n).collect();
     let mut out = Vec::with_capacity(n - 2);
     let mut guard = 0;
@@ -48,6 +58,44 @@ pub fn triangulate(polygon: &[Point3]) -> Vec<[usize; 3]> {
     // What is left (a triangle, or a degenerate/self-intersecting rest) becomes a fan.
     for k in 1..remaining.len().saturating_sub(1) {
         out.push([remaining[0], remaining[k], remaining[k + 1]]);
+    }
+    out
+}
+
+/// Whether the flattened polygon turns the same way at every vertex and winds once round.
+fn is_convex(flat: &[Point2], ccw: bool) -> bool {
+    let n = flat.len();
+    let mut turning = 0.0;
+    for i in 0..n {
+        let (a, b, c) = (flat[i], flat[(i + 1) % n], flat[(i + 2) % n]);
+        let (u, v) = (b - a, c - b);
+        let turn = u.perp_dot(v);
+        if (ccw && turn < 0.0) || (!ccw && turn > 0.0) {
+            return false;
+        }
+        turning += turn.atan2(u.dot(v));
+    }
+    (turning.abs() - std::f64::consts::TAU).abs() < 1e-3
+}
+
+/// A convex polygon of `n` vertices cut into `n − 2` triangles: every round cuts the ears at
+/// every other vertex of what is left, halving it.
+fn alternate_ears(n: usize) -> Vec<[usize; 3]> {
+    let mut ring: Vec<usize> = (0..n).collect();
+    let mut out = Vec::with_capacity(n - 2);
+    while ring.len() > 3 {
+        let m = ring.len();
+        let mut kept = Vec::with_capacity(m / 2 + 1);
+        for i in (0..m).step_by(2) {
+            kept.push(ring[i]);
+            if i + 1 < m {
+                out.push([ring[i], ring[i + 1], ring[(i + 2) % m]]);
+            }
+        }
+        ring = kept;
+    }
+    if ring.len() == 3 {
+        out.push([ring[0], ring[1], ring[2]]);
     }
     out
 }
@@ -145,6 +193,46 @@ mod tests {
             (area(&rev, &triangulate(&rev)) - 3.0).abs() < 1e-12,
             "either winding"
         );
+    }
+
+    #[test]
+    fn large_convex_polygons_are_cut_in_linear_time_into_compact_triangles() {
+        for n in [33, 34, 100, 65_536] {
+            let disc: Vec<Point3> = (0..n)
+                .map(|k| {
+                    let a = k as f64 / n as f64 * std::f64::consts::TAU;
+                    Point3::new(a.cos(), a.sin(), 0.0)
+                })
+                .collect();
+            let tris = triangulate(&disc);
+            assert_eq!(tris.len(), n - 2);
+            let exact = 0.5 * n as f64 * (std::f64::consts::TAU / n as f64).sin();
+            assert!(
+                (area(&disc, &tris) - exact).abs() < 1e-9,
+                "{n}: covered once"
+            );
+            // Wound like the polygon (counter-clockwise seen from +z).
+            assert!(tris
+                .iter()
+                .all(|t| { (disc[t[1]] - disc[t[0]]).cross(disc[t[2]] - disc[t[0]]).z > 0.0 }));
+        }
+        // A star is not convex: the ear search handles it.
+        let star: Vec<Point3> = (0..40)
+            .map(|k| {
+                let a = k as f64 / 40.0 * std::f64::consts::TAU;
+                let r = if k % 2 == 0 { 1.0 } else { 0.5 };
+                Point3::new(r * a.cos(), r * a.sin(), 0.0)
+            })
+            .collect();
+        let tris = triangulate(&star);
+        assert_eq!(tris.len(), 38);
+        let exact: f64 = (0..40)
+            .map(|k| {
+                let (p, q) = (star[k], star[(k + 1) % 40]);
+                0.5 * (p.x * q.y - q.x * p.y)
+            })
+            .sum();
+        assert!((area(&star, &tris) - exact).abs() < 1e-9);
     }
 
     #[test]
