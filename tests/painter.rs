@@ -8,6 +8,8 @@
 //! must show exactly that face's colour: a face painted in the wrong order, a hidden outline
 //! showing through or a split line stroked as an outline would all change the pixel.
 
+mod common;
+
 use std::path::Path;
 use std::process::Command;
 use trazo::backend::png::{render as rasterise, PngOptions};
@@ -436,18 +438,10 @@ fn shaded_render_is_lit_by_the_formula() {
     );
 }
 
-fn rsvg_available() -> bool {
-    Command::new("rsvg-convert")
-        .arg("--version")
-        .output()
-        .is_ok()
-}
-
 /// Ours and rsvg's rendering of the same filled SVG agree with the oracle.
 #[test]
 fn filled_svg_through_rsvg_matches_the_oracle() {
-    if !rsvg_available() {
-        println!("NOTICE: rsvg-convert not found (Debian librsvg2-bin); skipping");
+    if !common::tool("rsvg-convert") {
         return;
     }
     let dir = std::env::temp_dir().join(format!("trazo-painter-{}", std::process::id()));

@@ -1,6 +1,8 @@
 //! The PNG preview against a real SVG renderer: the same drawing written as SVG and rendered by
 //! `rsvg-convert` (Debian `librsvg2-bin`) must put its ink where the preview puts it.
 
+mod common;
+
 use std::path::Path;
 use std::process::Command;
 use trazo::backend::png::{write_png, PngOptions};
@@ -123,12 +125,7 @@ fn agreement(w: u32, h: u32, a: &[[u8; 3]], b: &[[u8; 3]], radius: i64) -> f64 {
 
 #[test]
 fn preview_agrees_with_rsvg() {
-    if Command::new("rsvg-convert")
-        .arg("--version")
-        .output()
-        .is_err()
-    {
-        println!("NOTICE: rsvg-convert not found (Debian librsvg2-bin); skipping the comparison");
+    if !common::tool("rsvg-convert") {
         return;
     }
     let dir = std::env::temp_dir().join(format!("trazo-png-preview-{}", std::process::id()));

@@ -1,25 +1,16 @@
 //! External validators on produced files: `qpdf --check` and `mutool draw` for PDF, a pixel
 //! comparison of the PDF (pdftoppm) against the SVG (rsvg-convert), and `hp2xx` for every HP-GL
-//! variant. A missing tool skips its test with a printed notice.
+//! variant. A missing tool skips its test with a printed notice, and fails it under CI
+//! (`common::tool`).
 
+mod common;
+
+use common::tool;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use trazo::backend::{self, Format, HpglOptions, Options, PdfOptions};
 use trazo::drawing::{Color, Drawing, Fill, Pen, Polyline};
 use trazo::geom::Point2;
-
-fn tool(name: &str) -> bool {
-    let found = Command::new("sh")
-        .arg("-c")
-        .arg(format!("command -v {name}"))
-        .output()
-        .map(|o| o.status.success())
-        .unwrap_or(false);
-    if !found {
-        eprintln!("notice: {name} not installed; skipping");
-    }
-    found
-}
 
 fn dir(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("trazo-validators-{}-{name}", std::process::id()));
