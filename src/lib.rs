@@ -55,6 +55,8 @@ pub mod error;
 pub mod expr;
 pub mod geom;
 pub mod hidden;
+pub mod input_text;
+pub mod limits;
 pub mod model;
 pub mod optimize;
 pub mod painter;

@@ -36,7 +36,7 @@
 use crate::drawing::{Color, PageSetup, PaperSize, Pen};
 use crate::error::{Error, Location, Result};
 use crate::geom::{Point3, Transform3, Vector3};
-use crate::model::{load, read_limited, LoadOptions, Mesh, Winding};
+use crate::model::{load, LoadOptions, Mesh, Winding};
 use crate::render::{HiddenMode, RenderOptions};
 use crate::scene::{EdgeSelection, Model, Scene};
 use crate::view::{Camera, Projection, View, ViewPreset};
@@ -273,8 +273,8 @@ impl From<&PageSetup> for PageEntry {
 /// [`Error::Io`]; [`Error::Parse`] naming the file, line and column for bad JSON, and the file
 /// and the model for bad content; the errors of the model readers.
 pub fn load_scene(path: &Path) -> Result<(Scene, RenderOptions)> {
-    let bytes = read_limited(path, MAX_SCENE_BYTES)?;
-    let text = crate::model::load_utf8(&bytes, path)?;
+    let bytes = crate::input_text::read_bytes(path, MAX_SCENE_BYTES)?;
+    let text = crate::input_text::text(&bytes, path)?;
     let base = path.parent().unwrap_or(Path::new(""));
     parse_scene(text, path, Some(base))
 }

@@ -209,7 +209,7 @@ impl Lighting {
     /// # Errors
     /// [`Error::Io`] when the file cannot be read; otherwise as [`Lighting::from_json`].
     pub fn read(path: &Path) -> Result<Self> {
-        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        let text = crate::input_text::read_text(path, crate::input_text::SIDE_FILE_LIMIT)?;
         Self::from_json(&text, path)
     }
 

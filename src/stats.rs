@@ -158,14 +158,7 @@ pub fn stats_from_file_with(path: &Path, options: &StatsOptions) -> Result<Stats
             ),
         ));
     }
-    let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
-    let text = String::from_utf8(bytes).map_err(|e| {
-        let line = 1 + e.as_bytes()[..e.utf8_error().valid_up_to()]
-            .iter()
-            .filter(|b| **b == b'\n')
-            .count();
-        Error::parse(Location::new(path, line), "not UTF-8 text")
-    })?;
+    let text = crate::input_text::read_text(path, crate::input_text::SIDE_FILE_LIMIT)?;
     match format {
         Format::Svg => svg_stats(&text, path, options),
         Format::Hpgl => hpgl_stats(&text, path, options),
@@ -352,7 +345,10 @@ fn parse_params(s: &str) -> std::result::Result<Vec<f64>, String> {
                 .all(|b| b.is_ascii_digit() || matches!(b, b'-' | b'+' | b'.'));
             match t.parse::<f64>() {
                 Ok(v) if ok && v.is_finite() => Ok(v),
-                _ => Err(format!("'{t}' is not a finite number")),
+                _ => Err(format!(
+                    "'{}' is not a finite number",
+                    crate::input_text::quote(t)
+                )),
             }
         })
         .collect()

@@ -115,7 +115,7 @@ pub fn find(profiles: &[DeviceProfile], name: &str) -> Result<DeviceProfile> {
 /// [`Error::Io`] when the file cannot be read, [`Error::Parse`] with the line for bad JSON or
 /// an inconsistent profile.
 pub fn load_profiles(path: &Path) -> Result<Vec<DeviceProfile>> {
-    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+    let text = crate::input_text::read_text(path, crate::input_text::SIDE_FILE_LIMIT)?;
     parse_profiles(&text, path)
 }
 

@@ -46,16 +46,9 @@ impl Default for GeoLimits {
 /// [`Error::Io`] if the file cannot be read; [`Error::Parse`] naming the line for bad content,
 /// including text that is not UTF-8.
 pub fn read_geo(path: &Path, limits: &GeoLimits) -> Result<Mesh> {
-    let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
-    let text = std::str::from_utf8(&bytes).map_err(|e| {
-        let line = bytes[..e.valid_up_to()]
-            .iter()
-            .filter(|&&b| b == b'\n')
-            .count()
-            + 1;
-        Error::parse(Location::new(path, line), "the file is not UTF-8 text")
-    })?;
-    parse_geo(text, path, limits)
+    let bytes =
+        crate::input_text::read_bytes(path, crate::model::LoadOptions::default().max_bytes)?;
+    parse_geo(crate::input_text::text(&bytes, path)?, path, limits)
 }
 
 /// Parses `.geo` text; `source` names it in error messages.
@@ -63,6 +56,7 @@ pub fn read_geo(path: &Path, limits: &GeoLimits) -> Result<Mesh> {
 /// # Errors
 /// [`Error::Parse`] naming the line and what was expected.
 pub fn parse_geo(text: &str, source: &Path, limits: &GeoLimits) -> Result<Mesh> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut lines = text
         .lines()
         .enumerate()
@@ -255,13 +249,16 @@ fn numbers(content: &str, line: usize, source: &Path) -> Result<Vec<f64>> {
             let value: f64 = t.parse().map_err(|_| {
                 Error::parse(
                     Location::new(source, line),
-                    format!("'{t}' is not a number; expected 'x y z'"),
+                    format!(
+                        "'{}' is not a number; expected 'x y z'",
+                        crate::input_text::quote(t)
+                    ),
                 )
             })?;
             if !value.is_finite() {
                 return Err(Error::parse(
                     Location::new(source, line),
-                    format!("'{t}' is not a finite number"),
+                    format!("'{}' is not a finite number", crate::input_text::quote(t)),
                 ));
             }
             Ok(value)
@@ -275,7 +272,10 @@ fn integers(content: &str, line: usize, source: &Path, expected: &str) -> Result
             t.parse::<u64>().map_err(|_| {
                 Error::parse(
                     Location::new(source, line),
-                    format!("'{t}' is not a non-negative integer; expected {expected}"),
+                    format!(
+                        "'{t_q}' is not a non-negative integer; expected {expected}",
+                        t_q = crate::input_text::quote(t)
+                    ),
                 )
             })
         })

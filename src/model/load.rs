@@ -9,10 +9,9 @@
 
 use super::geo::{parse_geo, GeoLimits};
 use super::{obj, stl, weld};
-use crate::error::{Error, Location, Result};
+use crate::error::{Error, Result};
 use crate::model::Mesh;
 use crate::scene::{EdgeSelection, Model};
-use std::io::Read;
 use std::path::Path;
 
 /// Options and limits for the readers. Every limit is checked before memory is reserved for it.
@@ -101,32 +100,6 @@ impl LoadOptions {
     }
 }
 
-/// Reads a file, refusing it when larger than `max_bytes` (also for endless files such as
-/// devices: at most `max_bytes + 1` bytes are read).
-///
-/// # Errors
-/// [`Error::Io`], or [`Error::Parse`] for a file over the limit.
-pub fn read_limited(path: &Path, max_bytes: u64) -> Result<Vec<u8>> {
-    let file = std::fs::File::open(path).map_err(|e| Error::io(path, e))?;
-    let too_big = || {
-        Error::parse(
-            Location::new(path, 0),
-            format!("the file is larger than the limit of {max_bytes} bytes"),
-        )
-    };
-    if file.metadata().map(|m| m.len()).unwrap_or(0) > max_bytes {
-        return Err(too_big());
-    }
-    let mut bytes = Vec::new();
-    file.take(max_bytes.saturating_add(1))
-        .read_to_end(&mut bytes)
-        .map_err(|e| Error::io(path, e))?;
-    if bytes.len() as u64 > max_bytes {
-        return Err(too_big());
-    }
-    Ok(bytes)
-}
-
 /// The model name a file gives: its stem.
 pub fn file_stem(path: &Path) -> String {
     path.file_stem()
@@ -156,7 +129,7 @@ pub fn load(path: &Path, options: &LoadOptions) -> Result<Vec<Model>> {
             format!("{}: {found}; expected .geo, .obj or .stl", path.display()),
         ));
     }
-    let bytes = read_limited(path, options.max_bytes)?;
+    let bytes = crate::input_text::read_bytes(path, options.max_bytes)?;
     load_bytes(&bytes, &ext, path, options)
 }
 
@@ -175,7 +148,7 @@ pub fn load_bytes(
     let stem = file_stem(source);
     match ext {
         "geo" => {
-            let text = utf8(bytes, source)?;
+            let text = crate::input_text::text(bytes, source)?;
             let mut mesh = parse_geo(text, source, &options.geo_limits())?;
             if options.weld_tolerance > 0.0 {
                 mesh = welded(mesh, options.weld_tolerance)?;
@@ -199,34 +172,20 @@ pub fn load_bytes(
     }
 }
 
-/// A model for a mesh from OBJ or STL: feature edges when all faces are triangles, closed when
-/// every edge has two faces running through it in opposite directions.
+/// A model for a mesh from OBJ or STL: feature edges when all faces are triangles.
 fn triangle_model(name: String, mesh: Mesh) -> Model {
     let triangles = mesh.faces.iter().all(|f| f.len() == 3);
-    let closed = weld::is_closed(&mesh.faces);
     let edges = if triangles {
         EdgeSelection::FEATURES
     } else {
         EdgeSelection::All
     };
-    Model::new(name, mesh).with_edges(edges).with_closed(closed)
+    Model::new(name, mesh).with_edges(edges)
 }
 
 fn welded(mesh: Mesh, tolerance: f64) -> Result<Mesh> {
     let w = weld::weld(&mesh.vertices, &mesh.faces, tolerance);
     Mesh::new(w.vertices, w.faces, mesh.winding)
-}
-
-/// The text of `bytes`, or an error naming the first line that is not UTF-8.
-pub(crate) fn utf8<'a>(bytes: &'a [u8], source: &Path) -> Result<&'a str> {
-    std::str::from_utf8(bytes).map_err(|e| {
-        let line = bytes[..e.valid_up_to()]
-            .iter()
-            .filter(|&&b| b == b'\n')
-            .count()
-            + 1;
-        Error::parse(Location::new(source, line), "the file is not UTF-8 text")
-    })
 }
 
 #[cfg(test)]

@@ -13,7 +13,6 @@ pub mod stl;
 pub mod weld;
 
 pub use geo::{parse_geo, read_geo, GeoLimits};
-pub(crate) use load::utf8 as load_utf8;
-pub use load::{file_stem, load, load_bytes, read_limited, LoadOptions};
+pub use load::{file_stem, load, load_bytes, LoadOptions};
 pub use mesh::{Mesh, Winding};
 pub use primitives::{icosphere, unit_cube};

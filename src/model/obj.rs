@@ -12,7 +12,7 @@
 //! `tobj` is used with `triangulate: false` (faces stay polygons), `single_index: false`, and
 //! `ignore_points`/`ignore_lines` (its presets' choice too).
 
-use super::load::{utf8, LoadOptions};
+use super::load::LoadOptions;
 use super::mesh::{Mesh, Winding};
 use super::weld::{degenerate, weld};
 use crate::error::{Error, Location, Result};
@@ -30,7 +30,7 @@ pub fn parse_obj(
     source: &Path,
     options: &LoadOptions,
 ) -> Result<Vec<(String, Mesh)>> {
-    let text = utf8(bytes, source)?;
+    let text = crate::input_text::text(bytes, source)?;
     let faces = check(text, source, options)?;
     if faces == 0 {
         return Err(Error::parse(
@@ -44,7 +44,12 @@ pub fn parse_obj(
         ignore_points: true,
         ignore_lines: true,
     };
-    let mut reader = std::io::Cursor::new(bytes);
+    // tobj reads a trailing comment (`v 0 0 0 # c`) as data: it gets the lines without them.
+    let uncommented: String = text
+        .lines()
+        .flat_map(|l| [l.split('#').next().unwrap_or(""), "\n"])
+        .collect();
+    let mut reader = std::io::Cursor::new(uncommented.as_bytes());
     let (models, _materials) =
         tobj::load_obj_buf(&mut reader, &load, |_| Err(tobj::LoadError::OpenFileFailed))
             .map_err(|e| Error::parse(Location::new(source, 0), format!("OBJ: {e}")))?;
@@ -113,10 +118,19 @@ fn check(text: &str, source: &Path, options: &LoadOptions) -> Result<usize> {
                 let mut v = Vec::with_capacity(3);
                 for w in words {
                     let x: f64 = w.parse().map_err(|_| {
-                        Error::parse(at(), format!("'{w}' is not a number; expected 'v x y z'"))
+                        Error::parse(
+                            at(),
+                            format!(
+                                "'{}' is not a number; expected 'v x y z'",
+                                crate::input_text::quote(w)
+                            ),
+                        )
                     })?;
                     if !x.is_finite() {
-                        return Err(Error::parse(at(), format!("'{w}' is not a finite number")));
+                        return Err(Error::parse(
+                            at(),
+                            format!("'{}' is not a finite number", crate::input_text::quote(w)),
+                        ));
                     }
                     v.push(x);
                 }
@@ -183,14 +197,20 @@ fn index(token: &str, count: usize, line: usize, source: &Path) -> Result<u32> {
     if parts.len() > 3 {
         return Err(Error::parse(
             at(),
-            format!("'{token}' is not a face vertex; expected i, i/t, i//n or i/t/n"),
+            format!(
+                "'{}' is not a face vertex; expected i, i/t, i//n or i/t/n",
+                crate::input_text::quote(token)
+            ),
         ));
     }
     for (k, p) in parts.iter().enumerate().skip(1) {
         if !(p.is_empty() && k == 1 || p.parse::<i64>().is_ok_and(|v| v != 0)) {
             return Err(Error::parse(
                 at(),
-                format!("'{token}': '{p}' is not a texture or normal index"),
+                format!(
+                    "'{token_q}': '{p}' is not a texture or normal index",
+                    token_q = crate::input_text::quote(token)
+                ),
             ));
         }
     }
@@ -198,7 +218,8 @@ fn index(token: &str, count: usize, line: usize, source: &Path) -> Result<u32> {
         Error::parse(
             at(),
             format!(
-                "'{token}' is not a face vertex; expected an integer index i, i/t, i//n or i/t/n"
+                "'{}' is not a face vertex; expected an integer index i, i/t, i//n or i/t/n",
+                crate::input_text::quote(token)
             ),
         )
     })?;

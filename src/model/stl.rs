@@ -49,9 +49,11 @@ pub fn parse_stl(
             )]);
         }
     }
-    let trimmed = bytes.trim_ascii_start();
+    // An ASCII STL (an editor's byte-order mark dropped).
+    let text = crate::input_text::strip_bom(bytes);
+    let trimmed = text.trim_ascii_start();
     if trimmed.len() >= 5 && trimmed[..5].eq_ignore_ascii_case(b"solid") {
-        return ascii(bytes, source, options);
+        return ascii(text, source, options);
     }
     match binary_size {
         None => Err(Error::parse(
@@ -159,7 +161,10 @@ fn ascii(bytes: &[u8], source: &Path, options: &LoadOptions) -> Result<Vec<(Stri
         let expect = |what: &str| {
             Error::parse(
                 at(line),
-                format!("expected {what}, found '{}'", text.trim()),
+                format!(
+                    "expected {what}, found '{}'",
+                    crate::input_text::quote(text.trim())
+                ),
             )
         };
         state = match (state, word.as_str()) {
@@ -271,11 +276,17 @@ fn point<'a>(words: impl Iterator<Item = &'a str>, line: usize, source: &Path) -
         let x: f64 = w.parse().map_err(|_| {
             Error::parse(
                 at(),
-                format!("'{w}' is not a number; expected 'vertex x y z'"),
+                format!(
+                    "'{}' is not a number; expected 'vertex x y z'",
+                    crate::input_text::quote(w)
+                ),
             )
         })?;
         if !x.is_finite() {
-            return Err(Error::parse(at(), format!("'{w}' is not a finite number")));
+            return Err(Error::parse(
+                at(),
+                format!("'{}' is not a finite number", crate::input_text::quote(w)),
+            ));
         }
         v.push(x);
     }

@@ -160,7 +160,10 @@ impl SurfaceGrid {
             if cols.len() < 3 {
                 return Err(Error::parse(
                     at(),
-                    format!("'{line}': expected three columns x y z"),
+                    format!(
+                        "'{}': expected three columns x y z",
+                        crate::input_text::quote(line)
+                    ),
                 ));
             }
             let mut xyz = [0.0; 3];
