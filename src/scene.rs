@@ -51,15 +51,18 @@ pub struct Model {
 }
 
 impl Model {
-    /// A model drawing all its edges on the `visible` layer with the default pen.
+    /// A model drawing all its edges on the `visible` layer with the default pen; closed (its back
+    /// faces may be culled) when the mesh is — every edge shared by exactly two faces running
+    /// through it in opposite directions — never by assumption.
     pub fn new(name: impl Into<String>, mesh: Mesh) -> Self {
+        let closed = crate::model::weld::is_closed(&mesh.faces);
         Self {
             name: name.into(),
             mesh,
             transform: Transform3::IDENTITY,
             edges: EdgeSelection::All,
             hides: true,
-            closed: true,
+            closed,
             layer: "visible".into(),
             pen: Pen::default(),
             fill: Color::rgb(235, 235, 235),

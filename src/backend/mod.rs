@@ -4,6 +4,7 @@
 //! atomically ([`write_file_atomic`]): into a temporary file beside the target, renamed over it
 //! only when everything succeeded, so an error never leaves half a file behind.
 
+mod atomic;
 pub mod hpgl;
 pub mod json;
 pub mod number;
@@ -14,10 +15,10 @@ pub mod svg;
 
 use crate::drawing::Drawing;
 use crate::error::{Error, Result};
-use std::fs;
-use std::io::{BufWriter, Write};
+use std::io::Write;
 use std::path::Path;
 
+pub use atomic::{remove_pending_temp, write_file_atomic};
 pub use hpgl::{write_hpgl, HpglOptions};
 pub use json::{read_json, write_json};
 pub use pdf::{write_pdf, PdfOptions};
@@ -183,43 +184,6 @@ pub fn write(
     }
 }
 
-/// Writes a file atomically: `write` fills a temporary file in the target's directory, which is
-/// renamed to `path` only if `write` succeeds. On error the temporary file is removed and any
-/// existing `path` is left untouched.
-///
-/// # Errors
-/// The error of `write`, or [`Error::Io`] when the file cannot be created or renamed.
-pub fn write_file_atomic(
-    path: &Path,
-    write: impl FnOnce(&mut dyn Write) -> Result<()>,
-) -> Result<()> {
-    let dir = path
-        .parent()
-        .filter(|d| !d.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let name = path
-        .file_name()
-        .ok_or_else(|| Error::invalid("output", format!("{}: not a file name", path.display())))?;
-    let tmp = dir.join(format!(
-        ".{}.{}.tmp",
-        name.to_string_lossy(),
-        std::process::id()
-    ));
-    let result = (|| {
-        let file = fs::File::create(&tmp).map_err(|e| Error::io(&tmp, e))?;
-        let mut out = BufWriter::new(file);
-        write(&mut out)?;
-        out.flush().map_err(|e| Error::io(&tmp, e))?;
-        out.get_ref().sync_all().map_err(|e| Error::io(&tmp, e))?;
-        drop(out);
-        fs::rename(&tmp, path).map_err(|e| Error::io(path, e))
-    })();
-    if result.is_err() {
-        let _ = fs::remove_file(&tmp);
-    }
-    result
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -248,26 +212,5 @@ mod tests {
             Format::from_path(Path::new("x.json")).unwrap(),
             Format::Json
         );
-    }
-
-    #[test]
-    fn atomic_write_leaves_nothing_on_error() {
-        let dir = std::env::temp_dir().join(format!("trazo-atomic-{}", std::process::id()));
-        fs::create_dir_all(&dir).unwrap();
-        let target = dir.join("out.svg");
-        let err = write_file_atomic(&target, |w| {
-            w.write_all(b"half")?;
-            Err(Error::invalid("test", "boom"))
-        });
-        assert!(err.is_err());
-        assert!(!target.exists());
-        assert_eq!(
-            fs::read_dir(&dir).unwrap().count(),
-            0,
-            "temporary file removed"
-        );
-        write_file_atomic(&target, |w| Ok(w.write_all(b"whole")?)).unwrap();
-        assert_eq!(fs::read_to_string(&target).unwrap(), "whole");
-        fs::remove_dir_all(&dir).unwrap();
     }
 }

@@ -45,6 +45,7 @@ mod compiled;
 mod context;
 mod lexer;
 mod parser;
+mod range;
 mod table;
 #[cfg(test)]
 mod tests;
@@ -53,4 +54,5 @@ pub use builtins::Rng;
 pub use compiled::Compiled;
 pub use context::{Context, Options, MAX_PARAMS};
 pub use parser::Expr;
+pub use range::parse_range;
 pub use table::{format_g, sample, table, DEFAULT_ZERO};

@@ -62,10 +62,11 @@ pub fn sample(
             format!("[{min}:{max}] is not finite"),
         ));
     }
-    if samples < 2 {
+    let limit = crate::plot::MAX_SAMPLES;
+    if !(2..=limit).contains(&samples) {
         return Err(Error::invalid(
             "samples",
-            format!("{samples}: need at least 2"),
+            format!("{samples}: expected 2 to {limit}"),
         ));
     }
     let step = (max - min) / (samples - 1) as f64;

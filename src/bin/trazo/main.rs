@@ -4,8 +4,10 @@ mod output;
 mod plot_cmd;
 mod progress;
 mod render_cmd;
+mod signals;
 mod splot_cmd;
 mod stats_cmd;
+mod stdout;
 mod table_cmd;
 
 use clap::{Parser, Subcommand};
@@ -35,15 +37,17 @@ enum Command {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    let result = match cli.command {
+    signals::install();
+    let result = stdout::thread_pool().and_then(|()| match cli.command {
         Command::Render(args) => render_cmd::run(*args),
         Command::Plot(args) => plot_cmd::run(*args),
         Command::Splot(args) => splot_cmd::run(*args),
         Command::Table(args) => table_cmd::run(args),
         Command::Stats(args) => stats_cmd::run(args),
-    };
+    });
     match result {
         Ok(()) => ExitCode::SUCCESS,
+        Err(e) if stdout::is_broken_pipe(&e) => ExitCode::from(stdout::BROKEN_PIPE_STATUS),
         Err(e) => {
             eprintln!("trazo: {e}");
             ExitCode::FAILURE

@@ -120,6 +120,13 @@ impl OutputArgs {
     }
 
     fn options(&self) -> Result<Options> {
+        let most = trazo::backend::number::MAX_PRECISION;
+        if self.precision > most {
+            return Err(Error::invalid(
+                "precision",
+                format!("{}: expected 0 to {most} decimals", self.precision),
+            ));
+        }
         if !(self.dpi.is_finite() && self.dpi > 0.0 && self.dpi <= 4800.0) {
             return Err(Error::invalid(
                 "dpi",

@@ -97,8 +97,7 @@ pub fn run(args: RenderArgs) -> Result<()> {
             for (_, flag) in unsaved.iter().filter(|(given, _)| *given) {
                 eprintln!("trazo: {flag} is not part of a scene file and is not in the dump");
             }
-            print!("{}", file.to_json());
-            return Ok(());
+            return crate::stdout::write(file.to_json().as_bytes());
         }
         file.build(Path::new("<command line>"), Some(Path::new("")))?
     };

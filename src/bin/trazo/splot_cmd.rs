@@ -5,7 +5,7 @@ use crate::output::OutputArgs;
 use clap::Args;
 use std::path::PathBuf;
 use trazo::drawing::{Color, Pen};
-use trazo::expr::Context;
+use trazo::expr::{parse_range, Context};
 use trazo::geom::Point3;
 use trazo::surface::{
     splot, ContourOptions, ContourPlace, GnuplotView, IsoLines, Levels, SplotOptions, SurfaceGrid,
@@ -82,35 +82,6 @@ pub struct SplotArgs {
     pub out: OutputArgs,
 }
 
-/// Splits `min:max` at the colon outside parentheses and not closing a `?`.
-fn parse_range(ctx: &mut Context, text: &str, what: &'static str) -> Result<(f64, f64)> {
-    let (mut depth, mut pending) = (0i32, 0i32);
-    let mut split = None;
-    for (k, c) in text.char_indices() {
-        match c {
-            '(' | '[' => depth += 1,
-            ')' | ']' => depth -= 1,
-            '?' => pending += 1,
-            ':' if depth == 0 && pending > 0 => pending -= 1,
-            ':' if depth == 0 => {
-                split = Some(k);
-                break;
-            }
-            _ => {}
-        }
-    }
-    let k = split.ok_or_else(|| Error::invalid(what, format!("'{text}': expected min:max")))?;
-    let a = ctx.eval(text[..k].trim_start_matches('['))?;
-    let b = ctx.eval(text[k + 1..].trim_end_matches(']'))?;
-    if !(a.is_finite() && b.is_finite() && a != b) {
-        return Err(Error::invalid(
-            what,
-            format!("'{text}': expected two different finite numbers"),
-        ));
-    }
-    Ok((a, b))
-}
-
 fn parse_pair(text: &str, what: &'static str) -> Result<(usize, usize)> {
     let one = |s: &str| {
         s.trim()
@@ -135,12 +106,22 @@ fn surfaces(args: &SplotArgs, ctx: &mut Context, contours: bool) -> Result<Vec<S
                 "give expressions or --data, not both",
             ));
         }
-        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        let text = trazo::input_text::read_text(path, trazo::input_text::SIDE_FILE_LIMIT)?;
         let grid = SurfaceGrid::from_data(&text, &path.to_string_lossy())?;
+        let (nu, nv) = grid.size();
+        trazo::limits::check_grid("data", nu, nv)?;
         return Ok(vec![SurfacePlot::new(grid)]);
     }
     let (iu, iv) = parse_pair(&args.isosamples, "isosamples")?;
     let (su, sv) = parse_pair(&args.samples, "samples")?;
+    // Every grid to be sampled, checked before any is allocated.
+    if args.hidden3d || contours {
+        trazo::limits::check_grid("isosamples", iu, iv)?;
+    }
+    if !args.hidden3d {
+        trazo::limits::check_grid("samples × isosamples", su, iv)?;
+        trazo::limits::check_grid("samples × isosamples", iu, sv)?;
+    }
     let sample: Box<dyn Fn(usize, usize) -> Result<SurfaceGrid>> = if args.parametric {
         let [ex, ey, ez] = args.expressions.as_slice() else {
             return Err(Error::invalid(
@@ -155,11 +136,11 @@ fn surfaces(args: &SplotArgs, ctx: &mut Context, contours: bool) -> Result<Vec<S
         let u = args
             .urange
             .as_deref()
-            .map_or(Ok((-5.0, 5.0)), |r| parse_range(ctx, r, "u range"))?;
+            .map_or(Ok((-5.0, 5.0)), |r| parse_range("u range", r, ctx))?;
         let v = args
             .vrange
             .as_deref()
-            .map_or(Ok((-5.0, 5.0)), |r| parse_range(ctx, r, "v range"))?;
+            .map_or(Ok((-5.0, 5.0)), |r| parse_range("v range", r, ctx))?;
         Box::new(move |nu, nv| {
             let xyz = |a: f64, b: f64| {
                 let args = [a, b];
@@ -178,11 +159,11 @@ fn surfaces(args: &SplotArgs, ctx: &mut Context, contours: bool) -> Result<Vec<S
         let x = args
             .xrange
             .as_deref()
-            .map_or(Ok((-10.0, 10.0)), |r| parse_range(ctx, r, "x range"))?;
+            .map_or(Ok((-10.0, 10.0)), |r| parse_range("x range", r, ctx))?;
         let y = args
             .yrange
             .as_deref()
-            .map_or(Ok((-10.0, 10.0)), |r| parse_range(ctx, r, "y range"))?;
+            .map_or(Ok((-10.0, 10.0)), |r| parse_range("y range", r, ctx))?;
         Box::new(move |nx, ny| SurfaceGrid::function(|a, b| f.eval(&[a, b]), x, y, nx, ny))
     };
     if args.hidden3d {
@@ -221,7 +202,7 @@ pub fn run(args: SplotArgs) -> Result<()> {
     };
     let surfaces = surfaces(&args, &mut ctx, contour.is_some())?;
     let range = |r: &Option<String>, what, ctx: &mut Context| {
-        r.as_deref().map(|r| parse_range(ctx, r, what)).transpose()
+        r.as_deref().map(|r| parse_range(what, r, ctx)).transpose()
     };
     let parametric_or_data = args.parametric || args.data.is_some();
     let options = SplotOptions {

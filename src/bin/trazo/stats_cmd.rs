@@ -5,6 +5,12 @@ use std::path::PathBuf;
 use trazo::stats::{stats_from_file_with, StatsOptions};
 use trazo::{Error, Result};
 
+/// Slowest and fastest pen speeds accepted, mm/s, and the longest pen lift, s: bounds that keep
+/// the estimated time finite and meaningful.
+const MIN_SPEED: f64 = 0.01;
+const MAX_SPEED: f64 = 100_000.0;
+const MAX_PEN_LIFT_S: f64 = 60.0;
+
 /// Arguments of `trazo stats`.
 #[derive(Args, Debug)]
 pub struct StatsArgs {
@@ -31,15 +37,18 @@ pub fn run(args: StatsArgs) -> Result<()> {
         ("pen-down-speed", args.pen_down_speed),
         ("pen-up-speed", args.pen_up_speed),
     ] {
-        if !(v.is_finite() && v > 0.0) {
+        if !(v.is_finite() && (MIN_SPEED..=MAX_SPEED).contains(&v)) {
             return Err(Error::invalid(
                 "speed",
-                format!("--{name} {v}: expected a positive number"),
+                format!("--{name}: expected {MIN_SPEED} to {MAX_SPEED} mm/s"),
             ));
         }
     }
-    if !(args.pen_lift_time.is_finite() && args.pen_lift_time >= 0.0) {
-        return Err(Error::invalid("pen lift time", "expected a number ≥ 0"));
+    if !(args.pen_lift_time.is_finite() && (0.0..=MAX_PEN_LIFT_S).contains(&args.pen_lift_time)) {
+        return Err(Error::invalid(
+            "pen lift time",
+            format!("--pen-lift-time: expected 0 to {MAX_PEN_LIFT_S} s"),
+        ));
     }
     let hpgl_unit_mm = match args.device.as_deref() {
         None => StatsOptions::default().hpgl_unit_mm,
@@ -61,29 +70,30 @@ pub fn run(args: StatsArgs) -> Result<()> {
         hpgl_unit_mm,
     };
     let s = stats_from_file_with(&args.file, &options)?;
-    println!("file        {}", args.file.display());
-    println!("layers      {}", s.layers);
-    println!("paths       {}", s.paths);
-    println!("segments    {}", s.segments);
-    println!("pen-down    {:.3} mm", s.pen_down);
-    println!("pen-up      {:.3} mm", s.pen_up);
-    println!("pen lifts   {}", s.pen_lifts);
-    match s.bounds {
-        Some((lo, hi)) => println!(
-            "bounds      {:.3} {:.3} – {:.3} {:.3} mm",
-            lo.x, lo.y, hi.x, hi.y
-        ),
-        None => println!("bounds      (nothing drawn)"),
-    }
+    let mut lines = vec![
+        format!("file        {}", args.file.display()),
+        format!("layers      {}", s.layers),
+        format!("paths       {}", s.paths),
+        format!("segments    {}", s.segments),
+        format!("pen-down    {:.3} mm", s.pen_down),
+        format!("pen-up      {:.3} mm", s.pen_up),
+        format!("pen lifts   {}", s.pen_lifts),
+        match s.bounds {
+            Some((lo, hi)) => format!(
+                "bounds      {:.3} {:.3} – {:.3} {:.3} mm",
+                lo.x, lo.y, hi.x, hi.y
+            ),
+            None => "bounds      (nothing drawn)".to_string(),
+        },
+    ];
     let t = s.plot_time.round() as u64;
-    println!(
+    lines.push(format!(
         "plot time   {}:{:02}:{:02} (estimated)",
         t / 3600,
         t / 60 % 60,
         t % 60
-    );
-    for w in s.warnings {
-        println!("warning     {w}");
-    }
-    Ok(())
+    ));
+    lines.extend(s.warnings.iter().map(|w| format!("warning     {w}")));
+    lines.push(String::new());
+    crate::stdout::write(lines.join("\n").as_bytes())
 }

@@ -1,12 +1,11 @@
 //! `trazo table 'sin(x)' --xrange 0:pi --samples 10`: gnuplot's `table` terminal, the sampled
 //! points printed as text instead of drawn.
 
-use crate::plot_cmd::{parse_range, CurveArgs};
+use crate::plot_cmd::CurveArgs;
 use clap::Args;
-use std::io::Write;
 use std::path::PathBuf;
 use trazo::backend::write_file_atomic;
-use trazo::expr::{sample, table, DEFAULT_ZERO};
+use trazo::expr::{parse_range, sample, table, DEFAULT_ZERO};
 use trazo::plot::{DEFAULT_T_RANGE, DEFAULT_X_RANGE};
 use trazo::Result;
 
@@ -60,12 +59,6 @@ pub fn run(args: TableArgs) -> Result<()> {
             w.write_all(text.as_bytes())?;
             Ok(())
         }),
-        _ => {
-            let stdout = std::io::stdout();
-            let mut lock = stdout.lock();
-            lock.write_all(text.as_bytes())?;
-            lock.flush()?;
-            Ok(())
-        }
+        _ => crate::stdout::write(text.as_bytes()),
     }
 }

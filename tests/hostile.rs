@@ -1,0 +1,463 @@
+//! Hostile input against the `trazo` binary (issue 12): every case runs the real command — under a
+//! memory cap (`prlimit --as`) where the case is about memory — and checks the exit code, the
+//! message, and that no output or temporary file is left behind. Large inputs are generated here,
+//! never checked in.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// Address-space cap of the memory cases: far below what the unbounded code asked for (2.6 to
+/// 16.8 GB), far above what the bounded code needs.
+const CAP: &str = "1500000000";
+
+struct Run {
+    code: Option<i32>,
+    stdout: String,
+    stderr: String,
+}
+
+fn finish(out: Output) -> Run {
+    Run {
+        code: out.status.code(),
+        stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
+        stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
+    }
+}
+
+fn trazo() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_trazo"))
+}
+
+/// `trazo args` in `dir` under the memory cap.
+fn capped(dir: &Path, args: &[&str]) -> Run {
+    assert!(common::tool("prlimit"), "prlimit (util-linux) is needed");
+    let out = Command::new("prlimit")
+        .arg(format!("--as={CAP}"))
+        .arg("--")
+        .arg(env!("CARGO_BIN_EXE_trazo"))
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .unwrap();
+    finish(out)
+}
+
+/// `trazo args` in `dir`.
+fn run(dir: &Path, args: &[&str]) -> Run {
+    finish(trazo().args(args).current_dir(dir).output().unwrap())
+}
+
+/// The files in `dir`, sorted.
+fn files(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    names
+}
+
+/// A refusal: exit 1, one line on standard error containing `message`, no file but `inputs`.
+fn refused(r: &Run, message: &str, dir: &Path, inputs: &[&str]) {
+    assert_eq!(r.code, Some(1), "exit code; stderr: {}", r.stderr);
+    let last = r.stderr.lines().last().unwrap_or("");
+    assert!(
+        last.starts_with("trazo: ") && last.contains(message),
+        "expected '{message}' in: {}",
+        r.stderr
+    );
+    assert!(last.len() < 300, "a short message: {} bytes", last.len());
+    assert_eq!(files(dir), inputs, "no file left behind");
+}
+
+/// A success: exit 0, and exactly `expected` files in `dir`.
+fn succeeded(r: &Run, dir: &Path, expected: &[&str]) {
+    assert_eq!(r.code, Some(0), "exit code; stderr: {}", r.stderr);
+    assert_eq!(files(dir), expected);
+}
+
+/// A binary STL of `n` copies of one triangle.
+fn identical_triangles_stl(path: &Path, n: u32) {
+    let mut bytes = vec![0u8; 80];
+    bytes.extend_from_slice(&n.to_le_bytes());
+    let mut record = Vec::with_capacity(50);
+    for v in [
+        0f32, 0.0, 1.0, 0.0, 0.0, 0.0, 10.0, 0.0, 0.0, 0.0, 10.0, 0.0,
+    ] {
+        record.extend_from_slice(&v.to_le_bytes());
+    }
+    record.extend_from_slice(&[0, 0]);
+    for _ in 0..n {
+        bytes.extend_from_slice(&record);
+    }
+    std::fs::write(path, bytes).unwrap();
+}
+
+fn svg_paths(path: &Path) -> usize {
+    std::fs::read_to_string(path)
+        .unwrap()
+        .matches("<path")
+        .count()
+        + std::fs::read_to_string(path)
+            .unwrap()
+            .matches("<polyline")
+            .count()
+}
+
+#[test]
+fn identical_triangles_keep_memory_linear() {
+    // 50,000 copies: the flat grid's u32 counter wrapped and panicked; 30,000 asked for 7.2 GB.
+    let dir = common::scratch("hostile-identical");
+    identical_triangles_stl(&dir.join("same.stl"), 50_000);
+    let r = capped(&dir, &["render", "same.stl", "-o", "out.svg"]);
+    succeeded(&r, &dir, &["out.svg", "same.stl"]);
+}
+
+#[test]
+fn stacked_squares_seen_from_the_top_keep_memory_linear_and_stop_early() {
+    // 40,000 unit squares at z = 0, 1, 2, …: 16.8 GB before; each lower edge is hidden by the
+    // top square, found first.
+    let dir = common::scratch("hostile-stacked");
+    let n = 40_000;
+    let mut geo = format!("{} {} {}\n", 4 * n, n, 5 * n);
+    for z in 0..n {
+        for (x, y) in [(0, 0), (1, 0), (1, 1), (0, 1)] {
+            geo.push_str(&format!("{x} {y} {z}\n"));
+        }
+    }
+    for k in 0..n {
+        let b = 4 * k + 1;
+        geo.push_str(&format!("4 {} {} {} {}\n", b, b + 1, b + 2, b + 3));
+    }
+    std::fs::write(dir.join("stack.geo"), geo).unwrap();
+    let r = capped(
+        &dir,
+        &["render", "stack.geo", "--view", "top", "-o", "out.svg"],
+    );
+    succeeded(&r, &dir, &["out.svg", "stack.geo"]);
+    // The top square's four sides, nothing else.
+    assert_eq!(
+        svg_paths(&dir.join("out.svg")),
+        4,
+        "the four sides of the top square"
+    );
+}
+
+#[test]
+fn the_largest_face_allowed_keeps_memory_linear() {
+    // One valid 65,536-vertex face (the documented limit) asked for 5.5 GB.
+    let dir = common::scratch("hostile-big-face");
+    let n = 65_536;
+    let mut geo = format!("{n} 1 {}\n", n + 1);
+    for k in 0..n {
+        let a = k as f64 / n as f64 * std::f64::consts::TAU;
+        geo.push_str(&format!("{:.9} {:.9} 0\n", a.cos(), a.sin()));
+    }
+    geo.push_str(&n.to_string());
+    for k in 1..=n {
+        geo.push_str(&format!(" {k}"));
+    }
+    geo.push('\n');
+    std::fs::write(dir.join("disc.geo"), geo).unwrap();
+    let r = capped(
+        &dir,
+        &["render", "disc.geo", "--view", "front", "-o", "out.svg"],
+    );
+    succeeded(&r, &dir, &["disc.geo", "out.svg"]);
+}
+
+#[test]
+fn sizes_without_a_bound_are_refused_with_the_limit() {
+    let dir = common::scratch("hostile-sizes");
+    let r = capped(&dir, &["table", "x", "--samples", "1000000000"]);
+    refused(&r, "1000000000: expected 2 to 1000000", &dir, &[]);
+    for args in [
+        &["splot", "x*y", "--isosamples", "100000", "-o", "s.svg"][..],
+        &[
+            "splot",
+            "x*y",
+            "--isosamples",
+            "100000,100000",
+            "--hidden3d",
+            "-o",
+            "s.svg",
+        ],
+        &[
+            "splot",
+            "x*y",
+            "--isosamples",
+            "3000",
+            "--hidden3d",
+            "-o",
+            "s.svg",
+        ],
+    ] {
+        let r = capped(&dir, args);
+        refused(&r, "the limit is 1000000 points a grid", &dir, &[]);
+    }
+}
+
+#[test]
+fn side_inputs_are_read_with_a_size_limit() {
+    let dir = common::scratch("hostile-side");
+    std::os::unix::fs::symlink("/dev/zero", dir.join("zero.svg")).unwrap();
+    let limit = "larger than the limit of 268435456 bytes";
+    let cube = common::fixture("cube.geo");
+    let cube = cube.to_str().unwrap();
+    let cases: [&[&str]; 4] = [
+        &["splot", "--data", "/dev/zero", "-o", "s.svg"],
+        &["render", cube, "--lighting", "/dev/zero", "-o", "c.svg"],
+        &["render", cube, "--device", "d@/dev/zero", "-o", "c.hpgl"],
+        &["stats", "zero.svg"],
+    ];
+    for args in cases {
+        let r = capped(&dir, args);
+        refused(&r, limit, &dir, &["zero.svg"]);
+    }
+}
+
+#[test]
+fn a_huge_token_gives_a_short_message() {
+    // A 50 MB token gave a 50 MB error line (and a 1 GiB one aborted allocating it).
+    let dir = common::scratch("hostile-token");
+    let token = "7".repeat(50 << 20);
+    std::fs::write(dir.join("one.geo"), format!("{token} 1 3\n")).unwrap();
+    let r = capped(&dir, &["render", "one.geo", "-o", "out.svg"]);
+    refused(&r, "one.geo:1: ", &dir, &["one.geo"]);
+    assert!(r.stderr.contains('…'), "the quote is cut: {}", r.stderr);
+}
+
+#[test]
+fn a_full_disk_on_standard_output_is_an_error_not_a_panic() {
+    let dir = common::scratch("hostile-full");
+    let full = || std::fs::File::create("/dev/full").unwrap();
+    let svg = dir.join("c.svg");
+    succeeded(
+        &run(
+            &dir,
+            &[
+                "render",
+                common::fixture("cube.geo").to_str().unwrap(),
+                "-o",
+                "c.svg",
+            ],
+        ),
+        &dir,
+        &["c.svg"],
+    );
+    for args in [
+        &["stats", svg.to_str().unwrap()][..],
+        &[
+            "render",
+            common::fixture("house.geo").to_str().unwrap(),
+            "--dump-scene",
+        ],
+        &["table", "x"],
+    ] {
+        let out = trazo()
+            .args(args)
+            .stdout(full())
+            .current_dir(&dir)
+            .output()
+            .unwrap();
+        let r = finish(out);
+        refused(&r, "No space left on device", &dir, &["c.svg"]);
+    }
+}
+
+#[test]
+fn a_closed_pipe_ends_quietly() {
+    let dir = common::scratch("hostile-pipe");
+    let mut child = trazo()
+        .args(["table", "x", "--samples", "200000"])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(out.status.code(), Some(141));
+    assert!(
+        out.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(files(&dir).is_empty());
+}
+
+#[test]
+fn thousands_of_threads_are_capped() {
+    let dir = common::scratch("hostile-threads");
+    let out = Command::new("prlimit")
+        .arg(format!("--as={CAP}"))
+        .arg("--")
+        .arg(env!("CARGO_BIN_EXE_trazo"))
+        .args(["render", common::fixture("cube.geo").to_str().unwrap()])
+        .args(["-o", "c.svg"])
+        .env("RAYON_NUM_THREADS", "3000")
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    let r = finish(out);
+    succeeded(&r, &dir, &["c.svg"]);
+    assert!(r.stderr.contains("capped at 64 threads"), "{}", r.stderr);
+}
+
+#[test]
+fn a_file_size_limit_leaves_no_temporary_file() {
+    // `ulimit -f 1`: a write past 1 KiB fails (SIGXFSZ used to kill trazo before it cleaned up).
+    let dir = common::scratch("hostile-ulimit");
+    let out = Command::new("sh")
+        .arg("-c")
+        .arg(format!(
+            "ulimit -f 1 && exec '{}' render '{}' -o out.svg",
+            env!("CARGO_BIN_EXE_trazo"),
+            common::fixture("teapot.obj").display()
+        ))
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    let r = finish(out);
+    refused(&r, "out.svg: ", &dir, &[]);
+    assert!(
+        !r.stderr.contains(".tmp"),
+        "names the -o path: {}",
+        r.stderr
+    );
+}
+
+#[test]
+fn killing_a_render_leaves_no_temporary_file() {
+    let dir = common::scratch("hostile-kill");
+    for delay_ms in [300, 1500] {
+        let child = trazo()
+            .args(["render", common::fixture("teapot.obj").to_str().unwrap()])
+            .args(["--fill", "#c0c0c0", "-o", "out.png", "--dpi", "1000"])
+            .current_dir(&dir)
+            .stderr(std::process::Stdio::null())
+            .spawn()
+            .unwrap();
+        std::thread::sleep(std::time::Duration::from_millis(delay_ms));
+        let pid = child.id().to_string();
+        let _ = Command::new("kill").args(["-TERM", &pid]).status();
+        let out = child.wait_with_output().unwrap();
+        let left: Vec<String> = files(&dir)
+            .into_iter()
+            .filter(|f| f.ends_with(".tmp"))
+            .collect();
+        assert!(left.is_empty(), "{left:?} after {out:?}");
+        let _ = std::fs::remove_file(dir.join("out.png"));
+    }
+}
+
+fn write(dir: &Path, name: &str, bytes: &[u8]) -> PathBuf {
+    let p = dir.join(name);
+    std::fs::write(&p, bytes).unwrap();
+    p
+}
+
+#[test]
+fn a_bom_changes_nothing_in_any_text_reader() {
+    let dir = common::scratch("hostile-bom");
+    let obj = b"v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\n";
+    let geo = b"3 1 4\n0 0 0\n1 0 0\n0 1 0\n3 1 2 3\n";
+    for (name, body) in [("t.obj", &obj[..]), ("t.geo", &geo[..])] {
+        write(&dir, name, body);
+        write(
+            &dir,
+            &format!("bom-{name}"),
+            &[b"\xEF\xBB\xBF", body].concat(),
+        );
+        let plain = run(&dir, &["render", name, "-o", "plain.svg"]);
+        let bom = run(&dir, &["render", &format!("bom-{name}"), "-o", "bom.svg"]);
+        assert_eq!(plain.code, Some(0), "{}", plain.stderr);
+        assert_eq!(bom.code, Some(0), "{}", bom.stderr);
+        assert_eq!(
+            std::fs::read(dir.join("plain.svg")).unwrap(),
+            std::fs::read(dir.join("bom.svg")).unwrap(),
+            "{name} with a BOM draws the same"
+        );
+    }
+}
+
+#[test]
+fn obj_lines_with_trailing_comments_are_read() {
+    let dir = common::scratch("hostile-obj-comment");
+    write(
+        &dir,
+        "c.obj",
+        b"v 0 0 0 # origin\nv 1 0 0\nv 0 1 0 # c\nf 1 2 3 # the face\n",
+    );
+    write(&dir, "p.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    let a = run(&dir, &["render", "c.obj", "-o", "c.svg"]);
+    let b = run(&dir, &["render", "p.obj", "-o", "p.svg"]);
+    assert_eq!(a.code, Some(0), "{}", a.stderr);
+    assert_eq!(b.code, Some(0), "{}", b.stderr);
+    assert_eq!(
+        std::fs::read(dir.join("c.svg")).unwrap(),
+        std::fs::read(dir.join("p.svg")).unwrap()
+    );
+}
+
+#[test]
+fn cull_keeps_the_edges_of_an_open_model() {
+    let dir = common::scratch("hostile-cull");
+    write(
+        &dir,
+        "one.geo",
+        b"4 1 5\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 1 2 3 4\n",
+    );
+    let r = run(&dir, &["render", "one.geo", "--cull", "-o", "out.svg"]);
+    succeeded(&r, &dir, &["one.geo", "out.svg"]);
+    assert_eq!(
+        svg_paths(&dir.join("out.svg")),
+        4,
+        "the four sides are drawn"
+    );
+}
+
+#[test]
+fn splot_takes_the_ranges_plot_takes() {
+    let dir = common::scratch("hostile-range");
+    let r = run(
+        &dir,
+        &[
+            "splot", "x*y", "--xrange", "[-1:3]", "--yrange", "-pi:pi", "-o", "s.svg",
+        ],
+    );
+    succeeded(&r, &dir, &["s.svg"]);
+}
+
+#[test]
+fn precision_above_nine_is_refused() {
+    let dir = common::scratch("hostile-precision");
+    let cube = common::fixture("cube.geo");
+    let r = run(
+        &dir,
+        &[
+            "render",
+            cube.to_str().unwrap(),
+            "--precision",
+            "12",
+            "-o",
+            "c.svg",
+        ],
+    );
+    refused(&r, "12: expected 0 to 9 decimals", &dir, &[]);
+}
+
+#[test]
+fn huge_pen_lift_times_are_refused() {
+    let dir = common::scratch("hostile-lift");
+    let cube = common::fixture("cube.geo");
+    succeeded(
+        &run(&dir, &["render", cube.to_str().unwrap(), "-o", "c.svg"]),
+        &dir,
+        &["c.svg"],
+    );
+    let r = run(&dir, &["stats", "c.svg", "--pen-lift-time", "1e308"]);
+    refused(&r, "expected 0 to 60 s", &dir, &["c.svg"]);
+    assert!(r.stdout.is_empty());
+}
