@@ -17,6 +17,9 @@ use crate::geom::Point2;
 /// Most cells a side of the finest level.
 const MAX_CELLS_PER_SIDE: usize = 4096;
 
+/// Most cells a side that a triangle's box may span on its level.
+const MAX_SPAN: usize = 4;
+
 /// What a query does after visiting a triangle.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Visit {
@@ -184,7 +187,7 @@ impl Grid {
         let bounds = t.bounds();
         for (i, level) in self.levels.iter().enumerate() {
             let r = level.cell_range(self.origin, bounds);
-            if r.2 - r.0 <= 1 && r.3 - r.1 <= 1 {
+            if r.2 - r.0 < MAX_SPAN && r.3 - r.1 < MAX_SPAN {
                 return (i, r);
             }
         }

@@ -171,16 +171,22 @@ pub fn is_closed(faces: &[Vec<u32>]) -> bool {
     if faces.is_empty() {
         return false;
     }
-    let mut directed: HashMap<(u32, u32), i32> = HashMap::new();
+    // The directed edges, sorted; the surface is closed when there is no repeated directed edge
+    // and the reversed edges are the same set (sorting is several times faster than hashing here).
+    let key = |a: u32, b: u32| (u64::from(a) << 32) | u64::from(b);
+    let mut forward: Vec<u64> = Vec::with_capacity(faces.iter().map(Vec::len).sum());
     for f in faces {
         for k in 0..f.len() {
-            let (a, b) = (f[k], f[(k + 1) % f.len()]);
-            *directed.entry((a, b)).or_insert(0) += 1;
+            forward.push(key(f[k], f[(k + 1) % f.len()]));
         }
     }
-    directed
-        .iter()
-        .all(|(&(a, b), &n)| n == 1 && directed.get(&(b, a)) == Some(&1))
+    let mut backward: Vec<u64> = forward.iter().map(|e| e.rotate_left(32)).collect();
+    forward.sort_unstable();
+    if forward.windows(2).any(|w| w[0] == w[1]) {
+        return false;
+    }
+    backward.sort_unstable();
+    forward == backward
 }
 
 #[cfg(test)]
