@@ -3,7 +3,7 @@
 //! Level 0 is sized from the data (about two cells per triangle over the triangles' screen
 //! bounding box, at most 4096 cells a side); every level above has cells twice as wide, up to a
 //! single cell covering everything. A triangle is stored once, at the finest level where its
-//! bounding box spans at most two cells each way, so it has at most four entries whatever its
+//! bounding box spans at most four cells each way, so it has at most sixteen entries whatever its
 //! size and however many triangles overlap it: memory is linear in the number of triangles (a flat
 //! grid stores a big triangle in every cell its box covers — quadratic for stacked or identical
 //! triangles). Within a cell the triangles are ordered nearest first (smallest depth, then index),
@@ -182,7 +182,8 @@ impl Grid {
         grid
     }
 
-    /// The finest level where the triangle's box spans at most two cells each way, and its cells.
+    /// The finest level where the triangle's box spans at most [`MAX_SPAN`] cells each way, and its
+    /// cells.
     fn place(&self, t: &PreparedTriangle) -> (usize, (usize, usize, usize, usize)) {
         let bounds = t.bounds();
         for (i, level) in self.levels.iter().enumerate() {
@@ -250,7 +251,7 @@ impl Grid {
         }
     }
 
-    /// Number of (triangle, cell) entries, for memory reports: at most four per triangle.
+    /// Number of (triangle, cell) entries, for memory reports: at most `MAX_SPAN²` a triangle.
     pub fn entries(&self) -> usize {
         self.levels.iter().map(|l| l.items.len()).sum()
     }
@@ -278,18 +279,26 @@ mod tests {
             .map(|i| triangle(0.0, 0.0, 10.0, 1.0, i))
             .collect();
         let grid = Grid::new(&triangles);
-        assert!(grid.entries() <= 4 * triangles.len(), "{}", grid.entries());
+        assert!(
+            grid.entries() <= MAX_SPAN * MAX_SPAN * triangles.len(),
+            "{}",
+            grid.entries()
+        );
     }
 
     #[test]
-    fn big_and_small_triangles_each_take_at_most_four_entries() {
+    fn big_and_small_triangles_each_take_a_bounded_number_of_entries() {
         let mut triangles = vec![triangle(0.0, 0.0, 1000.0, 5.0, 0)];
         for i in 0..10_000 {
             let (x, y) = ((i % 100) as f64 * 10.0, (i / 100) as f64 * 10.0);
             triangles.push(triangle(x, y, 3.0, 1.0, i + 1));
         }
         let grid = Grid::new(&triangles);
-        assert!(grid.entries() <= 4 * triangles.len(), "{}", grid.entries());
+        assert!(
+            grid.entries() <= MAX_SPAN * MAX_SPAN * triangles.len(),
+            "{}",
+            grid.entries()
+        );
         // The segment crosses the big triangle and two small ones; all are found.
         let mut seen = Vec::new();
         grid.visit_segment(Point2::new(0.5, 1.0), Point2::new(11.0, 1.0), |id| {
