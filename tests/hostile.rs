@@ -461,3 +461,120 @@ fn huge_pen_lift_times_are_refused() {
     refused(&r, "expected 0 to 60 s", &dir, &["c.svg"]);
     assert!(r.stdout.is_empty());
 }
+
+#[test]
+fn flags_a_scene_file_sets_are_refused_not_dropped() {
+    let dir = common::scratch("hostile-scene-flags");
+    let cube = common::fixture("cube.geo");
+    let dump = run(&dir, &["render", cube.to_str().unwrap(), "--dump-scene"]);
+    assert_eq!(dump.code, Some(0), "{}", dump.stderr);
+    write(&dir, "scene.json", dump.stdout.as_bytes());
+    let r = run(
+        &dir,
+        &[
+            "render",
+            "scene.json",
+            "--view",
+            "top",
+            "--hidden",
+            "dashed",
+            "--rotate-x",
+            "30",
+            "--page",
+            "A3",
+            "-o",
+            "s.svg",
+        ],
+    );
+    refused(
+        &r,
+        "scene.json: --view, --rotate-x, --hidden, --page set in the scene file",
+        &dir,
+        &["scene.json"],
+    );
+    // Output options still apply.
+    let r = run(
+        &dir,
+        &["render", "scene.json", "--precision", "1", "-o", "s.svg"],
+    );
+    succeeded(&r, &dir, &["s.svg", "scene.json"]);
+}
+
+#[test]
+fn a_scene_file_plotted_gets_the_margin_rule_of_the_command_line() {
+    let dir = common::scratch("hostile-scene-margin");
+    let cube = common::fixture("cube.geo");
+    let flags = ["--margin", "0"];
+    let direct = run(
+        &dir,
+        &[
+            &["render", cube.to_str().unwrap(), "-o", "direct.hpgl"][..],
+            &flags,
+        ]
+        .concat(),
+    );
+    assert_eq!(direct.code, Some(0), "{}", direct.stderr);
+    assert!(
+        direct.stderr.contains("margin raised to"),
+        "{}",
+        direct.stderr
+    );
+    let dump = run(
+        &dir,
+        &[
+            &["render", cube.to_str().unwrap(), "--dump-scene"][..],
+            &flags,
+        ]
+        .concat(),
+    );
+    write(&dir, "scene.json", dump.stdout.as_bytes());
+    let scene = run(&dir, &["render", "scene.json", "-o", "scene.hpgl"]);
+    assert_eq!(scene.code, Some(0), "{}", scene.stderr);
+    assert!(
+        scene.stderr.contains("margin raised to"),
+        "{}",
+        scene.stderr
+    );
+    assert_eq!(
+        std::fs::read(dir.join("direct.hpgl")).unwrap(),
+        std::fs::read(dir.join("scene.hpgl")).unwrap()
+    );
+}
+
+#[test]
+fn the_readme_contour_plot_fits_the_default_plotter() {
+    // Contour layers use pens past the hp7475a's six: they are cycled, with a note.
+    let dir = common::scratch("hostile-pens");
+    let r = run(
+        &dir,
+        &[
+            "splot",
+            "sin(x)*cos(y)",
+            "--view",
+            "70,45",
+            "--hidden3d",
+            "--contour",
+            "both",
+            "--levels",
+            "auto:8",
+            "-o",
+            "s.hpgl",
+        ],
+    );
+    succeeded(&r, &dir, &["s.hpgl"]);
+    assert!(
+        r.stderr.contains("plotted with pen") && r.stderr.contains("hp7475a has pens 1 to 6"),
+        "{}",
+        r.stderr
+    );
+    let hpgl = std::fs::read_to_string(dir.join("s.hpgl")).unwrap();
+    let pens: Vec<u32> = hpgl
+        .split(';')
+        .filter_map(|c| c.trim().strip_prefix("SP")?.parse().ok())
+        .collect();
+    // Pens 1 to 6, then SP0 (the pen put away) at the end.
+    let (last, drawn) = pens.split_last().unwrap();
+    assert_eq!(*last, 0);
+    assert!(drawn.iter().all(|p| (1..=6).contains(p)), "{pens:?}");
+    common::check_hpgl(&dir.join("s.hpgl"));
+}

@@ -166,16 +166,8 @@ pub fn hpgl_string(drawing: &Drawing, options: &HpglOptions) -> Result<(String, 
             }
             continue;
         }
-        let n = layer.pen.number;
-        if n == 0 || n > dev.pens {
-            return Err(Error::invalid(
-                "pen",
-                format!(
-                    "layer '{}': pen {n}, but {} has pens 1 to {}",
-                    layer.name, dev.name, dev.pens
-                ),
-            ));
-        }
+        let (n, note) = crate::device::pen_on_device(&layer.name, layer.pen.number, dev)?;
+        warnings.extend(note);
         if !layer.fills.is_empty() {
             warnings.push(format!("layer '{}': fills are not plotted", layer.name));
         }
@@ -464,10 +456,15 @@ mod tests {
     }
 
     #[test]
-    fn bad_pen_and_nan_are_refused() {
+    fn pens_are_cycled_and_pen_zero_and_nan_are_refused() {
         let mut d = drawing();
-        d.layers[0].pen.number = 3;
+        d.layers[0].pen.number = 0;
         assert!(hpgl_string(&d, &opts()).is_err());
+        let pens = opts().device.pens;
+        d.layers[0].pen.number = pens + 1;
+        let (text, warnings) = hpgl_string(&d, &opts()).unwrap();
+        assert!(text.contains("SP1;") && !text.contains(&format!("SP{};", pens + 1)));
+        assert!(warnings[0].contains("plotted with pen 1"), "{warnings:?}");
         let mut d = drawing();
         d.layers[0].polylines[0].points[0].y = f64::NAN;
         assert!(hpgl_string(&d, &opts()).is_err());

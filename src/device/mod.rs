@@ -11,6 +11,9 @@
 //! paper's origin (lower-left or centre), y-axis direction and an optional 90° rotation.
 
 pub mod clip;
+pub mod policy;
+
+pub use policy::{pen_on_device, plotter_page, resolve};
 
 use crate::error::{Error, Location, Result};
 use crate::geom::Point2;

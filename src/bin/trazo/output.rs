@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use trazo::backend::{
     self, write_file_atomic, Format, HpglOptions, Options, PngOptions, SvgOptions,
 };
-use trazo::device::{self, PlotterMap};
+use trazo::device;
 use trazo::drawing::{Drawing, PageSetup, PaperSize};
 use trazo::optimize::{optimize, OptimizeOptions};
 use trazo::{Error, Result};
@@ -69,28 +69,21 @@ impl OutputArgs {
             .with_margin(self.margin);
         setup.validate()?;
         if self.output.is_some() && self.format()? == Format::Hpgl {
-            let hpgl = self.options()?.hpgl;
-            let paper = hpgl.device.paper(hpgl.paper.as_deref())?;
-            let (w, h) = setup.dimensions();
-            let rotate = hpgl
-                .rotate
-                .unwrap_or_else(|| PlotterMap::auto_rotate(paper, w, h));
-            // Only a page that fits on the paper is brought within the range by its margin; a
-            // larger page (A3 on A4 paper) is the user's choice and is clipped with a warning.
-            let (pw, ph) = if rotate { (h, w) } else { (w, h) };
-            let fits = pw <= paper.width_mm + 1e-6 && ph <= paper.height_mm + 1e-6;
-            let needed = PlotterMap::new(&hpgl.device, paper, w, h, rotate)
-                .margin_to_fit(w, h)
-                .filter(|_| fits);
-            if let Some(m) = needed.filter(|m| *m > self.margin) {
-                let m = (m * 100.0).ceil() / 100.0;
-                eprintln!(
-                    "trazo: margin raised to {m} mm to fit the {} {} range",
-                    hpgl.device.name, paper.name
-                );
-                setup = setup.with_margin(m);
-                setup.validate()?;
-            }
+            setup = self.plotter_page(setup)?;
+        }
+        Ok(setup)
+    }
+
+    /// For HPGL output, `setup` with the margin raised to the plotter's range when needed (the
+    /// library's rule, [`device::plotter_page`]), with its note on standard error; `setup` itself
+    /// for other formats.
+    pub fn plotter_page(&self, setup: PageSetup) -> Result<PageSetup> {
+        if !self.is_plotter() {
+            return Ok(setup);
+        }
+        let (setup, note) = device::plotter_page(setup, &self.options()?.hpgl)?;
+        if let Some(note) = note {
+            eprintln!("trazo: {note}");
         }
         Ok(setup)
     }
@@ -133,10 +126,7 @@ impl OutputArgs {
                 format!("{}: expected 0 < dpi ≤ 4800", self.dpi),
             ));
         }
-        let profile = match self.device.split_once('@') {
-            Some((name, file)) => device::find(&device::load_profiles(Path::new(file))?, name)?,
-            None => device::builtin(&self.device)?,
-        };
+        let profile = device::resolve(&self.device)?;
         let hpgl = HpglOptions {
             device: profile,
             paper: self.paper.clone(),

@@ -83,7 +83,11 @@ pub fn run(args: RenderArgs) -> Result<()> {
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("json"));
     let (scene, options) = if is_scene {
-        load_scene(&args.model)?
+        refuse_scene_flags(&args)?;
+        let (scene, options) = load_scene(&args.model)?;
+        // The plotter margin rule applies to the scene's page as to the command line's.
+        let page = args.out.plotter_page(options.page.clone())?;
+        (scene, options.with_page(page))
     } else {
         let file = scene_file(&args)?;
         if args.dump_scene {
@@ -183,6 +187,41 @@ fn lighting_of(args: &RenderArgs, scene: &Scene) -> Result<Option<(Scene, Option
         });
     }
     Ok(Some((scene, lighting)))
+}
+
+/// A scene file sets the view, rotations, hidden mode, culling, edges, welding and page itself:
+/// the same flags on the command line are an error, never silently dropped.
+fn refuse_scene_flags(args: &RenderArgs) -> Result<()> {
+    let out = &args.out;
+    let given: Vec<&str> = [
+        (args.view != "isometric", "--view"),
+        (args.rotate_x != 0.0, "--rotate-x"),
+        (args.rotate_y != 0.0, "--rotate-y"),
+        (args.rotate_z != 0.0, "--rotate-z"),
+        (args.hidden != "remove", "--hidden"),
+        (args.edges != "auto", "--edges"),
+        (args.crease != 30.0, "--crease"),
+        (args.cull, "--cull"),
+        (args.weld != 0.0, "--weld"),
+        (args.skip_degenerate, "--skip-degenerate"),
+        (out.page != "A4", "--page"),
+        (out.landscape, "--landscape"),
+        (out.margin != 10.0, "--margin"),
+    ]
+    .into_iter()
+    .filter_map(|(given, flag)| given.then_some(flag))
+    .collect();
+    if given.is_empty() {
+        return Ok(());
+    }
+    Err(Error::invalid(
+        "render",
+        format!(
+            "{}: {} set in the scene file (camera, rotate, hidden, cull, models, page), not on the command line",
+            args.model.display(),
+            given.join(", ")
+        ),
+    ))
 }
 
 /// The scene file this command line describes (model path made absolute, so the dump works

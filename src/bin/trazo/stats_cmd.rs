@@ -52,16 +52,7 @@ pub fn run(args: StatsArgs) -> Result<()> {
     }
     let hpgl_unit_mm = match args.device.as_deref() {
         None => StatsOptions::default().hpgl_unit_mm,
-        Some(d) => match d.split_once('@') {
-            Some((name, file)) => {
-                trazo::device::find(
-                    &trazo::device::load_profiles(std::path::Path::new(file))?,
-                    name,
-                )?
-                .unit_mm
-            }
-            None => trazo::device::builtin(d)?.unit_mm,
-        },
+        Some(d) => trazo::device::resolve(d)?.unit_mm,
     };
     let options = StatsOptions {
         pen_down_speed: args.pen_down_speed,
