@@ -116,7 +116,7 @@ mod tests {
         let a4 = PageSetup::default()
             .with_size("A4".parse::<PaperSize>().unwrap())
             .with_margin(0.0);
-        let (raised, note) = plotter_page(a4.clone(), &hpgl).unwrap();
+        let (raised, note) = plotter_page(a4, &hpgl).unwrap();
         assert!(raised.margin > 0.0, "{raised:?}");
         assert!(note.unwrap().starts_with("margin raised to"));
         let (kept, note) = plotter_page(a4.with_margin(40.0), &hpgl).unwrap();

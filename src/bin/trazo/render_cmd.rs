@@ -86,7 +86,7 @@ pub fn run(args: RenderArgs) -> Result<()> {
         refuse_scene_flags(&args)?;
         let (scene, options) = load_scene(&args.model)?;
         // The plotter margin rule applies to the scene's page as to the command line's.
-        let page = args.out.plotter_page(options.page.clone())?;
+        let page = args.out.plotter_page(options.page)?;
         (scene, options.with_page(page))
     } else {
         let file = scene_file(&args)?;
