@@ -10,6 +10,10 @@
 //! [`PlotterMap`] maps page millimetres (origin bottom-left, y up) to plotter units, with the
 //! paper's origin (lower-left or centre), y-axis direction and an optional 90° rotation.
 
+pub mod policy;
+
+pub use policy::{pen_on_device, plotter_page, resolve};
+
 use crate::error::{Error, Location, Result};
 use crate::geom::clip::Rect;
 use crate::geom::Point2;
@@ -113,7 +117,7 @@ pub fn find(profiles: &[DeviceProfile], name: &str) -> Result<DeviceProfile> {
 /// [`Error::Io`] when the file cannot be read, [`Error::Parse`] with the line for bad JSON or
 /// an inconsistent profile.
 pub fn load_profiles(path: &Path) -> Result<Vec<DeviceProfile>> {
-    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+    let text = crate::input_text::read_text(path, crate::input_text::SIDE_FILE_LIMIT)?;
     parse_profiles(&text, path)
 }
 
