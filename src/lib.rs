@@ -54,6 +54,7 @@ pub mod drawing;
 pub mod error;
 pub mod expr;
 pub mod geom;
+pub mod gnuplot;
 pub mod hidden;
 pub mod model;
 pub mod optimize;

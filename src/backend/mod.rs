@@ -20,7 +20,7 @@ use std::path::Path;
 
 pub use hpgl::{write_hpgl, HpglOptions};
 pub use json::{read_json, write_json};
-pub use pdf::{write_pdf, PdfOptions};
+pub use pdf::{pdf_pages_bytes, write_pdf, PdfOptions};
 pub use png::{write_png, PngOptions};
 pub use svg::{svg_string, write_svg, SvgOptions};
 

@@ -80,7 +80,21 @@ pub fn write_pdf(drawing: &Drawing, options: &PdfOptions, mut out: impl Write) -
 /// # Errors
 /// As [`write_pdf`].
 pub fn pdf_bytes(drawing: &Drawing, options: &PdfOptions) -> Result<Vec<u8>> {
-    drawing.validate()?;
+    pdf_pages_bytes(std::slice::from_ref(drawing), options)
+}
+
+/// One PDF file with a page for each drawing, in order (gnuplot's multi-page `pdf` output).
+/// A single drawing gives the same bytes as [`pdf_bytes`].
+///
+/// # Errors
+/// As [`write_pdf`]; [`Error::Invalid`] for no drawings.
+pub fn pdf_pages_bytes(drawings: &[Drawing], options: &PdfOptions) -> Result<Vec<u8>> {
+    if drawings.is_empty() {
+        return Err(Error::invalid("pdf", "no pages to write"));
+    }
+    for drawing in drawings {
+        drawing.validate()?;
+    }
     if options.compression.is_some_and(|l| l > 9) {
         return Err(Error::invalid(
             "compression",
@@ -88,29 +102,36 @@ pub fn pdf_bytes(drawing: &Drawing, options: &PdfOptions) -> Result<Vec<u8>> {
         ));
     }
     let mut doc = PdfDocument::new(&options.title);
-    let mut ops = Vec::new();
-    for (i, layer) in drawing.layers.iter().enumerate() {
-        if layer.is_empty() {
-            continue;
+    let mut pages = Vec::with_capacity(drawings.len());
+    for (page_index, drawing) in drawings.iter().enumerate() {
+        let mut ops = Vec::new();
+        for (i, layer) in drawing.layers.iter().enumerate() {
+            if layer.is_empty() {
+                continue;
+            }
+            let id = if page_index == 0 {
+                LayerInternalId(format!("L{}", i + 1))
+            } else {
+                LayerInternalId(format!("P{}L{}", page_index + 1, i + 1))
+            };
+            if options.layers {
+                let mut l = printpdf::Layer::new(&layer.name);
+                l.creator = "trazo".into();
+                doc.resources.layers.map.insert(id.clone(), l);
+                ops.push(Op::BeginLayer { layer_id: id });
+            }
+            layer_ops(&mut doc, layer, &mut ops);
+            if options.layers {
+                ops.push(Op::EndLayer);
+            }
         }
-        let id = LayerInternalId(format!("L{}", i + 1));
-        if options.layers {
-            let mut l = printpdf::Layer::new(&layer.name);
-            l.creator = "trazo".into();
-            doc.resources.layers.map.insert(id.clone(), l);
-            ops.push(Op::BeginLayer { layer_id: id });
-        }
-        layer_ops(&mut doc, layer, &mut ops);
-        if options.layers {
-            ops.push(Op::EndLayer);
-        }
+        pages.push(PdfPage::new(
+            Mm(drawing.page.width as f32),
+            Mm(drawing.page.height as f32),
+            ops,
+        ));
     }
-    let page = PdfPage::new(
-        Mm(drawing.page.width as f32),
-        Mm(drawing.page.height as f32),
-        ops,
-    );
-    doc.with_pages(vec![page]);
+    doc.with_pages(pages);
     let save = PdfSaveOptions {
         optimize: false,
         ..PdfSaveOptions::default()

@@ -2,6 +2,7 @@
 
 use super::axis::{tick_count, Axis};
 use super::frame::{margins, Frame, FrameStyle, Labels};
+use super::marks::{mark, CurveStyle};
 use super::sampler::Sampler;
 use crate::clip::{clip_polyline, Rect};
 use crate::drawing::{Color, Drawing, PageSetup, Pen, Polyline};
@@ -43,11 +44,14 @@ enum Curve {
     Function(Function),
     /// `x = f(t)`, `y = g(t)` over the t range.
     Parametric(Function, Function),
+    /// Data points in runs (a run is drawn as one line; the runs are separate).
+    Data(Vec<Vec<Point2>>),
 }
 
 struct Series {
     title: String,
     curve: Curve,
+    style: CurveStyle,
 }
 
 impl Series {
@@ -55,6 +59,7 @@ impl Series {
         match &self.curve {
             Curve::Function(f) => Point2::new(t, f(t)),
             Curve::Parametric(fx, fy) => Point2::new(fx(t), fy(t)),
+            Curve::Data(_) => Point2::new(f64::NAN, f64::NAN),
         }
     }
 }
@@ -158,6 +163,7 @@ impl Plot2d {
         self.series.push(Series {
             title: title.into(),
             curve: Curve::Function(Box::new(f)),
+            style: CurveStyle::Lines,
         });
         self
     }
@@ -173,7 +179,34 @@ impl Plot2d {
         self.series.push(Series {
             title: title.into(),
             curve: Curve::Parametric(Box::new(fx), Box::new(fy)),
+            style: CurveStyle::Lines,
         });
+        self
+    }
+
+    /// Adds data points, named `title` in the key: each run is one line (a blank line in a
+    /// data file starts a new run). Non-finite points are left out.
+    #[must_use]
+    pub fn with_data(mut self, title: impl Into<String>, runs: Vec<Vec<Point2>>) -> Self {
+        let runs = runs
+            .into_iter()
+            .map(|r| r.into_iter().filter(|p| p.is_finite()).collect::<Vec<_>>())
+            .filter(|r| !r.is_empty())
+            .collect();
+        self.series.push(Series {
+            title: title.into(),
+            curve: Curve::Data(runs),
+            style: CurveStyle::Points,
+        });
+        self
+    }
+
+    /// Draws the curve added last in `style` (functions default to lines, data to points).
+    #[must_use]
+    pub fn with_curve_style(mut self, style: CurveStyle) -> Self {
+        if let Some(s) = self.series.last_mut() {
+            s.style = style;
+        }
         self
     }
 
@@ -295,6 +328,7 @@ impl Plot2d {
         match s.curve {
             Curve::Function(_) => self.x_range.unwrap_or(DEFAULT_X_RANGE),
             Curve::Parametric(..) => self.t_range,
+            Curve::Data(_) => (0.0, 1.0),
         }
     }
 
@@ -303,7 +337,16 @@ impl Plot2d {
         let mut bounds: Option<(Point2, Point2)> = None;
         for s in &self.series {
             let (t0, t1) = self.parameter_range(s);
-            let b = self.sampler.data_bounds(&|t| s.point(t), t0, t1)?;
+            let b = match &s.curve {
+                Curve::Data(runs) => runs
+                    .iter()
+                    .flatten()
+                    .fold(None, |acc: Option<(Point2, Point2)>, &p| match acc {
+                        None => Some((p, p)),
+                        Some((lo, hi)) => Some((lo.min(p), hi.max(p))),
+                    }),
+                _ => self.sampler.data_bounds(&|t| s.point(t), t0, t1)?,
+            };
             if let Some((lo, hi)) = b {
                 bounds = Some(match bounds {
                     None => (lo, hi),
@@ -421,23 +464,62 @@ impl Plot2d {
         let to_page = |d: Point2| frame.to_page(d);
         for (i, s) in self.series.iter().enumerate() {
             let (t0, t1) = self.parameter_range(s);
-            let runs = self
-                .sampler
-                .trace(&|t| s.point(t), t0, t1, &to_page, &frame.rect)?;
+            let runs = match &s.curve {
+                Curve::Data(runs) => runs
+                    .iter()
+                    .map(|r| r.iter().map(|&p| to_page(p)).collect())
+                    .collect(),
+                _ if s.style == CurveStyle::Lines => {
+                    self.sampler
+                        .trace(&|t| s.point(t), t0, t1, &to_page, &frame.rect)?
+                }
+                _ => self.grid_runs(s, t0, t1, &to_page)?,
+            };
             let pen = Pen {
                 number: i as u32 + 2,
                 color: PALETTE[i % PALETTE.len()],
                 width: 0.35,
             };
             let layer = drawing.layer_mut(&format!("curve {}: {}", i + 1, s.title), pen);
-            for run in runs {
-                let pieces = clip_polyline(&run, &frame.rect);
-                layer
-                    .polylines
-                    .extend(pieces.into_iter().map(Polyline::open));
+            let mark_size = if s.style == CurveStyle::Dots {
+                0.3
+            } else {
+                0.45 * self.style.font_size
+            };
+            for run in &runs {
+                if s.style.has_lines() {
+                    let pieces = clip_polyline(run, &frame.rect);
+                    layer
+                        .polylines
+                        .extend(pieces.into_iter().map(Polyline::open));
+                }
+                if s.style.has_marks() {
+                    for &p in run.iter().filter(|p| frame.rect.contains(**p)) {
+                        layer.polylines.extend(
+                            mark(i + 1, p, mark_size).into_iter().map(Polyline::open),
+                        );
+                    }
+                }
+                if s.style == CurveStyle::Impulses {
+                    let base = frame.to_page(Point2::new(0.0, 0.0)).y;
+                    for &p in run {
+                        let foot = Point2::new(p.x, base);
+                        if let Some((a, b)) = crate::clip::clip_segment(foot, p, &frame.rect) {
+                            layer.polylines.push(Polyline::open(vec![a, b]));
+                        }
+                    }
+                }
             }
             if let Some((label, line)) = key.get(i) {
-                layer.polylines.push(Polyline::open(line.clone()));
+                if s.style.has_lines() || s.style == CurveStyle::Impulses {
+                    layer.polylines.push(Polyline::open(line.clone()));
+                }
+                if s.style.has_marks() {
+                    let mid = (line[0] + line[line.len() - 1]) * 0.5;
+                    layer.polylines.extend(
+                        mark(i + 1, mid, mark_size).into_iter().map(Polyline::open),
+                    );
+                }
                 text.extend(label.iter().cloned());
             }
         }
@@ -445,5 +527,32 @@ impl Plot2d {
         layer.polylines.extend(text.into_iter().map(Polyline::open));
         drawing.layers.retain(|l| !l.is_empty());
         Ok(PlotDrawing { drawing, frame })
+    }
+
+    /// The curve at exactly the sample grid (`samples` points from `t0` to `t1`, as gnuplot
+    /// marks them), on the page, in runs broken at undefined points.
+    fn grid_runs(
+        &self,
+        s: &Series,
+        t0: f64,
+        t1: f64,
+        to_page: &dyn Fn(Point2) -> Point2,
+    ) -> Result<Vec<Vec<Point2>>> {
+        self.sampler.validate(t0, t1)?;
+        let n = self.sampler.samples;
+        let step = (t1 - t0) / (n - 1) as f64;
+        let mut runs = vec![Vec::new()];
+        for k in 0..n {
+            let p = s.point(t0 + k as f64 * step);
+            if p.is_finite() {
+                if let Some(run) = runs.last_mut() {
+                    run.push(to_page(p));
+                }
+            } else if runs.last().is_some_and(|r| !r.is_empty()) {
+                runs.push(Vec::new());
+            }
+        }
+        runs.retain(|r| !r.is_empty());
+        Ok(runs)
     }
 }

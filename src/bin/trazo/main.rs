@@ -1,5 +1,6 @@
 //! The `trazo` command line: one subcommand per job, each a thin layer over the library.
 
+mod gnuplot_cmd;
 mod output;
 mod plot_cmd;
 mod progress;
@@ -27,6 +28,8 @@ enum Command {
     Plot(Box<plot_cmd::PlotArgs>),
     /// Draw a surface (gnuplot's splot) with exact hidden lines, contours and 3D axes.
     Splot(Box<splot_cmd::SplotArgs>),
+    /// Run gnuplot scripts: files, -e commands, a pipe or a prompt (gnuplot's command language).
+    Gnuplot(gnuplot_cmd::GnuplotArgs),
     /// Print sampled values of functions (gnuplot's table terminal).
     Table(table_cmd::TableArgs),
     /// Report layers, paths, pen-down and pen-up length and plot time of an SVG, HPGL or JSON file.
@@ -40,6 +43,7 @@ fn main() -> ExitCode {
         Command::Plot(args) => plot_cmd::run(*args),
         Command::Splot(args) => splot_cmd::run(*args),
         Command::Table(args) => table_cmd::run(args),
+        Command::Gnuplot(args) => gnuplot_cmd::run(args),
         Command::Stats(args) => stats_cmd::run(args),
     };
     match result {

@@ -1,0 +1,135 @@
+//! `trazo gnuplot [FILE...] [-e CMDS] [-o OUT]`: gnuplot's command language (see
+//! `trazo::gnuplot`). Files run in order, then the `-e` commands; with neither, commands come
+//! from standard input: a `gnuplot> ` prompt on a terminal, the whole stream from a pipe.
+
+use clap::Args;
+use std::io::{BufRead, IsTerminal, Write};
+use std::path::PathBuf;
+use trazo::gnuplot::{Session, SessionOptions};
+use trazo::Result;
+
+/// Arguments of `trazo gnuplot`.
+#[derive(Args, Debug)]
+pub struct GnuplotArgs {
+    /// Script files, run in order (gnuplot's `load`).
+    pub files: Vec<PathBuf>,
+    /// Commands run after the files (repeatable; `;` separates commands).
+    #[arg(short = 'e', long = "execute", allow_hyphen_values = true)]
+    pub commands: Vec<String>,
+    /// Every page to this file: `%d` or `%03d` is the page number (`page-%02d.svg`); a `.pdf`
+    /// without `%` gets every page. The script's `set terminal` and `set output` are then
+    /// ignored, except for tables.
+    #[arg(short, long)]
+    pub output: Option<PathBuf>,
+}
+
+/// Runs the command.
+pub fn run(args: GnuplotArgs) -> Result<()> {
+    let mut session = Session::new(SessionOptions {
+        output: args.output.clone(),
+        capture: false,
+    });
+    let result = run_all(&mut session, &args);
+    // Pages made before an error stay written, a pending multi-page PDF included.
+    let finished = session.finish();
+    result.and(finished)
+}
+
+fn run_all(session: &mut Session, args: &GnuplotArgs) -> Result<()> {
+    for file in &args.files {
+        if !session.run_file(file)? {
+            return Ok(());
+        }
+    }
+    for (i, cmds) in args.commands.iter().enumerate() {
+        let name = if args.commands.len() == 1 {
+            "-e".to_string()
+        } else {
+            format!("-e #{}", i + 1)
+        };
+        if !session.run_text(&name, cmds)? {
+            return Ok(());
+        }
+    }
+    if !args.files.is_empty() || !args.commands.is_empty() {
+        return Ok(());
+    }
+    let stdin = std::io::stdin();
+    if stdin.is_terminal() {
+        interactive(session)
+    } else {
+        let mut text = String::new();
+        for line in stdin.lock().lines() {
+            text.push_str(&line?);
+            text.push('\n');
+        }
+        session.run_text("<stdin>", &text).map(|_| ())
+    }
+}
+
+/// The prompt: a command per line (lines ending in `\` or inside an open `{` continue), an
+/// error is shown and the session goes on, as in gnuplot.
+fn interactive(session: &mut Session) -> Result<()> {
+    let stdin = std::io::stdin();
+    let mut lines = stdin.lock().lines();
+    let mut line_no = 0;
+    loop {
+        print!("gnuplot> ");
+        std::io::stdout().flush()?;
+        let mut text = String::new();
+        loop {
+            let Some(line) = lines.next() else {
+                println!();
+                return Ok(());
+            };
+            let line = line?;
+            line_no += 1;
+            text.push_str(&line);
+            text.push('\n');
+            if line.ends_with('\\') || open_braces(&text) > 0 {
+                print!("> ");
+                std::io::stdout().flush()?;
+                continue;
+            }
+            break;
+        }
+        match session.run_text(&format!("line {line_no}"), &text) {
+            Ok(true) => {}
+            Ok(false) => return Ok(()),
+            Err(e) => eprintln!("{e}"),
+        }
+    }
+}
+
+/// `{` minus `}` outside strings and comments.
+fn open_braces(text: &str) -> i64 {
+    let mut depth = 0;
+    let mut quote = None;
+    let mut comment = false;
+    let mut escaped = false;
+    for c in text.chars() {
+        if comment {
+            comment = c != '\n';
+            continue;
+        }
+        match quote {
+            Some(q) => {
+                if escaped {
+                    escaped = false;
+                } else if c == '\\' && q == '"' {
+                    escaped = true;
+                } else if c == q || c == '\n' {
+                    quote = None;
+                }
+            }
+            None => match c {
+                '"' | '\'' => quote = Some(c),
+                '#' => comment = true,
+                '{' => depth += 1,
+                '}' => depth -= 1,
+                _ => {}
+            },
+        }
+    }
+    depth
+}

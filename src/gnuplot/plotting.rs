@@ -1,0 +1,851 @@
+//! `plot`, `splot` and `replot`: the command parsed into ranges and items (functions, data
+//! files, datablocks with `using`, `index`, `every`, `title`, `with`), then drawn with
+//! [`Plot2d`] or [`splot`], or printed as a table.
+
+use super::data::{read_columns, Column, DataFile, Every, Values};
+use super::script::Script;
+use super::session::Session;
+use super::settings::{Range, Style};
+use super::words::{Cursor, Kind};
+use crate::error::{Error, Result};
+use crate::expr::{sample, table, Compiled};
+use crate::geom::{Point2, Point3};
+use crate::plot::{Plot2d, Sampler, DEFAULT_X_RANGE};
+use crate::surface::{
+    splot, ContourOptions, IsoLines, SplotOptions, SurfaceGrid, SurfacePlot,
+};
+use std::rc::Rc;
+
+/// What an item draws.
+enum Source {
+    /// One expression (`plot`, `splot`), two (parametric `plot`) or three (parametric `splot`):
+    /// their text and byte offset.
+    Functions(Vec<(String, usize)>),
+    /// A data file or datablock.
+    Data {
+        file: DataFile,
+        using: Option<Vec<Column>>,
+        using_text: Option<String>,
+        index: Option<(usize, usize, usize)>,
+        every: Every,
+    },
+}
+
+/// One comma-separated item of a plot command.
+struct Item {
+    source: Source,
+    /// `None`: the default title; `Some("")`: `notitle`.
+    title: Option<String>,
+    style: Option<Style>,
+    /// Where the item starts, for messages.
+    at: usize,
+    /// The item's text as typed (the default title).
+    text: String,
+}
+
+/// Ranges typed before the items: their dummy-variable names and ends.
+type Ranges = Vec<(Option<String>, Range)>;
+
+impl Session {
+    /// `plot …` / `splot …` (the command word already taken).
+    pub(super) fn plot_command(&mut self, c: &mut Cursor<'_>, splot_3d: bool) -> Result<()> {
+        let mut ranges: Ranges = Vec::new();
+        while c.is_op("[") {
+            ranges.push(self.range_named(c)?);
+        }
+        let parametric = self.settings.parametric;
+        let mut dummy = self.settings.dummy.clone();
+        if parametric && splot_3d {
+            dummy = ["u".into(), "v".into()];
+        }
+        for (k, (name, _)) in ranges.iter().enumerate().take(2) {
+            if let Some(n) = name {
+                dummy[k] = n.clone();
+            }
+        }
+        let per_item = if parametric {
+            if splot_3d {
+                3
+            } else {
+                2
+            }
+        } else {
+            1
+        };
+        let mut items = Vec::new();
+        loop {
+            if c.at_end() {
+                return Err(c.error("expected a function or a data file to plot").into());
+            }
+            items.push(self.item(c, per_item)?);
+            if !c.eat_op(",") {
+                break;
+            }
+        }
+        c.expect_end()?;
+        if splot_3d {
+            self.draw_splot(c, &ranges, &dummy, items)
+        } else {
+            self.draw_plot(c, &ranges, &dummy, items)
+        }
+    }
+
+    /// `replot [items]`.
+    pub(super) fn replot(&mut self, c: &mut Cursor<'_>) -> Result<()> {
+        let Some(last) = self.last_plot.clone() else {
+            return Err(c.error("no previous plot to replot").into());
+        };
+        let (at, extra) = c.rest();
+        let _ = at;
+        let script;
+        let (script_ref, start, end) = if extra.trim().is_empty() {
+            (&last.script, last.start, last.end)
+        } else {
+            let text = format!("{}, {}", &last.script.text[last.start..last.end], extra.trim());
+            script = Rc::new(Script::new(last.script.name.clone(), &text));
+            let len = script.text.trim_end().len();
+            self.last_plot = Some(super::session::LastPlot {
+                script: Rc::clone(&script),
+                start: 0,
+                end: len,
+            });
+            (&script, 0, len)
+        };
+        let mut again = Cursor::new(script_ref, start, end)?;
+        let splot_3d = again.is("sp$lot");
+        again.pos += 1;
+        self.plot_command(&mut again, splot_3d)
+    }
+
+    /// `[name=min:max]`.
+    fn range_named(&mut self, c: &mut Cursor<'_>) -> Result<(Option<String>, Range)> {
+        let name = match (c.peek_at(1), c.peek_at(2)) {
+            (Some(w), Some(eq))
+                if matches!(w.kind, Kind::Ident(_)) && eq.kind == Kind::Op("=".into()) =>
+            {
+                match &w.kind {
+                    Kind::Ident(n) => Some(n.clone()),
+                    _ => None,
+                }
+            }
+            _ => None,
+        };
+        Ok((name, self.range(c)?))
+    }
+
+    fn item(&mut self, c: &mut Cursor<'_>, per_item: usize) -> Result<Item> {
+        let at = c.offset();
+        let first = c.pos;
+        let source = if let Some(Kind::Str(_)) | Some(Kind::Dollar(_)) = c.peek().map(|w| &w.kind)
+        {
+            let file = self.data_source(c)?;
+            Source::Data {
+                file,
+                using: None,
+                using_text: None,
+                index: None,
+                every: Every::default(),
+            }
+        } else {
+            let mut exprs = Vec::new();
+            for k in 0..per_item {
+                if k > 0 {
+                    c.expect_op(",").map_err(|_| {
+                        Error::from(c.error(format!(
+                            "a parametric curve needs {per_item} expressions separated by commas"
+                        )))
+                    })?;
+                }
+                let (a, b) = c.expression(false)?;
+                exprs.push((c.script.text[a..b].to_string(), a));
+            }
+            Source::Functions(exprs)
+        };
+        let mut item = Item {
+            source,
+            title: None,
+            style: None,
+            at,
+            text: String::new(),
+        };
+        let head_end = c.words[c.pos - 1].end;
+        item.text = c.script.text[c.words[first].start..head_end].to_string();
+        while let Some(word) = c.ident().map(str::to_string) {
+            let is = |spec: &str| super::words::abbreviates(&word, spec);
+            c.pos += 1;
+            if is("u$sing") {
+                self.using(c, &mut item)?;
+            } else if is("i$ndex") {
+                let a = self.count(c)?;
+                let (b, step) = if c.eat_op(":") {
+                    let b = self.count(c)?;
+                    let s = if c.eat_op(":") { self.count(c)? } else { 1 };
+                    (b, s)
+                } else {
+                    (a, 1)
+                };
+                match &mut item.source {
+                    Source::Data { index, .. } => *index = Some((a, b, step)),
+                    Source::Functions(_) => return Err(c.error("`index` is for data files").into()),
+                }
+            } else if is("ev$ery") {
+                let e = self.every(c)?;
+                match &mut item.source {
+                    Source::Data { every, .. } => *every = e,
+                    Source::Functions(_) => return Err(c.error("`every` is for data files").into()),
+                }
+            } else if is("t$itle") {
+                item.title = Some(self.string_arg(c, "a title in quotes")?);
+            } else if is("not$itle") {
+                item.title = Some(String::new());
+                // gnuplot 5 allows `notitle "ignored text"`.
+                c.string();
+            } else if is("w$ith") {
+                item.style = Some(self.style_word(c)?);
+            } else if is("s$mooth") {
+                c.pos += 1;
+                self.note("smooth: not applied yet; the points are drawn as they are");
+            } else if ["lt", "lw", "lc", "pt", "ps", "dt", "ls", "fs", "axes", "ax"]
+                .contains(&word.as_str())
+                || is("linet$ype")
+                || is("linew$idth")
+                || is("linec$olor")
+                || is("pointt$ype")
+                || is("points$ize")
+                || is("dasht$ype")
+                || is("lines$tyle")
+                || is("fill$style")
+            {
+                // Line and point properties: trazo gives each curve its own pen.
+                if c.eat("rgb$color") || c.eat("palette") {
+                    self.string_value(c);
+                }
+                if c.string().is_none() && c.ident().is_none() {
+                    let _ = self.number(c, false)?;
+                } else if c.ident().is_some() && !c.is_op(",") {
+                    let _ = c.eat("variable");
+                    let _ = c.eat("x1y1");
+                    let _ = c.eat("x1y2");
+                    let _ = c.eat("x2y1");
+                    let _ = c.eat("x2y2");
+                }
+            } else {
+                return Err(c
+                    .error_at(c.words[c.pos - 1].start, format!("unknown plot option `{word}`"))
+                    .into());
+            }
+        }
+        Ok(item)
+    }
+
+    /// `"file"`, `'file'`, a string variable or `$datablock`, read now.
+    fn data_source(&mut self, c: &mut Cursor<'_>) -> Result<DataFile> {
+        let at = c.offset();
+        if let Some(Kind::Dollar(name)) = c.peek().map(|w| w.kind.clone()) {
+            c.pos += 1;
+            let Some(lines) = self.datablocks.get(&name) else {
+                return Err(c.error_at(at, format!("no datablock {name}")).into());
+            };
+            return Ok(DataFile::parse(&name, lines.iter().cloned()));
+        }
+        let name = self.string_arg(c, "a file name")?;
+        if name == "-" {
+            return Err(c
+                .error_at(at, "inline data (`'-'`) is not supported; use a datablock `$d << EOD`")
+                .into());
+        }
+        let text = std::fs::read(&name).map_err(|e| {
+            Error::from(c.error_at(at, format!("cannot read data file '{name}': {e}")))
+        })?;
+        let text = String::from_utf8_lossy(&text);
+        Ok(DataFile::parse(&name, text.lines().map(str::to_string)))
+    }
+
+    /// A non-negative integer.
+    fn count(&mut self, c: &mut Cursor<'_>) -> Result<usize> {
+        let at = c.offset();
+        let v = self.number(c, true)?;
+        if !(v >= 0.0 && v <= 1e9 && v.fract() == 0.0) {
+            return Err(c.error_at(at, "expected a whole number from 0").into());
+        }
+        Ok(v as usize)
+    }
+
+    fn every(&mut self, c: &mut Cursor<'_>) -> Result<Every> {
+        let mut e = Every::default();
+        for slot in 0..6 {
+            if !(c.is_op(":") || c.at_end() || c.ident().is_some() || c.is_op(",")) {
+                let v = self.count(c)?;
+                match slot {
+                    0 => e.point_step = v.max(1),
+                    1 => e.block_step = v.max(1),
+                    2 => e.first_point = v,
+                    3 => e.first_block = v,
+                    4 => e.last_point = v,
+                    _ => e.last_block = v,
+                }
+            }
+            if !c.eat_op(":") {
+                break;
+            }
+        }
+        Ok(e)
+    }
+
+    /// `using 1:2`, `using ($1*2):(sqrt($2))`, `using 0:1`.
+    fn using(&mut self, c: &mut Cursor<'_>, item: &mut Item) -> Result<()> {
+        let start = c.offset();
+        let mut columns = Vec::new();
+        loop {
+            let at = c.offset();
+            if c.is_op("(") {
+                let (a, b) = c.expression(true)?;
+                let text = c.script.text[a..b].to_string();
+                let (expr, used) = columns_to_params(&text);
+                let max = used.iter().copied().max().unwrap_or(0);
+                let params: Vec<String> = (0..=max).map(|n| format!("_{n}")).collect();
+                let names: Vec<&str> = params.iter().map(String::as_str).collect();
+                let f: Compiled = self
+                    .ctx
+                    .compile(&expr, &names)
+                    .map_err(|e| self.locate(c, a, &text, e))?;
+                columns.push(Column::Expression(f, used));
+            } else if matches!(c.peek().map(|w| &w.kind), Some(Kind::Number)) {
+                let n = self.count(c)?;
+                columns.push(Column::Field(n));
+            } else if let Some(Kind::Dollar(d)) = c.peek().map(|w| w.kind.clone()) {
+                let n: usize = d[1..]
+                    .parse()
+                    .map_err(|_| Error::from(c.error_at(at, "expected a column number")))?;
+                c.pos += 1;
+                columns.push(Column::Field(n));
+            } else {
+                return Err(c
+                    .error("expected a column number or a (expression) in `using`")
+                    .into());
+            }
+            if !c.eat_op(":") {
+                break;
+            }
+        }
+        // A trailing scanf format string (gnuplot 4) changes nothing here.
+        c.string();
+        let end = c.words[c.pos - 1].end;
+        let Source::Data {
+            using, using_text, ..
+        } = &mut item.source
+        else {
+            return Err(c.error_at(start, "`using` is for data files").into());
+        };
+        *using = Some(columns);
+        *using_text = Some(c.script.text[start..end].to_string());
+        Ok(())
+    }
+
+    /// The range of axis `k` of this command over the setting.
+    fn effective(ranges: &Ranges, k: usize, setting: &Range) -> Range {
+        match ranges.get(k) {
+            Some((_, r)) => setting.overlay(r),
+            None => *setting,
+        }
+    }
+
+    fn compile(&self, c: &Cursor<'_>, text: &str, at: usize, params: &[&str]) -> Result<Compiled> {
+        self.ctx
+            .compile(text, params)
+            .map_err(|e| self.locate(c, at, text, e))
+    }
+
+    fn draw_plot(
+        &mut self,
+        c: &Cursor<'_>,
+        ranges: &Ranges,
+        dummy: &[String; 2],
+        items: Vec<Item>,
+    ) -> Result<()> {
+        let s = self.settings.clone();
+        let curve_param = s.parametric || s.polar;
+        let (t_axis, x_axis, y_axis) = if curve_param { (0, 1, 2) } else { (0, 0, 1) };
+        let xr = Self::effective(ranges, x_axis, &s.xrange);
+        let yr = Self::effective(ranges, y_axis, &s.yrange);
+        let tr = Self::effective(ranges, t_axis, &s.trange);
+        // Data first: its x extent is the sampling range of functions when x is autoscaled.
+        let mut data: Vec<Option<Vec<Vec<Point2>>>> = Vec::new();
+        let mut data_x: Option<(f64, f64)> = None;
+        for item in &items {
+            match &item.source {
+                Source::Data {
+                    file,
+                    using,
+                    index,
+                    every,
+                    ..
+                } => {
+                    let cols = using.clone().unwrap_or_else(|| default_columns(file, 2));
+                    if cols.len() < 2 {
+                        return Err(c
+                            .error_at(item.at, "plot needs two columns: using X:Y (or one: using Y)")
+                            .into());
+                    }
+                    let blocks = read_columns(file, *index, every, &cols)
+                        .map_err(|e| Error::from(c.error_at(item.at, e.to_string())))?;
+                    let runs = runs_2d(&blocks);
+                    for p in runs.iter().flatten() {
+                        data_x = Some(match data_x {
+                            None => (p.x, p.x),
+                            Some((a, b)) => (a.min(p.x), b.max(p.x)),
+                        });
+                    }
+                    data.push(Some(runs));
+                }
+                Source::Functions(_) => data.push(None),
+            }
+        }
+        let x_range = match (xr.min, xr.max, data_x) {
+            (Some(a), Some(b), _) => (a, b),
+            (a, b, Some((lo, hi))) => (a.unwrap_or(lo), b.unwrap_or(hi)),
+            (a, b, None) => (a.unwrap_or(DEFAULT_X_RANGE.0), b.unwrap_or(DEFAULT_X_RANGE.1)),
+        };
+        let t_range = tr.both().unwrap_or((-5.0, 5.0));
+        if self.sink.is_table() || s.table.is_some() {
+            return self.plot_table(c, &items, &data, dummy, x_range, t_range);
+        }
+        let page = self.sink.page_setup();
+        let sampler = Sampler::default().with_samples(s.samples.0);
+        let mut plot = Plot2d::new()
+            .with_page(page)
+            .with_sampler(sampler)
+            .with_key(s.key)
+            .with_zero_axes(false)
+            .with_t_range(t_range.0, t_range.1);
+        if !curve_param || xr.both().is_some() {
+            plot = plot.with_x_range(x_range.0, x_range.1);
+        }
+        if let Some((a, b)) = yr.both() {
+            plot = plot.with_y_range(a, b);
+        } else if yr.min.is_some() || yr.max.is_some() {
+            self.note("a half-open y range is autoscaled at both ends");
+        }
+        for (item, points) in items.iter().zip(data) {
+            let title = match &item.title {
+                Some(t) => t.clone(),
+                None => default_title(item),
+            };
+            match (&item.source, points) {
+                (_, Some(runs)) => {
+                    plot = plot
+                        .with_data(title, runs)
+                        .with_curve_style(item.style.unwrap_or(s.data_style));
+                }
+                (Source::Functions(exprs), None) => {
+                    let names = [dummy[0].as_str()];
+                    let compiled: Vec<Compiled> = exprs
+                        .iter()
+                        .map(|(t, at)| self.compile(c, t, *at, &names))
+                        .collect::<Result<_>>()?;
+                    plot = match (s.polar, compiled.as_slice()) {
+                        (true, [r]) => {
+                            let (r1, r2) = (r.clone(), r.clone());
+                            plot.with_parametric(
+                                title,
+                                move |t| r1.eval(&[t]) * t.cos(),
+                                move |t| r2.eval(&[t]) * t.sin(),
+                            )
+                        }
+                        (_, [f]) => {
+                            let f = f.clone();
+                            plot.with_function(title, move |x| f.eval(&[x]))
+                        }
+                        (_, [fx, fy]) => {
+                            let (fx, fy) = (fx.clone(), fy.clone());
+                            plot.with_parametric(
+                                title,
+                                move |t| fx.eval(&[t]),
+                                move |t| fy.eval(&[t]),
+                            )
+                        }
+                        _ => unreachable!("one or two expressions per 2D item"),
+                    }
+                    .with_curve_style(item.style.unwrap_or(s.function_style));
+                }
+                (Source::Data { .. }, None) => unreachable!("data items were read above"),
+            }
+        }
+        if let Some(t) = &s.title {
+            plot = plot.with_title(t);
+        }
+        if let Some(t) = &s.xlabel {
+            plot = plot.with_x_label(t);
+        }
+        if let Some(t) = &s.ylabel {
+            plot = plot.with_y_label(t);
+        }
+        let built = plot
+            .build()
+            .map_err(|e| Error::from(c.error_at(c.start, e.to_string())))?;
+        let notes = self.sink.page(built.drawing)?;
+        for n in notes {
+            self.note(&n);
+        }
+        Ok(())
+    }
+
+    /// The seed's table: one `Curve N, M points` block an item.
+    fn plot_table(
+        &mut self,
+        c: &Cursor<'_>,
+        items: &[Item],
+        data: &[Option<Vec<Vec<Point2>>>],
+        dummy: &[String; 2],
+        x_range: (f64, f64),
+        t_range: (f64, f64),
+    ) -> Result<()> {
+        let s = self.settings.clone();
+        let mut blocks = Vec::new();
+        for (k, (item, points)) in items.iter().zip(data).enumerate() {
+            let pts: Vec<(f64, f64)> = match (&item.source, points) {
+                (_, Some(runs)) => runs.iter().flatten().map(|p| (p.x, p.y)).collect(),
+                (Source::Functions(exprs), None) => {
+                    let names = [dummy[0].as_str()];
+                    let f: Vec<Compiled> = exprs
+                        .iter()
+                        .map(|(t, at)| self.compile(c, t, *at, &names))
+                        .collect::<Result<_>>()?;
+                    let samples = s.samples.0;
+                    let bad = |e: Error| Error::from(c.error_at(c.start, e.to_string()));
+                    match f.as_slice() {
+                        [r] if s.polar => sample(|t| t, t_range.0, t_range.1, samples)
+                            .map_err(bad)?
+                            .into_iter()
+                            .map(|(t, _)| {
+                                let rv = r.eval(&[t]);
+                                (rv * t.cos(), rv * t.sin())
+                            })
+                            .collect(),
+                        [f] => sample(|x| f.eval(&[x]), x_range.0, x_range.1, samples)
+                            .map_err(bad)?,
+                        [fx, fy] => sample(|t| t, t_range.0, t_range.1, samples)
+                            .map_err(bad)?
+                            .into_iter()
+                            .map(|(t, _)| (fx.eval(&[t]), fy.eval(&[t])))
+                            .collect(),
+                        _ => unreachable!("one or two expressions per 2D item"),
+                    }
+                }
+                (Source::Data { .. }, None) => unreachable!("data items were read above"),
+            };
+            blocks.push(table(k, &pts, s.zero));
+        }
+        let text = blocks.join("\n");
+        self.write_table(&text)
+    }
+
+    /// Where a table goes: `set table "file"` (appended), `set output` with the table
+    /// terminal, or standard output.
+    fn write_table(&mut self, text: &str) -> Result<()> {
+        let file = match &self.settings.table {
+            Some(Some(f)) => Some(f.clone()),
+            Some(None) => None,
+            None => self.sink.table_output(),
+        };
+        match file {
+            Some(path) => {
+                use std::io::Write;
+                let mut f = std::fs::OpenOptions::new()
+                    .append(true)
+                    .create(true)
+                    .open(&path)
+                    .map_err(|e| Error::io(&path, e))?;
+                f.write_all(text.as_bytes()).map_err(|e| Error::io(&path, e))
+            }
+            None => self.out(text),
+        }
+    }
+
+    fn draw_splot(
+        &mut self,
+        c: &Cursor<'_>,
+        ranges: &Ranges,
+        dummy: &[String; 2],
+        items: Vec<Item>,
+    ) -> Result<()> {
+        let s = self.settings.clone();
+        let offset = if s.parametric { 2 } else { 0 };
+        let xr = Self::effective(ranges, offset, &s.xrange);
+        let yr = Self::effective(ranges, offset + 1, &s.yrange);
+        let zr = Self::effective(ranges, offset + 2, &s.zrange);
+        let ur = Self::effective(ranges, 0, &s.urange);
+        let vr = Self::effective(ranges, 1, &s.vrange);
+        let x_fun = (
+            xr.min.unwrap_or(DEFAULT_X_RANGE.0),
+            xr.max.unwrap_or(DEFAULT_X_RANGE.1),
+        );
+        let y_fun = (
+            yr.min.unwrap_or(DEFAULT_X_RANGE.0),
+            yr.max.unwrap_or(DEFAULT_X_RANGE.1),
+        );
+        let (iu, iv) = s.isosamples;
+        let (su, sv) = s.samples;
+        let contours = s.contour.is_some();
+        let mut surfaces = Vec::new();
+        let mut any_function = false;
+        let mut table_blocks = Vec::new();
+        for item in &items {
+            let bad = |e: Error| Error::from(c.error_at(item.at, e.to_string()));
+            let sampler: Box<dyn Fn(usize, usize) -> Result<SurfaceGrid>> = match &item.source {
+                Source::Functions(exprs) if exprs.len() == 1 => {
+                    any_function = true;
+                    let names = [dummy[0].as_str(), dummy[1].as_str()];
+                    let (text, at) = &exprs[0];
+                    let f = self.compile(c, text, *at, &names)?;
+                    Box::new(move |nx, ny| {
+                        SurfaceGrid::function(|a, b| f.eval(&[a, b]), x_fun, y_fun, nx, ny)
+                    })
+                }
+                Source::Functions(exprs) => {
+                    let names = [dummy[0].as_str(), dummy[1].as_str()];
+                    let f = exprs
+                        .iter()
+                        .map(|(t, at)| self.compile(c, t, *at, &names))
+                        .collect::<Result<Vec<_>>>()?;
+                    let u = ur.both().unwrap_or((-5.0, 5.0));
+                    let v = vr.both().unwrap_or((-5.0, 5.0));
+                    Box::new(move |nu, nv| {
+                        let xyz = |a: f64, b: f64| {
+                            let args = [a, b];
+                            Point3::new(f[0].eval(&args), f[1].eval(&args), f[2].eval(&args))
+                        };
+                        SurfaceGrid::parametric(xyz, u, v, nu, nv)
+                    })
+                }
+                Source::Data {
+                    file,
+                    using,
+                    index,
+                    every,
+                    ..
+                } => {
+                    let cols = using.clone().unwrap_or_else(|| default_columns(file, 3));
+                    if cols.len() < 3 {
+                        return Err(c
+                            .error_at(item.at, "splot of data needs three columns: using X:Y:Z")
+                            .into());
+                    }
+                    let blocks = read_columns(file, *index, every, &cols).map_err(bad)?;
+                    let grid = grid_from_blocks(&blocks).map_err(bad)?;
+                    Box::new(move |_, _| Ok(grid.clone()))
+                }
+            };
+            if self.sink.is_table() || s.table.is_some() {
+                let grid = sampler(iu, iv).map_err(bad)?;
+                table_blocks.push(surface_table(table_blocks.len(), &grid, s.zero));
+                continue;
+            }
+            let is_data = matches!(item.source, Source::Data { .. });
+            if !s.surface {
+                if contours {
+                    surfaces.push(SurfacePlot::new(sampler(iu, iv).map_err(bad)?).with_lines(IsoLines::None).with_hides(false));
+                }
+            } else if s.hidden3d || is_data {
+                surfaces.push(SurfacePlot::new(sampler(iu, iv).map_err(bad)?));
+            } else {
+                surfaces.push(
+                    SurfacePlot::new(sampler(su, iv).map_err(bad)?)
+                        .with_lines(IsoLines::AlongU)
+                        .with_contours(false),
+                );
+                surfaces.push(
+                    SurfacePlot::new(sampler(iu, sv).map_err(bad)?)
+                        .with_lines(IsoLines::AlongV)
+                        .with_contours(false),
+                );
+                if contours {
+                    surfaces.push(
+                        SurfacePlot::new(sampler(iu, iv).map_err(bad)?).with_lines(IsoLines::None),
+                    );
+                }
+            }
+        }
+        if !table_blocks.is_empty() {
+            return self.write_table(&table_blocks.join("\n"));
+        }
+        let options = SplotOptions {
+            view: s.view,
+            perspective: None,
+            hidden3d: s.hidden3d,
+            xrange: xr.both().or(any_function.then_some(x_fun)),
+            yrange: yr.both().or(any_function.then_some(y_fun)),
+            zrange: zr.both(),
+            ticslevel: s.ticslevel,
+            contour: s.contour.map(|place| ContourOptions {
+                place,
+                levels: s.levels.clone(),
+                per_level: true,
+                smooth: false,
+            }),
+            axes: true,
+            page: self.sink.page_setup(),
+            ..SplotOptions::default()
+        };
+        let plot = splot(&surfaces, &options)
+            .map_err(|e| Error::from(c.error_at(c.start, e.to_string())))?;
+        let notes = self.sink.page(plot.drawing)?;
+        for n in notes {
+            self.note(&n);
+        }
+        Ok(())
+    }
+}
+
+/// `$3` and `column(3)` as the parameters `_3`; the columns used.
+fn columns_to_params(text: &str) -> (String, Vec<usize>) {
+    let mut out = String::with_capacity(text.len());
+    let mut used = Vec::new();
+    let bytes = text.as_bytes();
+    let mut i = 0;
+    while i < bytes.len() {
+        let rest = &text[i..];
+        let (digits_at, prefix_len, close) = if bytes[i] == b'$' {
+            (i + 1, 1, false)
+        } else if rest.starts_with("column(") && (i == 0 || !is_name_byte(bytes[i - 1])) {
+            (i + 7, 7, true)
+        } else {
+            out.push(bytes[i] as char);
+            i += 1;
+            continue;
+        };
+        let digits: String = text[digits_at..]
+            .chars()
+            .take_while(|c| c.is_ascii_digit())
+            .collect();
+        let after = digits_at + digits.len();
+        let closes = !close || text[after..].starts_with(')');
+        match digits.parse::<usize>() {
+            Ok(n) if closes => {
+                out.push_str(&format!("_{n}"));
+                if !used.contains(&n) {
+                    used.push(n);
+                }
+                i = after + usize::from(close);
+            }
+            _ => {
+                out.push_str(&text[i..i + prefix_len]);
+                i += prefix_len;
+            }
+        }
+    }
+    (out, used)
+}
+
+fn is_name_byte(b: u8) -> bool {
+    b.is_ascii_alphanumeric() || b == b'_'
+}
+
+/// gnuplot's default `using`: `1:2` (or `0:1` for one column) for plot, `1:2:3` for splot.
+fn default_columns(file: &DataFile, wanted: usize) -> Vec<Column> {
+    let width = file
+        .indexes
+        .first()
+        .and_then(|i| i.first())
+        .and_then(|b| b.first())
+        .map_or(wanted, |r| r.fields.len());
+    if width == 1 && wanted == 2 {
+        vec![Column::Field(0), Column::Field(1)]
+    } else {
+        (1..=wanted).map(Column::Field).collect()
+    }
+}
+
+/// Data blocks as runs of 2D points, broken at missing values.
+fn runs_2d(blocks: &[Vec<Values>]) -> Vec<Vec<Point2>> {
+    let mut runs = Vec::new();
+    for block in blocks {
+        let mut run = Vec::new();
+        for v in block {
+            match v {
+                Some(v) => run.push(Point2::new(v[0], v[1])),
+                None => {
+                    if !run.is_empty() {
+                        runs.push(std::mem::take(&mut run));
+                    }
+                }
+            }
+        }
+        if !run.is_empty() {
+            runs.push(run);
+        }
+    }
+    runs
+}
+
+/// Data blocks (each one iso line) as a surface grid; missing points leave holes.
+fn grid_from_blocks(blocks: &[Vec<Values>]) -> Result<SurfaceGrid> {
+    let blocks: Vec<&Vec<Values>> = blocks.iter().filter(|b| !b.is_empty()).collect();
+    let nu = blocks.first().map_or(0, |b| b.len());
+    if let Some(b) = blocks.iter().find(|b| b.len() != nu) {
+        return Err(Error::invalid(
+            "data grid",
+            format!(
+                "blocks of {nu} and {} points: every block (iso line) needs the same number",
+                b.len()
+            ),
+        ));
+    }
+    let points = blocks
+        .iter()
+        .flat_map(|b| b.iter())
+        .map(|v| v.as_ref().map(|v| Point3::new(v[0], v[1], v[2])))
+        .collect();
+    SurfaceGrid::new(nu, blocks.len(), points)
+}
+
+/// A surface as table text: one `Curve N, M points` block an iso line, `x y z` points.
+fn surface_table(first: usize, grid: &SurfaceGrid, zero: f64) -> String {
+    let clean = |v: f64| if v.abs() < zero { 0.0 } else { v };
+    let g = |v: f64| crate::expr::format_g(clean(v), 6);
+    let (nu, nv) = grid.size();
+    let mut out = String::new();
+    for j in 0..nv {
+        if j > 0 {
+            out.push('\n');
+        }
+        out.push_str(&format!("Curve {}, {nu} points\n", first + j));
+        for i in 0..nu {
+            match grid.point(i, j) {
+                Some(p) => out.push_str(&format!("i x={} y={} z={}\n", g(p.x), g(p.y), g(p.z))),
+                None => out.push_str("u x=nan y=nan z=nan\n"),
+            }
+        }
+    }
+    out
+}
+
+/// gnuplot's automatic title: the expression, or `"file" using …`.
+fn default_title(item: &Item) -> String {
+    match &item.source {
+        Source::Functions(_) => item.text.clone(),
+        Source::Data {
+            file, using_text, ..
+        } => match using_text {
+            Some(u) => format!("\"{}\" using {u}", file.source),
+            None => format!("\"{}\"", file.source),
+        },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn column_references_become_parameters() {
+        assert_eq!(
+            columns_to_params("$1*2+sqrt($12)"),
+            ("_1*2+sqrt(_12)".to_string(), vec![1, 12])
+        );
+        assert_eq!(
+            columns_to_params("column(3)/mycolumn(2)"),
+            ("_3/mycolumn(2)".to_string(), vec![3])
+        );
+    }
+}

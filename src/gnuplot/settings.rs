@@ -1,0 +1,772 @@
+//! [`Settings`]: what `set`, `unset` and `show` change and report, and those three commands.
+//!
+//! Options that only change decoration trazo does not draw yet (`set xtics`, `set grid`,
+//! `set border`, …) are accepted with a note on standard error, never silently; an option
+//! gnuplot does not have is an error at its word.
+
+use super::session::Session;
+use super::words::Cursor;
+use crate::error::Result;
+use crate::expr::format_g;
+use crate::plot::MAX_SAMPLES;
+use crate::surface::{ContourPlace, GnuplotView, Levels};
+
+/// An axis range; `None` is autoscaled (`*`).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Range {
+    /// Lower end.
+    pub min: Option<f64>,
+    /// Upper end.
+    pub max: Option<f64>,
+}
+
+impl Range {
+    /// A fixed range.
+    pub fn fixed(min: f64, max: f64) -> Self {
+        Self {
+            min: Some(min),
+            max: Some(max),
+        }
+    }
+
+    /// Both ends, when both are fixed.
+    pub fn both(&self) -> Option<(f64, f64)> {
+        Some((self.min?, self.max?))
+    }
+
+    /// This range with the ends `other` fixes replacing ours.
+    pub fn overlay(&self, other: &Range) -> Range {
+        Range {
+            min: other.min.or(self.min),
+            max: other.max.or(self.max),
+        }
+    }
+}
+
+/// Plot styles (`with …`): the 2D plot's curve styles.
+pub use crate::plot::CurveStyle as Style;
+
+/// The style a `with` word names (gnuplot's abbreviations: `l`, `p`, `lp`, `linesp`, `i`, `d`).
+pub fn style_from_word(word: &str) -> Option<Style> {
+    use super::words::abbreviates as ab;
+    Some(if ab(word, "l$ines") {
+        Style::Lines
+    } else if ab(word, "linesp$oints") || word == "lp" {
+        Style::LinesPoints
+    } else if ab(word, "p$oints") {
+        Style::Points
+    } else if ab(word, "i$mpulses") {
+        Style::Impulses
+    } else if ab(word, "d$ots") {
+        Style::Dots
+    } else {
+        return None;
+    })
+}
+
+/// gnuplot's settings that `reset` restores (the terminal and output are not among them).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Settings {
+    /// `set samples` (curves; along iso lines of surfaces without hidden3d).
+    pub samples: (usize, usize),
+    /// `set isosamples`.
+    pub isosamples: (usize, usize),
+    /// `set xrange`.
+    pub xrange: Range,
+    /// `set yrange`.
+    pub yrange: Range,
+    /// `set zrange`.
+    pub zrange: Range,
+    /// `set trange` (parametric and polar curves), default −5:5.
+    pub trange: Range,
+    /// `set urange`, default −5:5.
+    pub urange: Range,
+    /// `set vrange`, default −5:5.
+    pub vrange: Range,
+    /// `set title`.
+    pub title: Option<String>,
+    /// `set xlabel`.
+    pub xlabel: Option<String>,
+    /// `set ylabel`.
+    pub ylabel: Option<String>,
+    /// `set zlabel`.
+    pub zlabel: Option<String>,
+    /// `set key` / `unset key`.
+    pub key: bool,
+    /// `set parametric`.
+    pub parametric: bool,
+    /// `set polar`.
+    pub polar: bool,
+    /// `set hidden3d`.
+    pub hidden3d: bool,
+    /// `set surface` / `unset surface`.
+    pub surface: bool,
+    /// `set contour base|surface|both`.
+    pub contour: Option<ContourPlace>,
+    /// `set cntrparam levels …`.
+    pub levels: Levels,
+    /// `set view`.
+    pub view: GnuplotView,
+    /// `set ticslevel` / `set xyplane relative`.
+    pub ticslevel: f64,
+    /// `set dummy`: the variables of curves and surfaces.
+    pub dummy: [String; 2],
+    /// `set zero`.
+    pub zero: f64,
+    /// `set style function`.
+    pub function_style: Style,
+    /// `set style data`.
+    pub data_style: Style,
+    /// `set table ["file"]`: `Some(None)` prints to standard output.
+    pub table: Option<Option<String>>,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Self {
+            samples: (100, 100),
+            isosamples: (10, 10),
+            xrange: Range::default(),
+            yrange: Range::default(),
+            zrange: Range::default(),
+            trange: Range::fixed(-5.0, 5.0),
+            urange: Range::fixed(-5.0, 5.0),
+            vrange: Range::fixed(-5.0, 5.0),
+            title: None,
+            xlabel: None,
+            ylabel: None,
+            zlabel: None,
+            key: true,
+            parametric: false,
+            polar: false,
+            hidden3d: false,
+            surface: true,
+            contour: None,
+            levels: Levels::default(),
+            view: GnuplotView::default(),
+            ticslevel: 0.5,
+            dummy: ["x".into(), "y".into()],
+            zero: 1e-8,
+            function_style: Style::Lines,
+            data_style: Style::Points,
+            table: None,
+        }
+    }
+}
+
+impl Settings {
+    /// gnuplot's `reset`.
+    pub fn reset(&mut self) {
+        *self = Settings::default();
+    }
+}
+
+/// Options trazo accepts without drawing them yet (a note says so).
+const NOT_DRAWN: &[&str] = &[
+    "xti$cs",
+    "yti$cs",
+    "zti$cs",
+    "x2ti$cs",
+    "y2ti$cs",
+    "mxt$ics",
+    "myt$ics",
+    "mzt$ics",
+    "cbti$cs",
+    "g$rid",
+    "bor$der",
+    "form$at",
+    "lab$el",
+    "ar$row",
+    "st$yle",
+    "size",
+    "orig$in",
+    "tics",
+    "ticsc$ale",
+    "lmarg$in",
+    "rmarg$in",
+    "tmarg$in",
+    "bmarg$in",
+    "mar$gins",
+    "enc$oding",
+    "ter$mopt$ions",
+    "pal$ette",
+    "colorb$ox",
+    "pm3d",
+    "xzeroa$xis",
+    "yzeroa$xis",
+    "zeroa$xis",
+    "boxw$idth",
+    "bars",
+    "point$size",
+    "auto$scale",
+    "clip",
+    "dataf$ile",
+    "loa$dpath",
+    "fit",
+    "decimals$ign",
+    "fontp$ath",
+    "obj$ect",
+    "colors$equence",
+    "linet$ype",
+    "x2la$bel",
+    "y2la$bel",
+    "cblab$el",
+    "cbr$ange",
+    "x2r$ange",
+    "y2r$ange",
+    "rr$ange",
+    "rti$cs",
+    "ttics",
+    "theta",
+    "ra$xis",
+    "mapping",
+    "multi$plot",
+    "offs$ets",
+    "locale",
+    "mouse",
+    "grid",
+    "isosurface",
+    "jitter",
+    "nonlinear",
+    "walls",
+    "micro",
+    "minus$sign",
+    "overflow",
+    "histogram",
+    "log$scale",
+    "angles",
+    "xda$ta",
+    "yda$ta",
+    "timef$mt",
+    "fontpath",
+    "psdir",
+    "contourfill",
+    "pixmap",
+    "cntrl$abel",
+    "hidden3d_options",
+];
+
+impl Session {
+    /// `set OPTION …`.
+    pub(super) fn set(&mut self, c: &mut Cursor<'_>) -> Result<()> {
+        let Some(word) = c.ident().map(str::to_string) else {
+            return Err(c.error("expected an option after `set`").into());
+        };
+        // gnuplot 4's `set noOPTION` is `unset OPTION`.
+        if let Some(rest) = word.strip_prefix("no") {
+            if !rest.is_empty() && !matches!(word.as_str(), "nonlinear") {
+                if let Some(w) = c.words.get_mut(c.pos) {
+                    w.start += 2;
+                    w.kind = super::words::Kind::Ident(rest.to_string());
+                }
+                return self.unset(c);
+            }
+        }
+        c.pos += 1;
+        let s = &mut self.settings;
+        let is = |spec: &str| super::words::abbreviates(&word, spec);
+        if is("sa$mples") {
+            let (a, b) = self.count_pair(c, "sampling rate")?;
+            self.settings.samples = (a, b);
+        } else if is("isosa$mples") {
+            let (a, b) = self.count_pair(c, "iso sampling rate")?;
+            self.settings.isosamples = (a, b);
+        } else if let Some(axis) = range_name(&word) {
+            let r = self.range(c)?;
+            while c.eat("rev$erse") || c.eat("norev$erse") || c.eat("wr$iteback") || c.eat("nowr$iteback") || c.eat("ext$end") || c.eat("noext$end") {}
+            let target = self.axis_range(axis);
+            *target = target.overlay(&r);
+        } else if is("tit$le") || is("xl$abel") || is("yl$abel") || is("zl$abel") {
+            let text = if c.at_end() {
+                None
+            } else {
+                Some(self.string_arg(c, "a title in quotes")?)
+            };
+            // Placement and font options: the stroke font has one face and size.
+            c.rest();
+            let s = &mut self.settings;
+            let slot = if is("tit$le") {
+                &mut s.title
+            } else if is("xl$abel") {
+                &mut s.xlabel
+            } else if is("yl$abel") {
+                &mut s.ylabel
+            } else {
+                &mut s.zlabel
+            };
+            *slot = text.filter(|t| !t.is_empty());
+        } else if is("k$ey") {
+            s.key = true;
+            while !c.at_end() {
+                if c.eat("off") || c.eat("nokey") {
+                    self.settings.key = false;
+                } else if c.eat("on") {
+                    self.settings.key = true;
+                } else {
+                    c.rest();
+                    self.note("set key: only on/off is used; the key stays at the top right");
+                }
+            }
+        } else if is("par$ametric") {
+            s.parametric = true;
+            s.dummy = ["t".into(), "y".into()];
+        } else if is("pol$ar") {
+            s.polar = true;
+            s.dummy = ["t".into(), "y".into()];
+        } else if is("hid$den3d") {
+            s.hidden3d = true;
+            c.rest();
+        } else if is("su$rface") {
+            s.surface = true;
+            c.rest();
+        } else if is("cont$ours") {
+            let place = if c.at_end() {
+                ContourPlace::Base
+            } else if c.eat("ba$se") {
+                ContourPlace::Base
+            } else if c.eat("s$urface") {
+                ContourPlace::Surface
+            } else if c.eat("bo$th") {
+                ContourPlace::Both
+            } else {
+                return Err(c.error("expected base, surface or both").into());
+            };
+            self.settings.contour = Some(place);
+        } else if is("cntrp$aram") {
+            self.cntrparam(c)?;
+        } else if is("vi$ew") {
+            self.view(c)?;
+        } else if is("ticsl$evel") {
+            let v = self.number(c, false)?;
+            self.settings.ticslevel = v;
+        } else if is("xyp$lane") {
+            if c.eat("r$elative") {
+                let v = self.number(c, false)?;
+                self.settings.ticslevel = v;
+            } else {
+                c.rest();
+                self.note("set xyplane at: not supported; the base plane stays at ticslevel");
+            }
+        } else if is("du$mmy") {
+            let mut names = self.settings.dummy.clone();
+            for slot in names.iter_mut() {
+                if let Some(n) = c.ident() {
+                    *slot = n.to_string();
+                    c.pos += 1;
+                }
+                if !c.eat_op(",") {
+                    break;
+                }
+            }
+            self.settings.dummy = names;
+        } else if is("z$ero") {
+            let v = self.number(c, false)?;
+            self.settings.zero = v.abs();
+        } else if is("t$erminal") {
+            self.terminal(c)?;
+            return Ok(());
+        } else if is("o$utput") {
+            let file = if c.at_end() {
+                None
+            } else {
+                Some(self.string_arg(c, "a file name in quotes")?)
+            };
+            c.expect_end()?;
+            let notes = self.sink.set_output(file)?;
+            for n in notes {
+                self.note(&n);
+            }
+        } else if is("tab$le") {
+            let file = if c.at_end() {
+                None
+            } else {
+                Some(self.string_arg(c, "a file name in quotes")?)
+            };
+            c.rest();
+            if let Some(path) = &file {
+                // gnuplot starts the file at `set table`; each plot then adds to it.
+                std::fs::write(path, "").map_err(|e| crate::Error::io(path, e))?;
+            }
+            self.settings.table = Some(file);
+        } else if is("pr$int") {
+            let file = if c.at_end() {
+                None
+            } else {
+                Some(self.string_arg(c, "a file name in quotes")?)
+            };
+            c.rest();
+            self.print_to = file.map(Into::into);
+        } else if is("st$yle") && (c.is("f$unction") || c.is("d$ata")) {
+            let data = c.is("d$ata");
+            c.pos += 1;
+            let style = self.style_word(c)?;
+            if data {
+                self.settings.data_style = style;
+            } else {
+                self.settings.function_style = style;
+            }
+        } else if NOT_DRAWN.iter().any(|spec| is(spec)) {
+            c.rest();
+            self.note(&format!("set {word}: not drawn by trazo yet; ignored"));
+            return Ok(());
+        } else {
+            return Err(c
+                .error_at(c.words[c.pos - 1].start, format!("unknown option `{word}`"))
+                .into());
+        }
+        c.expect_end()?;
+        Ok(())
+    }
+
+    /// A style name after `with` or `set style data`.
+    pub(super) fn style_word(&mut self, c: &mut Cursor<'_>) -> Result<Style> {
+        let style = c.ident().and_then(style_from_word);
+        match style {
+            Some(s) => {
+                c.pos += 1;
+                Ok(s)
+            }
+            None => Err(c
+                .error("expected a plot style: lines, points, linespoints, impulses or dots")
+                .into()),
+        }
+    }
+
+    fn axis_range(&mut self, axis: char) -> &mut Range {
+        let s = &mut self.settings;
+        match axis {
+            'x' => &mut s.xrange,
+            'y' => &mut s.yrange,
+            'z' => &mut s.zrange,
+            't' => &mut s.trange,
+            'u' => &mut s.urange,
+            _ => &mut s.vrange,
+        }
+    }
+
+    /// `N` or `N,M`: counts from 2 to [`MAX_SAMPLES`].
+    fn count_pair(&mut self, c: &mut Cursor<'_>, what: &str) -> Result<(usize, usize)> {
+        let one = |s: &mut Self, c: &mut Cursor<'_>| -> Result<usize> {
+            let at = c.offset();
+            let v = s.number(c, false)?;
+            if !(v >= 2.0 && v <= MAX_SAMPLES as f64) {
+                return Err(c
+                    .error_at(
+                        at,
+                        format!("{what} must be from 2 to {MAX_SAMPLES}; it is {}", format_g(v, 6)),
+                    )
+                    .into());
+            }
+            Ok(v as usize)
+        };
+        let a = one(self, c)?;
+        let b = if c.eat_op(",") { one(self, c)? } else { a };
+        Ok((a, b))
+    }
+
+    /// `[min:max]`, `[:max]`, `[*:*]`, `[]`; a leading `name =` is allowed and ignored here.
+    pub(super) fn range(&mut self, c: &mut Cursor<'_>) -> Result<Range> {
+        c.expect_op("[")?;
+        if c.ident().is_some() && c.peek_at(1).is_some_and(|w| w.kind == super::words::Kind::Op("=".into())) {
+            c.pos += 2;
+        }
+        let bound = |s: &mut Self, c: &mut Cursor<'_>| -> Result<Option<f64>> {
+            if c.is_op(":") || c.is_op("]") {
+                return Ok(None);
+            }
+            if c.eat_op("*") {
+                return Ok(None);
+            }
+            let at = c.offset();
+            let v = s.number(c, true)?;
+            if !v.is_finite() {
+                return Err(c.error_at(at, "a range end must be a finite number").into());
+            }
+            Ok(Some(v))
+        };
+        let min = bound(self, c)?;
+        if c.eat_op("]") {
+            return Ok(Range { min, max: None });
+        }
+        c.expect_op(":")?;
+        let max = bound(self, c)?;
+        c.expect_op("]")?;
+        Ok(Range { min, max })
+    }
+
+    fn cntrparam(&mut self, c: &mut Cursor<'_>) -> Result<()> {
+        while !c.at_end() {
+            if c.eat("le$vels") {
+                if c.eat("a$uto") {
+                    let n = if c.at_end() || c.is_op(",") {
+                        5.0
+                    } else {
+                        self.number(c, false)?
+                    };
+                    if !(1.0..=1000.0).contains(&n) {
+                        return Err(c.error("expected 1 to 1000 levels").into());
+                    }
+                    self.settings.levels = Levels::Auto(n as usize);
+                } else if c.eat("d$iscrete") {
+                    let mut v = vec![self.number(c, false)?];
+                    while c.eat_op(",") {
+                        v.push(self.number(c, false)?);
+                    }
+                    self.settings.levels = Levels::Discrete(v);
+                } else if c.eat("i$ncremental") {
+                    let start = self.number(c, false)?;
+                    c.expect_op(",")?;
+                    let step = self.number(c, false)?;
+                    let end = if c.eat_op(",") {
+                        self.number(c, false)?
+                    } else {
+                        start + 10.0 * step
+                    };
+                    self.settings.levels = Levels::Incremental { start, step, end };
+                } else {
+                    let n = self.number(c, false)?;
+                    if !(1.0..=1000.0).contains(&n) {
+                        return Err(c.error("expected 1 to 1000 levels").into());
+                    }
+                    self.settings.levels = Levels::Auto(n as usize);
+                }
+            } else if c.eat("li$near") {
+            } else if c.eat("c$ubicspline") || c.eat("b$spline") || c.eat("o$rder") || c.eat("p$oints") {
+                while !c.at_end() && !c.is_op(",") && c.ident().is_none() {
+                    c.pos += 1;
+                }
+                self.note("set cntrparam: smoothing not applied; contours are linear");
+            } else if c.eat_op(",") {
+            } else {
+                return Err(c.error("expected levels, linear, cubicspline, bspline, points or order").into());
+            }
+        }
+        Ok(())
+    }
+
+    fn view(&mut self, c: &mut Cursor<'_>) -> Result<()> {
+        if c.eat("map") {
+            c.eat("scale");
+            if !c.at_end() {
+                self.number(c, false)?;
+            }
+            self.settings.view.rot_x = 0.0;
+            self.settings.view.rot_z = 0.0;
+            return Ok(());
+        }
+        if c.eat("eq$ual") || c.eat("noeq$ual") || c.eat("az$imuth") {
+            c.rest();
+            self.note("set view equal/azimuth: not applied");
+            return Ok(());
+        }
+        let mut v = self.settings.view;
+        let at = c.offset();
+        for slot in 0..4 {
+            if !(c.at_end() || c.is_op(",")) {
+                let x = self.number(c, false)?;
+                match slot {
+                    0 => v.rot_x = x,
+                    1 => v.rot_z = x,
+                    2 => v.scale = x,
+                    _ => v.scale_z = x,
+                }
+            }
+            if !c.eat_op(",") {
+                break;
+            }
+        }
+        v.validate().map_err(|e| crate::Error::from(c.error_at(at, e.to_string())))?;
+        self.settings.view = v;
+        Ok(())
+    }
+
+    /// `unset OPTION`.
+    pub(super) fn unset(&mut self, c: &mut Cursor<'_>) -> Result<()> {
+        let Some(word) = c.ident().map(str::to_string) else {
+            return Err(c.error("expected an option after `unset`").into());
+        };
+        c.pos += 1;
+        let d = Settings::default();
+        let s = &mut self.settings;
+        let is = |spec: &str| super::words::abbreviates(&word, spec);
+        if is("k$ey") {
+            s.key = false;
+        } else if is("par$ametric") {
+            s.parametric = false;
+            s.dummy = d.dummy;
+        } else if is("pol$ar") {
+            s.polar = false;
+            s.dummy = d.dummy;
+        } else if is("hid$den3d") {
+            s.hidden3d = false;
+        } else if is("su$rface") {
+            s.surface = false;
+        } else if is("cont$ours") {
+            s.contour = None;
+        } else if is("tit$le") {
+            s.title = None;
+        } else if is("xl$abel") {
+            s.xlabel = None;
+        } else if is("yl$abel") {
+            s.ylabel = None;
+        } else if is("zl$abel") {
+            s.zlabel = None;
+        } else if is("tab$le") {
+            s.table = None;
+        } else if is("pr$int") {
+            self.print_to = None;
+        } else if is("o$utput") {
+            let notes = self.sink.set_output(None)?;
+            for n in notes {
+                self.note(&n);
+            }
+        } else if is("t$erminal") {
+        } else if let Some(axis) = range_name(&word) {
+            *self.axis_range(axis) = match axis {
+                't' => d.trange,
+                'u' => d.urange,
+                'v' => d.vrange,
+                _ => Range::default(),
+            };
+        } else if is("sa$mples") {
+            s.samples = d.samples;
+        } else if is("isosa$mples") {
+            s.isosamples = d.isosamples;
+        } else if is("vi$ew") {
+            s.view = d.view;
+        } else if NOT_DRAWN.iter().any(|spec| is(spec)) {
+            c.rest();
+            return Ok(());
+        } else {
+            return Err(c
+                .error_at(c.words[c.pos - 1].start, format!("unknown option `{word}`"))
+                .into());
+        }
+        c.rest();
+        Ok(())
+    }
+
+    /// `show OPTION`, in gnuplot's words for the options trazo keeps.
+    pub(super) fn show(&mut self, c: &mut Cursor<'_>) -> Result<()> {
+        let Some(word) = c.ident().map(str::to_string) else {
+            return Err(c.error("expected an option after `show`").into());
+        };
+        c.pos += 1;
+        c.rest();
+        let s = &self.settings;
+        let is = |spec: &str| super::words::abbreviates(&word, spec);
+        let on_off = |b: bool| if b { "ON" } else { "OFF" };
+        let range_text = |r: &Range| {
+            let end = |v: Option<f64>| v.map_or("*".to_string(), |v| format_g(v, 6));
+            format!("[ {} : {} ]", end(r.min), end(r.max))
+        };
+        let text = if is("sa$mples") {
+            format!("\tsampling rate is {}, {}", s.samples.0, s.samples.1)
+        } else if is("isosa$mples") {
+            format!("\tiso sampling rate is {}, {}", s.isosamples.0, s.isosamples.1)
+        } else if is("hid$den3d") {
+            format!(
+                "\thidden surface is {}",
+                if s.hidden3d { "removed" } else { "drawn" }
+            )
+        } else if is("vi$ew") {
+            let v = s.view;
+            format!(
+                "\tview is {} rot_x, {} rot_z, {} scale, {} scale_z",
+                format_g(v.rot_x, 6),
+                format_g(v.rot_z, 6),
+                format_g(v.scale, 6),
+                format_g(v.scale_z, 6)
+            )
+        } else if is("par$ametric") {
+            format!("\tparametric is {}", on_off(s.parametric))
+        } else if is("pol$ar") {
+            format!("\tpolar is {}", on_off(s.polar))
+        } else if is("cont$ours") {
+            match s.contour {
+                None => "\tcontour for surfaces are not drawn".to_string(),
+                Some(p) => format!(
+                    "\tcontour for surfaces are drawn on {}",
+                    match p {
+                        ContourPlace::Base => "grid base",
+                        ContourPlace::Surface => "surface",
+                        ContourPlace::Both => "grid base and surface",
+                    }
+                ),
+            }
+        } else if is("du$mmy") {
+            format!("\tdummy variables are {} {} ", s.dummy[0], s.dummy[1])
+        } else if is("z$ero") {
+            format!("\tzero is {}", format_g(s.zero, 6))
+        } else if is("k$ey") {
+            format!("\tkey is {}", on_off(s.key))
+        } else if is("tit$le") {
+            format!("\ttitle is \"{}\"", s.title.clone().unwrap_or_default())
+        } else if let Some(axis) = range_name(&word) {
+            let r = *self.axis_range(axis);
+            format!("\tset {axis}range {}", range_text(&r))
+        } else if is("t$erminal") {
+            format!("\tterminal type is {}", self.sink.terminal_name())
+        } else if is("o$utput") {
+            format!("\toutput is {}", self.sink.output_name())
+        } else if is("v$ersion") {
+            "\ttrazo gnuplot (the command language of gnuplot 5.4)".to_string()
+        } else {
+            return Err(c
+                .error_at(c.words[c.pos - 1].start, format!("show {word}: not supported"))
+                .into());
+        };
+        self.err_line("");
+        self.err_line(&text);
+        self.err_line("");
+        Ok(())
+    }
+
+    fn terminal(&mut self, c: &mut Cursor<'_>) -> Result<()> {
+        let at = c.offset();
+        let Some(name) = c.ident().map(str::to_string) else {
+            // `set terminal` alone lists terminals in gnuplot.
+            self.err_line("\tsvg pdf pdfcairo png pngcairo hpgl table (trazo's terminals)");
+            return Ok(());
+        };
+        c.pos += 1;
+        let mut size = None;
+        while !c.at_end() {
+            if c.eat("si$ze") {
+                let w = self.number(c, false)?;
+                c.expect_op(",")?;
+                let h = self.number(c, false)?;
+                let unit = if c.eat("cm") {
+                    10.0
+                } else if c.eat("in$ches") {
+                    25.4
+                } else {
+                    0.0
+                };
+                size = Some((w, h, unit));
+            } else {
+                c.pos += 1;
+            }
+        }
+        let notes = self
+            .sink
+            .set_terminal(&name, size)
+            .map_err(|m| crate::Error::from(c.error_at(at, m)))?;
+        if name == "table" {
+            self.err_line("Terminal type set to 'table'");
+        }
+        for n in notes {
+            self.note(&n);
+        }
+        Ok(())
+    }
+}
+
+/// The axis a `?range` option names.
+fn range_name(word: &str) -> Option<char> {
+    let mut chars = word.chars();
+    let axis = chars.next()?;
+    let rest: String = chars.collect();
+    (matches!(axis, 'x' | 'y' | 'z' | 't' | 'u' | 'v') && super::words::abbreviates(&rest, "r$ange"))
+        .then_some(axis)
+}
