@@ -32,7 +32,7 @@ pub struct Word {
 
 const OPS: &[&str] = &[
     "**", "<=", ">=", "==", "!=", "&&", "||", "<<", ">>", "=~", "+", "-", "*", "/", "%", "!", "<",
-    ">", "=", "?", ":", "(", ")", ",", "[", "]", "{", "}", "&", "|", "^", "~", ".", "@",
+    ">", "=", "?", ":", "(", ")", ",", "[", "]", "{", "}", "&", "|", "^", "~", ".", "@", ";",
 ];
 
 /// Splits the command `start..end` of `script` into words.
@@ -48,6 +48,11 @@ pub fn words(script: &Script, start: usize, end: usize) -> Result<Vec<Word>, Gnu
         let c = bytes[i];
         if c.is_ascii_whitespace() {
             i += 1;
+            continue;
+        }
+        if c == b'#' {
+            // A comment inside a `{ … }` block runs to the end of its line.
+            i = text[i..end].find('\n').map_or(end, |k| i + k);
             continue;
         }
         let s = i;
