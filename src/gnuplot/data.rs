@@ -73,6 +73,8 @@ impl DataFile {
 pub enum Column {
     /// Column `n` (1-based; 0 is the point's number in its block).
     Field(usize),
+    /// The block's number (gnuplot's column -1), the y of a one-column `splot`.
+    Block,
     /// An expression in `$0`, `$1`, … (compiled with parameters `_0` … `_N`, N the largest
     /// column used) and the columns it uses.
     Expression(Compiled, Vec<usize>),
@@ -143,7 +145,7 @@ pub fn read_columns(
                 {
                     continue;
                 }
-                block.push(row_values(file, row, p, columns)?);
+                block.push(row_values(file, row, (p, out.len()), columns)?);
             }
             out.push(block);
         }
@@ -151,7 +153,12 @@ pub fn read_columns(
     Ok(out)
 }
 
-fn row_values(file: &DataFile, row: &Row, number: usize, columns: &[Column]) -> Result<Values> {
+fn row_values(
+    file: &DataFile,
+    row: &Row,
+    (number, block): (usize, usize),
+    columns: &[Column],
+) -> Result<Values> {
     let at = || Location::new(&file.source, row.line);
     let field = |n: usize| -> Result<Option<f64>> {
         if n == 0 {
@@ -182,6 +189,7 @@ fn row_values(file: &DataFile, row: &Row, number: usize, columns: &[Column]) -> 
     for c in columns {
         let v = match c {
             Column::Field(n) => field(*n)?,
+            Column::Block => Some(block as f64),
             Column::Expression(f, used) => {
                 let max = used.iter().copied().max().unwrap_or(0);
                 let mut args = Vec::with_capacity(max + 1);

@@ -381,7 +381,10 @@ impl Session {
                     every,
                     ..
                 } => {
-                    let cols = using.clone().unwrap_or_else(|| default_columns(file, 2));
+                    let mut cols = using.clone().unwrap_or_else(|| default_columns(file, 2));
+                    if cols.len() == 1 {
+                        cols.insert(0, Column::Field(0));
+                    }
                     if cols.len() < 2 {
                         return Err(c
                             .error_at(item.at, "plot needs two columns: using X:Y (or one: using Y)")
@@ -625,7 +628,10 @@ impl Session {
                     every,
                     ..
                 } => {
-                    let cols = using.clone().unwrap_or_else(|| default_columns(file, 3));
+                    let mut cols = using.clone().unwrap_or_else(|| default_columns(file, 3));
+                    if cols.len() == 1 {
+                        cols.splice(0..0, [Column::Field(0), Column::Block]);
+                    }
                     if cols.len() < 3 {
                         return Err(c
                             .error_at(item.at, "splot of data needs three columns: using X:Y:Z")
@@ -751,6 +757,8 @@ fn default_columns(file: &DataFile, wanted: usize) -> Vec<Column> {
         .map_or(wanted, |r| r.fields.len());
     if width == 1 && wanted == 2 {
         vec![Column::Field(0), Column::Field(1)]
+    } else if width == 1 {
+        vec![Column::Field(0), Column::Block, Column::Field(1)]
     } else {
         (1..=wanted).map(Column::Field).collect()
     }

@@ -255,11 +255,21 @@ impl Session {
         // gnuplot 4's `set noOPTION` is `unset OPTION`.
         if let Some(rest) = word.strip_prefix("no") {
             if !rest.is_empty() && !matches!(word.as_str(), "nonlinear") {
-                if let Some(w) = c.words.get_mut(c.pos) {
+                let mut as_unset = Cursor {
+                    script: c.script,
+                    words: c.words.clone(),
+                    pos: c.pos,
+                    start: c.start,
+                    end: c.end,
+                };
+                if let Some(w) = as_unset.words.get_mut(c.pos) {
                     w.start += 2;
                     w.kind = super::words::Kind::Ident(rest.to_string());
                 }
-                return self.unset(c);
+                if unset_knows(rest) {
+                    return self.unset(&mut as_unset);
+                }
+                return Err(c.error(format!("unknown option `{word}`")).into());
             }
         }
         c.pos += 1;
@@ -760,6 +770,20 @@ impl Session {
         }
         Ok(())
     }
+}
+
+/// Whether `unset` has the option `word` (for gnuplot 4's `set noOPTION`).
+fn unset_knows(word: &str) -> bool {
+    const UNSET: &[&str] = &[
+        "k$ey", "par$ametric", "pol$ar", "hid$den3d", "su$rface", "cont$ours", "tit$le",
+        "xl$abel", "yl$abel", "zl$abel", "tab$le", "pr$int", "o$utput", "sa$mples",
+        "isosa$mples", "vi$ew",
+    ];
+    range_name(word).is_some()
+        || UNSET
+            .iter()
+            .chain(NOT_DRAWN)
+            .any(|spec| super::words::abbreviates(word, spec))
 }
 
 /// The axis a `?range` option names.

@@ -214,3 +214,26 @@ pub fn ink_agreement(a: &(usize, usize, Vec<bool>), b: &(usize, usize, Vec<bool>
     }
     matched as f64 / total.max(1) as f64
 }
+
+/// gnuplot's demo scripts and their data (Debian's `gnuplot-doc`), copied into a fresh scratch
+/// directory so that scripts run unmodified beside their data files. `None` (with a notice)
+/// when they are not installed; under CI a failure.
+pub fn gnuplot_examples(name: &str) -> Option<PathBuf> {
+    let src = Path::new("/usr/share/doc/gnuplot/examples");
+    if !src.join("simple.dem").exists() {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "gnuplot-doc's examples are required under CI (.ci/run installs them)"
+        );
+        eprintln!("notice: gnuplot-doc not installed; skipping the demo scripts");
+        return None;
+    }
+    let dir = scratch(name);
+    for entry in std::fs::read_dir(src).unwrap() {
+        let path = entry.unwrap().path();
+        if path.is_file() {
+            std::fs::copy(&path, dir.join(path.file_name().unwrap())).unwrap();
+        }
+    }
+    Some(dir)
+}

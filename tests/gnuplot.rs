@@ -1,0 +1,228 @@
+//! `trazo gnuplot`: the seed's sessions, gnuplot's own demo scripts run unmodified, page
+//! output (`-o` patterns, multi-page PDF, `set terminal`/`set output`), and bad input.
+
+mod common;
+
+use std::io::Write;
+use std::path::Path;
+use std::process::{Command, Output, Stdio};
+
+fn trazo(dir: &Path, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_trazo"))
+        .current_dir(dir)
+        .arg("gnuplot")
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+/// The page count pdfinfo reports.
+fn pdf_pages(info: &[u8]) -> Option<usize> {
+    text(info)
+        .lines()
+        .find_map(|l| l.strip_prefix("Pages:"))
+        .and_then(|n| n.trim().parse().ok())
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8_lossy(b).to_string()
+}
+
+/// The seed's table for `set samples 10; set term table; plot [0:pi] sin(x)`.
+const SEED_TABLE: &str = "Curve 0, 10 points
+i x=0 y=0
+i x=0.349066 y=0.34202
+i x=0.698132 y=0.642788
+i x=1.0472 y=0.866025
+i x=1.39626 y=0.984808
+i x=1.74533 y=0.984808
+i x=2.0944 y=0.866025
+i x=2.44346 y=0.642788
+i x=2.79253 y=0.34202
+i x=3.14159 y=0
+";
+
+#[test]
+fn the_seeds_sessions_give_the_seeds_output() {
+    let dir = common::scratch("gp-seed");
+    let out = trazo(
+        &dir,
+        &["-e", "print cos(pi/4)\nprint exp(-0.5*(1.96)**2)/sqrt(2*pi)"],
+    );
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert_eq!(text(&out.stderr), "0.707107\n0.0584409\n");
+    let out = trazo(
+        &dir,
+        &["-e", "set samples 10\nset term table\nplot [0:pi] sin(x)"],
+    );
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert_eq!(text(&out.stdout), SEED_TABLE);
+    assert_eq!(text(&out.stderr), "Terminal type set to 'table'\n");
+    // The same through `set table "file"` and from a pipe, with gnuplot's abbreviations.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_trazo"))
+        .current_dir(&dir)
+        .arg("gnuplot")
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(b"set samp 10 # ten points\nset tab 'sin.tab'\np [0:pi] \\\n  sin(x) w l\nunset table\n")
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert_eq!(std::fs::read_to_string(dir.join("sin.tab")).unwrap(), SEED_TABLE);
+}
+
+#[test]
+fn pages_are_numbered_and_collected_in_one_pdf() {
+    let dir = common::scratch("gp-pages");
+    let script = "plot sin(x) w lp, cos(x) w p\nset term pdf\nset output 'ignored.pdf'\nsplot x*y\nreplot\nset hidden3d; set contour base\nsplot sin(x)*cos(y)\n";
+    std::fs::write(dir.join("s.gp"), script).unwrap();
+    let out = trazo(&dir, &["s.gp", "-o", "page-%02d.svg"]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let err = text(&out.stderr);
+    assert!(err.contains("ignored"), "{err}");
+    assert!(!dir.join("ignored.pdf").exists());
+    for n in 1..=4 {
+        let page = dir.join(format!("page-{n:02}.svg"));
+        assert!(page.exists(), "{}", page.display());
+        common::check_svg(&page);
+    }
+    assert!(!dir.join("page-05.svg").exists());
+    let out = trazo(&dir, &["s.gp", "-o", "all.pdf"]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let pdf = dir.join("all.pdf");
+    common::check_pdf(&pdf);
+    if common::tool("pdfinfo") {
+        let info = Command::new("pdfinfo").arg(&pdf).output().unwrap();
+        assert_eq!(pdf_pages(&info.stdout), Some(4), "{}", text(&info.stdout));
+    }
+}
+
+#[test]
+fn the_scripts_terminal_and_output_decide_without_dash_o() {
+    let dir = common::scratch("gp-terminal");
+    let out = trazo(
+        &dir,
+        &[
+            "-e",
+            "set terminal svg size 800,400; set output 'a.svg'; plot x**2\nset term pdfcairo\nset output 'b.pdf'\nplot x; plot -x\nset output\nset terminal png\nset output 'c.png'\nplot sin(x)",
+        ],
+    );
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let svg = std::fs::read_to_string(dir.join("a.svg")).unwrap();
+    assert!(svg.contains("width=\"211.667mm\""), "{}", &svg[..300.min(svg.len())]);
+    common::check_svg(&dir.join("a.svg"));
+    common::check_pdf(&dir.join("b.pdf"));
+    if common::tool("pdfinfo") {
+        let info = Command::new("pdfinfo").arg(dir.join("b.pdf")).output().unwrap();
+        assert_eq!(pdf_pages(&info.stdout), Some(2));
+    }
+    assert!(std::fs::read(dir.join("c.png")).unwrap().starts_with(b"\x89PNG"));
+    // No output at all: numbered files with a note.
+    let out = trazo(&dir, &["-e", "plot x"]);
+    assert!(out.status.success());
+    assert!(text(&out.stderr).contains("gnuplot-001.svg"));
+    common::check_svg(&dir.join("gnuplot-001.svg"));
+}
+
+#[test]
+fn data_files_datablocks_and_using_expressions() {
+    let dir = common::scratch("gp-data");
+    std::fs::write(dir.join("d.dat"), "# x y\n1 1\n2 4\n3 9\n\n4 ?\n5 25\n\n\n10 100\n").unwrap();
+    let out = trazo(
+        &dir,
+        &[
+            "-e",
+            "set table\nplot 'd.dat' using 1:($2*2) index 0, 'd.dat' index 1 with lines\n$b << EOD\n1 2\n3 4\nEOD\nplot $b using 0:(sqrt($2)) every 2",
+        ],
+    );
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert_eq!(
+        text(&out.stdout),
+        "Curve 0, 4 points\ni x=1 y=2\ni x=2 y=8\ni x=3 y=18\ni x=5 y=50\n\
+         \nCurve 1, 1 points\ni x=10 y=100\n\
+         Curve 0, 1 points\ni x=0 y=1.41421\n"
+    );
+}
+
+#[test]
+fn errors_name_file_line_and_command_and_keep_earlier_pages() {
+    let dir = common::scratch("gp-errors");
+    std::fs::write(dir.join("bad.gp"), "plot sin(x)\nset samples 20\nplot cos(x), nosuch(x)\nplot tan(x)\n").unwrap();
+    let out = trazo(&dir, &["bad.gp", "-o", "p%d.svg"]);
+    assert!(!out.status.success());
+    let err = text(&out.stderr);
+    assert!(err.contains("bad.gp:3:"), "{err}");
+    assert!(err.contains("plot cos(x), nosuch(x)\n               ^"), "{err}");
+    assert!(dir.join("p1.svg").exists());
+    assert!(!dir.join("p2.svg").exists());
+    let names: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().to_string())
+        .collect();
+    assert!(names.iter().all(|n| !n.contains(".tmp")), "{names:?}");
+
+    std::fs::write(dir.join("two.dat"), "1 2\n3 x\n").unwrap();
+    let cases: &[(&str, &str)] = &[
+        ("plto sin(x)", "unknown command `plto`"),
+        ("set nosuchoption 3", "unknown option `nosuchoption`"),
+        ("plot sin(x) with nosuchstyle", "expected a plot style"),
+        ("print \"abc", "unterminated string"),
+        ("print (1+2", "expected"),
+        ("plot 'missing.dat'", "cannot read data file 'missing.dat'"),
+        ("plot 'two.dat' using 9", "two.dat:1: using column 9, but this line has 2 columns"),
+        ("plot 'two.dat' using 1:2", "two.dat:2: column 2 is `x`, not a number"),
+        ("set samples 0", "sampling rate must be from 2"),
+        ("set samples 1e12", "sampling rate must be from 2"),
+        ("f(n) = n <= 1 ? 1 : n*f(n-1)", "recursive"),
+        ("if (1) { print 1", "never closed"),
+        ("set terminal nosuchterm", "unknown terminal"),
+        ("replot", "no previous plot"),
+    ];
+    for (cmd, want) in cases {
+        let out = trazo(&dir, &["-e", cmd]);
+        let err = text(&out.stderr);
+        assert!(!out.status.success(), "{cmd}: succeeded");
+        assert!(err.contains(want), "{cmd}: {err}");
+        assert!(err.starts_with("trazo: -e:1: "), "{cmd}: {err}");
+        assert_eq!(err.matches('^').count(), 1, "{cmd}: {err}");
+    }
+    std::fs::write(dir.join("self.gp"), "load 'self.gp'\n").unwrap();
+    let out = trazo(&dir, &["self.gp"]);
+    assert!(!out.status.success());
+    assert!(text(&out.stderr).contains("self.gp:1: load/call nested more than"));
+}
+
+/// gnuplot's own demos (Debian's gnuplot-doc), run unmodified with `-o`: no error, one page a
+/// plot command, each page a valid SVG.
+#[test]
+fn gnuplot_demos_run_unmodified() {
+    let Some(dir) = common::gnuplot_examples("gp-demos") else {
+        return;
+    };
+    for (demo, pages) in [("simple", 8), ("using", 2)] {
+        let out = trazo(&dir, &[&format!("{demo}.dem"), "-o", &format!("{demo}-%02d.svg")]);
+        assert!(out.status.success(), "{demo}: {}", text(&out.stderr));
+        let plots = std::fs::read_to_string(dir.join(format!("{demo}.dem")))
+            .unwrap()
+            .lines()
+            .filter(|l| {
+                let l = l.trim_start();
+                l.starts_with("plot ") || l.starts_with("splot ") || l.starts_with("replot")
+            })
+            .count();
+        assert_eq!(plots, pages, "{demo}: plot commands");
+        for n in 1..=pages {
+            let page = dir.join(format!("{demo}-{n:02}.svg"));
+            assert!(page.exists(), "{}", page.display());
+            common::check_svg(&page);
+        }
+        assert!(!dir.join(format!("{demo}-{:02}.svg", pages + 1)).exists());
+    }
+}
