@@ -126,6 +126,14 @@ impl Context {
         Ok(())
     }
 
+    /// Removes the user constant or function `name` (gnuplot's `undefine`); whether there was
+    /// one.
+    pub fn undefine(&mut self, name: &str) -> bool {
+        let var = self.vars.remove(name).is_some();
+        let func = self.funcs.remove(name).is_some();
+        var || func
+    }
+
     /// Parses `text` (no definitions) into a tree.
     ///
     /// # Errors

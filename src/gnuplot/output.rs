@@ -84,6 +84,15 @@ pub struct PageSink {
     pending_path: Option<PathBuf>,
     pages: usize,
     override_noted: bool,
+    multiplot: Option<Multiplot>,
+}
+
+/// A page being composed by `set multiplot`: plots overlaid, or one a cell of a layout.
+#[derive(Debug)]
+struct Multiplot {
+    layout: Option<(usize, usize)>,
+    plots: usize,
+    page: Option<Drawing>,
 }
 
 impl PageSink {
@@ -98,6 +107,7 @@ impl PageSink {
             pending_path: None,
             pages: 0,
             override_noted: false,
+            multiplot: None,
         }
     }
 
@@ -130,8 +140,56 @@ impl PageSink {
         self.output.clone()
     }
 
-    /// The page the next plot is laid out on.
+    /// `set multiplot [layout R,C]`: the next plots share one page.
+    ///
+    /// # Errors
+    /// When already in multiplot mode (as gnuplot).
+    pub fn begin_multiplot(&mut self, layout: Option<(usize, usize)>) -> std::result::Result<(), String> {
+        if self.multiplot.is_some() {
+            return Err("already in multiplot mode".into());
+        }
+        self.multiplot = Some(Multiplot {
+            layout,
+            plots: 0,
+            page: None,
+        });
+        Ok(())
+    }
+
+    /// `unset multiplot`: writes the composed page (if any plot was made).
+    ///
+    /// # Errors
+    /// When writing fails.
+    pub fn end_multiplot(&mut self) -> Result<Vec<String>> {
+        match self.multiplot.take() {
+            Some(Multiplot {
+                page: Some(page), ..
+            }) => self.page(page),
+            _ => Ok(Vec::new()),
+        }
+    }
+
+    /// The page the next plot is laid out on (a cell of it in a multiplot layout).
     pub fn page_setup(&self) -> PageSetup {
+        let whole = self.whole_page();
+        match &self.multiplot {
+            Some(Multiplot {
+                layout: Some((rows, cols)),
+                ..
+            }) => {
+                let (w, h) = whole.dimensions();
+                PageSetup::default()
+                    .with_size(PaperSize::Custom {
+                        width: w / *cols as f64,
+                        height: h / *rows as f64,
+                    })
+                    .with_margin(whole.margin)
+            }
+            _ => whole,
+        }
+    }
+
+    fn whole_page(&self) -> PageSetup {
         let terminal = match (&self.pattern, self.terminal) {
             (Some(p), _) => match Format::from_path(p) {
                 Ok(Format::Pdf) => Terminal::Pdf,
@@ -217,6 +275,35 @@ impl PageSink {
     /// # Errors
     /// When the file cannot be written.
     pub fn page(&mut self, drawing: Drawing) -> Result<Vec<String>> {
+        let (w, h) = self.whole_page().dimensions();
+        if let Some(m) = &mut self.multiplot {
+            let offset = match m.layout {
+                Some((rows, cols)) => {
+                    let cell = m.plots % (rows * cols);
+                    let (r, col) = (cell / cols, cell % cols);
+                    let (cw, ch) = (w / cols as f64, h / rows as f64);
+                    crate::geom::Point2::new(col as f64 * cw, h - (r + 1) as f64 * ch)
+                }
+                None => crate::geom::Point2::ZERO,
+            };
+            m.plots += 1;
+            let page = m.page.get_or_insert_with(|| Drawing::new(w, h));
+            for mut layer in drawing.layers {
+                for line in &mut layer.polylines {
+                    for p in &mut line.points {
+                        *p += offset;
+                    }
+                }
+                for fill in &mut layer.fills {
+                    for p in &mut fill.points {
+                        *p += offset;
+                    }
+                }
+                layer.name = format!("plot {}: {}", m.plots, layer.name);
+                page.layers.push(layer);
+            }
+            return Ok(Vec::new());
+        }
         self.pages += 1;
         let n = self.pages;
         let mut notes = Vec::new();
@@ -291,8 +378,9 @@ impl PageSink {
     /// # Errors
     /// When writing fails.
     pub fn finish(&mut self) -> Result<Vec<String>> {
+        let notes = self.end_multiplot()?;
         self.flush_pending()?;
-        Ok(Vec::new())
+        Ok(notes)
     }
 }
 

@@ -28,6 +28,8 @@ enum Source {
         using_text: Option<String>,
         index: Option<(usize, usize, usize)>,
         every: Every,
+        /// `matrix`: the numbers are z values on a grid (x the column, y the row).
+        matrix: bool,
     },
 }
 
@@ -37,6 +39,8 @@ struct Item {
     /// `None`: the default title; `Some("")`: `notitle`.
     title: Option<String>,
     style: Option<Style>,
+    /// `nosurface`: only the contours of this surface.
+    nosurface: bool,
     /// Where the item starts, for messages.
     at: usize,
     /// The item's text as typed (the default title).
@@ -145,6 +149,7 @@ impl Session {
                 using_text: None,
                 index: None,
                 every: Every::default(),
+                matrix: false,
             }
         } else {
             let mut exprs = Vec::new();
@@ -165,6 +170,7 @@ impl Session {
             source,
             title: None,
             style: None,
+            nosurface: false,
             at,
             text: String::new(),
         };
@@ -202,6 +208,13 @@ impl Session {
                 c.string();
             } else if is("w$ith") {
                 item.style = Some(self.style_word(c)?);
+            } else if is("mat$rix") {
+                match &mut item.source {
+                    Source::Data { matrix, .. } => *matrix = true,
+                    Source::Functions(_) => return Err(c.error("`matrix` is for data files").into()),
+                }
+            } else if is("nos$urface") {
+                item.nosurface = true;
             } else if is("s$mooth") {
                 c.pos += 1;
                 self.note("smooth: not applied yet; the points are drawn as they are");
@@ -218,16 +231,20 @@ impl Session {
             {
                 // Line and point properties: trazo gives each curve its own pen.
                 if c.eat("rgb$color") || c.eat("palette") {
-                    self.string_value(c);
-                }
-                if c.string().is_none() && c.ident().is_none() {
-                    let _ = self.number(c, false)?;
-                } else if c.ident().is_some() && !c.is_op(",") {
-                    let _ = c.eat("variable");
-                    let _ = c.eat("x1y1");
-                    let _ = c.eat("x1y2");
-                    let _ = c.eat("x2y1");
-                    let _ = c.eat("x2y2");
+                    if self.string_value(c).is_none() {
+                        if c.eat("z") || c.eat("cb") || c.eat("frac") {
+                            if !c.at_end() && !c.is_op(",") && c.ident().is_none() {
+                                self.number(c, false)?;
+                            }
+                        } else if !c.at_end() && !c.is_op(",") {
+                            self.number(c, false)?;
+                        }
+                    }
+                } else if c.string().is_some() {
+                } else if c.ident().is_some() {
+                    c.pos += 1;
+                } else {
+                    self.number(c, false)?;
                 }
             } else {
                 return Err(c
@@ -249,6 +266,12 @@ impl Session {
             return Ok(DataFile::parse(&name, lines.iter().cloned()));
         }
         let name = self.string_arg(c, "a file name")?;
+        if let Some(lines) = self.datablocks.get(&name) {
+            return Ok(DataFile::parse(&name, lines.iter().cloned()));
+        }
+        if name == "+" || name == "++" {
+            return Ok(self.special_file(&name));
+        }
         if name == "-" {
             return Err(c
                 .error_at(at, "inline data (`'-'`) is not supported; use a datablock `$d << EOD`")
@@ -259,6 +282,32 @@ impl Session {
         })?;
         let text = String::from_utf8_lossy(&text);
         Ok(DataFile::parse(&name, text.lines().map(str::to_string)))
+    }
+
+    /// gnuplot's special files: `'+'` the x samples (one column), `'++'` a grid of u, v
+    /// samples (`samples` along u, `isosamples` along v, over the u and v ranges).
+    fn special_file(&self, name: &str) -> DataFile {
+        let s = &self.settings;
+        let steps = |r: &Range, d: (f64, f64), n: usize| -> Vec<String> {
+            let (a, b) = (r.min.unwrap_or(d.0), r.max.unwrap_or(d.1));
+            (0..n)
+                .map(|i| format!("{:e}", a + (b - a) * i as f64 / (n - 1).max(1) as f64))
+                .collect()
+        };
+        let lines: Vec<String> = if name == "+" {
+            steps(&s.xrange, DEFAULT_X_RANGE, s.samples.0)
+        } else {
+            let us = steps(&s.urange, (-5.0, 5.0), s.samples.0);
+            let vs = steps(&s.vrange, (-5.0, 5.0), s.isosamples.1.max(2));
+            vs.iter()
+                .flat_map(|v| {
+                    us.iter()
+                        .map(move |u| format!("{u} {v}"))
+                        .chain(std::iter::once(String::new()))
+                })
+                .collect()
+        };
+        DataFile::parse(name, lines.into_iter())
     }
 
     /// A non-negative integer.
@@ -434,11 +483,43 @@ impl Session {
                 Some(t) => t.clone(),
                 None => default_title(item),
             };
+            let default_style = if points.is_some() {
+                s.data_style
+            } else {
+                s.function_style
+            };
+            let style = item.style.unwrap_or(default_style);
+            let curve_style = match style {
+                Style::Curve(cs) => Some(cs),
+                Style::Labels | Style::Pm3d => {
+                    return Err(c
+                        .error_at(item.at, "this style is for splot only in trazo")
+                        .into())
+                }
+                _ => None,
+            };
+            if curve_style.is_none() {
+                // Shaped styles: the points (data, or functions at the sample grid) reshaped
+                // into lines.
+                let points = match points {
+                    Some(runs) => runs,
+                    None => {
+                        let Source::Functions(exprs) = &item.source else {
+                            unreachable!("items without points are functions")
+                        };
+                        let pts = self.function_points(c, exprs, dummy, x_range, t_range)?;
+                        split_runs(&pts)
+                    }
+                };
+                plot = plot
+                    .with_data(title, shaped(style, &points))
+                    .with_curve_style(crate::plot::CurveStyle::Lines);
+                continue;
+            }
+            let curve_style = curve_style.unwrap_or_default();
             match (&item.source, points) {
                 (_, Some(runs)) => {
-                    plot = plot
-                        .with_data(title, runs)
-                        .with_curve_style(item.style.unwrap_or(s.data_style));
+                    plot = plot.with_data(title, runs).with_curve_style(curve_style);
                 }
                 (Source::Functions(exprs), None) => {
                     let names = [dummy[0].as_str()];
@@ -469,7 +550,7 @@ impl Session {
                         }
                         _ => unreachable!("one or two expressions per 2D item"),
                     }
-                    .with_curve_style(item.style.unwrap_or(s.function_style));
+                    .with_curve_style(curve_style);
                 }
                 (Source::Data { .. }, None) => unreachable!("data items were read above"),
             }
@@ -509,31 +590,7 @@ impl Session {
             let pts: Vec<(f64, f64)> = match (&item.source, points) {
                 (_, Some(runs)) => runs.iter().flatten().map(|p| (p.x, p.y)).collect(),
                 (Source::Functions(exprs), None) => {
-                    let names = [dummy[0].as_str()];
-                    let f: Vec<Compiled> = exprs
-                        .iter()
-                        .map(|(t, at)| self.compile(c, t, *at, &names))
-                        .collect::<Result<_>>()?;
-                    let samples = s.samples.0;
-                    let bad = |e: Error| Error::from(c.error_at(c.start, e.to_string()));
-                    match f.as_slice() {
-                        [r] if s.polar => sample(|t| t, t_range.0, t_range.1, samples)
-                            .map_err(bad)?
-                            .into_iter()
-                            .map(|(t, _)| {
-                                let rv = r.eval(&[t]);
-                                (rv * t.cos(), rv * t.sin())
-                            })
-                            .collect(),
-                        [f] => sample(|x| f.eval(&[x]), x_range.0, x_range.1, samples)
-                            .map_err(bad)?,
-                        [fx, fy] => sample(|t| t, t_range.0, t_range.1, samples)
-                            .map_err(bad)?
-                            .into_iter()
-                            .map(|(t, _)| (fx.eval(&[t]), fy.eval(&[t])))
-                            .collect(),
-                        _ => unreachable!("one or two expressions per 2D item"),
-                    }
+                    self.function_points(c, exprs, dummy, x_range, t_range)?
                 }
                 (Source::Data { .. }, None) => unreachable!("data items were read above"),
             };
@@ -541,6 +598,42 @@ impl Session {
         }
         let text = blocks.join("\n");
         self.write_table(&text)
+    }
+
+    /// A 2D item's functions at the sample grid: `(x, y)` points, undefined ones not finite.
+    fn function_points(
+        &mut self,
+        c: &Cursor<'_>,
+        exprs: &[(String, usize)],
+        dummy: &[String; 2],
+        x_range: (f64, f64),
+        t_range: (f64, f64),
+    ) -> Result<Vec<(f64, f64)>> {
+        let s = &self.settings;
+        let (polar, samples) = (s.polar, s.samples.0);
+        let names = [dummy[0].as_str()];
+        let f: Vec<Compiled> = exprs
+            .iter()
+            .map(|(t, at)| self.compile(c, t, *at, &names))
+            .collect::<Result<_>>()?;
+        let bad = |e: Error| Error::from(c.error_at(c.start, e.to_string()));
+        Ok(match f.as_slice() {
+            [r] if polar => sample(|t| t, t_range.0, t_range.1, samples)
+                .map_err(bad)?
+                .into_iter()
+                .map(|(t, _)| {
+                    let rv = r.eval(&[t]);
+                    (rv * t.cos(), rv * t.sin())
+                })
+                .collect(),
+            [f] => sample(|x| f.eval(&[x]), x_range.0, x_range.1, samples).map_err(bad)?,
+            [fx, fy] => sample(|t| t, t_range.0, t_range.1, samples)
+                .map_err(bad)?
+                .into_iter()
+                .map(|(t, _)| (fx.eval(&[t]), fy.eval(&[t])))
+                .collect(),
+            _ => unreachable!("one or two expressions per 2D item"),
+        })
     }
 
     /// Where a table goes: `set table "file"` (appended), `set output` with the table
@@ -622,6 +715,12 @@ impl Session {
                     })
                 }
                 Source::Data {
+                    file, matrix: true, ..
+                } => {
+                    let grid = matrix_grid(file).map_err(bad)?;
+                    Box::new(move |_, _| Ok(grid.clone()))
+                }
+                Source::Data {
                     file,
                     using,
                     index,
@@ -648,7 +747,22 @@ impl Session {
                 continue;
             }
             let is_data = matches!(item.source, Source::Data { .. });
-            if !s.surface {
+            match item.style {
+                Some(Style::Labels) => {
+                    self.note("with labels: contour labels are not drawn yet; item left out");
+                    continue;
+                }
+                Some(Style::Pm3d) => {
+                    self.note("with pm3d: drawn as the surface's iso lines");
+                }
+                Some(Style::Curve(_)) | None => {}
+                Some(_) => {
+                    return Err(c
+                        .error_at(item.at, "splot draws lines, points and pm3d; not this style")
+                        .into())
+                }
+            }
+            if !s.surface || item.nosurface {
                 if contours {
                     surfaces.push(SurfacePlot::new(sampler(iu, iv).map_err(bad)?).with_lines(IsoLines::None).with_hides(false));
                 }
@@ -674,6 +788,10 @@ impl Session {
         }
         if !table_blocks.is_empty() {
             return self.write_table(&table_blocks.join("\n"));
+        }
+        if surfaces.is_empty() {
+            self.note("nothing left to draw in this splot; no page");
+            return Ok(());
         }
         let options = SplotOptions {
             view: s.view,
@@ -745,6 +863,118 @@ fn columns_to_params(text: &str) -> (String, Vec<usize>) {
 
 fn is_name_byte(b: u8) -> bool {
     b.is_ascii_alphanumeric() || b == b'_'
+}
+
+/// Points with undefined ones as breaks: runs of finite points.
+fn split_runs(points: &[(f64, f64)]) -> Vec<Vec<Point2>> {
+    let mut runs = vec![Vec::new()];
+    for &(x, y) in points {
+        let p = Point2::new(x, y);
+        if p.is_finite() {
+            if let Some(r) = runs.last_mut() {
+                r.push(p);
+            }
+        } else if runs.last().is_some_and(|r| !r.is_empty()) {
+            runs.push(Vec::new());
+        }
+    }
+    runs.retain(|r| !r.is_empty());
+    runs
+}
+
+/// Runs reshaped as `steps`, `fsteps`, `histeps`, `boxes` or `filledcurves` draw them.
+fn shaped(style: Style, runs: &[Vec<Point2>]) -> Vec<Vec<Point2>> {
+    let p = Point2::new;
+    let mut out = Vec::new();
+    for run in runs {
+        match style {
+            Style::Steps | Style::FSteps => {
+                let mut line = vec![run[0]];
+                for w in run.windows(2) {
+                    let corner = if style == Style::Steps {
+                        p(w[1].x, w[0].y)
+                    } else {
+                        p(w[0].x, w[1].y)
+                    };
+                    line.push(corner);
+                    line.push(w[1]);
+                }
+                out.push(line);
+            }
+            Style::HiSteps | Style::Boxes => {
+                // Each point owns the interval half-way to its neighbours.
+                let n = run.len();
+                let edge = |i: usize| -> (f64, f64) {
+                    let left = if i > 0 {
+                        (run[i - 1].x + run[i].x) / 2.0
+                    } else if n > 1 {
+                        run[0].x - (run[1].x - run[0].x) / 2.0
+                    } else {
+                        run[0].x - 0.5
+                    };
+                    let right = if i + 1 < n {
+                        (run[i].x + run[i + 1].x) / 2.0
+                    } else if n > 1 {
+                        run[i].x + (run[i].x - run[i - 1].x) / 2.0
+                    } else {
+                        run[0].x + 0.5
+                    };
+                    (left, right)
+                };
+                if style == Style::HiSteps {
+                    let mut line = Vec::new();
+                    for (i, q) in run.iter().enumerate() {
+                        let (l, r) = edge(i);
+                        line.push(p(l, q.y));
+                        line.push(p(r, q.y));
+                    }
+                    out.push(line);
+                } else {
+                    for (i, q) in run.iter().enumerate() {
+                        let (l, r) = edge(i);
+                        out.push(vec![p(l, 0.0), p(l, q.y), p(r, q.y), p(r, 0.0), p(l, 0.0)]);
+                    }
+                }
+            }
+            Style::FilledCurves(base) => {
+                let mut line = run.clone();
+                let (first, last) = (run[0], run[run.len() - 1]);
+                if let Some(y) = base {
+                    line.push(p(last.x, y));
+                    line.push(p(first.x, y));
+                }
+                line.push(first);
+                out.push(line);
+            }
+            Style::Curve(_) | Style::Labels | Style::Pm3d => out.push(run.clone()),
+        }
+    }
+    out
+}
+
+/// A `matrix` data file as a grid: the value in column i of row j is z at (i, j).
+fn matrix_grid(file: &DataFile) -> Result<SurfaceGrid> {
+    let rows: Vec<&super::data::Row> = file.indexes.iter().flatten().flatten().collect();
+    let nu = rows.first().map_or(0, |r| r.fields.len());
+    let mut points = Vec::with_capacity(nu * rows.len());
+    for (j, row) in rows.iter().enumerate() {
+        if row.fields.len() != nu {
+            return Err(Error::parse(
+                crate::Location::new(&file.source, row.line),
+                format!("a matrix row of {} numbers where the first has {nu}", row.fields.len()),
+            ));
+        }
+        for (i, f) in row.fields.iter().enumerate() {
+            let z: f64 = f.parse().ok().filter(|v: &f64| v.is_finite()).ok_or_else(|| {
+                Error::parse(
+                    crate::Location::new(&file.source, row.line),
+                    format!("matrix value `{f}` is not a number"),
+                )
+            })?;
+            points.push(Some(Point3::new(i as f64, j as f64, z)));
+        }
+    }
+    SurfaceGrid::new(nu, rows.len(), points)
 }
 
 /// gnuplot's default `using`: `1:2` (or `0:1` for one column) for plot, `1:2:3` for splot.
@@ -844,6 +1074,31 @@ fn default_title(item: &Item) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn shaped_styles() {
+        let run = vec![vec![Point2::new(0.0, 1.0), Point2::new(1.0, 2.0), Point2::new(2.0, 0.5)]];
+        let steps = shaped(Style::Steps, &run);
+        assert_eq!(
+            steps[0],
+            [(0.0, 1.0), (1.0, 1.0), (1.0, 2.0), (2.0, 2.0), (2.0, 0.5)]
+                .map(|(x, y)| Point2::new(x, y))
+        );
+        let f = shaped(Style::FSteps, &run);
+        assert_eq!(f[0][1], Point2::new(0.0, 2.0));
+        let h = shaped(Style::HiSteps, &run);
+        assert_eq!(h[0][0], Point2::new(-0.5, 1.0));
+        assert_eq!(h[0][5], Point2::new(2.5, 0.5));
+        let b = shaped(Style::Boxes, &run);
+        assert_eq!(b.len(), 3);
+        assert_eq!(b[1][1], Point2::new(0.5, 2.0));
+        let fc = shaped(Style::FilledCurves(Some(0.0)), &run);
+        assert_eq!(fc[0].first(), fc[0].last());
+        assert_eq!(fc[0].len(), 6);
+        assert_eq!(fc[0][3], Point2::new(2.0, 0.0));
+        let closed = shaped(Style::FilledCurves(None), &run);
+        assert_eq!(closed[0].len(), 4);
+    }
 
     #[test]
     fn column_references_become_parameters() {

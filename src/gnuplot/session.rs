@@ -260,6 +260,9 @@ impl Session {
             c.pos += 1;
             c.rest();
             return Ok(Flow::Exit);
+        } else if is("undef$ine") {
+            c.pos += 1;
+            self.undefine(&mut c)?;
         } else if is("cl$ear") {
             c.pos += 1;
             c.expect_end()?;
@@ -267,6 +270,28 @@ impl Session {
             return Err(c.error(format!("unknown command `{word}`")).into());
         }
         Ok(Flow::Next)
+    }
+
+    /// `undefine name $block prefix* $*`.
+    fn undefine(&mut self, c: &mut Cursor<'_>) -> Result<()> {
+        while let Some(w) = c.peek().cloned() {
+            let name = match &w.kind {
+                Kind::Ident(n) | Kind::Dollar(n) => n.clone(),
+                _ => return Err(c.error("expected a variable or datablock name").into()),
+            };
+            c.pos += 1;
+            let wildcard = c.is_op("*") && c.peek().is_some_and(|s| s.start == w.end);
+            if wildcard {
+                c.pos += 1;
+                self.datablocks.retain(|k, _| !k.starts_with(&name));
+                self.strings.retain(|k, _| !k.starts_with(&name));
+            } else {
+                self.datablocks.remove(&name);
+                self.strings.remove(&name);
+                self.ctx.undefine(&name);
+            }
+        }
+        Ok(())
     }
 
     /// `name = …` or `name(a, b) = …`.

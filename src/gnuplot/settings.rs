@@ -8,7 +8,7 @@ use super::session::Session;
 use super::words::Cursor;
 use crate::error::Result;
 use crate::expr::format_g;
-use crate::plot::MAX_SAMPLES;
+use crate::plot::{CurveStyle, MAX_SAMPLES};
 use crate::surface::{ContourPlace, GnuplotView, Levels};
 
 /// An axis range; `None` is autoscaled (`*`).
@@ -43,25 +43,59 @@ impl Range {
     }
 }
 
-/// Plot styles (`with …`): the 2D plot's curve styles.
-pub use crate::plot::CurveStyle as Style;
+/// Plot styles (`with …`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Style {
+    /// A style the 2D plot draws itself.
+    Curve(CurveStyle),
+    /// `steps`: horizontal then vertical.
+    Steps,
+    /// `fsteps`: vertical then horizontal.
+    FSteps,
+    /// `histeps`: steps centred on the points.
+    HiSteps,
+    /// `boxes`: a box from y = 0 to each point, as wide as the spacing.
+    Boxes,
+    /// `filledcurves`: the curve closed on itself (`None`, gnuplot's default) or down to the
+    /// line y = value, drawn as its outline.
+    FilledCurves(Option<f64>),
+    /// `labels` (contour labels in `splot`): not drawn, with a note.
+    Labels,
+    /// `pm3d`: drawn as the surface's iso lines, with a note.
+    Pm3d,
+}
 
 /// The style a `with` word names (gnuplot's abbreviations: `l`, `p`, `lp`, `linesp`, `i`, `d`).
 pub fn style_from_word(word: &str) -> Option<Style> {
     use super::words::abbreviates as ab;
-    Some(if ab(word, "l$ines") {
-        Style::Lines
+    let curve = |c| Some(Style::Curve(c));
+    if ab(word, "l$ines") {
+        curve(CurveStyle::Lines)
     } else if ab(word, "linesp$oints") || word == "lp" {
-        Style::LinesPoints
+        curve(CurveStyle::LinesPoints)
     } else if ab(word, "p$oints") {
-        Style::Points
+        curve(CurveStyle::Points)
     } else if ab(word, "i$mpulses") {
-        Style::Impulses
+        curve(CurveStyle::Impulses)
     } else if ab(word, "d$ots") {
-        Style::Dots
+        curve(CurveStyle::Dots)
+    } else if ab(word, "st$eps") {
+        Some(Style::Steps)
+    } else if ab(word, "fs$teps") {
+        Some(Style::FSteps)
+    } else if ab(word, "his$teps") {
+        Some(Style::HiSteps)
+    } else if ab(word, "b$oxes") {
+        Some(Style::Boxes)
+    } else if ab(word, "filledc$urves") {
+        Some(Style::FilledCurves(None))
+    } else if ab(word, "lab$els") {
+        Some(Style::Labels)
+    } else if word == "pm3d" {
+        Some(Style::Pm3d)
     } else {
-        return None;
-    })
+        None
+    }
 }
 
 /// gnuplot's settings that `reset` restores (the terminal and output are not among them).
@@ -147,8 +181,8 @@ impl Default for Settings {
             ticslevel: 0.5,
             dummy: ["x".into(), "y".into()],
             zero: 1e-8,
-            function_style: Style::Lines,
-            data_style: Style::Points,
+            function_style: Style::Curve(CurveStyle::Lines),
+            data_style: Style::Curve(CurveStyle::Points),
             table: None,
         }
     }
@@ -220,7 +254,6 @@ const NOT_DRAWN: &[&str] = &[
     "theta",
     "ra$xis",
     "mapping",
-    "multi$plot",
     "offs$ets",
     "locale",
     "mouse",
@@ -406,6 +439,28 @@ impl Session {
             };
             c.rest();
             self.print_to = file.map(Into::into);
+        } else if is("multi$plot") {
+            let at = c.words[c.pos - 1].start;
+            let mut layout = None;
+            while !c.at_end() {
+                if c.eat("lay$out") {
+                    let r = self.number(c, false)?;
+                    c.expect_op(",")?;
+                    let k = self.number(c, false)?;
+                    if !(r >= 1.0 && k >= 1.0 && r * k <= 10_000.0) {
+                        return Err(c.error_at(at, "layout needs rows and columns from 1").into());
+                    }
+                    layout = Some((r as usize, k as usize));
+                } else if c.eat("tit$le") {
+                    self.string_value(c);
+                } else {
+                    // Placement options (scale, offset, margins, spacing, order).
+                    c.pos += 1;
+                }
+            }
+            self.sink
+                .begin_multiplot(layout)
+                .map_err(|m| crate::Error::from(c.error_at(at, m)))?;
         } else if is("st$yle") && (c.is("f$unction") || c.is("d$ata")) {
             let data = c.is("d$ata");
             c.pos += 1;
@@ -428,16 +483,61 @@ impl Session {
         Ok(())
     }
 
-    /// A style name after `with` or `set style data`.
+    /// A style name after `with` or `set style data`, with the style's own options.
     pub(super) fn style_word(&mut self, c: &mut Cursor<'_>) -> Result<Style> {
         let style = c.ident().and_then(style_from_word);
         match style {
+            Some(Style::FilledCurves(_)) => {
+                c.pos += 1;
+                let mut base = None;
+                loop {
+                    if c.eat("closed") {
+                        base = None;
+                    } else if c.eat("above") || c.eat("below") {
+                        self.note("filledcurves above/below: the whole outline is drawn");
+                    } else if c.is("x1") || c.is("x2") || c.is("y") || c.is("y1") || c.is("y2") || c.is("r") || c.is("xy") {
+                        let axis = c.ident().unwrap_or_default().to_string();
+                        c.pos += 1;
+                        let value = if c.eat_op("=") {
+                            let v = self.number(c, false)?;
+                            if c.eat_op(",") {
+                                self.number(c, false)?;
+                            }
+                            Some(v)
+                        } else {
+                            None
+                        };
+                        match (axis.as_str(), value) {
+                            ("x1" | "x2", None) => base = Some(0.0),
+                            ("y" | "y1" | "y2", Some(v)) => base = Some(v),
+                            _ => self.note(&format!(
+                                "filledcurves {axis}: not supported; the curve is closed on itself"
+                            )),
+                        }
+                    } else {
+                        break;
+                    }
+                }
+                Ok(Style::FilledCurves(base))
+            }
+            Some(Style::Labels) => {
+                c.pos += 1;
+                loop {
+                    if c.eat("boxed") || c.eat("left") || c.eat("right") || c.eat("center") || c.eat("centre") || c.eat("point") || c.eat("nopoint") || c.eat("hypertext") {
+                    } else if c.eat("font") {
+                        self.string_value(c);
+                    } else {
+                        break;
+                    }
+                }
+                Ok(Style::Labels)
+            }
             Some(s) => {
                 c.pos += 1;
                 Ok(s)
             }
             None => Err(c
-                .error("expected a plot style: lines, points, linespoints, impulses or dots")
+                .error("expected a plot style: lines, points, linespoints, impulses, dots, steps, fsteps, histeps, boxes, filledcurves")
                 .into()),
         }
     }
@@ -631,6 +731,11 @@ impl Session {
                 self.note(&n);
             }
         } else if is("t$erminal") {
+        } else if is("multi$plot") {
+            let notes = self.sink.end_multiplot()?;
+            for n in notes {
+                self.note(&n);
+            }
         } else if let Some(axis) = range_name(&word) {
             *self.axis_range(axis) = match axis {
                 't' => d.trange,
@@ -777,7 +882,7 @@ fn unset_knows(word: &str) -> bool {
     const UNSET: &[&str] = &[
         "k$ey", "par$ametric", "pol$ar", "hid$den3d", "su$rface", "cont$ours", "tit$le",
         "xl$abel", "yl$abel", "zl$abel", "tab$le", "pr$int", "o$utput", "sa$mples",
-        "isosa$mples", "vi$ew",
+        "isosa$mples", "vi$ew", "multi$plot",
     ];
     range_name(word).is_some()
         || UNSET
