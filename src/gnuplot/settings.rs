@@ -232,7 +232,6 @@ const NOT_DRAWN: &[&str] = &[
     "boxw$idth",
     "bars",
     "point$size",
-    "auto$scale",
     "clip",
     "dataf$ile",
     "loa$dpath",
@@ -439,6 +438,18 @@ impl Session {
             };
             c.rest();
             self.print_to = file.map(Into::into);
+        } else if is("auto$scale") {
+            // `set autoscale [axes]`: the named ranges (all when none) go back to automatic.
+            let axes: Vec<char> = if c.at_end() {
+                vec!['x', 'y', 'z']
+            } else {
+                let w = c.ident().unwrap_or_default().to_string();
+                c.rest();
+                w.chars().filter(|a| matches!(a, 'x' | 'y' | 'z')).collect()
+            };
+            for a in axes {
+                *self.axis_range(a) = Range::default();
+            }
         } else if is("multi$plot") {
             let at = c.words[c.pos - 1].start;
             let mut layout = None;

@@ -455,7 +455,14 @@ impl Plot2d {
         axes.polylines
             .extend(deco.axes.into_iter().map(Polyline::open));
         let mut text = deco.text;
-        let titles: Vec<&str> = self.series.iter().map(|s| s.title.as_str()).collect();
+        // A curve with an empty title has no key entry (gnuplot's `notitle`).
+        let titles: Vec<&str> = self
+            .series
+            .iter()
+            .map(|s| s.title.as_str())
+            .filter(|t| !t.is_empty())
+            .collect();
+        let mut key_slot = 0;
         let key = if self.key {
             frame.key(&self.style, &titles)?
         } else {
@@ -510,7 +517,13 @@ impl Plot2d {
                     }
                 }
             }
-            if let Some((label, line)) = key.get(i) {
+            let entry = if s.title.is_empty() {
+                None
+            } else {
+                key_slot += 1;
+                key.get(key_slot - 1)
+            };
+            if let Some((label, line)) = entry {
                 if s.style.has_lines() || s.style == CurveStyle::Impulses {
                     layer.polylines.push(Polyline::open(line.clone()));
                 }
