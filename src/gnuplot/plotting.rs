@@ -527,27 +527,22 @@ impl Session {
                         .iter()
                         .map(|(t, at)| self.compile(c, t, *at, &names))
                         .collect::<Result<_>>()?;
+                    // `rand` continues one sequence through the session's samples.
+                    let eval = |f: &Compiled| {
+                        let (f, rng) = (f.clone(), Rc::clone(&self.rng));
+                        move |t: f64| f.eval_with(&[t], &mut rng.borrow_mut())
+                    };
                     plot = match (s.polar, compiled.as_slice()) {
                         (true, [r]) => {
-                            let (r1, r2) = (r.clone(), r.clone());
+                            let (r1, r2) = (eval(r), eval(r));
                             plot.with_parametric(
                                 title,
-                                move |t| r1.eval(&[t]) * t.cos(),
-                                move |t| r2.eval(&[t]) * t.sin(),
+                                move |t| r1(t) * t.cos(),
+                                move |t| r2(t) * t.sin(),
                             )
                         }
-                        (_, [f]) => {
-                            let f = f.clone();
-                            plot.with_function(title, move |x| f.eval(&[x]))
-                        }
-                        (_, [fx, fy]) => {
-                            let (fx, fy) = (fx.clone(), fy.clone());
-                            plot.with_parametric(
-                                title,
-                                move |t| fx.eval(&[t]),
-                                move |t| fy.eval(&[t]),
-                            )
-                        }
+                        (_, [f]) => plot.with_function(title, eval(f)),
+                        (_, [fx, fy]) => plot.with_parametric(title, eval(fx), eval(fy)),
                         _ => unreachable!("one or two expressions per 2D item"),
                     }
                     .with_curve_style(curve_style);
@@ -617,20 +612,22 @@ impl Session {
             .map(|(t, at)| self.compile(c, t, *at, &names))
             .collect::<Result<_>>()?;
         let bad = |e: Error| Error::from(c.error_at(c.start, e.to_string()));
+        let mut rng = self.rng.borrow_mut();
         Ok(match f.as_slice() {
             [r] if polar => sample(|t| t, t_range.0, t_range.1, samples)
                 .map_err(bad)?
                 .into_iter()
                 .map(|(t, _)| {
-                    let rv = r.eval(&[t]);
+                    let rv = r.eval_with(&[t], &mut rng);
                     (rv * t.cos(), rv * t.sin())
                 })
                 .collect(),
-            [f] => sample(|x| f.eval(&[x]), x_range.0, x_range.1, samples).map_err(bad)?,
+            [f] => sample(|x| f.eval_with(&[x], &mut rng), x_range.0, x_range.1, samples)
+                .map_err(bad)?,
             [fx, fy] => sample(|t| t, t_range.0, t_range.1, samples)
                 .map_err(bad)?
                 .into_iter()
-                .map(|(t, _)| (fx.eval(&[t]), fy.eval(&[t])))
+                .map(|(t, _)| (fx.eval_with(&[t], &mut rng), fy.eval_with(&[t], &mut rng)))
                 .collect(),
             _ => unreachable!("one or two expressions per 2D item"),
         })

@@ -55,6 +55,10 @@ pub struct Session {
     pub(super) sink: PageSink,
     pub(super) print_to: Option<PathBuf>,
     capture: bool,
+    /// The generator `rand` draws from in 2D plots: one sequence for the session, as gnuplot.
+    pub(super) rng: Rc<std::cell::RefCell<crate::expr::Rng>>,
+    /// The file and line of the command running (for notes).
+    here: Option<(String, usize)>,
     stdout: String,
     stderr: String,
     depth: usize,
@@ -81,6 +85,8 @@ impl Session {
             sink: PageSink::new(options.output),
             print_to: None,
             capture: options.capture,
+            here: None,
+            rng: Rc::default(),
             stdout: String::new(),
             stderr: String::new(),
             depth: 0,
@@ -163,7 +169,11 @@ impl Session {
 
     /// A note on standard error: `trazo gnuplot: …`.
     pub(super) fn note(&mut self, text: &str) {
-        self.err_line(&format!("trazo gnuplot: {text}"));
+        let line = match &self.here {
+            Some((file, line)) => format!("trazo gnuplot: {file}:{line}: {text}"),
+            None => format!("trazo gnuplot: {text}"),
+        };
+        self.err_line(&line);
     }
 
     pub(super) fn run_script(&mut self, script: &Rc<Script>) -> Result<Flow> {
@@ -194,6 +204,7 @@ impl Session {
 
     /// Runs one command.
     fn command(&mut self, script: &Rc<Script>, start: usize, end: usize) -> Result<Flow> {
+        self.here = Some((script.name.clone(), script.line(start)));
         let mut c = Cursor::new(script, start, end)?;
         if self.is_definition(&c) {
             self.define(&mut c)?;
