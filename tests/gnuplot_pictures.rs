@@ -136,5 +136,9 @@ fn two_d_demo_pages_match_gnuplots_own() {
         }
     }
     eprintln!("{}", report.join("\n"));
+    // docs/gnuplot-demo-table.py reads this report into the table of docs/gnuplot.md.
+    if let Some(path) = std::env::var_os("TRAZO_PICTURE_REPORT") {
+        std::fs::write(path, report.join("\n") + "\n").unwrap();
+    }
     assert_eq!(compared, 17);
 }
