@@ -199,25 +199,49 @@ fn errors_name_file_line_and_command_and_keep_earlier_pages() {
     assert!(text(&out.stderr).contains("self.gp:1: load/call nested more than"));
 }
 
+/// The pages a demo should make: one a plot command, a `set multiplot` … `unset multiplot`
+/// once.
+fn expected_pages(script: &str) -> usize {
+    let (mut pages, mut in_multiplot, mut continued) = (0, false, false);
+    for line in script.lines() {
+        let t = line.trim_start();
+        if !continued {
+            if t.starts_with("set multiplot") {
+                in_multiplot = true;
+                pages += 1;
+            } else if t.starts_with("unset multiplot") {
+                in_multiplot = false;
+            } else if !in_multiplot
+                && (t.starts_with("plot ") || t.starts_with("splot ") || t.starts_with("replot"))
+            {
+                pages += 1;
+            }
+        }
+        continued = line.ends_with('\\');
+    }
+    pages
+}
+
 /// gnuplot's own demos (Debian's gnuplot-doc), run unmodified with `-o`: no error, one page a
-/// plot command, each page a valid SVG.
+/// plot command, each page a valid SVG. (`surface1.dem` stops at its complex-number page:
+/// docs/gnuplot.md.)
 #[test]
 fn gnuplot_demos_run_unmodified() {
     let Some(dir) = common::gnuplot_examples("gp-demos") else {
         return;
     };
-    for (demo, pages) in [("simple", 8), ("using", 2)] {
+    for (demo, pages) in [
+        ("simple", 8),
+        ("param", 8),
+        ("hidden", 7),
+        ("contours", 23),
+        ("polar", 9),
+        ("using", 2),
+    ] {
         let out = trazo(&dir, &[&format!("{demo}.dem"), "-o", &format!("{demo}-%02d.svg")]);
         assert!(out.status.success(), "{demo}: {}", text(&out.stderr));
-        let plots = std::fs::read_to_string(dir.join(format!("{demo}.dem")))
-            .unwrap()
-            .lines()
-            .filter(|l| {
-                let l = l.trim_start();
-                l.starts_with("plot ") || l.starts_with("splot ") || l.starts_with("replot")
-            })
-            .count();
-        assert_eq!(plots, pages, "{demo}: plot commands");
+        let script = std::fs::read_to_string(dir.join(format!("{demo}.dem"))).unwrap();
+        assert_eq!(expected_pages(&script), pages, "{demo}: plot commands");
         for n in 1..=pages {
             let page = dir.join(format!("{demo}-{n:02}.svg"));
             assert!(page.exists(), "{}", page.display());
