@@ -18,7 +18,9 @@ fn numbered_for_gnuplot(demo: &str) -> String {
     let (mut n, mut continued) = (0, false);
     for line in demo.lines() {
         let t = line.trim_start();
-        if !continued && (t.starts_with("plot ") || t.starts_with("splot ") || t.starts_with("replot")) {
+        if !continued
+            && (t.starts_with("plot ") || t.starts_with("splot ") || t.starts_with("replot"))
+        {
             n += 1;
             out.push_str(&format!("set output \"g-{n:02}.svg\"\n"));
         }
@@ -47,7 +49,10 @@ fn main() {
     std::env::set_current_dir(&dir).unwrap();
     let has_gnuplot = Command::new("gnuplot").arg("--version").output().is_ok();
     let (mut ours, mut theirs) = (0.0, 0.0);
-    println!("{:<10} {:>10} {:>6} {:>10}", "demo", "trazo s", "pages", "gnuplot s");
+    println!(
+        "{:<10} {:>10} {:>6} {:>10}",
+        "demo", "trazo s", "pages", "gnuplot s"
+    );
     for demo in DEMOS {
         let start = Instant::now();
         let mut session = Session::new(SessionOptions {
@@ -61,7 +66,10 @@ fn main() {
         let status = match (result, finished) {
             (Ok(_), Ok(())) => String::new(),
             (Err(e), _) | (_, Err(e)) => {
-                format!("  (stopped: {})", e.to_string().lines().next().unwrap_or(""))
+                format!(
+                    "  (stopped: {})",
+                    e.to_string().lines().next().unwrap_or("")
+                )
             }
         };
         let g = if has_gnuplot {

@@ -47,7 +47,10 @@ fn the_seeds_sessions_give_the_seeds_output() {
     let dir = common::scratch("gp-seed");
     let out = trazo(
         &dir,
-        &["-e", "print cos(pi/4)\nprint exp(-0.5*(1.96)**2)/sqrt(2*pi)"],
+        &[
+            "-e",
+            "print cos(pi/4)\nprint exp(-0.5*(1.96)**2)/sqrt(2*pi)",
+        ],
     );
     assert!(out.status.success(), "{}", text(&out.stderr));
     assert_eq!(text(&out.stderr), "0.707107\n0.0584409\n");
@@ -75,7 +78,10 @@ fn the_seeds_sessions_give_the_seeds_output() {
         .unwrap();
     let out = child.wait_with_output().unwrap();
     assert!(out.status.success(), "{}", text(&out.stderr));
-    assert_eq!(std::fs::read_to_string(dir.join("sin.tab")).unwrap(), SEED_TABLE);
+    assert_eq!(
+        std::fs::read_to_string(dir.join("sin.tab")).unwrap(),
+        SEED_TABLE
+    );
 }
 
 #[test]
@@ -116,14 +122,23 @@ fn the_scripts_terminal_and_output_decide_without_dash_o() {
     );
     assert!(out.status.success(), "{}", text(&out.stderr));
     let svg = std::fs::read_to_string(dir.join("a.svg")).unwrap();
-    assert!(svg.contains("width=\"211.667mm\""), "{}", &svg[..300.min(svg.len())]);
+    assert!(
+        svg.contains("width=\"211.667mm\""),
+        "{}",
+        &svg[..300.min(svg.len())]
+    );
     common::check_svg(&dir.join("a.svg"));
     common::check_pdf(&dir.join("b.pdf"));
     if common::tool("pdfinfo") {
-        let info = Command::new("pdfinfo").arg(dir.join("b.pdf")).output().unwrap();
+        let info = Command::new("pdfinfo")
+            .arg(dir.join("b.pdf"))
+            .output()
+            .unwrap();
         assert_eq!(pdf_pages(&info.stdout), Some(2));
     }
-    assert!(std::fs::read(dir.join("c.png")).unwrap().starts_with(b"\x89PNG"));
+    assert!(std::fs::read(dir.join("c.png"))
+        .unwrap()
+        .starts_with(b"\x89PNG"));
     // No output at all: numbered files with a note.
     let out = trazo(&dir, &["-e", "plot x"]);
     assert!(out.status.success());
@@ -134,7 +149,11 @@ fn the_scripts_terminal_and_output_decide_without_dash_o() {
 #[test]
 fn data_files_datablocks_and_using_expressions() {
     let dir = common::scratch("gp-data");
-    std::fs::write(dir.join("d.dat"), "# x y\n1 1\n2 4\n3 9\n\n4 ?\n5 25\n\n\n10 100\n").unwrap();
+    std::fs::write(
+        dir.join("d.dat"),
+        "# x y\n1 1\n2 4\n3 9\n\n4 ?\n5 25\n\n\n10 100\n",
+    )
+    .unwrap();
     let out = trazo(
         &dir,
         &[
@@ -154,12 +173,19 @@ fn data_files_datablocks_and_using_expressions() {
 #[test]
 fn errors_name_file_line_and_command_and_keep_earlier_pages() {
     let dir = common::scratch("gp-errors");
-    std::fs::write(dir.join("bad.gp"), "plot sin(x)\nset samples 20\nplot cos(x), nosuch(x)\nplot tan(x)\n").unwrap();
+    std::fs::write(
+        dir.join("bad.gp"),
+        "plot sin(x)\nset samples 20\nplot cos(x), nosuch(x)\nplot tan(x)\n",
+    )
+    .unwrap();
     let out = trazo(&dir, &["bad.gp", "-o", "p%d.svg"]);
     assert!(!out.status.success());
     let err = text(&out.stderr);
     assert!(err.contains("bad.gp:3:"), "{err}");
-    assert!(err.contains("plot cos(x), nosuch(x)\n               ^"), "{err}");
+    assert!(
+        err.contains("plot cos(x), nosuch(x)\n               ^"),
+        "{err}"
+    );
     assert!(dir.join("p1.svg").exists());
     assert!(!dir.join("p2.svg").exists());
     let names: Vec<String> = std::fs::read_dir(&dir)
@@ -176,8 +202,14 @@ fn errors_name_file_line_and_command_and_keep_earlier_pages() {
         ("print \"abc", "unterminated string"),
         ("print (1+2", "expected"),
         ("plot 'missing.dat'", "cannot read data file 'missing.dat'"),
-        ("plot 'two.dat' using 9", "two.dat:1: using column 9, but this line has 2 columns"),
-        ("plot 'two.dat' using 1:2", "two.dat:2: column 2 is `x`, not a number"),
+        (
+            "plot 'two.dat' using 9",
+            "two.dat:1: using column 9, but this line has 2 columns",
+        ),
+        (
+            "plot 'two.dat' using 1:2",
+            "two.dat:2: column 2 is `x`, not a number",
+        ),
         ("set samples 0", "sampling rate must be from 2"),
         ("set samples 1e12", "sampling rate must be from 2"),
         ("f(n) = n <= 1 ? 1 : n*f(n-1)", "recursive"),
@@ -238,7 +270,10 @@ fn gnuplot_demos_run_unmodified() {
         ("polar", 9),
         ("using", 2),
     ] {
-        let out = trazo(&dir, &[&format!("{demo}.dem"), "-o", &format!("{demo}-%02d.svg")]);
+        let out = trazo(
+            &dir,
+            &[&format!("{demo}.dem"), "-o", &format!("{demo}-%02d.svg")],
+        );
         assert!(out.status.success(), "{demo}: {}", text(&out.stderr));
         let script = std::fs::read_to_string(dir.join(format!("{demo}.dem"))).unwrap();
         assert_eq!(expected_pages(&script), pages, "{demo}: plot commands");

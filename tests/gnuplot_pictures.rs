@@ -104,20 +104,32 @@ fn two_d_demo_pages_match_gnuplots_own() {
             }
         }
         std::fs::write(sub.join("g.gp"), script).unwrap();
-        let out = Command::new("gnuplot").current_dir(&sub).arg("g.gp").output().unwrap();
-        assert!(out.status.success(), "gnuplot {demo}: {}", String::from_utf8_lossy(&out.stderr));
+        let out = Command::new("gnuplot")
+            .current_dir(&sub)
+            .arg("g.gp")
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "gnuplot {demo}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         let out = Command::new(env!("CARGO_BIN_EXE_trazo"))
             .current_dir(&sub)
             .args(["gnuplot", &format!("{demo}.dem"), "-o", "t-%02d.svg"])
             .output()
             .unwrap();
-        assert!(out.status.success(), "trazo {demo}: {}", String::from_utf8_lossy(&out.stderr));
+        assert!(
+            out.status.success(),
+            "trazo {demo}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         for &n in *pages {
             let ours = png_mask(&sub.join(format!("t-{n:02}.svg")));
             let theirs = png_mask(&sub.join(format!("g-{n:02}.svg")));
             let a = inside(&ours, 120).unwrap_or_else(|| panic!("{demo} {n}: no frame in ours"));
-            let b = inside(&theirs, 120)
-                .unwrap_or_else(|| panic!("{demo} {n}: no frame in gnuplot's"));
+            let b =
+                inside(&theirs, 120).unwrap_or_else(|| panic!("{demo} {n}: no frame in gnuplot's"));
             let ours_in_theirs = common::ink_agreement(&a, &b);
             let theirs_in_ours = common::ink_agreement(&b, &a);
             report.push(format!(
@@ -126,7 +138,11 @@ fn two_d_demo_pages_match_gnuplots_own() {
             // Pages that draw the same must agree closely; the others (key placement, tic
             // steps and autoscale padding not yet as gnuplot's: docs/gnuplot.md) must still
             // put ink where gnuplot does for a good part of the picture.
-            let floor = if MATCHING.contains(&(*demo, n)) { 0.85 } else { 0.15 };
+            let floor = if MATCHING.contains(&(*demo, n)) {
+                0.85
+            } else {
+                0.15
+            };
             assert!(
                 ours_in_theirs > floor && theirs_in_ours > floor,
                 "{demo} page {n} differs from gnuplot's: {ours_in_theirs:.3} / {theirs_in_ours:.3} (pictures in {})",

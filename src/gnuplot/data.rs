@@ -52,10 +52,10 @@ impl DataFile {
                 blanks = 0;
             }
             let index = indexes.last_mut().expect("one index block at least");
-            index
-                .last_mut()
-                .expect("one block at least")
-                .push(Row { line: n + 1, fields });
+            index.last_mut().expect("one block at least").push(Row {
+                line: n + 1,
+                fields,
+            });
         }
         for index in &mut indexes {
             index.retain(|b| !b.is_empty());
@@ -196,7 +196,11 @@ fn row_values(
                 let mut missing = false;
                 for n in 0..=max {
                     // A column the expression does not use may be absent or text.
-                    match if used.contains(&n) { field(n) } else { Ok(Some(0.0)) } {
+                    match if used.contains(&n) {
+                        field(n)
+                    } else {
+                        Ok(Some(0.0))
+                    } {
                         Ok(Some(v)) => args.push(v),
                         Ok(None) => {
                             missing = true;
@@ -258,7 +262,10 @@ mod tests {
         let v = read_columns(&f, None, &every, &[Column::Field(0), Column::Field(1)]).unwrap();
         assert_eq!(v, vec![vec![Some(vec![0.0, 1.0]), Some(vec![2.0, 3.0])]]);
         let e = read_columns(&f, None, &Every::default(), &[Column::Field(9)]).unwrap_err();
-        assert_eq!(e.to_string(), "d.dat:1: using column 9, but this line has 2 columns");
+        assert_eq!(
+            e.to_string(),
+            "d.dat:1: using column 9, but this line has 2 columns"
+        );
         let bad = file("1 x\n");
         let e = read_columns(&bad, None, &Every::default(), &[Column::Field(2)]).unwrap_err();
         assert!(e.to_string().contains("d.dat:1: column 2 is `x`"));

@@ -144,7 +144,10 @@ impl PageSink {
     ///
     /// # Errors
     /// When already in multiplot mode (as gnuplot).
-    pub fn begin_multiplot(&mut self, layout: Option<(usize, usize)>) -> std::result::Result<(), String> {
+    pub fn begin_multiplot(
+        &mut self,
+        layout: Option<(usize, usize)>,
+    ) -> std::result::Result<(), String> {
         if self.multiplot.is_some() {
             return Err("already in multiplot mode".into());
         }
@@ -236,7 +239,12 @@ impl PageSink {
             Some((w, h, unit)) => {
                 let unit = if unit > 0.0 { unit } else { t.size_unit() };
                 let (w, h) = (w * unit, h * unit);
-                if !(w.is_finite() && h.is_finite() && w > 5.0 && h > 5.0 && w < 5000.0 && h < 5000.0)
+                if !(w.is_finite()
+                    && h.is_finite()
+                    && w > 5.0
+                    && h > 5.0
+                    && w < 5000.0
+                    && h < 5000.0)
                 {
                     return Err("the terminal size must be between 5 mm and 5 m".into());
                 }
@@ -415,7 +423,9 @@ fn numbered(pattern: &str, n: usize) -> Option<String> {
 
 /// `out.svg` → `out-2.svg`.
 fn insert_number(path: &Path, n: usize) -> PathBuf {
-    let stem = path.file_stem().map_or_else(String::new, |s| s.to_string_lossy().to_string());
+    let stem = path
+        .file_stem()
+        .map_or_else(String::new, |s| s.to_string_lossy().to_string());
     let name = match path.extension() {
         Some(e) => format!("{stem}-{n}.{}", e.to_string_lossy()),
         None => format!("{stem}-{n}"),
@@ -434,7 +444,10 @@ mod tests {
         assert_eq!(numbered("p-%02d.svg", 123).as_deref(), Some("p-123.svg"));
         assert_eq!(numbered("p.svg", 1), None);
         assert_eq!(numbered("p%s.svg", 1), None);
-        assert_eq!(insert_number(Path::new("a/b.svg"), 2), PathBuf::from("a/b-2.svg"));
+        assert_eq!(
+            insert_number(Path::new("a/b.svg"), 2),
+            PathBuf::from("a/b-2.svg")
+        );
     }
 
     #[test]

@@ -11,9 +11,7 @@ use crate::error::{Error, Result};
 use crate::expr::{sample, table, Compiled};
 use crate::geom::{Point2, Point3};
 use crate::plot::{Plot2d, Sampler, DEFAULT_X_RANGE};
-use crate::surface::{
-    splot, ContourOptions, IsoLines, SplotOptions, SurfaceGrid, SurfacePlot,
-};
+use crate::surface::{splot, ContourOptions, IsoLines, SplotOptions, SurfaceGrid, SurfacePlot};
 use std::rc::Rc;
 
 /// What an item draws.
@@ -105,7 +103,11 @@ impl Session {
         let (script_ref, start, end) = if extra.trim().is_empty() {
             (&last.script, last.start, last.end)
         } else {
-            let text = format!("{}, {}", &last.script.text[last.start..last.end], extra.trim());
+            let text = format!(
+                "{}, {}",
+                &last.script.text[last.start..last.end],
+                extra.trim()
+            );
             script = Rc::new(Script::new(last.script.name.clone(), &text));
             let len = script.text.trim_end().len();
             self.last_plot = Some(super::session::LastPlot {
@@ -140,8 +142,7 @@ impl Session {
     fn item(&mut self, c: &mut Cursor<'_>, per_item: usize) -> Result<Item> {
         let at = c.offset();
         let first = c.pos;
-        let source = if let Some(Kind::Str(_)) | Some(Kind::Dollar(_)) = c.peek().map(|w| &w.kind)
-        {
+        let source = if let Some(Kind::Str(_)) | Some(Kind::Dollar(_)) = c.peek().map(|w| &w.kind) {
             let file = self.data_source(c)?;
             Source::Data {
                 file,
@@ -192,13 +193,17 @@ impl Session {
                 };
                 match &mut item.source {
                     Source::Data { index, .. } => *index = Some((a, b, step)),
-                    Source::Functions(_) => return Err(c.error("`index` is for data files").into()),
+                    Source::Functions(_) => {
+                        return Err(c.error("`index` is for data files").into())
+                    }
                 }
             } else if is("ev$ery") {
                 let e = self.every(c)?;
                 match &mut item.source {
                     Source::Data { every, .. } => *every = e,
-                    Source::Functions(_) => return Err(c.error("`every` is for data files").into()),
+                    Source::Functions(_) => {
+                        return Err(c.error("`every` is for data files").into())
+                    }
                 }
             } else if is("t$itle") {
                 item.title = Some(self.string_arg(c, "a title in quotes")?);
@@ -211,7 +216,9 @@ impl Session {
             } else if is("mat$rix") {
                 match &mut item.source {
                     Source::Data { matrix, .. } => *matrix = true,
-                    Source::Functions(_) => return Err(c.error("`matrix` is for data files").into()),
+                    Source::Functions(_) => {
+                        return Err(c.error("`matrix` is for data files").into())
+                    }
                 }
             } else if is("nos$urface") {
                 item.nosurface = true;
@@ -248,7 +255,10 @@ impl Session {
                 }
             } else {
                 return Err(c
-                    .error_at(c.words[c.pos - 1].start, format!("unknown plot option `{word}`"))
+                    .error_at(
+                        c.words[c.pos - 1].start,
+                        format!("unknown plot option `{word}`"),
+                    )
                     .into());
             }
         }
@@ -274,7 +284,10 @@ impl Session {
         }
         if name == "-" {
             return Err(c
-                .error_at(at, "inline data (`'-'`) is not supported; use a datablock `$d << EOD`")
+                .error_at(
+                    at,
+                    "inline data (`'-'`) is not supported; use a datablock `$d << EOD`",
+                )
                 .into());
         }
         let text = std::fs::read(&name).map_err(|e| {
@@ -314,7 +327,7 @@ impl Session {
     fn count(&mut self, c: &mut Cursor<'_>) -> Result<usize> {
         let at = c.offset();
         let v = self.number(c, true)?;
-        if !(v >= 0.0 && v <= 1e9 && v.fract() == 0.0) {
+        if !((0.0..=1e9).contains(&v) && v.fract() == 0.0) {
             return Err(c.error_at(at, "expected a whole number from 0").into());
         }
         Ok(v as usize)
@@ -436,7 +449,10 @@ impl Session {
                     }
                     if cols.len() < 2 {
                         return Err(c
-                            .error_at(item.at, "plot needs two columns: using X:Y (or one: using Y)")
+                            .error_at(
+                                item.at,
+                                "plot needs two columns: using X:Y (or one: using Y)",
+                            )
                             .into());
                     }
                     let blocks = read_columns(file, *index, every, &cols)
@@ -456,7 +472,10 @@ impl Session {
         let x_range = match (xr.min, xr.max, data_x) {
             (Some(a), Some(b), _) => (a, b),
             (a, b, Some((lo, hi))) => (a.unwrap_or(lo), b.unwrap_or(hi)),
-            (a, b, None) => (a.unwrap_or(DEFAULT_X_RANGE.0), b.unwrap_or(DEFAULT_X_RANGE.1)),
+            (a, b, None) => (
+                a.unwrap_or(DEFAULT_X_RANGE.0),
+                b.unwrap_or(DEFAULT_X_RANGE.1),
+            ),
         };
         let t_range = tr.both().unwrap_or((-5.0, 5.0));
         if self.sink.is_table() || s.table.is_some() {
@@ -622,8 +641,13 @@ impl Session {
                     (rv * t.cos(), rv * t.sin())
                 })
                 .collect(),
-            [f] => sample(|x| f.eval_with(&[x], &mut rng), x_range.0, x_range.1, samples)
-                .map_err(bad)?,
+            [f] => sample(
+                |x| f.eval_with(&[x], &mut rng),
+                x_range.0,
+                x_range.1,
+                samples,
+            )
+            .map_err(bad)?,
             [fx, fy] => sample(|t| t, t_range.0, t_range.1, samples)
                 .map_err(bad)?
                 .into_iter()
@@ -649,7 +673,8 @@ impl Session {
                     .create(true)
                     .open(&path)
                     .map_err(|e| Error::io(&path, e))?;
-                f.write_all(text.as_bytes()).map_err(|e| Error::io(&path, e))
+                f.write_all(text.as_bytes())
+                    .map_err(|e| Error::io(&path, e))
             }
             None => self.out(text),
         }
@@ -755,13 +780,20 @@ impl Session {
                 Some(Style::Curve(_)) | None => {}
                 Some(_) => {
                     return Err(c
-                        .error_at(item.at, "splot draws lines, points and pm3d; not this style")
+                        .error_at(
+                            item.at,
+                            "splot draws lines, points and pm3d; not this style",
+                        )
                         .into())
                 }
             }
             if !s.surface || item.nosurface {
                 if contours {
-                    surfaces.push(SurfacePlot::new(sampler(iu, iv).map_err(bad)?).with_lines(IsoLines::None).with_hides(false));
+                    surfaces.push(
+                        SurfacePlot::new(sampler(iu, iv).map_err(bad)?)
+                            .with_lines(IsoLines::None)
+                            .with_hides(false),
+                    );
                 }
             } else if s.hidden3d || is_data {
                 surfaces.push(SurfacePlot::new(sampler(iu, iv).map_err(bad)?));
@@ -958,16 +990,23 @@ fn matrix_grid(file: &DataFile) -> Result<SurfaceGrid> {
         if row.fields.len() != nu {
             return Err(Error::parse(
                 crate::Location::new(&file.source, row.line),
-                format!("a matrix row of {} numbers where the first has {nu}", row.fields.len()),
+                format!(
+                    "a matrix row of {} numbers where the first has {nu}",
+                    row.fields.len()
+                ),
             ));
         }
         for (i, f) in row.fields.iter().enumerate() {
-            let z: f64 = f.parse().ok().filter(|v: &f64| v.is_finite()).ok_or_else(|| {
-                Error::parse(
-                    crate::Location::new(&file.source, row.line),
-                    format!("matrix value `{f}` is not a number"),
-                )
-            })?;
+            let z: f64 = f
+                .parse()
+                .ok()
+                .filter(|v: &f64| v.is_finite())
+                .ok_or_else(|| {
+                    Error::parse(
+                        crate::Location::new(&file.source, row.line),
+                        format!("matrix value `{f}` is not a number"),
+                    )
+                })?;
             points.push(Some(Point3::new(i as f64, j as f64, z)));
         }
     }
@@ -1074,7 +1113,11 @@ mod tests {
 
     #[test]
     fn shaped_styles() {
-        let run = vec![vec![Point2::new(0.0, 1.0), Point2::new(1.0, 2.0), Point2::new(2.0, 0.5)]];
+        let run = vec![vec![
+            Point2::new(0.0, 1.0),
+            Point2::new(1.0, 2.0),
+            Point2::new(2.0, 0.5),
+        ]];
         let steps = shaped(Style::Steps, &run);
         assert_eq!(
             steps[0],

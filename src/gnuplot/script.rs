@@ -323,7 +323,9 @@ mod tests {
         assert_eq!(e.line, 1);
         let e = Script::new("c.gp", "print 1 }").statements().unwrap_err();
         assert_eq!(e.column, 9);
-        let e = Script::new("c.gp", "$d << EOD\n1 2\n").statements().unwrap_err();
+        let e = Script::new("c.gp", "$d << EOD\n1 2\n")
+            .statements()
+            .unwrap_err();
         assert!(e.message.contains("EOD"));
     }
 }

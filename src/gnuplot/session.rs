@@ -494,9 +494,7 @@ impl Session {
                     }
                 }
             }
-            self.ctx
-                .set_variable("ARGC", args.len() as f64)
-                .map_err(Error::from)?;
+            self.ctx.set_variable("ARGC", args.len() as f64)?;
         }
         self.depth += 1;
         let script = Rc::new(Script::new(path, &text));
@@ -536,7 +534,9 @@ impl Session {
             }
             c.pos += 1;
         }
-        Err(c.error_at(c.words[open].start, "`{` is never closed").into())
+        Err(c
+            .error_at(c.words[open].start, "`{` is never closed")
+            .into())
     }
 
     /// `( expression )` as a truth value.
@@ -601,7 +601,9 @@ impl Session {
                 1.0
             };
             if step == 0.0 || !step.is_finite() {
-                return Err(c.error("the loop step must be a finite number other than 0").into());
+                return Err(c
+                    .error("the loop step must be a finite number other than 0")
+                    .into());
             }
             Values::Numbers(from, to, step)
         };
@@ -716,7 +718,10 @@ mod tests {
         assert!(e.starts_with("t.gp:2: "), "{e}");
         assert!(e.contains("print foo(2)\n        ^"), "{e}");
         let (r, ..) = run("plto sin(x)");
-        assert!(r.unwrap_err().to_string().contains("unknown command `plto`"));
+        assert!(r
+            .unwrap_err()
+            .to_string()
+            .contains("unknown command `plto`"));
     }
 
     #[test]

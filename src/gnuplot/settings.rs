@@ -315,7 +315,13 @@ impl Session {
             self.settings.isosamples = (a, b);
         } else if let Some(axis) = range_name(&word) {
             let r = self.range(c)?;
-            while c.eat("rev$erse") || c.eat("norev$erse") || c.eat("wr$iteback") || c.eat("nowr$iteback") || c.eat("ext$end") || c.eat("noext$end") {}
+            while c.eat("rev$erse")
+                || c.eat("norev$erse")
+                || c.eat("wr$iteback")
+                || c.eat("nowr$iteback")
+                || c.eat("ext$end")
+                || c.eat("noext$end")
+            {}
             let target = self.axis_range(axis);
             *target = target.overlay(&r);
         } else if is("tit$le") || is("xl$abel") || is("yl$abel") || is("zl$abel") {
@@ -362,9 +368,7 @@ impl Session {
             s.surface = true;
             c.rest();
         } else if is("cont$ours") {
-            let place = if c.at_end() {
-                ContourPlace::Base
-            } else if c.eat("ba$se") {
+            let place = if c.at_end() || c.eat("ba$se") {
                 ContourPlace::Base
             } else if c.eat("s$urface") {
                 ContourPlace::Surface
@@ -459,7 +463,9 @@ impl Session {
                     c.expect_op(",")?;
                     let k = self.number(c, false)?;
                     if !(r >= 1.0 && k >= 1.0 && r * k <= 10_000.0) {
-                        return Err(c.error_at(at, "layout needs rows and columns from 1").into());
+                        return Err(c
+                            .error_at(at, "layout needs rows and columns from 1")
+                            .into());
                     }
                     layout = Some((r as usize, k as usize));
                 } else if c.eat("tit$le") {
@@ -574,7 +580,10 @@ impl Session {
                 return Err(c
                     .error_at(
                         at,
-                        format!("{what} must be from 2 to {MAX_SAMPLES}; it is {}", format_g(v, 6)),
+                        format!(
+                            "{what} must be from 2 to {MAX_SAMPLES}; it is {}",
+                            format_g(v, 6)
+                        ),
                     )
                     .into());
             }
@@ -588,7 +597,10 @@ impl Session {
     /// `[min:max]`, `[:max]`, `[*:*]`, `[]`; a leading `name =` is allowed and ignored here.
     pub(super) fn range(&mut self, c: &mut Cursor<'_>) -> Result<Range> {
         c.expect_op("[")?;
-        if c.ident().is_some() && c.peek_at(1).is_some_and(|w| w.kind == super::words::Kind::Op("=".into())) {
+        if c.ident().is_some()
+            && c.peek_at(1)
+                .is_some_and(|w| w.kind == super::words::Kind::Op("=".into()))
+        {
             c.pos += 2;
         }
         let bound = |s: &mut Self, c: &mut Cursor<'_>| -> Result<Option<f64>> {
@@ -652,14 +664,20 @@ impl Session {
                     self.settings.levels = Levels::Auto(n as usize);
                 }
             } else if c.eat("li$near") {
-            } else if c.eat("c$ubicspline") || c.eat("b$spline") || c.eat("o$rder") || c.eat("p$oints") {
+            } else if c.eat("c$ubicspline")
+                || c.eat("b$spline")
+                || c.eat("o$rder")
+                || c.eat("p$oints")
+            {
                 while !c.at_end() && !c.is_op(",") && c.ident().is_none() {
                     c.pos += 1;
                 }
                 self.note("set cntrparam: smoothing not applied; contours are linear");
             } else if c.eat_op(",") {
             } else {
-                return Err(c.error("expected levels, linear, cubicspline, bspline, points or order").into());
+                return Err(c
+                    .error("expected levels, linear, cubicspline, bspline, points or order")
+                    .into());
             }
         }
         Ok(())
@@ -696,7 +714,8 @@ impl Session {
                 break;
             }
         }
-        v.validate().map_err(|e| crate::Error::from(c.error_at(at, e.to_string())))?;
+        v.validate()
+            .map_err(|e| crate::Error::from(c.error_at(at, e.to_string())))?;
         self.settings.view = v;
         Ok(())
     }
@@ -789,7 +808,10 @@ impl Session {
         let text = if is("sa$mples") {
             format!("\tsampling rate is {}, {}", s.samples.0, s.samples.1)
         } else if is("isosa$mples") {
-            format!("\tiso sampling rate is {}, {}", s.isosamples.0, s.isosamples.1)
+            format!(
+                "\tiso sampling rate is {}, {}",
+                s.isosamples.0, s.isosamples.1
+            )
         } else if is("hid$den3d") {
             format!(
                 "\thidden surface is {}",
@@ -839,7 +861,10 @@ impl Session {
             "\ttrazo gnuplot (the command language of gnuplot 5.4)".to_string()
         } else {
             return Err(c
-                .error_at(c.words[c.pos - 1].start, format!("show {word}: not supported"))
+                .error_at(
+                    c.words[c.pos - 1].start,
+                    format!("show {word}: not supported"),
+                )
                 .into());
         };
         self.err_line("");
@@ -891,9 +916,23 @@ impl Session {
 /// Whether `unset` has the option `word` (for gnuplot 4's `set noOPTION`).
 fn unset_knows(word: &str) -> bool {
     const UNSET: &[&str] = &[
-        "k$ey", "par$ametric", "pol$ar", "hid$den3d", "su$rface", "cont$ours", "tit$le",
-        "xl$abel", "yl$abel", "zl$abel", "tab$le", "pr$int", "o$utput", "sa$mples",
-        "isosa$mples", "vi$ew", "multi$plot",
+        "k$ey",
+        "par$ametric",
+        "pol$ar",
+        "hid$den3d",
+        "su$rface",
+        "cont$ours",
+        "tit$le",
+        "xl$abel",
+        "yl$abel",
+        "zl$abel",
+        "tab$le",
+        "pr$int",
+        "o$utput",
+        "sa$mples",
+        "isosa$mples",
+        "vi$ew",
+        "multi$plot",
     ];
     range_name(word).is_some()
         || UNSET
@@ -907,6 +946,7 @@ fn range_name(word: &str) -> Option<char> {
     let mut chars = word.chars();
     let axis = chars.next()?;
     let rest: String = chars.collect();
-    (matches!(axis, 'x' | 'y' | 'z' | 't' | 'u' | 'v') && super::words::abbreviates(&rest, "r$ange"))
-        .then_some(axis)
+    (matches!(axis, 'x' | 'y' | 'z' | 't' | 'u' | 'v')
+        && super::words::abbreviates(&rest, "r$ange"))
+    .then_some(axis)
 }

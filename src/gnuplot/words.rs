@@ -56,53 +56,52 @@ pub fn words(script: &Script, start: usize, end: usize) -> Result<Vec<Word>, Gnu
             continue;
         }
         let s = i;
-        let kind = if c.is_ascii_digit()
-            || (c == b'.' && i + 1 < end && bytes[i + 1].is_ascii_digit())
-        {
-            while i < end && bytes[i].is_ascii_digit() {
-                i += 1;
-            }
-            if i < end && bytes[i] == b'.' {
-                i += 1;
+        let kind =
+            if c.is_ascii_digit() || (c == b'.' && i + 1 < end && bytes[i + 1].is_ascii_digit()) {
                 while i < end && bytes[i].is_ascii_digit() {
                     i += 1;
                 }
-            }
-            if i < end && (bytes[i] == b'e' || bytes[i] == b'E') {
-                let mut j = i + 1;
-                if j < end && (bytes[j] == b'+' || bytes[j] == b'-') {
-                    j += 1;
-                }
-                if j < end && bytes[j].is_ascii_digit() {
-                    i = j;
+                if i < end && bytes[i] == b'.' {
+                    i += 1;
                     while i < end && bytes[i].is_ascii_digit() {
                         i += 1;
                     }
                 }
-            }
-            Kind::Number
-        } else if c.is_ascii_alphabetic() || c == b'_' {
-            while i < end && (bytes[i].is_ascii_alphanumeric() || bytes[i] == b'_') {
+                if i < end && (bytes[i] == b'e' || bytes[i] == b'E') {
+                    let mut j = i + 1;
+                    if j < end && (bytes[j] == b'+' || bytes[j] == b'-') {
+                        j += 1;
+                    }
+                    if j < end && bytes[j].is_ascii_digit() {
+                        i = j;
+                        while i < end && bytes[i].is_ascii_digit() {
+                            i += 1;
+                        }
+                    }
+                }
+                Kind::Number
+            } else if c.is_ascii_alphabetic() || c == b'_' {
+                while i < end && (bytes[i].is_ascii_alphanumeric() || bytes[i] == b'_') {
+                    i += 1;
+                }
+                Kind::Ident(text[s..i].to_string())
+            } else if c == b'$' {
                 i += 1;
-            }
-            Kind::Ident(text[s..i].to_string())
-        } else if c == b'$' {
-            i += 1;
-            while i < end && (bytes[i].is_ascii_alphanumeric() || bytes[i] == b'_') {
-                i += 1;
-            }
-            Kind::Dollar(text[s..i].to_string())
-        } else if c == b'"' || c == b'\'' {
-            let (value, next) = string_at(script, i, end)?;
-            i = next;
-            Kind::Str(value)
-        } else if let Some(op) = OPS.iter().find(|op| text[i..end].starts_with(**op)) {
-            i += op.len();
-            Kind::Op(op.to_string())
-        } else {
-            let ch = text[i..].chars().next().unwrap_or('?');
-            return Err(script.error_at(i, start, end, format!("unexpected character `{ch}`")));
-        };
+                while i < end && (bytes[i].is_ascii_alphanumeric() || bytes[i] == b'_') {
+                    i += 1;
+                }
+                Kind::Dollar(text[s..i].to_string())
+            } else if c == b'"' || c == b'\'' {
+                let (value, next) = string_at(script, i, end)?;
+                i = next;
+                Kind::Str(value)
+            } else if let Some(op) = OPS.iter().find(|op| text[i..end].starts_with(**op)) {
+                i += op.len();
+                Kind::Op(op.to_string())
+            } else {
+                let ch = text[i..].chars().next().unwrap_or('?');
+                return Err(script.error_at(i, start, end, format!("unexpected character `{ch}`")));
+            };
         out.push(Word {
             kind,
             start: s,

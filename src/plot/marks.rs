@@ -40,7 +40,12 @@ impl CurveStyle {
 pub fn mark(kind: usize, at: Point2, size: f64) -> Vec<Vec<Point2>> {
     let h = size / 2.0;
     let p = |x: f64, y: f64| at + Point2::new(x * h, y * h);
-    let plus = || vec![vec![p(-1.0, 0.0), p(1.0, 0.0)], vec![p(0.0, -1.0), p(0.0, 1.0)]];
+    let plus = || {
+        vec![
+            vec![p(-1.0, 0.0), p(1.0, 0.0)],
+            vec![p(0.0, -1.0), p(0.0, 1.0)],
+        ]
+    };
     let cross = || {
         vec![
             vec![p(-1.0, -1.0), p(1.0, 1.0)],

@@ -338,13 +338,13 @@ impl Plot2d {
         for s in &self.series {
             let (t0, t1) = self.parameter_range(s);
             let b = match &s.curve {
-                Curve::Data(runs) => runs
-                    .iter()
-                    .flatten()
-                    .fold(None, |acc: Option<(Point2, Point2)>, &p| match acc {
+                Curve::Data(runs) => runs.iter().flatten().fold(
+                    None,
+                    |acc: Option<(Point2, Point2)>, &p| match acc {
                         None => Some((p, p)),
                         Some((lo, hi)) => Some((lo.min(p), hi.max(p))),
-                    }),
+                    },
+                ),
                 _ => self.sampler.data_bounds(&|t| s.point(t), t0, t1)?,
             };
             if let Some((lo, hi)) = b {
@@ -502,9 +502,9 @@ impl Plot2d {
                 }
                 if s.style.has_marks() {
                     for &p in run.iter().filter(|p| frame.rect.contains(**p)) {
-                        layer.polylines.extend(
-                            mark(i + 1, p, mark_size).into_iter().map(Polyline::open),
-                        );
+                        layer
+                            .polylines
+                            .extend(mark(i + 1, p, mark_size).into_iter().map(Polyline::open));
                     }
                 }
                 if s.style == CurveStyle::Impulses {
@@ -529,9 +529,9 @@ impl Plot2d {
                 }
                 if s.style.has_marks() {
                     let mid = (line[0] + line[line.len() - 1]) * 0.5;
-                    layer.polylines.extend(
-                        mark(i + 1, mid, mark_size).into_iter().map(Polyline::open),
-                    );
+                    layer
+                        .polylines
+                        .extend(mark(i + 1, mid, mark_size).into_iter().map(Polyline::open));
                 }
                 text.extend(label.iter().cloned());
             }
