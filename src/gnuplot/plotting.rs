@@ -487,6 +487,7 @@ impl Session {
             .with_page(page)
             .with_sampler(sampler)
             .with_key(s.key)
+            .with_key_place(s.key_place)
             .with_zero_axes(false)
             .with_t_range(t_range.0, t_range.1);
         if !curve_param || xr.both().is_some() {

@@ -8,7 +8,7 @@ use super::session::Session;
 use super::words::Cursor;
 use crate::error::Result;
 use crate::expr::format_g;
-use crate::plot::{CurveStyle, MAX_SAMPLES};
+use crate::plot::{CurveStyle, KeyPlace, MAX_SAMPLES};
 use crate::surface::{ContourPlace, GnuplotView, Levels};
 
 /// An axis range; `None` is autoscaled (`*`).
@@ -127,6 +127,8 @@ pub struct Settings {
     pub zlabel: Option<String>,
     /// `set key` / `unset key`.
     pub key: bool,
+    /// `set key left|right top|bottom box|nobox`.
+    pub key_place: KeyPlace,
     /// `set parametric`.
     pub parametric: bool,
     /// `set polar`.
@@ -171,6 +173,7 @@ impl Default for Settings {
             ylabel: None,
             zlabel: None,
             key: true,
+            key_place: KeyPlace::default(),
             parametric: false,
             polar: false,
             hidden3d: false,
@@ -345,15 +348,41 @@ impl Session {
             *slot = text.filter(|t| !t.is_empty());
         } else if is("k$ey") {
             s.key = true;
-            while !c.at_end() {
-                if c.eat("off") || c.eat("nokey") {
-                    self.settings.key = false;
-                } else if c.eat("on") {
-                    self.settings.key = true;
-                } else {
-                    c.rest();
-                    self.note("set key: only on/off is used; the key stays at the top right");
+            let mut ignored = Vec::new();
+            while let Some(w) = c.ident().map(str::to_string) {
+                c.pos += 1;
+                let place = &mut self.settings.key_place;
+                match w.as_str() {
+                    "off" | "nokey" => self.settings.key = false,
+                    "on" => self.settings.key = true,
+                    "left" => place.left = true,
+                    "right" => place.left = false,
+                    "top" => place.bottom = false,
+                    "bottom" => place.bottom = true,
+                    "box" => place.boxed = true,
+                    "nobox" => place.boxed = false,
+                    "default" => *place = KeyPlace::default(),
+                    "inside" | "vertical" | "Right" | "noreverse" | "noinvert" | "noopaque" => {}
+                    "below" | "above" | "over" | "under" | "outside" | "lmargin" | "rmargin"
+                    | "tmargin" | "bmargin" | "at" => {
+                        // Outside the frame: not drawn there yet; the key goes back to the
+                        // top right corner inside.
+                        place.left = false;
+                        place.bottom = false;
+                        ignored.push(w);
+                    }
+                    _ => ignored.push(w),
                 }
+                // Values of the ignored options (`samplen 0.7`, `at screen 1,0.9`, titles).
+                while !c.at_end() && c.ident().is_none() {
+                    c.pos += 1;
+                }
+            }
+            if !ignored.is_empty() {
+                self.note(&format!(
+                    "set key {}: not applied; the key stays inside the frame",
+                    ignored.join(" ")
+                ));
             }
         } else if is("par$ametric") {
             s.parametric = true;

@@ -175,24 +175,67 @@ impl Frame {
         Ok(d)
     }
 
-    /// The key inside the frame's top-right corner: for entry `i`, the text polylines and the
-    /// sample line drawn with the curve's pen.
-    pub(crate) fn key(&self, style: &FrameStyle, titles: &[&str]) -> Result<Vec<KeyEntry>> {
+    /// The key inside the corner `place` names: the entries (text right-justified before the
+    /// sample line, as gnuplot's) and, for a boxed key, the box.
+    pub(crate) fn key_at(
+        &self,
+        style: &FrameStyle,
+        titles: &[&str],
+        place: KeyPlace,
+    ) -> Result<(Vec<KeyEntry>, Option<Vec<Point2>>)> {
         let font = StrokeFont::roman_simplex();
         let size = style.font_size;
         let pad = style.tic_length + style.gap();
         let sample = 4.0 * size;
-        let right = self.rect.max.x - pad;
+        let widest = titles
+            .iter()
+            .map(|t| font.width(t, size))
+            .fold(0.0, f64::max);
+        let block = widest + style.gap() + sample;
+        let right = if place.left {
+            self.rect.min.x + pad + block
+        } else {
+            self.rect.max.x - pad
+        };
+        let rows = titles.len() as f64;
+        let top = if place.bottom {
+            self.rect.min.y + pad + 1.6 * size * rows - 0.6 * size
+        } else {
+            self.rect.max.y - pad
+        };
         let mut out = Vec::new();
         for (i, title) in titles.iter().enumerate() {
-            let y = self.rect.max.y - pad - 0.5 * size - 1.6 * size * i as f64;
+            let y = top - 0.5 * size - 1.6 * size * i as f64;
             let at = Point2::new(right - sample - style.gap(), y);
             let text = font.layout(title, size, at, Anchor::RIGHT_MIDDLE, 0.0)?;
             let line = vec![Point2::new(right - sample, y), Point2::new(right, y)];
             out.push((text, line));
         }
-        Ok(out)
+        let frame = (place.boxed && !titles.is_empty()).then(|| {
+            let g = 0.5 * style.gap();
+            let (x0, x1) = (right - block - g, right + g);
+            let (y1, y0) = (top + g, top - 1.6 * size * rows + 0.6 * size - g);
+            vec![
+                Point2::new(x0, y0),
+                Point2::new(x1, y0),
+                Point2::new(x1, y1),
+                Point2::new(x0, y1),
+                Point2::new(x0, y0),
+            ]
+        });
+        Ok((out, frame))
     }
+}
+
+/// Where the key sits inside the frame (gnuplot's `set key left|right top|bottom box`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct KeyPlace {
+    /// At the left side instead of the right.
+    pub left: bool,
+    /// At the bottom instead of the top.
+    pub bottom: bool,
+    /// With a box around it.
+    pub boxed: bool,
 }
 
 /// The space the decoration needs outside the frame, mm: `(left, bottom, right, top)`.

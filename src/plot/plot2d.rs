@@ -1,7 +1,7 @@
 //! [`Plot2d`]: the builder of a 2D plot, and [`PlotDrawing`], what it builds.
 
 use super::axis::{tick_count, Axis};
-use super::frame::{margins, Frame, FrameStyle, Labels};
+use super::frame::{margins, Frame, FrameStyle, KeyPlace, Labels};
 use super::marks::{mark, CurveStyle};
 use super::sampler::Sampler;
 use crate::clip::{clip_polyline, Rect};
@@ -95,6 +95,7 @@ pub struct Plot2d {
     x_label: Option<String>,
     y_label: Option<String>,
     key: bool,
+    key_place: KeyPlace,
     zero_axes: bool,
     page: PageSetup,
     aspect: Aspect,
@@ -146,6 +147,7 @@ impl Plot2d {
             x_label: None,
             y_label: None,
             key: true,
+            key_place: KeyPlace::default(),
             zero_axes: true,
             page: PageSetup::default(),
             aspect: Aspect::Fill,
@@ -292,6 +294,13 @@ impl Plot2d {
     #[must_use]
     pub fn with_key(mut self, key: bool) -> Self {
         self.key = key;
+        self
+    }
+
+    /// With the key in another corner of the frame, or boxed (default: top right, no box).
+    #[must_use]
+    pub fn with_key_place(mut self, place: KeyPlace) -> Self {
+        self.key_place = place;
         self
     }
 
@@ -463,11 +472,17 @@ impl Plot2d {
             .filter(|t| !t.is_empty())
             .collect();
         let mut key_slot = 0;
-        let key = if self.key {
-            frame.key(&self.style, &titles)?
+        let (key, key_box) = if self.key {
+            frame.key_at(&self.style, &titles, self.key_place)?
         } else {
-            Vec::new()
+            (Vec::new(), None)
         };
+        if let Some(b) = key_box {
+            drawing
+                .layer_mut("frame", thin(0.25))
+                .polylines
+                .push(Polyline::open(b));
+        }
         let to_page = |d: Point2| frame.to_page(d);
         for (i, s) in self.series.iter().enumerate() {
             let (t0, t1) = self.parameter_range(s);
