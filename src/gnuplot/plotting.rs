@@ -835,7 +835,7 @@ impl Session {
                 place,
                 levels: s.levels.clone(),
                 per_level: true,
-                smooth: false,
+                smooth: s.smooth_contours,
             }),
             axes: true,
             page: self.sink.page_setup(),

@@ -141,6 +141,8 @@ pub struct Settings {
     pub contour: Option<ContourPlace>,
     /// `set cntrparam levels …`.
     pub levels: Levels,
+    /// `set cntrparam bspline|cubicspline` (smoothed base contours) or `linear`.
+    pub smooth_contours: bool,
     /// `set view`.
     pub view: GnuplotView,
     /// `set ticslevel` / `set xyplane relative`.
@@ -180,6 +182,7 @@ impl Default for Settings {
             surface: true,
             contour: None,
             levels: Levels::default(),
+            smooth_contours: false,
             view: GnuplotView::default(),
             ticslevel: 0.5,
             dummy: ["x".into(), "y".into()],
@@ -693,15 +696,17 @@ impl Session {
                     self.settings.levels = Levels::Auto(n as usize);
                 }
             } else if c.eat("li$near") {
-            } else if c.eat("c$ubicspline")
-                || c.eat("b$spline")
-                || c.eat("o$rder")
-                || c.eat("p$oints")
-            {
+                self.settings.smooth_contours = false;
+            } else if c.eat("b$spline") {
+                self.settings.smooth_contours = true;
+            } else if c.eat("c$ubicspline") {
+                self.settings.smooth_contours = true;
+                self.note("set cntrparam cubicspline: base contours smoothed with cubic B-splines");
+            } else if c.eat("o$rder") || c.eat("p$oints") {
                 while !c.at_end() && !c.is_op(",") && c.ident().is_none() {
                     c.pos += 1;
                 }
-                self.note("set cntrparam: smoothing not applied; contours are linear");
+                self.note("set cntrparam order/points: trazo's contour B-splines are cubic");
             } else if c.eat_op(",") {
             } else {
                 return Err(c
