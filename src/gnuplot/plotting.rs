@@ -39,10 +39,101 @@ struct Item {
     style: Option<Style>,
     /// `nosurface`: only the contours of this surface.
     nosurface: bool,
+    /// `smooth …` of a data item.
+    smooth: Option<Smooth>,
     /// Where the item starts, for messages.
     at: usize,
     /// The item's text as typed (the default title).
     text: String,
+}
+
+/// `smooth unique|frequency|cumulative|csplines` (or one trazo does not apply).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Smooth {
+    None,
+    Unique,
+    Frequency,
+    Cumulative,
+    CSplines,
+}
+
+/// The points of all runs sorted by x, equal x merged (`unique`: mean y; `frequency`: sum;
+/// `cumulative`: running sum), or a natural cubic spline through the merged points at
+/// `samples` points (`csplines`). One run.
+fn smoothed(kind: Smooth, runs: &[Vec<Point2>], samples: usize) -> Vec<Vec<Point2>> {
+    let mut pts: Vec<Point2> = runs.iter().flatten().copied().collect();
+    pts.sort_by(|a, b| a.x.total_cmp(&b.x));
+    let mut merged: Vec<(f64, f64, usize)> = Vec::new();
+    for p in pts {
+        match merged.last_mut() {
+            Some(m) if m.0 == p.x => {
+                m.1 += p.y;
+                m.2 += 1;
+            }
+            _ => merged.push((p.x, p.y, 1)),
+        }
+    }
+    let mut out: Vec<Point2> = match kind {
+        Smooth::Frequency => merged.iter().map(|m| Point2::new(m.0, m.1)).collect(),
+        Smooth::Cumulative => {
+            let mut sum = 0.0;
+            merged
+                .iter()
+                .map(|m| {
+                    sum += m.1;
+                    Point2::new(m.0, sum)
+                })
+                .collect()
+        }
+        _ => merged
+            .iter()
+            .map(|m| Point2::new(m.0, m.1 / m.2 as f64))
+            .collect(),
+    };
+    if kind == Smooth::CSplines && out.len() >= 3 {
+        out = natural_spline(&out, samples.max(2));
+    }
+    vec![out]
+}
+
+/// The natural cubic spline through `p` (x increasing), at `n` evenly spaced x.
+fn natural_spline(p: &[Point2], n: usize) -> Vec<Point2> {
+    let k = p.len();
+    let h: Vec<f64> = p.windows(2).map(|w| w[1].x - w[0].x).collect();
+    // Second derivatives m[0] = m[k-1] = 0; the tridiagonal system by the Thomas algorithm.
+    let mut m = vec![0.0; k];
+    let mut diag = vec![0.0; k];
+    let mut rhs = vec![0.0; k];
+    for i in 1..k - 1 {
+        diag[i] = 2.0 * (h[i - 1] + h[i]);
+        rhs[i] = 6.0 * ((p[i + 1].y - p[i].y) / h[i] - (p[i].y - p[i - 1].y) / h[i - 1]);
+        if i > 1 {
+            let f = h[i - 1] / diag[i - 1];
+            diag[i] -= f * h[i - 1];
+            rhs[i] -= f * rhs[i - 1];
+        }
+    }
+    for i in (1..k - 1).rev() {
+        let next = if i + 1 < k - 1 { h[i] * m[i + 1] } else { 0.0 };
+        m[i] = (rhs[i] - next) / diag[i];
+    }
+    let (x0, x1) = (p[0].x, p[k - 1].x);
+    let mut seg = 0;
+    (0..n)
+        .map(|j| {
+            let x = x0 + (x1 - x0) * j as f64 / (n - 1) as f64;
+            while seg + 2 < k && x > p[seg + 1].x {
+                seg += 1;
+            }
+            let (a, b, hs) = (p[seg], p[seg + 1], h[seg]);
+            let (t, u) = (b.x - x, x - a.x);
+            let y = m[seg] * t.powi(3) / (6.0 * hs)
+                + m[seg + 1] * u.powi(3) / (6.0 * hs)
+                + (a.y / hs - m[seg] * hs / 6.0) * t
+                + (b.y / hs - m[seg + 1] * hs / 6.0) * u;
+            Point2::new(x, y)
+        })
+        .collect()
 }
 
 /// Ranges typed before the items: their dummy-variable names and ends.
@@ -172,6 +263,7 @@ impl Session {
             title: None,
             style: None,
             nosurface: false,
+            smooth: None,
             at,
             text: String::new(),
         };
@@ -223,8 +315,32 @@ impl Session {
             } else if is("nos$urface") {
                 item.nosurface = true;
             } else if is("s$mooth") {
+                let Some(kind) = c.ident().map(str::to_string) else {
+                    return Err(c
+                        .error("expected unique, frequency, cumulative or csplines")
+                        .into());
+                };
                 c.pos += 1;
-                self.note("smooth: not applied yet; the points are drawn as they are");
+                item.smooth = Some(match kind.as_str() {
+                    "unique" => Smooth::Unique,
+                    "frequency" => Smooth::Frequency,
+                    "cumulative" => Smooth::Cumulative,
+                    "csplines" => Smooth::CSplines,
+                    "acsplines" | "bezier" | "sbezier" | "mcsplines" | "kdensity" | "path" => {
+                        self.note(&format!(
+                            "smooth {kind}: not applied; the points are drawn as they are"
+                        ));
+                        Smooth::None
+                    }
+                    _ => {
+                        return Err(c
+                            .error_at(
+                                c.words[c.pos - 1].start,
+                                format!("unknown smooth option `{kind}`"),
+                            )
+                            .into())
+                    }
+                });
             } else if ["lt", "lw", "lc", "pt", "ps", "dt", "ls", "fs", "axes", "ax"]
                 .contains(&word.as_str())
                 || is("linet$ype")
@@ -457,7 +573,12 @@ impl Session {
                     }
                     let blocks = read_columns(file, *index, every, &cols)
                         .map_err(|e| Error::from(c.error_at(item.at, e.to_string())))?;
-                    let runs = runs_2d(&blocks);
+                    let runs = match item.smooth {
+                        Some(kind) if kind != Smooth::None => {
+                            smoothed(kind, &runs_2d(&blocks), self.settings.samples.0)
+                        }
+                        _ => runs_2d(&blocks),
+                    };
                     for p in runs.iter().flatten() {
                         data_x = Some(match data_x {
                             None => (p.x, p.x),
@@ -1111,6 +1232,42 @@ fn default_title(item: &Item) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn smoothing() {
+        let runs = vec![vec![
+            Point2::new(2.0, 4.0),
+            Point2::new(1.0, 1.0),
+            Point2::new(2.0, 6.0),
+            Point2::new(3.0, 9.0),
+        ]];
+        let u = smoothed(Smooth::Unique, &runs, 10);
+        assert_eq!(
+            u[0],
+            vec![
+                Point2::new(1.0, 1.0),
+                Point2::new(2.0, 5.0),
+                Point2::new(3.0, 9.0)
+            ]
+        );
+        let f = smoothed(Smooth::Frequency, &runs, 10);
+        assert_eq!(f[0][1], Point2::new(2.0, 10.0));
+        let c = smoothed(Smooth::Cumulative, &runs, 10);
+        assert_eq!(c[0][2], Point2::new(3.0, 20.0));
+        // A spline through points of a line is the line; it passes through every point.
+        let line: Vec<Point2> = (0..5)
+            .map(|i| Point2::new(i as f64, 2.0 * i as f64 + 1.0))
+            .collect();
+        for q in natural_spline(&line, 9) {
+            assert!((q.y - (2.0 * q.x + 1.0)).abs() < 1e-12, "{q}");
+        }
+        let bumpy =
+            [(0.0, 0.0), (1.0, 2.0), (2.5, -1.0), (4.0, 3.0)].map(|(x, y)| Point2::new(x, y));
+        let s = natural_spline(&bumpy, 9);
+        assert!((s[0].y).abs() < 1e-12 && (s[8].y - 3.0).abs() < 1e-12);
+        let at = |x: f64| natural_spline(&bumpy, 2001)[(x / 4.0 * 2000.0).round() as usize].y;
+        assert!((at(1.0) - 2.0).abs() < 1e-9 && (at(2.5) + 1.0).abs() < 1e-9);
+    }
 
     #[test]
     fn shaped_styles() {
