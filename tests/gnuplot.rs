@@ -285,3 +285,121 @@ fn gnuplot_demos_run_unmodified() {
         assert!(!dir.join(format!("{demo}-{:02}.svg", pages + 1)).exists());
     }
 }
+
+/// Expressions (real arithmetic and the special functions) printed by gnuplot 5.4 and by
+/// trazo, compared to 6 significant digits. gnuplot's integer and complex cases are not here
+/// yet: trazo's arithmetic is real (docs/gnuplot.md).
+const CORPUS: &[&str] = &[
+    "besj0(2.5)",
+    "besj1(2.5)",
+    "besy0(2.5)",
+    "besy1(2.5)",
+    "gamma(4.5)",
+    "lgamma(10.5)",
+    "erf(0.3)",
+    "erfc(0.3)",
+    "inverf(0.5)",
+    "invnorm(0.9)",
+    "norm(1.5)",
+    "igamma(2,1.5)",
+    "ibeta(2,3,0.4)",
+    "sinh(1.2)",
+    "tanh(0.7)",
+    "atan2(1,-2)",
+    "log10(50)",
+    "exp(-0.5*(1.96)**2)/sqrt(2*pi)",
+    "cos(pi/4)",
+    "sgn(-3.5)",
+    "abs(-2.25)",
+    "2**0.5",
+    "10.0/4",
+    "7.0/2*2",
+    "-2**2",
+    "2**3**2",
+    "1.5e-9",
+    "(1 > 2) ? 3.5 : 4.5",
+    "1 < 2 && 3 > 4",
+    "exp(1)",
+    "log(0.001)",
+    "sqrt(2.0)*sqrt(8.0)",
+    "floor(-2.5)",
+    "ceil(-2.5)",
+    "asin(0.5)+acos(0.5)",
+    "atan(1e3)",
+    "gamma(0.5)**2",
+    "besj0(30.0)",
+];
+
+#[test]
+fn expressions_agree_with_gnuplot() {
+    if !common::tool("gnuplot") {
+        return;
+    }
+    let dir = common::scratch("gp-corpus");
+    let script: String = CORPUS.iter().map(|e| format!("print {e}\n")).collect();
+    std::fs::write(dir.join("corpus.gp"), &script).unwrap();
+    let theirs = Command::new("gnuplot")
+        .current_dir(&dir)
+        .arg("corpus.gp")
+        .output()
+        .unwrap();
+    assert!(theirs.status.success(), "{}", text(&theirs.stderr));
+    let ours = trazo(&dir, &["corpus.gp"]);
+    assert!(ours.status.success(), "{}", text(&ours.stderr));
+    let (theirs, ours) = (text(&theirs.stderr), text(&ours.stderr));
+    let (theirs, ours): (Vec<&str>, Vec<&str>) = (theirs.lines().collect(), ours.lines().collect());
+    assert_eq!(theirs.len(), CORPUS.len());
+    assert_eq!(ours.len(), CORPUS.len());
+    for ((e, t), o) in CORPUS.iter().zip(&theirs).zip(&ours) {
+        let (t, o): (f64, f64) = (t.trim().parse().unwrap(), o.trim().parse().unwrap());
+        let scale = t.abs().max(1e-300);
+        assert!((t - o).abs() <= 5e-6 * scale, "{e}: gnuplot {t}, trazo {o}");
+    }
+}
+
+/// `smooth csplines` and `smooth unique` tables against gnuplot's.
+#[test]
+fn smoothing_agrees_with_gnuplot() {
+    if !common::tool("gnuplot") {
+        return;
+    }
+    let dir = common::scratch("gp-smooth");
+    std::fs::write(dir.join("sp.dat"), "0 0\n1 2\n2.5 -1\n4 3\n1 4\n").unwrap();
+    for smooth in ["csplines", "unique", "frequency", "cumulative"] {
+        let cmd = format!("set samples 9; set table; plot 'sp.dat' smooth {smooth}");
+        let theirs = Command::new("gnuplot")
+            .current_dir(&dir)
+            .args(["-e", &cmd])
+            .output()
+            .unwrap();
+        let ours = trazo(&dir, &["-e", &cmd]);
+        assert!(ours.status.success(), "{}", text(&ours.stderr));
+        let g: Vec<(f64, f64)> = text(&theirs.stdout)
+            .lines()
+            .filter(|l| l.trim_end().ends_with(" i"))
+            .map(|l| {
+                let v: Vec<f64> = l
+                    .split_whitespace()
+                    .take(2)
+                    .map(|x| x.parse().unwrap())
+                    .collect();
+                (v[0], v[1])
+            })
+            .collect();
+        let t: Vec<(f64, f64)> = text(&ours.stdout)
+            .lines()
+            .filter_map(|l| l.strip_prefix("i x="))
+            .map(|l| {
+                let (x, y) = l.split_once(" y=").unwrap();
+                (x.parse().unwrap(), y.parse().unwrap())
+            })
+            .collect();
+        assert_eq!(g.len(), t.len(), "{smooth}: {g:?} {t:?}");
+        for (a, b) in g.iter().zip(&t) {
+            assert!(
+                (a.0 - b.0).abs() < 1e-5 && (a.1 - b.1).abs() < 1e-5 * a.1.abs().max(1.0),
+                "{smooth}: {a:?} {b:?}"
+            );
+        }
+    }
+}
