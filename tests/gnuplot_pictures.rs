@@ -15,20 +15,27 @@ fn frame(mask: &Mask) -> Option<(usize, usize, usize, usize)> {
     let (w, h, ink) = mask;
     let row_ink = |y: usize| (0..*w).filter(|&x| ink[y * w + x]).count();
     let col_ink = |x: usize| (0..*h).filter(|&y| ink[y * w + x]).count();
-    let rows: Vec<usize> = (0..*h).filter(|&y| row_ink(y) * 2 > *w).collect();
     let cols: Vec<usize> = (0..*w).filter(|&x| col_ink(x) * 2 > *h).collect();
-    let (top, bottom) = (*rows.first()?, *rows.last()?);
     let (left, right) = (*cols.first()?, *cols.last()?);
+    // A border row reaches both side columns (a key box below the frame does not).
+    let reaches =
+        |y: usize, x: usize| (x.saturating_sub(1)..=(x + 1).min(w - 1)).any(|x| ink[y * w + x]);
+    let rows: Vec<usize> = (0..*h)
+        .filter(|&y| row_ink(y) * 2 > *w && reaches(y, left) && reaches(y, right))
+        .collect();
+    let (top, bottom) = (*rows.first()?, *rows.last()?);
     (bottom > top + 20 && right > left + 20).then_some((left, top, right, bottom))
 }
 
-/// The ink strictly inside the frame (its lines and tics left out), on a `cells`-wide grid.
+/// The ink strictly inside the frame (its lines and tics left out), on a grid of `cells` ×
+/// `0.8 cells` (the frame's data window, whatever its size on the page).
 fn inside(mask: &Mask, cells: usize) -> Option<Mask> {
     let (l, t, r, b) = frame(mask)?;
     let (w, _, ink) = mask;
     let inset = 6;
     let (x0, x1, y0, y1) = (l + inset, r - inset, t + inset, b - inset);
-    let rows = cells * (y1 - y0) / (x1 - x0);
+    // Both frames map the same data window: the same grid for both, whatever their shapes.
+    let rows = cells * 4 / 5;
     let mut out = vec![false; cells * rows];
     for y in y0..y1 {
         for x in x0..x1 {
@@ -74,7 +81,15 @@ fn numbered_for_gnuplot(demo: &str) -> (String, usize) {
 }
 
 /// The pages whose ink agrees with gnuplot's to 85 % both ways.
-const MATCHING: &[(&str, usize)] = &[("simple", 7), ("using", 1), ("using", 2)];
+const MATCHING: &[(&str, usize)] = &[
+    ("simple", 1),
+    ("simple", 2),
+    ("simple", 6),
+    ("simple", 7),
+    ("using", 1),
+    ("using", 2),
+    ("param", 5),
+];
 
 #[test]
 fn two_d_demo_pages_match_gnuplots_own() {
@@ -92,6 +107,7 @@ fn two_d_demo_pages_match_gnuplots_own() {
     ];
     let mut compared = 0;
     let mut report = Vec::new();
+    let mut failures = Vec::new();
     for (demo, pages) in demos {
         let text = std::fs::read_to_string(dir.join(format!("{demo}.dem"))).unwrap();
         let (script, _) = numbered_for_gnuplot(&text);
@@ -143,11 +159,12 @@ fn two_d_demo_pages_match_gnuplots_own() {
             } else {
                 0.15
             };
-            assert!(
-                ours_in_theirs > floor && theirs_in_ours > floor,
-                "{demo} page {n} differs from gnuplot's: {ours_in_theirs:.3} / {theirs_in_ours:.3} (pictures in {})",
-                sub.display()
-            );
+            if !(ours_in_theirs > floor && theirs_in_ours > floor) {
+                failures.push(format!(
+                    "{demo} page {n} differs from gnuplot's: {ours_in_theirs:.3} / {theirs_in_ours:.3} (pictures in {})",
+                    sub.display()
+                ));
+            }
             compared += 1;
         }
     }
@@ -156,5 +173,6 @@ fn two_d_demo_pages_match_gnuplots_own() {
     if let Some(path) = std::env::var_os("TRAZO_PICTURE_REPORT") {
         std::fs::write(path, report.join("\n") + "\n").unwrap();
     }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
     assert_eq!(compared, 17);
 }
