@@ -962,14 +962,64 @@ impl Session {
             page: self.sink.page_setup(),
             ..SplotOptions::default()
         };
+        let (options, band) = titled_page(options, s.title.is_some());
         let plot = splot(&surfaces, &options)
             .map_err(|e| Error::from(c.error_at(c.start, e.to_string())))?;
-        let notes = self.sink.page(plot.drawing)?;
+        let mut drawing = plot.drawing;
+        if let Some(title) = &s.title {
+            add_title(&mut drawing, title, band)
+                .map_err(|e| Error::from(c.error_at(c.start, e.to_string())))?;
+        }
+        let notes = self.sink.page(drawing)?;
         for n in notes {
             self.note(&n);
         }
         Ok(())
     }
+}
+
+/// Cap height of a 3D page's title, mm (the 2D plot's title size).
+const TITLE_SIZE: f64 = 4.5;
+
+/// The options with the page shortened by a band for the title at the top (when there is one)
+/// and the band's height.
+fn titled_page(mut options: SplotOptions, titled: bool) -> (SplotOptions, f64) {
+    if !titled {
+        return (options, 0.0);
+    }
+    let (w, h) = options.page.dimensions();
+    let band = 2.0 * TITLE_SIZE;
+    options.page = options
+        .page
+        .clone()
+        .with_size(crate::drawing::PaperSize::Custom {
+            width: w,
+            height: (h - band).max(h / 2.0),
+        })
+        .with_landscape(false);
+    (options, band)
+}
+
+/// Grows the page by `band` at the top and writes `title` there, centred, in stroke text.
+fn add_title(drawing: &mut crate::drawing::Drawing, title: &str, band: f64) -> Result<()> {
+    use crate::text::{Anchor, StrokeFont};
+    drawing.page.height += band;
+    let at = Point2::new(
+        drawing.page.width / 2.0,
+        drawing.page.height - 0.5 * (band - TITLE_SIZE),
+    );
+    let strokes =
+        StrokeFont::roman_simplex().layout(title, TITLE_SIZE, at, Anchor::CENTRE_TOP, 0.0)?;
+    let pen = crate::drawing::Pen {
+        number: 1,
+        color: crate::drawing::Color::BLACK,
+        width: 0.25,
+    };
+    drawing
+        .layer_mut("title", pen)
+        .polylines
+        .extend(strokes.into_iter().map(crate::drawing::Polyline::open));
+    Ok(())
 }
 
 /// `$3` and `column(3)` as the parameters `_3`; the columns used.
