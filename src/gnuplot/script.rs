@@ -65,6 +65,15 @@ impl Script {
         }
     }
 
+    /// The same script counted from line `first` (text typed at a prompt, line by line).
+    #[must_use]
+    pub fn starting_at(mut self, first: usize) -> Self {
+        for line in &mut self.line_of {
+            *line += first.saturating_sub(1);
+        }
+        self
+    }
+
     /// The physical line of byte `offset` of [`text`](Self::text).
     pub fn line(&self, offset: usize) -> usize {
         self.line_of

@@ -113,6 +113,16 @@ impl Session {
         Ok(flow == Flow::Next)
     }
 
+    /// Runs `text` as lines `first_line`, … of the input `name` (a prompt's commands).
+    ///
+    /// # Errors
+    /// As [`run_text`](Self::run_text).
+    pub fn run_text_at(&mut self, name: &str, text: &str, first_line: usize) -> Result<bool> {
+        let script = Rc::new(Script::new(name, text).starting_at(first_line));
+        let flow = self.run_script(&script)?;
+        Ok(flow == Flow::Next)
+    }
+
     /// Runs the script file at `path` (gnuplot's `load`).
     ///
     /// # Errors

@@ -77,6 +77,7 @@ fn interactive(session: &mut Session) -> Result<()> {
         print!("gnuplot> ");
         std::io::stdout().flush()?;
         let mut text = String::new();
+        let first = line_no + 1;
         loop {
             let Some(line) = lines.next() else {
                 println!();
@@ -93,7 +94,7 @@ fn interactive(session: &mut Session) -> Result<()> {
             }
             break;
         }
-        match session.run_text(&format!("line {line_no}"), &text) {
+        match session.run_text_at("<stdin>", &text, first) {
             Ok(true) => {}
             Ok(false) => return Ok(()),
             Err(e) => eprintln!("{e}"),
