@@ -336,5 +336,10 @@ mod tests {
             .statements()
             .unwrap_err();
         assert!(e.message.contains("EOD"));
+        let e = Script::new("<stdin>", "print 'x\n")
+            .starting_at(7)
+            .statements()
+            .unwrap_err();
+        assert_eq!(e.line, 7);
     }
 }
