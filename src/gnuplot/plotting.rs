@@ -991,7 +991,6 @@ fn titled_page(mut options: SplotOptions, titled: bool) -> (SplotOptions, f64) {
     let band = 2.0 * TITLE_SIZE;
     options.page = options
         .page
-        .clone()
         .with_size(crate::drawing::PaperSize::Custom {
             width: w,
             height: (h - band).max(h / 2.0),
