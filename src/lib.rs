@@ -53,6 +53,7 @@ pub mod drawing;
 pub mod error;
 pub mod expr;
 pub mod geom;
+pub mod gnuplot;
 pub mod hidden;
 pub mod input_text;
 pub mod limits;

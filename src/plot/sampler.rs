@@ -21,7 +21,7 @@
 //!   and an evaluation budget. Stretches whose three points all lie beyond the same side of the
 //!   frame are not refined: clipping removes them.
 //!
-//! The result is page-space polylines, not yet clipped: [`clip_polyline`](crate::clip) does that.
+//! The result is page-space polylines, not yet clipped: [`clip_polyline`](crate::geom::clip) does that.
 
 use crate::error::{Error, Result};
 use crate::geom::clip::Rect;

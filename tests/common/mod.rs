@@ -276,3 +276,26 @@ pub fn python(script: &str, args: &[&Path]) -> String {
     );
     String::from_utf8(out.stdout).unwrap()
 }
+
+/// gnuplot's demo scripts and their data (Debian's `gnuplot-doc`), copied into a fresh scratch
+/// directory so that scripts run unmodified beside their data files. `None` (with a notice)
+/// when they are not installed; under CI a failure.
+pub fn gnuplot_examples(name: &str) -> Option<PathBuf> {
+    let src = Path::new("/usr/share/doc/gnuplot/examples");
+    if !src.join("simple.dem").exists() {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "gnuplot-doc's examples are required under CI (.ci/run installs them)"
+        );
+        eprintln!("notice: gnuplot-doc not installed; skipping the demo scripts");
+        return None;
+    }
+    let dir = scratch(name);
+    for entry in std::fs::read_dir(src).unwrap() {
+        let path = entry.unwrap().path();
+        if path.is_file() {
+            std::fs::copy(&path, dir.join(path.file_name().unwrap())).unwrap();
+        }
+    }
+    Some(dir)
+}
