@@ -312,17 +312,14 @@ pub fn make_sheet(scene: &Scene, options: &SheetOptions) -> Result<Sheet> {
     }
     let (hidden_lines, hidden_under_visible) =
         overlap::drop_covered(&hidden_lines, &visible_lines, 1e-3);
-    let layer =
-        |d: &mut Drawing, name: &str| d.layers.iter().position(|l| l.name == name).unwrap_or(0);
-    let (vi, hi_, fi, ti) = (
-        layer(&mut drawing, "visible"),
-        layer(&mut drawing, "hidden"),
-        layer(&mut drawing, "frame"),
-        layer(&mut drawing, "title"),
-    );
-    drawing.layers[vi].polylines = visible_lines;
-    drawing.layers[hi_].polylines = hidden_lines;
-    drawing.layers[fi].polylines = options.format.frame_lines();
+    let mut layer_lines = |name: &str, lines: Vec<Polyline>| {
+        if let Some(layer) = drawing.layers.iter_mut().find(|l| l.name == name) {
+            layer.polylines = lines;
+        }
+    };
+    layer_lines("visible", visible_lines);
+    layer_lines("hidden", hidden_lines);
+    layer_lines("frame", options.format.frame_lines());
     let block = TitleBlock {
         fields: options.fields.clone(),
         scale: scale.to_string(),
@@ -331,8 +328,10 @@ pub fn make_sheet(scene: &Scene, options: &SheetOptions) -> Result<Sheet> {
         method: options.method,
     };
     let drawn = block.draw(Point2::new(frame_hi.x, frame_lo.y))?;
-    drawing.layers[fi].polylines.push(drawn.outline);
-    drawing.layers[ti].polylines = drawn.lines;
+    layer_lines("title", drawn.lines);
+    if let Some(frame) = drawing.layers.iter_mut().find(|l| l.name == "frame") {
+        frame.polylines.push(drawn.outline);
+    }
     if !options.hidden {
         drawing.layers.retain(|l| l.name != "hidden");
     }
