@@ -203,6 +203,19 @@ impl DxfText {
         h
     }
 
+    /// The common head of a BLOCK or ENDBLK entity owned by the block record `record`, on layer
+    /// 0, in paper space (group 67) when `paper`.
+    fn block_entity(&mut self, kind: &str, record: u32, paper: bool) {
+        self.pair(0, kind);
+        self.new_handle(5);
+        self.owner(record);
+        self.pair(100, "AcDbEntity");
+        if paper {
+            self.int(67, 1);
+        }
+        self.pair(8, "0");
+    }
+
     fn point(&mut self, code: i32, x: f64, y: f64) {
         self.num(code, x);
         self.num(code + 10, y);
@@ -369,14 +382,7 @@ pub fn dxf_string(drawing: &Drawing, options: &DxfOptions) -> String {
         (model_space_record, "*Model_Space", false),
         (paper_space_record, "*Paper_Space", true),
     ] {
-        body.pair(0, "BLOCK");
-        body.new_handle(5);
-        body.owner(record);
-        body.pair(100, "AcDbEntity");
-        if paper {
-            body.int(67, 1);
-        }
-        body.pair(8, "0");
+        body.block_entity("BLOCK", record, paper);
         body.pair(100, "AcDbBlockBegin");
         body.pair(2, name);
         body.int(70, 0);
@@ -384,14 +390,7 @@ pub fn dxf_string(drawing: &Drawing, options: &DxfOptions) -> String {
         body.num(30, 0.0);
         body.pair(3, name);
         body.pair(1, "");
-        body.pair(0, "ENDBLK");
-        body.new_handle(5);
-        body.owner(record);
-        body.pair(100, "AcDbEntity");
-        if paper {
-            body.int(67, 1);
-        }
-        body.pair(8, "0");
+        body.block_entity("ENDBLK", record, paper);
         body.pair(100, "AcDbBlockEnd");
     }
     body.pair(0, "ENDSEC");
