@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{ezdxf, fixture, golden, python, scratch, tool};
+use common::{check_hpgl, check_pdf, check_svg, ezdxf, fixture, golden, python, scratch, tool};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -184,9 +184,11 @@ fn assert_measures(dir: &Path, name: &str, args: &[&str], expected: (f64, f64)) 
     };
     let svg = out("svg");
     with(&[], &svg);
+    check_svg(&svg);
     close(size(svg_visible_box(&svg)), 1e-3, "SVG path data (mm)");
     let pdf = out("pdf");
     with(&[], &pdf);
+    check_pdf(&pdf);
     if let Some(b) = pdf_visible_box(&pdf) {
         // mutool prints 5 significant decimals of points.
         close(size(b), 2e-4, "PDF through mutool (pt → mm)");
@@ -194,6 +196,7 @@ fn assert_measures(dir: &Path, name: &str, args: &[&str], expected: (f64, f64)) 
     // HP 7550A: 0.025 mm a unit, hp2xx's 40 units per mm, so the count is exact.
     let hpgl = out("hpgl");
     with(&["--device", "hp7550a", "--paper", "A3"], &hpgl);
+    check_hpgl(&hpgl);
     let units = size(hpgl_pen_box(&hpgl, 1));
     close(
         (units.0 * 0.025, units.1 * 0.025),
@@ -847,6 +850,33 @@ fn dxf_of_a_render_matches_its_golden_file() {
         assert!(
             report.contains("hidden ") && report.contains("visible "),
             "{report}"
+        );
+        // Every command writes DXF: plot and splot too, and filled renders as HATCH.
+        let (plot, splot, filled) = (
+            dir.join("plot.dxf"),
+            dir.join("splot.dxf"),
+            dir.join("filled.dxf"),
+        );
+        run_ok(&["plot", "sin(x)", "-o", plot.to_str().unwrap()]);
+        run_ok(&["splot", "x*y", "--hidden3d", "-o", splot.to_str().unwrap()]);
+        run_ok(&[
+            "render",
+            fixture("house.geo").to_str().unwrap(),
+            "--fill",
+            "-o",
+            filled.to_str().unwrap(),
+        ]);
+        for f in [&plot, &splot] {
+            let report = python(DXF_READBACK, &[f]);
+            assert!(report.lines().count() >= 1, "{report}");
+        }
+        let count = python(
+            "import sys, ezdxf\ndoc = ezdxf.readfile(sys.argv[1])\nassert not doc.audit().has_errors\nprint(len(doc.modelspace().query('HATCH')))",
+            &[&filled],
+        );
+        assert!(
+            count.trim().parse::<usize>().unwrap() > 0,
+            "filled faces as HATCH: {count}"
         );
     }
     std::fs::remove_dir_all(&dir).unwrap();
