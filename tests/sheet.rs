@@ -943,23 +943,33 @@ fn uncovered_length(s: Seg, cover: &[Seg], tol: f64) -> f64 {
 
 #[test]
 fn the_bracket_views_agree_with_the_brute_force_oracle() {
+    use trazo::model::{load, read_geo, GeoLimits, LoadOptions};
+    use trazo::scene::{Model, Scene};
+    // The polygon bracket (every edge drawn) and the CAD-like triangle bracket with its hole
+    // (feature edges: creases and the hole's silhouettes, which differ from view to view).
+    let mesh = read_geo(&fixture("bracket.geo"), &GeoLimits::default()).unwrap();
+    agree_with_oracle(&Scene::new().with_model(Model::new("bracket", mesh)), "5:1");
+    let mut scene = Scene::new();
+    for m in load(&fixture("bracket.obj"), &LoadOptions::default()).unwrap() {
+        scene = scene.with_model(m);
+    }
+    agree_with_oracle(&scene, "1:1");
+}
+
+fn agree_with_oracle(scene: &trazo::scene::Scene, scale: &str) {
     use trazo::drawing_scale::{ScaleChoice, Units};
     use trazo::hidden::scene_tolerance;
-    use trazo::model::{read_geo, GeoLimits};
     use trazo::render::{project_scene, HiddenMode, RenderOptions};
-    use trazo::scene::{Model, Scene};
     use trazo::sheet::{make_sheet, SheetOptions, ViewName};
 
-    let mesh = read_geo(&fixture("bracket.geo"), &GeoLimits::default()).unwrap();
-    let (lo, hi) = mesh.bounds().unwrap();
-    let scene = Scene::new().with_model(Model::new("bracket", mesh));
+    let (lo, hi) = scene.models[0].mesh.bounds().unwrap();
     let options = SheetOptions {
         views: vec![ViewName::Front, ViewName::Top, ViewName::Left],
-        scale: ScaleChoice::Fixed("5:1".parse().unwrap()),
+        scale: ScaleChoice::Fixed(scale.parse().unwrap()),
         units: Units::Millimetre,
         ..SheetOptions::default()
     };
-    let sheet = make_sheet(&scene, &options).unwrap();
+    let sheet = make_sheet(scene, &options).unwrap();
     let layer_segments = |name: &str| -> Vec<Seg> {
         sheet
             .drawing
@@ -978,7 +988,7 @@ fn the_bracket_views_agree_with_the_brute_force_oracle() {
         let render_options = RenderOptions::default()
             .with_view(view)
             .with_hidden(HiddenMode::Dashed);
-        let screen = project_scene(&scene, &render_options).unwrap();
+        let screen = project_scene(scene, &render_options).unwrap();
         let tol = scene_tolerance(&screen.edges, &screen.triangles);
         let pieces =
             common::oracle::oracle(&screen.edges, &screen.triangles, tol.depth, tol.inside);
@@ -1028,8 +1038,11 @@ fn the_bracket_views_agree_with_the_brute_force_oracle() {
         for (i, h) in hidden.iter().enumerate() {
             let mut cover = visible.clone();
             cover.extend_from_slice(&hidden[..i]);
-            expected_hidden += uncovered_length(*h, &cover, 1e-6);
-            removed_expected += length(h) - uncovered_length(*h, &visible, 1e-6);
+            let drawn = uncovered_length(*h, &cover, 1e-6);
+            expected_hidden += drawn;
+            // What this piece adds to the hidden lines (beyond earlier hidden pieces on it) and
+            // a visible line hides.
+            removed_expected += uncovered_length(*h, &hidden[..i], 1e-6) - drawn;
         }
         assert!(
             (drawn_hidden - expected_hidden).abs() < 1e-3,
