@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use std::time::{SystemTime, UNIX_EPOCH};
 use trazo::drawing_scale::{ScaleChoice, Units};
 use trazo::model::{load, LoadOptions};
-use trazo::scene::Scene;
+use trazo::scene::{EdgeSelection, Scene};
 use trazo::sheet::{
     make_sheet, parse_views, Method, SheetFormat, SheetOptions, SheetSize, TitleFields,
 };
@@ -55,6 +55,13 @@ pub struct SheetArgs {
     /// Title block fields from a JSON object (title, number, author, date, sheet); flags win.
     #[arg(long, value_name = "FILE.json")]
     pub fields: Option<PathBuf>,
+    /// Edges drawn: auto (features for triangle meshes, all for polygon meshes), all (every
+    /// polygon edge) or features (boundaries, creases, silhouettes).
+    #[arg(long, default_value = "auto")]
+    pub edges: String,
+    /// Crease angle for feature edges, degrees.
+    #[arg(long, default_value_t = 30.0)]
+    pub crease: f64,
     /// Weld vertices closer than this distance (model units).
     #[arg(long, default_value_t = 0.0)]
     pub weld: f64,
@@ -116,8 +123,33 @@ pub fn run(args: SheetArgs) -> Result<()> {
     let load_options = LoadOptions::default()
         .with_weld_tolerance(args.weld)
         .with_skip_degenerate(args.skip_degenerate);
+    if !(args.crease.is_finite() && (0.0..=180.0).contains(&args.crease)) {
+        return Err(Error::invalid(
+            "crease",
+            format!("{}: expected 0 to 180 degrees", args.crease),
+        ));
+    }
+    let features = EdgeSelection::Features {
+        crease_degrees: args.crease,
+    };
+    let edges = match args.edges.as_str() {
+        "auto" => None,
+        "all" => Some(EdgeSelection::All),
+        "features" => Some(features),
+        other => {
+            return Err(Error::invalid(
+                "edges",
+                format!("'{other}': expected auto, all or features"),
+            ))
+        }
+    };
     let mut scene = Scene::new();
-    for model in load(&args.model, &load_options)? {
+    for mut model in load(&args.model, &load_options)? {
+        match (edges, model.edges) {
+            (Some(e), _) => model.edges = e,
+            (None, EdgeSelection::Features { .. }) => model.edges = features,
+            (None, EdgeSelection::All) => {}
+        }
         scene = scene.with_model(model);
     }
     let options = SheetOptions {
