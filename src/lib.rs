@@ -15,6 +15,8 @@
 //! - [`render`] + [`hidden`]: the line pipeline; [`painter`] + [`shade`]: filled, lit faces.
 //! - [`expr`], [`plot`], [`surface`]: gnuplot's expressions, `plot` and `splot`; [`text`].
 //! - [`drawing`], [`optimize`], [`device`], [`backend`], [`stats`]: the page, plotters, output.
+//! - [`sheet`] + [`drawing_scale`]: technical drawing sheets (standard views, ISO frame and title
+//!   block) and true scale.
 //!
 //! # Example
 //!
