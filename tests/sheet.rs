@@ -1057,3 +1057,61 @@ fn agree_with_oracle(scene: &trazo::scene::Scene, scale: &str) {
         sheet.hidden_under_visible
     );
 }
+
+#[test]
+fn title_fields_come_from_a_json_file_and_flags_override_them() {
+    let dir = scratch("sheet-fields");
+    let model = fixture("bracket.geo");
+    let m = model.to_str().unwrap();
+    let fields = dir.join("fields.json");
+    std::fs::write(
+        &fields,
+        r#"{"title": "Soporte", "number": "S-1", "author": "J. Ruiz", "date": "2026-01-02", "sheet": "1/2"}"#,
+    )
+    .unwrap();
+    let f = fields.to_str().unwrap();
+    let title_strokes = |extra: &[&str]| -> usize {
+        let out = dir.join("t.json");
+        let mut a = vec!["sheet", m, "--fields", f];
+        a.extend_from_slice(extra);
+        a.extend(["-o", out.to_str().unwrap()]);
+        run_ok(&a);
+        let n = layer_polylines(&json_drawing(&out), "title").len();
+        std::fs::remove_file(&out).unwrap();
+        n
+    };
+    let font = trazo::text::StrokeFont::roman_simplex();
+    let strokes = |s: &str| -> usize {
+        font.layout(
+            s,
+            5.0,
+            trazo::geom::Point2::ZERO,
+            trazo::text::Anchor::LEFT,
+            0.0,
+        )
+        .unwrap()
+        .len()
+    };
+    // Overriding the title with a longer one adds exactly the strokes of the difference.
+    let from_file = title_strokes(&[]);
+    let overridden = title_strokes(&["--title", "Soporte en L"]);
+    assert_eq!(
+        overridden - from_file,
+        strokes("Soporte en L") - strokes("Soporte")
+    );
+    // A bad file: one line naming it, the line and what was expected.
+    std::fs::write(
+        &fields,
+        "{\n  \"title\": \"x\",\n  \"colour\": \"red\"\n}\n",
+    )
+    .unwrap();
+    let out = dir.join("bad.svg");
+    let r = trazo(&["sheet", m, "--fields", f, "-o", out.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert!(!r.status.success() && !out.exists(), "{err}");
+    assert!(
+        err.contains("fields.json:3") && err.contains("unknown field `colour`"),
+        "{err}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
