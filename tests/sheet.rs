@@ -240,6 +240,26 @@ fn a_100_mm_cube_measures_true_on_paper_in_every_format() {
         ];
         assert_measures(&dir, &format!("sheet-{}", &scale[2..]), &sheet, (mm, mm));
     }
+    // Filled (painted) output at a true scale too.
+    let filled = dir.join("filled.svg");
+    run_ok(&[
+        "render",
+        m,
+        "--view",
+        "isometric",
+        "--fill",
+        "--scale",
+        "1:2",
+        "-o",
+        filled.to_str().unwrap(),
+    ]);
+    let (w, h) = size(svg_visible_box(&filled));
+    // The isometric projection of a cube of edge a is a hexagon √2 a wide and 2 √(2/3) a tall.
+    let (iso_w, iso_h) = (50.0 * 2f64.sqrt(), 50.0 * 2.0 * (2.0f64 / 3.0).sqrt());
+    assert!(
+        (w - iso_w).abs() < 2e-3 && (h - iso_h).abs() < 2e-3,
+        "filled: {w} × {h}"
+    );
     // Model units: the same cube read in cm is ten times larger.
     let cm = [
         "render", m, "--view", "top", "--scale", "1:20", "--units", "cm", "--page", "A3",

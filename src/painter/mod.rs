@@ -194,7 +194,7 @@ pub fn render_filled_ordered(
         }
     };
     stats.fragments = ordered.len();
-    let drawing = assemble(&ordered, &faces, &styles, options);
+    let drawing = assemble(&ordered, &faces, &styles, options)?;
     Ok(Painted {
         drawing,
         view,
@@ -309,7 +309,7 @@ fn assemble(
     faces: &[FaceStyle],
     styles: &[(String, Pen)],
     options: &RenderOptions,
-) -> Drawing {
+) -> Result<Drawing> {
     let mut drawing = Drawing::for_page(&options.page);
     let mut lo = Point2::splat(f64::INFINITY);
     let mut hi = Point2::splat(f64::NEG_INFINITY);
@@ -318,9 +318,9 @@ fn assemble(
         hi = hi.max(p.truncate());
     }
     if lo.x > hi.x {
-        return drawing;
+        return Ok(drawing);
     }
-    let fit = options.page.fit(lo, hi);
+    let fit = crate::render::page_map_for_extent(Some((lo, hi)), options)?;
     let mut current: Option<u32> = None;
     for poly in ordered {
         let face = &faces[poly.face as usize];
@@ -360,7 +360,7 @@ fn assemble(
             }
         }
     }
-    drawing
+    Ok(drawing)
 }
 
 /// Maximal cyclic runs of `true` in `flags` as `(first side, number of sides)`; none when every

@@ -539,6 +539,17 @@ pub fn render_with_progress(
 pub fn page_map(screen: &ScreenScene, options: &RenderOptions) -> Result<Transform2> {
     let extent = bounds(screen.edges.iter().flat_map(|e| [&e.a, &e.b]))
         .map(|(lo, hi)| (lo.truncate(), hi.truncate()));
+    page_map_for_extent(extent, options)
+}
+
+/// [`page_map`] for a picture whose screen extent is `extent` (`None` when empty).
+///
+/// # Errors
+/// As [`page_map`].
+pub fn page_map_for_extent(
+    extent: Option<(Point2, Point2)>,
+    options: &RenderOptions,
+) -> Result<Transform2> {
     let Some((choice, units)) = options.scale else {
         return Ok(extent
             .map(|(lo, hi)| options.page.fit(lo, hi))

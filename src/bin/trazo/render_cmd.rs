@@ -121,14 +121,7 @@ pub fn run(args: RenderArgs) -> Result<()> {
     if args.scale != "fit" {
         options = options.with_scale(args.scale.parse::<ScaleChoice>()?, units);
     }
-    let lit = lighting_of(&args, &scene)?;
-    if lit.is_some() && options.scale.is_some() {
-        return Err(Error::invalid(
-            "scale",
-            "--scale is not supported for filled output yet; draw lines only or use --scale fit",
-        ));
-    }
-    match lit {
+    match lighting_of(&args, &scene)? {
         None => {
             let rendered =
                 render_with_progress(&scene, &options, &crate::progress::bar("hidden lines"))?;
