@@ -101,6 +101,8 @@ pub fn run(args: RenderArgs) -> Result<()> {
                 (args.lighting.is_some(), "--lighting"),
                 (args.opacity.is_some(), "--opacity"),
                 (args.intersections, "--intersections"),
+                (args.scale != "fit", "--scale"),
+                (args.units != "mm", "--units"),
             ];
             for (_, flag) in unsaved.iter().filter(|(given, _)| *given) {
                 eprintln!("trazo: {flag} is not part of a scene file and is not in the dump");
