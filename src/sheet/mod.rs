@@ -143,6 +143,23 @@ fn box_of(points: impl Iterator<Item = Point2>) -> Option<(Point2, Point2)> {
 
 /// Draws the sheet.
 ///
+/// ```
+/// use trazo::geom::Transform3;
+/// use trazo::model::unit_cube;
+/// use trazo::scene::{Model, Scene};
+/// use trazo::sheet::{make_sheet, SheetOptions};
+///
+/// // A 40 mm cube: front, top, left and isometric views on A3, at the largest standard scale.
+/// let cube = Model::new("cube", unit_cube()).with_transform(Transform3::scale(40.0, 40.0, 40.0));
+/// let sheet = make_sheet(&Scene::new().with_model(cube), &SheetOptions::default())?;
+/// assert_eq!(sheet.scale.to_string(), "2:1");
+/// let front = &sheet.views[0];
+/// let width = front.paper_box.1.x - front.paper_box.0.x;
+/// assert!((width - 80.0).abs() < 1e-9, "40 mm at 2:1");
+/// assert!(sheet.drawing.layer("hidden").is_some() && sheet.drawing.layer("title").is_some());
+/// # Ok::<(), trazo::Error>(())
+/// ```
+///
 /// # Errors
 /// [`Error::Invalid`] for a model with no extent, an empty view list, views that do not fit at
 /// the requested scale (naming the largest standard scale that fits), or a title block value
