@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{ezdxf, fixture, golden, python, scratch, tool};
+use common::{check_hpgl, check_pdf, check_svg, ezdxf, fixture, golden, python, scratch, tool};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -184,9 +184,11 @@ fn assert_measures(dir: &Path, name: &str, args: &[&str], expected: (f64, f64)) 
     };
     let svg = out("svg");
     with(&[], &svg);
+    check_svg(&svg);
     close(size(svg_visible_box(&svg)), 1e-3, "SVG path data (mm)");
     let pdf = out("pdf");
     with(&[], &pdf);
+    check_pdf(&pdf);
     if let Some(b) = pdf_visible_box(&pdf) {
         // mutool prints 5 significant decimals of points.
         close(size(b), 2e-4, "PDF through mutool (pt → mm)");
@@ -194,6 +196,7 @@ fn assert_measures(dir: &Path, name: &str, args: &[&str], expected: (f64, f64)) 
     // HP 7550A: 0.025 mm a unit, hp2xx's 40 units per mm, so the count is exact.
     let hpgl = out("hpgl");
     with(&["--device", "hp7550a", "--paper", "A3"], &hpgl);
+    check_hpgl(&hpgl);
     let units = size(hpgl_pen_box(&hpgl, 1));
     close(
         (units.0 * 0.025, units.1 * 0.025),
@@ -237,6 +240,26 @@ fn a_100_mm_cube_measures_true_on_paper_in_every_format() {
         ];
         assert_measures(&dir, &format!("sheet-{}", &scale[2..]), &sheet, (mm, mm));
     }
+    // Filled (painted) output at a true scale too.
+    let filled = dir.join("filled.svg");
+    run_ok(&[
+        "render",
+        m,
+        "--view",
+        "isometric",
+        "--fill",
+        "--scale",
+        "1:2",
+        "-o",
+        filled.to_str().unwrap(),
+    ]);
+    let (w, h) = size(svg_visible_box(&filled));
+    // The isometric projection of a cube of edge a is a hexagon √2 a wide and 2 √(2/3) a tall.
+    let (iso_w, iso_h) = (50.0 * 2f64.sqrt(), 50.0 * 2.0 * (2.0f64 / 3.0).sqrt());
+    assert!(
+        (w - iso_w).abs() < 2e-3 && (h - iso_h).abs() < 2e-3,
+        "filled: {w} × {h}"
+    );
     // Model units: the same cube read in cm is ten times larger.
     let cm = [
         "render", m, "--view", "top", "--scale", "1:20", "--units", "cm", "--page", "A3",
@@ -848,6 +871,33 @@ fn dxf_of_a_render_matches_its_golden_file() {
             report.contains("hidden ") && report.contains("visible "),
             "{report}"
         );
+        // Every command writes DXF: plot and splot too, and filled renders as HATCH.
+        let (plot, splot, filled) = (
+            dir.join("plot.dxf"),
+            dir.join("splot.dxf"),
+            dir.join("filled.dxf"),
+        );
+        run_ok(&["plot", "sin(x)", "-o", plot.to_str().unwrap()]);
+        run_ok(&["splot", "x*y", "--hidden3d", "-o", splot.to_str().unwrap()]);
+        run_ok(&[
+            "render",
+            fixture("house.geo").to_str().unwrap(),
+            "--fill",
+            "-o",
+            filled.to_str().unwrap(),
+        ]);
+        for f in [&plot, &splot] {
+            let report = python(DXF_READBACK, &[f]);
+            assert!(report.lines().count() >= 1, "{report}");
+        }
+        let count = python(
+            "import sys, ezdxf\ndoc = ezdxf.readfile(sys.argv[1])\nassert not doc.audit().has_errors\nprint(len(doc.modelspace().query('HATCH')))",
+            &[&filled],
+        );
+        assert!(
+            count.trim().parse::<usize>().unwrap() > 0,
+            "filled faces as HATCH: {count}"
+        );
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
@@ -913,23 +963,33 @@ fn uncovered_length(s: Seg, cover: &[Seg], tol: f64) -> f64 {
 
 #[test]
 fn the_bracket_views_agree_with_the_brute_force_oracle() {
+    use trazo::model::{load, read_geo, GeoLimits, LoadOptions};
+    use trazo::scene::{Model, Scene};
+    // The polygon bracket (every edge drawn) and the CAD-like triangle bracket with its hole
+    // (feature edges: creases and the hole's silhouettes, which differ from view to view).
+    let mesh = read_geo(&fixture("bracket.geo"), &GeoLimits::default()).unwrap();
+    agree_with_oracle(&Scene::new().with_model(Model::new("bracket", mesh)), "5:1");
+    let mut scene = Scene::new();
+    for m in load(&fixture("bracket.obj"), &LoadOptions::default()).unwrap() {
+        scene = scene.with_model(m);
+    }
+    agree_with_oracle(&scene, "1:1");
+}
+
+fn agree_with_oracle(scene: &trazo::scene::Scene, scale: &str) {
     use trazo::drawing::scale::{ScaleChoice, Units};
     use trazo::hidden::scene_tolerance;
-    use trazo::model::{read_geo, GeoLimits};
     use trazo::render::{project_scene, HiddenMode, RenderOptions};
-    use trazo::scene::{Model, Scene};
     use trazo::sheet::{make_sheet, SheetOptions, ViewName};
 
-    let mesh = read_geo(&fixture("bracket.geo"), &GeoLimits::default()).unwrap();
-    let (lo, hi) = mesh.bounds().unwrap();
-    let scene = Scene::new().with_model(Model::new("bracket", mesh));
+    let (lo, hi) = scene.models[0].mesh.bounds().unwrap();
     let options = SheetOptions {
         views: vec![ViewName::Front, ViewName::Top, ViewName::Left],
-        scale: ScaleChoice::Fixed("5:1".parse().unwrap()),
+        scale: ScaleChoice::Fixed(scale.parse().unwrap()),
         units: Units::Millimetre,
         ..SheetOptions::default()
     };
-    let sheet = make_sheet(&scene, &options).unwrap();
+    let sheet = make_sheet(scene, &options).unwrap();
     let layer_segments = |name: &str| -> Vec<Seg> {
         sheet
             .drawing
@@ -948,7 +1008,7 @@ fn the_bracket_views_agree_with_the_brute_force_oracle() {
         let render_options = RenderOptions::default()
             .with_view(view)
             .with_hidden(HiddenMode::Dashed);
-        let screen = project_scene(&scene, &render_options).unwrap();
+        let screen = project_scene(scene, &render_options).unwrap();
         let tol = scene_tolerance(&screen.edges, &screen.triangles);
         let pieces =
             common::oracle::oracle(&screen.edges, &screen.triangles, tol.depth, tol.inside);
@@ -998,8 +1058,11 @@ fn the_bracket_views_agree_with_the_brute_force_oracle() {
         for (i, h) in hidden.iter().enumerate() {
             let mut cover = visible.clone();
             cover.extend_from_slice(&hidden[..i]);
-            expected_hidden += uncovered_length(*h, &cover, 1e-6);
-            removed_expected += length(h) - uncovered_length(*h, &visible, 1e-6);
+            let drawn = uncovered_length(*h, &cover, 1e-6);
+            expected_hidden += drawn;
+            // What this piece adds to the hidden lines (beyond earlier hidden pieces on it) and
+            // a visible line hides.
+            removed_expected += uncovered_length(*h, &hidden[..i], 1e-6) - drawn;
         }
         assert!(
             (drawn_hidden - expected_hidden).abs() < 1e-3,
@@ -1013,4 +1076,62 @@ fn the_bracket_views_agree_with_the_brute_force_oracle() {
         "hidden under visible lines: {} vs {removed_expected}",
         sheet.hidden_under_visible
     );
+}
+
+#[test]
+fn title_fields_come_from_a_json_file_and_flags_override_them() {
+    let dir = scratch("sheet-fields");
+    let model = fixture("bracket.geo");
+    let m = model.to_str().unwrap();
+    let fields = dir.join("fields.json");
+    std::fs::write(
+        &fields,
+        r#"{"title": "Soporte", "number": "S-1", "author": "J. Ruiz", "date": "2026-01-02", "sheet": "1/2"}"#,
+    )
+    .unwrap();
+    let f = fields.to_str().unwrap();
+    let title_strokes = |extra: &[&str]| -> usize {
+        let out = dir.join("t.json");
+        let mut a = vec!["sheet", m, "--fields", f];
+        a.extend_from_slice(extra);
+        a.extend(["-o", out.to_str().unwrap()]);
+        run_ok(&a);
+        let n = layer_polylines(&json_drawing(&out), "title").len();
+        std::fs::remove_file(&out).unwrap();
+        n
+    };
+    let font = trazo::text::StrokeFont::roman_simplex();
+    let strokes = |s: &str| -> usize {
+        font.layout(
+            s,
+            5.0,
+            trazo::geom::Point2::ZERO,
+            trazo::text::Anchor::LEFT,
+            0.0,
+        )
+        .unwrap()
+        .len()
+    };
+    // Overriding the title with a longer one adds exactly the strokes of the difference.
+    let from_file = title_strokes(&[]);
+    let overridden = title_strokes(&["--title", "Soporte en L"]);
+    assert_eq!(
+        overridden - from_file,
+        strokes("Soporte en L") - strokes("Soporte")
+    );
+    // A bad file: one line naming it, the line and what was expected.
+    std::fs::write(
+        &fields,
+        "{\n  \"title\": \"x\",\n  \"colour\": \"red\"\n}\n",
+    )
+    .unwrap();
+    let out = dir.join("bad.svg");
+    let r = trazo(&["sheet", m, "--fields", f, "-o", out.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert!(!r.status.success() && !out.exists(), "{err}");
+    assert!(
+        err.contains("fields.json:3") && err.contains("unknown field `colour`"),
+        "{err}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -233,7 +233,17 @@ pub fn render_with_progress(
 /// [`Error::Invalid`] when the picture does not fit inside the page's margins at the requested
 /// scale (naming the largest standard scale that fits), or no standard scale fits.
 pub fn page_map(screen: &ScreenScene, options: &RenderOptions) -> Result<Transform2> {
-    let extent = screen.edge_bounds();
+    page_map_for_extent(screen.edge_bounds(), options)
+}
+
+/// [`page_map`] for a picture whose screen extent is `extent` (`None` when empty).
+///
+/// # Errors
+/// As [`page_map`].
+pub fn page_map_for_extent(
+    extent: Option<(Point2, Point2)>,
+    options: &RenderOptions,
+) -> Result<Transform2> {
     let Some((choice, units)) = options.scale else {
         return Ok(extent
             .map(|(lo, hi)| options.page.fit(lo, hi))

@@ -143,6 +143,23 @@ fn box_of(points: impl Iterator<Item = Point2>) -> Option<(Point2, Point2)> {
 
 /// Draws the sheet.
 ///
+/// ```
+/// use trazo::geom::Transform3;
+/// use trazo::model::unit_cube;
+/// use trazo::scene::{Model, Scene};
+/// use trazo::sheet::{make_sheet, SheetOptions};
+///
+/// // A 40 mm cube: front, top, left and isometric views on A3, at the largest standard scale.
+/// let cube = Model::new("cube", unit_cube()).with_transform(Transform3::scale(40.0, 40.0, 40.0));
+/// let sheet = make_sheet(&Scene::new().with_model(cube), &SheetOptions::default())?;
+/// assert_eq!(sheet.scale.to_string(), "2:1");
+/// let front = &sheet.views[0];
+/// let width = front.paper_box.1.x - front.paper_box.0.x;
+/// assert!((width - 80.0).abs() < 1e-9, "40 mm at 2:1");
+/// assert!(sheet.drawing.layer("hidden").is_some() && sheet.drawing.layer("title").is_some());
+/// # Ok::<(), trazo::Error>(())
+/// ```
+///
 /// # Errors
 /// [`Error::Invalid`] for a model with no extent, an empty view list, views that do not fit at
 /// the requested scale (naming the largest standard scale that fits), or a title block value
@@ -312,17 +329,14 @@ pub fn make_sheet(scene: &Scene, options: &SheetOptions) -> Result<Sheet> {
     }
     let (hidden_lines, hidden_under_visible) =
         overlap::drop_covered(&hidden_lines, &visible_lines, 1e-3);
-    let layer =
-        |d: &mut Drawing, name: &str| d.layers.iter().position(|l| l.name == name).unwrap_or(0);
-    let (vi, hi_, fi, ti) = (
-        layer(&mut drawing, "visible"),
-        layer(&mut drawing, "hidden"),
-        layer(&mut drawing, "frame"),
-        layer(&mut drawing, "title"),
-    );
-    drawing.layers[vi].polylines = visible_lines;
-    drawing.layers[hi_].polylines = hidden_lines;
-    drawing.layers[fi].polylines = options.format.frame_lines();
+    let mut layer_lines = |name: &str, lines: Vec<Polyline>| {
+        if let Some(layer) = drawing.layers.iter_mut().find(|l| l.name == name) {
+            layer.polylines = lines;
+        }
+    };
+    layer_lines("visible", visible_lines);
+    layer_lines("hidden", hidden_lines);
+    layer_lines("frame", options.format.frame_lines());
     let block = TitleBlock {
         fields: options.fields.clone(),
         scale: scale.to_string(),
@@ -331,8 +345,10 @@ pub fn make_sheet(scene: &Scene, options: &SheetOptions) -> Result<Sheet> {
         method: options.method,
     };
     let drawn = block.draw(Point2::new(frame_hi.x, frame_lo.y))?;
-    drawing.layers[fi].polylines.push(drawn.outline);
-    drawing.layers[ti].polylines = drawn.lines;
+    layer_lines("title", drawn.lines);
+    if let Some(frame) = drawing.layers.iter_mut().find(|l| l.name == "frame") {
+        frame.polylines.push(drawn.outline);
+    }
     if !options.hidden {
         drawing.layers.retain(|l| l.name != "hidden");
     }
