@@ -212,8 +212,16 @@ impl Session {
         Ok(Flow::Next)
     }
 
-    /// Runs one command.
+    /// Runs one command; an error that does not say where (a file that cannot be written) is
+    /// placed at the command.
     fn command(&mut self, script: &Rc<Script>, start: usize, end: usize) -> Result<Flow> {
+        self.command_here(script, start, end).map_err(|e| match e {
+            Error::Parse { .. } | Error::Expression { .. } => e,
+            other => script.error_at(start, start, end, other.to_string()).into(),
+        })
+    }
+
+    fn command_here(&mut self, script: &Rc<Script>, start: usize, end: usize) -> Result<Flow> {
         self.here = Some((script.name.clone(), script.line(start)));
         let mut c = Cursor::new(script, start, end)?;
         if self.is_definition(&c) {
