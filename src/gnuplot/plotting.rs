@@ -609,7 +609,12 @@ impl Session {
             .with_sampler(sampler)
             .with_key(s.key)
             .with_key_place(s.key_place)
-            .with_zero_axes(false)
+            .with_zero_axes(s.zero_axes)
+            .with_aspect(if s.equal_axes {
+                crate::plot::Aspect::Equal
+            } else {
+                crate::plot::Aspect::Fill
+            })
             .with_t_range(t_range.0, t_range.1);
         if !curve_param || xr.both().is_some() {
             plot = plot.with_x_range(x_range.0, x_range.1);

@@ -129,6 +129,10 @@ pub struct Settings {
     pub key: bool,
     /// `set key left|right top|bottom box|nobox`.
     pub key_place: KeyPlace,
+    /// `set zeroaxis` (both zero axes of a 2D plot).
+    pub zero_axes: bool,
+    /// `set size ratio -1`: one unit as long on x as on y.
+    pub equal_axes: bool,
     /// `set parametric`.
     pub parametric: bool,
     /// `set polar`.
@@ -176,6 +180,8 @@ impl Default for Settings {
             zlabel: None,
             key: true,
             key_place: KeyPlace::default(),
+            zero_axes: false,
+            equal_axes: false,
             parametric: false,
             polar: false,
             hidden3d: false,
@@ -218,7 +224,6 @@ const NOT_DRAWN: &[&str] = &[
     "lab$el",
     "ar$row",
     "st$yle",
-    "size",
     "orig$in",
     "tics",
     "ticsc$ale",
@@ -232,9 +237,6 @@ const NOT_DRAWN: &[&str] = &[
     "pal$ette",
     "colorb$ox",
     "pm3d",
-    "xzeroa$xis",
-    "yzeroa$xis",
-    "zeroa$xis",
     "boxw$idth",
     "bars",
     "point$size",
@@ -387,6 +389,28 @@ impl Session {
                     ignored.join(" ")
                 ));
             }
+        } else if is("zeroa$xis") || is("xzeroa$xis") || is("yzeroa$xis") {
+            s.zero_axes = true;
+            c.rest();
+        } else if is("si$ze") {
+            let mut equal = false;
+            while !c.at_end() {
+                if c.eat("rat$io") {
+                    let v = self.number(c, false)?;
+                    equal = v == -1.0;
+                    if !equal {
+                        self.note("set size ratio: only -1 (equal units) is applied");
+                    }
+                } else if c.eat("noratio") || c.eat("nosquare") {
+                    equal = false;
+                } else if c.eat("sq$uare") {
+                    self.note("set size square: the frame keeps the page's shape");
+                } else {
+                    c.rest();
+                    self.note("set size: scale factors are not applied");
+                }
+            }
+            self.settings.equal_axes = equal;
         } else if is("par$ametric") {
             s.parametric = true;
             s.dummy = ["t".into(), "y".into()];
@@ -765,6 +789,10 @@ impl Session {
         let is = |spec: &str| super::words::abbreviates(&word, spec);
         if is("k$ey") {
             s.key = false;
+        } else if is("zeroa$xis") || is("xzeroa$xis") || is("yzeroa$xis") {
+            s.zero_axes = false;
+        } else if is("si$ze") {
+            s.equal_axes = false;
         } else if is("par$ametric") {
             s.parametric = false;
             s.dummy = d.dummy;
@@ -967,6 +995,10 @@ fn unset_knows(word: &str) -> bool {
         "isosa$mples",
         "vi$ew",
         "multi$plot",
+        "zeroa$xis",
+        "xzeroa$xis",
+        "yzeroa$xis",
+        "si$ze",
     ];
     range_name(word).is_some()
         || UNSET
