@@ -550,7 +550,10 @@ impl Session {
         // Data first: its x extent is the sampling range of functions when x is autoscaled.
         let mut data: Vec<Option<Vec<Vec<Point2>>>> = Vec::new();
         let mut data_x: Option<(f64, f64)> = None;
+        // Error bars of the items that have them: one segment a point.
+        let mut bars: Vec<Option<Vec<Vec<Point2>>>> = Vec::new();
         for item in &items {
+            let bar_style = matches!(item.style, Some(Style::YErrorBars | Style::XErrorBars));
             match &item.source {
                 Source::Data {
                     file,
@@ -559,7 +562,10 @@ impl Session {
                     every,
                     ..
                 } => {
-                    let mut cols = using.clone().unwrap_or_else(|| default_columns(file, 2));
+                    let wanted = if bar_style { 3 } else { 2 };
+                    let mut cols = using
+                        .clone()
+                        .unwrap_or_else(|| default_columns(file, wanted));
                     if cols.len() == 1 {
                         cols.insert(0, Column::Field(0));
                     }
@@ -573,6 +579,17 @@ impl Session {
                     }
                     let blocks = read_columns(file, *index, every, &cols)
                         .map_err(|e| Error::from(c.error_at(item.at, e.to_string())))?;
+                    if bar_style {
+                        if cols.len() < 3 {
+                            return Err(c
+                                .error_at(item.at, "error bars need using X:Y:D or X:Y:LOW:HIGH")
+                                .into());
+                        }
+                        let vertical = item.style == Some(Style::YErrorBars);
+                        bars.push(Some(error_bars(&blocks, vertical)));
+                    } else {
+                        bars.push(None);
+                    }
                     let runs = match item.smooth {
                         Some(kind) if kind != Smooth::None => {
                             smoothed(kind, &runs_2d(&blocks), self.settings.samples.0)
@@ -587,7 +604,13 @@ impl Session {
                     }
                     data.push(Some(runs));
                 }
-                Source::Functions(_) => data.push(None),
+                Source::Functions(_) => {
+                    if bar_style {
+                        return Err(c.error_at(item.at, "error bars are for data files").into());
+                    }
+                    data.push(None);
+                    bars.push(None);
+                }
             }
         }
         let x_range = match (xr.min, xr.max, data_x) {
@@ -624,11 +647,20 @@ impl Session {
         } else if yr.min.is_some() || yr.max.is_some() {
             self.note("a half-open y range is autoscaled at both ends");
         }
-        for (item, points) in items.iter().zip(data) {
+        for ((item, points), bar) in items.iter().zip(data).zip(bars) {
             let title = match &item.title {
                 Some(t) => t.clone(),
                 None => default_title(item),
             };
+            if let (Some(bar), Some(points)) = (bar, &points) {
+                // The bars carry the key entry; the marks go with them, untitled.
+                plot = plot
+                    .with_data(title, bar)
+                    .with_curve_style(crate::plot::CurveStyle::Lines)
+                    .with_data("", points.clone())
+                    .with_curve_style(crate::plot::CurveStyle::Points);
+                continue;
+            }
             let default_style = if points.is_some() {
                 s.data_style
             } else {
@@ -641,6 +673,9 @@ impl Session {
                     return Err(c
                         .error_at(item.at, "this style is for splot only in trazo")
                         .into())
+                }
+                Style::YErrorBars | Style::XErrorBars => {
+                    unreachable!("error-bar items were drawn above")
                 }
                 _ => None,
             };
@@ -1151,7 +1186,11 @@ fn shaped(style: Style, runs: &[Vec<Point2>]) -> Vec<Vec<Point2>> {
                 line.push(first);
                 out.push(line);
             }
-            Style::Curve(_) | Style::Labels | Style::Pm3d => out.push(run.clone()),
+            Style::Curve(_)
+            | Style::Labels
+            | Style::Pm3d
+            | Style::YErrorBars
+            | Style::XErrorBars => out.push(run.clone()),
         }
     }
     out
@@ -1204,6 +1243,31 @@ fn default_columns(file: &DataFile, wanted: usize) -> Vec<Column> {
     } else {
         (1..=wanted).map(Column::Field).collect()
     }
+}
+
+/// One bar a point: columns x, y, d (y ± d) or x, y, low, high; along y when `vertical`.
+fn error_bars(blocks: &[Vec<Values>], vertical: bool) -> Vec<Vec<Point2>> {
+    blocks
+        .iter()
+        .flatten()
+        .flatten()
+        .filter(|v| v.len() >= 3)
+        .map(|v| {
+            let (x, y) = (v[0], v[1]);
+            let (lo, hi) = if v.len() >= 4 {
+                (v[2], v[3])
+            } else if vertical {
+                (y - v[2], y + v[2])
+            } else {
+                (x - v[2], x + v[2])
+            };
+            if vertical {
+                vec![Point2::new(x, lo), Point2::new(x, hi)]
+            } else {
+                vec![Point2::new(lo, y), Point2::new(hi, y)]
+            }
+        })
+        .collect()
 }
 
 /// Data blocks as runs of 2D points, broken at missing values.
@@ -1286,6 +1350,20 @@ fn default_title(item: &Item) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn error_bars_from_three_and_four_columns() {
+        let blocks = vec![vec![
+            Some(vec![1.0, 2.0, 0.5]),
+            None,
+            Some(vec![3.0, 4.0, 3.5, 5.0]),
+        ]];
+        let y = error_bars(&blocks, true);
+        assert_eq!(y[0], vec![Point2::new(1.0, 1.5), Point2::new(1.0, 2.5)]);
+        assert_eq!(y[1], vec![Point2::new(3.0, 3.5), Point2::new(3.0, 5.0)]);
+        let x = error_bars(&blocks, false);
+        assert_eq!(x[0], vec![Point2::new(0.5, 2.0), Point2::new(1.5, 2.0)]);
+    }
 
     #[test]
     fn smoothing() {

@@ -59,6 +59,10 @@ pub enum Style {
     /// `filledcurves`: the curve closed on itself (`None`, gnuplot's default) or down to the
     /// line y = value, drawn as its outline.
     FilledCurves(Option<f64>),
+    /// `yerrorbars` (`errorbars`): x:y:dy or x:y:ylow:yhigh, a bar and a mark at each point.
+    YErrorBars,
+    /// `xerrorbars`: x:y:dx or x:y:xlow:xhigh.
+    XErrorBars,
     /// `labels` (contour labels in `splot`): not drawn, with a note.
     Labels,
     /// `pm3d`: drawn as the surface's iso lines, with a note.
@@ -89,6 +93,10 @@ pub fn style_from_word(word: &str) -> Option<Style> {
         Some(Style::Boxes)
     } else if ab(word, "filledc$urves") {
         Some(Style::FilledCurves(None))
+    } else if ab(word, "yerrorb$ars") || ab(word, "e$rrorbars") {
+        Some(Style::YErrorBars)
+    } else if ab(word, "xerrorb$ars") {
+        Some(Style::XErrorBars)
     } else if ab(word, "lab$els") {
         Some(Style::Labels)
     } else if word == "pm3d" {
