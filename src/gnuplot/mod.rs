@@ -25,6 +25,7 @@
 //! A command that fails stops the script with a [`GnuplotError`] naming the file, the line,
 //! the command and the column of the offending word; pages written before it stay written.
 
+mod annotations;
 mod data;
 mod output;
 mod plotting;

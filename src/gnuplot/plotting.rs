@@ -743,7 +743,10 @@ impl Session {
         let built = plot
             .build()
             .map_err(|e| Error::from(c.error_at(c.start, e.to_string())))?;
-        let notes = self.sink.page(built.drawing)?;
+        let mut drawing = built.drawing;
+        self.annotate(&mut drawing, &built.frame)
+            .map_err(|e| Error::from(c.error_at(c.start, e.to_string())))?;
+        let notes = self.sink.page(drawing)?;
         for n in notes {
             self.note(&n);
         }
@@ -1003,6 +1006,9 @@ impl Session {
             ..SplotOptions::default()
         };
         let (options, band) = titled_page(options, s.title.is_some());
+        if !self.labels.is_empty() || !self.arrows.is_empty() {
+            self.note("set label/arrow: drawn on 2D plots only; not on this splot");
+        }
         let plot = splot(&surfaces, &options)
             .map_err(|e| Error::from(c.error_at(c.start, e.to_string())))?;
         let mut drawing = plot.drawing;

@@ -54,6 +54,8 @@ pub struct Session {
     pub(super) last_plot: Option<LastPlot>,
     pub(super) sink: PageSink,
     pub(super) print_to: Option<PathBuf>,
+    pub(super) labels: BTreeMap<usize, super::annotations::Label>,
+    pub(super) arrows: BTreeMap<usize, super::annotations::Arrow>,
     capture: bool,
     /// The generator `rand` draws from in 2D plots: one sequence for the session, as gnuplot.
     pub(super) rng: Rc<std::cell::RefCell<crate::expr::Rng>>,
@@ -84,6 +86,8 @@ impl Session {
             last_plot: None,
             sink: PageSink::new(options.output),
             print_to: None,
+            labels: BTreeMap::new(),
+            arrows: BTreeMap::new(),
             capture: options.capture,
             here: None,
             rng: Rc::default(),
@@ -275,6 +279,8 @@ impl Session {
             c.eat("s$ession");
             c.expect_end()?;
             self.settings.reset();
+            self.labels.clear();
+            self.arrows.clear();
         } else if is("pa$use") {
             c.pos += 1;
             c.rest();

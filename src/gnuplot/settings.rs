@@ -229,8 +229,6 @@ const NOT_DRAWN: &[&str] = &[
     "g$rid",
     "bor$der",
     "form$at",
-    "lab$el",
-    "ar$row",
     "st$yle",
     "orig$in",
     "tics",
@@ -506,6 +504,10 @@ impl Session {
             };
             c.rest();
             self.print_to = file.map(Into::into);
+        } else if is("lab$el") {
+            self.set_label(c)?;
+        } else if is("ar$row") {
+            self.set_arrow(c)?;
         } else if is("auto$scale") {
             // `set autoscale [axes]`: the named ranges (all when none) go back to automatic.
             let axes: Vec<char> = if c.at_end() {
@@ -795,7 +797,9 @@ impl Session {
         let d = Settings::default();
         let s = &mut self.settings;
         let is = |spec: &str| super::words::abbreviates(&word, spec);
-        if is("k$ey") {
+        if is("lab$el") || is("ar$row") {
+            return self.unset_annotation(c, is("ar$row"));
+        } else if is("k$ey") {
             s.key = false;
         } else if is("zeroa$xis") || is("xzeroa$xis") || is("yzeroa$xis") {
             s.zero_axes = false;
@@ -1007,6 +1011,8 @@ fn unset_knows(word: &str) -> bool {
         "xzeroa$xis",
         "yzeroa$xis",
         "si$ze",
+        "lab$el",
+        "ar$row",
     ];
     range_name(word).is_some()
         || UNSET
