@@ -32,6 +32,8 @@ mod plotting;
 mod script;
 mod session;
 mod settings;
+mod shapes;
+mod show;
 mod words;
 
 pub use output::{PageSink, Terminal};
