@@ -25,12 +25,15 @@
 //! A command that fails stops the script with a [`GnuplotError`] naming the file, the line,
 //! the command and the column of the offending word; pages written before it stay written.
 
+mod annotations;
 mod data;
 mod output;
 mod plotting;
 mod script;
 mod session;
 mod settings;
+mod shapes;
+mod show;
 mod words;
 
 pub use output::{PageSink, Terminal};

@@ -54,6 +54,8 @@ pub struct Session {
     pub(super) last_plot: Option<LastPlot>,
     pub(super) sink: PageSink,
     pub(super) print_to: Option<PathBuf>,
+    pub(super) labels: BTreeMap<usize, super::annotations::Label>,
+    pub(super) arrows: BTreeMap<usize, super::annotations::Arrow>,
     capture: bool,
     /// The generator `rand` draws from in 2D plots: one sequence for the session, as gnuplot.
     pub(super) rng: Rc<std::cell::RefCell<crate::expr::Rng>>,
@@ -84,6 +86,8 @@ impl Session {
             last_plot: None,
             sink: PageSink::new(options.output),
             print_to: None,
+            labels: BTreeMap::new(),
+            arrows: BTreeMap::new(),
             capture: options.capture,
             here: None,
             rng: Rc::default(),
@@ -212,8 +216,16 @@ impl Session {
         Ok(Flow::Next)
     }
 
-    /// Runs one command.
+    /// Runs one command; an error that does not say where (a file that cannot be written) is
+    /// placed at the command.
     fn command(&mut self, script: &Rc<Script>, start: usize, end: usize) -> Result<Flow> {
+        self.command_here(script, start, end).map_err(|e| match e {
+            Error::Parse { .. } | Error::Expression { .. } => e,
+            other => script.error_at(start, start, end, other.to_string()).into(),
+        })
+    }
+
+    fn command_here(&mut self, script: &Rc<Script>, start: usize, end: usize) -> Result<Flow> {
         self.here = Some((script.name.clone(), script.line(start)));
         let mut c = Cursor::new(script, start, end)?;
         if self.is_definition(&c) {
@@ -267,6 +279,8 @@ impl Session {
             c.eat("s$ession");
             c.expect_end()?;
             self.settings.reset();
+            self.labels.clear();
+            self.arrows.clear();
         } else if is("pa$use") {
             c.pos += 1;
             c.rest();

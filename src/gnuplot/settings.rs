@@ -59,6 +59,10 @@ pub enum Style {
     /// `filledcurves`: the curve closed on itself (`None`, gnuplot's default) or down to the
     /// line y = value, drawn as its outline.
     FilledCurves(Option<f64>),
+    /// `yerrorbars` (`errorbars`): x:y:dy or x:y:ylow:yhigh, a bar and a mark at each point.
+    YErrorBars,
+    /// `xerrorbars`: x:y:dx or x:y:xlow:xhigh.
+    XErrorBars,
     /// `labels` (contour labels in `splot`): not drawn, with a note.
     Labels,
     /// `pm3d`: drawn as the surface's iso lines, with a note.
@@ -89,6 +93,10 @@ pub fn style_from_word(word: &str) -> Option<Style> {
         Some(Style::Boxes)
     } else if ab(word, "filledc$urves") {
         Some(Style::FilledCurves(None))
+    } else if ab(word, "yerrorb$ars") || ab(word, "e$rrorbars") {
+        Some(Style::YErrorBars)
+    } else if ab(word, "xerrorb$ars") {
+        Some(Style::XErrorBars)
     } else if ab(word, "lab$els") {
         Some(Style::Labels)
     } else if word == "pm3d" {
@@ -129,6 +137,10 @@ pub struct Settings {
     pub key: bool,
     /// `set key left|right top|bottom box|nobox`.
     pub key_place: KeyPlace,
+    /// `set zeroaxis` (both zero axes of a 2D plot).
+    pub zero_axes: bool,
+    /// `set size ratio -1`: one unit as long on x as on y.
+    pub equal_axes: bool,
     /// `set parametric`.
     pub parametric: bool,
     /// `set polar`.
@@ -176,6 +188,8 @@ impl Default for Settings {
             zlabel: None,
             key: true,
             key_place: KeyPlace::default(),
+            zero_axes: false,
+            equal_axes: false,
             parametric: false,
             polar: false,
             hidden3d: false,
@@ -215,10 +229,7 @@ const NOT_DRAWN: &[&str] = &[
     "g$rid",
     "bor$der",
     "form$at",
-    "lab$el",
-    "ar$row",
     "st$yle",
-    "size",
     "orig$in",
     "tics",
     "ticsc$ale",
@@ -232,9 +243,6 @@ const NOT_DRAWN: &[&str] = &[
     "pal$ette",
     "colorb$ox",
     "pm3d",
-    "xzeroa$xis",
-    "yzeroa$xis",
-    "zeroa$xis",
     "boxw$idth",
     "bars",
     "point$size",
@@ -387,6 +395,28 @@ impl Session {
                     ignored.join(" ")
                 ));
             }
+        } else if is("zeroa$xis") || is("xzeroa$xis") || is("yzeroa$xis") {
+            s.zero_axes = true;
+            c.rest();
+        } else if is("si$ze") {
+            let mut equal = false;
+            while !c.at_end() {
+                if c.eat("rat$io") {
+                    let v = self.number(c, false)?;
+                    equal = v == -1.0;
+                    if !equal {
+                        self.note("set size ratio: only -1 (equal units) is applied");
+                    }
+                } else if c.eat("noratio") || c.eat("nosquare") {
+                    equal = false;
+                } else if c.eat("sq$uare") {
+                    self.note("set size square: the frame keeps the page's shape");
+                } else {
+                    c.rest();
+                    self.note("set size: scale factors are not applied");
+                }
+            }
+            self.settings.equal_axes = equal;
         } else if is("par$ametric") {
             s.parametric = true;
             s.dummy = ["t".into(), "y".into()];
@@ -474,6 +504,10 @@ impl Session {
             };
             c.rest();
             self.print_to = file.map(Into::into);
+        } else if is("lab$el") {
+            self.set_label(c)?;
+        } else if is("ar$row") {
+            self.set_arrow(c)?;
         } else if is("auto$scale") {
             // `set autoscale [axes]`: the named ranges (all when none) go back to automatic.
             let axes: Vec<char> = if c.at_end() {
@@ -591,7 +625,7 @@ impl Session {
         }
     }
 
-    fn axis_range(&mut self, axis: char) -> &mut Range {
+    pub(super) fn axis_range(&mut self, axis: char) -> &mut Range {
         let s = &mut self.settings;
         match axis {
             'x' => &mut s.xrange,
@@ -763,8 +797,14 @@ impl Session {
         let d = Settings::default();
         let s = &mut self.settings;
         let is = |spec: &str| super::words::abbreviates(&word, spec);
-        if is("k$ey") {
+        if is("lab$el") || is("ar$row") {
+            return self.unset_annotation(c, is("ar$row"));
+        } else if is("k$ey") {
             s.key = false;
+        } else if is("zeroa$xis") || is("xzeroa$xis") || is("yzeroa$xis") {
+            s.zero_axes = false;
+        } else if is("si$ze") {
+            s.equal_axes = false;
         } else if is("par$ametric") {
             s.parametric = false;
             s.dummy = d.dummy;
@@ -822,88 +862,6 @@ impl Session {
                 .into());
         }
         c.rest();
-        Ok(())
-    }
-
-    /// `show OPTION`, in gnuplot's words for the options trazo keeps.
-    pub(super) fn show(&mut self, c: &mut Cursor<'_>) -> Result<()> {
-        let Some(word) = c.ident().map(str::to_string) else {
-            return Err(c.error("expected an option after `show`").into());
-        };
-        c.pos += 1;
-        c.rest();
-        let s = &self.settings;
-        let is = |spec: &str| super::words::abbreviates(&word, spec);
-        let on_off = |b: bool| if b { "ON" } else { "OFF" };
-        let range_text = |r: &Range| {
-            let end = |v: Option<f64>| v.map_or("*".to_string(), |v| format_g(v, 6));
-            format!("[ {} : {} ]", end(r.min), end(r.max))
-        };
-        let text = if is("sa$mples") {
-            format!("\tsampling rate is {}, {}", s.samples.0, s.samples.1)
-        } else if is("isosa$mples") {
-            format!(
-                "\tiso sampling rate is {}, {}",
-                s.isosamples.0, s.isosamples.1
-            )
-        } else if is("hid$den3d") {
-            format!(
-                "\thidden surface is {}",
-                if s.hidden3d { "removed" } else { "drawn" }
-            )
-        } else if is("vi$ew") {
-            let v = s.view;
-            format!(
-                "\tview is {} rot_x, {} rot_z, {} scale, {} scale_z",
-                format_g(v.rot_x, 6),
-                format_g(v.rot_z, 6),
-                format_g(v.scale, 6),
-                format_g(v.scale_z, 6)
-            )
-        } else if is("par$ametric") {
-            format!("\tparametric is {}", on_off(s.parametric))
-        } else if is("pol$ar") {
-            format!("\tpolar is {}", on_off(s.polar))
-        } else if is("cont$ours") {
-            match s.contour {
-                None => "\tcontour for surfaces are not drawn".to_string(),
-                Some(p) => format!(
-                    "\tcontour for surfaces are drawn on {}",
-                    match p {
-                        ContourPlace::Base => "grid base",
-                        ContourPlace::Surface => "surface",
-                        ContourPlace::Both => "grid base and surface",
-                    }
-                ),
-            }
-        } else if is("du$mmy") {
-            format!("\tdummy variables are {} {} ", s.dummy[0], s.dummy[1])
-        } else if is("z$ero") {
-            format!("\tzero is {}", format_g(s.zero, 6))
-        } else if is("k$ey") {
-            format!("\tkey is {}", on_off(s.key))
-        } else if is("tit$le") {
-            format!("\ttitle is \"{}\"", s.title.clone().unwrap_or_default())
-        } else if let Some(axis) = range_name(&word) {
-            let r = *self.axis_range(axis);
-            format!("\tset {axis}range {}", range_text(&r))
-        } else if is("t$erminal") {
-            format!("\tterminal type is {}", self.sink.terminal_name())
-        } else if is("o$utput") {
-            format!("\toutput is {}", self.sink.output_name())
-        } else if is("v$ersion") {
-            "\ttrazo gnuplot (the command language of gnuplot 5.4)".to_string()
-        } else {
-            return Err(c
-                .error_at(
-                    c.words[c.pos - 1].start,
-                    format!("show {word}: not supported"),
-                )
-                .into());
-        };
-        self.err_line("");
-        self.err_line(&text);
-        self.err_line("");
         Ok(())
     }
 
@@ -967,6 +925,12 @@ fn unset_knows(word: &str) -> bool {
         "isosa$mples",
         "vi$ew",
         "multi$plot",
+        "zeroa$xis",
+        "xzeroa$xis",
+        "yzeroa$xis",
+        "si$ze",
+        "lab$el",
+        "ar$row",
     ];
     range_name(word).is_some()
         || UNSET
@@ -976,7 +940,7 @@ fn unset_knows(word: &str) -> bool {
 }
 
 /// The axis a `?range` option names.
-fn range_name(word: &str) -> Option<char> {
+pub(super) fn range_name(word: &str) -> Option<char> {
     let mut chars = word.chars();
     let axis = chars.next()?;
     let rest: String = chars.collect();
