@@ -7,11 +7,25 @@
 /// Largest precision accepted (decimals).
 pub const MAX_PRECISION: u32 = 9;
 
+/// Powers of ten up to [`MAX_PRECISION`].
+const POW10: [u64; MAX_PRECISION as usize + 1] = [
+    1,
+    10,
+    100,
+    1_000,
+    10_000,
+    100_000,
+    1_000_000,
+    10_000_000,
+    100_000_000,
+    1_000_000_000,
+];
+
 /// Appends `value` rounded to `precision` decimals (at most [`MAX_PRECISION`]).
 pub fn push_fixed(out: &mut String, value: f64, precision: u32) {
-    let precision = precision.min(MAX_PRECISION);
-    let scale = 10f64.powi(precision as i32);
-    let scaled = (value * scale).round();
+    let precision = precision.min(MAX_PRECISION) as usize;
+    let scale = POW10[precision];
+    let scaled = (value * scale as f64).round();
     if !scaled.is_finite() || scaled.abs() >= 9.0e15 {
         // Out of the exactly representable integer range: fall back to Rust's shortest form.
         use std::fmt::Write;
@@ -28,36 +42,39 @@ pub fn push_fixed(out: &mut String, value: f64, precision: u32) {
         out.push('0');
         return;
     }
-    if n < 0 {
-        out.push('-');
-    }
-    let n = n.unsigned_abs();
-    let int = n / scale as u64;
-    let mut frac = n % scale as u64;
-    push_digits(out, int, 1);
+    // The number is written right to left into a stack buffer, then appended at once.
+    let mut buf = [0u8; 24];
+    let mut i = buf.len();
+    let mut push = |b: u8| {
+        i -= 1;
+        buf[i] = b;
+    };
+    let magnitude = n.unsigned_abs();
+    let (mut int, mut frac) = (magnitude / scale, magnitude % scale);
     if frac != 0 {
-        let mut digits = precision as usize;
+        let mut digits = precision;
         while frac % 10 == 0 {
             frac /= 10;
             digits -= 1;
         }
-        out.push('.');
-        push_digits(out, frac, digits);
+        for _ in 0..digits {
+            push(b'0' + (frac % 10) as u8);
+            frac /= 10;
+        }
+        push(b'.');
     }
-}
-
-/// Appends the decimal digits of `n`, left-padded with zeros to at least `width` digits.
-fn push_digits(out: &mut String, mut n: u64, width: usize) {
-    let mut buf = [b'0'; 20];
-    let mut i = buf.len();
-    while n > 0 {
-        i -= 1;
-        buf[i] = b'0' + (n % 10) as u8;
-        n /= 10;
+    loop {
+        push(b'0' + (int % 10) as u8);
+        int /= 10;
+        if int == 0 {
+            break;
+        }
     }
-    let start = i.min(buf.len() - width.clamp(1, buf.len()));
-    // The buffer holds ASCII digits only.
-    out.push_str(std::str::from_utf8(&buf[start..]).unwrap_or("0"));
+    if n < 0 {
+        push(b'-');
+    }
+    // The buffer holds ASCII only.
+    out.push_str(std::str::from_utf8(&buf[i..]).unwrap_or("0"));
 }
 
 /// `value` formatted with [`push_fixed`].
@@ -84,5 +101,10 @@ mod tests {
         assert_eq!(fixed(1234.0, 0), "1234");
         assert_eq!(fixed(0.1 + 0.2, 3), "0.3");
         assert_eq!(fixed(1e20, 3), "100000000000000000000");
+        assert_eq!(fixed(0.000000001, 9), "0.000000001");
+        assert_eq!(fixed(-1234567.125, 2), "-1234567.13");
+        assert_eq!(fixed(10.0, 9), "10");
+        assert_eq!(fixed(-7.05, 9), "-7.05");
+        assert_eq!(fixed(8.9e6, 9), "8900000");
     }
 }

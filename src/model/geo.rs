@@ -14,7 +14,7 @@
 //! Every error names the file, the line and what was expected there. Counts are checked against
 //! [`GeoLimits`] before anything is allocated for them.
 
-use super::mesh::{Mesh, Winding};
+use super::mesh::{Faces, Mesh, Winding};
 use crate::error::{Error, Location, Result};
 use crate::geom::{Point3, Vector3};
 use std::path::Path;
@@ -63,7 +63,7 @@ pub fn parse_geo(text: &str, source: &Path, limits: &GeoLimits) -> Result<Mesh> 
         .map(|(i, l)| (i + 1, l.trim()))
         .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
     let at = |line: usize| Location::new(source, line);
-    let last_line = text.lines().count();
+    let last_line = || text.lines().count();
 
     let (hline, header) = lines.next().ok_or_else(|| {
         Error::parse(
@@ -71,7 +71,8 @@ pub fn parse_geo(text: &str, source: &Path, limits: &GeoLimits) -> Result<Mesh> 
             "the file is empty: expected a header 'points faces count'",
         )
     })?;
-    let h = integers(header, hline, source, "the header 'points faces count'")?;
+    let h: Vec<u64> = integers(header, hline, source, "the header 'points faces count'")
+        .collect::<Result<_>>()?;
     if h.len() != 3 {
         return Err(Error::parse(
             at(hline),
@@ -106,38 +107,46 @@ pub fn parse_geo(text: &str, source: &Path, limits: &GeoLimits) -> Result<Mesh> 
     for k in 0..np {
         let (line, content) = lines.next().ok_or_else(|| {
             Error::parse(
-                at(last_line),
+                at(last_line()),
                 format!(
                     "unexpected end of file: expected point {} of {np} ('x y z')",
                     k + 1
                 ),
             )
         })?;
-        let values = numbers(content, line, source)?;
-        if values.len() != 3 {
+        let mut xyz = [0.0; 3];
+        let mut found = 0;
+        for value in numbers(content, line, source) {
+            if found < 3 {
+                xyz[found] = value?;
+            }
+            found += 1;
+        }
+        if found != 3 {
             return Err(Error::parse(
                 at(line),
                 format!(
-                    "point {}: expected 3 coordinates 'x y z', found {} numbers",
-                    k + 1,
-                    values.len()
+                    "point {}: expected 3 coordinates 'x y z', found {found} numbers",
+                    k + 1
                 ),
             ));
         }
-        vertices.push(Point3::new(values[0], values[1], values[2]));
+        vertices.push(Point3::from_array(xyz));
     }
-    let mut faces = Vec::with_capacity(ne.min(text.len() / 8 + 1));
+    let mut faces = Faces::with_capacity(ne.min(text.len() / 8 + 1), 0);
+    let mut indices = Vec::new();
     for k in 0..ne {
         let (line, content) = lines.next().ok_or_else(|| {
             Error::parse(
-                at(last_line),
+                at(last_line()),
                 format!(
                     "unexpected end of file: expected face {} of {ne} ('n i1 … in')",
                     k + 1
                 ),
             )
         })?;
-        faces.push(face(content, line, source, k, &vertices, limits)?);
+        face(content, line, source, k, &vertices, limits, &mut indices)?;
+        faces.push(&indices);
     }
     if let Some((line, _)) = lines.next() {
         return Err(Error::parse(
@@ -145,13 +154,10 @@ pub fn parse_geo(text: &str, source: &Path, limits: &GeoLimits) -> Result<Mesh> 
             format!("expected the end of the file after {np} points and {ne} faces"),
         ));
     }
-    Ok(Mesh::from_valid_parts(
-        vertices,
-        faces.into(),
-        Winding::Clockwise,
-    ))
+    Ok(Mesh::from_valid_parts(vertices, faces, Winding::Clockwise))
 }
 
+/// Reads face `k` (`n i1 … in`, 1-based) into `indices` (0-based), checking it.
 fn face(
     content: &str,
     line: usize,
@@ -159,10 +165,13 @@ fn face(
     k: usize,
     vertices: &[Point3],
     limits: &GeoLimits,
-) -> Result<Vec<u32>> {
+    indices: &mut Vec<u32>,
+) -> Result<()> {
     let at = || Location::new(source, line);
-    let v = integers(content, line, source, "a face 'n i1 … in'")?;
-    let n = v[0];
+    let mut values = integers(content, line, source, "a face 'n i1 … in'");
+    let n = values
+        .next()
+        .ok_or_else(|| Error::parse(at(), "expected a face 'n i1 … in'"))??;
     if n < 3 {
         return Err(Error::parse(
             at(),
@@ -182,18 +191,14 @@ fn face(
             ),
         ));
     }
-    if v.len() as u64 - 1 != n {
-        return Err(Error::parse(
-            at(),
-            format!(
-                "face {}: the count says {n} vertices but {} indices follow",
-                k + 1,
-                v.len() - 1
-            ),
-        ));
-    }
-    let mut indices = Vec::with_capacity(n as usize);
-    for &i in &v[1..] {
+    indices.clear();
+    let mut found = 0u64;
+    for i in values {
+        let i = i?;
+        found += 1;
+        if found > n {
+            continue; // counted below
+        }
         if i == 0 || i as usize > vertices.len() {
             return Err(Error::parse(
                 at(),
@@ -206,87 +211,116 @@ fn face(
         }
         indices.push(i as u32 - 1);
     }
-    let mut distinct = indices.clone();
-    distinct.sort_unstable();
-    distinct.dedup();
-    if distinct.len() < 3 {
+    if found != n {
+        return Err(Error::parse(
+            at(),
+            format!(
+                "face {}: the count says {n} vertices but {found} indices follow",
+                k + 1,
+            ),
+        ));
+    }
+    if !has_three_distinct(indices) {
         return Err(Error::parse(
             at(),
             format!("face {}: fewer than 3 distinct vertices", k + 1),
         ));
     }
-    if is_collinear(&indices, vertices) {
+    if is_collinear(indices, vertices) {
         return Err(Error::parse(
             at(),
             format!("face {}: degenerate, its vertices are collinear", k + 1),
         ));
     }
-    Ok(indices)
+    Ok(())
+}
+
+/// Whether a face has at least three distinct vertices (without allocating for triangles).
+fn has_three_distinct(face: &[u32]) -> bool {
+    match *face {
+        [a, b, c] => a != b && b != c && a != c,
+        _ => {
+            let mut v = face.to_vec();
+            v.sort_unstable();
+            v.dedup();
+            v.len() >= 3
+        }
+    }
 }
 
 fn is_collinear(face: &[u32], vertices: &[Point3]) -> bool {
-    let p: Vec<Point3> = face.iter().map(|&i| vertices[i as usize]).collect();
+    let p = |k: usize| vertices[face[k] as usize];
+    let origin = p(0);
     let mut area = Vector3::ZERO;
     let mut size = 0.0f64;
-    for k in 1..p.len() - 1 {
-        area += (p[k] - p[0]).cross(p[k + 1] - p[0]);
-        size = size
-            .max((p[k] - p[0]).length())
-            .max((p[k + 1] - p[0]).length());
+    for k in 1..face.len() - 1 {
+        let (u, v) = (p(k) - origin, p(k + 1) - origin);
+        area += u.cross(v);
+        size = size.max(u.length()).max(v.length());
     }
     area.length() <= 1e-12 * size * size
 }
 
-fn tokens(content: &str) -> impl Iterator<Item = &str> {
-    content
-        .split(|c: char| c.is_whitespace() || c == ',')
-        .filter(|t| !t.is_empty())
-}
-
-fn numbers(content: &str, line: usize, source: &Path) -> Result<Vec<f64>> {
-    tokens(content)
-        .map(|t| {
-            let value: f64 = t.parse().map_err(|_| {
-                Error::parse(
-                    Location::new(source, line),
-                    format!(
-                        "'{}' is not a number; expected 'x y z'",
-                        crate::input_text::quote(t)
-                    ),
-                )
-            })?;
-            if !value.is_finite() {
-                return Err(Error::parse(
-                    Location::new(source, line),
-                    format!("'{}' is not a finite number", crate::input_text::quote(t)),
-                ));
-            }
-            Ok(value)
-        })
-        .collect()
-}
-
-fn integers(content: &str, line: usize, source: &Path, expected: &str) -> Result<Vec<u64>> {
-    let v: Vec<u64> = tokens(content)
-        .map(|t| {
-            t.parse::<u64>().map_err(|_| {
-                Error::parse(
-                    Location::new(source, line),
-                    format!(
-                        "'{t_q}' is not a non-negative integer; expected {expected}",
-                        t_q = crate::input_text::quote(t)
-                    ),
-                )
-            })
-        })
-        .collect::<Result<_>>()?;
-    if v.is_empty() {
-        return Err(Error::parse(
-            Location::new(source, line),
-            format!("expected {expected}"),
-        ));
+/// The tokens of a line, separated by white space or commas (a byte scan for ASCII lines, the
+/// usual case; Unicode white space also separates in other lines).
+fn tokens(content: &str) -> Box<dyn Iterator<Item = &str> + '_> {
+    if content.is_ascii() {
+        Box::new(
+            content
+                .split(|c: char| c.is_ascii_whitespace() || c == ',')
+                .filter(|t| !t.is_empty()),
+        )
+    } else {
+        Box::new(
+            content
+                .split(|c: char| c.is_whitespace() || c == ',')
+                .filter(|t| !t.is_empty()),
+        )
     }
-    Ok(v)
+}
+
+fn numbers<'a>(
+    content: &'a str,
+    line: usize,
+    source: &'a Path,
+) -> impl Iterator<Item = Result<f64>> + 'a {
+    tokens(content).map(move |t| {
+        let value: f64 = t.parse().map_err(|_| {
+            Error::parse(
+                Location::new(source, line),
+                format!(
+                    "'{}' is not a number; expected 'x y z'",
+                    crate::input_text::quote(t)
+                ),
+            )
+        })?;
+        if !value.is_finite() {
+            return Err(Error::parse(
+                Location::new(source, line),
+                format!("'{}' is not a finite number", crate::input_text::quote(t)),
+            ));
+        }
+        Ok(value)
+    })
+}
+
+fn integers<'a>(
+    content: &'a str,
+    line: usize,
+    source: &'a Path,
+    expected: &'a str,
+) -> impl Iterator<Item = Result<u64>> + 'a {
+    tokens(content).map(move |t| {
+        t.parse::<u64>().map_err(|_| {
+            Error::parse(
+                Location::new(source, line),
+                format!(
+                    "'{t_q}' is not a non-negative integer; expected {expected}",
+                    t_q = crate::input_text::quote(t)
+                ),
+            )
+        })
+    })
 }
 
 #[cfg(test)]

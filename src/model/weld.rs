@@ -174,25 +174,44 @@ pub fn degenerate(face: &[u32], vertices: &[Point3]) -> Option<&'static str> {
 /// Whether every edge is shared by exactly two faces that run through it in opposite
 /// directions: a closed, consistently oriented surface (back faces may then be culled).
 pub fn is_closed<'a>(faces: impl IntoIterator<Item = &'a [u32]>) -> bool {
-    // The directed edges, sorted; the surface is closed when there is no repeated directed edge
-    // and the reversed edges are the same set (sorting is several times faster than hashing here).
-    let key = |a: u32, b: u32| (u64::from(a) << 32) | u64::from(b);
-    let mut forward: Vec<u64> = Vec::new();
+    // The directed sides, bucketed by their start vertex (a counting sort: linear time); the
+    // surface is closed when no directed side repeats and every side's reverse is present.
+    let mut sides: Vec<(u32, u32)> = Vec::new();
+    let mut top = 0u32;
     for f in faces {
         for k in 0..f.len() {
-            forward.push(key(f[k], f[(k + 1) % f.len()]));
+            let (a, b) = (f[k], f[(k + 1) % f.len()]);
+            top = top.max(a).max(b);
+            sides.push((a, b));
         }
     }
-    if forward.is_empty() {
+    if sides.is_empty() {
         return false;
     }
-    let mut backward: Vec<u64> = forward.iter().map(|e| e.rotate_left(32)).collect();
-    forward.sort_unstable();
-    if forward.windows(2).any(|w| w[0] == w[1]) {
-        return false;
+    let mut start = vec![0u32; top as usize + 2];
+    for &(a, _) in &sides {
+        start[a as usize + 1] += 1;
     }
-    backward.sort_unstable();
-    forward == backward
+    for v in 0..=top as usize {
+        start[v + 1] += start[v];
+    }
+    let mut ends = vec![0u32; sides.len()];
+    let mut fill = start.clone();
+    for &(a, b) in &sides {
+        ends[fill[a as usize] as usize] = b;
+        fill[a as usize] += 1;
+    }
+    let bucket = |v: u32| start[v as usize] as usize..start[v as usize + 1] as usize;
+    for v in 0..=top {
+        let out = &mut ends[bucket(v)];
+        out.sort_unstable();
+        if out.windows(2).any(|w| w[0] == w[1]) {
+            return false;
+        }
+    }
+    sides
+        .iter()
+        .all(|&(a, b)| ends[bucket(b)].binary_search(&a).is_ok())
 }
 
 #[cfg(test)]
