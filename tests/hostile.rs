@@ -578,3 +578,57 @@ fn the_readme_contour_plot_fits_the_default_plotter() {
     assert!(drawn.iter().all(|p| (1..=6).contains(p)), "{pens:?}");
     common::check_hpgl(&dir.join("s.hpgl"));
 }
+
+#[test]
+fn a_blank_page_says_why() {
+    let dir = common::scratch("hostile-blank");
+    identical_triangles_stl(&dir.join("none.stl"), 0);
+    write(&dir, "flat.obj", b"v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n");
+    let house = common::fixture("house.geo");
+    let cases: [(&[&str], &str); 3] = [
+        (&["render", "none.stl", "-o", "a.svg"], "a.svg"),
+        (
+            &["render", "flat.obj", "--skip-degenerate", "-o", "b.svg"],
+            "b.svg",
+        ),
+        (
+            &[
+                "render",
+                house.to_str().unwrap(),
+                "--weld",
+                "1e308",
+                "-o",
+                "c.svg",
+            ],
+            "c.svg",
+        ),
+    ];
+    for (args, out) in cases {
+        let r = run(&dir, args);
+        assert!(
+            r.stderr.contains("trazo: warning: the page is blank")
+                || (r.code == Some(1) && r.stderr.starts_with("trazo: ")),
+            "{args:?}: {:?} {}",
+            r.code,
+            r.stderr
+        );
+        if r.code == Some(0) {
+            assert!(dir.join(out).exists());
+        } else {
+            assert!(!dir.join(out).exists());
+        }
+    }
+}
+
+#[test]
+fn intersections_of_identical_triangles_stay_fast() {
+    // 2,000 copies took 53 s: every triangle met every other in 4,000 cells each. Now each pair
+    // is met once (1,000 copies here keep the debug-built test short).
+    let dir = common::scratch("hostile-intersections");
+    identical_triangles_stl(&dir.join("same.stl"), 1_000);
+    let r = capped(
+        &dir,
+        &["render", "same.stl", "--intersections", "-o", "out.svg"],
+    );
+    succeeded(&r, &dir, &["out.svg", "same.stl"]);
+}

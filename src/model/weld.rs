@@ -89,12 +89,29 @@ fn exact_map(vertices: &[Point3]) -> Vec<u32> {
         .collect()
 }
 
+/// The cell index of the weld grid: cells of side `tol` — or wider, up to 2⁻⁴⁰ of the model's
+/// extent, so that the index never saturates `i64` (a tiny tolerance far from the origin put
+/// every vertex in one cell and made the weld quadratic) — counted from the bounding box's
+/// corner. Cells at least `tol` wide keep the search of the 27 neighbouring cells complete.
+fn weld_cells(vertices: &[Point3], tol: f64) -> impl Fn(Point3) -> [i64; 3] {
+    let (mut lo, mut hi) = (
+        Point3::splat(f64::INFINITY),
+        Point3::splat(f64::NEG_INFINITY),
+    );
+    for &v in vertices {
+        lo = lo.min(v);
+        hi = hi.max(v);
+    }
+    if !(lo.is_finite() && hi.is_finite()) {
+        lo = Point3::ZERO;
+        hi = Point3::ZERO;
+    }
+    let size = tol.max((hi - lo).max_element() / 2f64.powi(40));
+    move |p: Point3| [p.x - lo.x, p.y - lo.y, p.z - lo.z].map(|c| (c / size).floor() as i64)
+}
+
 fn near_map(vertices: &[Point3], tol: f64) -> Vec<u32> {
-    let cell = |p: Point3| -> [i64; 3] {
-        // Saturating float-to-int casts: huge coordinates land in the edge cells, still correct
-        // (only slower) because the distance test decides.
-        [p.x, p.y, p.z].map(|c| (c / tol).floor() as i64)
-    };
+    let cell = weld_cells(vertices, tol);
     let mut grid: HashMap<[i64; 3], Vec<u32>> = HashMap::new();
     let mut remap = Vec::with_capacity(vertices.len());
     let tol2 = tol * tol;
@@ -195,6 +212,38 @@ mod tests {
 
     fn p(x: f64, y: f64, z: f64) -> Point3 {
         Point3::new(x, y, z)
+    }
+
+    #[test]
+    fn a_tiny_tolerance_far_from_the_origin_keeps_vertices_in_their_own_cells() {
+        // A 50 × 50 grid at x = 10⁶ with a 1e-16 tolerance: the index divided by the tolerance
+        // saturated i64, so every vertex shared one cell and the weld was quadratic.
+        let vertices: Vec<Point3> = (0..2500)
+            .map(|i| {
+                p(
+                    1e6 + (i % 50) as f64 * 0.01,
+                    1e6 + (i / 50) as f64 * 0.01,
+                    0.0,
+                )
+            })
+            .collect();
+        let cell = weld_cells(&vertices, 1e-16);
+        let mut cells: Vec<[i64; 3]> = vertices.iter().map(|&v| cell(v)).collect();
+        cells.sort_unstable();
+        cells.dedup();
+        assert_eq!(cells.len(), vertices.len());
+        let w = weld(&vertices, &[vec![0, 1, 51]], 1e-16);
+        assert_eq!(
+            w.vertices.len(),
+            vertices.len(),
+            "nothing that close: nothing merged"
+        );
+        let w = weld(&vertices, &[vec![0, 1, 51]], 0.015);
+        assert_eq!(
+            w.vertices.len(),
+            625,
+            "pairs 0.01 apart merged along both axes"
+        );
     }
 
     #[test]

@@ -116,6 +116,10 @@ pub fn run(args: RenderArgs) -> Result<()> {
         None => {
             let rendered =
                 render_with_progress(&scene, &options, &crate::progress::bar("hidden lines"))?;
+            warn_if_blank(
+                &scene,
+                rendered.stats.visible_pieces + rendered.stats.hidden_pieces,
+            );
             args.out.write(&rendered.drawing)
         }
         Some((scene, lighting)) => {
@@ -187,6 +191,22 @@ fn lighting_of(args: &RenderArgs, scene: &Scene) -> Result<Option<(Scene, Option
         });
     }
     Ok(Some((scene, lighting)))
+}
+
+/// A blank page is a legal result (everything culled or clipped), but never a silent one: say
+/// why when nothing is drawn.
+fn warn_if_blank(scene: &Scene, drawn: usize) {
+    if drawn > 0 {
+        return;
+    }
+    let faces: usize = scene.models.iter().map(|m| m.mesh.faces.len()).sum();
+    let lines: usize = scene.lines.len();
+    let why = if faces == 0 && lines == 0 {
+        "the models have no faces (none in the file, or all dropped as degenerate or collapsed by --weld)".to_string()
+    } else {
+        format!("{faces} face(s) and {lines} line(s), none visible in this view")
+    };
+    eprintln!("trazo: warning: the page is blank: {why}");
 }
 
 /// A scene file sets the view, rotations, hidden mode, culling, edges, welding and page itself:
