@@ -632,3 +632,75 @@ fn intersections_of_identical_triangles_stay_fast() {
     );
     succeeded(&r, &dir, &["out.svg", "same.stl"]);
 }
+
+#[test]
+fn skip_degenerate_works_for_geo_and_huge_solids_are_not_collinear() {
+    let dir = common::scratch("hostile-geo-degenerate");
+    // A triangle and a collinear face.
+    write(
+        &dir,
+        "two.geo",
+        b"6 2 8\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n0 0 2\n0 0 3\n3 1 2 3\n3 4 5 6\n",
+    );
+    let r = run(&dir, &["render", "two.geo", "-o", "a.svg"]);
+    refused(
+        &r,
+        "two.geo:9: face 2: degenerate, its vertices are collinear",
+        &dir,
+        &["two.geo"],
+    );
+    let r = run(
+        &dir,
+        &["render", "two.geo", "--skip-degenerate", "-o", "a.svg"],
+    );
+    succeeded(&r, &dir, &["a.svg", "two.geo"]);
+    assert_eq!(
+        svg_paths(&dir.join("a.svg")),
+        3,
+        "the triangle's three sides"
+    );
+    // Cubes of side 2e120 and 2e-150 are solids, not collinear faces (1e154 and beyond are
+    // checked in the unit test of the collinearity test; the view overflows there, and says so
+    // naming the file).
+    let cube = std::fs::read_to_string(common::fixture("cube.geo")).unwrap();
+    for (name, scale) in [
+        ("big.geo", "e120"),
+        ("small.geo", "e-150"),
+        ("huge.geo", "e154"),
+    ] {
+        let scaled: String = cube
+            .lines()
+            .enumerate()
+            .map(|(i, l)| {
+                let fields: Vec<&str> = l.split_whitespace().collect();
+                if (1..=8).contains(&i) {
+                    fields
+                        .iter()
+                        .map(|f| format!("{f}{scale}"))
+                        .collect::<Vec<_>>()
+                        .join(" ")
+                        + "\n"
+                } else {
+                    format!("{l}\n")
+                }
+            })
+            .collect();
+        write(&dir, name, scaled.as_bytes());
+        let r = run(&dir, &["render", name, "-o", "c.svg"]);
+        if name == "huge.geo" {
+            assert_eq!(r.code, Some(1));
+            assert!(
+                r.stderr.contains("huge.geo") && !r.stderr.contains("collinear"),
+                "{}",
+                r.stderr
+            );
+            continue;
+        }
+        assert_eq!(r.code, Some(0), "{name}: {}", r.stderr);
+        assert_eq!(
+            svg_paths(&dir.join("c.svg")),
+            9,
+            "{name}: the isometric cube's nine edges"
+        );
+    }
+}

@@ -16,7 +16,7 @@
 
 use super::mesh::{Mesh, Winding};
 use crate::error::{Error, Location, Result};
-use crate::geom::{Point3, Vector3};
+use crate::geom::Point3;
 use std::path::Path;
 
 /// Limits on what a `.geo` file may ask for.
@@ -28,6 +28,8 @@ pub struct GeoLimits {
     pub max_faces: usize,
     /// Most vertices in one face (default 65 536).
     pub max_face_vertices: usize,
+    /// Drop degenerate faces instead of refusing the file (default false).
+    pub skip_degenerate: bool,
 }
 
 impl Default for GeoLimits {
@@ -36,6 +38,7 @@ impl Default for GeoLimits {
             max_points: 10_000_000,
             max_faces: 10_000_000,
             max_face_vertices: 65_536,
+            skip_degenerate: false,
         }
     }
 }
@@ -137,7 +140,9 @@ pub fn parse_geo(text: &str, source: &Path, limits: &GeoLimits) -> Result<Mesh> 
                 ),
             )
         })?;
-        faces.push(face(content, line, source, k, &vertices, limits)?);
+        if let Some(f) = face(content, line, source, k, &vertices, limits)? {
+            faces.push(f);
+        }
     }
     if let Some((line, _)) = lines.next() {
         return Err(Error::parse(
@@ -159,7 +164,7 @@ fn face(
     k: usize,
     vertices: &[Point3],
     limits: &GeoLimits,
-) -> Result<Vec<u32>> {
+) -> Result<Option<Vec<u32>>> {
     let at = || Location::new(source, line);
     let v = integers(content, line, source, "a face 'n i1 … in'")?;
     let n = v[0];
@@ -206,35 +211,13 @@ fn face(
         }
         indices.push(i as u32 - 1);
     }
-    let mut distinct = indices.clone();
-    distinct.sort_unstable();
-    distinct.dedup();
-    if distinct.len() < 3 {
-        return Err(Error::parse(
-            at(),
-            format!("face {}: fewer than 3 distinct vertices", k + 1),
-        ));
+    if let Some(why) = crate::model::weld::degenerate(&indices, vertices) {
+        if limits.skip_degenerate {
+            return Ok(None);
+        }
+        return Err(Error::parse(at(), format!("face {}: {why}", k + 1)));
     }
-    if is_collinear(&indices, vertices) {
-        return Err(Error::parse(
-            at(),
-            format!("face {}: degenerate, its vertices are collinear", k + 1),
-        ));
-    }
-    Ok(indices)
-}
-
-fn is_collinear(face: &[u32], vertices: &[Point3]) -> bool {
-    let p: Vec<Point3> = face.iter().map(|&i| vertices[i as usize]).collect();
-    let mut area = Vector3::ZERO;
-    let mut size = 0.0f64;
-    for k in 1..p.len() - 1 {
-        area += (p[k] - p[0]).cross(p[k + 1] - p[0]);
-        size = size
-            .max((p[k] - p[0]).length())
-            .max((p[k + 1] - p[0]).length());
-    }
-    area.length() <= 1e-12 * size * size
+    Ok(Some(indices))
 }
 
 fn tokens(content: &str) -> impl Iterator<Item = &str> {

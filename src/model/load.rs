@@ -96,6 +96,7 @@ impl LoadOptions {
             max_points: self.max_vertices,
             max_faces: self.max_faces,
             max_face_vertices: self.max_face_vertices,
+            skip_degenerate: self.skip_degenerate,
         }
     }
 }

@@ -158,7 +158,10 @@ fn distinct(face: &[u32]) -> usize {
 }
 
 /// Why a face is degenerate, or `None` when it is a proper polygon: fewer than three distinct
-/// vertices (by index or by position), or all vertices collinear (zero area relative to the face's size, 1e-12 relative).
+/// vertices (by index or by position), all vertices collinear, or a self-intersecting polygon
+/// whose signed area cancels out (a bow tie). The test is made on the face scaled to unit size,
+/// so it means the same for a solid of 1e-150 or 1e154 units (the cross products of the raw
+/// coordinates underflow or overflow there); zero area is 1e-12 relative to the face's size.
 pub fn degenerate(face: &[u32], vertices: &[Point3]) -> Option<&'static str> {
     let p: Vec<Point3> = face.iter().map(|&i| vertices[i as usize]).collect();
     let mut keys: Vec<[u64; 3]> = p.iter().map(|v| key(*v)).collect();
@@ -167,18 +170,30 @@ pub fn degenerate(face: &[u32], vertices: &[Point3]) -> Option<&'static str> {
     if distinct(face) < 3 || keys.len() < 3 {
         return Some("fewer than 3 distinct vertices");
     }
-    let mut area = Vector3::ZERO;
-    let mut size = 0.0f64;
-    for k in 1..p.len() - 1 {
-        area += (p[k] - p[0]).cross(p[k + 1] - p[0]);
-        size = size
-            .max((p[k] - p[0]).length())
-            .max((p[k + 1] - p[0]).length());
+    let scale = p
+        .iter()
+        .map(|v| (*v - p[0]).abs().max_element())
+        .fold(0.0f64, f64::max);
+    if !(scale.is_finite() && scale > 0.0) {
+        return Some("fewer than 3 distinct vertices");
     }
-    if area.length() <= 1e-12 * size * size {
-        Some("degenerate, its vertices are collinear")
-    } else {
+    let q: Vec<Vector3> = p.iter().map(|v| (*v - p[0]) / scale).collect();
+    let mut area = Vector3::ZERO;
+    let mut largest_part = 0.0f64;
+    let mut size = 0.0f64;
+    for k in 1..q.len() - 1 {
+        let part = q[k].cross(q[k + 1]);
+        area += part;
+        largest_part = largest_part.max(part.length());
+        size = size.max(q[k].length()).max(q[k + 1].length());
+    }
+    let zero = 1e-12 * size * size;
+    if area.length() > zero {
         None
+    } else if largest_part > zero {
+        Some("degenerate, it crosses itself and its area cancels out")
+    } else {
+        Some("degenerate, its vertices are collinear")
     }
 }
 
@@ -212,6 +227,36 @@ mod tests {
 
     fn p(x: f64, y: f64, z: f64) -> Point3 {
         Point3::new(x, y, z)
+    }
+
+    #[test]
+    fn degenerate_faces_are_judged_at_any_scale() {
+        let square = [
+            p(0.0, 0.0, 0.0),
+            p(1.0, 0.0, 0.0),
+            p(1.0, 1.0, 0.0),
+            p(0.0, 1.0, 0.0),
+        ];
+        let face = [0, 1, 2, 3];
+        for scale in [1.0, 1e154, 1e-150, 1e300, 1e-300] {
+            let v: Vec<Point3> = square.iter().map(|q| *q * scale).collect();
+            assert_eq!(degenerate(&face, &v), None, "a square of side {scale}");
+            let line: Vec<Point3> = (0..4).map(|k| p(k as f64 * scale, 0.0, 0.0)).collect();
+            assert_eq!(
+                degenerate(&face, &line),
+                Some("degenerate, its vertices are collinear")
+            );
+        }
+        let bow_tie = [
+            p(0.0, 0.0, 0.0),
+            p(1.0, 1.0, 0.0),
+            p(1.0, 0.0, 0.0),
+            p(0.0, 1.0, 0.0),
+        ];
+        assert_eq!(
+            degenerate(&face, &bow_tie),
+            Some("degenerate, it crosses itself and its area cancels out")
+        );
     }
 
     #[test]

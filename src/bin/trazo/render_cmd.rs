@@ -115,7 +115,8 @@ pub fn run(args: RenderArgs) -> Result<()> {
     match lighting_of(&args, &scene)? {
         None => {
             let rendered =
-                render_with_progress(&scene, &options, &crate::progress::bar("hidden lines"))?;
+                render_with_progress(&scene, &options, &crate::progress::bar("hidden lines"))
+                    .map_err(|e| naming_the_model(e, &args.model))?;
             warn_if_blank(
                 &scene,
                 rendered.stats.visible_pieces + rendered.stats.hidden_pieces,
@@ -123,7 +124,8 @@ pub fn run(args: RenderArgs) -> Result<()> {
             args.out.write(&rendered.drawing)
         }
         Some((scene, lighting)) => {
-            let painted = render_filled(&scene, &options, lighting.as_ref())?;
+            let painted = render_filled(&scene, &options, lighting.as_ref())
+                .map_err(|e| naming_the_model(e, &args.model))?;
             args.out.write(&painted.drawing)
         }
     }
@@ -191,6 +193,17 @@ fn lighting_of(args: &RenderArgs, scene: &Scene) -> Result<Option<(Scene, Option
         });
     }
     Ok(Some((scene, lighting)))
+}
+
+/// A render error about the scene (a view that overflows for a model of 1e154 units) names the
+/// input file it came from.
+fn naming_the_model(e: Error, model: &Path) -> Error {
+    match e {
+        Error::Invalid { what, message } => {
+            Error::invalid(what, format!("{message} (rendering {})", model.display()))
+        }
+        other => other,
+    }
 }
 
 /// A blank page is a legal result (everything culled or clipped), but never a silent one: say
