@@ -147,8 +147,14 @@ impl DeviceProfile {
     /// [`Error::Invalid`] naming the profile and the bad field.
     pub fn validate(&self) -> Result<()> {
         let bad = |m: String| Err(Error::invalid("device", format!("{}: {m}", self.name)));
-        if !(self.unit_mm.is_finite() && self.unit_mm > 0.0) {
-            return bad(format!("unit_mm {} must be positive", self.unit_mm));
+        // Real plotters step 0.001 to 0.1 mm; far outside, the plotting range is nothing or
+        // everything and the figures in millimetres (lengths clipped, `stats`) lose their meaning.
+        let (fine, coarse) = (1e-6, 10.0);
+        if !(self.unit_mm.is_finite() && (fine..=coarse).contains(&self.unit_mm)) {
+            return bad(format!(
+                "unit_mm {:e}: expected {fine:e} to {coarse} mm",
+                self.unit_mm
+            ));
         }
         if self.pens == 0 {
             return bad("at least one pen".into());
@@ -336,6 +342,15 @@ mod tests {
     fn user_profiles_are_checked() {
         let bad = r#"[{"name":"x","unit_mm":0,"pens":1,"papers":[]}]"#;
         assert!(parse_profiles(bad, Path::new("u.json")).is_err());
+        let tiny = r#"[{"name":"t","unit_mm":1e-300,"pens":1,
+            "papers":[{"name":"A4","width_mm":297,"height_mm":210,"origin":"lower_left","x_min":0,"y_min":0,"x_max":10,"y_max":10}]}]"#;
+        let err = parse_profiles(tiny, Path::new("u.json"))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.contains("unit_mm 1e-300: expected 1e-6 to 10 mm"),
+            "{err}"
+        );
         let err = parse_profiles("[{\"name\":\n3}]", Path::new("u.json")).unwrap_err();
         assert!(err.to_string().starts_with("u.json:2:"), "{err}");
     }

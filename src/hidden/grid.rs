@@ -6,10 +6,10 @@
 //! bounding box spans at most four cells each way, so it has at most sixteen entries whatever its
 //! size and however many triangles overlap it: memory is linear in the number of triangles (a flat
 //! grid stores a big triangle in every cell its box covers — quadratic for stacked or identical
-//! triangles). Within a cell the triangles are ordered nearest first (smallest depth, then index),
-//! so a query can leave a cell at the first triangle wholly behind the segment, and a segment that
-//! a near triangle hides meets that triangle first. A query walks exactly the cells a segment
-//! passes through, row by row, on every level that holds triangles.
+//! triangles). Within a crowded cell the triangles are ordered nearest first (smallest depth, then
+//! index), so a query can leave a cell at the first triangle wholly behind the segment, and a
+//! segment that a near triangle hides meets that triangle first. A query walks exactly the cells
+//! a segment passes through, row by row, on every level that holds triangles.
 
 use super::splitter::PreparedTriangle;
 use crate::geom::Point2;
@@ -18,15 +18,19 @@ use crate::geom::Point2;
 const MAX_CELLS_PER_SIDE: usize = 4096;
 
 /// Most cells a side that a triangle's box may span on its level.
-const MAX_SPAN: usize = 4;
+const MAX_SPAN: usize = 8;
+
+/// Cells with more triangles than this are ordered nearest first (smaller ones are walked whole).
+const SORTED_FROM: usize = 32;
 
 /// What a query does after visiting a triangle.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Visit {
     /// Go on with the next triangle.
     Next,
-    /// Skip the rest of this cell (its triangles are ordered nearest first, so when this one is
-    /// wholly behind the segment, so are the ones after it).
+    /// Skip the rest of this cell: this triangle is wholly behind the segment, and so are the
+    /// ones after it in a crowded cell, which is ordered nearest first (in a small cell, which is
+    /// not, the query goes on).
     SkipCell,
     /// End the query.
     Stop,
@@ -134,8 +138,10 @@ impl Grid {
         // Counting pass, then fill (two passes over the triangles keep it compact).
         let mut counts: Vec<Vec<usize>> =
             grid.levels.iter().map(|l| vec![0; l.nx * l.ny]).collect();
+        let mut placed = Vec::with_capacity(triangles.len());
         for t in triangles {
             let (level, (x0, y0, x1, y1)) = grid.place(t);
+            placed.push((level as u8, [x0, y0, x1, y1].map(|c| c as u16)));
             let nx = grid.levels[level].nx;
             for y in y0..=y1 {
                 for x in x0..=x1 {
@@ -158,8 +164,9 @@ impl Grid {
             .iter()
             .map(|l| l.start[..l.nx * l.ny].to_vec())
             .collect();
-        for (id, t) in triangles.iter().enumerate() {
-            let (level, (x0, y0, x1, y1)) = grid.place(t);
+        for (id, &(level, cells)) in placed.iter().enumerate() {
+            let [x0, y0, x1, y1] = cells.map(usize::from);
+            let level = usize::from(level);
             let l = &mut grid.levels[level];
             for y in y0..=y1 {
                 for x in x0..=x1 {
@@ -169,10 +176,14 @@ impl Grid {
                 }
             }
         }
-        // Nearest first within each cell (ids are already increasing, which breaks ties).
+        // Nearest first within each crowded cell (ids are already increasing, which breaks ties);
+        // a cell of a few triangles is cheaper to walk whole than to sort.
         for l in &mut grid.levels {
             for cell in 0..l.nx * l.ny {
                 let items = &mut l.items[l.start[cell]..l.start[cell + 1]];
+                if items.len() <= SORTED_FROM {
+                    continue;
+                }
                 let key = |id: &u32| depth_key(&triangles[*id as usize]);
                 if !items.is_sorted_by(|a, b| key(a) <= key(b)) {
                     items.sort_by(|a, b| key(a).total_cmp(&key(b)).then(a.cmp(b)));
@@ -198,10 +209,16 @@ impl Grid {
 
     /// Calls `visit` with the id of every triangle in a cell that the segment `a → b` crosses
     /// (a triangle may be visited more than once; callers de-duplicate), level by level, row by
-    /// row, each cell nearest first; `visit` may skip the rest of a cell or end the query. Cell
+    /// row, and whether its cell is crowded (then ordered nearest first); `visit` may skip the
+    /// rest of a cell or end the query. Cell
     /// borders are widened by a billionth of a cell so that rounding never skips a cell the
     /// segment touches. Returns whether `visit` ended the query.
-    pub fn visit_segment(&self, a: Point2, b: Point2, mut visit: impl FnMut(u32) -> Visit) -> bool {
+    pub fn visit_segment(
+        &self,
+        a: Point2,
+        b: Point2,
+        mut visit: impl FnMut(u32, bool) -> Visit,
+    ) -> bool {
         let dy = b.y - a.y;
         for level in self.levels.iter().filter(|l| !l.items.is_empty()) {
             let eps = level.cell * 1e-9;
@@ -222,9 +239,12 @@ impl Grid {
                 let (c0, _) = level.cell_of(self.origin, Point2::new(x_min - eps, self.origin.y));
                 let (c1, _) = level.cell_of(self.origin, Point2::new(x_max + eps, self.origin.y));
                 for cell in y * level.nx + c0..=y * level.nx + c1 {
-                    for &id in level.cell_items(cell) {
-                        match visit(id) {
+                    let items = level.cell_items(cell);
+                    let sorted = items.len() > SORTED_FROM;
+                    for &id in items {
+                        match visit(id, sorted) {
                             Visit::Next => {}
+                            Visit::SkipCell if !sorted => {}
                             Visit::SkipCell => break,
                             Visit::Stop => return true,
                         }
@@ -301,7 +321,7 @@ mod tests {
         );
         // The segment crosses the big triangle and two small ones; all are found.
         let mut seen = Vec::new();
-        grid.visit_segment(Point2::new(0.5, 1.0), Point2::new(11.0, 1.0), |id| {
+        grid.visit_segment(Point2::new(0.5, 1.0), Point2::new(11.0, 1.0), |id, _| {
             seen.push(id);
             Visit::Next
         });
@@ -325,14 +345,19 @@ mod tests {
             .collect();
         let grid = Grid::new(&triangles);
         let mut order = Vec::new();
-        let stopped = grid.visit_segment(Point2::new(1.0, 1.0), Point2::new(2.0, 2.0), |id| {
-            order.push(id);
-            if order.len() == 3 {
-                Visit::Stop
-            } else {
-                Visit::Next
-            }
-        });
+        let stopped = grid.visit_segment(
+            Point2::new(1.0, 1.0),
+            Point2::new(2.0, 2.0),
+            |id, crowded| {
+                assert!(crowded);
+                order.push(id);
+                if order.len() == 3 {
+                    Visit::Stop
+                } else {
+                    Visit::Next
+                }
+            },
+        );
         assert!(stopped);
         assert_eq!(order, vec![99, 98, 97]);
     }

@@ -115,6 +115,7 @@ struct Scratch {
     /// `seen[t] == generation` marks triangle `t` as already collected for the current edge.
     seen: Vec<u32>,
     generation: u32,
+    candidates: Vec<u32>,
     hidden: Vec<(f64, f64)>,
 }
 
@@ -142,28 +143,38 @@ fn visible_pieces(
         scratch.seen.fill(0);
         scratch.generation = 1;
     }
-    // Every triangle in the cells the edge crosses whose box meets the edge's box and which is
-    // not wholly behind it hides an interval. Cells are visited nearest first, so the rest of a
-    // cell is skipped at its first triangle wholly behind the edge, and the query ends as soon as
-    // the edge is known to be wholly hidden. The visiting order is fixed by the grid, and the
-    // union of the intervals does not depend on it, so the result is the same whatever the
-    // thread count.
+    // Candidates: the triangles in the cells the edge crosses whose box meets the edge's box and
+    // which are not wholly behind it. Those of ordinary cells are taken in index order after the
+    // walk, so the work and the result are the same whatever the thread count; those of crowded
+    // cells (ordered nearest first: stacked or overlapping triangles) are tested at once, so that
+    // the walk stops at the first triangle that hides the edge whole instead of collecting them
+    // all. The union of the hidden intervals does not depend on the order.
     let Scratch {
         seen,
         generation,
+        candidates,
         hidden,
     } = scratch;
+    candidates.clear();
     hidden.clear();
-    let wholly_hidden = grid.visit_segment(a2, b2, |id| {
-        let t = &prepared[id as usize];
-        if t.min_depth > deepest {
-            return Visit::SkipCell;
-        }
+    let mut covered = |h: (f64, f64), hidden: &mut Vec<(f64, f64)>| {
+        hidden.push(h);
+        // Checked on every new interval while there are few, then at each doubling, so the check
+        // stays cheap.
+        let n = hidden.len();
+        h == (0.0, 1.0) || ((n <= 8 || n.is_power_of_two()) && covers_all(hidden, merge_t))
+    };
+    let wholly_hidden = grid.visit_segment(a2, b2, |id, crowded| {
+        // The compact marks first: a triangle lies in several cells, and its record is read once.
         let mark = &mut seen[id as usize];
         if *mark == *generation {
             return Visit::Next;
         }
         *mark = *generation;
+        let t = &prepared[id as usize];
+        if t.min_depth > deepest {
+            return Visit::SkipCell;
+        }
         if t.face == edge.faces[0] || t.face == edge.faces[1] {
             return Visit::Next;
         }
@@ -171,19 +182,25 @@ fn visible_pieces(
         if tlo.x > hi.x || tlo.y > hi.y || thi.x < lo.x || thi.y < lo.y {
             return Visit::Next;
         }
-        if let Some(h) = hidden_interval(edge.a, edge.b, t, tol) {
-            hidden.push(h);
-            // Checked on every new interval while there are few, then at each doubling, so the
-            // check stays cheap.
-            let n = hidden.len();
-            if h == (0.0, 1.0) || ((n <= 8 || n.is_power_of_two()) && covers_all(hidden, merge_t)) {
-                return Visit::Stop;
-            }
+        if !crowded {
+            candidates.push(id);
+            return Visit::Next;
         }
-        Visit::Next
+        match hidden_interval(edge.a, edge.b, t, tol) {
+            Some(h) if covered(h, hidden) => Visit::Stop,
+            _ => Visit::Next,
+        }
     });
     if wholly_hidden {
         return Vec::new();
+    }
+    candidates.sort_unstable();
+    for &id in candidates.iter() {
+        if let Some(h) = hidden_interval(edge.a, edge.b, &prepared[id as usize], tol) {
+            if covered(h, hidden) {
+                return Vec::new();
+            }
+        }
     }
     visible_from_hidden(std::mem::take(hidden), merge_t)
 }
