@@ -7,9 +7,9 @@
 //! size and however many triangles overlap it: memory is linear in the number of triangles (a flat
 //! grid stores a big triangle in every cell its box covers — quadratic for stacked or identical
 //! triangles). Within a crowded cell the triangles are ordered nearest first (smallest depth, then
-//! index), so a query can leave a cell at the first triangle wholly behind the segment, and a
-//! segment that a near triangle hides meets that triangle first. A query walks exactly the cells
-//! a segment passes through, row by row, on every level that holds triangles.
+//! index), so that a segment that a near triangle hides meets that triangle first and can stop
+//! there. A query walks exactly the cells a segment passes through, row by row, on every level
+//! that holds triangles.
 
 use super::splitter::PreparedTriangle;
 use crate::geom::Point2;
@@ -21,20 +21,7 @@ const MAX_CELLS_PER_SIDE: usize = 4096;
 const MAX_SPAN: usize = 8;
 
 /// Cells with more triangles than this are ordered nearest first (smaller ones are walked whole).
-const SORTED_FROM: usize = 32;
-
-/// What a query does after visiting a triangle.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Visit {
-    /// Go on with the next triangle.
-    Next,
-    /// Skip the rest of this cell: this triangle is wholly behind the segment, and so are the
-    /// ones after it in a crowded cell, which is ordered nearest first (in a small cell, which is
-    /// not, the query goes on).
-    SkipCell,
-    /// End the query.
-    Stop,
-}
+pub const SORTED_FROM: usize = 32;
 
 /// Triangles bucketed by cells, on levels of doubling cell size.
 #[derive(Debug, Clone)]
@@ -207,17 +194,16 @@ impl Grid {
         (self.levels.len() - 1, (0, 0, 0, 0))
     }
 
-    /// Calls `visit` with the id of every triangle in a cell that the segment `a → b` crosses
-    /// (a triangle may be visited more than once; callers de-duplicate), level by level, row by
-    /// row, and whether its cell is crowded (then ordered nearest first); `visit` may skip the
-    /// rest of a cell or end the query. Cell
-    /// borders are widened by a billionth of a cell so that rounding never skips a cell the
-    /// segment touches. Returns whether `visit` ended the query.
+    /// Calls `visit` with the ids of the triangles in the cells that the segment `a → b` crosses,
+    /// one row of cells at a time (a triangle may come more than once; callers de-duplicate),
+    /// level by level; crowded cells in a row come nearest first. `visit` returns `true` to end
+    /// the query. Cell borders are widened by a billionth of a cell so that rounding never skips
+    /// a cell the segment touches. Returns whether `visit` ended the query.
     pub fn visit_segment(
         &self,
         a: Point2,
         b: Point2,
-        mut visit: impl FnMut(u32, bool) -> Visit,
+        mut visit: impl FnMut(&[u32]) -> bool,
     ) -> bool {
         let dy = b.y - a.y;
         for level in self.levels.iter().filter(|l| !l.items.is_empty()) {
@@ -238,17 +224,10 @@ impl Grid {
                 };
                 let (c0, _) = level.cell_of(self.origin, Point2::new(x_min - eps, self.origin.y));
                 let (c1, _) = level.cell_of(self.origin, Point2::new(x_max + eps, self.origin.y));
-                for cell in y * level.nx + c0..=y * level.nx + c1 {
-                    let items = level.cell_items(cell);
-                    let sorted = items.len() > SORTED_FROM;
-                    for &id in items {
-                        match visit(id, sorted) {
-                            Visit::Next => {}
-                            Visit::SkipCell if !sorted => {}
-                            Visit::SkipCell => break,
-                            Visit::Stop => return true,
-                        }
-                    }
+                let row = y * level.nx;
+                let ids = &level.items[level.start[row + c0]..level.start[row + c1 + 1]];
+                if visit(ids) {
+                    return true;
                 }
             }
         }
@@ -321,9 +300,9 @@ mod tests {
         );
         // The segment crosses the big triangle and two small ones; all are found.
         let mut seen = Vec::new();
-        grid.visit_segment(Point2::new(0.5, 1.0), Point2::new(11.0, 1.0), |id, _| {
-            seen.push(id);
-            Visit::Next
+        grid.visit_segment(Point2::new(0.5, 1.0), Point2::new(11.0, 1.0), |ids| {
+            seen.extend_from_slice(ids);
+            false
         });
         seen.sort_unstable();
         seen.dedup();
@@ -345,19 +324,10 @@ mod tests {
             .collect();
         let grid = Grid::new(&triangles);
         let mut order = Vec::new();
-        let stopped = grid.visit_segment(
-            Point2::new(1.0, 1.0),
-            Point2::new(2.0, 2.0),
-            |id, crowded| {
-                assert!(crowded);
-                order.push(id);
-                if order.len() == 3 {
-                    Visit::Stop
-                } else {
-                    Visit::Next
-                }
-            },
-        );
+        let stopped = grid.visit_segment(Point2::new(1.0, 1.0), Point2::new(2.0, 2.0), |ids| {
+            order.extend_from_slice(&ids[..3]);
+            true
+        });
         assert!(stopped);
         assert_eq!(order, vec![99, 98, 97]);
     }

@@ -15,8 +15,6 @@ pub mod triangulate;
 
 pub use splitter::{hidden_interval, visible_from_hidden, PreparedTriangle, Tolerance};
 
-use grid::Visit;
-
 use crate::geom::Point3;
 use rayon::prelude::*;
 
@@ -144,11 +142,11 @@ fn visible_pieces(
         scratch.generation = 1;
     }
     // Candidates: the triangles in the cells the edge crosses whose box meets the edge's box and
-    // which are not wholly behind it. Those of ordinary cells are taken in index order after the
+    // which are not wholly behind it. Those of ordinary rows are taken in index order after the
     // walk, so the work and the result are the same whatever the thread count; those of crowded
-    // cells (ordered nearest first: stacked or overlapping triangles) are tested at once, so that
-    // the walk stops at the first triangle that hides the edge whole instead of collecting them
-    // all. The union of the hidden intervals does not depend on the order.
+    // rows (stacked or overlapping triangles, nearest first in their cells) are tested at once, so
+    // that the walk stops at the first triangle that hides the edge whole instead of collecting
+    // them all. The union of the hidden intervals does not depend on the order.
     let Scratch {
         seen,
         generation,
@@ -157,39 +155,39 @@ fn visible_pieces(
     } = scratch;
     candidates.clear();
     hidden.clear();
-    let mut covered = |h: (f64, f64), hidden: &mut Vec<(f64, f64)>| {
+    let covered = |h: (f64, f64), hidden: &mut Vec<(f64, f64)>| {
         hidden.push(h);
         // Checked on every new interval while there are few, then at each doubling, so the check
         // stays cheap.
         let n = hidden.len();
         h == (0.0, 1.0) || ((n <= 8 || n.is_power_of_two()) && covers_all(hidden, merge_t))
     };
-    let wholly_hidden = grid.visit_segment(a2, b2, |id, crowded| {
-        // The compact marks first: a triangle lies in several cells, and its record is read once.
-        let mark = &mut seen[id as usize];
-        if *mark == *generation {
-            return Visit::Next;
+    let wholly_hidden = grid.visit_segment(a2, b2, |ids| {
+        let crowded = ids.len() > grid::SORTED_FROM;
+        for &id in ids {
+            // The compact marks first: a triangle lies in several cells; its record is read once.
+            let mark = &mut seen[id as usize];
+            if *mark == *generation {
+                continue;
+            }
+            *mark = *generation;
+            let t = &prepared[id as usize];
+            if t.min_depth > deepest || t.face == edge.faces[0] || t.face == edge.faces[1] {
+                continue;
+            }
+            let (tlo, thi) = t.bounds();
+            if tlo.x > hi.x || tlo.y > hi.y || thi.x < lo.x || thi.y < lo.y {
+                continue;
+            }
+            if !crowded {
+                candidates.push(id);
+            } else if let Some(h) = hidden_interval(edge.a, edge.b, t, tol) {
+                if covered(h, hidden) {
+                    return true;
+                }
+            }
         }
-        *mark = *generation;
-        let t = &prepared[id as usize];
-        if t.min_depth > deepest {
-            return Visit::SkipCell;
-        }
-        if t.face == edge.faces[0] || t.face == edge.faces[1] {
-            return Visit::Next;
-        }
-        let (tlo, thi) = t.bounds();
-        if tlo.x > hi.x || tlo.y > hi.y || thi.x < lo.x || thi.y < lo.y {
-            return Visit::Next;
-        }
-        if !crowded {
-            candidates.push(id);
-            return Visit::Next;
-        }
-        match hidden_interval(edge.a, edge.b, t, tol) {
-            Some(h) if covered(h, hidden) => Visit::Stop,
-            _ => Visit::Next,
-        }
+        false
     });
     if wholly_hidden {
         return Vec::new();
