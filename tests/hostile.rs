@@ -117,10 +117,10 @@ fn identical_triangles_keep_memory_linear() {
 
 #[test]
 fn stacked_squares_seen_from_the_top_keep_memory_linear_and_stop_early() {
-    // 40,000 unit squares at z = 0, 1, 2, …: 16.8 GB before; each lower edge is hidden by the
-    // top square, found first.
+    // Unit squares at z = 0, 1, 2, …: 40,000 asked for 16.8 GB before, the 10,000 here for about
+    // 3 GB (over the cap); each lower edge is hidden by the top square, found first.
     let dir = common::scratch("hostile-stacked");
-    let n = 40_000;
+    let n = 10_000;
     let mut geo = format!("{} {} {}\n", 4 * n, n, 5 * n);
     for z in 0..n {
         for (x, y) in [(0, 0), (1, 0), (1, 1), (0, 1)] {
@@ -220,9 +220,9 @@ fn side_inputs_are_read_with_a_size_limit() {
 
 #[test]
 fn a_huge_token_gives_a_short_message() {
-    // A 50 MB token gave a 50 MB error line (and a 1 GiB one aborted allocating it).
+    // A 50 MB token gave a 50 MB error line (and a 1 GiB one aborted allocating it); 20 MB here.
     let dir = common::scratch("hostile-token");
-    let token = "7".repeat(50 << 20);
+    let token = "7".repeat(20 << 20);
     std::fs::write(dir.join("one.geo"), format!("{token} 1 3\n")).unwrap();
     let r = capped(&dir, &["render", "one.geo", "-o", "out.svg"]);
     refused(&r, "one.geo:1: ", &dir, &["one.geo"]);

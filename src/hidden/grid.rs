@@ -163,17 +163,24 @@ impl Grid {
                 }
             }
         }
-        // Nearest first within each crowded cell (ids are already increasing, which breaks ties);
-        // a cell of a few triangles is cheaper to walk whole than to sort.
-        for l in &mut grid.levels {
-            for cell in 0..l.nx * l.ny {
-                let items = &mut l.items[l.start[cell]..l.start[cell + 1]];
-                if items.len() <= SORTED_FROM {
-                    continue;
-                }
-                let key = |id: &u32| depth_key(&triangles[*id as usize]);
-                if !items.is_sorted_by(|a, b| key(a) <= key(b)) {
-                    items.sort_by(|a, b| key(a).total_cmp(&key(b)).then(a.cmp(b)));
+        // Nearest first within each crowded cell (ties by index); a cell of a few triangles is
+        // cheaper to walk whole than to sort. The keys sit in one flat array (sequential reads).
+        let crowded = grid
+            .levels
+            .iter()
+            .any(|l| (0..l.nx * l.ny).any(|c| l.start[c + 1] - l.start[c] > SORTED_FROM));
+        if crowded {
+            let keys: Vec<f64> = triangles.iter().map(depth_key).collect();
+            for l in &mut grid.levels {
+                for cell in 0..l.nx * l.ny {
+                    let items = &mut l.items[l.start[cell]..l.start[cell + 1]];
+                    if items.len() > SORTED_FROM {
+                        items.sort_unstable_by(|&a, &b| {
+                            keys[a as usize]
+                                .total_cmp(&keys[b as usize])
+                                .then(a.cmp(&b))
+                        });
+                    }
                 }
             }
         }
@@ -234,17 +241,26 @@ impl Grid {
         false
     }
 
-    /// Calls `visit` with the id of every triangle in a cell overlapping the box `lo..hi`
-    /// (possibly more than once).
-    pub fn visit_box(&self, lo: Point2, hi: Point2, mut visit: impl FnMut(u32)) {
+    /// Calls `visit` once with the id of every triangle in a cell overlapping the box `lo..hi`:
+    /// a triangle stored in several of those cells is reported only in the cell holding the
+    /// lower corner of the overlap of its box (`bounds(id)`) and the query box.
+    pub fn visit_box(
+        &self,
+        lo: Point2,
+        hi: Point2,
+        bounds: impl Fn(u32) -> (Point2, Point2),
+        mut visit: impl FnMut(u32),
+    ) {
         for level in self.levels.iter().filter(|l| !l.items.is_empty()) {
             let (x0, y0, x1, y1) = level.cell_range(self.origin, (lo, hi));
             for y in y0..=y1 {
                 for x in x0..=x1 {
-                    level
-                        .cell_items(y * level.nx + x)
-                        .iter()
-                        .for_each(|&id| visit(id));
+                    for &id in level.cell_items(y * level.nx + x) {
+                        let corner = lo.max(bounds(id).0);
+                        if level.cell_of(self.origin, corner) == (x, y) {
+                            visit(id);
+                        }
+                    }
                 }
             }
         }
@@ -310,9 +326,17 @@ mod tests {
             assert!(seen.contains(&id), "{id} not visited: {seen:?}");
         }
         let mut boxed = Vec::new();
-        grid.visit_box(Point2::new(995.0, 995.0), Point2::new(996.0, 996.0), |id| {
-            boxed.push(id)
-        });
+        let bounds = |id: u32| triangles[id as usize].bounds();
+        grid.visit_box(
+            Point2::new(990.0, 990.0),
+            Point2::new(998.0, 998.0),
+            bounds,
+            |id| boxed.push(id),
+        );
+        let mut once = boxed.clone();
+        once.sort_unstable();
+        once.dedup();
+        assert_eq!(once.len(), boxed.len(), "each triangle once: {boxed:?}");
         assert!(boxed.contains(&0) && boxed.contains(&10_000), "{boxed:?}");
     }
 

@@ -27,11 +27,16 @@ pub fn intersection_edges(triangles: &[ScreenTriangle], tol: &Tolerance) -> Vec<
             let t1 = &triangles[prepared[k].face as usize];
             let (lo, hi) = prepared[k].bounds();
             let mut candidates = Vec::new();
-            grid.visit_box(lo, hi, |j| {
-                if j as usize > k {
-                    candidates.push(j);
-                }
-            });
+            grid.visit_box(
+                lo,
+                hi,
+                |j| prepared[j as usize].bounds(),
+                |j| {
+                    if j as usize > k {
+                        candidates.push(j);
+                    }
+                },
+            );
             candidates.sort_unstable();
             candidates.dedup();
             candidates
