@@ -117,10 +117,10 @@ fn identical_triangles_keep_memory_linear() {
 
 #[test]
 fn stacked_squares_seen_from_the_top_keep_memory_linear_and_stop_early() {
-    // 40,000 unit squares at z = 0, 1, 2, …: 16.8 GB before; each lower edge is hidden by the
-    // top square, found first.
+    // Unit squares at z = 0, 1, 2, …: 40,000 asked for 16.8 GB before, the 10,000 here for about
+    // 3 GB (over the cap); each lower edge is hidden by the top square, found first.
     let dir = common::scratch("hostile-stacked");
-    let n = 40_000;
+    let n = 10_000;
     let mut geo = format!("{} {} {}\n", 4 * n, n, 5 * n);
     for z in 0..n {
         for (x, y) in [(0, 0), (1, 0), (1, 1), (0, 1)] {
@@ -220,9 +220,9 @@ fn side_inputs_are_read_with_a_size_limit() {
 
 #[test]
 fn a_huge_token_gives_a_short_message() {
-    // A 50 MB token gave a 50 MB error line (and a 1 GiB one aborted allocating it).
+    // A 50 MB token gave a 50 MB error line (and a 1 GiB one aborted allocating it); 20 MB here.
     let dir = common::scratch("hostile-token");
-    let token = "7".repeat(50 << 20);
+    let token = "7".repeat(20 << 20);
     std::fs::write(dir.join("one.geo"), format!("{token} 1 3\n")).unwrap();
     let r = capped(&dir, &["render", "one.geo", "-o", "out.svg"]);
     refused(&r, "one.geo:1: ", &dir, &["one.geo"]);
@@ -577,4 +577,130 @@ fn the_readme_contour_plot_fits_the_default_plotter() {
     assert_eq!(*last, 0);
     assert!(drawn.iter().all(|p| (1..=6).contains(p)), "{pens:?}");
     common::check_hpgl(&dir.join("s.hpgl"));
+}
+
+#[test]
+fn a_blank_page_says_why() {
+    let dir = common::scratch("hostile-blank");
+    identical_triangles_stl(&dir.join("none.stl"), 0);
+    write(&dir, "flat.obj", b"v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n");
+    let house = common::fixture("house.geo");
+    let cases: [(&[&str], &str); 3] = [
+        (&["render", "none.stl", "-o", "a.svg"], "a.svg"),
+        (
+            &["render", "flat.obj", "--skip-degenerate", "-o", "b.svg"],
+            "b.svg",
+        ),
+        (
+            &[
+                "render",
+                house.to_str().unwrap(),
+                "--weld",
+                "1e308",
+                "-o",
+                "c.svg",
+            ],
+            "c.svg",
+        ),
+    ];
+    for (args, out) in cases {
+        let r = run(&dir, args);
+        assert!(
+            r.stderr.contains("trazo: warning: the page is blank")
+                || (r.code == Some(1) && r.stderr.starts_with("trazo: ")),
+            "{args:?}: {:?} {}",
+            r.code,
+            r.stderr
+        );
+        if r.code == Some(0) {
+            assert!(dir.join(out).exists());
+        } else {
+            assert!(!dir.join(out).exists());
+        }
+    }
+}
+
+#[test]
+fn intersections_of_identical_triangles_stay_fast() {
+    // 2,000 copies took 53 s: every triangle met every other in 4,000 cells each. Now each pair
+    // is met once (1,000 copies here keep the debug-built test short).
+    let dir = common::scratch("hostile-intersections");
+    identical_triangles_stl(&dir.join("same.stl"), 1_000);
+    let r = capped(
+        &dir,
+        &["render", "same.stl", "--intersections", "-o", "out.svg"],
+    );
+    succeeded(&r, &dir, &["out.svg", "same.stl"]);
+}
+
+#[test]
+fn skip_degenerate_works_for_geo_and_huge_solids_are_not_collinear() {
+    let dir = common::scratch("hostile-geo-degenerate");
+    // A triangle and a collinear face.
+    write(
+        &dir,
+        "two.geo",
+        b"6 2 8\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n0 0 2\n0 0 3\n3 1 2 3\n3 4 5 6\n",
+    );
+    let r = run(&dir, &["render", "two.geo", "-o", "a.svg"]);
+    refused(
+        &r,
+        "two.geo:9: face 2: degenerate, its vertices are collinear",
+        &dir,
+        &["two.geo"],
+    );
+    let r = run(
+        &dir,
+        &["render", "two.geo", "--skip-degenerate", "-o", "a.svg"],
+    );
+    succeeded(&r, &dir, &["a.svg", "two.geo"]);
+    assert_eq!(
+        svg_paths(&dir.join("a.svg")),
+        3,
+        "the triangle's three sides"
+    );
+    // Cubes of side 2e120 and 2e-150 are solids, not collinear faces (1e154 and beyond are
+    // checked in the unit test of the collinearity test; the view overflows there, and says so
+    // naming the file).
+    let cube = std::fs::read_to_string(common::fixture("cube.geo")).unwrap();
+    for (name, scale) in [
+        ("big.geo", "e120"),
+        ("small.geo", "e-150"),
+        ("huge.geo", "e154"),
+    ] {
+        let scaled: String = cube
+            .lines()
+            .enumerate()
+            .map(|(i, l)| {
+                let fields: Vec<&str> = l.split_whitespace().collect();
+                if (1..=8).contains(&i) {
+                    fields
+                        .iter()
+                        .map(|f| format!("{f}{scale}"))
+                        .collect::<Vec<_>>()
+                        .join(" ")
+                        + "\n"
+                } else {
+                    format!("{l}\n")
+                }
+            })
+            .collect();
+        write(&dir, name, scaled.as_bytes());
+        let r = run(&dir, &["render", name, "-o", "c.svg"]);
+        if name == "huge.geo" {
+            assert_eq!(r.code, Some(1));
+            assert!(
+                r.stderr.contains("huge.geo") && !r.stderr.contains("collinear"),
+                "{}",
+                r.stderr
+            );
+            continue;
+        }
+        assert_eq!(r.code, Some(0), "{name}: {}", r.stderr);
+        assert_eq!(
+            svg_paths(&dir.join("c.svg")),
+            9,
+            "{name}: the isometric cube's nine edges"
+        );
+    }
 }

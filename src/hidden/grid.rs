@@ -6,10 +6,10 @@
 //! bounding box spans at most four cells each way, so it has at most sixteen entries whatever its
 //! size and however many triangles overlap it: memory is linear in the number of triangles (a flat
 //! grid stores a big triangle in every cell its box covers — quadratic for stacked or identical
-//! triangles). Within a cell the triangles are ordered nearest first (smallest depth, then index),
-//! so a query can leave a cell at the first triangle wholly behind the segment, and a segment that
-//! a near triangle hides meets that triangle first. A query walks exactly the cells a segment
-//! passes through, row by row, on every level that holds triangles.
+//! triangles). Within a crowded cell the triangles are ordered nearest first (smallest depth, then
+//! index), so that a segment that a near triangle hides meets that triangle first and can stop
+//! there. A query walks exactly the cells a segment passes through, row by row, on every level
+//! that holds triangles.
 
 use super::splitter::PreparedTriangle;
 use crate::geom::Point2;
@@ -18,19 +18,10 @@ use crate::geom::Point2;
 const MAX_CELLS_PER_SIDE: usize = 4096;
 
 /// Most cells a side that a triangle's box may span on its level.
-const MAX_SPAN: usize = 4;
+const MAX_SPAN: usize = 8;
 
-/// What a query does after visiting a triangle.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Visit {
-    /// Go on with the next triangle.
-    Next,
-    /// Skip the rest of this cell (its triangles are ordered nearest first, so when this one is
-    /// wholly behind the segment, so are the ones after it).
-    SkipCell,
-    /// End the query.
-    Stop,
-}
+/// Cells with more triangles than this are ordered nearest first (smaller ones are walked whole).
+pub const SORTED_FROM: usize = 32;
 
 /// Triangles bucketed by cells, on levels of doubling cell size.
 #[derive(Debug, Clone)]
@@ -134,8 +125,10 @@ impl Grid {
         // Counting pass, then fill (two passes over the triangles keep it compact).
         let mut counts: Vec<Vec<usize>> =
             grid.levels.iter().map(|l| vec![0; l.nx * l.ny]).collect();
+        let mut placed = Vec::with_capacity(triangles.len());
         for t in triangles {
             let (level, (x0, y0, x1, y1)) = grid.place(t);
+            placed.push((level as u8, [x0, y0, x1, y1].map(|c| c as u16)));
             let nx = grid.levels[level].nx;
             for y in y0..=y1 {
                 for x in x0..=x1 {
@@ -158,8 +151,9 @@ impl Grid {
             .iter()
             .map(|l| l.start[..l.nx * l.ny].to_vec())
             .collect();
-        for (id, t) in triangles.iter().enumerate() {
-            let (level, (x0, y0, x1, y1)) = grid.place(t);
+        for (id, &(level, cells)) in placed.iter().enumerate() {
+            let [x0, y0, x1, y1] = cells.map(usize::from);
+            let level = usize::from(level);
             let l = &mut grid.levels[level];
             for y in y0..=y1 {
                 for x in x0..=x1 {
@@ -169,13 +163,24 @@ impl Grid {
                 }
             }
         }
-        // Nearest first within each cell (ids are already increasing, which breaks ties).
-        for l in &mut grid.levels {
-            for cell in 0..l.nx * l.ny {
-                let items = &mut l.items[l.start[cell]..l.start[cell + 1]];
-                let key = |id: &u32| depth_key(&triangles[*id as usize]);
-                if !items.is_sorted_by(|a, b| key(a) <= key(b)) {
-                    items.sort_by(|a, b| key(a).total_cmp(&key(b)).then(a.cmp(b)));
+        // Nearest first within each crowded cell (ties by index); a cell of a few triangles is
+        // cheaper to walk whole than to sort. The keys sit in one flat array (sequential reads).
+        let crowded = grid
+            .levels
+            .iter()
+            .any(|l| (0..l.nx * l.ny).any(|c| l.start[c + 1] - l.start[c] > SORTED_FROM));
+        if crowded {
+            let keys: Vec<f64> = triangles.iter().map(depth_key).collect();
+            for l in &mut grid.levels {
+                for cell in 0..l.nx * l.ny {
+                    let items = &mut l.items[l.start[cell]..l.start[cell + 1]];
+                    if items.len() > SORTED_FROM {
+                        items.sort_unstable_by(|&a, &b| {
+                            keys[a as usize]
+                                .total_cmp(&keys[b as usize])
+                                .then(a.cmp(&b))
+                        });
+                    }
                 }
             }
         }
@@ -196,12 +201,17 @@ impl Grid {
         (self.levels.len() - 1, (0, 0, 0, 0))
     }
 
-    /// Calls `visit` with the id of every triangle in a cell that the segment `a → b` crosses
-    /// (a triangle may be visited more than once; callers de-duplicate), level by level, row by
-    /// row, each cell nearest first; `visit` may skip the rest of a cell or end the query. Cell
-    /// borders are widened by a billionth of a cell so that rounding never skips a cell the
-    /// segment touches. Returns whether `visit` ended the query.
-    pub fn visit_segment(&self, a: Point2, b: Point2, mut visit: impl FnMut(u32) -> Visit) -> bool {
+    /// Calls `visit` with the ids of the triangles in the cells that the segment `a → b` crosses,
+    /// one row of cells at a time (a triangle may come more than once; callers de-duplicate),
+    /// level by level; crowded cells in a row come nearest first. `visit` returns `true` to end
+    /// the query. Cell borders are widened by a billionth of a cell so that rounding never skips
+    /// a cell the segment touches. Returns whether `visit` ended the query.
+    pub fn visit_segment(
+        &self,
+        a: Point2,
+        b: Point2,
+        mut visit: impl FnMut(&[u32]) -> bool,
+    ) -> bool {
         let dy = b.y - a.y;
         for level in self.levels.iter().filter(|l| !l.items.is_empty()) {
             let eps = level.cell * 1e-9;
@@ -221,31 +231,36 @@ impl Grid {
                 };
                 let (c0, _) = level.cell_of(self.origin, Point2::new(x_min - eps, self.origin.y));
                 let (c1, _) = level.cell_of(self.origin, Point2::new(x_max + eps, self.origin.y));
-                for cell in y * level.nx + c0..=y * level.nx + c1 {
-                    for &id in level.cell_items(cell) {
-                        match visit(id) {
-                            Visit::Next => {}
-                            Visit::SkipCell => break,
-                            Visit::Stop => return true,
-                        }
-                    }
+                let row = y * level.nx;
+                let ids = &level.items[level.start[row + c0]..level.start[row + c1 + 1]];
+                if visit(ids) {
+                    return true;
                 }
             }
         }
         false
     }
 
-    /// Calls `visit` with the id of every triangle in a cell overlapping the box `lo..hi`
-    /// (possibly more than once).
-    pub fn visit_box(&self, lo: Point2, hi: Point2, mut visit: impl FnMut(u32)) {
+    /// Calls `visit` once with the id of every triangle in a cell overlapping the box `lo..hi`:
+    /// a triangle stored in several of those cells is reported only in the cell holding the
+    /// lower corner of the overlap of its box (`bounds(id)`) and the query box.
+    pub fn visit_box(
+        &self,
+        lo: Point2,
+        hi: Point2,
+        bounds: impl Fn(u32) -> (Point2, Point2),
+        mut visit: impl FnMut(u32),
+    ) {
         for level in self.levels.iter().filter(|l| !l.items.is_empty()) {
             let (x0, y0, x1, y1) = level.cell_range(self.origin, (lo, hi));
             for y in y0..=y1 {
                 for x in x0..=x1 {
-                    level
-                        .cell_items(y * level.nx + x)
-                        .iter()
-                        .for_each(|&id| visit(id));
+                    for &id in level.cell_items(y * level.nx + x) {
+                        let corner = lo.max(bounds(id).0);
+                        if level.cell_of(self.origin, corner) == (x, y) {
+                            visit(id);
+                        }
+                    }
                 }
             }
         }
@@ -301,9 +316,9 @@ mod tests {
         );
         // The segment crosses the big triangle and two small ones; all are found.
         let mut seen = Vec::new();
-        grid.visit_segment(Point2::new(0.5, 1.0), Point2::new(11.0, 1.0), |id| {
-            seen.push(id);
-            Visit::Next
+        grid.visit_segment(Point2::new(0.5, 1.0), Point2::new(11.0, 1.0), |ids| {
+            seen.extend_from_slice(ids);
+            false
         });
         seen.sort_unstable();
         seen.dedup();
@@ -311,9 +326,17 @@ mod tests {
             assert!(seen.contains(&id), "{id} not visited: {seen:?}");
         }
         let mut boxed = Vec::new();
-        grid.visit_box(Point2::new(995.0, 995.0), Point2::new(996.0, 996.0), |id| {
-            boxed.push(id)
-        });
+        let bounds = |id: u32| triangles[id as usize].bounds();
+        grid.visit_box(
+            Point2::new(990.0, 990.0),
+            Point2::new(998.0, 998.0),
+            bounds,
+            |id| boxed.push(id),
+        );
+        let mut once = boxed.clone();
+        once.sort_unstable();
+        once.dedup();
+        assert_eq!(once.len(), boxed.len(), "each triangle once: {boxed:?}");
         assert!(boxed.contains(&0) && boxed.contains(&10_000), "{boxed:?}");
     }
 
@@ -325,13 +348,9 @@ mod tests {
             .collect();
         let grid = Grid::new(&triangles);
         let mut order = Vec::new();
-        let stopped = grid.visit_segment(Point2::new(1.0, 1.0), Point2::new(2.0, 2.0), |id| {
-            order.push(id);
-            if order.len() == 3 {
-                Visit::Stop
-            } else {
-                Visit::Next
-            }
+        let stopped = grid.visit_segment(Point2::new(1.0, 1.0), Point2::new(2.0, 2.0), |ids| {
+            order.extend_from_slice(&ids[..3]);
+            true
         });
         assert!(stopped);
         assert_eq!(order, vec![99, 98, 97]);

@@ -16,7 +16,7 @@
 
 use super::mesh::{Faces, Mesh, Winding};
 use crate::error::{Error, Location, Result};
-use crate::geom::{Point3, Vector3};
+use crate::geom::Point3;
 use std::path::Path;
 
 /// Limits on what a `.geo` file may ask for.
@@ -28,6 +28,8 @@ pub struct GeoLimits {
     pub max_faces: usize,
     /// Most vertices in one face (default 65 536).
     pub max_face_vertices: usize,
+    /// Drop degenerate faces instead of refusing the file (default false).
+    pub skip_degenerate: bool,
 }
 
 impl Default for GeoLimits {
@@ -36,6 +38,7 @@ impl Default for GeoLimits {
             max_points: 10_000_000,
             max_faces: 10_000_000,
             max_face_vertices: 65_536,
+            skip_degenerate: false,
         }
     }
 }
@@ -145,8 +148,9 @@ pub fn parse_geo(text: &str, source: &Path, limits: &GeoLimits) -> Result<Mesh> 
                 ),
             )
         })?;
-        face(content, line, source, k, &vertices, limits, &mut indices)?;
-        faces.push(&indices);
+        if face(content, line, source, k, &vertices, limits, &mut indices)? {
+            faces.push(&indices);
+        }
     }
     if let Some((line, _)) = lines.next() {
         return Err(Error::parse(
@@ -166,7 +170,7 @@ fn face(
     vertices: &[Point3],
     limits: &GeoLimits,
     indices: &mut Vec<u32>,
-) -> Result<()> {
+) -> Result<bool> {
     let at = || Location::new(source, line);
     let mut values = integers(content, line, source, "a face 'n i1 … in'");
     let n = values
@@ -220,45 +224,13 @@ fn face(
             ),
         ));
     }
-    if !has_three_distinct(indices) {
-        return Err(Error::parse(
-            at(),
-            format!("face {}: fewer than 3 distinct vertices", k + 1),
-        ));
-    }
-    if is_collinear(indices, vertices) {
-        return Err(Error::parse(
-            at(),
-            format!("face {}: degenerate, its vertices are collinear", k + 1),
-        ));
-    }
-    Ok(())
-}
-
-/// Whether a face has at least three distinct vertices (without allocating for triangles).
-fn has_three_distinct(face: &[u32]) -> bool {
-    match *face {
-        [a, b, c] => a != b && b != c && a != c,
-        _ => {
-            let mut v = face.to_vec();
-            v.sort_unstable();
-            v.dedup();
-            v.len() >= 3
+    if let Some(why) = crate::model::weld::degenerate(indices, vertices) {
+        if limits.skip_degenerate {
+            return Ok(false);
         }
+        return Err(Error::parse(at(), format!("face {}: {why}", k + 1)));
     }
-}
-
-fn is_collinear(face: &[u32], vertices: &[Point3]) -> bool {
-    let p = |k: usize| vertices[face[k] as usize];
-    let origin = p(0);
-    let mut area = Vector3::ZERO;
-    let mut size = 0.0f64;
-    for k in 1..face.len() - 1 {
-        let (u, v) = (p(k) - origin, p(k + 1) - origin);
-        area += u.cross(v);
-        size = size.max(u.length()).max(v.length());
-    }
-    area.length() <= 1e-12 * size * size
+    Ok(true)
 }
 
 /// The tokens of a line, separated by white space or commas (a byte scan for ASCII lines, the

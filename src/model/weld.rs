@@ -95,12 +95,29 @@ fn exact_map(vertices: &[Point3]) -> Vec<u32> {
         .collect()
 }
 
+/// The cell index of the weld grid: cells of side `tol` — or wider, up to 2⁻⁴⁰ of the model's
+/// extent, so that the index never saturates `i64` (a tiny tolerance far from the origin put
+/// every vertex in one cell and made the weld quadratic) — counted from the bounding box's
+/// corner. Cells at least `tol` wide keep the search of the 27 neighbouring cells complete.
+fn weld_cells(vertices: &[Point3], tol: f64) -> impl Fn(Point3) -> [i64; 3] {
+    let (mut lo, mut hi) = (
+        Point3::splat(f64::INFINITY),
+        Point3::splat(f64::NEG_INFINITY),
+    );
+    for &v in vertices {
+        lo = lo.min(v);
+        hi = hi.max(v);
+    }
+    if !(lo.is_finite() && hi.is_finite()) {
+        lo = Point3::ZERO;
+        hi = Point3::ZERO;
+    }
+    let size = tol.max((hi - lo).max_element() / 2f64.powi(40));
+    move |p: Point3| [p.x - lo.x, p.y - lo.y, p.z - lo.z].map(|c| (c / size).floor() as i64)
+}
+
 fn near_map(vertices: &[Point3], tol: f64) -> Vec<u32> {
-    let cell = |p: Point3| -> [i64; 3] {
-        // Saturating float-to-int casts: huge coordinates land in the edge cells, still correct
-        // (only slower) because the distance test decides.
-        [p.x, p.y, p.z].map(|c| (c / tol).floor() as i64)
-    };
+    let cell = weld_cells(vertices, tol);
     let mut grid: HashMap<[i64; 3], Vec<u32>> = HashMap::new();
     let mut remap = Vec::with_capacity(vertices.len());
     let tol2 = tol * tol;
@@ -147,7 +164,10 @@ fn distinct(face: &[u32]) -> usize {
 }
 
 /// Why a face is degenerate, or `None` when it is a proper polygon: fewer than three distinct
-/// vertices (by index or by position), or all vertices collinear (zero area relative to the face's size, 1e-12 relative).
+/// vertices (by index or by position), all vertices collinear, or a self-intersecting polygon
+/// whose signed area cancels out (a bow tie). The test is made on the face scaled to unit size,
+/// so it means the same for a solid of 1e-150 or 1e154 units (the cross products of the raw
+/// coordinates underflow or overflow there); zero area is 1e-12 relative to the face's size.
 pub fn degenerate(face: &[u32], vertices: &[Point3]) -> Option<&'static str> {
     let p: Vec<Point3> = face.iter().map(|&i| vertices[i as usize]).collect();
     let mut keys: Vec<[u64; 3]> = p.iter().map(|v| key(*v)).collect();
@@ -156,18 +176,30 @@ pub fn degenerate(face: &[u32], vertices: &[Point3]) -> Option<&'static str> {
     if distinct(face) < 3 || keys.len() < 3 {
         return Some("fewer than 3 distinct vertices");
     }
-    let mut area = Vector3::ZERO;
-    let mut size = 0.0f64;
-    for k in 1..p.len() - 1 {
-        area += (p[k] - p[0]).cross(p[k + 1] - p[0]);
-        size = size
-            .max((p[k] - p[0]).length())
-            .max((p[k + 1] - p[0]).length());
+    let scale = p
+        .iter()
+        .map(|v| (*v - p[0]).abs().max_element())
+        .fold(0.0f64, f64::max);
+    if !(scale.is_finite() && scale > 0.0) {
+        return Some("fewer than 3 distinct vertices");
     }
-    if area.length() <= 1e-12 * size * size {
-        Some("degenerate, its vertices are collinear")
-    } else {
+    let q: Vec<Vector3> = p.iter().map(|v| (*v - p[0]) / scale).collect();
+    let mut area = Vector3::ZERO;
+    let mut largest_part = 0.0f64;
+    let mut size = 0.0f64;
+    for k in 1..q.len() - 1 {
+        let part = q[k].cross(q[k + 1]);
+        area += part;
+        largest_part = largest_part.max(part.length());
+        size = size.max(q[k].length()).max(q[k + 1].length());
+    }
+    let zero = 1e-12 * size * size;
+    if area.length() > zero {
         None
+    } else if largest_part > zero {
+        Some("degenerate, it crosses itself and its area cancels out")
+    } else {
+        Some("degenerate, its vertices are collinear")
     }
 }
 
@@ -220,6 +252,68 @@ mod tests {
 
     fn p(x: f64, y: f64, z: f64) -> Point3 {
         Point3::new(x, y, z)
+    }
+
+    #[test]
+    fn degenerate_faces_are_judged_at_any_scale() {
+        let square = [
+            p(0.0, 0.0, 0.0),
+            p(1.0, 0.0, 0.0),
+            p(1.0, 1.0, 0.0),
+            p(0.0, 1.0, 0.0),
+        ];
+        let face = [0, 1, 2, 3];
+        for scale in [1.0, 1e154, 1e-150, 1e300, 1e-300] {
+            let v: Vec<Point3> = square.iter().map(|q| *q * scale).collect();
+            assert_eq!(degenerate(&face, &v), None, "a square of side {scale}");
+            let line: Vec<Point3> = (0..4).map(|k| p(k as f64 * scale, 0.0, 0.0)).collect();
+            assert_eq!(
+                degenerate(&face, &line),
+                Some("degenerate, its vertices are collinear")
+            );
+        }
+        let bow_tie = [
+            p(0.0, 0.0, 0.0),
+            p(1.0, 1.0, 0.0),
+            p(1.0, 0.0, 0.0),
+            p(0.0, 1.0, 0.0),
+        ];
+        assert_eq!(
+            degenerate(&face, &bow_tie),
+            Some("degenerate, it crosses itself and its area cancels out")
+        );
+    }
+
+    #[test]
+    fn a_tiny_tolerance_far_from_the_origin_keeps_vertices_in_their_own_cells() {
+        // A 50 × 50 grid at x = 10⁶ with a 1e-16 tolerance: the index divided by the tolerance
+        // saturated i64, so every vertex shared one cell and the weld was quadratic.
+        let vertices: Vec<Point3> = (0..2500)
+            .map(|i| {
+                p(
+                    1e6 + (i % 50) as f64 * 0.01,
+                    1e6 + (i / 50) as f64 * 0.01,
+                    0.0,
+                )
+            })
+            .collect();
+        let cell = weld_cells(&vertices, 1e-16);
+        let mut cells: Vec<[i64; 3]> = vertices.iter().map(|&v| cell(v)).collect();
+        cells.sort_unstable();
+        cells.dedup();
+        assert_eq!(cells.len(), vertices.len());
+        let w = weld(&vertices, [&[0, 1, 51][..]], 1e-16);
+        assert_eq!(
+            w.vertices.len(),
+            vertices.len(),
+            "nothing that close: nothing merged"
+        );
+        let w = weld(&vertices, [&[0, 1, 51][..]], 0.015);
+        assert_eq!(
+            w.vertices.len(),
+            625,
+            "pairs 0.01 apart merged along both axes"
+        );
     }
 
     #[test]
