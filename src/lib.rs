@@ -55,6 +55,7 @@ pub mod error;
 pub mod expr;
 pub mod geom;
 pub mod hidden;
+pub mod input;
 pub mod model;
 pub mod optimize;
 pub mod painter;

@@ -1,4 +1,4 @@
-//! Statistics of a drawing file: SVG, HP-GL or trazo JSON.
+//! Statistics of a drawing file: SVG, HP-GL, G-code or trazo JSON.
 //!
 //! [`stats_from_file`] reports layers, paths, segments, pen-down and pen-up length, pen lifts,
 //! bounding box and an estimated plot time ([`StatsOptions`] speeds). Lengths are in mm:
@@ -11,6 +11,7 @@
 //!   least one when anything is drawn).
 //! - **HP-GL**: `IN PU PD PA PR SP` (others such as `VS`, `PS` are skipped); plotter units are
 //!   converted with [`StatsOptions::hpgl_unit_mm`]. Layers are the pens that drew.
+//! - **G-code**: see [`gcode_stats`] (moves, arcs, dwells, feeds; the motion model's time).
 //! - **JSON**: a drawing written by [`write_json`](crate::backend::json::write_json).
 //!
 //! For SVG and JSON the pen travels from the origin to each path in file order. Malformed
@@ -149,11 +150,14 @@ pub fn stats_from_file_with(path: &Path, options: &StatsOptions) -> Result<Stats
     }
     use crate::backend::Format;
     let format = Format::from_path(path)?;
-    if !matches!(format, Format::Svg | Format::Hpgl | Format::Json) {
+    if !matches!(
+        format,
+        Format::Svg | Format::Hpgl | Format::Json | Format::Gcode
+    ) {
         return Err(Error::invalid(
             "stats",
             format!(
-                "{}: stats reads SVG, HPGL (.hpgl, .plt) and trazo JSON drawings, not this format",
+                "{}: stats reads SVG, HPGL (.hpgl, .plt), G-code (.gcode, .nc) and trazo JSON drawings, not this format",
                 path.display()
             ),
         ));
@@ -169,6 +173,7 @@ pub fn stats_from_file_with(path: &Path, options: &StatsOptions) -> Result<Stats
     match format {
         Format::Svg => svg_stats(&text, path, options),
         Format::Hpgl => hpgl_stats(&text, path, options),
+        Format::Gcode => gcode_stats(&text, path, options),
         Format::Json => {
             let d = crate::backend::json::read_json(&text, path)?;
             let mut pen = Pen::default();
@@ -361,6 +366,10 @@ fn parse_params(s: &str) -> std::result::Result<Vec<f64>, String> {
 #[path = "stats_svg.rs"]
 mod svg_reader;
 pub use svg_reader::svg_stats;
+
+#[path = "stats_gcode.rs"]
+mod gcode_reader;
+pub use gcode_reader::gcode_stats;
 
 #[cfg(test)]
 mod tests {

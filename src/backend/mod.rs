@@ -4,6 +4,7 @@
 //! atomically ([`write_file_atomic`]): into a temporary file beside the target, renamed over it
 //! only when everything succeeded, so an error never leaves half a file behind.
 
+pub mod gcode;
 pub mod hpgl;
 pub mod json;
 pub mod number;
@@ -18,6 +19,7 @@ use std::fs;
 use std::io::{BufWriter, Write};
 use std::path::Path;
 
+pub use gcode::{write_gcode, GcodeOptions};
 pub use hpgl::{write_hpgl, HpglOptions};
 pub use json::{read_json, write_json};
 pub use pdf::{write_pdf, PdfOptions};
@@ -38,6 +40,8 @@ pub enum Format {
     Json,
     /// `.png`: the DDA raster preview.
     Png,
+    /// `.gcode` or `.nc`: G-code for GRBL-style pen plotters.
+    Gcode,
 }
 
 impl Format {
@@ -49,6 +53,8 @@ impl Format {
         ("plt", Format::Hpgl),
         ("json", Format::Json),
         ("png", Format::Png),
+        ("gcode", Format::Gcode),
+        ("nc", Format::Gcode),
     ];
 
     /// The format selected by `path`'s extension (case-insensitive).
@@ -107,6 +113,8 @@ pub struct Options {
     pub json_precision: u32,
     /// Raster preview options.
     pub png: PngOptions,
+    /// G-code writer options (machine profile).
+    pub gcode: GcodeOptions,
 }
 
 impl Default for Options {
@@ -118,6 +126,7 @@ impl Default for Options {
             hpgl: HpglOptions::default(),
             json_precision: 3,
             png: PngOptions::default(),
+            gcode: GcodeOptions::default(),
         }
     }
 }
@@ -144,6 +153,13 @@ impl Options {
         self
     }
 
+    /// With G-code options.
+    #[must_use]
+    pub fn with_gcode(mut self, gcode: GcodeOptions) -> Self {
+        self.gcode = gcode;
+        self
+    }
+
     /// With raster preview options.
     #[must_use]
     pub fn with_png(mut self, png: PngOptions) -> Self {
@@ -162,8 +178,8 @@ impl Options {
 
 /// Writes `drawing` in `format` to `out`.
 ///
-/// Returns the warnings of the writer — for HP-GL, the geometry clipped at the plotter's
-/// range — which the caller should show; the other formats return none.
+/// Returns the warnings of the writer — for HP-GL and G-code, the geometry clipped at the
+/// plotter's range — which the caller should show; the other formats return none.
 ///
 /// # Errors
 /// [`Error::Invalid`] for a drawing with non-finite numbers or unusable options (nothing is
@@ -180,6 +196,7 @@ pub fn write(
         Format::Hpgl => write_hpgl(drawing, &options.hpgl, out),
         Format::Json => write_json(drawing, options.json_precision, out).map(|()| Vec::new()),
         Format::Png => write_png(drawing, &options.png, out).map(|()| Vec::new()),
+        Format::Gcode => write_gcode(drawing, &options.gcode, out),
     }
 }
 

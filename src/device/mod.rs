@@ -11,6 +11,7 @@
 //! paper's origin (lower-left or centre), y-axis direction and an optional 90° rotation.
 
 pub mod clip;
+pub mod gcode;
 
 use crate::error::{Error, Location, Result};
 use crate::geom::Point2;

@@ -2,6 +2,7 @@
 
 mod output;
 mod plot_cmd;
+mod plotter_cmd;
 mod progress;
 mod render_cmd;
 mod splot_cmd;
@@ -29,6 +30,8 @@ enum Command {
     Splot(Box<splot_cmd::SplotArgs>),
     /// Print sampled values of functions (gnuplot's table terminal).
     Table(table_cmd::TableArgs),
+    /// Read SVG files (Inkscape's or anyone's) and write an optimised plot at true size.
+    Plotter(Box<plotter_cmd::PlotterArgs>),
     /// Report layers, paths, pen-down and pen-up length and plot time of an SVG, HPGL or JSON file.
     Stats(stats_cmd::StatsArgs),
 }
@@ -41,6 +44,7 @@ fn main() -> ExitCode {
         Command::Splot(args) => splot_cmd::run(*args),
         Command::Table(args) => table_cmd::run(args),
         Command::Stats(args) => stats_cmd::run(args),
+        Command::Plotter(args) => plotter_cmd::run(*args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

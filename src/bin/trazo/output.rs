@@ -4,7 +4,7 @@ use clap::Args;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use trazo::backend::{
-    self, write_file_atomic, Format, HpglOptions, Options, PngOptions, SvgOptions,
+    self, write_file_atomic, Format, GcodeOptions, HpglOptions, Options, PngOptions, SvgOptions,
 };
 use trazo::device::{self, PlotterMap};
 use trazo::drawing::{Drawing, PageSetup, PaperSize};
@@ -14,7 +14,8 @@ use trazo::{Error, Result};
 /// Page and output options.
 #[derive(Args, Debug, Clone)]
 pub struct OutputArgs {
-    /// Output file; the format follows its extension: .svg, .pdf, .hpgl/.plt, .json, .png.
+    /// Output file; the format follows its extension: .svg, .pdf, .hpgl/.plt, .gcode/.nc,
+    /// .json, .png.
     /// `-` writes SVG to standard output.
     #[arg(short, long)]
     pub output: Option<PathBuf>,
@@ -36,7 +37,8 @@ pub struct OutputArgs {
     /// Skip the plotter stage, even for HPGL.
     #[arg(long)]
     pub no_optimize: bool,
-    /// HPGL plotter: a built-in profile (hp7475a, hp7550a, roland-dxy, hp7585b) or NAME@FILE.json.
+    /// Plotter: an HPGL profile (hp7475a, hp7550a, roland-dxy, hp7585b), for .gcode a G-code
+    /// profile (grbl-servo, the default there, or grbl-z), or NAME@FILE.json.
     #[arg(long, default_value = "hp7475a")]
     pub device: String,
     /// HPGL paper name on the device (default: the device's first).
@@ -107,7 +109,7 @@ impl OutputArgs {
 
     /// Whether the output goes to a pen plotter (HPGL), which cannot paint fills over lines.
     pub fn is_plotter(&self) -> bool {
-        self.output.is_some() && matches!(self.format(), Ok(Format::Hpgl))
+        self.output.is_some() && matches!(self.format(), Ok(Format::Hpgl | Format::Gcode))
     }
 
     fn format(&self) -> Result<Format> {
@@ -125,6 +127,11 @@ impl OutputArgs {
                 "dpi",
                 format!("{}: expected 0 < dpi ≤ 4800", self.dpi),
             ));
+        }
+        if self.format()? == Format::Gcode {
+            return Ok(Options::default()
+                .with_precision(self.precision)
+                .with_gcode(GcodeOptions::default().with_device(self.gcode_profile()?)));
         }
         let profile = match self.device.split_once('@') {
             Some((name, file)) => device::find(&device::load_profiles(Path::new(file))?, name)?,
@@ -144,12 +151,25 @@ impl OutputArgs {
             .with_png(PngOptions::default().with_dpi(self.dpi)))
     }
 
+    /// The G-code machine `--device` names; the HPGL default (`hp7475a`) means `grbl-servo`.
+    fn gcode_profile(&self) -> Result<trazo::device::gcode::GcodeProfile> {
+        use trazo::device::gcode;
+        match self.device.split_once('@') {
+            Some((name, file)) => gcode::find(&gcode::load_profiles(Path::new(file))?, name),
+            None if self.device == "hp7475a" => {
+                gcode::find(&gcode::builtin_profiles(), "grbl-servo")
+            }
+            None => gcode::find(&gcode::builtin_profiles(), &self.device),
+        }
+    }
+
     /// Writes the drawing where `-o` says (atomically for files), after the plotter stage when
     /// it is on, and prints the writer's warnings on standard error.
     pub fn write(&self, drawing: &Drawing) -> Result<()> {
         let format = self.format()?;
         let options = self.options()?;
-        let run_optimizer = !self.no_optimize && (self.optimize || format == Format::Hpgl);
+        let run_optimizer =
+            !self.no_optimize && (self.optimize || matches!(format, Format::Hpgl | Format::Gcode));
         let canonical;
         let drawing = if self.canonical {
             let mut d = drawing.clone();

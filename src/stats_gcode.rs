@@ -1,0 +1,326 @@
+//! G-code read back for [`crate::stats`]: pen-down and pen-up length, lifts and plot time.
+//!
+//! Words are read per line (`;` and `( … )` comments removed): `G0`/`G1` moves, `G2`/`G3`
+//! arcs (centre by `I J`, flattened within 0.01 mm), `G4 P` dwells (seconds, as GRBL), `G20`/
+//! `G21` units, `G90`/`G91` absolute and relative, `F` feeds, `M0` pen changes (each starts a
+//! layer). The pen state comes from the header trazo writes (`; trazo pen-up: …`,
+//! `; trazo pen-down: …`); for other files a `Z` at or below 0 means the pen is down, and
+//! without any `Z`, `G1` draws and `G0` travels. The plot time follows the motion model: each
+//! move at its feed (`G0` at the header's `; trazo rapid:` speed, else
+//! [`StatsOptions::pen_up_speed`]), plus dwells. Other commands are counted in a warning.
+
+use super::{Pen, Stats, StatsOptions};
+use crate::error::{Error, Location, Result};
+use crate::geom::Point2;
+use std::collections::BTreeSet;
+use std::path::Path;
+
+/// G-code statistics of `text`; `source` names it in errors.
+///
+/// # Errors
+/// [`Error::Parse`] with the line of a malformed word or a non-finite number.
+pub fn gcode_stats(text: &str, source: &Path, options: &StatsOptions) -> Result<Stats> {
+    let mut pen = Pen::default();
+    let (mut pen_up_cmd, mut pen_down_cmd) = (None::<String>, None::<String>);
+    let mut rapid = options.pen_up_speed * 60.0;
+    let (mut absolute, mut scale) = (true, 1.0);
+    let (mut mode, mut feed) = (0u32, options.pen_down_speed * 60.0);
+    let mut z: Option<f64> = None;
+    let mut down = false;
+    let mut time = 0.0;
+    let mut ignored = BTreeSet::new();
+    let mut uses_z = false;
+    for (i, raw) in text.lines().enumerate() {
+        let at = || Location::new(source, i + 1);
+        let trimmed = raw.trim();
+        if let Some(c) = trimmed.strip_prefix("; trazo pen-up:") {
+            pen_up_cmd = Some(normalise(c));
+            continue;
+        }
+        if let Some(c) = trimmed.strip_prefix("; trazo pen-down:") {
+            pen_down_cmd = Some(normalise(c));
+            continue;
+        }
+        if let Some(r) = trimmed.strip_prefix("; trazo rapid:") {
+            rapid = number(r.trim()).filter(|v| *v > 0.0).ok_or_else(|| {
+                Error::parse(
+                    at(),
+                    format!("'{}': expected a positive rapid speed", r.trim()),
+                )
+            })?;
+            continue;
+        }
+        let code = strip_comments(raw);
+        let code = normalise(&code);
+        if code.is_empty() {
+            continue;
+        }
+        if pen_up_cmd.as_deref() == Some(code.as_str()) {
+            down = false;
+            continue;
+        }
+        if pen_down_cmd.as_deref() == Some(code.as_str()) {
+            down = true;
+            continue;
+        }
+        let words = words(&code).map_err(|m| Error::parse(at(), m))?;
+        let (mut x, mut y, mut zw, mut ij) = (None, None, None, (0.0, 0.0));
+        let mut motion = None;
+        for &(letter, value) in &words {
+            match letter {
+                'G' => {
+                    // Whole numbers only: G17.1 and the like are not taken into account.
+                    let whole = (value.fract() == 0.0 && (0.0..1000.0).contains(&value))
+                        .then_some(value as u32);
+                    match whole {
+                        Some(m @ 0..=3) => motion = Some(m),
+                        Some(4) => {
+                            let p = words.iter().find(|w| w.0 == 'P').map_or(0.0, |w| w.1);
+                            time += p.max(0.0);
+                        }
+                        Some(20) => scale = 25.4,
+                        Some(21) => scale = 1.0,
+                        Some(90) => absolute = true,
+                        Some(91) => absolute = false,
+                        Some(17 | 94) => {}
+                        _ => {
+                            ignored.insert(format!("G{value}"));
+                        }
+                    }
+                }
+                'X' => x = Some(value * scale),
+                'Y' => y = Some(value * scale),
+                'Z' => zw = Some(value * scale),
+                'I' => ij.0 = value * scale,
+                'J' => ij.1 = value * scale,
+                'F' => feed = value * scale,
+                'M' if value == 0.0 || value == 1.0 => pen.end_layer(),
+                'M' if [2.0, 3.0, 4.0, 5.0, 30.0].contains(&value) => {}
+                'P' | 'S' | 'N' => {}
+                other => {
+                    ignored.insert(format!("{other}{value}"));
+                }
+            }
+        }
+        if let Some(m) = motion {
+            mode = m;
+        }
+        if let Some(nz) = zw {
+            let nz = if absolute { nz } else { z.unwrap_or(0.0) + nz };
+            uses_z = true;
+            let speed = if mode == 0 { rapid } else { feed };
+            time += (nz - z.unwrap_or(nz)).abs() / speed * 60.0;
+            z = Some(nz);
+            if pen_up_cmd.is_none() {
+                down = nz <= 0.0;
+            }
+        }
+        if x.is_none() && y.is_none() {
+            continue;
+        }
+        let from = pen.at;
+        let to = if absolute {
+            Point2::new(x.unwrap_or(from.x), y.unwrap_or(from.y))
+        } else {
+            from + Point2::new(x.unwrap_or(0.0), y.unwrap_or(0.0))
+        };
+        let drawing = if pen_up_cmd.is_some() || uses_z {
+            down
+        } else {
+            mode != 0
+        };
+        let speed = if mode == 0 { rapid } else { feed };
+        if !(speed.is_finite() && speed > 0.0) {
+            return Err(Error::parse(
+                at(),
+                format!("feed {speed}: expected a positive feed"),
+            ));
+        }
+        let points = if mode == 2 || mode == 3 {
+            arc(from, to, from + Point2::new(ij.0, ij.1), mode == 2)
+        } else {
+            vec![to]
+        };
+        for p in points {
+            time += pen.at.distance(p) / speed * 60.0;
+            if drawing {
+                pen.line_to(p);
+            } else {
+                pen.move_to(p);
+            }
+        }
+    }
+    let mut stats = pen.finish(options);
+    stats.plot_time = time;
+    if !ignored.is_empty() {
+        let list: Vec<_> = ignored.into_iter().collect();
+        stats.warnings.push(format!(
+            "G-code words not taken into account: {}",
+            list.join(" ")
+        ));
+    }
+    Ok(stats)
+}
+
+/// Points after `from` along the arc to `to` about `centre` (clockwise for G2), within 0.01 mm.
+fn arc(from: Point2, to: Point2, centre: Point2, clockwise: bool) -> Vec<Point2> {
+    let r = from.distance(centre);
+    if r.is_nan() || r <= 1e-9 {
+        return vec![to];
+    }
+    let a0 = (from - centre).to_angle();
+    let a1 = (to - centre).to_angle();
+    let tau = std::f64::consts::TAU;
+    let mut sweep = if clockwise { a0 - a1 } else { a1 - a0 };
+    sweep = sweep.rem_euclid(tau);
+    if sweep < 1e-12 {
+        sweep = tau; // a full circle
+    }
+    let step = 2.0 * (1.0 - (0.01 / r).min(1.0)).acos();
+    let n = ((sweep / step.max(1e-6)).ceil() as usize).clamp(1, 100_000);
+    let mut out: Vec<Point2> = (1..n)
+        .map(|k| {
+            let t = sweep * k as f64 / n as f64;
+            let a = if clockwise { a0 - t } else { a0 + t };
+            centre + Point2::from_angle(a) * r
+        })
+        .collect();
+    out.push(to);
+    out
+}
+
+fn number(s: &str) -> Option<f64> {
+    s.parse::<f64>().ok().filter(|v| v.is_finite())
+}
+
+/// Upper-case, single spaces.
+fn normalise(s: &str) -> String {
+    s.split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ")
+        .to_ascii_uppercase()
+}
+
+fn strip_comments(line: &str) -> String {
+    let line = line.split(';').next().unwrap_or("");
+    let mut out = String::with_capacity(line.len());
+    let mut depth = 0;
+    for c in line.chars() {
+        match c {
+            '(' => depth += 1,
+            ')' if depth > 0 => depth -= 1,
+            _ if depth == 0 => out.push(c),
+            _ => {}
+        }
+    }
+    out
+}
+
+/// The words of one line: a letter and a finite number each.
+fn words(code: &str) -> std::result::Result<Vec<(char, f64)>, String> {
+    let mut out = Vec::new();
+    let chars: Vec<char> = code.chars().filter(|c| !c.is_whitespace()).collect();
+    let mut i = 0;
+    while i < chars.len() {
+        let letter = chars[i];
+        if !letter.is_ascii_alphabetic() {
+            return Err(format!(
+                "unexpected '{letter}'; expected a G-code word letter"
+            ));
+        }
+        let start = i + 1;
+        let mut j = start;
+        while j < chars.len() && (chars[j].is_ascii_digit() || "+-.".contains(chars[j])) {
+            j += 1;
+        }
+        let digits: String = chars[start..j].iter().collect();
+        let value = number(&digits)
+            .ok_or_else(|| format!("{letter}{digits}: expected a finite number after {letter}"))?;
+        out.push((letter, value));
+        i = j;
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn stats(text: &str) -> Stats {
+        gcode_stats(text, Path::new("t.gcode"), &StatsOptions::default()).unwrap()
+    }
+
+    #[test]
+    fn reads_trazo_output_back() {
+        use crate::backend::gcode::{gcode_string, GcodeOptions};
+        use crate::drawing::{Drawing, Pen as DrawPen, Polyline};
+        let mut d = Drawing::new(100.0, 50.0);
+        let l = d.layer_mut("a", DrawPen::default());
+        l.polylines.push(Polyline::open(vec![
+            Point2::new(10.0, 10.0),
+            Point2::new(40.0, 10.0),
+            Point2::new(40.0, 50.0),
+        ]));
+        l.polylines.push(Polyline::closed(vec![
+            Point2::new(50.0, 10.0),
+            Point2::new(60.0, 10.0),
+            Point2::new(60.0, 20.0),
+            Point2::new(50.0, 20.0),
+        ]));
+        let (text, _) = gcode_string(&d, &GcodeOptions::default()).unwrap();
+        let s = stats(&text);
+        assert_eq!((s.paths, s.pen_lifts, s.layers), (2, 2, 1));
+        assert!((s.pen_down - 110.0).abs() < 1e-9, "{}", s.pen_down);
+        // Travel: home → (10,10), (40,50) → (50,10), (50,10) → park (0,0).
+        let travel = 200f64.sqrt() + 1700f64.sqrt() + 2600f64.sqrt();
+        assert!((s.pen_up - travel).abs() < 1e-9, "{} vs {travel}", s.pen_up);
+        // Drawing at 2000 mm/min, travel at 5000, four pen moves of 0.15 s plus the first lift.
+        let expected = 110.0 / 2000.0 * 60.0 + travel / 5000.0 * 60.0 + 5.0 * 0.15;
+        assert!(
+            (s.plot_time - expected).abs() < 1e-9,
+            "{} vs {expected}",
+            s.plot_time
+        );
+        assert!(s.warnings.is_empty(), "{:?}", s.warnings);
+    }
+
+    #[test]
+    fn foreign_gcode_with_z_arcs_and_inches() {
+        let s = stats(
+            "G20 G90 (inches)\nG0 Z0.2\nG0 X1 Y0\nG1 Z-0.01 F10\nG2 X-1 Y0 I-1 J0 F20\nG0 Z0.2\nG28\n",
+        );
+        // Half a circle of radius 1 in, clockwise (y up): under the bottom.
+        assert!(
+            (s.pen_down - std::f64::consts::PI * 25.4).abs() < 0.05,
+            "{}",
+            s.pen_down
+        );
+        assert_eq!(s.paths, 1);
+        let b = s.bounds.unwrap();
+        assert!(
+            (b.0.y + 25.4).abs() < 0.02 && b.1.y.abs() < 1e-9,
+            "clockwise: {b:?}"
+        );
+        assert!(s.warnings[0].contains("G28"), "{:?}", s.warnings);
+        let plain = stats("G0 X10\nG1 X20 F600\nG0 X0\n");
+        assert_eq!((plain.pen_down, plain.pen_up), (10.0, 30.0));
+    }
+
+    #[test]
+    fn malformed_words_name_the_line() {
+        for bad in ["G1 X1\nG1 X=3\n", "G1 Xnan\n", "G1 X1.2.3\n", "G1 X\n"] {
+            let err = gcode_stats(bad, Path::new("b.gcode"), &StatsOptions::default())
+                .unwrap_err()
+                .to_string();
+            assert!(err.starts_with("b.gcode:"), "{err}");
+        }
+        let err = gcode_stats(
+            "G1 X1\nG1 X=3\n",
+            Path::new("b.gcode"),
+            &StatsOptions::default(),
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(err.starts_with("b.gcode:2:"), "{err}");
+    }
+}
