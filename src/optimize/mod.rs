@@ -14,6 +14,7 @@
 pub mod join;
 pub mod merge;
 pub mod order;
+pub mod two_opt;
 
 use crate::drawing::{Drawing, Layer, Polyline};
 use crate::error::{Error, Result};
@@ -33,7 +34,7 @@ pub struct OptimizeOptions {
     pub simplify: bool,
     /// Order paths by greedy nearest neighbour (with reversal). Default true.
     pub sort: bool,
-    /// Improve the order with a windowed 2-opt pass. Default false.
+    /// Improve the order with 2-opt over neighbour lists ([`two_opt`]). Default false.
     pub two_opt: bool,
     /// Where the pen starts, page mm. Default the origin.
     pub home: Point2,

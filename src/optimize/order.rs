@@ -1,5 +1,5 @@
 //! Path ordering to cut pen-up travel: greedy nearest neighbour over a grid of end points,
-//! with path reversal, and an optional windowed 2-opt pass.
+//! with path reversal, and an optional 2-opt pass with neighbour lists ([`super::two_opt`]).
 //!
 //! The grid has about one cell per path over the bounding box of the end points. A query scans
 //! rings of cells around the pen until the best candidate is closer than the next ring can be;
@@ -28,24 +28,38 @@ pub fn order(paths: Vec<Polyline>, home: Point2, two_opt: bool) -> Vec<Polyline>
             ]
         })
         .collect();
-    let mut grid = Grid::new(&ends);
-    let mut used = vec![false; n];
-    let mut seq: Vec<(u32, bool)> = Vec::with_capacity(n);
-    let mut at = home;
-    for _ in 0..n {
-        let Some(end_id) = grid.nearest(at) else {
-            break;
-        };
-        let path = (end_id / 2) as usize;
-        let reversed = end_id % 2 == 1;
-        used[path] = true;
-        grid.remove(ends[path][0], path as u32 * 2);
-        grid.remove(ends[path][1], path as u32 * 2 + 1);
-        seq.push((path as u32, reversed));
-        at = ends[path][usize::from(!reversed)];
-    }
+    let mut seq = nearest_neighbour(&ends, home);
     if two_opt {
-        improve(&mut seq, &ends, home);
+        // 2-opt from greedy matching of close ends (chains joined by nearest neighbour): a
+        // better start than nearest neighbour, whose late long jumps need long reversals. The
+        // improvement minimises the cycle back home, so it is kept only if the plot gains.
+        let best = travel(&seq, &ends, home);
+        let vertices = super::two_opt::vertices(&ends, home);
+        let neighbours = super::two_opt::neighbours(&vertices);
+        let chains = super::two_opt::greedy_chains(&ends, &vertices, &neighbours);
+        let chain_ends: Vec<[Point2; 2]> = chains
+            .iter()
+            .map(|c| {
+                let (first, last) = (c[0], c[c.len() - 1]);
+                [start_end(&ends, first).0, start_end(&ends, last).1]
+            })
+            .collect();
+        let matched: Vec<(u32, bool)> = nearest_neighbour(&chain_ends, home)
+            .into_iter()
+            .flat_map(|(c, rev)| {
+                let chain = &chains[c as usize];
+                let steps: Vec<(u32, bool)> = if rev {
+                    chain.iter().rev().map(|&(k, r)| (k, !r)).collect()
+                } else {
+                    chain.clone()
+                };
+                steps
+            })
+            .collect();
+        let better = super::two_opt::improve(&matched, &ends, home, &neighbours);
+        if travel(&better, &ends, home) < best {
+            seq = better;
+        }
     }
     let mut slots: Vec<Option<Polyline>> = paths.into_iter().map(Some).collect();
     seq.into_iter()
@@ -63,6 +77,26 @@ pub fn order(paths: Vec<Polyline>, home: Point2, two_opt: bool) -> Vec<Polyline>
         .collect()
 }
 
+/// Greedy nearest neighbour with reversal over the grid of end points.
+fn nearest_neighbour(ends: &[[Point2; 2]], home: Point2) -> Vec<(u32, bool)> {
+    let n = ends.len();
+    let mut grid = Grid::new(ends);
+    let mut seq: Vec<(u32, bool)> = Vec::with_capacity(n);
+    let mut at = home;
+    for _ in 0..n {
+        let Some(end_id) = grid.nearest(at) else {
+            break;
+        };
+        let path = (end_id / 2) as usize;
+        let reversed = end_id % 2 == 1;
+        grid.remove(ends[path][0], path as u32 * 2);
+        grid.remove(ends[path][1], path as u32 * 2 + 1);
+        seq.push((path as u32, reversed));
+        at = ends[path][usize::from(!reversed)];
+    }
+    seq
+}
+
 fn start_end(ends: &[[Point2; 2]], (i, rev): (u32, bool)) -> (Point2, Point2) {
     let e = ends[i as usize];
     if rev {
@@ -72,37 +106,16 @@ fn start_end(ends: &[[Point2; 2]], (i, rev): (u32, bool)) -> (Point2, Point2) {
     }
 }
 
-/// Windowed 2-opt: reverse a run of paths (each one flipped) when that shortens the travel.
-fn improve(seq: &mut [(u32, bool)], ends: &[[Point2; 2]], home: Point2) {
-    const WINDOW: usize = 32;
-    let n = seq.len();
-    for _pass in 0..3 {
-        let mut better = false;
-        for i in 0..n {
-            for j in i + 1..n.min(i + WINDOW) {
-                let prev = if i == 0 {
-                    home
-                } else {
-                    start_end(ends, seq[i - 1]).1
-                };
-                let (si, _) = start_end(ends, seq[i]);
-                let (_, ej) = start_end(ends, seq[j]);
-                let next = (j + 1 < n).then(|| start_end(ends, seq[j + 1]).0);
-                let before = prev.distance(si) + next.map_or(0.0, |q| ej.distance(q));
-                let after = prev.distance(ej) + next.map_or(0.0, |q| si.distance(q));
-                if after < before - 1e-9 {
-                    seq[i..=j].reverse();
-                    for s in &mut seq[i..=j] {
-                        s.1 = !s.1;
-                    }
-                    better = true;
-                }
-            }
-        }
-        if !better {
-            break;
-        }
+/// Pen-up travel of the order `seq` from `home`.
+fn travel(seq: &[(u32, bool)], ends: &[[Point2; 2]], home: Point2) -> f64 {
+    let mut at = home;
+    let mut total = 0.0;
+    for &step in seq {
+        let (a, b) = start_end(ends, step);
+        total += at.distance(a);
+        at = b;
     }
+    total
 }
 
 struct Grid {

@@ -57,6 +57,9 @@ pub struct OutputArgs {
     /// PNG resolution, dots per inch.
     #[arg(long, default_value_t = 96.0)]
     pub dpi: f64,
+    /// Improve the plotter stage's order with 2-opt (set by `trazo plotter`).
+    #[arg(skip)]
+    pub improve_order: bool,
 }
 
 impl OutputArgs {
@@ -181,7 +184,8 @@ impl OutputArgs {
         };
         let optimized;
         let drawing = if run_optimizer {
-            let (d, report) = optimize(drawing, &OptimizeOptions::default())?;
+            let stage = OptimizeOptions::default().with_two_opt(self.improve_order);
+            let (d, report) = optimize(drawing, &stage)?;
             eprintln!(
                 "trazo: plotter stage: {} → {} paths, pen-up travel {:.1} → {:.1} mm",
                 report.before.paths, report.after.paths, report.before.pen_up, report.after.pen_up

@@ -72,6 +72,9 @@ pub struct PlotterArgs {
     /// Skip the plotter stage (dedupe, join, sort).
     #[arg(long)]
     pub no_optimize: bool,
+    /// Order paths by greedy nearest neighbour only (no 2-opt improvement).
+    #[arg(long)]
+    pub greedy_order: bool,
     /// Plotter: an HPGL profile (hp7475a, hp7550a, roland-dxy, hp7585b), for .gcode a G-code
     /// profile (grbl-servo, the default there, or grbl-z), or NAME@FILE.json.
     #[arg(long, default_value = "hp7475a")]
@@ -159,6 +162,7 @@ pub fn run(args: PlotterArgs) -> Result<()> {
         max_pairs: None,
         canonical: false,
         dpi: 96.0,
+        improve_order: !args.greedy_order,
     };
     out.write(&placed.drawing)
 }
