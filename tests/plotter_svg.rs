@@ -364,3 +364,92 @@ fn external_references_are_never_opened() {
         std::thread::sleep(std::time::Duration::from_millis(50));
     }
 }
+
+/// The pen-up travel after the plotter stage, from its report on standard error.
+fn pen_up_after(stderr: &str) -> (usize, f64) {
+    let line = stderr
+        .lines()
+        .find(|l| l.contains("plotter stage"))
+        .unwrap_or_else(|| panic!("no stage report: {stderr}"));
+    let paths = line.split(" → ").nth(1).unwrap().split(' ').next().unwrap();
+    let travel = line.rsplit(" → ").next().unwrap().trim_end_matches(" mm");
+    (paths.parse().unwrap(), travel.parse().unwrap())
+}
+
+/// A deterministic generator, so the inputs are the same on every run.
+fn lcg(state: &mut u64) -> f64 {
+    *state = state
+        .wrapping_mul(6364136223846793005)
+        .wrapping_add(1442695040888963407);
+    (*state >> 11) as f64 / (1u64 << 53) as f64
+}
+
+#[test]
+fn improved_order_beats_greedy_by_15_percent_and_grids_join_to_their_minimum() {
+    let dir = common::scratch("plotter-order");
+    let mut state = 42u64;
+    let mut svg = String::from(
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="210mm" height="297mm" viewBox="0 0 210 297"><g stroke="black">"#,
+    );
+    for _ in 0..5000 {
+        let (x, y) = (
+            10.0 + 190.0 * lcg(&mut state),
+            10.0 + 277.0 * lcg(&mut state),
+        );
+        let (len, a) = (
+            1.0 + 4.0 * lcg(&mut state),
+            std::f64::consts::TAU * lcg(&mut state),
+        );
+        svg.push_str(&format!(
+            r#"<line x1="{x:.4}" y1="{y:.4}" x2="{:.4}" y2="{:.4}"/>"#,
+            x + len * a.cos(),
+            y + len * a.sin()
+        ));
+    }
+    svg.push_str("</g></svg>");
+    let input = dir.join("random.svg");
+    std::fs::write(&input, &svg).unwrap();
+    let out = dir.join("o.json");
+    let greedy = trazo(&["plotter", s(&input), "-o", s(&out), "--greedy-order"]);
+    let better = trazo(&["plotter", s(&input), "-o", s(&out)]);
+    let (_, g) = pen_up_after(&String::from_utf8_lossy(&greedy.stderr));
+    let (_, b) = pen_up_after(&String::from_utf8_lossy(&better.stderr));
+    assert!(b <= 0.85 * g, "pen-up {b} mm vs greedy {g} mm");
+
+    // A shuffled 60 × 60 grid of unit segments, each in a random direction: the minimum path
+    // count is 4 × 58 / 2 = 116 (one path end at each odd-degree border point).
+    let mut segs = Vec::new();
+    for i in 0..60 {
+        for j in 0..59 {
+            segs.push(((j, i), (j + 1, i)));
+            segs.push(((i, j), (i, j + 1)));
+        }
+    }
+    for k in (1..segs.len()).rev() {
+        let r = (lcg(&mut state) * (k + 1) as f64) as usize;
+        segs.swap(k, r.min(k));
+    }
+    let mut svg = String::from(
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="80mm" height="80mm" viewBox="0 0 80 80"><g stroke="black">"#,
+    );
+    for (a, b) in segs {
+        let (a, b) = if lcg(&mut state) < 0.5 {
+            (a, b)
+        } else {
+            (b, a)
+        };
+        svg.push_str(&format!(
+            r#"<line x1="{}" y1="{}" x2="{}" y2="{}"/>"#,
+            a.0 + 10,
+            a.1 + 10,
+            b.0 + 10,
+            b.1 + 10
+        ));
+    }
+    svg.push_str("</g></svg>");
+    let input = dir.join("grid.svg");
+    std::fs::write(&input, &svg).unwrap();
+    let run = trazo(&["plotter", s(&input), "-o", s(&out)]);
+    let (paths, _) = pen_up_after(&String::from_utf8_lossy(&run.stderr));
+    assert!(paths as f64 <= 1.05 * 116.0, "{paths} paths");
+}
