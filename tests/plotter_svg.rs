@@ -453,3 +453,51 @@ fn improved_order_beats_greedy_by_15_percent_and_grids_join_to_their_minimum() {
     let (paths, _) = pen_up_after(&String::from_utf8_lossy(&run.stderr));
     assert!(paths as f64 <= 1.05 * 116.0, "{paths} paths");
 }
+
+/// Text becomes the outlines of its glyphs when a system font is found (`.ci/run` installs
+/// DejaVu); without one it is counted in a note.
+#[test]
+fn text_is_drawn_as_glyph_outlines() {
+    let dir = common::scratch("plotter-text");
+    let input = dir.join("text.svg");
+    std::fs::write(
+        &input,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="100mm" height="30mm" viewBox="0 0 100 30">
+        <text x="5" y="20" font-family="DejaVu Sans" font-size="12">trazo</text></svg>"#,
+    )
+    .unwrap();
+    let out = dir.join("text.json");
+    let run = trazo(&["plotter", s(&input), "-o", s(&out)]);
+    let err = String::from_utf8_lossy(&run.stderr);
+    if err.contains("no font found") {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "a font is required under CI: {err}"
+        );
+        assert!(
+            !run.status.success() && err.contains("1 text element(s) not drawn"),
+            "{err}"
+        );
+        return;
+    }
+    assert!(run.status.success(), "{err}");
+    let v = json(&out);
+    let layers = layer_lengths(&v);
+    // Five glyphs of 12 user units (mm) in height: a few hundred mm of outline, inside the text's box.
+    assert!(layers[0].2 > 100.0 && layers[0].2 < 1000.0, "{layers:?}");
+    let paths = v["layers"][0]["polylines"].as_array().unwrap();
+    assert!(
+        paths.len() >= 5,
+        "one outline or more per glyph: {}",
+        paths.len()
+    );
+    for p in paths {
+        for q in p["points"].as_array().unwrap() {
+            let (x, y) = (q[0].as_f64().unwrap(), q[1].as_f64().unwrap());
+            assert!(
+                (4.0..60.0).contains(&x) && (7.0..24.0).contains(&y),
+                "({x}, {y})"
+            );
+        }
+    }
+}
