@@ -57,6 +57,7 @@ pub mod expr;
 pub mod geom;
 pub mod gnuplot;
 pub mod hidden;
+pub mod input;
 pub mod input_text;
 pub mod limits;
 pub mod model;

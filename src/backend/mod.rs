@@ -6,6 +6,7 @@
 
 mod atomic;
 pub mod dxf;
+pub mod gcode;
 pub mod hpgl;
 pub mod json;
 pub mod number;
@@ -21,6 +22,7 @@ use std::path::Path;
 
 pub use atomic::{remove_pending_temp, write_file_atomic};
 pub use dxf::{write_dxf, DxfOptions};
+pub use gcode::{write_gcode, GcodeOptions};
 pub use hpgl::{write_hpgl, HpglOptions};
 pub use json::{read_json, write_json};
 pub use pdf::{pdf_pages_bytes, write_pdf, PdfOptions};
@@ -43,6 +45,8 @@ pub enum Format {
     Png,
     /// `.dxf`: DXF R2000 for CAD programs.
     Dxf,
+    /// `.gcode` or `.nc`: G-code for GRBL-style pen plotters.
+    Gcode,
 }
 
 impl Format {
@@ -55,6 +59,8 @@ impl Format {
         ("json", Format::Json),
         ("png", Format::Png),
         ("dxf", Format::Dxf),
+        ("gcode", Format::Gcode),
+        ("nc", Format::Gcode),
     ];
 
     /// The format selected by `path`'s extension (case-insensitive).
@@ -115,6 +121,8 @@ pub struct Options {
     pub png: PngOptions,
     /// DXF writer options.
     pub dxf: DxfOptions,
+    /// G-code writer options (machine profile).
+    pub gcode: GcodeOptions,
 }
 
 impl Default for Options {
@@ -127,6 +135,7 @@ impl Default for Options {
             json_precision: 3,
             png: PngOptions::default(),
             dxf: DxfOptions::default(),
+            gcode: GcodeOptions::default(),
         }
     }
 }
@@ -153,6 +162,13 @@ impl Options {
         self
     }
 
+    /// With G-code options.
+    #[must_use]
+    pub fn with_gcode(mut self, gcode: GcodeOptions) -> Self {
+        self.gcode = gcode;
+        self
+    }
+
     /// With raster preview options.
     #[must_use]
     pub fn with_png(mut self, png: PngOptions) -> Self {
@@ -171,8 +187,8 @@ impl Options {
 
 /// Writes `drawing` in `format` to `out`.
 ///
-/// Returns the warnings of the writer — for HP-GL, the geometry clipped at the plotter's
-/// range — which the caller should show; the other formats return none.
+/// Returns the warnings of the writer — for HP-GL and G-code, the geometry clipped at the
+/// plotter's range — which the caller should show; the other formats return none.
 ///
 /// # Errors
 /// [`Error::Invalid`] for a drawing with non-finite numbers or unusable options (nothing is
@@ -190,6 +206,7 @@ pub fn write(
         Format::Json => write_json(drawing, options.json_precision, out).map(|()| Vec::new()),
         Format::Png => write_png(drawing, &options.png, out).map(|()| Vec::new()),
         Format::Dxf => write_dxf(drawing, &options.dxf, out).map(|()| Vec::new()),
+        Format::Gcode => write_gcode(drawing, &options.gcode, out),
     }
 }
 

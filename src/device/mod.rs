@@ -10,6 +10,7 @@
 //! [`PlotterMap`] maps page millimetres (origin bottom-left, y up) to plotter units, with the
 //! paper's origin (lower-left or centre), y-axis direction and an optional 90° rotation.
 
+pub mod gcode;
 pub mod policy;
 
 pub use policy::{pen_on_device, plotter_page, resolve};

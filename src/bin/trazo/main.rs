@@ -3,6 +3,7 @@
 mod gnuplot_cmd;
 mod output;
 mod plot_cmd;
+mod plotter_cmd;
 mod progress;
 mod render_cmd;
 mod sheet_cmd;
@@ -37,6 +38,8 @@ enum Command {
     Gnuplot(gnuplot_cmd::GnuplotArgs),
     /// Print sampled values of functions (gnuplot's table terminal).
     Table(table_cmd::TableArgs),
+    /// Read SVG files (Inkscape's or anyone's) and write an optimised plot at true size.
+    Plotter(Box<plotter_cmd::PlotterArgs>),
     /// Report layers, paths, pen-down and pen-up length and plot time of an SVG, HPGL or JSON file.
     Stats(stats_cmd::StatsArgs),
 }
@@ -52,6 +55,7 @@ fn main() -> ExitCode {
         Command::Table(args) => table_cmd::run(args),
         Command::Gnuplot(args) => gnuplot_cmd::run(args),
         Command::Stats(args) => stats_cmd::run(args),
+        Command::Plotter(args) => plotter_cmd::run(*args),
     });
     match result {
         Ok(()) => ExitCode::SUCCESS,
