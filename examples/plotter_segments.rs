@@ -104,7 +104,10 @@ pub fn plot(device: &str, out_dir: &Path) -> trazo::Result<Plotted> {
     let hpgl_options = HpglOptions::default().with_device(resolve(device)?);
     let drawing = to_drawing(&my_segments());
     let (optimised, report) = optimize(&drawing, &OptimizeOptions::default())?;
-    let (hpgl, raw_hpgl) = (out_dir.join("segments.hpgl"), out_dir.join("segments-raw.hpgl"));
+    let (hpgl, raw_hpgl) = (
+        out_dir.join("segments.hpgl"),
+        out_dir.join("segments-raw.hpgl"),
+    );
     let mut warnings = Vec::new();
     write_file_atomic(&raw_hpgl, |w| {
         write_hpgl(&drawing, &hpgl_options, w).map(|_| ())
@@ -124,7 +127,9 @@ pub fn plot(device: &str, out_dir: &Path) -> trazo::Result<Plotted> {
 fn main() -> ExitCode {
     let mut args = std::env::args().skip(1);
     let device = args.next().unwrap_or_else(|| "hp7550a".into());
-    let out_dir = args.next().map_or_else(|| PathBuf::from("."), PathBuf::from);
+    let out_dir = args
+        .next()
+        .map_or_else(|| PathBuf::from("."), PathBuf::from);
     match plot(&device, &out_dir) {
         Ok(done) => {
             for w in &done.warnings {
@@ -195,13 +200,23 @@ mod tests {
         assert_eq!(done.report.after.paths, 72);
         let raw = travel(&std::fs::read_to_string(&done.raw_hpgl).unwrap());
         let opt = travel(&std::fs::read_to_string(&done.hpgl).unwrap());
-        eprintln!("pen up {:.0} → {:.0} units, pen down {:.0} → {:.0}", raw.0, opt.0, raw.1, opt.1);
+        eprintln!(
+            "pen up {:.0} → {:.0} units, pen down {:.0} → {:.0}",
+            raw.0, opt.0, raw.1, opt.1
+        );
         assert!(opt.0 < 0.25 * raw.0, "pen-up travel {} → {}", raw.0, opt.0);
         // The same ink: pen-down travel equal within the plotter grid's rounding.
-        assert!((opt.1 - raw.1).abs() < 1e-3 * raw.1, "{} vs {}", raw.1, opt.1);
+        assert!(
+            (opt.1 - raw.1).abs() < 1e-3 * raw.1,
+            "{} vs {}",
+            raw.1,
+            opt.1
+        );
         // The optimiser's own figures (page mm) agree with the programs' (0.025 mm a unit).
         let unit = resolve("hp7550a").unwrap().unit_mm;
-        assert!((opt.1 * unit - done.report.after.pen_down).abs() < 0.01 * done.report.after.pen_down);
+        assert!(
+            (opt.1 * unit - done.report.after.pen_down).abs() < 0.01 * done.report.after.pen_down
+        );
         common::check_hpgl(&done.raw_hpgl);
         common::check_hpgl(&done.hpgl);
         std::fs::remove_dir_all(&dir).unwrap();

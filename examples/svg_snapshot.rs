@@ -58,7 +58,10 @@ pub fn snapshot_svg(vertices: Vec<Point3>, faces: Vec<Vec<u32>>) -> trazo::Resul
     round_points(&mut drawing, PRECISION);
     split_into_segments(&mut drawing);
     drawing.canonicalize();
-    Ok(svg_string(&drawing, &SvgOptions::default().with_precision(PRECISION)))
+    Ok(svg_string(
+        &drawing,
+        &SvgOptions::default().with_precision(PRECISION),
+    ))
 }
 
 /// Replaces every polyline by its segments, each a two-point polyline.
@@ -104,15 +107,15 @@ pub fn golden_path(name: &str) -> PathBuf {
         .join(name)
 }
 
-/// Compares `text` with the golden file `name`. With `TRAZO_BLESS` set the golden file is
-/// (re)written instead. On a mismatch the text is written beside it as `*.new.svg` and the error
+/// Compares `text` with the golden file `name`; with `bless` (the test passes whether
+/// `TRAZO_BLESS` is set) the golden file is (re)written instead. On a mismatch the text is written beside it as `*.new.svg` and the error
 /// names the first differing line.
 ///
 /// # Errors
 /// A missing or different golden file, as a one-line message.
-pub fn check_snapshot(name: &str, text: &str) -> Result<(), String> {
+pub fn check_snapshot(name: &str, text: &str, bless: bool) -> Result<(), String> {
     let path = golden_path(name);
-    if std::env::var_os("TRAZO_BLESS").is_some() {
+    if bless {
         return std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()));
     }
     let expected = std::fs::read_to_string(&path).map_err(|e| {
@@ -171,7 +174,8 @@ mod tests {
     fn the_house_matches_its_snapshot() {
         let (vertices, faces) = house();
         let svg = snapshot_svg(vertices, faces).unwrap();
-        if let Err(e) = check_snapshot("house.svg", &svg) {
+        let bless = std::env::var_os("TRAZO_BLESS").is_some();
+        if let Err(e) = check_snapshot("house.svg", &svg, bless) {
             panic!("{e}");
         }
     }
@@ -204,7 +208,10 @@ mod tests {
             }
             assert_ne!(shuffled, faces);
             let svg = snapshot_svg(moved, shuffled).unwrap();
-            assert!(svg == reference, "seed {seed}: shuffled input changed the bytes");
+            assert!(
+                svg == reference,
+                "seed {seed}: shuffled input changed the bytes"
+            );
         }
     }
 
@@ -213,11 +220,15 @@ mod tests {
         let (mut vertices, faces) = house();
         vertices[3].z = 5.5; // the front gable 0.5 m higher
         let svg = snapshot_svg(vertices, faces).unwrap();
-        let err = check_snapshot("house.svg", &svg).unwrap_err();
+        // Never blessed: this change is the one the golden file must catch.
+        let err = check_snapshot("house.svg", &svg, false).unwrap_err();
         let new = golden_path("house.new.svg");
         assert_eq!(std::fs::read_to_string(&new).unwrap(), svg);
         std::fs::remove_file(&new).unwrap();
-        assert!(err.contains("first at line") && !err.contains('\n'), "{err}");
+        assert!(
+            err.contains("first at line") && !err.contains('\n'),
+            "{err}"
+        );
         let golden = std::fs::read_to_string(golden_path("house.svg")).unwrap();
         let changed = golden
             .lines()
@@ -238,12 +249,18 @@ mod tests {
                 .build()
                 .unwrap();
             // The icosphere is counter-clockwise seen from outside: reverse for the seed's order.
-            let clockwise = faces.iter().map(|f| f.iter().rev().copied().collect()).collect();
+            let clockwise = faces
+                .iter()
+                .map(|f| f.iter().rev().copied().collect())
+                .collect();
             pool.install(|| snapshot_svg(vertices.clone(), clockwise).unwrap())
         };
         let one = on(1);
         assert!(one.matches("<path").count() > 100, "{one}");
-        assert!(on(4) == one && on(3) == one, "the thread count changed the bytes");
+        assert!(
+            on(4) == one && on(3) == one,
+            "the thread count changed the bytes"
+        );
     }
 
     #[test]

@@ -61,7 +61,11 @@ pub fn export(model: &Path, out_dir: &Path) -> trazo::Result<Exported> {
         write_svg(&sheet.drawing, &SvgOptions::default(), w)
     })?;
     write_file_atomic(&pdf, |w| {
-        write_pdf(&sheet.drawing, &PdfOptions::default().with_title(stem.as_str()), w)
+        write_pdf(
+            &sheet.drawing,
+            &PdfOptions::default().with_title(stem.as_str()),
+            w,
+        )
     })?;
     Ok(Exported { sheet, svg, pdf })
 }
@@ -72,7 +76,9 @@ fn main() -> ExitCode {
         || Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/bracket.stl"),
         PathBuf::from,
     );
-    let out_dir = args.next().map_or_else(|| PathBuf::from("."), PathBuf::from);
+    let out_dir = args
+        .next()
+        .map_or_else(|| PathBuf::from("."), PathBuf::from);
     match export(&model, &out_dir) {
         Ok(done) => {
             println!(
@@ -149,8 +155,8 @@ mod tests {
         let (lo, hi) = front.paper_box;
         assert!((hi.x - lo.x - 60.0).abs() < 1e-9 && (hi.y - lo.y - 50.0).abs() < 1e-9);
         let bottom = 297.0 - lo.y; // SVG y runs down from the top of the page.
-        // The mesh's triangles may cut that edge into pieces: their union must be the whole
-        // 60 mm, without gaps.
+                                   // The mesh's triangles may cut that edge into pieces: their union must be the whole
+                                   // 60 mm, without gaps.
         let mut pieces: Vec<(f64, f64)> = svg_segments(&svg, "visible")
             .iter()
             .filter(|(a, b)| (a.1 - bottom).abs() < 1e-3 && (b.1 - bottom).abs() < 1e-3)
@@ -160,7 +166,10 @@ mod tests {
         pieces.sort_by(|a, b| a.0.total_cmp(&b.0));
         let mut reach = lo.x;
         for (from, to) in &pieces {
-            assert!(*from <= reach + 1e-3, "gap on the bottom edge at {reach} mm: {pieces:?}");
+            assert!(
+                *from <= reach + 1e-3,
+                "gap on the bottom edge at {reach} mm: {pieces:?}"
+            );
             reach = reach.max(*to);
         }
         assert!(
@@ -180,7 +189,10 @@ mod tests {
         let (tlo, thi) = top.paper_box;
         assert!((thi.x - tlo.x - 60.0).abs() < 1e-9 && (thi.y - tlo.y - 50.0).abs() < 1e-9);
         let in_top = |p: &(f64, f64)| {
-            p.0 > tlo.x + 1e-3 && p.0 < thi.x - 1e-3 && 297.0 - p.1 > tlo.y + 1e-3 && 297.0 - p.1 < thi.y - 1e-3
+            p.0 > tlo.x + 1e-3
+                && p.0 < thi.x - 1e-3
+                && 297.0 - p.1 > tlo.y + 1e-3
+                && 297.0 - p.1 < thi.y - 1e-3
         };
         let hole: Vec<(f64, f64)> = svg_segments(&svg, "visible")
             .into_iter()
@@ -199,7 +211,10 @@ mod tests {
     #[test]
     fn a_missing_model_is_a_one_line_error_and_no_file() {
         let dir = common::scratch("example-technical-drawing-bad");
-        let e = export(&dir.join("nope.stl"), &dir).err().unwrap().to_string();
+        let e = export(&dir.join("nope.stl"), &dir)
+            .err()
+            .unwrap()
+            .to_string();
         assert!(e.contains("nope.stl") && !e.contains('\n'), "{e}");
         assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 0);
         std::fs::remove_dir_all(&dir).unwrap();
