@@ -143,26 +143,32 @@ mod tests {
             "{}",
             &svg[..300]
         );
-        // The bracket is 6 × 5 × 5 cm (flange 6 cm long, plate 5 cm high): in the front view
-        // (looking along +y) its outline is 60 × 50 mm, and the flange's bottom edge is one
-        // visible straight line 60.000 mm long on paper.
-        let front = done
-            .sheet
-            .views
-            .iter()
-            .find(|v| v.name == ViewName::Front)
-            .unwrap();
-        let (lo, hi) = front.paper_box;
-        assert!((hi.x - lo.x - 60.0).abs() < 1e-9 && (hi.y - lo.y - 50.0).abs() < 1e-9);
-        let bottom = 297.0 - lo.y; // SVG y runs down from the top of the page.
-                                   // The mesh's triangles may cut that edge into pieces: their union must be the whole
-                                   // 60 mm, without gaps.
+        // The bracket is 6 × 5 × 5 cm (flange 6 × 5 cm, plate 5 cm high): the front view
+        // (x by z) and the top view (x by y) both have a 60 × 50 mm outline on paper.
+        let paper_box = |name: ViewName| {
+            let view = done.sheet.views.iter().find(|v| v.name == name).unwrap();
+            let (lo, hi) = view.paper_box;
+            assert!(
+                (hi.x - lo.x - 60.0).abs() < 1e-9 && (hi.y - lo.y - 50.0).abs() < 1e-9,
+                "{name:?}: {lo} to {hi}"
+            );
+            (lo, hi)
+        };
+        let (lo, hi) = paper_box(ViewName::Front);
+        // The flange's bottom edge is drawn as visible lines along the whole 60 mm. The mesh's
+        // triangles may cut it into pieces: their union must cover it without gaps. (SVG y runs
+        // down from the top of the page.)
+        let bottom = 297.0 - lo.y;
         let mut pieces: Vec<(f64, f64)> = svg_segments(&svg, "visible")
             .iter()
             .filter(|(a, b)| (a.1 - bottom).abs() < 1e-3 && (b.1 - bottom).abs() < 1e-3)
             .filter(|(a, b)| a.0.min(b.0) >= lo.x - 1e-3 && a.0.max(b.0) <= hi.x + 1e-3)
             .map(|(a, b)| (a.0.min(b.0), a.0.max(b.0)))
             .collect();
+        assert!(
+            !pieces.is_empty(),
+            "no visible line on the front view's bottom"
+        );
         pieces.sort_by(|a, b| a.0.total_cmp(&b.0));
         let mut reach = lo.x;
         for (from, to) in &pieces {
@@ -180,14 +186,7 @@ mod tests {
             hi.x
         );
         // The hole (2 cm across) seen in the top view spans 20 mm of paper.
-        let top = done
-            .sheet
-            .views
-            .iter()
-            .find(|v| v.name == ViewName::Top)
-            .unwrap();
-        let (tlo, thi) = top.paper_box;
-        assert!((thi.x - tlo.x - 60.0).abs() < 1e-9 && (thi.y - tlo.y - 50.0).abs() < 1e-9);
+        let (tlo, thi) = paper_box(ViewName::Top);
         let in_top = |p: &(f64, f64)| {
             p.0 > tlo.x + 1e-3
                 && p.0 < thi.x - 1e-3
