@@ -5,7 +5,9 @@
 
 mod common;
 
-use common::{check_hpgl, check_pdf, check_svg, ezdxf, fixture, golden, python, scratch, tool};
+use common::{
+    check_hpgl, check_pdf, check_svg, ezdxf, fixture, golden, python, scratch, svg_layer_box, tool,
+};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -50,28 +52,7 @@ fn size(b: Box2) -> (f64, f64) {
 
 /// The visible layer's box in an SVG, from its path data (mm).
 fn svg_visible_box(path: &Path) -> Box2 {
-    let text = std::fs::read_to_string(path).unwrap();
-    let start = text
-        .find("inkscape:label=\"visible\"")
-        .expect("a visible layer");
-    let group = &text[start..start + text[start..].find("</g>").unwrap()];
-    let mut points = Vec::new();
-    for d in group.split("d=\"").skip(1) {
-        let d = &d[..d.find('"').unwrap()];
-        let numbers: Vec<f64> = d
-            .split(|c: char| c.is_ascii_alphabetic() || c == ' ' || c == ',')
-            .filter(|t| !t.is_empty())
-            .map(|t| t.parse().unwrap())
-            .collect();
-        assert!(
-            d.chars()
-                .filter(|c| c.is_ascii_alphabetic())
-                .all(|c| "MLZ".contains(c)),
-            "only absolute M/L/Z commands: {d}"
-        );
-        points.extend(numbers.chunks(2).map(|p| (p[0], p[1])));
-    }
-    box_of(points)
+    svg_layer_box(path, "visible")
 }
 
 /// The visible layer's box in a PDF, read by `mutool draw -F trace` (points, converted to mm).

@@ -1,7 +1,8 @@
 //! The 3D axes of a surface plot: the base box, the vertical z axis, tic marks and tic labels.
 //!
 //! Everything here works in the *box space* of [`BoxMap`]: gnuplot's normalised cube, x and y
-//! from −1 to 1, z from −1 to 1 times `scale_z`, with the base plane `ticslevel` z-ranges below
+//! from −1 to 1, z from −1 to 1 times `scale_z` (or, with [`BoxMap::equal_units`], half sizes
+//! proportional to the data ranges), with the base plane `ticslevel` z-ranges below
 //! the bottom of the z range (gnuplot's `set xyplane relative`, 0.5 by default). Box edges and
 //! tic marks are 3D segments that the surface may hide; tic labels are placed after projection.
 
@@ -21,6 +22,9 @@ pub struct BoxMap {
     pub scale_z: f64,
     /// Base plane below `lo.z`, in z ranges (gnuplot's `ticslevel`).
     pub ticslevel: f64,
+    /// Half sizes of the box along x, y and z (before `scale_z`): 1, 1, 1 is gnuplot's cube;
+    /// [`BoxMap::equal_units`] makes them proportional to the data ranges.
+    pub half: Vector3,
 }
 
 impl BoxMap {
@@ -28,10 +32,25 @@ impl BoxMap {
     pub fn apply(&self, p: Point3) -> Point3 {
         let n = |v: f64, lo: f64, hi: f64| 2.0 * (v - lo) / (hi - lo) - 1.0;
         Point3::new(
-            n(p.x, self.lo.x, self.hi.x),
-            n(p.y, self.lo.y, self.hi.y),
-            self.scale_z * n(p.z, self.lo.z, self.hi.z),
+            self.half.x * n(p.x, self.lo.x, self.hi.x),
+            self.half.y * n(p.y, self.lo.y, self.hi.y),
+            self.z_half() * n(p.z, self.lo.z, self.hi.z),
         )
+    }
+
+    /// Half height of the z range in box units (`scale_z` times the z half size).
+    pub fn z_half(&self) -> f64 {
+        self.scale_z * self.half.z
+    }
+
+    /// The box with equal units on every axis (gnuplot's `set view equal xyz`, z then scaled by
+    /// `scale_z`): half sizes proportional to the data ranges, the larger of x and y half 1.
+    /// Returns the map and the data units in one box unit.
+    pub fn equal_units(mut self) -> (Self, f64) {
+        let range = self.hi - self.lo;
+        let unit = 0.5 * range.x.max(range.y);
+        self.half = Vector3::new(range.x, range.y, range.z) * (0.5 / unit);
+        (self, unit)
     }
 
     /// Data z of the base plane.
@@ -41,7 +60,7 @@ impl BoxMap {
 
     /// Centre of the box from the base plane to the top, in box coordinates.
     pub fn centre(&self) -> Point3 {
-        Point3::new(0.0, 0.0, -self.ticslevel * self.scale_z)
+        Point3::new(0.0, 0.0, -self.ticslevel * self.z_half())
     }
 }
 
@@ -74,8 +93,9 @@ const TIC: f64 = 0.04;
 /// (gnuplot's default `border 31`), and tics: x tics on the x edge nearer the viewer, y tics on
 /// the nearer y edge, z tics on the vertical axis, all at nice values of the data ranges.
 pub fn axes(map: &BoxMap, view: &View) -> Axes {
-    let zb = -(1.0 + 2.0 * map.ticslevel) * map.scale_z;
-    let corner = |sx: f64, sy: f64| Point3::new(sx, sy, zb);
+    let zb = -(1.0 + 2.0 * map.ticslevel) * map.z_half();
+    let (hx, hy) = (map.half.x, map.half.y);
+    let corner = |sx: f64, sy: f64| Point3::new(sx * hx, sy * hy, zb);
     let corners = [
         corner(-1.0, -1.0),
         corner(1.0, -1.0),
@@ -100,16 +120,17 @@ pub fn axes(map: &BoxMap, view: &View) -> Axes {
         (Some(pa), Some(pb)) => (pb - pa).truncate().length() > 0.2 * (b - a).length(),
         _ => false,
     };
-    let x_seen = seen(Point3::new(-1.0, 0.0, zb), Point3::new(1.0, 0.0, zb));
-    let y_seen = seen(Point3::new(0.0, -1.0, zb), Point3::new(0.0, 1.0, zb));
-    // x tics: along the edge y = ±1 nearer the viewer.
-    let y_side = nearer(Point3::new(0.0, -1.0, zb), Point3::new(0.0, 1.0, zb)).y;
+    let x_seen = seen(Point3::new(-hx, 0.0, zb), Point3::new(hx, 0.0, zb));
+    let y_seen = seen(Point3::new(0.0, -hy, zb), Point3::new(0.0, hy, zb));
+    // x tics: along the edge y = ±half.y nearer the viewer.
+    let y_edge = nearer(Point3::new(0.0, -hy, zb), Point3::new(0.0, hy, zb)).y;
+    let y_side = y_edge.signum();
     for v in nice_ticks(map.lo.x, map.hi.x, TICS)
         .into_iter()
         .filter(|_| x_seen)
     {
         let x = map.apply(Point3::new(v, map.lo.y, map.lo.z)).x;
-        let at = Point3::new(x, y_side, zb);
+        let at = Point3::new(x, y_edge, zb);
         out.segments
             .push([at, at - Vector3::new(0.0, y_side * TIC, 0.0)]);
         out.labels.push(TicLabel {
@@ -118,13 +139,14 @@ pub fn axes(map: &BoxMap, view: &View) -> Axes {
             text: format_g(v, 6),
         });
     }
-    let x_side = nearer(Point3::new(-1.0, 0.0, zb), Point3::new(1.0, 0.0, zb)).x;
+    let x_edge = nearer(Point3::new(-hx, 0.0, zb), Point3::new(hx, 0.0, zb)).x;
+    let x_side = x_edge.signum();
     for v in nice_ticks(map.lo.y, map.hi.y, TICS)
         .into_iter()
         .filter(|_| y_seen)
     {
         let y = map.apply(Point3::new(map.lo.x, v, map.lo.z)).y;
-        let at = Point3::new(x_side, y, zb);
+        let at = Point3::new(x_edge, y, zb);
         out.segments
             .push([at, at - Vector3::new(x_side * TIC, 0.0, 0.0)]);
         out.labels.push(TicLabel {
@@ -139,7 +161,7 @@ pub fn axes(map: &BoxMap, view: &View) -> Axes {
         .copied()
         .min_by(|a, b| screen_x(*a).total_cmp(&screen_x(*b)))
         .unwrap_or(corners[0]);
-    let top = Point3::new(left.x, left.y, map.scale_z);
+    let top = Point3::new(left.x, left.y, map.z_half());
     out.segments.push([left, top]);
     let inward = Vector3::new(-left.x, -left.y, 0.0).normalize_or_zero();
     let z_seen = seen(left, top);
@@ -178,6 +200,7 @@ mod tests {
             lo: Point3::new(-3.0, -3.0, 0.0),
             hi: Point3::new(3.0, 3.0, 1.0),
             scale_z: 1.0,
+            half: Vector3::ONE,
             ticslevel: 0.5,
         };
         assert_eq!(
@@ -194,6 +217,7 @@ mod tests {
             lo: Point3::new(-10.0, -10.0, -1.0),
             hi: Point3::new(10.0, 10.0, 1.0),
             scale_z: 1.0,
+            half: Vector3::ONE,
             ticslevel: 0.5,
         };
         let count = |view: &str| {
@@ -219,6 +243,7 @@ mod tests {
             lo: Point3::new(-10.0, -10.0, -1.0),
             hi: Point3::new(10.0, 10.0, 1.0),
             scale_z: 1.0,
+            half: Vector3::ONE,
             ticslevel: 0.5,
         };
         let view = GnuplotView::default().view(m.centre(), None).unwrap();

@@ -299,3 +299,34 @@ pub fn gnuplot_examples(name: &str) -> Option<PathBuf> {
     }
     Some(dir)
 }
+
+/// The box ((min x, min y), (max x, max y)) of a layer's path data in a trazo SVG (mm), the
+/// paths checked to use only absolute M/L/Z commands.
+pub fn svg_layer_box(path: &Path, layer: &str) -> ((f64, f64), (f64, f64)) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let label = format!("inkscape:label=\"{layer}\"");
+    let start = text
+        .find(&label)
+        .unwrap_or_else(|| panic!("no layer {layer} in {}", path.display()));
+    let group = &text[start..start + text[start..].find("</g>").unwrap()];
+    let mut points = Vec::new();
+    for d in group.split("d=\"").skip(1) {
+        let d = &d[..d.find('"').unwrap()];
+        assert!(
+            d.chars()
+                .filter(|c| c.is_ascii_alphabetic())
+                .all(|c| "MLZ".contains(c)),
+            "only absolute M/L/Z commands: {d}"
+        );
+        let numbers: Vec<f64> = d
+            .split(|c: char| c.is_ascii_alphabetic() || c == ' ' || c == ',')
+            .filter(|t| !t.is_empty())
+            .map(|t| t.parse().unwrap())
+            .collect();
+        points.extend(numbers.chunks(2).map(|p| (p[0], p[1])));
+    }
+    points.into_iter().fold(
+        ((f64::MAX, f64::MAX), (f64::MIN, f64::MIN)),
+        |((x0, y0), (x1, y1)), (x, y)| ((x0.min(x), y0.min(y)), (x1.max(x), y1.max(y))),
+    )
+}

@@ -4,6 +4,7 @@
 use crate::output::OutputArgs;
 use clap::Args;
 use std::path::PathBuf;
+use trazo::drawing::scale::{ScaleChoice, Units};
 use trazo::drawing::{Color, Pen};
 use trazo::expr::{parse_range, Context};
 use trazo::geom::Point3;
@@ -78,6 +79,14 @@ pub struct SplotArgs {
     /// No box, axes or tic labels.
     #[arg(long)]
     pub no_axes: bool,
+    /// Drawing scale PAPER:MODEL (1:2, 2:1, …), `auto` (the largest ISO 5455 scale that fits)
+    /// or `fit` (default: fill the page). A scale gives every axis the same unit (the box
+    /// proportional to the data ranges, z times the view's z scale); `--view 0,0` is face-on.
+    #[arg(long, default_value = "fit", allow_hyphen_values = true)]
+    pub scale: String,
+    /// Units of the data for --scale: mm, cm, m or in.
+    #[arg(long, default_value = "mm")]
+    pub units: String,
     #[command(flatten)]
     pub out: OutputArgs,
 }
@@ -191,6 +200,17 @@ pub fn run(args: SplotArgs) -> Result<()> {
         ctx.define_all(d)?;
     }
     let view: GnuplotView = args.view.parse()?;
+    let units: Units = args.units.parse()?;
+    let scale = match args.scale.as_str() {
+        "fit" if args.units != "mm" => {
+            return Err(Error::invalid(
+                "units",
+                "--units applies to a true --scale; add --scale 1:1 (or auto, 1:2, …)",
+            ))
+        }
+        "fit" => None,
+        s => Some((s.parse::<ScaleChoice>()?, units)),
+    };
     let contour = match &args.contour {
         Some(place) => Some(ContourOptions {
             place: place.parse::<ContourPlace>()?,
@@ -230,6 +250,7 @@ pub fn run(args: SplotArgs) -> Result<()> {
             color: Color::rgb(90, 110, 170),
             width: 0.25,
         }),
+        scale,
     };
     let plot = splot(&surfaces, &options)?;
     args.out.write(&plot.drawing)

@@ -17,6 +17,7 @@ use super::axes::BoxMap;
 use super::contour::{contour_lines, Levels};
 use super::{GnuplotView, SurfaceGrid};
 use crate::curve::{bspline, bspline_closed, nice_range};
+use crate::drawing::scale::{ScaleChoice, Units};
 use crate::drawing::{Color, Drawing, PageSetup, Pen};
 use crate::error::{Error, Result};
 mod page;
@@ -24,7 +25,7 @@ mod page;
 use page::{add_axes, add_key, page_drawing};
 
 use crate::geom::clip::{clip_segment, ClipBox};
-use crate::geom::{Point2, Point3, Transform2};
+use crate::geom::{Point2, Point3, Transform2, Vector3};
 use crate::hidden::{ScreenEdge, ScreenTriangle, NO_FACE};
 use crate::render::screen::{project_segment, push_view_triangle};
 use crate::render::{all_visible, split_screen, RenderStats, ScreenScene};
@@ -161,6 +162,11 @@ pub struct SplotOptions {
     pub pen: Pen,
     /// Pen for the iso lines on back-facing cells (own layer `surface back`), if any.
     pub back_pen: Option<Pen>,
+    /// `None` (default): fit the plot to the page. Otherwise equal units on every axis (the box
+    /// proportional to the data ranges, z times the view's `scale_z`) drawn at this scale (the
+    /// largest standard one that fits for [`ScaleChoice::Auto`]), data read in these units, so
+    /// that a face-on view (`view 0,0`) measures true on paper; too big a plot is an error.
+    pub scale: Option<(ScaleChoice, Units)>,
 }
 
 impl Default for SplotOptions {
@@ -178,6 +184,7 @@ impl Default for SplotOptions {
             page: PageSetup::default(),
             pen: Pen::default(),
             back_pen: None,
+            scale: None,
         }
     }
 }
@@ -264,6 +271,21 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
         hi: Point3::new(x.1, y.1, z.1),
         scale_z: options.view.scale_z,
         ticslevel: options.ticslevel,
+        half: Vector3::ONE,
+    };
+    let (map, data_per_box_unit) = if options.scale.is_some() {
+        if options.view.scale != 1.0 {
+            return Err(Error::invalid(
+                "view",
+                format!(
+                    "scale {}: a true --scale fixes the size on paper; leave the view's scale at 1",
+                    options.view.scale
+                ),
+            ));
+        }
+        map.equal_units()
+    } else {
+        (map, 1.0)
     };
     let distance = match options.perspective {
         Some(d) if d.is_finite() && d > 1.0 => Some(d),
@@ -315,7 +337,7 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
     } else {
         all_visible(&screen)
     };
-    Ok(page_drawing(screen, &visible, map, levels, options))
+    page_drawing(screen, &visible, map, levels, options, data_per_box_unit)
 }
 
 #[allow(clippy::too_many_arguments)]

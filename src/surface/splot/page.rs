@@ -6,7 +6,7 @@ use crate::drawing::{Drawing, Pen};
 use crate::error::Result;
 use crate::geom::{Point2, Transform2};
 use crate::hidden::NO_FACE;
-use crate::render::{assemble, Assembly, ScreenScene};
+use crate::render::{assemble, page_map_for_extent, Assembly, RenderOptions, ScreenScene};
 use crate::surface::axes::{axes, screen_direction, BoxMap};
 use crate::text::{Anchor, HAlign, StrokeFont, VAlign};
 
@@ -79,35 +79,54 @@ pub(super) fn add_key(screen: &mut ScreenScene, levels: &[f64]) -> Result<()> {
 }
 
 /// The page drawing: the screen fitted to the page (text included), then scaled about the page
-/// centre by the view's scale; iso-line pieces joined into runs, empty layers left out.
+/// centre by the view's scale; or, with a true scale, `data_per_box_unit` data units per screen
+/// unit placed at that scale in the page's margins (text included). Iso-line pieces joined into
+/// runs, empty layers left out.
+///
+/// # Errors
+/// As [`crate::render::page_map_for_extent`]: the plot does not fit the page at the scale.
 pub(super) fn page_drawing(
     screen: ScreenScene,
     visible: &[Vec<(f64, f64)>],
     map: BoxMap,
     levels: Vec<f64>,
     options: &SplotOptions,
-) -> Splotted {
-    let (lo, hi) = screen
-        .bounds_with_text()
-        .unwrap_or((Point2::ZERO, Point2::ONE));
-    let (w, h) = options.page.dimensions();
-    let fit = options.page.fit(lo, hi).then(
-        Transform2::translation(-w / 2.0, -h / 2.0)
-            .then(Transform2::scale(options.view.scale, options.view.scale))
-            .then(Transform2::translation(w / 2.0, h / 2.0)),
-    );
+    data_per_box_unit: f64,
+) -> Result<Splotted> {
+    let bounds = screen.bounds_with_text();
+    let fit = match options.scale {
+        Some(scale) => {
+            let in_data = Transform2::scale(data_per_box_unit, data_per_box_unit);
+            let extent = bounds.map(|(lo, hi)| (in_data.apply(lo), in_data.apply(hi)));
+            let how = RenderOptions {
+                page: options.page,
+                scale: Some(scale),
+                ..RenderOptions::default()
+            };
+            in_data.then(page_map_for_extent(extent, &how)?)
+        }
+        None => {
+            let (lo, hi) = bounds.unwrap_or((Point2::ZERO, Point2::ONE));
+            let (w, h) = options.page.dimensions();
+            options.page.fit(lo, hi).then(
+                Transform2::translation(-w / 2.0, -h / 2.0)
+                    .then(Transform2::scale(options.view.scale, options.view.scale))
+                    .then(Transform2::translation(w / 2.0, h / 2.0)),
+            )
+        }
+    };
     let how = Assembly {
         join_runs: true,
         drop_empty_layers: true,
         ..Assembly::new(fit)
     };
     let (drawing, stats) = assemble(&screen, visible, Drawing::for_page(&options.page), &how);
-    Splotted {
+    Ok(Splotted {
         drawing,
         stats,
         view: screen.view,
         map,
         fit,
         levels,
-    }
+    })
 }
