@@ -1116,3 +1116,60 @@ fn title_fields_come_from_a_json_file_and_flags_override_them() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn shared_output_options_work_on_a_sheet_or_are_refused() {
+    let dir = scratch("sheet-output-options");
+    let model = cube(&dir, 100.0);
+    let m = model.to_str().unwrap();
+    let file = |name: &str| dir.join(name);
+    // --margin: the ISO 5457 frame fixes the margins; refused, no file.
+    let svg = file("margin.svg");
+    let out = trazo(&["sheet", m, "--margin", "5", "-o", svg.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success() && err.contains("ISO 5457"), "{err}");
+    assert!(!svg.exists());
+    // HPGL: a sheet whose frame lies outside the plotter's range is refused, not clipped...
+    let hpgl = file("a4.hpgl");
+    let out = trazo(&["sheet", m, "-o", hpgl.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success() && err.contains("does not fit the plotting range of hp7475a A4"),
+        "{err}"
+    );
+    assert!(!hpgl.exists());
+    // ... and plots unclipped on larger paper (no clipping warning).
+    let err = run_ok(&["sheet", m, "--paper", "A3", "-o", hpgl.to_str().unwrap()]);
+    assert!(!err.contains("clipped"), "{err}");
+    check_hpgl(&hpgl);
+    // --precision: SVG coordinates with one decimal at most, the same picture within 0.05 mm.
+    let coarse = file("p1.svg");
+    let fine = file("p3.svg");
+    run_ok(&[
+        "sheet",
+        m,
+        "--precision",
+        "1",
+        "-o",
+        coarse.to_str().unwrap(),
+    ]);
+    run_ok(&["sheet", m, "-o", fine.to_str().unwrap()]);
+    let text = std::fs::read_to_string(&coarse).unwrap();
+    for d in text.split("d=\"").skip(1) {
+        let d = &d[..d.find('"').unwrap()];
+        for t in d.split(|c: char| c.is_ascii_alphabetic() || c == ' ') {
+            let decimals = t.split_once('.').map_or(0, |(_, f)| f.len());
+            assert!(decimals <= 1, "{t} in {d}");
+        }
+    }
+    let (a, b) = (svg_visible_box(&coarse), svg_visible_box(&fine));
+    assert!(
+        (a.0 .0 - b.0 .0).abs() <= 0.05 + 1e-9 && (a.1 .1 - b.1 .1).abs() <= 0.05 + 1e-9,
+        "{a:?} vs {b:?}"
+    );
+    // --optimize runs the plotter stage on the sheet's layers and says so.
+    let opt = file("opt.svg");
+    let err = run_ok(&["sheet", m, "--optimize", "-o", opt.to_str().unwrap()]);
+    assert!(err.contains("plotter stage"), "{err}");
+    check_svg(&opt);
+}

@@ -88,6 +88,36 @@ impl OutputArgs {
         Ok(setup)
     }
 
+    /// For HPGL output of a drawing whose page is fixed (a drawing sheet, which no margin may
+    /// shrink): an error unless every line lies within the plotter's range, so that a frame is
+    /// never clipped; `what` names the drawing in the message.
+    pub fn check_fixed_page_on_plotter(&self, drawing: &Drawing, what: &str) -> Result<()> {
+        if !self.is_plotter() {
+            return Ok(());
+        }
+        let hpgl = self.options()?.hpgl;
+        let paper = hpgl.device.paper(hpgl.paper.as_deref())?;
+        let (w, h) = (drawing.page.width, drawing.page.height);
+        let rotate = hpgl
+            .rotate
+            .unwrap_or_else(|| device::PlotterMap::auto_rotate(paper, w, h));
+        let map = device::PlotterMap::new(&hpgl.device, paper, w, h, rotate);
+        let Some((lo, hi)) = drawing.bounds() else {
+            return Ok(());
+        };
+        if map.range.contains(map.apply(lo)) && map.range.contains(map.apply(hi)) {
+            return Ok(());
+        }
+        Err(Error::invalid(
+            "device",
+            format!(
+                "the {what} ({w} × {h} mm) does not fit the plotting range of {} {} paper; \
+                 choose larger paper (--paper) or another --device",
+                hpgl.device.name, paper.name
+            ),
+        ))
+    }
+
     /// The output path; `-o` is required by every command that draws.
     fn path(&self) -> Result<&Path> {
         self.output.as_deref().ok_or_else(|| {

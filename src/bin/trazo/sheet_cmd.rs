@@ -74,6 +74,7 @@ pub struct SheetArgs {
 
 /// Runs the command.
 pub fn run(args: SheetArgs) -> Result<()> {
+    refuse_page_options(&args)?;
     let method: Method = args.method.parse()?;
     let views = parse_views(&args.views, method)?;
     let scale: ScaleChoice = args.scale.parse()?;
@@ -170,7 +171,27 @@ pub fn run(args: SheetArgs) -> Result<()> {
     for note in &sheet.notes {
         eprintln!("trazo: note: {note}");
     }
+    let what = format!("{} sheet", args.out.page);
+    args.out
+        .check_fixed_page_on_plotter(&sheet.drawing, &what)?;
     args.out.write(&sheet.drawing)
+}
+
+/// The shared output options that a sheet cannot honour: `--margin` (the ISO 5457 frame fixes
+/// the margins: 20 mm filing margin, 10 mm elsewhere). Every other output option works as for
+/// the other commands (precision, canonical, optimize, dpi, device, paper, relative, max-pairs).
+fn refuse_page_options(args: &SheetArgs) -> Result<()> {
+    if args.out.margin != 10.0 {
+        return Err(Error::invalid(
+            "margin",
+            format!(
+                "{} mm: a drawing sheet's margins are fixed by its ISO 5457 frame \
+                 (20 mm filing margin, 10 mm elsewhere); leave --margin out",
+                args.out.margin
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// Today's date (UTC) as YYYY-MM-DD, or that of `SOURCE_DATE_EPOCH` when set (reproducible
