@@ -1173,3 +1173,65 @@ fn shared_output_options_work_on_a_sheet_or_are_refused() {
     assert!(err.contains("plotter stage"), "{err}");
     check_svg(&opt);
 }
+
+#[test]
+fn a_scene_file_gives_its_models_and_refuses_what_a_sheet_cannot_use() {
+    let dir = scratch("sheet-scene");
+    cube(&dir, 100.0);
+    // The scene's own transform applies: the 100 mm cube scaled by 0.5 and by 0.8 along z
+    // measures 50 × 40 mm in a front view at 1:1.
+    let scene = dir.join("scene.json");
+    std::fs::write(
+        &scene,
+        r#"{"models": [{"file": "cube100.geo", "transform": [{"scale": [0.5, 0.5, 0.4]}]}]}"#,
+    )
+    .unwrap();
+    let s = scene.to_str().unwrap();
+    let svg = dir.join("scene.svg");
+    run_ok(&[
+        "sheet",
+        s,
+        "--views",
+        "front",
+        "--scale",
+        "1:1",
+        "--date",
+        "2026-12-16",
+        "-o",
+        svg.to_str().unwrap(),
+    ]);
+    let (w, h) = size(svg_visible_box(&svg));
+    assert!(
+        (w - 50.0).abs() < 1e-3 && (h - 40.0).abs() < 1e-3,
+        "{w} × {h}"
+    );
+    // Settings of the scene that a sheet cannot use are refused, naming the file and the key.
+    let refused = [
+        (r#""camera": {"preset": "front"}"#, "\"camera\" is set"),
+        (r#""rotate": [0, 0, 30]"#, "\"rotate\" is set"),
+        (r#""page": {"size": "A3"}"#, "\"page\" is set"),
+        (r#""hidden": "dashed""#, "\"hidden\" is set"),
+        (r#""cull": true"#, "\"cull\" is set"),
+    ];
+    let no = dir.join("no.svg");
+    for (setting, expected) in refused {
+        let bad = dir.join("bad.json");
+        std::fs::write(
+            &bad,
+            format!(r#"{{"models": [{{"file": "cube100.geo"}}], {setting}}}"#),
+        )
+        .unwrap();
+        let out = trazo(&["sheet", bad.to_str().unwrap(), "-o", no.to_str().unwrap()]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success(), "{setting} accepted");
+        assert!(err.contains("bad.json") && err.contains(expected), "{err}");
+        assert!(!no.exists());
+    }
+    let out = trazo(&["sheet", s, "--weld", "0.1", "-o", no.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success() && err.contains("--weld does not apply"),
+        "{err}"
+    );
+    assert!(!no.exists());
+}

@@ -6,6 +6,7 @@ use std::path::PathBuf;
 use std::time::{SystemTime, UNIX_EPOCH};
 use trazo::drawing::scale::{ScaleChoice, Units};
 use trazo::model::{load, LoadOptions};
+use trazo::scene::file::{CameraEntry, PageEntry, SceneFile, MAX_SCENE_BYTES};
 use trazo::scene::{EdgeSelection, Scene};
 use trazo::sheet::{
     make_sheet, parse_views, Method, SheetFormat, SheetOptions, SheetSize, TitleFields,
@@ -16,7 +17,8 @@ use trazo::{Error, Result};
 /// (A4 portrait, larger sizes landscape) unless `--landscape` or `--portrait` says otherwise.
 #[derive(Args, Debug)]
 pub struct SheetArgs {
-    /// The model: a .geo, .obj or .stl file.
+    /// The model: a .geo, .obj or .stl file, or a .json scene file (its models; a camera, page,
+    /// rotation, hidden mode or culling set in it is refused).
     pub model: PathBuf,
     /// Views, comma-separated: front, top, left, right, bottom, rear, side (the side view right
     /// of the front), iso.
@@ -144,8 +146,22 @@ pub fn run(args: SheetArgs) -> Result<()> {
             ))
         }
     };
+    let is_scene_file = args
+        .model
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("json"));
+    let models = if is_scene_file {
+        scene_file_models(&args)?
+    } else {
+        load(&args.model, &load_options)?
+    };
     let mut scene = Scene::new();
-    for mut model in load(&args.model, &load_options)? {
+    for mut model in models {
+        if is_scene_file && edges.is_none() {
+            // The scene file's own edge choice stands unless --edges says otherwise.
+            scene = scene.with_model(model);
+            continue;
+        }
         match (edges, model.edges) {
             (Some(e), _) => model.edges = e,
             (None, EdgeSelection::Features { .. }) => model.edges = features,
@@ -175,6 +191,65 @@ pub fn run(args: SheetArgs) -> Result<()> {
     args.out
         .check_fixed_page_on_plotter(&sheet.drawing, &what)?;
     args.out.write(&sheet.drawing)
+}
+
+/// The models of a JSON scene file, placed and styled as the file says. A sheet draws its own
+/// standard views on its own ISO sheet, so the scene's settings that a sheet cannot use — camera,
+/// whole-scene rotation, page, hidden-line mode, culling — are refused when set, as are the
+/// loading flags that belong to the scene's model entries.
+fn scene_file_models(args: &SheetArgs) -> Result<Vec<trazo::scene::Model>> {
+    let path = &args.model;
+    let bytes = trazo::input_text::read_bytes(path, MAX_SCENE_BYTES)?;
+    let text = trazo::input_text::text(&bytes, path)?;
+    let file = SceneFile::from_json(text, path)?;
+    let refuse = |key: &str, why: &str| {
+        Error::invalid(
+            "scene",
+            format!("{}: \"{key}\" is set, but {why}", path.display()),
+        )
+    };
+    let views = "a sheet draws its own standard views (--views, --method)";
+    if file.camera != CameraEntry::default() {
+        return Err(refuse("camera", views));
+    }
+    if file.rotate != [0.0; 3] {
+        return Err(refuse(
+            "rotate",
+            "a sheet looks along the model's axes; place the model with its own transform",
+        ));
+    }
+    if file.page != PageEntry::default() {
+        return Err(refuse(
+            "page",
+            "a sheet is an ISO 5457 sheet (--page A4…A0, --landscape, --portrait)",
+        ));
+    }
+    if file.hidden != "remove" {
+        return Err(refuse(
+            "hidden",
+            "a sheet's hidden lines are set by --hidden",
+        ));
+    }
+    if file.cull {
+        return Err(refuse("cull", "a sheet's views see every face"));
+    }
+    let flags = [
+        (args.weld != 0.0, "--weld"),
+        (args.skip_degenerate, "--skip-degenerate"),
+        (args.crease != 30.0, "--crease"),
+    ];
+    if let Some((_, flag)) = flags.iter().find(|(given, _)| *given) {
+        return Err(Error::invalid(
+            "scene",
+            format!(
+                "{}: {flag} does not apply to a scene file; set it in the scene's model entries",
+                path.display()
+            ),
+        ));
+    }
+    let base = path.parent().unwrap_or(std::path::Path::new(""));
+    let (scene, _) = file.build(path, Some(base))?;
+    Ok(scene.models)
 }
 
 /// The shared output options that a sheet cannot honour: `--margin` (the ISO 5457 frame fixes
