@@ -51,6 +51,9 @@ pub struct SheetOptions {
     pub hidden: bool,
     /// The title block's fields.
     pub fields: TitleFields,
+    /// The pictorial (isometric) view's own scale, lettered below it (ISO 5455 allows a view
+    /// its own stated scale); `None`: the scale of the other views.
+    pub iso_scale: Option<Scale>,
 }
 
 impl Default for SheetOptions {
@@ -70,6 +73,7 @@ impl Default for SheetOptions {
             format: SheetFormat::standard(SheetSize::A3),
             hidden: true,
             fields: TitleFields::default(),
+            iso_scale: None,
         }
     }
 }
@@ -122,6 +126,24 @@ pub struct Sheet {
     pub notes: Vec<String>,
     /// Hidden length left out because a visible line covers it, mm.
     pub hidden_under_visible: f64,
+}
+
+/// Height of a view's own stated scale, mm (ISO 3098).
+pub const STATED_SCALE_HEIGHT: f64 = 3.5;
+
+/// A view's own scale lettered centred below its box (`paper_box`), 2.5 mm under it: inside the
+/// gap of at least [`MIN_GAP`] that separates it from the next view or the area's edge.
+fn stated_scale(scale: Scale, (lo, hi): (Point2, Point2)) -> Result<Vec<Polyline>> {
+    use crate::text::{Anchor, HAlign, StrokeFont, VAlign};
+    let at = Point2::new(0.5 * (lo.x + hi.x), lo.y - 2.5);
+    let strokes = StrokeFont::roman_simplex().layout(
+        &scale.to_string(),
+        STATED_SCALE_HEIGHT,
+        at,
+        Anchor::new(HAlign::Centre, VAlign::Top),
+        0.0,
+    )?;
+    Ok(strokes.into_iter().map(Polyline::open).collect())
 }
 
 /// World-space points of a scene: model vertices after their transforms, and free lines.
@@ -208,41 +230,51 @@ pub fn make_sheet(scene: &Scene, options: &SheetOptions) -> Result<Sheet> {
             views::cell(name, options.method, &options.views),
         ));
     }
-    let mut columns: Vec<(i32, f64)> = Vec::new();
-    let mut rows: Vec<(i32, f64)> = Vec::new();
-    for (_, _, (a, b), (c, r)) in &planned {
-        let grow = |list: &mut Vec<(i32, f64)>, key: i32, v: f64| match list
-            .iter_mut()
-            .find(|(k, _)| *k == key)
-        {
-            Some(e) => e.1 = e.1.max(v),
-            None => list.push((key, v)),
-        };
-        grow(&mut columns, *c, b.x - a.x);
-        grow(&mut rows, *r, b.y - a.y);
-    }
-    columns.sort_by_key(|(k, _)| *k);
-    rows.sort_by_key(|(k, _)| *k);
-    let sum_w: f64 = columns.iter().map(|(_, w)| w).sum();
-    let sum_h: f64 = rows.iter().map(|(_, h)| h).sum();
     let (frame_lo, frame_hi) = options.format.frame();
     let area_lo = Point2::new(frame_lo.x, frame_lo.y + title_block::HEIGHT);
     let area_hi = frame_hi;
     let avail = area_hi - area_lo;
-    let gaps_x = (columns.len() + 1) as f64 * MIN_GAP;
-    let gaps_y = (rows.len() + 1) as f64 * MIN_GAP;
-    let per = |room: f64, need: f64| {
-        if need > 0.0 {
-            room / need
-        } else {
-            f64::INFINITY
-        }
+    // Paper millimetres per model unit of a view when the others are drawn at `f`.
+    let iso_f = options.iso_scale.map(|s| s.mm_per_unit(options.units));
+    let factor = |name: ViewName, f: f64| match iso_f {
+        Some(k) if name.is_pictorial() => k,
+        _ => f,
     };
-    let max_ratio =
-        per(avail.x - gaps_x, sum_w).min(per(avail.y - gaps_y, sum_h)) / options.units.mm();
-    let largest = (max_ratio > 0.0)
-        .then(|| scale::largest_standard_fitting(max_ratio))
-        .flatten();
+    // Column widths and row heights on paper (mm) with the views at `f`.
+    let layout = |f: f64| {
+        let mut columns: Vec<(i32, f64)> = Vec::new();
+        let mut rows: Vec<(i32, f64)> = Vec::new();
+        for (name, _, (a, b), (c, r)) in &planned {
+            let k = factor(*name, f);
+            let grow = |list: &mut Vec<(i32, f64)>, key: i32, v: f64| match list
+                .iter_mut()
+                .find(|(k, _)| *k == key)
+            {
+                Some(e) => e.1 = e.1.max(v),
+                None => list.push((key, v)),
+            };
+            grow(&mut columns, *c, (b.x - a.x) * k);
+            grow(&mut rows, *r, (b.y - a.y) * k);
+        }
+        columns.sort_by_key(|(k, _)| *k);
+        rows.sort_by_key(|(k, _)| *k);
+        (columns, rows)
+    };
+    let needed = |f: f64| {
+        let (columns, rows) = layout(f);
+        let sum = |list: &[(i32, f64)]| list.iter().map(|(_, w)| w).sum::<f64>();
+        (
+            sum(&columns) + (columns.len() + 1) as f64 * MIN_GAP,
+            sum(&rows) + (rows.len() + 1) as f64 * MIN_GAP,
+        )
+    };
+    let fits = |(w, h): (f64, f64)| {
+        w <= avail.x * (1.0 + 1e-9) + 1e-9 && h <= avail.y * (1.0 + 1e-9) + 1e-9
+    };
+    let largest = scale::standard_scales()
+        .into_iter()
+        .rev()
+        .find(|s| fits(needed(s.mm_per_unit(options.units))));
     let area_name = format!(
         "the drawing area of {} (inside the frame, above the title block)",
         options.format
@@ -255,12 +287,11 @@ pub fn make_sheet(scene: &Scene, options: &SheetOptions) -> Result<Sheet> {
             )
         })?,
         ScaleChoice::Fixed(s) => {
-            let f = s.mm_per_unit(options.units);
-            let needed = (sum_w * f + gaps_x, sum_h * f + gaps_y);
-            if needed.0 > avail.x + 1e-9 || needed.1 > avail.y + 1e-9 {
+            let need = needed(s.mm_per_unit(options.units));
+            if !fits(need) {
                 return Err(scale::too_big_error_naming(
                     s,
-                    needed,
+                    need,
                     (avail.x, avail.y),
                     &area_name,
                     largest,
@@ -270,15 +301,18 @@ pub fn make_sheet(scene: &Scene, options: &SheetOptions) -> Result<Sheet> {
         }
     };
     let f = scale.mm_per_unit(options.units);
-    let gap_x = (avail.x - sum_w * f) / (columns.len() + 1) as f64;
-    let gap_y = (avail.y - sum_h * f) / (rows.len() + 1) as f64;
+    let (columns, rows) = layout(f);
+    let sum_w: f64 = columns.iter().map(|(_, w)| w).sum();
+    let sum_h: f64 = rows.iter().map(|(_, h)| h).sum();
+    let gap_x = (avail.x - sum_w) / (columns.len() + 1) as f64;
+    let gap_y = (avail.y - sum_h) / (rows.len() + 1) as f64;
     let centre_of = |list: &[(i32, f64)], key: i32, start: f64, gap: f64, sign: f64| {
         let mut at = start + sign * gap;
         for (k, w) in list {
             if *k == key {
-                return at + sign * w * f / 2.0;
+                return at + sign * w / 2.0;
             }
-            at += sign * (w * f + gap);
+            at += sign * (w + gap);
         }
         at
     };
@@ -298,8 +332,9 @@ pub fn make_sheet(scene: &Scene, options: &SheetOptions) -> Result<Sheet> {
         let cx = centre_of(&columns, cell.0, area_lo.x, gap_x, 1.0);
         let cy = centre_of(&rows, cell.1, area_hi.y, gap_y, -1.0);
         let mid = (a + b) * 0.5;
+        let k = factor(name, f);
         let map = Transform2::translation(-mid.x, -mid.y)
-            .then(Transform2::scale(f, f))
+            .then(Transform2::scale(k, k))
             .then(Transform2::translation(cx, cy));
         let render_options =
             RenderOptions::default()
@@ -345,7 +380,13 @@ pub fn make_sheet(scene: &Scene, options: &SheetOptions) -> Result<Sheet> {
         method: options.method,
     };
     let drawn = block.draw(Point2::new(frame_hi.x, frame_lo.y))?;
-    layer_lines("title", drawn.lines);
+    let mut title_lines = drawn.lines;
+    if let Some(iso_scale) = options.iso_scale {
+        for v in placed.iter().filter(|v| v.name.is_pictorial()) {
+            title_lines.extend(stated_scale(iso_scale, v.paper_box)?);
+        }
+    }
+    layer_lines("title", title_lines);
     if let Some(frame) = drawing.layers.iter_mut().find(|l| l.name == "frame") {
         frame.polylines.push(drawn.outline);
     }
@@ -359,4 +400,83 @@ pub fn make_sheet(scene: &Scene, options: &SheetOptions) -> Result<Sheet> {
         notes: drawn.notes,
         hidden_under_visible,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geom::Transform3;
+    use crate::model::unit_cube;
+    use crate::scene::Model;
+
+    fn cube_scene(edge: f64) -> Scene {
+        let cube =
+            Model::new("cube", unit_cube()).with_transform(Transform3::scale(edge, edge, edge));
+        Scene::new().with_model(cube)
+    }
+
+    fn width((lo, hi): (Point2, Point2)) -> f64 {
+        hi.x - lo.x
+    }
+
+    #[test]
+    fn the_isometric_view_takes_its_own_stated_scale() {
+        let scene = cube_scene(100.0);
+        let base = SheetOptions {
+            views: vec![ViewName::Front, ViewName::Iso],
+            scale: ScaleChoice::Fixed("1:2".parse().unwrap()),
+            format: SheetFormat::standard(SheetSize::A4),
+            ..SheetOptions::default()
+        };
+        let same = make_sheet(&scene, &base).unwrap();
+        let own = make_sheet(
+            &scene,
+            &SheetOptions {
+                iso_scale: Some("1:5".parse().unwrap()),
+                ..base.clone()
+            },
+        )
+        .unwrap();
+        let view = |s: &Sheet, name: ViewName| s.views.iter().find(|v| v.name == name).cloned();
+        let (front, iso) = (
+            view(&own, ViewName::Front).unwrap(),
+            view(&own, ViewName::Iso).unwrap(),
+        );
+        assert!((width(front.paper_box) - 50.0).abs() < 1e-9);
+        let iso_same = view(&same, ViewName::Iso).unwrap();
+        let ratio = width(iso.paper_box) / width(iso_same.paper_box);
+        assert!((ratio - 0.4).abs() < 1e-9, "1:5 against 1:2: {ratio}");
+        assert_eq!(
+            own.scale.to_string(),
+            "1:2",
+            "the title block keeps the views' scale"
+        );
+        // The stated scale is lettered just below the isometric view, inside its gap.
+        let title = |s: &Sheet| s.drawing.layer("title").unwrap().polylines.clone();
+        let extra: Vec<Polyline> = title(&own)
+            .into_iter()
+            .filter(|l| !title(&same).contains(l))
+            .collect();
+        assert!(extra.len() >= 3, "strokes of '1:5': {}", extra.len());
+        let (lo, hi) = iso.paper_box;
+        for p in extra.iter().flat_map(|l| l.points.iter()) {
+            assert!(p.x > lo.x && p.x < hi.x, "{p:?} beside the view");
+            assert!(
+                p.y <= lo.y - 2.5 + 1e-9 && p.y >= lo.y - 2.5 - 3.5 - 1e-9,
+                "{p:?}"
+            );
+        }
+        assert!(title(&same).len() < title(&own).len());
+        // An isometric scale that does not fit is the too-big error.
+        let err = make_sheet(
+            &scene,
+            &SheetOptions {
+                iso_scale: Some("5:1".parse().unwrap()),
+                ..base
+            },
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(err.contains("at 1:2 the drawing needs"), "{err}");
+    }
 }

@@ -30,6 +30,10 @@ pub struct SheetArgs {
     /// Scale of the views: auto (the largest ISO 5455 scale at which they fit) or PAPER:MODEL.
     #[arg(long, default_value = "auto", allow_hyphen_values = true)]
     pub scale: String,
+    /// Scale of the isometric view: auto (the scale of the other views) or PAPER:MODEL, then
+    /// lettered below the view.
+    #[arg(long, default_value = "auto", allow_hyphen_values = true)]
+    pub iso_scale: String,
     /// Units of the model's coordinates: mm, cm, m or in.
     #[arg(long, default_value = "mm")]
     pub units: String,
@@ -81,6 +85,16 @@ pub fn run(args: SheetArgs) -> Result<()> {
     let views = parse_views(&args.views, method)?;
     let scale: ScaleChoice = args.scale.parse()?;
     let units: Units = args.units.parse()?;
+    let iso_scale = match args.iso_scale.parse::<ScaleChoice>()? {
+        ScaleChoice::Auto => None,
+        ScaleChoice::Fixed(s) => Some(s),
+    };
+    if iso_scale.is_some() && !views.iter().any(|v| v.is_pictorial()) {
+        return Err(Error::invalid(
+            "iso-scale",
+            "the views have no isometric view (add iso to --views)",
+        ));
+    }
     let size: SheetSize = args.out.page.parse()?;
     let mut format = SheetFormat::standard(size);
     if args.out.landscape {
@@ -177,6 +191,7 @@ pub fn run(args: SheetArgs) -> Result<()> {
         format,
         hidden,
         fields,
+        iso_scale,
     };
     let sheet = make_sheet(&scene, &options).map_err(|e| match e {
         Error::Invalid { what, message } => {
