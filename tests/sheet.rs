@@ -1235,3 +1235,45 @@ fn a_scene_file_gives_its_models_and_refuses_what_a_sheet_cannot_use() {
     );
     assert!(!no.exists());
 }
+
+#[test]
+fn iso_scale_is_lettered_below_the_view_and_bad_values_are_refused() {
+    let dir = scratch("sheet-iso-scale");
+    let model = cube(&dir, 100.0);
+    let m = model.to_str().unwrap();
+    let json = dir.join("iso.json");
+    let j = json.to_str().unwrap();
+    let base = ["sheet", m, "--views", "front,iso", "--scale", "1:2"];
+    let mut args = base.to_vec();
+    args.extend_from_slice(&["--iso-scale", "1:5", "--date", "2026-12-16", "-o", j]);
+    run_ok(&args);
+    let d = json_drawing(&json);
+    let visible = layer_polylines(&d, "visible");
+    let boxes = view_boxes(&visible);
+    assert_eq!(boxes.len(), 2, "two views: {boxes:?}");
+    let widths: Vec<f64> = boxes.iter().map(|b| size(*b).0).collect();
+    assert!(
+        widths.iter().any(|w| (w - 50.0).abs() < 1e-3),
+        "the front view at 1:2: {widths:?}"
+    );
+    // The isometric of a 100 mm cube is 2 · 100 · cos 30° · 0.816 wide at 1:1, so 28.28 mm at 1:5.
+    let iso_w = 2.0 * 100.0 * (30f64.to_radians().cos()) * (2.0f64 / 3.0).sqrt() / 5.0;
+    assert!(
+        widths.iter().any(|w| (w - iso_w).abs() < 1e-3),
+        "the isometric at 1:5 ({iso_w}): {widths:?}"
+    );
+    let no = dir.join("no.svg");
+    for (extra, expected) in [
+        (&["--iso-scale", "1:0"][..], "PAPER:MODEL"),
+        (&["--iso-scale", "abc"][..], "PAPER:MODEL"),
+        (&["--views", "front,top", "--iso-scale", "1:2"][..], "no isometric view"),
+    ] {
+        let mut args = vec!["sheet", m, "-o", no.to_str().unwrap()];
+        args.extend_from_slice(extra);
+        let out = trazo(&args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success() && err.contains(expected), "{extra:?}: {err}");
+        assert_eq!(err.trim().lines().count(), 1, "{err}");
+        assert!(!no.exists());
+    }
+}
