@@ -1266,13 +1266,19 @@ fn iso_scale_is_lettered_below_the_view_and_bad_values_are_refused() {
     for (extra, expected) in [
         (&["--iso-scale", "1:0"][..], "PAPER:MODEL"),
         (&["--iso-scale", "abc"][..], "PAPER:MODEL"),
-        (&["--views", "front,top", "--iso-scale", "1:2"][..], "no isometric view"),
+        (
+            &["--views", "front,top", "--iso-scale", "1:2"][..],
+            "no isometric view",
+        ),
     ] {
         let mut args = vec!["sheet", m, "-o", no.to_str().unwrap()];
         args.extend_from_slice(extra);
         let out = trazo(&args);
         let err = String::from_utf8_lossy(&out.stderr);
-        assert!(!out.status.success() && err.contains(expected), "{extra:?}: {err}");
+        assert!(
+            !out.status.success() && err.contains(expected),
+            "{extra:?}: {err}"
+        );
         assert_eq!(err.trim().lines().count(), 1, "{err}");
         assert!(!no.exists());
     }
