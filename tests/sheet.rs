@@ -5,7 +5,9 @@
 
 mod common;
 
-use common::{check_hpgl, check_pdf, check_svg, ezdxf, fixture, golden, python, scratch, tool};
+use common::{
+    check_hpgl, check_pdf, check_svg, ezdxf, fixture, golden, python, scratch, svg_layer_box, tool,
+};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -50,28 +52,7 @@ fn size(b: Box2) -> (f64, f64) {
 
 /// The visible layer's box in an SVG, from its path data (mm).
 fn svg_visible_box(path: &Path) -> Box2 {
-    let text = std::fs::read_to_string(path).unwrap();
-    let start = text
-        .find("inkscape:label=\"visible\"")
-        .expect("a visible layer");
-    let group = &text[start..start + text[start..].find("</g>").unwrap()];
-    let mut points = Vec::new();
-    for d in group.split("d=\"").skip(1) {
-        let d = &d[..d.find('"').unwrap()];
-        let numbers: Vec<f64> = d
-            .split(|c: char| c.is_ascii_alphabetic() || c == ' ' || c == ',')
-            .filter(|t| !t.is_empty())
-            .map(|t| t.parse().unwrap())
-            .collect();
-        assert!(
-            d.chars()
-                .filter(|c| c.is_ascii_alphabetic())
-                .all(|c| "MLZ".contains(c)),
-            "only absolute M/L/Z commands: {d}"
-        );
-        points.extend(numbers.chunks(2).map(|p| (p[0], p[1])));
-    }
-    box_of(points)
+    svg_layer_box(path, "visible")
 }
 
 /// The visible layer's box in a PDF, read by `mutool draw -F trace` (points, converted to mm).
@@ -1134,4 +1115,171 @@ fn title_fields_come_from_a_json_file_and_flags_override_them() {
         "{err}"
     );
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn shared_output_options_work_on_a_sheet_or_are_refused() {
+    let dir = scratch("sheet-output-options");
+    let model = cube(&dir, 100.0);
+    let m = model.to_str().unwrap();
+    let file = |name: &str| dir.join(name);
+    // --margin: the ISO 5457 frame fixes the margins; refused, no file.
+    let svg = file("margin.svg");
+    let out = trazo(&["sheet", m, "--margin", "5", "-o", svg.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success() && err.contains("ISO 5457"), "{err}");
+    assert!(!svg.exists());
+    // HPGL: a sheet whose frame lies outside the plotter's range is refused, not clipped...
+    let hpgl = file("a4.hpgl");
+    let out = trazo(&["sheet", m, "-o", hpgl.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success() && err.contains("does not fit the plotting range of hp7475a A4"),
+        "{err}"
+    );
+    assert!(!hpgl.exists());
+    // ... and plots unclipped on larger paper (no clipping warning).
+    let err = run_ok(&["sheet", m, "--paper", "A3", "-o", hpgl.to_str().unwrap()]);
+    assert!(!err.contains("clipped"), "{err}");
+    check_hpgl(&hpgl);
+    // --precision: SVG coordinates with one decimal at most, the same picture within 0.05 mm.
+    let coarse = file("p1.svg");
+    let fine = file("p3.svg");
+    run_ok(&[
+        "sheet",
+        m,
+        "--precision",
+        "1",
+        "-o",
+        coarse.to_str().unwrap(),
+    ]);
+    run_ok(&["sheet", m, "-o", fine.to_str().unwrap()]);
+    let text = std::fs::read_to_string(&coarse).unwrap();
+    for d in text.split("d=\"").skip(1) {
+        let d = &d[..d.find('"').unwrap()];
+        for t in d.split(|c: char| c.is_ascii_alphabetic() || c == ' ') {
+            let decimals = t.split_once('.').map_or(0, |(_, f)| f.len());
+            assert!(decimals <= 1, "{t} in {d}");
+        }
+    }
+    let (a, b) = (svg_visible_box(&coarse), svg_visible_box(&fine));
+    assert!(
+        (a.0 .0 - b.0 .0).abs() <= 0.05 + 1e-9 && (a.1 .1 - b.1 .1).abs() <= 0.05 + 1e-9,
+        "{a:?} vs {b:?}"
+    );
+    // --optimize runs the plotter stage on the sheet's layers and says so.
+    let opt = file("opt.svg");
+    let err = run_ok(&["sheet", m, "--optimize", "-o", opt.to_str().unwrap()]);
+    assert!(err.contains("plotter stage"), "{err}");
+    check_svg(&opt);
+}
+
+#[test]
+fn a_scene_file_gives_its_models_and_refuses_what_a_sheet_cannot_use() {
+    let dir = scratch("sheet-scene");
+    cube(&dir, 100.0);
+    // The scene's own transform applies: the 100 mm cube scaled by 0.5 and by 0.8 along z
+    // measures 50 × 40 mm in a front view at 1:1.
+    let scene = dir.join("scene.json");
+    std::fs::write(
+        &scene,
+        r#"{"models": [{"file": "cube100.geo", "transform": [{"scale": [0.5, 0.5, 0.4]}]}]}"#,
+    )
+    .unwrap();
+    let s = scene.to_str().unwrap();
+    let svg = dir.join("scene.svg");
+    run_ok(&[
+        "sheet",
+        s,
+        "--views",
+        "front",
+        "--scale",
+        "1:1",
+        "--date",
+        "2026-12-16",
+        "-o",
+        svg.to_str().unwrap(),
+    ]);
+    let (w, h) = size(svg_visible_box(&svg));
+    assert!(
+        (w - 50.0).abs() < 1e-3 && (h - 40.0).abs() < 1e-3,
+        "{w} × {h}"
+    );
+    // Settings of the scene that a sheet cannot use are refused, naming the file and the key.
+    let refused = [
+        (r#""camera": {"preset": "front"}"#, "\"camera\" is set"),
+        (r#""rotate": [0, 0, 30]"#, "\"rotate\" is set"),
+        (r#""page": {"size": "A3"}"#, "\"page\" is set"),
+        (r#""hidden": "dashed""#, "\"hidden\" is set"),
+        (r#""cull": true"#, "\"cull\" is set"),
+    ];
+    let no = dir.join("no.svg");
+    for (setting, expected) in refused {
+        let bad = dir.join("bad.json");
+        std::fs::write(
+            &bad,
+            format!(r#"{{"models": [{{"file": "cube100.geo"}}], {setting}}}"#),
+        )
+        .unwrap();
+        let out = trazo(&["sheet", bad.to_str().unwrap(), "-o", no.to_str().unwrap()]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success(), "{setting} accepted");
+        assert!(err.contains("bad.json") && err.contains(expected), "{err}");
+        assert!(!no.exists());
+    }
+    let out = trazo(&["sheet", s, "--weld", "0.1", "-o", no.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success() && err.contains("--weld does not apply"),
+        "{err}"
+    );
+    assert!(!no.exists());
+}
+
+#[test]
+fn iso_scale_is_lettered_below_the_view_and_bad_values_are_refused() {
+    let dir = scratch("sheet-iso-scale");
+    let model = cube(&dir, 100.0);
+    let m = model.to_str().unwrap();
+    let json = dir.join("iso.json");
+    let j = json.to_str().unwrap();
+    let base = ["sheet", m, "--views", "front,iso", "--scale", "1:2"];
+    let mut args = base.to_vec();
+    args.extend_from_slice(&["--iso-scale", "1:5", "--date", "2026-12-16", "-o", j]);
+    run_ok(&args);
+    let d = json_drawing(&json);
+    let visible = layer_polylines(&d, "visible");
+    let boxes = view_boxes(&visible);
+    assert_eq!(boxes.len(), 2, "two views: {boxes:?}");
+    let widths: Vec<f64> = boxes.iter().map(|b| size(*b).0).collect();
+    assert!(
+        widths.iter().any(|w| (w - 50.0).abs() < 1e-3),
+        "the front view at 1:2: {widths:?}"
+    );
+    // The isometric of a 100 mm cube is 2 · 100 · cos 30° · 0.816 wide at 1:1, so 28.28 mm at 1:5.
+    let iso_w = 2.0 * 100.0 * (30f64.to_radians().cos()) * (2.0f64 / 3.0).sqrt() / 5.0;
+    assert!(
+        widths.iter().any(|w| (w - iso_w).abs() < 1e-3),
+        "the isometric at 1:5 ({iso_w}): {widths:?}"
+    );
+    let no = dir.join("no.svg");
+    for (extra, expected) in [
+        (&["--iso-scale", "1:0"][..], "PAPER:MODEL"),
+        (&["--iso-scale", "abc"][..], "PAPER:MODEL"),
+        (
+            &["--views", "front,top", "--iso-scale", "1:2"][..],
+            "no isometric view",
+        ),
+    ] {
+        let mut args = vec!["sheet", m, "-o", no.to_str().unwrap()];
+        args.extend_from_slice(extra);
+        let out = trazo(&args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            !out.status.success() && err.contains(expected),
+            "{extra:?}: {err}"
+        );
+        assert_eq!(err.trim().lines().count(), 1, "{err}");
+        assert!(!no.exists());
+    }
 }

@@ -6,6 +6,7 @@ use std::path::PathBuf;
 use std::time::{SystemTime, UNIX_EPOCH};
 use trazo::drawing::scale::{ScaleChoice, Units};
 use trazo::model::{load, LoadOptions};
+use trazo::scene::file::{CameraEntry, PageEntry, SceneFile, MAX_SCENE_BYTES};
 use trazo::scene::{EdgeSelection, Scene};
 use trazo::sheet::{
     make_sheet, parse_views, Method, SheetFormat, SheetOptions, SheetSize, TitleFields,
@@ -16,7 +17,8 @@ use trazo::{Error, Result};
 /// (A4 portrait, larger sizes landscape) unless `--landscape` or `--portrait` says otherwise.
 #[derive(Args, Debug)]
 pub struct SheetArgs {
-    /// The model: a .geo, .obj or .stl file.
+    /// The model: a .geo, .obj or .stl file, or a .json scene file (its models; a camera, page,
+    /// rotation, hidden mode or culling set in it is refused).
     pub model: PathBuf,
     /// Views, comma-separated: front, top, left, right, bottom, rear, side (the side view right
     /// of the front), iso.
@@ -28,6 +30,10 @@ pub struct SheetArgs {
     /// Scale of the views: auto (the largest ISO 5455 scale at which they fit) or PAPER:MODEL.
     #[arg(long, default_value = "auto", allow_hyphen_values = true)]
     pub scale: String,
+    /// Scale of the isometric view: auto (the scale of the other views) or PAPER:MODEL, then
+    /// lettered below the view.
+    #[arg(long, default_value = "auto", allow_hyphen_values = true)]
+    pub iso_scale: String,
     /// Units of the model's coordinates: mm, cm, m or in.
     #[arg(long, default_value = "mm")]
     pub units: String,
@@ -74,10 +80,21 @@ pub struct SheetArgs {
 
 /// Runs the command.
 pub fn run(args: SheetArgs) -> Result<()> {
+    refuse_page_options(&args)?;
     let method: Method = args.method.parse()?;
     let views = parse_views(&args.views, method)?;
     let scale: ScaleChoice = args.scale.parse()?;
     let units: Units = args.units.parse()?;
+    let iso_scale = match args.iso_scale.parse::<ScaleChoice>()? {
+        ScaleChoice::Auto => None,
+        ScaleChoice::Fixed(s) => Some(s),
+    };
+    if iso_scale.is_some() && !views.iter().any(|v| v.is_pictorial()) {
+        return Err(Error::invalid(
+            "iso-scale",
+            "the views have no isometric view (add iso to --views)",
+        ));
+    }
     let size: SheetSize = args.out.page.parse()?;
     let mut format = SheetFormat::standard(size);
     if args.out.landscape {
@@ -143,8 +160,22 @@ pub fn run(args: SheetArgs) -> Result<()> {
             ))
         }
     };
+    let is_scene_file = args
+        .model
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("json"));
+    let models = if is_scene_file {
+        scene_file_models(&args)?
+    } else {
+        load(&args.model, &load_options)?
+    };
     let mut scene = Scene::new();
-    for mut model in load(&args.model, &load_options)? {
+    for mut model in models {
+        if is_scene_file && edges.is_none() {
+            // The scene file's own edge choice stands unless --edges says otherwise.
+            scene = scene.with_model(model);
+            continue;
+        }
         match (edges, model.edges) {
             (Some(e), _) => model.edges = e,
             (None, EdgeSelection::Features { .. }) => model.edges = features,
@@ -160,6 +191,7 @@ pub fn run(args: SheetArgs) -> Result<()> {
         format,
         hidden,
         fields,
+        iso_scale,
     };
     let sheet = make_sheet(&scene, &options).map_err(|e| match e {
         Error::Invalid { what, message } => {
@@ -170,7 +202,86 @@ pub fn run(args: SheetArgs) -> Result<()> {
     for note in &sheet.notes {
         eprintln!("trazo: note: {note}");
     }
+    let what = format!("{} sheet", args.out.page);
+    args.out
+        .check_fixed_page_on_plotter(&sheet.drawing, &what)?;
     args.out.write(&sheet.drawing)
+}
+
+/// The models of a JSON scene file, placed and styled as the file says. A sheet draws its own
+/// standard views on its own ISO sheet, so the scene's settings that a sheet cannot use — camera,
+/// whole-scene rotation, page, hidden-line mode, culling — are refused when set, as are the
+/// loading flags that belong to the scene's model entries.
+fn scene_file_models(args: &SheetArgs) -> Result<Vec<trazo::scene::Model>> {
+    let path = &args.model;
+    let bytes = trazo::input_text::read_bytes(path, MAX_SCENE_BYTES)?;
+    let text = trazo::input_text::text(&bytes, path)?;
+    let file = SceneFile::from_json(text, path)?;
+    let refuse = |key: &str, why: &str| {
+        Error::invalid(
+            "scene",
+            format!("{}: \"{key}\" is set, but {why}", path.display()),
+        )
+    };
+    let views = "a sheet draws its own standard views (--views, --method)";
+    if file.camera != CameraEntry::default() {
+        return Err(refuse("camera", views));
+    }
+    if file.rotate != [0.0; 3] {
+        return Err(refuse(
+            "rotate",
+            "a sheet looks along the model's axes; place the model with its own transform",
+        ));
+    }
+    if file.page != PageEntry::default() {
+        return Err(refuse(
+            "page",
+            "a sheet is an ISO 5457 sheet (--page A4…A0, --landscape, --portrait)",
+        ));
+    }
+    if file.hidden != "remove" {
+        return Err(refuse(
+            "hidden",
+            "a sheet's hidden lines are set by --hidden",
+        ));
+    }
+    if file.cull {
+        return Err(refuse("cull", "a sheet's views see every face"));
+    }
+    let flags = [
+        (args.weld != 0.0, "--weld"),
+        (args.skip_degenerate, "--skip-degenerate"),
+        (args.crease != 30.0, "--crease"),
+    ];
+    if let Some((_, flag)) = flags.iter().find(|(given, _)| *given) {
+        return Err(Error::invalid(
+            "scene",
+            format!(
+                "{}: {flag} does not apply to a scene file; set it in the scene's model entries",
+                path.display()
+            ),
+        ));
+    }
+    let base = path.parent().unwrap_or(std::path::Path::new(""));
+    let (scene, _) = file.build(path, Some(base))?;
+    Ok(scene.models)
+}
+
+/// The shared output options that a sheet cannot honour: `--margin` (the ISO 5457 frame fixes
+/// the margins: 20 mm filing margin, 10 mm elsewhere). Every other output option works as for
+/// the other commands (precision, canonical, optimize, dpi, device, paper, relative, max-pairs).
+fn refuse_page_options(args: &SheetArgs) -> Result<()> {
+    if args.out.margin != 10.0 {
+        return Err(Error::invalid(
+            "margin",
+            format!(
+                "{} mm: a drawing sheet's margins are fixed by its ISO 5457 frame \
+                 (20 mm filing margin, 10 mm elsewhere); leave --margin out",
+                args.out.margin
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// Today's date (UTC) as YYYY-MM-DD, or that of `SOURCE_DATE_EPOCH` when set (reproducible
