@@ -15,6 +15,8 @@ use super::parser::{BinOp, UnOp};
 pub(crate) enum Builtin {
     /// A pure function of one argument.
     F1(fn(f64) -> f64),
+    /// A function of one argument whose value gnuplot makes an integer (`floor`, `ceil`, `int`).
+    F1Int(fn(f64) -> f64),
     /// A pure function of two arguments.
     F2(fn(f64, f64) -> f64),
     /// A pure function of three arguments.
@@ -27,7 +29,7 @@ impl Builtin {
     /// Number of arguments.
     pub(crate) fn arity(self) -> usize {
         match self {
-            Builtin::F1(_) | Builtin::Rand => 1,
+            Builtin::F1(_) | Builtin::F1Int(_) | Builtin::Rand => 1,
             Builtin::F2(_) => 2,
             Builtin::F3(_) => 3,
         }
@@ -51,18 +53,18 @@ pub(crate) fn builtin(name: &str) -> Option<Builtin> {
         "besj1" => F1(libm::j1),
         "besy0" => F1(libm::y0),
         "besy1" => F1(libm::y1),
-        "ceil" => F1(f64::ceil),
+        "ceil" => F1Int(f64::ceil),
         "cos" => F1(f64::cos),
         "cosh" => F1(f64::cosh),
         "erf" => F1(libm::erf),
         "erfc" => F1(libm::erfc),
         "exp" => F1(f64::exp),
-        "floor" => F1(f64::floor),
+        "floor" => F1Int(f64::floor),
         "gamma" => F1(libm::tgamma),
         "ibeta" => F3(ibeta),
         "igamma" => F2(igamma),
         "imag" => F1(imag),
-        "int" => F1(f64::trunc),
+        "int" => F1Int(f64::trunc),
         "inverf" => F1(inverf),
         "invnorm" => F1(invnorm),
         "lgamma" => F1(libm::lgamma),
@@ -163,9 +165,14 @@ fn ibeta(p: f64, q: f64, x: f64) -> f64 {
     }
 }
 
-/// `n!`: exact products for integers 0..=170, `gamma(n + 1)` otherwise (as gnuplot).
+/// `n!` as gnuplot 5.4 has it for an integer `n`: the product `1·2·…·n`, so 1 for `n < 1`
+/// (`(-1)! = 1`); exact up to `20!`, a real product beyond (`21! = 5.10909e+19`). Non-integer
+/// arguments are rejected before evaluation (gnuplot: "factorial (!) argument must be an
+/// integer"); for them this returns `gamma(n + 1)`.
 pub(crate) fn factorial(n: f64) -> f64 {
-    if (0.0..=170.0).contains(&n) && n.fract() == 0.0 {
+    if n.fract() == 0.0 && n < 1.0 {
+        1.0
+    } else if (0.0..=170.0).contains(&n) && n.fract() == 0.0 {
         let mut p = 1.0;
         let mut k = 2.0;
         while k <= n {
@@ -227,6 +234,61 @@ pub(crate) fn binary(op: BinOp, a: f64, b: f64) -> f64 {
         BinOp::Ge => cmp(a >= b),
         BinOp::Eq => cmp(a == b),
         BinOp::Ne => cmp(a != b),
+    }
+}
+
+/// The largest magnitude below which every integer is exact in an `f64`: integer results
+/// beyond it are reported as reals, the way gnuplot turns an overflowing integer into a real.
+const EXACT_INTEGER: f64 = 9_007_199_254_740_992.0; // 2**53
+
+/// A value that stays an integer while it is exact, else the real `v`.
+fn int_or_real(v: Option<i64>, real: f64) -> (f64, bool) {
+    match v {
+        Some(n) if (n as f64).abs() <= EXACT_INTEGER || n.unsigned_abs().is_power_of_two() => {
+            (n as f64, true)
+        }
+        Some(n) => (n as f64, false),
+        None => (real, false),
+    }
+}
+
+/// gnuplot's integer arithmetic on two integers: the value and whether it is still an integer.
+///
+/// `/` truncates toward zero (`7/2 = 3`, `-7/2 = -3`), `%` has the sign of the dividend, `**`
+/// with a non-negative exponent is an exact power and with a negative one a real (`2**-2 =
+/// 0.25`). Division by zero, `% 0` and `0**-1` are undefined (NaN). An overflowing result
+/// becomes the real result, as in gnuplot 5.4 (`2**63 = 9.22337e+18`). Integers are carried in
+/// `f64`s: exact to 2**53, and results beyond that are reals unless they are powers of two.
+/// Comparisons are not integer operations here: [`binary`] gives them.
+pub(crate) fn int_binary(op: BinOp, a: i64, b: i64) -> (f64, bool) {
+    let (x, y) = (a as f64, b as f64);
+    match op {
+        BinOp::Add => int_or_real(a.checked_add(b), x + y),
+        BinOp::Sub => int_or_real(a.checked_sub(b), x - y),
+        BinOp::Mul => int_or_real(a.checked_mul(b), x * y),
+        BinOp::Div if b == 0 => (f64::NAN, false),
+        BinOp::Div => int_or_real(a.checked_div(b), x / y),
+        BinOp::Rem if b == 0 => (f64::NAN, false),
+        BinOp::Rem => int_or_real(a.checked_rem(b), 0.0),
+        BinOp::Pow if b < 0 && a == 0 => (f64::NAN, false),
+        BinOp::Pow if b < 0 => (x.powf(y), false),
+        BinOp::Pow => int_or_real(
+            u32::try_from(b).ok().and_then(|e| a.checked_pow(e)),
+            x.powf(y),
+        ),
+        _ => (binary(op, x, y), true),
+    }
+}
+
+/// [`int_binary`] on integers carried in `f64`s, for the compiled program. A carrier that is
+/// not an exact integer (an integer result that overflowed into a real, `2**-1`) is a real:
+/// the real operation is applied.
+pub(crate) fn int_binary_f64(op: BinOp, a: f64, b: f64) -> f64 {
+    let exact = |v: f64| v.fract() == 0.0 && v.abs() <= EXACT_INTEGER;
+    if exact(a) && exact(b) {
+        int_binary(op, a as i64, b as i64).0
+    } else {
+        binary(op, a, b)
     }
 }
 
@@ -325,7 +387,7 @@ mod tests {
 
     fn f1(name: &str) -> fn(f64) -> f64 {
         match builtin(name) {
-            Some(Builtin::F1(f)) => f,
+            Some(Builtin::F1(f) | Builtin::F1Int(f)) => f,
             _ => panic!("{name} is not a one-argument built-in"),
         }
     }
@@ -392,12 +454,30 @@ mod tests {
     }
 
     #[test]
+    fn integer_arithmetic_like_gnuplot() {
+        assert_eq!(int_binary(BinOp::Div, 1, 2), (0.0, true));
+        assert_eq!(int_binary(BinOp::Div, -7, 2), (-3.0, true));
+        assert_eq!(int_binary(BinOp::Rem, -7, 3), (-1.0, true));
+        assert_eq!(int_binary(BinOp::Pow, 2, 10), (1024.0, true));
+        assert_eq!(int_binary(BinOp::Pow, 2, -2), (0.25, false));
+        assert_eq!(int_binary(BinOp::Pow, 2, 62), (4_611_686_018_427_387_904.0, true));
+        assert_eq!(int_binary(BinOp::Pow, 2, 63), (9_223_372_036_854_775_808.0, false));
+        assert!(int_binary(BinOp::Div, 1, 0).0.is_nan());
+        assert!(int_binary(BinOp::Pow, 0, -1).0.is_nan());
+        // A carrier that is not an exact integer is a real.
+        assert_eq!(int_binary_f64(BinOp::Div, 0.25, 2.0), 0.125);
+        assert_eq!(int_binary_f64(BinOp::Div, 7.0, 2.0), 3.0);
+    }
+
+    #[test]
     fn factorial_exact_and_via_gamma() {
         assert_eq!(factorial(0.0), 1.0);
         assert_eq!(factorial(5.0), 120.0);
         assert_eq!(factorial(20.0), 2_432_902_008_176_640_000.0);
         close(factorial(0.5), 0.886_226_925_452_758, 1e-14);
-        assert!(!factorial(-1.0).is_finite());
+        // gnuplot 5.4: the empty product for integers below 1 (`(-1)! = 1`).
+        assert_eq!(factorial(-1.0), 1.0);
+        assert_eq!(factorial(-7.0), 1.0);
         assert_eq!(factorial(171.0), f64::INFINITY);
     }
 

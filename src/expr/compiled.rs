@@ -7,8 +7,16 @@ use super::parser::{BinOp, UnOp};
 #[derive(Debug, Clone)]
 pub(crate) enum Node {
     Num(f64),
+    /// An integer constant (gnuplot keeps integers apart from reals).
+    Int(i64),
     /// A local slot: a parameter of the compiled expression or an argument of an inlined call.
     Slot(u32),
+    /// A local slot holding an integer (an integer argument of an inlined call).
+    IntSlot(u32),
+    /// An integer operation on two integer operands ([`builtins::int_binary`]).
+    IntBin(BinOp, Box<Node>, Box<Node>),
+    /// A built-in whose value is an integer (`floor`, `ceil`, `int`).
+    F1Int(fn(f64) -> f64, Box<Node>),
     Un(UnOp, Box<Node>),
     Bin(BinOp, Box<Node>, Box<Node>),
     And(Box<Node>, Box<Node>),
@@ -25,21 +33,73 @@ pub(crate) enum Node {
 fn num(n: &Node) -> Option<f64> {
     match n {
         Node::Num(v) => Some(v.to_owned()),
+        Node::Int(i) => Some(*i as f64),
         _ => None,
     }
 }
 
+/// An integer constant for `v` when it is one exactly, else the real `v`.
+fn int_node(v: f64) -> Node {
+    if v.fract() == 0.0 && v.abs() <= 9_007_199_254_740_992.0 {
+        Node::Int(v as i64)
+    } else {
+        Node::Num(v)
+    }
+}
+
+/// Whether a comparison (its value is the integer 0 or 1).
+fn is_comparison(op: BinOp) -> bool {
+    matches!(
+        op,
+        BinOp::Lt | BinOp::Le | BinOp::Gt | BinOp::Ge | BinOp::Eq | BinOp::Ne
+    )
+}
+
 /// Smart constructors that fold constant operands with the same functions the program uses.
 impl Node {
+    /// Whether the value is an integer in gnuplot's sense. Types are static: parameters are
+    /// real, literals and user constants have their own type, and an operation on two integers
+    /// is an integer (see [`builtins::int_binary`]).
+    pub(crate) fn is_integer(&self) -> bool {
+        match self {
+            Node::Int(_) | Node::IntSlot(_) | Node::IntBin(..) | Node::F1Int(..) => true,
+            Node::Num(_) | Node::Slot(_) | Node::F1(..) | Node::F2(..) | Node::F3(..) => false,
+            Node::Rand(_) => false,
+            Node::Un(UnOp::Neg, a) => a.is_integer(),
+            Node::Un(UnOp::Not | UnOp::Fact, _) => true,
+            Node::Bin(op, _, _) => is_comparison(*op),
+            Node::And(..) | Node::Or(..) => true,
+            Node::Cond(_, a, b) => a.is_integer() && b.is_integer(),
+            Node::Let(_, _, body) => body.is_integer(),
+        }
+    }
+
     pub(crate) fn un(op: UnOp, a: Node) -> Node {
+        if let (UnOp::Neg, Node::Int(i)) = (op, &a) {
+            if let Some(n) = i.checked_neg() {
+                return Node::Int(n);
+            }
+        }
+        let integer = op != UnOp::Neg || a.is_integer();
         match num(&a) {
+            Some(x) if integer => int_node(builtins::unary(op, x)),
             Some(x) => Node::Num(builtins::unary(op, x)),
             None => Node::Un(op, Box::new(a)),
         }
     }
 
     pub(crate) fn bin(op: BinOp, a: Node, b: Node) -> Node {
+        if a.is_integer() && b.is_integer() && !is_comparison(op) {
+            return match (&a, &b) {
+                (Node::Int(x), Node::Int(y)) => match builtins::int_binary(op, *x, *y) {
+                    (v, true) => Node::Int(v as i64),
+                    (v, false) => Node::Num(v),
+                },
+                _ => Node::IntBin(op, Box::new(a), Box::new(b)),
+            };
+        }
         match (num(&a), num(&b)) {
+            (Some(x), Some(y)) if is_comparison(op) => int_node(builtins::binary(op, x, y)),
             (Some(x), Some(y)) => Node::Num(builtins::binary(op, x, y)),
             _ => Node::Bin(op, Box::new(a), Box::new(b)),
         }
@@ -48,7 +108,7 @@ impl Node {
     pub(crate) fn and(a: Node, b: Node) -> Node {
         match num(&a).map(builtins::is_true) {
             Some(None) => Node::Num(f64::NAN),
-            Some(Some(false)) => Node::Num(0.0),
+            Some(Some(false)) => Node::Int(0),
             Some(Some(true)) => Node::un(UnOp::Not, Node::un(UnOp::Not, b)),
             None => Node::And(Box::new(a), Box::new(b)),
         }
@@ -57,7 +117,7 @@ impl Node {
     pub(crate) fn or(a: Node, b: Node) -> Node {
         match num(&a).map(builtins::is_true) {
             Some(None) => Node::Num(f64::NAN),
-            Some(Some(true)) => Node::Num(1.0),
+            Some(Some(true)) => Node::Int(1),
             Some(Some(false)) => Node::un(UnOp::Not, Node::un(UnOp::Not, b)),
             None => Node::Or(Box::new(a), Box::new(b)),
         }
@@ -76,6 +136,13 @@ impl Node {
         match num(&a) {
             Some(x) => Node::Num(f(x)),
             None => Node::F1(f, Box::new(a)),
+        }
+    }
+
+    pub(crate) fn f1_int(f: fn(f64) -> f64, a: Node) -> Node {
+        match num(&a) {
+            Some(x) => int_node(f(x)),
+            None => Node::F1Int(f, Box::new(a)),
         }
     }
 
@@ -107,6 +174,7 @@ enum Op {
     Mul,
     Div,
     Bin(BinOp),
+    IntBin(BinOp),
     F1(fn(f64) -> f64),
     F2(fn(f64, f64) -> f64),
     F3(fn(f64, f64, f64) -> f64),
@@ -137,6 +205,7 @@ pub struct Compiled {
     slots: usize,
     max_stack: usize,
     uses_rand: bool,
+    integer: bool,
 }
 
 struct Emitter {
@@ -165,7 +234,13 @@ impl Emitter {
     fn emit(&mut self, n: &Node) {
         match n {
             Node::Num(v) => self.push(Op::Const(*v), 1),
-            Node::Slot(s) => self.push(Op::Load(*s), 1),
+            Node::Int(i) => self.push(Op::Const(*i as f64), 1),
+            Node::Slot(s) | Node::IntSlot(s) => self.push(Op::Load(*s), 1),
+            Node::IntBin(op, a, b) => {
+                self.emit(a);
+                self.emit(b);
+                self.push(Op::IntBin(*op), -1);
+            }
             Node::Un(op, a) => {
                 self.emit(a);
                 self.push(Op::Un(*op), 0);
@@ -182,7 +257,7 @@ impl Emitter {
                 };
                 self.push(op, -1);
             }
-            Node::F1(f, a) => {
+            Node::F1(f, a) | Node::F1Int(f, a) => {
                 self.emit(a);
                 self.push(Op::F1(*f), 0);
             }
@@ -259,6 +334,7 @@ impl Compiled {
             slots: slots.max(1),
             max_stack: e.max.max(1),
             uses_rand: e.uses_rand,
+            integer: node.is_integer(),
         }
     }
 
@@ -270,6 +346,12 @@ impl Compiled {
     /// Whether the program calls `rand` (and so depends on the [`Rng`] it is given).
     pub fn uses_rand(&self) -> bool {
         self.uses_rand
+    }
+
+    /// Whether the value is an integer in gnuplot's sense (`1/2`, `floor(x)`, `n!`): `print`
+    /// shows it without a decimal point and a constant defined from it stays an integer.
+    pub fn is_integer(&self) -> bool {
+        self.integer
     }
 
     /// Number of instructions (after inlining and constant folding).
@@ -346,6 +428,10 @@ impl Compiled {
                 Op::Bin(op) => {
                     sp -= 1;
                     stack[sp - 1] = builtins::binary(op, stack[sp - 1], stack[sp]);
+                }
+                Op::IntBin(op) => {
+                    sp -= 1;
+                    stack[sp - 1] = builtins::int_binary_f64(op, stack[sp - 1], stack[sp]);
                 }
                 Op::F1(f) => stack[sp - 1] = f(stack[sp - 1]),
                 Op::F2(f) => {

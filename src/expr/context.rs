@@ -4,9 +4,9 @@
 use super::builtins::{self, Builtin, Rng};
 use super::compiled::{Compiled, Node};
 use super::lexer::{tokenize, Tok};
-use super::parser::{Expr, ExprKind, Parser, UnOp};
+use super::parser::{BinOp, Expr, ExprKind, Parser, UnOp};
 use crate::error::{Error, Result};
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 
 /// The most parameters a user function may have (gnuplot's limit).
 pub const MAX_PARAMS: usize = 5;
@@ -68,6 +68,8 @@ struct Function {
 #[derive(Debug, Clone)]
 pub struct Context {
     vars: BTreeMap<String, f64>,
+    /// The user constants whose value is an integer (`n = 5`, not `x = 5.0`).
+    integers: BTreeSet<String>,
     funcs: BTreeMap<String, Function>,
     options: Options,
     rng: Rng,
@@ -97,6 +99,7 @@ impl Context {
         vars.insert("pi".to_string(), std::f64::consts::PI);
         Context {
             vars,
+            integers: BTreeSet::new(),
             funcs: BTreeMap::new(),
             options,
             rng: Rng::default(),
@@ -123,12 +126,14 @@ impl Context {
             ));
         }
         self.vars.insert(name.to_string(), value);
+        self.integers.remove(name);
         Ok(())
     }
 
     /// Removes the user constant or function `name` (gnuplot's `undefine`); whether there was
     /// one.
     pub fn undefine(&mut self, name: &str) -> bool {
+        self.integers.remove(name);
         let var = self.vars.remove(name).is_some();
         let func = self.funcs.remove(name).is_some();
         var || func
@@ -190,6 +195,11 @@ impl Context {
                     tokens[2].column,
                     format!("`{name}` would be {value}; constants must be finite"),
                 ));
+            }
+            if compiled.is_integer() {
+                self.integers.insert(name.clone());
+            } else {
+                self.integers.remove(&name);
             }
             self.vars.insert(name, value);
             return Ok(());
@@ -341,39 +351,65 @@ impl Context {
     /// The same name, arity and recursion errors as [`compile`](Self::compile), found while
     /// walking (only on the branches taken).
     pub fn interpret(&self, e: &Expr, params: &[&str], args: &[f64], rng: &mut Rng) -> Result<f64> {
-        let env: Vec<(&str, f64)> = params.iter().copied().zip(args.iter().copied()).collect();
-        self.walk(e, &env, rng, 0)
+        let env: Vec<(&str, Typed)> = params
+            .iter()
+            .copied()
+            .zip(args.iter().map(|&v| (v, false)))
+            .collect();
+        Ok(self.walk(e, &env, rng, 0)?.0)
     }
 
-    fn walk(&self, e: &Expr, env: &[(&str, f64)], rng: &mut Rng, calls: usize) -> Result<f64> {
+    fn walk(&self, e: &Expr, env: &[(&str, Typed)], rng: &mut Rng, calls: usize) -> Result<Typed> {
         let err = |m: String| Error::expression(e.to_string(), 1, m);
         Ok(match &e.kind {
-            ExprKind::Num(v) => *v,
+            ExprKind::Num(v) => (*v, false),
+            ExprKind::Int(n) => (*n as f64, true),
             ExprKind::Var(name) => match env.iter().find(|(n, _)| n == name) {
                 Some((_, v)) => *v,
                 None => match self.vars.get(name) {
-                    Some(v) => *v,
+                    Some(v) => (*v, self.integers.contains(name)),
                     None => return Err(err(format!("unknown variable `{name}`"))),
                 },
             },
-            ExprKind::Unary(op, a) => builtins::unary(*op, self.walk(a, env, rng, calls)?),
+            ExprKind::Unary(op, a) => {
+                let (x, int) = self.walk(a, env, rng, calls)?;
+                if *op == UnOp::Fact && !int {
+                    return Err(err("factorial (!) argument must be an integer".into()));
+                }
+                (builtins::unary(*op, x), int || *op != UnOp::Neg)
+            }
             ExprKind::Binary(op, a, b) => {
-                let x = self.walk(a, env, rng, calls)?;
-                builtins::binary(*op, x, self.walk(b, env, rng, calls)?)
+                let (x, xi) = self.walk(a, env, rng, calls)?;
+                let (y, yi) = self.walk(b, env, rng, calls)?;
+                let comparison = !matches!(
+                    op,
+                    BinOp::Add | BinOp::Sub | BinOp::Mul | BinOp::Div | BinOp::Rem | BinOp::Pow
+                );
+                if *op == BinOp::Rem && !(xi && yi) {
+                    return Err(err("non-integer operand for %".into()));
+                }
+                if comparison {
+                    (builtins::binary(*op, x, y), true)
+                } else if xi && yi {
+                    (builtins::int_binary_f64(*op, x, y), true)
+                } else {
+                    (builtins::binary(*op, x, y), false)
+                }
             }
             ExprKind::And(a, b) | ExprKind::Or(a, b) => {
                 let and = matches!(e.kind, ExprKind::And(..));
-                match builtins::is_true(self.walk(a, env, rng, calls)?) {
-                    None => f64::NAN,
-                    Some(v) if v != and => f64::from(u8::from(v)),
+                match builtins::is_true(self.walk(a, env, rng, calls)?.0) {
+                    None => (f64::NAN, true),
+                    Some(v) if v != and => (f64::from(u8::from(v)), true),
                     Some(_) => {
-                        let b = self.walk(b, env, rng, calls)?;
-                        builtins::unary(UnOp::Not, builtins::unary(UnOp::Not, b))
+                        let b = self.walk(b, env, rng, calls)?.0;
+                        let not = |v| builtins::unary(UnOp::Not, v);
+                        (not(not(b)), true)
                     }
                 }
             }
-            ExprKind::Cond(c, a, b) => match builtins::is_true(self.walk(c, env, rng, calls)?) {
-                None => f64::NAN,
+            ExprKind::Cond(c, a, b) => match builtins::is_true(self.walk(c, env, rng, calls)?.0) {
+                None => (f64::NAN, false),
                 Some(true) => self.walk(a, env, rng, calls)?,
                 Some(false) => self.walk(b, env, rng, calls)?,
             },
@@ -382,15 +418,18 @@ impl Context {
                 for a in args {
                     vals.push(self.walk(a, env, rng, calls)?);
                 }
+                let all_int = vals.iter().all(|v| v.1);
                 if let Some(b) = builtins::builtin(name) {
                     if b.arity() != vals.len() {
                         return Err(err(arity_message(name, b.arity(), vals.len())));
                     }
+                    let v: Vec<f64> = vals.iter().map(|v| v.0).collect();
                     match b {
-                        Builtin::F1(f) => f(vals[0]),
-                        Builtin::F2(f) => f(vals[0], vals[1]),
-                        Builtin::F3(f) => f(vals[0], vals[1], vals[2]),
-                        Builtin::Rand => rng.rand(vals[0]),
+                        Builtin::F1(f) => (f(v[0]), all_int && matches!(name.as_str(), "abs" | "sgn")),
+                        Builtin::F1Int(f) => (f(v[0]), true),
+                        Builtin::F2(f) => (f(v[0], v[1]), false),
+                        Builtin::F3(f) => (f(v[0], v[1], v[2]), false),
+                        Builtin::Rand => (rng.rand(v[0]), false),
                     }
                 } else if let Some(f) = self.funcs.get(name) {
                     if f.params.len() != vals.len() {
@@ -399,7 +438,7 @@ impl Context {
                     if calls > self.funcs.len() {
                         return Err(err(format!("recursive call of `{name}`")));
                     }
-                    let inner: Vec<(&str, f64)> =
+                    let inner: Vec<(&str, Typed)> =
                         f.params.iter().map(|p| p.as_str()).zip(vals).collect();
                     self.walk(&f.body, &inner, rng, calls + 1)?
                 } else {
@@ -410,6 +449,9 @@ impl Context {
     }
 }
 
+/// A value and whether it is an integer, for the tree walker.
+type Typed = (f64, bool);
+
 fn arity_message(name: &str, expected: usize, got: usize) -> String {
     format!("wrong number of arguments to `{name}`: expected {expected}, got {got}")
 }
@@ -418,7 +460,7 @@ fn arity_message(name: &str, expected: usize, got: usize) -> String {
 fn visit(e: &Expr, f: &mut dyn FnMut(&Expr)) {
     f(e);
     match &e.kind {
-        ExprKind::Num(_) | ExprKind::Var(_) => {}
+        ExprKind::Num(_) | ExprKind::Int(_) | ExprKind::Var(_) => {}
         ExprKind::Unary(_, a) => visit(a, f),
         ExprKind::Binary(_, a, b) | ExprKind::And(a, b) | ExprKind::Or(a, b) => {
             visit(a, f);
@@ -444,10 +486,10 @@ struct Expander<'c> {
 
 fn has_rand(n: &Node) -> bool {
     match n {
-        Node::Num(_) | Node::Slot(_) => false,
+        Node::Num(_) | Node::Int(_) | Node::Slot(_) | Node::IntSlot(_) => false,
         Node::Rand(_) => true,
-        Node::Un(_, a) | Node::F1(_, a) => has_rand(a),
-        Node::Bin(_, a, b) | Node::And(a, b) | Node::Or(a, b) | Node::F2(_, a, b) => {
+        Node::Un(_, a) | Node::F1(_, a) | Node::F1Int(_, a) => has_rand(a),
+        Node::Bin(_, a, b) | Node::IntBin(_, a, b) | Node::And(a, b) | Node::Or(a, b) | Node::F2(_, a, b) => {
             has_rand(a) || has_rand(b)
         }
         Node::Let(_, a, b) => has_rand(a) || has_rand(b),
@@ -480,11 +522,16 @@ impl Expander<'_> {
         let d = depth + 1;
         Ok(match &e.kind {
             ExprKind::Num(v) => Node::Num(*v),
+            ExprKind::Int(n) => Node::Int(*n),
             ExprKind::Var(name) => {
                 if let Some((_, n)) = scope.iter().find(|(p, _)| p == name) {
                     n.clone()
                 } else if let Some(v) = self.ctx.vars.get(name) {
-                    Node::Num(*v)
+                    if self.ctx.integers.contains(name) {
+                        Node::Int(*v as i64)
+                    } else {
+                        Node::Num(*v)
+                    }
                 } else if builtins::builtin(name).is_some() || self.ctx.funcs.contains_key(name) {
                     return Err(err(format!(
                         "`{name}` is a function: call it as `{name}(...)`"
@@ -493,10 +540,22 @@ impl Expander<'_> {
                     return Err(err(format!("unknown variable `{name}`")));
                 }
             }
-            ExprKind::Unary(op, a) => Node::un(*op, self.expand(a, scope, src, d)?),
+            ExprKind::Unary(op, a) => {
+                let a = self.expand(a, scope, src, d)?;
+                if *op == UnOp::Fact && !a.is_integer() {
+                    return Err(err(
+                        "factorial (!) argument must be an integer".to_string()
+                    ));
+                }
+                Node::un(*op, a)
+            }
             ExprKind::Binary(op, a, b) => {
                 let a = self.expand(a, scope, src, d)?;
-                Node::bin(*op, a, self.expand(b, scope, src, d)?)
+                let b = self.expand(b, scope, src, d)?;
+                if *op == BinOp::Rem && !(a.is_integer() && b.is_integer()) {
+                    return Err(err("non-integer operand for %".to_string()));
+                }
+                Node::bin(*op, a, b)
             }
             ExprKind::And(a, b) => {
                 let a = self.expand(a, scope, src, d)?;
@@ -538,10 +597,15 @@ impl Expander<'_> {
                     arity_message(name, b.arity(), vals.len()),
                 ));
             }
+            let vals_int = vals.iter().all(Node::is_integer);
             let mut v = vals.into_iter();
             let mut next = || v.next().unwrap_or(Node::Num(f64::NAN));
             match b {
+                Builtin::F1(f) if matches!(name, "abs" | "sgn") && vals_int => {
+                    Node::f1_int(f, next())
+                }
                 Builtin::F1(f) => Node::f1(f, next()),
+                Builtin::F1Int(f) => Node::f1_int(f, next()),
                 Builtin::F2(f) => Node::f2(f, next(), next()),
                 Builtin::F3(f) => Node::f3(f, next(), next(), next()),
                 Builtin::Rand => Node::Rand(Box::new(next())),
@@ -567,11 +631,18 @@ impl Expander<'_> {
             let mut lets = Vec::new();
             for (p, v) in f.params.iter().zip(vals) {
                 match v {
-                    Node::Num(_) | Node::Slot(_) => inner.push((p.clone(), v)),
+                    Node::Num(_) | Node::Int(_) | Node::Slot(_) | Node::IntSlot(_) => {
+                        inner.push((p.clone(), v))
+                    }
                     _ => {
                         let s = self.next_slot;
                         self.next_slot += 1;
-                        inner.push((p.clone(), Node::Slot(s)));
+                        let slot = if v.is_integer() {
+                            Node::IntSlot(s)
+                        } else {
+                            Node::Slot(s)
+                        };
+                        inner.push((p.clone(), slot));
                         lets.push((s, v));
                     }
                 }
@@ -580,7 +651,7 @@ impl Expander<'_> {
             let mut body = self.expand(&f.body, &inner, &f.source, d + lets.len())?;
             self.calling.pop();
             for (s, v) in lets.into_iter().rev() {
-                if matches!(body, Node::Num(_)) && !has_rand(&v) {
+                if matches!(body, Node::Num(_) | Node::Int(_)) && !has_rand(&v) {
                     continue;
                 }
                 body = Node::Let(s, Box::new(v), Box::new(body));

@@ -5,8 +5,10 @@ use crate::error::{Error, Result};
 /// One token of an expression.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) enum Tok {
-    /// A number literal (`1`, `1.5`, `1e-3`, `.5`).
+    /// A real literal (`1.5`, `1e-3`, `.5`, or digits too large for an integer).
     Num(f64),
+    /// An integer literal: digits only (`12`), as gnuplot keeps them apart from reals.
+    Int(i64),
     /// A name: letters, digits and `_`, not starting with a digit.
     Ident(String),
     /// An operator or punctuation mark, as written.
@@ -79,10 +81,12 @@ pub(crate) fn tokenize(text: &str, column_offset: usize, full: &str) -> Result<V
                     format!("number `{literal}` is too large"),
                 ));
             }
-            out.push(Token {
-                tok: Tok::Num(value),
-                column,
-            });
+            let integer = literal.bytes().all(|b| b.is_ascii_digit());
+            let tok = match literal.parse::<i64>() {
+                Ok(n) if integer => Tok::Int(n),
+                _ => Tok::Num(value),
+            };
+            out.push(Token { tok, column });
             continue;
         }
         if c.is_alphabetic() || c == '_' {
@@ -141,7 +145,8 @@ mod tests {
 
     #[test]
     fn numbers_in_every_form() {
-        assert_eq!(toks("1"), vec![Tok::Num(1.0), Tok::End]);
+        assert_eq!(toks("1"), vec![Tok::Int(1), Tok::End]);
+        assert_eq!(toks("99999999999999999999"), vec![Tok::Num(1e20), Tok::End]);
         assert_eq!(toks("1.5"), vec![Tok::Num(1.5), Tok::End]);
         assert_eq!(toks("1e-3"), vec![Tok::Num(1e-3), Tok::End]);
         assert_eq!(toks(".5"), vec![Tok::Num(0.5), Tok::End]);

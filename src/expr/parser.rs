@@ -77,6 +77,7 @@ impl BinOp {
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) enum ExprKind {
     Num(f64),
+    Int(i64),
     Var(String),
     Unary(UnOp, Box<Expr>),
     Binary(BinOp, Box<Expr>, Box<Expr>),
@@ -109,6 +110,7 @@ impl fmt::Display for Expr {
         match &self.kind {
             // `{:?}` prints the shortest text that reads back as the same f64.
             ExprKind::Num(v) => write!(f, "{v:?}"),
+            ExprKind::Int(n) => write!(f, "{n}"),
             ExprKind::Var(name) => write!(f, "{name}"),
             ExprKind::Unary(UnOp::Neg, a) => write!(f, "(-{a})"),
             ExprKind::Unary(UnOp::Not, a) => write!(f, "(!{a})"),
@@ -172,6 +174,7 @@ impl<'a> Parser<'a> {
     fn describe(tok: &Tok) -> String {
         match tok {
             Tok::Num(v) => format!("number `{v}`"),
+            Tok::Int(n) => format!("number `{n}`"),
             Tok::Ident(s) => format!("`{s}`"),
             Tok::Op(s) => format!("`{s}`"),
             Tok::End => "end of expression".to_string(),
@@ -228,7 +231,7 @@ impl<'a> Parser<'a> {
     #[inline(never)]
     fn node(&self, kind: ExprKind, column: usize) -> Result<Expr> {
         let depth = 1 + match &kind {
-            ExprKind::Num(_) | ExprKind::Var(_) => 0,
+            ExprKind::Num(_) | ExprKind::Int(_) | ExprKind::Var(_) => 0,
             ExprKind::Unary(_, a) => a.depth,
             ExprKind::Binary(_, a, b) | ExprKind::And(a, b) | ExprKind::Or(a, b) => {
                 a.depth.max(b.depth)
@@ -413,6 +416,10 @@ impl<'a> Parser<'a> {
                 self.bump();
                 self.node(ExprKind::Num(v), t.column)
             }
+            Tok::Int(n) => {
+                self.bump();
+                self.node(ExprKind::Int(n), t.column)
+            }
             Tok::Ident(name) => {
                 self.bump();
                 if self.peek().tok != Tok::Op("(") {
@@ -461,22 +468,22 @@ mod tests {
 
     #[test]
     fn precedence_table() {
-        assert_eq!(shown("-2**2"), "(-(2.0 ** 2.0))");
-        assert_eq!(shown("2**3**2"), "(2.0 ** (3.0 ** 2.0))");
-        assert_eq!(shown("2**-1"), "(2.0 ** (-1.0))");
-        assert_eq!(shown("-3!"), "(-(3.0!))");
-        assert_eq!(shown("2**3!"), "(2.0 ** (3.0!))");
-        assert_eq!(shown("1+2*3"), "(1.0 + (2.0 * 3.0))");
-        assert_eq!(shown("1-2-3"), "((1.0 - 2.0) - 3.0)");
-        assert_eq!(shown("8/4/2"), "((8.0 / 4.0) / 2.0)");
-        assert_eq!(shown("1<2==1"), "((1.0 < 2.0) == 1.0)");
+        assert_eq!(shown("-2**2"), "(-(2 ** 2))");
+        assert_eq!(shown("2**3**2"), "(2 ** (3 ** 2))");
+        assert_eq!(shown("2**-1"), "(2 ** (-1))");
+        assert_eq!(shown("-3!"), "(-(3!))");
+        assert_eq!(shown("2**3!"), "(2 ** (3!))");
+        assert_eq!(shown("1+2*3"), "(1 + (2 * 3))");
+        assert_eq!(shown("1-2-3"), "((1 - 2) - 3)");
+        assert_eq!(shown("8/4/2"), "((8 / 4) / 2)");
+        assert_eq!(shown("1<2==1"), "((1 < 2) == 1)");
         assert_eq!(shown("a||b&&c"), "(a || (b && c))");
         assert_eq!(shown("a==b&&c!=d"), "((a == b) && (c != d))");
         assert_eq!(shown("a?b:c?d:e"), "(a ? b : (c ? d : e))");
         assert_eq!(shown("!a+b"), "((!a) + b)");
-        assert_eq!(shown("x>0 ? x : 0"), "((x > 0.0) ? x : 0.0)");
+        assert_eq!(shown("x>0 ? x : 0"), "((x > 0) ? x : 0)");
         assert_eq!(shown("(n-k)!"), "((n - k)!)");
-        assert_eq!(shown("f(1, g(2), h())"), "f(1.0, g(2.0), h())");
+        assert_eq!(shown("f(1, g(2), h())"), "f(1, g(2), h())");
         assert_eq!(shown("+x"), "x");
     }
 

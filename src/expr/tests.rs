@@ -347,14 +347,19 @@ fn arb_expr() -> impl Strategy<Value = String> {
             "+", "-", "*", "/", "%", "**", "<", "<=", ">", ">=", "==", "!=", "&&", "||",
         ];
         prop_oneof![
-            (inner.clone(), 0..ops.len(), inner.clone())
-                .prop_map(move |(a, o, b)| format!("{a} {} {b}", ops[o])),
+            // `%` takes integers only (an error otherwise, tested elsewhere).
+            (inner.clone(), 0..ops.len(), inner.clone()).prop_map(move |(a, o, b)| match ops[o] {
+                "%" => format!("floor({a}) % floor({b})"),
+                op => format!("{a} {op} {b}"),
+            }),
             inner.clone().prop_map(|a| format!("-{a}")),
             inner.clone().prop_map(|a| format!("!{a}")),
-            inner.clone().prop_map(|a| format!("({a})!")),
+            inner.clone().prop_map(|a| format!("(floor({a}))!")),
             inner.clone().prop_map(|a| format!("({a})")),
             (inner.clone(), inner.clone(), inner.clone())
-                .prop_map(|(c, a, b)| format!("({c}) ? {a} : {b}")),
+                // Both branches real: the compiler types `?:` statically (an integer only when
+                // both branches are), the tree walker by the branch taken.
+                .prop_map(|(c, a, b)| format!("({c}) ? ({a})*1.0 : ({b})*1.0")),
             (0..6usize, inner.clone()).prop_map(|(k, a)| {
                 let f = ["sin", "sqrt", "log", "floor", "sq", "rand"][k];
                 format!("{f}({a})")
