@@ -80,7 +80,10 @@ impl Node {
                 return Node::Int(n);
             }
         }
-        let integer = op != UnOp::Neg || a.is_integer();
+        if op == UnOp::Neg && a.is_integer() {
+            return Node::bin(BinOp::Sub, Node::Int(0), a);
+        }
+        let integer = op != UnOp::Neg;
         match num(&a) {
             Some(x) if integer => int_node(builtins::unary(op, x)),
             Some(x) => Node::Num(builtins::unary(op, x)),

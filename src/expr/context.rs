@@ -376,7 +376,11 @@ impl Context {
                 if *op == UnOp::Fact && !int {
                     return Err(err("factorial (!) argument must be an integer".into()));
                 }
-                (builtins::unary(*op, x), int || *op != UnOp::Neg)
+                match op {
+                    // `0 - n`, never -0, as the compiler folds it.
+                    UnOp::Neg if int => (builtins::int_binary_f64(BinOp::Sub, 0.0, x), true),
+                    _ => (builtins::unary(*op, x), int || *op != UnOp::Neg),
+                }
             }
             ExprKind::Binary(op, a, b) => {
                 let (x, xi) = self.walk(a, env, rng, calls)?;

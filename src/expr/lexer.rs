@@ -155,7 +155,7 @@ mod tests {
         // `e` without digits is not an exponent.
         assert_eq!(
             toks("2e"),
-            vec![Tok::Num(2.0), Tok::Ident("e".into()), Tok::End]
+            vec![Tok::Int(2), Tok::Ident("e".into()), Tok::End]
         );
     }
 

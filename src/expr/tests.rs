@@ -91,7 +91,7 @@ i x=3.14159 y=0
 
 #[test]
 fn operators_and_precedence_evaluate_like_gnuplot() {
-    let ctx = Context::new();
+    let ctx = seed_context();
     let cases: &[(&str, f64)] = &[
         ("-2**2", -4.0),
         ("2**3**2", 512.0),
@@ -103,8 +103,22 @@ fn operators_and_precedence_evaluate_like_gnuplot() {
         ("1+2*3", 7.0),
         ("10-4-3", 3.0),
         ("2*3%4", 2.0),
-        ("7.5 % 2", 1.5),
-        ("1/2", 0.5), // real division: gnuplot gives 0 for integer operands
+        ("-7 % 3", -1.0),
+        ("1/2", 0.0), // integer division, as gnuplot
+        ("1/2.", 0.5),
+        ("7/2*2", 6.0),
+        ("-7/2", -3.0),
+        ("floor(3.5)/2", 1.0),
+        ("ceil(2.1)/2", 1.0),
+        ("int(-2.7)/2", -1.0),
+        ("2**-2", 0.25),
+        ("5!/2", 60.0),
+        ("(-1)!", 1.0),
+        ("comb(5,7)", 0.0),
+        ("comb(5,2)", 10.0),
+        ("2**62", 4_611_686_018_427_387_904.0),
+        ("2**63", 9_223_372_036_854_775_808.0),
+        ("3000000000*3000000000", 9e18),
         ("1 < 2 == 1", 1.0),
         ("2 > 1 && 3 > 4", 0.0),
         ("0 || 2", 1.0),
@@ -118,7 +132,6 @@ fn operators_and_precedence_evaluate_like_gnuplot() {
         ("2 >= 3", 0.0),
         ("pi", PI),
         (".5e1", 5.0),
-        ("0.5!", 0.886_226_925_452_758),
     ];
     for (text, want) in cases {
         let got = value(&ctx, text);
@@ -146,11 +159,42 @@ fn short_circuit_does_not_evaluate_the_other_side() {
 }
 
 #[test]
+fn reals_are_rejected_where_gnuplot_wants_integers() {
+    let ctx = Context::new();
+    for (text, message) in [
+        ("7.5 % 2", "non-integer operand for %"),
+        ("0.5!", "factorial (!) argument must be an integer"),
+    ] {
+        let (_, m) = expression_error(ctx.compile(text, &[]));
+        assert_eq!(m, message, "{text}");
+    }
+    let (_, m) = expression_error(ctx.compile("x % 2", &["x"]));
+    assert_eq!(m, "non-integer operand for %");
+}
+
+#[test]
+fn integer_constants_stay_integers() {
+    let mut ctx = Context::new();
+    ctx.define_all("n = 7; r = 7.0; h = n/2").unwrap();
+    assert_eq!(value(&ctx, "n/2"), 3.0);
+    assert_eq!(value(&ctx, "r/2"), 3.5);
+    assert_eq!(value(&ctx, "h"), 3.0);
+    assert!(ctx.compile("n/2", &[]).unwrap().is_integer());
+    assert!(!ctx.compile("r/2", &[]).unwrap().is_integer());
+    // Plot variables are real.
+    let f = ctx.compile("1/2*x", &["x"]).unwrap();
+    assert_eq!(f.eval(&[3.0]), 0.0);
+    let g = ctx.compile("x/2", &["x"]).unwrap();
+    assert_eq!(g.eval(&[3.0]), 1.5);
+}
+
+#[test]
 fn non_finite_results_are_values_not_errors() {
     let ctx = Context::new();
     assert!(value(&ctx, "sqrt(-1)").is_nan());
     assert_eq!(value(&ctx, "log(0)"), f64::NEG_INFINITY);
-    assert_eq!(value(&ctx, "1/0"), f64::INFINITY);
+    assert_eq!(value(&ctx, "1./0"), f64::INFINITY);
+    assert!(value(&ctx, "1/0").is_nan()); // integer division by zero: undefined
     let f = ctx.compile("1/x", &["x"]).unwrap();
     assert_eq!(f.eval(&[0.0]), f64::INFINITY);
     assert!(f.eval(&[]).is_nan()); // wrong argument count: NaN, no panic
