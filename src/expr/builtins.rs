@@ -237,16 +237,15 @@ pub(crate) fn binary(op: BinOp, a: f64, b: f64) -> f64 {
     }
 }
 
-/// The largest magnitude below which every integer is exact in an `f64`: integer results
-/// beyond it are reported as reals, the way gnuplot turns an overflowing integer into a real.
-const EXACT_INTEGER: f64 = 9_007_199_254_740_992.0; // 2**53
+/// Whether `v` carries an integer: integral and inside gnuplot's 64-bit range.
+pub(crate) fn is_exact_integer(v: f64) -> bool {
+    v.fract() == 0.0 && v.abs() < 9_223_372_036_854_775_808.0 // 2**63
+}
 
-/// A value that stays an integer while it is exact, else the real `v`.
+/// A value that stays an integer while an `f64` carries it exactly, else a real.
 fn int_or_real(v: Option<i64>, real: f64) -> (f64, bool) {
     match v {
-        Some(n) if (n as f64).abs() <= EXACT_INTEGER || n.unsigned_abs().is_power_of_two() => {
-            (n as f64, true)
-        }
+        Some(n) if (n as f64) as i64 == n && n != i64::MIN => (n as f64, true),
         Some(n) => (n as f64, false),
         None => (real, false),
     }
@@ -258,7 +257,8 @@ fn int_or_real(v: Option<i64>, real: f64) -> (f64, bool) {
 /// with a non-negative exponent is an exact power and with a negative one a real (`2**-2 =
 /// 0.25`). Division by zero, `% 0` and `0**-1` are undefined (NaN). An overflowing result
 /// becomes the real result, as in gnuplot 5.4 (`2**63 = 9.22337e+18`). Integers are carried in
-/// `f64`s: exact to 2**53, and results beyond that are reals unless they are powers of two.
+/// `f64`s: every result an `f64` holds exactly stays an integer (`20!`, `2**62`), others
+/// beyond 2**53 become reals.
 /// Comparisons are not integer operations here: [`binary`] gives them.
 pub(crate) fn int_binary(op: BinOp, a: i64, b: i64) -> (f64, bool) {
     let (x, y) = (a as f64, b as f64);
@@ -284,8 +284,7 @@ pub(crate) fn int_binary(op: BinOp, a: i64, b: i64) -> (f64, bool) {
 /// not an exact integer (an integer result that overflowed into a real, `2**-1`) is a real:
 /// the real operation is applied.
 pub(crate) fn int_binary_f64(op: BinOp, a: f64, b: f64) -> f64 {
-    let exact = |v: f64| v.fract() == 0.0 && v.abs() <= EXACT_INTEGER;
-    if exact(a) && exact(b) {
+    if is_exact_integer(a) && is_exact_integer(b) {
         int_binary(op, a as i64, b as i64).0
     } else {
         binary(op, a, b)

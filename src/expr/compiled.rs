@@ -40,7 +40,7 @@ fn num(n: &Node) -> Option<f64> {
 
 /// An integer constant for `v` when it is one exactly, else the real `v`.
 fn int_node(v: f64) -> Node {
-    if v.fract() == 0.0 && v.abs() <= 9_007_199_254_740_992.0 {
+    if builtins::is_exact_integer(v) {
         Node::Int(v as i64)
     } else {
         Node::Num(v)

@@ -343,6 +343,16 @@ impl Context {
         Ok(c.eval_with(&[], &mut self.rng))
     }
 
+    /// As [`eval`](Self::eval), with whether the value is an integer in gnuplot's sense (so
+    /// that `print 2**62` shows `4611686018427387904`).
+    ///
+    /// # Errors
+    /// As [`compile`](Self::compile).
+    pub fn eval_typed(&mut self, text: &str) -> Result<(f64, bool)> {
+        let c = self.compile(text, &[])?;
+        Ok((c.eval_with(&[], &mut self.rng), c.is_integer()))
+    }
+
     /// Evaluates a parsed tree by walking it, looking names up at every node: the simple
     /// reference that [`Compiled`] is tested and benchmarked against. `args` are the values of
     /// `params`.

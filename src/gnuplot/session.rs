@@ -405,6 +405,15 @@ impl Session {
             .map_err(|e| self.locate(c, a, &text, e))
     }
 
+    /// Evaluates the expression next in `c`, with whether its value is an integer.
+    fn number_typed(&mut self, c: &mut Cursor<'_>) -> Result<(f64, bool)> {
+        let (a, b) = c.expression(false)?;
+        let text = c.script.text[a..b].to_string();
+        self.ctx
+            .eval_typed(&text)
+            .map_err(|e| self.locate(c, a, &text, e))
+    }
+
     /// A string: a literal or a string variable.
     pub(super) fn string_value(&mut self, c: &mut Cursor<'_>) -> Option<String> {
         if let Some(s) = c.string() {
@@ -455,8 +464,15 @@ impl Session {
             match self.string_value(c) {
                 Some(s) => parts.push(s),
                 None => {
-                    let v = self.number(c, false)?;
-                    parts.push(format_g(v, 6));
+                    // Integers in full (gnuplot's `%d`), reals with the seed's 6 digits.
+                    let at = c.offset();
+                    match self.number_typed(c)? {
+                        (v, _) if v.is_nan() => {
+                            return Err(c.error_at(at, "undefined value".to_string()).into())
+                        }
+                        (v, true) if v.is_finite() => parts.push(format!("{}", v as i64)),
+                        (v, _) => parts.push(format_g(v, 6)),
+                    }
                 }
             }
             if !c.eat_op(",") {
