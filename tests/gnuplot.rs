@@ -286,10 +286,43 @@ fn gnuplot_demos_run_unmodified() {
     }
 }
 
-/// Expressions (real arithmetic and the special functions) printed by gnuplot 5.4 and by
-/// trazo, compared to 6 significant digits. gnuplot's integer and complex cases are not here
-/// yet: trazo's arithmetic is real (docs/gnuplot.md).
+/// Definitions the corpus runs after (the seed's `comb`, an integer and a real constant).
+const CORPUS_DEFINITIONS: &str = "comb(n,k) = n!/(k!*(n-k)!)\nn = 7\nr = 7.0\nh = n/2\n";
+
+/// Expressions (real and integer arithmetic, the special functions) printed by gnuplot 5.4 and
+/// by trazo, compared to 6 significant digits; where gnuplot prints an integer, trazo must
+/// print the same digits. gnuplot's complex cases are not here yet (docs/gnuplot.md).
 const CORPUS: &[&str] = &[
+    "1/2",
+    "7/2*2",
+    "floor(3.5)/2",
+    "ceil(2.1)/2",
+    "int(-2.7)/2",
+    "-7/2",
+    "-7%3",
+    "7%-3",
+    "2**10",
+    "2**-2",
+    "(-2)**3",
+    "(-3)**-1",
+    "0**0",
+    "5!",
+    "5!/2",
+    "(-1)!",
+    "20!",
+    "21!",
+    "comb(5,7)",
+    "comb(5,2)",
+    "2**62",
+    "2**63",
+    "3000000000*3000000000",
+    "9223372036854775807+1",
+    "n/2",
+    "r/2",
+    "h",
+    "1/2.",
+    "abs(-7)/2",
+    "1e-9",
     "besj0(2.5)",
     "besj1(2.5)",
     "besy0(2.5)",
@@ -336,7 +369,8 @@ fn expressions_agree_with_gnuplot() {
         return;
     }
     let dir = common::scratch("gp-corpus");
-    let script: String = CORPUS.iter().map(|e| format!("print {e}\n")).collect();
+    let script: String = CORPUS_DEFINITIONS.to_string()
+        + &CORPUS.iter().map(|e| format!("print {e}\n")).collect::<String>();
     std::fs::write(dir.join("corpus.gp"), &script).unwrap();
     let theirs = Command::new("gnuplot")
         .current_dir(&dir)
@@ -351,6 +385,9 @@ fn expressions_agree_with_gnuplot() {
     assert_eq!(theirs.len(), CORPUS.len());
     assert_eq!(ours.len(), CORPUS.len());
     for ((e, t), o) in CORPUS.iter().zip(&theirs).zip(&ours) {
+        if !t.contains(['.', 'e']) {
+            assert_eq!(t.trim(), o.trim(), "{e}: gnuplot prints an integer");
+        }
         let (t, o): (f64, f64) = (t.trim().parse().unwrap(), o.trim().parse().unwrap());
         let scale = t.abs().max(1e-300);
         assert!((t - o).abs() <= 5e-6 * scale, "{e}: gnuplot {t}, trazo {o}");
