@@ -150,8 +150,55 @@ fn igamma(a: f64, x: f64) -> f64 {
         1.0
     } else if a == f64::INFINITY {
         f64::NAN
+    } else if x == 0.0 {
+        0.0
     } else {
-        puruspe::gammp(a, x)
+        regularized_lower_gamma(a, x)
+    }
+}
+
+/// `P(a, x)` for finite `a > 0`, `x > 0`: the power series `Σ x^n / (a(a+1)…(a+n))` below
+/// `x = a + 1`, else `1 - Q(a, x)` with `Q` from its continued fraction (modified Lentz), both
+/// scaled by `exp(a ln x - x - lgamma(a))` computed in logarithms so that large `a` (where
+/// `puruspe::gammp` gives NaN: `igamma(100, 80)`) stays finite.
+fn regularized_lower_gamma(a: f64, x: f64) -> f64 {
+    let log_scale = a * x.ln() - x - libm::lgamma(a);
+    if x < a + 1.0 {
+        let (mut term, mut sum, mut n) = (1.0 / a, 1.0 / a, a);
+        for _ in 0..100_000 {
+            n += 1.0;
+            term *= x / n;
+            sum += term;
+            if term.abs() < sum.abs() * 1e-17 {
+                break;
+            }
+        }
+        (sum.ln() + log_scale).exp().min(1.0)
+    } else {
+        let tiny = 1e-300;
+        let mut b = x + 1.0 - a;
+        let mut c = 1.0 / tiny;
+        let mut d = 1.0 / b;
+        let mut h = d;
+        for i in 1..100_000 {
+            let an = -(i as f64) * (i as f64 - a);
+            b += 2.0;
+            d = an * d + b;
+            if d.abs() < tiny {
+                d = tiny;
+            }
+            c = b + an / c;
+            if c.abs() < tiny {
+                c = tiny;
+            }
+            d = 1.0 / d;
+            let delta = d * c;
+            h *= delta;
+            if (delta - 1.0).abs() < 1e-16 {
+                break;
+            }
+        }
+        (1.0 - (h.ln() + log_scale).exp()).max(0.0)
     }
 }
 
