@@ -205,11 +205,44 @@ fn regularized_lower_gamma(a: f64, x: f64) -> f64 {
 /// `ibeta(p, q, x)`: regularised incomplete beta `I_x(p, q)`, for `p, q > 0`, `0 <= x <= 1`.
 fn ibeta(p: f64, q: f64, x: f64) -> f64 {
     let valid = p > 0.0 && q > 0.0 && p.is_finite() && q.is_finite() && (0.0..=1.0).contains(&x);
-    if valid {
-        puruspe::betai(p, q, x)
+    if valid && (x == 0.0 || x == 1.0) {
+        x
+    } else if valid && x > (p + 1.0) / (p + q + 2.0) {
+        1.0 - beta_fraction(q, p, 1.0 - x)
+    } else if valid {
+        beta_fraction(p, q, x)
     } else {
         f64::NAN
     }
+}
+
+/// `I_x(p, q)` for `0 < x < 1` below the mean: the continued fraction of the incomplete beta
+/// (modified Lentz) times `x^p (1-x)^q / (p B(p, q))`, the prefactor in logarithms so that large
+/// `p`, `q` stay finite (`ibeta(4000, 4000, 0.5) = 0.5`, where `puruspe::betai` gave 0).
+fn beta_fraction(p: f64, q: f64, x: f64) -> f64 {
+    let log_scale = p * x.ln() + q * (-x).ln_1p() - libm::lgamma(p) - libm::lgamma(q)
+        + libm::lgamma(p + q);
+    let tiny = 1e-300;
+    let clamp = |v: f64| if v.abs() < tiny { tiny } else { v };
+    let mut c = 1.0;
+    let mut d = 1.0 / clamp(1.0 - (p + q) * x / (p + 1.0));
+    let mut h = d;
+    for m in 1..100_000 {
+        let m = m as f64;
+        let even = m * (q - m) * x / ((p + 2.0 * m - 1.0) * (p + 2.0 * m));
+        d = 1.0 / clamp(1.0 + even * d);
+        c = clamp(1.0 + even / c);
+        h *= d * c;
+        let odd = -(p + m) * (p + q + m) * x / ((p + 2.0 * m) * (p + 2.0 * m + 1.0));
+        d = 1.0 / clamp(1.0 + odd * d);
+        c = clamp(1.0 + odd / c);
+        let delta = d * c;
+        h *= delta;
+        if (delta - 1.0).abs() < 1e-16 {
+            break;
+        }
+    }
+    ((log_scale + h.ln()).exp() / p).clamp(0.0, 1.0)
 }
 
 /// `n!` as gnuplot 5.4 has it for an integer `n`: the product `1·2·…·n`, so 1 for `n < 1`
@@ -513,6 +546,18 @@ mod tests {
         // A carrier that is not an exact integer is a real.
         assert_eq!(int_binary_f64(BinOp::Div, 0.25, 2.0), 0.125);
         assert_eq!(int_binary_f64(BinOp::Div, 7.0, 2.0), 3.0);
+    }
+
+    #[test]
+    fn incomplete_gamma_and_beta_for_large_parameters() {
+        close(igamma(100.0, 80.0), 0.017_108_313_035_131_4, 1e-12);
+        close(igamma(100.0, 120.0), 0.972_136_260_109_481, 1e-12);
+        // Symmetric: exactly one half at the middle (gnuplot 5.4 says "undefined value").
+        close(ibeta(4000.0, 4000.0, 0.5), 0.5, 1e-9);
+        close(ibeta(400.0, 400.0, 0.5), 0.5, 1e-9);
+        close(ibeta(2.0, 3.0, 0.4), 0.5248, 1e-13);
+        // I_x(p, q) = 1 - I_{1-x}(q, p).
+        close(ibeta(30.0, 10.0, 0.7) + ibeta(10.0, 30.0, 0.3), 1.0, 1e-13);
     }
 
     #[test]
