@@ -378,7 +378,10 @@ fn expressions_agree_with_gnuplot() {
     }
     let dir = common::scratch("gp-corpus");
     let script: String = CORPUS_DEFINITIONS.to_string()
-        + &CORPUS.iter().map(|e| format!("print {e}\n")).collect::<String>();
+        + &CORPUS
+            .iter()
+            .map(|e| format!("print {e}\n"))
+            .collect::<String>();
     std::fs::write(dir.join("corpus.gp"), &script).unwrap();
     let theirs = Command::new("gnuplot")
         .current_dir(&dir)

@@ -1,12 +1,12 @@
 //! Built-in functions, operator semantics and the `rand` generator.
 //!
-//! Everything is real-valued `f64`. Where gnuplot would return a complex number (`sqrt(-1)`,
+//! Values are `f64`; gnuplot's integer operations are [`int_binary`] on integers carried in them. Where gnuplot would return a complex number (`sqrt(-1)`,
 //! `log(-1)`, `(-8)**(1/3.)`, `asin(2)`) the result here is NaN; poles give ±inf (`1/0`,
 //! `log(0)`). Evaluation never fails: the caller treats non-finite values as undefined points.
 //!
 //! Special functions come from two pure-Rust crates: `libm` (the musl maths library: Bessel
-//! `j0 j1 y0 y1`, `erf`, `erfc`, `tgamma`, `lgamma`) and `puruspe` (regularised incomplete gamma
-//! `gammp` and beta `betai`, inverse error function `inverf`).
+//! `j0 j1 y0 y1`, `erf`, `erfc`, `tgamma`, `lgamma`) and `puruspe` (inverse error function
+//! `inverf`); the regularised incomplete gamma and beta are computed here, in logarithms.
 
 use super::parser::{BinOp, UnOp};
 
@@ -220,8 +220,8 @@ fn ibeta(p: f64, q: f64, x: f64) -> f64 {
 /// (modified Lentz) times `x^p (1-x)^q / (p B(p, q))`, the prefactor in logarithms so that large
 /// `p`, `q` stay finite (`ibeta(4000, 4000, 0.5) = 0.5`, where `puruspe::betai` gave 0).
 fn beta_fraction(p: f64, q: f64, x: f64) -> f64 {
-    let log_scale = p * x.ln() + q * (-x).ln_1p() - libm::lgamma(p) - libm::lgamma(q)
-        + libm::lgamma(p + q);
+    let log_scale =
+        p * x.ln() + q * (-x).ln_1p() - libm::lgamma(p) - libm::lgamma(q) + libm::lgamma(p + q);
     let tiny = 1e-300;
     let clamp = |v: f64| if v.abs() < tiny { tiny } else { v };
     let mut c = 1.0;
@@ -493,7 +493,7 @@ mod tests {
         let Some(Builtin::F2(ig)) = builtin("igamma") else {
             panic!()
         };
-        // puruspe's incomplete gamma is good to about 1e-11 here.
+        // the incomplete gamma is good to about 1e-11 here.
         close(ig(1.0, 1.0), 1.0 - (-1.0f64).exp(), 1e-10);
         close(ig(2.0, 3.0), 1.0 - 4.0 * (-3.0f64).exp(), 1e-10);
         close(ig(0.5, 2.0), libm::erf(2f64.sqrt()), 1e-10);
@@ -539,8 +539,14 @@ mod tests {
         assert_eq!(int_binary(BinOp::Rem, -7, 3), (-1.0, true));
         assert_eq!(int_binary(BinOp::Pow, 2, 10), (1024.0, true));
         assert_eq!(int_binary(BinOp::Pow, 2, -2), (0.25, false));
-        assert_eq!(int_binary(BinOp::Pow, 2, 62), (4_611_686_018_427_387_904.0, true));
-        assert_eq!(int_binary(BinOp::Pow, 2, 63), (9_223_372_036_854_775_808.0, false));
+        assert_eq!(
+            int_binary(BinOp::Pow, 2, 62),
+            (4_611_686_018_427_387_904.0, true)
+        );
+        assert_eq!(
+            int_binary(BinOp::Pow, 2, 63),
+            (9_223_372_036_854_775_808.0, false)
+        );
         assert!(int_binary(BinOp::Div, 1, 0).0.is_nan());
         assert!(int_binary(BinOp::Pow, 0, -1).0.is_nan());
         // A carrier that is not an exact integer is a real.

@@ -439,7 +439,9 @@ impl Context {
                     }
                     let v: Vec<f64> = vals.iter().map(|v| v.0).collect();
                     match b {
-                        Builtin::F1(f) => (f(v[0]), all_int && matches!(name.as_str(), "abs" | "sgn")),
+                        Builtin::F1(f) => {
+                            (f(v[0]), all_int && matches!(name.as_str(), "abs" | "sgn"))
+                        }
                         Builtin::F1Int(f) => (f(v[0]), true),
                         Builtin::F2(f) => (f(v[0], v[1]), false),
                         Builtin::F3(f) => (f(v[0], v[1], v[2]), false),
@@ -503,9 +505,11 @@ fn has_rand(n: &Node) -> bool {
         Node::Num(_) | Node::Int(_) | Node::Slot(_) | Node::IntSlot(_) => false,
         Node::Rand(_) => true,
         Node::Un(_, a) | Node::F1(_, a) | Node::F1Int(_, a) => has_rand(a),
-        Node::Bin(_, a, b) | Node::IntBin(_, a, b) | Node::And(a, b) | Node::Or(a, b) | Node::F2(_, a, b) => {
-            has_rand(a) || has_rand(b)
-        }
+        Node::Bin(_, a, b)
+        | Node::IntBin(_, a, b)
+        | Node::And(a, b)
+        | Node::Or(a, b)
+        | Node::F2(_, a, b) => has_rand(a) || has_rand(b),
         Node::Let(_, a, b) => has_rand(a) || has_rand(b),
         Node::Cond(a, b, c) | Node::F3(_, a, b, c) => has_rand(a) || has_rand(b) || has_rand(c),
     }
@@ -557,9 +561,7 @@ impl Expander<'_> {
             ExprKind::Unary(op, a) => {
                 let a = self.expand(a, scope, src, d)?;
                 if *op == UnOp::Fact && !a.is_integer() {
-                    return Err(err(
-                        "factorial (!) argument must be an integer".to_string()
-                    ));
+                    return Err(err("factorial (!) argument must be an integer".to_string()));
                 }
                 Node::un(*op, a)
             }

@@ -25,8 +25,10 @@
 //! unary minus (`-2**2 = -4`). Bitwise operators (`& | ^ ~ << >>`) and strings are not supported.
 //!
 //! # Differences from gnuplot
-//! - Values are `f64` throughout. gnuplot keeps integers apart and divides them as integers
-//!   (`1/2 = 0` there); here `1/2 = 0.5`, and `%` is C's `fmod` on reals (`7.5 % 2 = 1.5`).
+//! - Integers are kept apart from reals as in gnuplot (`1/2 = 0`, `7/2*2 = 6`, `floor(3.5)/2 =
+//!   1`; `%` and `!` take integers only), but statically: every node of the compiled expression
+//!   has a type (parameters are real), see [`Compiled::is_integer`] and docs/gnuplot.md. The
+//!   values are `f64`s, integers carried exactly where an `f64` holds them.
 //! - No complex numbers: where gnuplot would give one (`sqrt(-1)`, `(-8)**(1/3.)`) the result is
 //!   NaN. Out-of-domain and overflowing results are NaN or ±inf, never an error: the caller
 //!   (plotting) treats non-finite values as undefined points. A NaN condition (`NaN < 1`,
