@@ -451,3 +451,41 @@ fn smoothing_agrees_with_gnuplot() {
         }
     }
 }
+
+/// Loop variables are integers in gnuplot (`i/2` divides as integers); `%` on a real and
+/// `0.5!` stop the script with gnuplot's message.
+#[test]
+fn loop_variables_are_integers_and_reals_are_rejected_like_gnuplot() {
+    if !common::tool("gnuplot") {
+        return;
+    }
+    let dir = common::scratch("gp-int-loops");
+    let script = "do for [i=1:5] { print i/2, i%3, 2**i, i!/2 }\nn = 3\nprint n/2, n*1.0/2\n";
+    std::fs::write(dir.join("loops.gp"), script).unwrap();
+    let theirs = Command::new("gnuplot")
+        .current_dir(&dir)
+        .arg("loops.gp")
+        .output()
+        .unwrap();
+    let ours = trazo(&dir, &["loops.gp"]);
+    assert!(ours.status.success(), "{}", text(&ours.stderr));
+    assert_eq!(text(&ours.stderr), text(&theirs.stderr));
+    for (bad, message) in [
+        ("print 7.5 % 2", "non-integer operand for %"),
+        ("print 0.5!", "factorial (!) argument must be an integer"),
+    ] {
+        let theirs = Command::new("gnuplot").args(["-e", bad]).output().unwrap();
+        assert!(
+            text(&theirs.stderr).contains(message),
+            "{}",
+            text(&theirs.stderr)
+        );
+        let ours = trazo(&dir, &["-e", bad]);
+        assert!(!ours.status.success());
+        assert!(
+            text(&ours.stderr).contains(message),
+            "{}",
+            text(&ours.stderr)
+        );
+    }
+}

@@ -130,6 +130,16 @@ impl Context {
         Ok(())
     }
 
+    /// Sets an integer constant from code (a `do for` loop variable, as gnuplot's are).
+    ///
+    /// # Errors
+    /// [`Error::Invalid`] when `name` is not a name.
+    pub fn set_integer(&mut self, name: &str, value: i64) -> Result<()> {
+        self.set_variable(name, value as f64)?;
+        self.integers.insert(name.to_string());
+        Ok(())
+    }
+
     /// Removes the user constant or function `name` (gnuplot's `undefine`); whether there was
     /// one.
     pub fn undefine(&mut self, name: &str) -> bool {

@@ -669,7 +669,11 @@ impl Session {
                 if count >= 0.0 {
                     for k in 0..=(count as u64) {
                         let v = from + k as f64 * step;
-                        self.ctx.set_variable(&var, v)?;
+                        if from.fract() == 0.0 && step.fract() == 0.0 && v.abs() < 9e15 {
+                            self.ctx.set_integer(&var, v as i64)?;
+                        } else {
+                            self.ctx.set_variable(&var, v)?;
+                        }
                         if self.run_range(script, a, b)? == Flow::Exit {
                             return Ok(Flow::Exit);
                         }
