@@ -1,12 +1,12 @@
 //! Built-in functions, operator semantics and the `rand` generator.
 //!
-//! Everything is real-valued `f64`. Where gnuplot would return a complex number (`sqrt(-1)`,
+//! Values are `f64`; gnuplot's integer operations are [`int_binary`] on integers carried in them. Where gnuplot would return a complex number (`sqrt(-1)`,
 //! `log(-1)`, `(-8)**(1/3.)`, `asin(2)`) the result here is NaN; poles give ±inf (`1/0`,
 //! `log(0)`). Evaluation never fails: the caller treats non-finite values as undefined points.
 //!
 //! Special functions come from two pure-Rust crates: `libm` (the musl maths library: Bessel
-//! `j0 j1 y0 y1`, `erf`, `erfc`, `tgamma`, `lgamma`) and `puruspe` (regularised incomplete gamma
-//! `gammp` and beta `betai`, inverse error function `inverf`).
+//! `j0 j1 y0 y1`, `erf`, `erfc`, `tgamma`, `lgamma`) and `puruspe` (inverse error function
+//! `inverf`); the regularised incomplete gamma and beta are computed here, in logarithms.
 
 use super::parser::{BinOp, UnOp};
 
@@ -15,6 +15,8 @@ use super::parser::{BinOp, UnOp};
 pub(crate) enum Builtin {
     /// A pure function of one argument.
     F1(fn(f64) -> f64),
+    /// A function of one argument whose value gnuplot makes an integer (`floor`, `ceil`, `int`).
+    F1Int(fn(f64) -> f64),
     /// A pure function of two arguments.
     F2(fn(f64, f64) -> f64),
     /// A pure function of three arguments.
@@ -27,7 +29,7 @@ impl Builtin {
     /// Number of arguments.
     pub(crate) fn arity(self) -> usize {
         match self {
-            Builtin::F1(_) | Builtin::Rand => 1,
+            Builtin::F1(_) | Builtin::F1Int(_) | Builtin::Rand => 1,
             Builtin::F2(_) => 2,
             Builtin::F3(_) => 3,
         }
@@ -51,18 +53,18 @@ pub(crate) fn builtin(name: &str) -> Option<Builtin> {
         "besj1" => F1(libm::j1),
         "besy0" => F1(libm::y0),
         "besy1" => F1(libm::y1),
-        "ceil" => F1(f64::ceil),
+        "ceil" => F1Int(f64::ceil),
         "cos" => F1(f64::cos),
         "cosh" => F1(f64::cosh),
         "erf" => F1(libm::erf),
         "erfc" => F1(libm::erfc),
         "exp" => F1(f64::exp),
-        "floor" => F1(f64::floor),
+        "floor" => F1Int(f64::floor),
         "gamma" => F1(libm::tgamma),
         "ibeta" => F3(ibeta),
         "igamma" => F2(igamma),
         "imag" => F1(imag),
-        "int" => F1(f64::trunc),
+        "int" => F1Int(f64::trunc),
         "inverf" => F1(inverf),
         "invnorm" => F1(invnorm),
         "lgamma" => F1(libm::lgamma),
@@ -148,24 +150,109 @@ fn igamma(a: f64, x: f64) -> f64 {
         1.0
     } else if a == f64::INFINITY {
         f64::NAN
+    } else if x == 0.0 {
+        0.0
     } else {
-        puruspe::gammp(a, x)
+        regularized_lower_gamma(a, x)
+    }
+}
+
+/// `P(a, x)` for finite `a > 0`, `x > 0`: the power series `Σ x^n / (a(a+1)…(a+n))` below
+/// `x = a + 1`, else `1 - Q(a, x)` with `Q` from its continued fraction (modified Lentz), both
+/// scaled by `exp(a ln x - x - lgamma(a))` computed in logarithms so that large `a` (where
+/// `puruspe::gammp` gives NaN: `igamma(100, 80)`) stays finite.
+fn regularized_lower_gamma(a: f64, x: f64) -> f64 {
+    let log_scale = a * x.ln() - x - libm::lgamma(a);
+    if x < a + 1.0 {
+        let (mut term, mut sum, mut n) = (1.0 / a, 1.0 / a, a);
+        for _ in 0..100_000 {
+            n += 1.0;
+            term *= x / n;
+            sum += term;
+            if term.abs() < sum.abs() * 1e-17 {
+                break;
+            }
+        }
+        (sum.ln() + log_scale).exp().min(1.0)
+    } else {
+        let tiny = 1e-300;
+        let mut b = x + 1.0 - a;
+        let mut c = 1.0 / tiny;
+        let mut d = 1.0 / b;
+        let mut h = d;
+        for i in 1..100_000 {
+            let an = -(i as f64) * (i as f64 - a);
+            b += 2.0;
+            d = an * d + b;
+            if d.abs() < tiny {
+                d = tiny;
+            }
+            c = b + an / c;
+            if c.abs() < tiny {
+                c = tiny;
+            }
+            d = 1.0 / d;
+            let delta = d * c;
+            h *= delta;
+            if (delta - 1.0).abs() < 1e-16 {
+                break;
+            }
+        }
+        (1.0 - (h.ln() + log_scale).exp()).max(0.0)
     }
 }
 
 /// `ibeta(p, q, x)`: regularised incomplete beta `I_x(p, q)`, for `p, q > 0`, `0 <= x <= 1`.
 fn ibeta(p: f64, q: f64, x: f64) -> f64 {
     let valid = p > 0.0 && q > 0.0 && p.is_finite() && q.is_finite() && (0.0..=1.0).contains(&x);
-    if valid {
-        puruspe::betai(p, q, x)
+    if valid && (x == 0.0 || x == 1.0) {
+        x
+    } else if valid && x > (p + 1.0) / (p + q + 2.0) {
+        1.0 - beta_fraction(q, p, 1.0 - x)
+    } else if valid {
+        beta_fraction(p, q, x)
     } else {
         f64::NAN
     }
 }
 
-/// `n!`: exact products for integers 0..=170, `gamma(n + 1)` otherwise (as gnuplot).
+/// `I_x(p, q)` for `0 < x < 1` below the mean: the continued fraction of the incomplete beta
+/// (modified Lentz) times `x^p (1-x)^q / (p B(p, q))`, the prefactor in logarithms so that large
+/// `p`, `q` stay finite (`ibeta(4000, 4000, 0.5) = 0.5`, where `puruspe::betai` gave 0).
+fn beta_fraction(p: f64, q: f64, x: f64) -> f64 {
+    let log_scale =
+        p * x.ln() + q * (-x).ln_1p() - libm::lgamma(p) - libm::lgamma(q) + libm::lgamma(p + q);
+    let tiny = 1e-300;
+    let clamp = |v: f64| if v.abs() < tiny { tiny } else { v };
+    let mut c = 1.0;
+    let mut d = 1.0 / clamp(1.0 - (p + q) * x / (p + 1.0));
+    let mut h = d;
+    for m in 1..100_000 {
+        let m = m as f64;
+        let even = m * (q - m) * x / ((p + 2.0 * m - 1.0) * (p + 2.0 * m));
+        d = 1.0 / clamp(1.0 + even * d);
+        c = clamp(1.0 + even / c);
+        h *= d * c;
+        let odd = -(p + m) * (p + q + m) * x / ((p + 2.0 * m) * (p + 2.0 * m + 1.0));
+        d = 1.0 / clamp(1.0 + odd * d);
+        c = clamp(1.0 + odd / c);
+        let delta = d * c;
+        h *= delta;
+        if (delta - 1.0).abs() < 1e-16 {
+            break;
+        }
+    }
+    ((log_scale + h.ln()).exp() / p).clamp(0.0, 1.0)
+}
+
+/// `n!` as gnuplot 5.4 has it for an integer `n`: the product `1·2·…·n`, so 1 for `n < 1`
+/// (`(-1)! = 1`); exact up to `20!`, a real product beyond (`21! = 5.10909e+19`). Non-integer
+/// arguments are rejected before evaluation (gnuplot: "factorial (!) argument must be an
+/// integer"); for them this returns `gamma(n + 1)`.
 pub(crate) fn factorial(n: f64) -> f64 {
-    if (0.0..=170.0).contains(&n) && n.fract() == 0.0 {
+    if n.fract() == 0.0 && n < 1.0 {
+        1.0
+    } else if (0.0..=170.0).contains(&n) && n.fract() == 0.0 {
         let mut p = 1.0;
         let mut k = 2.0;
         while k <= n {
@@ -227,6 +314,60 @@ pub(crate) fn binary(op: BinOp, a: f64, b: f64) -> f64 {
         BinOp::Ge => cmp(a >= b),
         BinOp::Eq => cmp(a == b),
         BinOp::Ne => cmp(a != b),
+    }
+}
+
+/// Whether `v` carries an integer: integral and inside gnuplot's 64-bit range.
+pub(crate) fn is_exact_integer(v: f64) -> bool {
+    v.fract() == 0.0 && v.abs() < 9_223_372_036_854_775_808.0 // 2**63
+}
+
+/// A value that stays an integer while an `f64` carries it exactly, else a real.
+fn int_or_real(v: Option<i64>, real: f64) -> (f64, bool) {
+    match v {
+        Some(n) if (n as f64) as i64 == n && n != i64::MIN => (n as f64, true),
+        Some(n) => (n as f64, false),
+        None => (real, false),
+    }
+}
+
+/// gnuplot's integer arithmetic on two integers: the value and whether it is still an integer.
+///
+/// `/` truncates toward zero (`7/2 = 3`, `-7/2 = -3`), `%` has the sign of the dividend, `**`
+/// with a non-negative exponent is an exact power and with a negative one a real (`2**-2 =
+/// 0.25`). Division by zero, `% 0` and `0**-1` are undefined (NaN). An overflowing result
+/// becomes the real result, as in gnuplot 5.4 (`2**63 = 9.22337e+18`). Integers are carried in
+/// `f64`s: every result an `f64` holds exactly stays an integer (`20!`, `2**62`), others
+/// beyond 2**53 become reals.
+/// Comparisons are not integer operations here: [`binary`] gives them.
+pub(crate) fn int_binary(op: BinOp, a: i64, b: i64) -> (f64, bool) {
+    let (x, y) = (a as f64, b as f64);
+    match op {
+        BinOp::Add => int_or_real(a.checked_add(b), x + y),
+        BinOp::Sub => int_or_real(a.checked_sub(b), x - y),
+        BinOp::Mul => int_or_real(a.checked_mul(b), x * y),
+        BinOp::Div if b == 0 => (f64::NAN, false),
+        BinOp::Div => int_or_real(a.checked_div(b), x / y),
+        BinOp::Rem if b == 0 => (f64::NAN, false),
+        BinOp::Rem => int_or_real(a.checked_rem(b), 0.0),
+        BinOp::Pow if b < 0 && a == 0 => (f64::NAN, false),
+        BinOp::Pow if b < 0 => (x.powf(y), false),
+        BinOp::Pow => int_or_real(
+            u32::try_from(b).ok().and_then(|e| a.checked_pow(e)),
+            x.powf(y),
+        ),
+        _ => (binary(op, x, y), true),
+    }
+}
+
+/// [`int_binary`] on integers carried in `f64`s, for the compiled program. A carrier that is
+/// not an exact integer (an integer result that overflowed into a real, `2**-1`) is a real:
+/// the real operation is applied.
+pub(crate) fn int_binary_f64(op: BinOp, a: f64, b: f64) -> f64 {
+    if is_exact_integer(a) && is_exact_integer(b) {
+        int_binary(op, a as i64, b as i64).0
+    } else {
+        binary(op, a, b)
     }
 }
 
@@ -325,7 +466,7 @@ mod tests {
 
     fn f1(name: &str) -> fn(f64) -> f64 {
         match builtin(name) {
-            Some(Builtin::F1(f)) => f,
+            Some(Builtin::F1(f) | Builtin::F1Int(f)) => f,
             _ => panic!("{name} is not a one-argument built-in"),
         }
     }
@@ -352,7 +493,7 @@ mod tests {
         let Some(Builtin::F2(ig)) = builtin("igamma") else {
             panic!()
         };
-        // puruspe's incomplete gamma is good to about 1e-11 here.
+        // the incomplete gamma is good to about 1e-11 here.
         close(ig(1.0, 1.0), 1.0 - (-1.0f64).exp(), 1e-10);
         close(ig(2.0, 3.0), 1.0 - 4.0 * (-3.0f64).exp(), 1e-10);
         close(ig(0.5, 2.0), libm::erf(2f64.sqrt()), 1e-10);
@@ -392,12 +533,48 @@ mod tests {
     }
 
     #[test]
+    fn integer_arithmetic_like_gnuplot() {
+        assert_eq!(int_binary(BinOp::Div, 1, 2), (0.0, true));
+        assert_eq!(int_binary(BinOp::Div, -7, 2), (-3.0, true));
+        assert_eq!(int_binary(BinOp::Rem, -7, 3), (-1.0, true));
+        assert_eq!(int_binary(BinOp::Pow, 2, 10), (1024.0, true));
+        assert_eq!(int_binary(BinOp::Pow, 2, -2), (0.25, false));
+        assert_eq!(
+            int_binary(BinOp::Pow, 2, 62),
+            (4_611_686_018_427_387_904.0, true)
+        );
+        assert_eq!(
+            int_binary(BinOp::Pow, 2, 63),
+            (9_223_372_036_854_775_808.0, false)
+        );
+        assert!(int_binary(BinOp::Div, 1, 0).0.is_nan());
+        assert!(int_binary(BinOp::Pow, 0, -1).0.is_nan());
+        // A carrier that is not an exact integer is a real.
+        assert_eq!(int_binary_f64(BinOp::Div, 0.25, 2.0), 0.125);
+        assert_eq!(int_binary_f64(BinOp::Div, 7.0, 2.0), 3.0);
+    }
+
+    #[test]
+    fn incomplete_gamma_and_beta_for_large_parameters() {
+        close(igamma(100.0, 80.0), 0.017_108_313_035_131_4, 1e-12);
+        close(igamma(100.0, 120.0), 0.972_136_260_109_481, 1e-12);
+        // Symmetric: exactly one half at the middle (gnuplot 5.4 says "undefined value").
+        close(ibeta(4000.0, 4000.0, 0.5), 0.5, 1e-9);
+        close(ibeta(400.0, 400.0, 0.5), 0.5, 1e-9);
+        close(ibeta(2.0, 3.0, 0.4), 0.5248, 1e-13);
+        // I_x(p, q) = 1 - I_{1-x}(q, p).
+        close(ibeta(30.0, 10.0, 0.7) + ibeta(10.0, 30.0, 0.3), 1.0, 1e-13);
+    }
+
+    #[test]
     fn factorial_exact_and_via_gamma() {
         assert_eq!(factorial(0.0), 1.0);
         assert_eq!(factorial(5.0), 120.0);
         assert_eq!(factorial(20.0), 2_432_902_008_176_640_000.0);
         close(factorial(0.5), 0.886_226_925_452_758, 1e-14);
-        assert!(!factorial(-1.0).is_finite());
+        // gnuplot 5.4: the empty product for integers below 1 (`(-1)! = 1`).
+        assert_eq!(factorial(-1.0), 1.0);
+        assert_eq!(factorial(-7.0), 1.0);
         assert_eq!(factorial(171.0), f64::INFINITY);
     }
 
