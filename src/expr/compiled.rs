@@ -144,8 +144,10 @@ impl Node {
 
     pub(crate) fn f1_int(f: fn(f64) -> f64, a: Node) -> Node {
         match num(&a) {
-            Some(x) => int_node(f(x)),
-            None => Node::F1Int(f, Box::new(a)),
+            // Folded only when the result is an exact integer: `floor(1/0.)` stays an
+            // integer-typed call (as the tree walker types it) instead of a real constant.
+            Some(x) if builtins::is_exact_integer(f(x)) => int_node(f(x)),
+            _ => Node::F1Int(f, Box::new(a)),
         }
     }
 
