@@ -145,6 +145,43 @@ fn parametric_and_defined_functions_from_the_command_line() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
+#[test]
+fn definitions_take_the_same_short_flag_as_plot_and_table() {
+    let dir = std::env::temp_dir().join(format!("trazo-splot-d-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let svg = |flag: &str, name: &str| {
+        let out = dir.join(name);
+        let o = trazo(
+            &[
+                "splot",
+                "f(x,y)",
+                flag,
+                "f(x,y) = x*y/10",
+                "-o",
+                out.to_str().unwrap(),
+            ],
+            "1",
+        );
+        assert!(
+            o.status.success(),
+            "{flag}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        std::fs::read(&out).unwrap()
+    };
+    let (d, alias, long) = (
+        svg("-d", "d.svg"),
+        svg("-D", "D.svg"),
+        svg("--define", "l.svg"),
+    );
+    assert!(d.len() > 1000);
+    assert!(
+        d == alias && d == long,
+        "-d, -D and --define draw the same bytes"
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
+
 /// Base contours of x² + y² seen from the top are circles on the page: every point at the same
 /// page distance from the centre, closed, one loop per level.
 #[test]

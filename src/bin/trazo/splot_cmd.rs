@@ -25,8 +25,9 @@ pub struct SplotArgs {
     /// Three expressions in u and v.
     #[arg(long)]
     pub parametric: bool,
-    /// Definitions, gnuplot style: 'f(x,y) = ...', 'a = 2' (repeatable; `;` separates).
-    #[arg(long, short = 'D')]
+    /// Definitions, gnuplot style: 'f(x,y) = ...', 'a = 2' (repeatable; `;` separates). `-d` as
+    /// in `plot` and `table`; `-D` is kept as an alias.
+    #[arg(long, short = 'd', short_alias = 'D', allow_hyphen_values = true)]
     pub define: Vec<String>,
     /// x range, `min:max` (expressions allowed: -pi:pi). Default -10:10 for functions.
     #[arg(long, allow_hyphen_values = true)]
