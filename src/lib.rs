@@ -9,6 +9,7 @@
 //! model     scene     view     render::project_scene     hidden     drawing     optimize     backend
 //! ```
 //!
+//! - [`prelude`]: the types and functions of the usual jobs in one `use`.
 //! - [`geom`]: the seed's points, lines, planes and 2D/3D transforms; [`curve`], [`geom::clip`].
 //! - [`model`], [`scene`]: meshes and their readers (`.geo`, OBJ, STL); scenes and scene files.
 //! - [`view`]: the seed's viewing parameters and every projection it describes.
@@ -64,6 +65,7 @@ pub mod model;
 pub mod optimize;
 pub mod painter;
 pub mod plot;
+pub mod prelude;
 pub mod render;
 pub mod scene;
 pub mod sheet;
