@@ -206,10 +206,11 @@ fn side_inputs_are_read_with_a_size_limit() {
     let limit = "larger than the limit of 268435456 bytes";
     let cube = common::fixture("cube.geo");
     let cube = cube.to_str().unwrap();
-    let cases: [&[&str]; 4] = [
+    let cases: [&[&str]; 5] = [
         &["splot", "--data", "/dev/zero", "-o", "s.svg"],
         &["render", cube, "--lighting", "/dev/zero", "-o", "c.svg"],
         &["render", cube, "--device", "d@/dev/zero", "-o", "c.hpgl"],
+        &["render", cube, "--device", "d@/dev/zero", "-o", "c.gcode"],
         &["stats", "zero.svg"],
     ];
     for args in cases {

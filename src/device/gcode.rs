@@ -6,7 +6,7 @@
 //! outside it is clipped with a warning) and where to park at the end. The built-ins are
 //! embedded from `gcode_profiles.json` (`grbl-servo`, `grbl-z`); users add their own files.
 
-use crate::error::{Error, Location, Result};
+use crate::error::{Error, Result};
 use crate::geom::Point2;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -136,7 +136,7 @@ pub fn find(profiles: &[GcodeProfile], name: &str) -> Result<GcodeProfile> {
 /// # Errors
 /// [`Error::Io`] when it cannot be read, [`Error::Parse`] for bad JSON or a bad profile.
 pub fn load_profiles(path: &Path) -> Result<Vec<GcodeProfile>> {
-    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+    let text = crate::input_text::read_text(path, crate::input_text::SIDE_FILE_LIMIT)?;
     parse_profiles(&text, path)
 }
 
@@ -145,17 +145,7 @@ pub fn load_profiles(path: &Path) -> Result<Vec<GcodeProfile>> {
 /// # Errors
 /// [`Error::Parse`] for bad JSON or a profile that fails [`GcodeProfile::validate`].
 pub fn parse_profiles(text: &str, source: &Path) -> Result<Vec<GcodeProfile>> {
-    let profiles: Vec<GcodeProfile> = serde_json::from_str(text).map_err(|e| {
-        Error::parse(
-            Location::new(source, e.line()),
-            format!("not a G-code profile list: {e}"),
-        )
-    })?;
-    for p in &profiles {
-        p.validate()
-            .map_err(|e| Error::parse(Location::new(source, 0), e.to_string()))?;
-    }
-    Ok(profiles)
+    super::parse_profile_list(text, source, "G-code", GcodeProfile::validate)
 }
 
 impl GcodeProfile {

@@ -127,15 +127,25 @@ pub fn load_profiles(path: &Path) -> Result<Vec<DeviceProfile>> {
 /// # Errors
 /// [`Error::Parse`] for bad JSON or an inconsistent profile.
 pub fn parse_profiles(text: &str, source: &Path) -> Result<Vec<DeviceProfile>> {
-    let profiles: Vec<DeviceProfile> = serde_json::from_str(text).map_err(|e| {
+    parse_profile_list(text, source, "device", DeviceProfile::validate)
+}
+
+/// A JSON array of profiles of any kind (HPGL plotters, G-code machines), each checked by
+/// `validate`; `what` names the kind in the error for bad JSON.
+pub(crate) fn parse_profile_list<P: serde::de::DeserializeOwned>(
+    text: &str,
+    source: &Path,
+    what: &str,
+    validate: fn(&P) -> Result<()>,
+) -> Result<Vec<P>> {
+    let profiles: Vec<P> = serde_json::from_str(text).map_err(|e| {
         Error::parse(
             Location::new(source, e.line()),
-            format!("not a device profile list: {e}"),
+            format!("not a {what} profile list: {e}"),
         )
     })?;
     for p in &profiles {
-        p.validate()
-            .map_err(|e| Error::parse(Location::new(source, 0), e.to_string()))?;
+        validate(p).map_err(|e| Error::parse(Location::new(source, 0), e.to_string()))?;
     }
     Ok(profiles)
 }
