@@ -333,10 +333,24 @@ impl Drawing {
     /// polylines are sorted. Two drawings with the same lines listed in different orders (a mesh
     /// whose faces or windings were listed differently) then give the same bytes. Fills keep
     /// their order: for filled output the order is the painting order.
+    ///
+    /// Points are compared as printed at 3 decimals (the writers' default precision); see
+    /// [`Drawing::canonicalize_at`] for another precision.
     pub fn canonicalize(&mut self) {
-        let less = |a: &Point2, b: &Point2| {
-            (a.x, a.y).partial_cmp(&(b.x, b.y)) == Some(std::cmp::Ordering::Less)
+        self.canonicalize_at(3);
+    }
+
+    /// [`Drawing::canonicalize`], comparing points as they print at `precision` decimals: two
+    /// coordinates that print alike (say 85.99999999 and 86.00000001 at 3 decimals) compare
+    /// equal, so renumbering a mesh's vertices cannot reorder lines that look the same.
+    pub fn canonicalize_at(&mut self, precision: u32) {
+        let scale = 10f64.powi(precision.min(crate::backend::number::MAX_PRECISION) as i32);
+        let key = |p: &Point2| ((p.x * scale).round(), (p.y * scale).round());
+        let cmp = |a: &Point2, b: &Point2| {
+            let (ka, kb) = (key(a), key(b));
+            ka.0.total_cmp(&kb.0).then(ka.1.total_cmp(&kb.1))
         };
+        let less = |a: &Point2, b: &Point2| cmp(a, b) == std::cmp::Ordering::Less;
         for layer in &mut self.layers {
             for line in &mut layer.polylines {
                 let n = line.points.len();
@@ -345,12 +359,7 @@ impl Drawing {
                 }
                 if line.closed {
                     let start = (0..n)
-                        .min_by(|&i, &j| {
-                            line.points[i]
-                                .x
-                                .total_cmp(&line.points[j].x)
-                                .then(line.points[i].y.total_cmp(&line.points[j].y))
-                        })
+                        .min_by(|&i, &j| cmp(&line.points[i], &line.points[j]))
                         .unwrap_or(0);
                     line.points.rotate_left(start);
                     // Of the two directions round the ring, take the one whose second point is smaller.
@@ -362,11 +371,7 @@ impl Drawing {
                 }
             }
             layer.polylines.sort_by(|a, b| {
-                let points = a
-                    .points
-                    .iter()
-                    .zip(&b.points)
-                    .map(|(p, q)| p.x.total_cmp(&q.x).then(p.y.total_cmp(&q.y)));
+                let points = a.points.iter().zip(&b.points).map(|(p, q)| cmp(p, q));
                 points
                     .fold(std::cmp::Ordering::Equal, std::cmp::Ordering::then)
                     .then(a.points.len().cmp(&b.points.len()))
@@ -447,6 +452,28 @@ mod tests {
             vec![p(-1.0, 2.0), p(3.0, 3.0)],
             "sorted, smaller end first"
         );
+    }
+
+    #[test]
+    fn canonical_order_compares_points_as_they_print() {
+        // Two lines whose start points differ below the printed precision, one way round in
+        // `a` and the other way in `b` (as renumbering a mesh's vertices can do): same bytes.
+        let (lo, hi) = (86.0 - 1e-10, 86.0 + 1e-10);
+        let drawing = |x1: f64, x2: f64| {
+            let mut d = Drawing::new(100.0, 100.0);
+            let layer = d.layer_mut("visible", Pen::default());
+            layer.polylines.push(Polyline::open(vec![
+                Point2::new(x1, 5.0),
+                Point2::new(90.0, 5.0),
+            ]));
+            layer.polylines.push(Polyline::open(vec![
+                Point2::new(x2, 2.0),
+                Point2::new(90.0, 2.0),
+            ]));
+            d.canonicalize();
+            crate::backend::svg_string(&d, &crate::backend::SvgOptions::default())
+        };
+        assert_eq!(drawing(lo, hi), drawing(hi, lo));
     }
 
     #[test]

@@ -203,7 +203,7 @@ impl OutputArgs {
         let canonical;
         let drawing = if self.canonical {
             let mut d = drawing.clone();
-            d.canonicalize();
+            d.canonicalize_at(self.precision);
             canonical = d;
             &canonical
         } else {
