@@ -17,31 +17,6 @@ fn s(p: &Path) -> &str {
     p.to_str().unwrap()
 }
 
-/// Compares with `tests/golden/NAME`; `TRAZO_BLESS=1` rewrites it.
-fn golden(name: &str, text: &str) {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/golden")
-        .join(name);
-    if std::env::var_os("TRAZO_BLESS").is_some() {
-        std::fs::write(&path, text).unwrap();
-        return;
-    }
-    let expected = std::fs::read_to_string(&path).unwrap_or_else(|_| {
-        panic!(
-            "{} missing: TRAZO_BLESS=1 cargo test --test gcode",
-            path.display()
-        )
-    });
-    if expected != text {
-        let line = expected
-            .lines()
-            .zip(text.lines())
-            .position(|(a, b)| a != b)
-            .map_or(0, |i| i + 1);
-        panic!("{name} differs from its golden file at line {line}");
-    }
-}
-
 /// Every line is comments or words (a letter and a number); every XY move stays inside `bed`.
 /// Returns the number of drawing moves.
 fn parse_back(text: &str, bed: [f64; 4]) -> usize {
@@ -93,7 +68,7 @@ fn plotter_gcode_golden_parses_back_and_stats_agree() {
         String::from_utf8_lossy(&run.stderr)
     );
     let text = std::fs::read_to_string(&out).unwrap();
-    golden("inkscape-layers-grbl-z.gcode", &text);
+    common::golden("inkscape-layers-grbl-z.gcode", &text);
     assert!(parse_back(&text, [0.0, 0.0, 420.0, 297.0]) > 100);
     // The same drawing as JSON, for the lengths.
     let json = dir.join("plot.json");
