@@ -118,17 +118,7 @@ pub fn is_builtin(name: &str) -> bool {
 /// # Errors
 /// [`Error::Invalid`] listing the known names.
 pub fn find(profiles: &[GcodeProfile], name: &str) -> Result<GcodeProfile> {
-    profiles
-        .iter()
-        .find(|p| p.name.eq_ignore_ascii_case(name))
-        .cloned()
-        .ok_or_else(|| {
-            let names: Vec<_> = profiles.iter().map(|p| p.name.as_str()).collect();
-            Error::invalid(
-                "device",
-                format!("'{name}': expected one of {}", names.join(", ")),
-            )
-        })
+    super::find_named(profiles, name, |p| &p.name)
 }
 
 /// Reads a JSON array of G-code profiles from a file.

@@ -99,12 +99,21 @@ pub fn builtin(name: &str) -> Result<DeviceProfile> {
 /// # Errors
 /// [`Error::Invalid`] listing the known names.
 pub fn find(profiles: &[DeviceProfile], name: &str) -> Result<DeviceProfile> {
+    find_named(profiles, name, |p| &p.name)
+}
+
+/// The profile of any kind named `name` (case-insensitive), `name_of` giving each one's name.
+pub(crate) fn find_named<P: Clone>(
+    profiles: &[P],
+    name: &str,
+    name_of: fn(&P) -> &str,
+) -> Result<P> {
     profiles
         .iter()
-        .find(|p| p.name.eq_ignore_ascii_case(name))
+        .find(|p| name_of(p).eq_ignore_ascii_case(name))
         .cloned()
         .ok_or_else(|| {
-            let names: Vec<_> = profiles.iter().map(|p| p.name.as_str()).collect();
+            let names: Vec<_> = profiles.iter().map(name_of).collect();
             Error::invalid(
                 "device",
                 format!("'{name}': expected one of {}", names.join(", ")),
