@@ -50,6 +50,7 @@
 #![warn(missing_docs)]
 
 pub mod backend;
+mod choice;
 pub mod curve;
 pub mod device;
 pub mod drawing;

@@ -173,3 +173,64 @@ fn cli_errors_are_one_line_and_leave_no_file() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// Options with a fixed set of values list them in `--help`, and a wrong one is a one-line
+/// usage error (exit 2) that names the option and every value it takes.
+#[test]
+fn enumerated_options_list_their_values() {
+    let trazo = |args: &[&str]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_trazo"))
+            .args(args)
+            .output()
+            .unwrap()
+    };
+    let help = String::from_utf8(trazo(&["render", "--help"]).stdout).unwrap();
+    for value in [
+        "- remove:",
+        "- dashed:",
+        "- none:",
+        "- features:",
+        "perspective2",
+    ] {
+        assert!(help.contains(value), "render --help lists {value}:\n{help}");
+    }
+    let cases: [(&[&str], &str); 5] = [
+        (
+            &["render", "m.geo", "--hidden", "maybe"],
+            "invalid value 'maybe' for '--hidden <HIDDEN>'; possible values: remove, dashed, none",
+        ),
+        (
+            &["render", "m.geo", "--view", "sideways"],
+            "possible values: front, top, side, isometric, dimetric, trimetric, cavalier, cabinet, perspective, perspective1, perspective2",
+        ),
+        (
+            &["plot", "x", "--aspect", "square"],
+            "'--aspect <ASPECT>'; possible values: fill, equal",
+        ),
+        (
+            &["splot", "x*y", "--units", "ft"],
+            "'--units <UNITS>'; possible values: mm, cm, m, in",
+        ),
+        (&["render"], "required arguments were not provided: <MODEL>"),
+    ];
+    for (args, expected) in cases {
+        let run = trazo(args);
+        let stderr = String::from_utf8(run.stderr).unwrap();
+        assert_eq!(run.status.code(), Some(2), "{args:?}: {stderr}");
+        assert_eq!(stderr.lines().count(), 1, "{args:?}: one line: {stderr}");
+        assert!(stderr.starts_with("trazo: "), "{stderr}");
+        assert!(stderr.contains(expected), "{args:?}: {stderr}");
+    }
+    // Views stay case-insensitive, and the old alias still reads.
+    let out = std::env::temp_dir().join(format!("trazo-view-case-{}.svg", std::process::id()));
+    let cube = concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures/cube.geo");
+    for view in ["ISOMETRIC", "perspective3"] {
+        let run = trazo(&["render", cube, "--view", view, "-o", out.to_str().unwrap()]);
+        assert!(
+            run.status.success(),
+            "{view}: {}",
+            String::from_utf8_lossy(&run.stderr)
+        );
+    }
+    std::fs::remove_file(&out).unwrap();
+}

@@ -619,7 +619,7 @@ fn bad_input_gives_one_clear_line_and_no_file() {
         ),
         (
             vec!["sheet", m, "--units", "ft"],
-            "'ft': expected mm, cm, m or in",
+            "invalid value 'ft' for '--units <UNITS>'; possible values: mm, cm, m, in",
         ),
         (
             vec!["sheet", m, "--views", "front,sid"],
@@ -631,7 +631,7 @@ fn bad_input_gives_one_clear_line_and_no_file() {
         ),
         (
             vec!["sheet", m, "--method", "second"],
-            "'second': expected first or third",
+            "invalid value 'second' for '--method <METHOD>'; possible values: first, third",
         ),
         (
             vec!["sheet", m, "--page", "B7"],
@@ -651,7 +651,7 @@ fn bad_input_gives_one_clear_line_and_no_file() {
         ),
         (
             vec!["sheet", m, "--hidden", "remove"],
-            "'remove': expected dashed or none",
+            "invalid value 'remove' for '--hidden <HIDDEN>'; possible values: dashed, none",
         ),
     ];
     for (args, expected) in cases {

@@ -36,35 +36,14 @@ impl Units {
             Units::Inch => 25.4,
         }
     }
-
-    /// The short name (`mm`, `cm`, `m`, `in`).
-    pub fn name(self) -> &'static str {
-        match self {
-            Units::Millimetre => "mm",
-            Units::Centimetre => "cm",
-            Units::Metre => "m",
-            Units::Inch => "in",
-        }
-    }
 }
 
-impl FromStr for Units {
-    type Err = Error;
-
-    /// `mm`, `cm`, `m` or `in`.
-    fn from_str(s: &str) -> Result<Self> {
-        match s {
-            "mm" => Ok(Units::Millimetre),
-            "cm" => Ok(Units::Centimetre),
-            "m" => Ok(Units::Metre),
-            "in" => Ok(Units::Inch),
-            _ => Err(Error::invalid(
-                "units",
-                format!("'{s}': expected mm, cm, m or in"),
-            )),
-        }
-    }
-}
+crate::choice::choices!(Units, "units", [
+    Units::Millimetre => "mm": "Millimetres",
+    Units::Centimetre => "cm": "Centimetres",
+    Units::Metre => "m": "Metres",
+    Units::Inch => "in": "Inches",
+]);
 
 impl fmt::Display for Units {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {

@@ -33,7 +33,6 @@ use crate::error::{Error, Result};
 use crate::geom::{Point2, Transform2};
 use crate::scene::Scene;
 use crate::view::{View, ViewPreset};
-use std::str::FromStr;
 
 /// What happens to hidden lines.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -47,21 +46,11 @@ pub enum HiddenMode {
     Dashed,
 }
 
-impl FromStr for HiddenMode {
-    type Err = Error;
-
-    fn from_str(s: &str) -> Result<Self> {
-        match s {
-            "none" => Ok(HiddenMode::None),
-            "remove" => Ok(HiddenMode::Remove),
-            "dashed" => Ok(HiddenMode::Dashed),
-            _ => Err(Error::invalid(
-                "hidden mode",
-                format!("'{s}': expected remove, dashed or none"),
-            )),
-        }
-    }
-}
+crate::choice::choices!(HiddenMode, "hidden mode", [
+    HiddenMode::Remove => "remove": "Drop hidden pieces",
+    HiddenMode::Dashed => "dashed": "Draw hidden pieces dashed on their own layer",
+    HiddenMode::None => "none": "Draw every edge (wire frame)",
+]);
 
 /// The view: a named preset fitted to the scene, or an explicit camera and projection.
 #[derive(Debug, Clone, Copy, PartialEq)]

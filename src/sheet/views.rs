@@ -20,7 +20,6 @@ use crate::error::{Error, Result};
 use crate::geom::{Point3, Vector3};
 use crate::view::{Camera, Projection, View, ViewPreset};
 use std::fmt;
-use std::str::FromStr;
 
 /// One of the views a sheet can show.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -128,20 +127,10 @@ pub enum Method {
     Third,
 }
 
-impl FromStr for Method {
-    type Err = Error;
-
-    fn from_str(s: &str) -> Result<Self> {
-        match s {
-            "first" => Ok(Method::First),
-            "third" => Ok(Method::Third),
-            _ => Err(Error::invalid(
-                "method",
-                format!("'{s}': expected first or third"),
-            )),
-        }
-    }
-}
+crate::choice::choices!(Method, "method", [
+    Method::First => "first": "ISO first-angle projection (European)",
+    Method::Third => "third": "third-angle projection (American)",
+]);
 
 impl fmt::Display for Method {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {

@@ -118,6 +118,33 @@ impl FromStr for ViewPreset {
     }
 }
 
+/// `--view` lists the presets with their help (`perspective3` is an alias of `perspective`).
+#[cfg(feature = "cli")]
+impl clap::ValueEnum for ViewPreset {
+    fn value_variants<'a>() -> &'a [Self] {
+        &[
+            ViewPreset::Front,
+            ViewPreset::Top,
+            ViewPreset::Side,
+            ViewPreset::Isometric,
+            ViewPreset::Dimetric,
+            ViewPreset::Trimetric,
+            ViewPreset::Cavalier,
+            ViewPreset::Cabinet,
+            ViewPreset::Perspective,
+            ViewPreset::Perspective1,
+            ViewPreset::Perspective2,
+        ]
+    }
+
+    fn to_possible_value(&self) -> Option<clap::builder::PossibleValue> {
+        let names = Self::ALL.iter().filter(|(_, v)| v == self).map(|(n, _)| *n);
+        let mut names = names.collect::<Vec<_>>().into_iter();
+        let value = clap::builder::PossibleValue::new(names.next()?);
+        Some(names.fold(value, |value, alias| value.alias(alias)))
+    }
+}
+
 impl fmt::Display for ViewPreset {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let name = Self::ALL

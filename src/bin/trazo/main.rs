@@ -1,5 +1,6 @@
 //! The `trazo` command line: one subcommand per job, each a thin layer over the library.
 
+mod choices;
 mod gnuplot_cmd;
 mod output;
 mod plot_cmd;
@@ -45,7 +46,14 @@ enum Command {
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) if !e.use_stderr() => e.exit(), // --help, --version
+        Err(e) => {
+            eprintln!("trazo: {}", usage_error_line(&e));
+            return ExitCode::from(2);
+        }
+    };
     signals::install();
     let result = stdout::thread_pool().and_then(|()| match cli.command {
         Command::Render(args) => render_cmd::run(*args),
@@ -65,4 +73,24 @@ fn main() -> ExitCode {
             ExitCode::FAILURE
         }
     }
+}
+
+/// A command-line error in one line, as every other error: clap's first line, the values an
+/// option takes when that is what was wrong, and where to read more.
+fn usage_error_line(e: &clap::Error) -> String {
+    use clap::error::{ContextKind, ContextValue};
+    let text = e.render().to_string();
+    // clap's message runs until the first blank line; its own value list and tips are dropped.
+    let message: Vec<&str> = text
+        .lines()
+        .take_while(|l| !l.trim().is_empty())
+        .map(str::trim)
+        .filter(|l| !l.starts_with("[possible values") && !l.starts_with("tip:"))
+        .collect();
+    let mut line = message.join(" ").trim_start_matches("error: ").to_string();
+    if let Some(ContextValue::Strings(values)) = e.get(ContextKind::ValidValue) {
+        line.push_str(&format!("; possible values: {}", values.join(", ")));
+    }
+    line.push_str(" (see --help)");
+    line
 }

@@ -1,5 +1,6 @@
 //! `trazo plot 'sin(x)' -o sin.svg`: gnuplot's `plot` for functions and parametric curves.
 
+use crate::choices::AspectArg;
 use crate::output::OutputArgs;
 use clap::Args;
 use trazo::expr::{parse_range, Context};
@@ -81,9 +82,9 @@ pub struct PlotArgs {
     /// Leave out the zero axes.
     #[arg(long)]
     pub no_zero_axes: bool,
-    /// fill (the frame fills the page) or equal (same scale on x and y, as LISTADO 2 and 3).
-    #[arg(long, default_value = "fill")]
-    pub aspect: String,
+    /// Shape of the frame.
+    #[arg(long, value_enum, default_value_t = AspectArg::Fill)]
+    pub aspect: AspectArg,
     /// Refinement tolerance on the page, mm.
     #[arg(long, default_value_t = 0.05)]
     pub tolerance: f64,
@@ -97,15 +98,9 @@ pub fn run(args: PlotArgs) -> Result<()> {
     c.check_not_empty()?;
     let mut ctx = c.context()?;
     let page = args.out.page_setup()?;
-    let aspect = match args.aspect.as_str() {
-        "fill" => Aspect::Fill,
-        "equal" => Aspect::Equal,
-        other => {
-            return Err(Error::invalid(
-                "aspect",
-                format!("'{other}': expected fill or equal"),
-            ))
-        }
+    let aspect = match args.aspect {
+        AspectArg::Fill => Aspect::Fill,
+        AspectArg::Equal => Aspect::Equal,
     };
     let sampler = Sampler::default()
         .with_samples(c.samples)

@@ -1,5 +1,6 @@
 //! `trazo render MODEL -o OUT`: a 3D model drawn with hidden lines.
 
+use crate::choices::EdgesArg;
 use crate::output::OutputArgs;
 use clap::Args;
 use std::path::Path;
@@ -9,7 +10,7 @@ use trazo::drawing::Color;
 use trazo::geom::Point3;
 use trazo::painter::render_filled;
 use trazo::painter::shade::Lighting;
-use trazo::render::render_with_progress;
+use trazo::render::{render_with_progress, HiddenMode};
 use trazo::scene::file::{load_scene, CameraEntry, EdgesEntry, ModelEntry, PageEntry, SceneFile};
 use trazo::scene::Scene;
 use trazo::view::ViewPreset;
@@ -21,10 +22,9 @@ pub struct RenderArgs {
     /// The model: a .geo (the seed's format), .obj or .stl file, or a .json scene file (which
     /// then sets the view, rotations, page, hidden mode and culling itself).
     pub model: PathBuf,
-    /// front, top, side, isometric, dimetric, trimetric, cavalier, cabinet, perspective,
-    /// perspective1, perspective2, perspective3.
-    #[arg(long, default_value = "isometric")]
-    pub view: String,
+    /// The view (a preset fitted to the model).
+    #[arg(long, value_enum, ignore_case = true, default_value_t = ViewPreset::Isometric)]
+    pub view: ViewPreset,
     /// Rotation about x, degrees (applied first; LISTADO 7 asks for its angles in this order).
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     pub rotate_x: f64,
@@ -34,13 +34,12 @@ pub struct RenderArgs {
     /// Rotation about z, degrees (applied last).
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     pub rotate_z: f64,
-    /// Hidden lines: remove, dashed (own layer) or none (wire frame).
-    #[arg(long, default_value = "remove")]
-    pub hidden: String,
-    /// Edges drawn: auto (features for triangle meshes, all for polygon meshes), all (every
-    /// polygon edge) or features (boundaries, creases, silhouettes).
-    #[arg(long, default_value = "auto")]
-    pub edges: String,
+    /// Hidden lines.
+    #[arg(long, value_enum, default_value_t = HiddenMode::Remove)]
+    pub hidden: HiddenMode,
+    /// Edges drawn.
+    #[arg(long, value_enum, default_value_t = EdgesArg::Auto)]
+    pub edges: EdgesArg,
     /// Crease angle for --edges features, degrees.
     #[arg(long, default_value_t = 30.0)]
     pub crease: f64,
@@ -74,9 +73,9 @@ pub struct RenderArgs {
     /// or `fit` (default: fill the page at whatever scale that takes).
     #[arg(long, default_value = "fit", allow_hyphen_values = true)]
     pub scale: String,
-    /// Units of the model's coordinates for --scale: mm, cm, m or in.
-    #[arg(long, default_value = "mm")]
-    pub units: String,
+    /// Units of the model's coordinates for --scale.
+    #[arg(long, value_enum, default_value_t = Units::Millimetre)]
+    pub units: Units,
     /// Print the JSON scene this command line describes and exit (no -o needed).
     #[arg(long)]
     pub dump_scene: bool,
@@ -106,7 +105,7 @@ pub fn run(args: RenderArgs) -> Result<()> {
                 (args.opacity.is_some(), "--opacity"),
                 (args.intersections, "--intersections"),
                 (args.scale != "fit", "--scale"),
-                (args.units != "mm", "--units"),
+                (args.units != Units::Millimetre, "--units"),
             ];
             for (_, flag) in unsaved.iter().filter(|(given, _)| *given) {
                 eprintln!("trazo: {flag} is not part of a scene file and is not in the dump");
@@ -122,7 +121,7 @@ pub fn run(args: RenderArgs) -> Result<()> {
         ));
     }
     let mut options = options.with_intersections(args.intersections);
-    let units: Units = args.units.parse()?;
+    let units = args.units;
     if args.scale != "fit" {
         options = options.with_scale(args.scale.parse::<ScaleChoice>()?, units);
     }
@@ -161,10 +160,10 @@ fn lighting_of(args: &RenderArgs, scene: &Scene) -> Result<Option<(Scene, Option
         );
         return Ok(None);
     }
-    if args.hidden != "remove" {
+    if args.hidden != HiddenMode::Remove {
         eprintln!(
             "trazo: --hidden {} has no effect on filled output (faces paint over what they hide)",
-            args.hidden
+            args.hidden.name()
         );
     }
     let mut scene = scene.clone();
@@ -241,12 +240,12 @@ fn warn_if_blank(scene: &Scene, drawn: usize) {
 fn refuse_scene_flags(args: &RenderArgs) -> Result<()> {
     let out = &args.out;
     let given: Vec<&str> = [
-        (args.view != "isometric", "--view"),
+        (args.view != ViewPreset::Isometric, "--view"),
         (args.rotate_x != 0.0, "--rotate-x"),
         (args.rotate_y != 0.0, "--rotate-y"),
         (args.rotate_z != 0.0, "--rotate-z"),
-        (args.hidden != "remove", "--hidden"),
-        (args.edges != "auto", "--edges"),
+        (args.hidden != HiddenMode::Remove, "--hidden"),
+        (args.edges != EdgesArg::Auto, "--edges"),
         (args.crease != 30.0, "--crease"),
         (args.cull, "--cull"),
         (args.weld != 0.0, "--weld"),
@@ -275,16 +274,10 @@ fn refuse_scene_flags(args: &RenderArgs) -> Result<()> {
 /// from any folder).
 fn scene_file(args: &RenderArgs) -> Result<SceneFile> {
     let page_setup = args.out.page_setup()?;
-    let edges = match args.edges.as_str() {
-        "auto" => None,
-        "all" => Some(EdgesEntry::All),
-        "features" => Some(EdgesEntry::Features),
-        other => {
-            return Err(Error::invalid(
-                "edges",
-                format!("'{other}': expected auto, all or features"),
-            ))
-        }
+    let edges = match args.edges {
+        EdgesArg::Auto => None,
+        EdgesArg::All => Some(EdgesEntry::All),
+        EdgesArg::Features => Some(EdgesEntry::Features),
     };
     if !(args.weld.is_finite() && args.weld >= 0.0) {
         return Err(Error::invalid(
@@ -301,7 +294,7 @@ fn scene_file(args: &RenderArgs) -> Result<SceneFile> {
         crease: (edges != Some(EdgesEntry::All) && args.crease != 30.0).then_some(args.crease),
         ..Default::default()
     };
-    let preset: ViewPreset = args.view.parse()?;
+    let preset = args.view;
     Ok(SceneFile {
         models: vec![model],
         camera: CameraEntry {
@@ -314,7 +307,7 @@ fn scene_file(args: &RenderArgs) -> Result<SceneFile> {
             landscape: args.out.landscape,
             margin: page_setup.margin,
         },
-        hidden: args.hidden.clone(),
+        hidden: args.hidden.name().to_string(),
         cull: args.cull,
     })
 }

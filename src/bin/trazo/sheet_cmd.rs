@@ -1,5 +1,6 @@
 //! `trazo sheet MODEL -o OUT`: a technical drawing sheet with the standard views at a true scale.
 
+use crate::choices::{EdgesArg, SheetHidden};
 use crate::output::OutputArgs;
 use clap::Args;
 use std::path::PathBuf;
@@ -24,9 +25,9 @@ pub struct SheetArgs {
     /// of the front), iso.
     #[arg(long, default_value = "front,top,side,iso")]
     pub views: String,
-    /// Projection method: first (ISO first angle, European) or third (third angle, American).
-    #[arg(long, default_value = "first")]
-    pub method: String,
+    /// Projection method.
+    #[arg(long, value_enum, default_value_t = Method::First)]
+    pub method: Method,
     /// Scale of the views: auto (the largest ISO 5455 scale at which they fit) or PAPER:MODEL.
     #[arg(long, default_value = "auto", allow_hyphen_values = true)]
     pub scale: String,
@@ -34,15 +35,15 @@ pub struct SheetArgs {
     /// lettered below the view.
     #[arg(long, default_value = "auto", allow_hyphen_values = true)]
     pub iso_scale: String,
-    /// Units of the model's coordinates: mm, cm, m or in.
-    #[arg(long, default_value = "mm")]
-    pub units: String,
+    /// Units of the model's coordinates.
+    #[arg(long, value_enum, default_value_t = Units::Millimetre)]
+    pub units: Units,
     /// Portrait orientation (default: A4 portrait, A3 … A0 landscape).
     #[arg(long, conflicts_with = "landscape")]
     pub portrait: bool,
-    /// Hidden edges: dashed (default, own layer) or none.
-    #[arg(long, default_value = "dashed")]
-    pub hidden: String,
+    /// Hidden edges.
+    #[arg(long, value_enum, default_value_t = SheetHidden::Dashed)]
+    pub hidden: SheetHidden,
     /// Title (title block).
     #[arg(long)]
     pub title: Option<String>,
@@ -61,10 +62,9 @@ pub struct SheetArgs {
     /// Title block fields from a JSON object (title, number, author, date, sheet); flags win.
     #[arg(long, value_name = "FILE.json")]
     pub fields: Option<PathBuf>,
-    /// Edges drawn: auto (features for triangle meshes, all for polygon meshes), all (every
-    /// polygon edge) or features (boundaries, creases, silhouettes).
-    #[arg(long, default_value = "auto")]
-    pub edges: String,
+    /// Edges drawn.
+    #[arg(long, value_enum, default_value_t = EdgesArg::Auto)]
+    pub edges: EdgesArg,
     /// Crease angle for feature edges, degrees.
     #[arg(long, default_value_t = 30.0)]
     pub crease: f64,
@@ -81,10 +81,10 @@ pub struct SheetArgs {
 /// Runs the command.
 pub fn run(args: SheetArgs) -> Result<()> {
     refuse_page_options(&args)?;
-    let method: Method = args.method.parse()?;
+    let method = args.method;
     let views = parse_views(&args.views, method)?;
     let scale: ScaleChoice = args.scale.parse()?;
-    let units: Units = args.units.parse()?;
+    let units = args.units;
     let iso_scale = match args.iso_scale.parse::<ScaleChoice>()? {
         ScaleChoice::Auto => None,
         ScaleChoice::Fixed(s) => Some(s),
@@ -103,16 +103,7 @@ pub fn run(args: SheetArgs) -> Result<()> {
     if args.portrait {
         format.landscape = false;
     }
-    let hidden = match args.hidden.as_str() {
-        "dashed" => true,
-        "none" => false,
-        other => {
-            return Err(Error::invalid(
-                "hidden",
-                format!("'{other}': expected dashed or none"),
-            ))
-        }
-    };
+    let hidden = args.hidden == SheetHidden::Dashed;
     let mut fields = match &args.fields {
         Some(path) => TitleFields::read(path)?,
         None => TitleFields::default(),
@@ -149,17 +140,7 @@ pub fn run(args: SheetArgs) -> Result<()> {
     let features = EdgeSelection::Features {
         crease_degrees: args.crease,
     };
-    let edges = match args.edges.as_str() {
-        "auto" => None,
-        "all" => Some(EdgeSelection::All),
-        "features" => Some(features),
-        other => {
-            return Err(Error::invalid(
-                "edges",
-                format!("'{other}': expected auto, all or features"),
-            ))
-        }
-    };
+    let edges = args.edges.selection(args.crease);
     let is_scene_file = args
         .model
         .extension()

@@ -85,9 +85,9 @@ pub struct SplotArgs {
     /// proportional to the data ranges, z times the view's z scale); `--view 0,0` is face-on.
     #[arg(long, default_value = "fit", allow_hyphen_values = true)]
     pub scale: String,
-    /// Units of the data for --scale: mm, cm, m or in.
-    #[arg(long, default_value = "mm")]
-    pub units: String,
+    /// Units of the data for --scale.
+    #[arg(long, value_enum, default_value_t = Units::Millimetre)]
+    pub units: Units,
     #[command(flatten)]
     pub out: OutputArgs,
 }
@@ -201,9 +201,9 @@ pub fn run(args: SplotArgs) -> Result<()> {
         ctx.define_all(d)?;
     }
     let view: GnuplotView = args.view.parse()?;
-    let units: Units = args.units.parse()?;
+    let units = args.units;
     let scale = match args.scale.as_str() {
-        "fit" if args.units != "mm" => {
+        "fit" if args.units != Units::Millimetre => {
             return Err(Error::invalid(
                 "units",
                 "--units applies to a true --scale; add --scale 1:1 (or auto, 1:2, …)",
