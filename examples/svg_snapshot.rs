@@ -3,13 +3,13 @@
 //!
 //! A crate that draws with trazo pins its pictures by comparing the exact SVG text with a
 //! reviewed golden file. That only works when equal geometry always gives equal bytes, so the
-//! drawing is made canonical first: its points are rounded to the printed precision
-//! ([`round_points`]) and its polylines split into segments ([`split_into_segments`]: how the
-//! renderer joins hidden pieces at a corner depends on the face order), then
-//! [`Drawing::canonicalize`] (the `--canonical` flag of the CLI) turns every polyline to start at its smaller end and sorts them, so the order in which
-//! the faces were listed, and each face's starting vertex, do not matter; the SVG writer prints
-//! fixed decimals (no `-0`, no exponent), and the hidden-line pass gives the same pieces on any
-//! number of threads. See the README's section "Snapshot tests on SVG".
+//! drawing is made canonical first: [`Drawing::canonicalize_at`] (the `--canonical` flag of the
+//! CLI) turns every polyline to start at its smaller end and sorts them as they print at the
+//! snapshot's precision, so the order in which the faces and vertices were listed, and each
+//! face's starting vertex, do not matter (the renderer joins the dashed hidden pieces in a
+//! canonical order of its own); the SVG writer prints fixed decimals (no `-0`, no exponent), and
+//! the hidden-line pass gives the same pieces on any number of threads. See the README's section
+//! "Snapshot tests on SVG".
 //!
 //! The golden file here is `examples/snapshots/house.svg`. On a mismatch the test writes what it
 //! got beside it as `house.new.svg` and fails naming the first differing line; review by
@@ -23,7 +23,7 @@
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use trazo::backend::{svg_string, SvgOptions};
-use trazo::drawing::{Drawing, Polyline};
+use trazo::drawing::Drawing;
 use trazo::geom::Point3;
 use trazo::model::{Mesh, Winding};
 use trazo::render::{render, HiddenMode, RenderOptions};
@@ -43,8 +43,8 @@ pub fn house() -> (Vec<Point3>, Vec<Vec<u32>>) {
     (vertices, faces)
 }
 
-/// The canonical SVG of a mesh: isometric view, hidden edges dashed, A4 page, points rounded to
-/// the printed precision, polylines split into segments, canonical order, [`PRECISION`] decimals.
+/// The canonical SVG of a mesh: isometric view, hidden edges dashed, A4 page, canonical order
+/// at [`PRECISION`] decimals.
 ///
 /// # Errors
 /// A mesh the library refuses (an index out of range, a degenerate face) or a failed render.
@@ -55,50 +55,15 @@ pub fn snapshot_svg(vertices: Vec<Point3>, faces: Vec<Vec<u32>>) -> trazo::Resul
         .with_preset(ViewPreset::Isometric)
         .with_hidden(HiddenMode::Dashed);
     let mut drawing: Drawing = render(&scene, &options)?.drawing;
-    round_points(&mut drawing, PRECISION);
-    split_into_segments(&mut drawing);
-    drawing.canonicalize();
+    drawing.canonicalize_at(PRECISION);
     Ok(svg_string(
         &drawing,
         &SvgOptions::default().with_precision(PRECISION),
     ))
 }
 
-/// Replaces every polyline by its segments, each a two-point polyline.
-///
-/// The renderer joins the hidden pieces that meet end to end into dashed polylines; where three
-/// hidden edges meet at a corner, which two are joined depends on the order the faces came in.
-/// A snapshot of the segments does not: the same lines, whatever the listing order. (The dash
-/// phase of a dashed line restarts at each segment then; the lines drawn are the same.)
-pub fn split_into_segments(drawing: &mut Drawing) {
-    for layer in &mut drawing.layers {
-        layer.polylines = layer
-            .polylines
-            .iter()
-            .flat_map(|line| line.segments().collect::<Vec<_>>())
-            .map(|(a, b)| Polyline::open(vec![a, b]))
-            .collect();
-    }
-}
-
 /// Decimals of the snapshot's coordinates (mm): 3 is 1 µm.
 pub const PRECISION: u32 = 3;
-
-/// Rounds every polyline point to `decimals` (and `-0` to `0`) before sorting.
-///
-/// [`Drawing::canonicalize`] orders polylines by their exact coordinates, but a different face
-/// order can move an intersection by an ulp: 85.999999999 and 86.000000001 print alike and
-/// sort apart. Rounding to the printed precision first makes the order depend only on what is
-/// printed.
-pub fn round_points(drawing: &mut Drawing, decimals: u32) {
-    let scale = 10f64.powi(decimals as i32);
-    let round = |v: f64| (v * scale).round() / scale + 0.0;
-    for layer in &mut drawing.layers {
-        for p in layer.polylines.iter_mut().flat_map(|l| l.points.iter_mut()) {
-            *p = trazo::geom::Point2::new(round(p.x), round(p.y));
-        }
-    }
-}
 
 /// Where a snapshot's golden file lives.
 pub fn golden_path(name: &str) -> PathBuf {

@@ -139,12 +139,41 @@ pub fn assemble(
 /// Joins the hidden pieces into continuous polylines (and merges pieces that lie on top of each
 /// other), so that the dash pattern runs on along a hidden outline instead of restarting on every
 /// short piece. Page tolerance 1 µm, the SVG writer's default precision.
+///
+/// The pieces are made canonical first — ends snapped to 1 nm (a corner reached along two edges
+/// can differ in its last bits, which would change which pieces the join picks), each running
+/// from its lower end, sorted — so the chains do not depend on the order in which the model
+/// lists its faces, edges or vertices.
 fn join_hidden(layer: &mut Layer) {
-    let segments: Vec<merge::Segment> = layer.polylines.iter().flat_map(|p| p.segments()).collect();
+    let snap = |p: Point2| Point2::new(snap_nm(p.x), snap_nm(p.y));
+    let mut segments: Vec<merge::Segment> = layer
+        .polylines
+        .iter()
+        .flat_map(|p| p.segments())
+        .map(|(a, b)| (snap(a), snap(b)))
+        .map(|(a, b)| {
+            if point_order(b, a).is_lt() {
+                (b, a)
+            } else {
+                (a, b)
+            }
+        })
+        .collect();
+    segments.sort_by(|s, t| point_order(s.0, t.0).then(point_order(s.1, t.1)));
     let merged = merge::merge_collinear(&segments, 1e-3);
     let mut joined = join::join(&merged, 1e-3);
     for line in &mut joined {
         join::simplify(line, 1e-3);
     }
     layer.polylines = joined;
+}
+
+/// `v` mm rounded to whole nanometres (`-0` made `0`).
+fn snap_nm(v: f64) -> f64 {
+    (v * 1e6).round() / 1e6 + 0.0
+}
+
+/// Points by x, then y (a total order; the drawing's coordinates are finite).
+fn point_order(p: Point2, q: Point2) -> std::cmp::Ordering {
+    p.x.total_cmp(&q.x).then(p.y.total_cmp(&q.y))
 }

@@ -16,9 +16,6 @@ pub struct MeshEdge {
     pub faces: [u32; 2],
     /// How many faces have it: 1 on a boundary, 2 inside a manifold, more where non-manifold.
     pub face_count: u32,
-    /// How many of its faces run along it from `a` to `b` (1 of 2 in a consistently oriented
-    /// manifold).
-    pub forward: u32,
 }
 
 /// Every polygon edge once, with its faces, in order of first appearance. Vertices at the same
@@ -30,8 +27,8 @@ pub struct MeshEdge {
 pub fn mesh_edges(mesh: &Mesh) -> Vec<MeshEdge> {
     let canonical = mesh.canonical_vertices();
     let side_count: usize = mesh.faces().indices().len();
-    // Per side, in order: lower vertex, upper vertex, face, and whether it runs lower → upper.
-    let mut sides: Vec<(u32, u32, u32, bool)> = Vec::with_capacity(side_count);
+    // Per side, in order: lower vertex, upper vertex, face.
+    let mut sides: Vec<(u32, u32, u32)> = Vec::with_capacity(side_count);
     for (f, face) in mesh.faces().iter().enumerate() {
         for k in 0..face.len() {
             let (a, b) = (
@@ -39,7 +36,7 @@ pub fn mesh_edges(mesh: &Mesh) -> Vec<MeshEdge> {
                 canonical[face[(k + 1) % face.len()] as usize],
             );
             if a != b {
-                sides.push((a.min(b), a.max(b), f as u32, a < b));
+                sides.push((a.min(b), a.max(b), f as u32));
             }
         }
     }
@@ -64,7 +61,7 @@ pub fn mesh_edges(mesh: &Mesh) -> Vec<MeshEdge> {
         let group = &mut bucket[start[v] as usize..start[v + 1] as usize];
         group.sort_unstable();
         for &(b, seq) in group.iter() {
-            let (_, _, face, forward) = sides[seq as usize];
+            let (_, _, face) = sides[seq as usize];
             match edges.last_mut() {
                 Some(e) if e.a == v as u32 && e.b == b => {
                     if e.faces[e.face_count.min(2) as usize - 1] != face {
@@ -73,14 +70,12 @@ pub fn mesh_edges(mesh: &Mesh) -> Vec<MeshEdge> {
                         }
                         e.face_count += 1;
                     }
-                    e.forward += u32::from(forward);
                 }
                 _ => edges.push(MeshEdge {
                     a: v as u32,
                     b,
                     faces: [face, NO_FACE],
                     face_count: 1,
-                    forward: u32::from(forward),
                 }),
             }
             edge_of_side[seq as usize] = (edges.len() - 1) as u32;
@@ -95,12 +90,6 @@ pub fn mesh_edges(mesh: &Mesh) -> Vec<MeshEdge> {
         }
     }
     ordered
-}
-
-/// Whether the mesh is closed and consistently oriented: every edge has exactly two faces, which
-/// run along it in opposite directions.
-pub fn is_closed_oriented(edges: &[MeshEdge]) -> bool {
-    !edges.is_empty() && edges.iter().all(|e| e.face_count == 2 && e.forward == 1)
 }
 
 /// The edges to draw under `selection`. `front[f]` tells whether face `f` faces the viewer

@@ -2,7 +2,6 @@
 //! occluding triangles from every face that hides, drawn edges (all, or feature edges), and the
 //! intersection lines of piercing faces when asked for.
 
-use super::edges::{is_closed_oriented, MeshEdge};
 use super::screen::{project_segment, push_face_occluders, ScreenScene};
 use super::world::world_models;
 use super::{HiddenMode, RenderOptions};
@@ -33,9 +32,11 @@ pub fn project_scene(scene: &Scene, options: &RenderOptions) -> Result<ScreenSce
         let cull = options.cull && model.closed;
         // Back faces of a closed, consistently oriented solid seen from outside never hide
         // anything its front faces do not hide already: leave them out of the occluders (and
-        // mark the edges between two of them hidden) without changing the result.
-        let skip_back = cull
-            || (model.closed && model.hides && solid_seen_from_outside(mesh, &all_edges, &view));
+        // mark the edges between two of them hidden) without changing the result. `closed` is
+        // what `Model::new` computed (`weld::is_closed`), or what the caller declared, as for
+        // culling.
+        let skip_back =
+            cull || (model.closed && model.hides && solid_seen_from_outside(mesh, &view));
         let culled = |f: u32| skip_back && !world.front[f as usize];
         // A wire frame (`HiddenMode::None`) hides nothing: no occluders to build, unless the
         // intersection lines of piercing faces are asked for.
@@ -100,12 +101,9 @@ pub fn project_scene(scene: &Scene, options: &RenderOptions) -> Result<ScreenSce
     Ok(out)
 }
 
-/// Whether `mesh` bounds a solid — closed, consistently oriented, its declared winding agreeing
-/// with its signed volume — and the eye is outside its bounding box.
-fn solid_seen_from_outside(mesh: &Mesh, edges: &[MeshEdge], view: &View) -> bool {
-    if !is_closed_oriented(edges) {
-        return false;
-    }
+/// Whether the closed `mesh` bounds a solid — its declared winding agreeing with its signed
+/// volume — and the eye is outside its bounding box.
+fn solid_seen_from_outside(mesh: &Mesh, view: &View) -> bool {
     let Some((lo, hi)) = mesh.bounds() else {
         return false;
     };
