@@ -9,8 +9,8 @@
 
 use std::path::PathBuf;
 use std::time::Instant;
-use trazo::backend::png::{write_png, PngOptions};
 use trazo::backend::{write_file_atomic, write_svg, SvgOptions};
+use trazo::backend::{write_png, PngOptions};
 use trazo::drawing::{Color, Pen};
 use trazo::geom::Point3;
 use trazo::model::{Mesh, Winding};

@@ -113,7 +113,31 @@ pub struct Line3 {
     pub pen: Pen,
 }
 
-/// Everything to draw.
+/// Everything to draw: meshes (which hide what is behind them) and free 3D polylines.
+///
+/// ```
+/// use trazo::prelude::*;
+///
+/// // A 10 mm cube and a 30 mm line passing behind it, drawn from the front at 1:1.
+/// let cube = unit_cube().transformed(&Transform3::scale(10.0, 10.0, 10.0));
+/// let line = Line3 {
+///     points: vec![Point3::new(-10.0, 30.0, 5.0), Point3::new(20.0, 30.0, 5.0)],
+///     layer: "line".into(),
+///     pen: Pen::default(),
+/// };
+/// let mut scene = Scene::new().with_model(Model::new("cube", cube));
+/// scene.lines.push(line);
+/// let options = RenderOptions::default()
+///     .with_preset(ViewPreset::Front)
+///     .with_scale(ScaleChoice::Fixed(Scale::new(1.0, 1.0)?), Units::Millimetre);
+/// let rendered = render(&scene, &options)?;
+/// // The cube hides the 10 mm of the line behind it, in the middle: two pieces are left.
+/// let pieces = &rendered.drawing.layer("line").unwrap().polylines;
+/// let drawn: f64 = pieces.iter().map(|p| p.length()).sum();
+/// assert_eq!(pieces.len(), 2);
+/// assert!((drawn - 20.0).abs() < 1e-9);
+/// # Ok::<(), trazo::Error>(())
+/// ```
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Scene {
     /// Meshes.

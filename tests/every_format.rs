@@ -267,7 +267,7 @@ fn hpgl_from_the_command_line_fits_the_plotter_without_clipping() {
 
 #[test]
 fn golden_pdf_content_stream() {
-    use trazo::backend::pdf::{pdf_bytes, PdfOptions};
+    use trazo::backend::{pdf_bytes, PdfOptions};
     let d = drawing("house.geo", ViewPreset::Isometric, HiddenMode::Dashed);
     let raw = pdf_bytes(&d, &PdfOptions::default().with_compression(None)).unwrap();
     let doc = lopdf::Document::load_mem(&raw).unwrap();

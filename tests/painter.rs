@@ -12,7 +12,7 @@ mod common;
 
 use std::path::Path;
 use std::process::Command;
-use trazo::backend::png::{render as rasterise, PngOptions};
+use trazo::backend::{rasterise, PngOptions};
 use trazo::backend::{write_svg, SvgOptions};
 use trazo::drawing::{Color, Drawing};
 use trazo::geom::{Point2, Point3, Transform2};

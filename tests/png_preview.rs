@@ -5,7 +5,7 @@ mod common;
 
 use std::path::Path;
 use std::process::Command;
-use trazo::backend::png::{write_png, PngOptions};
+use trazo::backend::{write_png, PngOptions};
 use trazo::backend::{write_svg, SvgOptions};
 use trazo::drawing::{Color, Drawing, Fill, Pen, Polyline};
 use trazo::geom::Point2;

@@ -5,15 +5,15 @@
 //! only when everything succeeded, so an error never leaves half a file behind.
 
 mod atomic;
-pub mod dxf;
-pub mod gcode;
-pub mod hpgl;
-pub mod json;
-pub mod number;
-pub mod pdf;
-pub mod png;
-pub mod raster;
-pub mod svg;
+pub(crate) mod dxf;
+pub(crate) mod gcode;
+pub(crate) mod hpgl;
+pub(crate) mod json;
+pub(crate) mod number;
+pub(crate) mod pdf;
+pub(crate) mod png;
+pub(crate) mod raster;
+pub(crate) mod svg;
 
 use crate::drawing::Drawing;
 use crate::error::{Error, Result};
@@ -25,8 +25,10 @@ pub use dxf::{write_dxf, DxfOptions};
 pub use gcode::{write_gcode, GcodeOptions};
 pub use hpgl::{write_hpgl, HpglOptions};
 pub use json::{read_json, write_json};
-pub use pdf::{pdf_pages_bytes, write_pdf, PdfOptions};
-pub use png::{write_png, PngOptions};
+pub use number::MAX_PRECISION;
+pub use pdf::{pdf_bytes, pdf_pages_bytes, write_pdf, PdfOptions};
+pub use png::{rasterise, write_png, PngOptions};
+pub use raster::FrameBuffer;
 pub use svg::{svg_string, write_svg, SvgOptions};
 
 /// Output formats, by file extension.

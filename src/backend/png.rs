@@ -116,7 +116,7 @@ impl PngOptions {
 /// # Errors
 /// [`Error::Invalid`] for a drawing with non-finite numbers, a bad resolution or width, or an
 /// image over [`PngOptions::max_pixels`].
-pub fn render(drawing: &Drawing, options: &PngOptions) -> Result<FrameBuffer> {
+pub fn rasterise(drawing: &Drawing, options: &PngOptions) -> Result<FrameBuffer> {
     drawing.validate()?;
     let (scale, w, h) = options.size(drawing.page.width, drawing.page.height)?;
     let mut fb = FrameBuffer::new(w, h, options.background)?;
@@ -146,9 +146,9 @@ pub fn render(drawing: &Drawing, options: &PngOptions) -> Result<FrameBuffer> {
 /// Writes `drawing` as a PNG image.
 ///
 /// # Errors
-/// As [`render`]; [`Error::Write`] when `out` fails.
+/// As [`rasterise`]; [`Error::Write`] when `out` fails.
 pub fn write_png(drawing: &Drawing, options: &PngOptions, out: impl Write) -> Result<()> {
-    let fb = render(drawing, options)?;
+    let fb = rasterise(drawing, options)?;
     let (scale, _, _) = options.size(drawing.page.width, drawing.page.height)?;
     encode(&fb, scale, out)
 }
@@ -313,7 +313,7 @@ mod tests {
         .is_err());
         // A huge page is refused before any allocation.
         let d = Drawing::new(1e6, 1e6);
-        assert!(render(&d, &PngOptions::default()).is_err());
+        assert!(rasterise(&d, &PngOptions::default()).is_err());
     }
 
     #[test]
@@ -326,7 +326,7 @@ mod tests {
             vec![],
             vec![Point2::new(1.0, 1.0), Point2::new(1.2, 1.2)],
         );
-        let fb = render(&d, &PngOptions::default().with_dpi(10.0)).unwrap();
+        let fb = rasterise(&d, &PngOptions::default().with_dpi(10.0)).unwrap();
         assert_eq!((fb.width(), fb.height()), (4, 4));
         assert_eq!(
             fb.pixel(0, 0),
@@ -350,8 +350,8 @@ mod tests {
         let mut dashed = Drawing::new(100.0, 20.0);
         hairline(&mut dashed, "d", vec![3.0, 3.0], line.clone());
         let o = PngOptions::default().with_dpi(254.0); // 10 px/mm
-        let s = ink(&render(&solid, &o).unwrap(), Color::WHITE);
-        let q = ink(&render(&dashed, &o).unwrap(), Color::WHITE);
+        let s = ink(&rasterise(&solid, &o).unwrap(), Color::WHITE);
+        let q = ink(&rasterise(&dashed, &o).unwrap(), Color::WHITE);
         assert!((899..=902).contains(&s), "a 90 mm line at 10 px/mm: {s}");
         assert!(
             (q as f64 - s as f64 / 2.0).abs() < 20.0,
@@ -367,7 +367,7 @@ mod tests {
             },
         );
         layer.polylines.push(Polyline::open(line));
-        let fb = render(&wide, &o).unwrap();
+        let fb = rasterise(&wide, &o).unwrap();
         let n = ink(&fb, Color::WHITE) as f64;
         let expect = 900.0 * 10.0 + std::f64::consts::PI * 25.0;
         assert!((n - expect).abs() / expect < 0.01, "{n} vs {expect}");
@@ -400,7 +400,7 @@ mod tests {
             outline: true,
         });
         let o = PngOptions::default();
-        let fb = render(&d, &o).unwrap();
+        let fb = rasterise(&d, &o).unwrap();
         let px = |x: f64, y: f64| fb.pixel((x * 96.0 / 25.4) as i64, (y * 96.0 / 25.4) as i64);
         assert_eq!(px(10.0, 15.0), Some(Color::rgb(255, 0, 0)));
         assert_eq!(
@@ -439,7 +439,7 @@ mod tests {
             vec![],
             vec![Point2::new(-1e12, 5.0), Point2::new(1e12, 5.0)],
         );
-        let fb = render(&d, &PngOptions::default()).unwrap();
+        let fb = rasterise(&d, &PngOptions::default()).unwrap();
         assert_eq!(ink(&fb, Color::WHITE), fb.width() as usize, "one full row");
     }
 }

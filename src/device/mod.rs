@@ -11,7 +11,7 @@
 //! paper's origin (lower-left or centre), y-axis direction and an optional 90° rotation.
 
 pub mod gcode;
-pub mod policy;
+mod policy;
 
 pub use policy::{pen_on_device, plotter_page, resolve};
 

@@ -5,12 +5,12 @@
 //! the order in which they were added, and within a layer items keep their order, so a backend is
 //! a short, deterministic walk over the structure.
 //!
-//! [`PageSetup`] and [`PaperSize`] (module `page`) place a picture on paper; [`merge`] and [`join`]
+//! [`PageSetup`] and [`PaperSize`] (module `page`) place a picture on paper; `merge` and `join`
 //! turn loose segments into polylines — used by the renderer for dashed hidden lines and by the
 //! plotter stage ([`crate::optimize`]).
 
-pub mod join;
-pub mod merge;
+pub(crate) mod join;
+pub(crate) mod merge;
 mod page;
 pub mod scale;
 
@@ -223,7 +223,27 @@ pub struct Page {
     pub height: f64,
 }
 
-/// A finished, page-space drawing.
+/// A finished, page-space drawing: a page in mm and layers of polylines, each layer one pen.
+///
+/// Every front-end (render, sheet, plot, splot, the SVG reader) ends in a `Drawing`, and every
+/// backend writes one; a drawing can also be built by hand:
+///
+/// ```
+/// use trazo::prelude::*;
+///
+/// // A 50 mm square and its diagonal on an A6-sized page, on two pens.
+/// let mut drawing = Drawing::new(105.0, 148.0);
+/// let square = [(10.0, 10.0), (60.0, 10.0), (60.0, 60.0), (10.0, 60.0)];
+/// let square = square.iter().map(|&(x, y)| Point2::new(x, y)).collect();
+/// drawing.layer_mut("outline", Pen::default()).polylines.push(Polyline::closed(square));
+/// let red = Pen { number: 2, color: Color::rgb(200, 0, 0), width: 0.25 };
+/// let diagonal = vec![Point2::new(10.0, 10.0), Point2::new(60.0, 60.0)];
+/// drawing.layer_mut("diagonal", red).polylines.push(Polyline::open(diagonal));
+/// drawing.validate()?;
+/// assert!((drawing.total_length() - (200.0 + 50.0 * 2f64.sqrt())).abs() < 1e-9);
+/// assert_eq!(drawing.segment_count(), 5);
+/// # Ok::<(), trazo::Error>(())
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Drawing {
     /// Page size.

@@ -267,6 +267,7 @@ impl Grid {
     }
 
     /// Number of (triangle, cell) entries, for memory reports: at most `MAX_SPAN²` a triangle.
+    #[cfg(test)]
     pub fn entries(&self) -> usize {
         self.levels.iter().map(|l| l.items.len()).sum()
     }

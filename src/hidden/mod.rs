@@ -2,18 +2,19 @@
 //!
 //! Occluders are the models' triangles; drawn lines are edges chosen separately (all polygon
 //! edges, or feature edges — see [`crate::render`]). [`split_edges`] cuts every drawn edge into
-//! the pieces no triangle hides, exactly (see [`splitter`] for the geometry). A uniform grid over
-//! the projected triangles ([`grid`]) keeps the work near-linear; edges are processed in parallel
+//! the pieces no triangle hides, exactly (see `splitter` for the geometry). A uniform grid over
+//! the projected triangles (`grid`) keeps the work near-linear; edges are processed in parallel
 //! with rayon, and the result is collected in edge order, so the output is identical whatever the
 //! number of threads.
 
-pub mod cull;
-pub mod grid;
-pub mod intersections;
-pub mod splitter;
-pub mod triangulate;
+pub(crate) mod cull;
+pub(crate) mod grid;
+pub(crate) mod intersections;
+pub(crate) mod splitter;
+pub(crate) mod triangulate;
 
-pub use splitter::{hidden_interval, visible_from_hidden, PreparedTriangle, Tolerance};
+pub use splitter::Tolerance;
+pub(crate) use splitter::{hidden_interval, visible_from_hidden, PreparedTriangle};
 
 use crate::geom::Point3;
 use rayon::prelude::*;

@@ -11,8 +11,8 @@
 //! segments lie within it of the originals, gaps up to it are bridged, ends within it (in one
 //! grid cell) are joined, and dropped vertices lie within it of the new line.
 
-pub mod order;
-pub mod two_opt;
+pub(crate) mod order;
+pub(crate) mod two_opt;
 
 use crate::drawing::{join, merge, Drawing, Layer, Polyline};
 use crate::error::{Error, Result};
@@ -32,7 +32,7 @@ pub struct OptimizeOptions {
     pub simplify: bool,
     /// Order paths by greedy nearest neighbour (with reversal). Default true.
     pub sort: bool,
-    /// Improve the order with 2-opt over neighbour lists ([`two_opt`]). Default false.
+    /// Improve the order with 2-opt over neighbour lists (`two_opt`). Default false.
     pub two_opt: bool,
     /// Where the pen starts, page mm. Default the origin.
     pub home: Point2,
@@ -160,6 +160,28 @@ pub struct OptimizeReport {
 }
 
 /// Optimises `drawing` for a pen plotter (see the module docs).
+///
+/// ```
+/// use trazo::prelude::*;
+///
+/// // Ten 10 mm pieces of one line, shuffled and half of them reversed: one stroke on the plotter.
+/// let mut drawing = Drawing::new(297.0, 210.0);
+/// let ink = drawing.layer_mut("ink", Pen::default());
+/// let at = |i: i32| Point2::new(100.0 + 10.0 * f64::from(i), 100.0);
+/// for (k, i) in [3, 7, 1, 9, 0, 5, 2, 8, 4, 6].into_iter().enumerate() {
+///     let (a, b) = (at(i), at(i + 1));
+///     let piece = if k % 2 == 0 { vec![a, b] } else { vec![b, a] };
+///     ink.polylines.push(Polyline::open(piece));
+/// }
+/// let (plot, report) = optimize(&drawing, &OptimizeOptions::default())?;
+/// assert_eq!((report.before.paths, report.after.paths), (10, 1));
+/// assert!((plot.total_length() - 100.0).abs() < 1e-9);
+/// let mut hpgl = Vec::new();
+/// let warnings = write_hpgl(&plot, &HpglOptions::default(), &mut hpgl)?;
+/// assert!(warnings.is_empty(), "{warnings:?}");
+/// assert_eq!(String::from_utf8(hpgl).unwrap().matches("PD").count(), 1, "one pen-down stroke");
+/// # Ok::<(), trazo::Error>(())
+/// ```
 ///
 /// # Errors
 /// [`Error::Invalid`] for a non-finite or non-positive tolerance or a drawing with non-finite

@@ -5,7 +5,7 @@
 //! depth ([`PaintOrder::MeanDepth`], kept to reproduce it); that order is wrong when a long face's
 //! mean is nearer than that of a small face standing on its far end, and no single order exists
 //! for cyclic overlap or for faces that pierce each other. The default, [`PaintOrder::Bsp`],
-//! builds a BSP tree of the faces in screen space ([`bsp`]) — where every view, perspective
+//! builds a BSP tree of the faces in screen space (`bsp`) — where every view, perspective
 //! included, is a parallel view along +depth — splitting faces by planes where needed, and
 //! paints it back to front.
 //!
@@ -31,8 +31,8 @@
 //! lets what lies behind show through; a model that `hides` nothing is drawn as outlines only
 //! (opacity 0). Free 3D polylines of the scene are not drawn here.
 
-pub mod bsp;
-pub mod polygon;
+pub(crate) mod bsp;
+pub(crate) mod polygon;
 pub mod shade;
 
 use crate::drawing::{Color, Drawing, Fill, Layer};

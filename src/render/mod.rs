@@ -8,24 +8,25 @@
 //! ScreenScene ─ split_screen (exact hidden lines) ─▶ visible intervals ─ assemble ─▶ Drawing
 //! ```
 //!
-//! - [`world`]: the scene rotation, the view fitted to it, each model's world mesh and facing.
-//! - [`screen`]: [`ScreenScene`] and the one projection of segments and occluders.
+//! - `world`: the scene rotation, the view fitted to it, each model's world mesh and facing.
+//! - `screen`: [`ScreenScene`] and the one projection of segments and occluders.
 //! - [`project_scene`]: the line front-end for scenes of meshes and lines.
-//! - [`assemble()`]: visible intervals → page layers (hidden pieces dashed or dropped).
+//! - `assemble`: visible intervals → page layers (hidden pieces dashed or dropped).
 
 mod assemble;
 mod edges;
 mod project;
-pub mod screen;
+pub(crate) mod screen;
 mod styles;
-pub mod world;
+pub(crate) mod world;
 
-pub use assemble::{all_visible, assemble, split_screen, Assembly};
-pub use edges::{is_closed_oriented, mesh_edges, select_edges, MeshEdge};
+pub use assemble::split_screen;
+pub(crate) use assemble::{all_visible, assemble, Assembly};
 pub use project::project_scene;
 pub use screen::ScreenScene;
-pub use styles::{StyleId, Styles};
-pub use world::{front_facing, scene_view, world_models, WorldModel};
+pub(crate) use styles::Styles;
+pub use world::scene_view;
+pub(crate) use world::{world_models, WorldModel};
 
 use crate::drawing::scale::{self, ScaleChoice, Units};
 use crate::drawing::{Color, Drawing, Layer, PageSetup, Pen};

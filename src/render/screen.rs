@@ -63,7 +63,7 @@ impl ScreenScene {
         self.known_hidden.push(known_hidden);
     }
 
-    /// Projects the world segment `a → b` ([`project_segment`]) and appends what is left of it.
+    /// Projects the world segment `a → b` (`project_segment`) and appends what is left of it.
     pub fn push_segment(&mut self, a: Point3, b: Point3, faces: [u32; 2], style: StyleId) {
         if let Some(e) = project_segment(&self.view, a, b, faces) {
             self.push_edge(e, style, false);

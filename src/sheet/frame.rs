@@ -105,7 +105,7 @@ impl SheetFormat {
     }
 
     /// The frame rectangle and the four centring marks (from the trimmed edge, across the
-    /// border, to [`CENTRING_MARK_INSIDE`] inside the frame, at the middle of each side).
+    /// border, to `CENTRING_MARK_INSIDE` inside the frame, at the middle of each side).
     pub fn frame_lines(&self) -> Vec<Polyline> {
         let (w, h) = self.dimensions();
         let (lo, hi) = self.frame();

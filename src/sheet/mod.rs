@@ -15,10 +15,10 @@
 //! hidden piece lies along a visible line (the back edges of a box seen face-on) the visible line
 //! has priority and the hidden piece is left out, as ISO 128 asks.
 
-pub mod frame;
+mod frame;
 mod overlap;
-pub mod title_block;
-pub mod views;
+mod title_block;
+mod views;
 
 pub use frame::{SheetFormat, SheetSize};
 pub use title_block::{TitleBlock, TitleFields};

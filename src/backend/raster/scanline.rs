@@ -10,7 +10,9 @@ pub enum FillRule {
     /// Inside where the winding number is not zero (SVG's and PDF's default; the preview's).
     #[default]
     NonZero,
-    /// Inside where a ray crosses the outline an odd number of times.
+    /// Inside where a ray crosses the outline an odd number of times (SVG's `fill-rule:
+    /// evenodd`; no drawing asks for it yet, the tests do).
+    #[cfg_attr(not(test), allow(dead_code))]
     EvenOdd,
 }
 

@@ -148,7 +148,7 @@ impl OutputArgs {
     }
 
     fn options(&self) -> Result<Options> {
-        let most = trazo::backend::number::MAX_PRECISION;
+        let most = trazo::backend::MAX_PRECISION;
         if self.precision > most {
             return Err(Error::invalid(
                 "precision",
