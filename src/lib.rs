@@ -68,6 +68,7 @@ pub mod plot;
 pub mod prelude;
 pub mod render;
 pub mod scene;
+pub mod send;
 pub mod sheet;
 pub mod stats;
 pub mod surface;

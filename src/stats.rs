@@ -114,12 +114,15 @@ impl Pen {
         self.layer_drew = false;
     }
 
+    /// The plot time of what was drawn so far.
+    fn time(&self, o: &StatsOptions) -> f64 {
+        let s = &self.stats;
+        s.pen_down / o.pen_down_speed + s.pen_up / o.pen_up_speed + s.pen_lifts as f64 * o.pen_lift_time
+    }
+
     fn finish(mut self, o: &StatsOptions) -> Stats {
         self.end_layer();
-        let s = &mut self.stats;
-        s.plot_time = s.pen_down / o.pen_down_speed
-            + s.pen_up / o.pen_up_speed
-            + s.pen_lifts as f64 * o.pen_lift_time;
+        self.stats.plot_time = self.time(o);
         self.stats
     }
 }
@@ -204,6 +207,17 @@ pub fn stats_from_file_with(path: &Path, options: &StatsOptions) -> Result<Stats
 /// # Errors
 /// [`Error::Parse`] with the line of a bad parameter or an odd coordinate count.
 pub fn hpgl_stats(text: &str, source: &Path, options: &StatsOptions) -> Result<Stats> {
+    hpgl_stats_observed(text, source, options, &mut |_, _| {})
+}
+
+/// [`hpgl_stats`], calling `observe(offset, seconds)` at the start of each command with the
+/// estimated plot time of everything before that byte offset.
+fn hpgl_stats_observed(
+    text: &str,
+    source: &Path,
+    options: &StatsOptions,
+    observe: &mut dyn FnMut(usize, f64),
+) -> Result<Stats> {
     let mut pen = Pen::default();
     let mut relative = false;
     let mut pen_used = std::collections::BTreeSet::new();
@@ -216,6 +230,9 @@ pub fn hpgl_stats(text: &str, source: &Path, options: &StatsOptions) -> Result<S
         let c = bytes[i];
         if c == b'\n' {
             line += 1;
+        }
+        if c.is_ascii_alphabetic() {
+            observe(i, pen.time(options));
         }
         if !c.is_ascii_alphabetic() {
             if c.is_ascii_whitespace() || c == b';' || c == b',' {
@@ -336,12 +353,13 @@ pub fn hpgl_stats(text: &str, source: &Path, options: &StatsOptions) -> Result<S
             }
         }
     }
+    observe(bytes.len(), pen.time(options));
     let mut stats = pen.finish(options);
     stats.layers = pen_used.len();
     Ok(stats)
 }
 
-fn parse_params(s: &str) -> std::result::Result<Vec<f64>, String> {
+pub(crate) fn parse_params(s: &str) -> std::result::Result<Vec<f64>, String> {
     s.split(|c: char| c == ',' || c.is_ascii_whitespace())
         .filter(|t| !t.is_empty())
         .map(|t| {
@@ -359,10 +377,33 @@ fn parse_params(s: &str) -> std::result::Result<Vec<f64>, String> {
         .collect()
 }
 
+/// The motion model's time line of an HP-GL (`hpgl`) or G-code file: `(offset, seconds)` pairs
+/// in increasing offset, the estimated plot time of everything before each byte offset (one
+/// pair at the start of each command, and one at the end of the text). Used for the ETA of
+/// [`crate::send`].
+///
+/// # Errors
+/// As [`hpgl_stats`] and [`gcode_stats`].
+pub fn plot_timeline(
+    text: &str,
+    source: &Path,
+    hpgl: bool,
+    options: &StatsOptions,
+) -> Result<Vec<(usize, f64)>> {
+    let mut out = Vec::new();
+    let mut observe = |offset, time| out.push((offset, time));
+    if hpgl {
+        hpgl_stats_observed(text, source, options, &mut observe)?;
+    } else {
+        gcode::gcode_stats_observed(text, source, options, &mut observe)?;
+    }
+    Ok(out)
+}
+
 mod svg;
 pub use svg::svg_stats;
 
-mod gcode;
+pub(crate) mod gcode;
 pub use gcode::gcode_stats;
 
 #[cfg(test)]

@@ -20,6 +20,17 @@ use std::path::Path;
 /// # Errors
 /// [`Error::Parse`] with the line of a malformed word or a non-finite number.
 pub fn gcode_stats(text: &str, source: &Path, options: &StatsOptions) -> Result<Stats> {
+    gcode_stats_observed(text, source, options, &mut |_, _| {})
+}
+
+/// [`gcode_stats`], calling `observe(offset, seconds)` at the start of each line with the
+/// estimated plot time of everything before that byte offset, and at the end.
+pub(super) fn gcode_stats_observed(
+    text: &str,
+    source: &Path,
+    options: &StatsOptions,
+    observe: &mut dyn FnMut(usize, f64),
+) -> Result<Stats> {
     let mut pen = Pen::default();
     let (mut pen_up_cmd, mut pen_down_cmd) = (None::<String>, None::<String>);
     let mut rapid = options.pen_up_speed * 60.0;
@@ -31,6 +42,8 @@ pub fn gcode_stats(text: &str, source: &Path, options: &StatsOptions) -> Result<
     let mut ignored = BTreeSet::new();
     let mut uses_z = false;
     for (i, raw) in text.lines().enumerate() {
+        // The line's byte offset in `text` (`lines` yields subslices of it).
+        observe(raw.as_ptr() as usize - text.as_ptr() as usize, time);
         let at = || Location::new(source, i + 1);
         let trimmed = raw.trim();
         if let Some(c) = trimmed.strip_prefix("; trazo pen-up:") {
@@ -150,6 +163,7 @@ pub fn gcode_stats(text: &str, source: &Path, options: &StatsOptions) -> Result<
             }
         }
     }
+    observe(text.len(), time);
     let mut stats = pen.finish(options);
     stats.plot_time = time;
     if !ignored.is_empty() {
@@ -201,7 +215,7 @@ fn normalise(s: &str) -> String {
         .to_ascii_uppercase()
 }
 
-fn strip_comments(line: &str) -> String {
+pub(crate) fn strip_comments(line: &str) -> String {
     let line = line.split(';').next().unwrap_or("");
     let mut out = String::with_capacity(line.len());
     let mut depth = 0;
@@ -217,7 +231,7 @@ fn strip_comments(line: &str) -> String {
 }
 
 /// The words of one line: a letter and a finite number each.
-fn words(code: &str) -> std::result::Result<Vec<(char, f64)>, String> {
+pub(crate) fn words(code: &str) -> std::result::Result<Vec<(char, f64)>, String> {
     let mut out = Vec::new();
     let chars: Vec<char> = code.chars().filter(|c| !c.is_whitespace()).collect();
     let mut i = 0;

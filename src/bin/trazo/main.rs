@@ -6,6 +6,7 @@ mod plot_cmd;
 mod plotter_cmd;
 mod progress;
 mod render_cmd;
+mod send_cmd;
 mod sheet_cmd;
 mod signals;
 mod splot_cmd;
@@ -42,6 +43,8 @@ enum Command {
     Plotter(Box<plotter_cmd::PlotterArgs>),
     /// Report layers, paths, pen-down and pen-up length and plot time of an SVG, HPGL or JSON file.
     Stats(stats_cmd::StatsArgs),
+    /// Stream HP-GL or G-code to a plotter on a serial port (buffer handshake, GRBL protocol).
+    Send(Box<send_cmd::SendArgs>),
 }
 
 fn main() -> ExitCode {
@@ -56,6 +59,7 @@ fn main() -> ExitCode {
         Command::Gnuplot(args) => gnuplot_cmd::run(args),
         Command::Stats(args) => stats_cmd::run(args),
         Command::Plotter(args) => plotter_cmd::run(*args),
+        Command::Send(args) => send_cmd::run(*args),
     });
     match result {
         Ok(()) => ExitCode::SUCCESS,
