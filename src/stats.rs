@@ -117,7 +117,9 @@ impl Pen {
     /// The plot time of what was drawn so far.
     fn time(&self, o: &StatsOptions) -> f64 {
         let s = &self.stats;
-        s.pen_down / o.pen_down_speed + s.pen_up / o.pen_up_speed + s.pen_lifts as f64 * o.pen_lift_time
+        s.pen_down / o.pen_down_speed
+            + s.pen_up / o.pen_up_speed
+            + s.pen_lifts as f64 * o.pen_lift_time
     }
 
     fn finish(mut self, o: &StatsOptions) -> Stats {
@@ -432,6 +434,27 @@ mod tests {
         );
         let t = 50.0 / 40.0 + 10.0 / 200.0 + 3.0 * 0.1;
         assert!((s.plot_time - t).abs() < 1e-12);
+    }
+
+    #[test]
+    fn timeline_adds_up_to_the_plot_time() {
+        let o = StatsOptions::default();
+        let text = "IN;SP1;PU0,0;PD400,0;\nPU800,0;PD800,400;SP0;";
+        let tl = plot_timeline(text, Path::new("t.hpgl"), true, &o).unwrap();
+        let total = hpgl_stats(text, Path::new("t.hpgl"), &o).unwrap().plot_time;
+        assert_eq!(tl.first(), Some(&(0, 0.0)));
+        assert_eq!(tl.last(), Some(&(text.len(), total)));
+        assert!(tl.windows(2).all(|w| w[0].0 < w[1].0 && w[0].1 <= w[1].1));
+        // Before `PU800,0;` the 10 mm line (0.25 s) and its pen lift (0.1 s) are done.
+        let at = text.find("PU800").unwrap();
+        let t = tl.iter().find(|(o, _)| *o == at).unwrap().1;
+        assert!((t - 0.35).abs() < 1e-12, "{t}");
+        let g = "G21\r\nG1 X10 F600\r\nG1 X20\r\n";
+        let tl = plot_timeline(g, Path::new("t.gcode"), false, &o).unwrap();
+        let offsets: Vec<_> = tl.iter().map(|p| p.0).collect();
+        assert_eq!(offsets, [0, 5, 18, g.len()]);
+        assert_eq!(tl[2].1, 1.0);
+        assert_eq!(tl[3].1, 2.0);
     }
 
     #[test]

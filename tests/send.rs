@@ -330,7 +330,9 @@ fn stderr(o: &Output) -> String {
 
 /// The number N in `--from N` of a message.
 fn resume_point(err: &str) -> usize {
-    let at = err.rfind("--from ").unwrap_or_else(|| panic!("no resume point: {err}"));
+    let at = err
+        .rfind("--from ")
+        .unwrap_or_else(|| panic!("no resume point: {err}"));
     err[at + 7..]
         .split(|c: char| !c.is_ascii_digit())
         .next()
@@ -347,7 +349,13 @@ fn port(sim: &Sim) -> &str {
 fn hpgl_with_buffer_query_is_delivered_byte_for_byte_without_overrun() {
     let (file, commands) = hpgl_file("enq.hpgl", 150);
     let sim = Sim::start(Device::Hpgl(Handshake::Enq), None);
-    let out = trazo(&["send", file.to_str().unwrap(), "--port", port(&sim), "--progress"]);
+    let out = trazo(&[
+        "send",
+        file.to_str().unwrap(),
+        "--port",
+        port(&sim),
+        "--progress",
+    ]);
     let rec = sim.finish();
     assert!(out.status.success(), "{}", stderr(&out));
     assert_eq!(String::from_utf8_lossy(&rec.bytes), commands.concat());
@@ -355,7 +363,10 @@ fn hpgl_with_buffer_query_is_delivered_byte_for_byte_without_overrun() {
     assert!(rec.bytes.len() > 4 * HPGL_BUFFER && rec.max_fill > HPGL_BUFFER / 2);
     assert!(rec.queries > 4, "{} queries", rec.queries);
     let err = stderr(&out);
-    assert!(err.contains(&format!("{0}/{0} 100%", commands.len())), "{err}");
+    assert!(
+        err.contains(&format!("{0}/{0} 100%", commands.len())),
+        "{err}"
+    );
     assert!(err.contains("left"), "ETA from the motion model: {err}");
 }
 
@@ -395,7 +406,11 @@ fn grbl_character_counting_delivers_every_line_without_overrun() {
     let expected: String = sent.iter().map(|(l, _)| format!("{l}\n")).collect();
     assert_eq!(String::from_utf8_lossy(&rec.bytes), expected);
     assert!(!rec.overrun, "GRBL buffer overrun: {}", rec.max_fill);
-    assert!(rec.max_fill > GRBL_RX / 2, "the buffer was used: {}", rec.max_fill);
+    assert!(
+        rec.max_fill > GRBL_RX / 2,
+        "the buffer was used: {}",
+        rec.max_fill
+    );
     assert_eq!(rec.acked, sent.len());
 }
 
@@ -415,7 +430,11 @@ fn grbl_error_is_reported_with_its_line_and_nothing_is_sent_after_it() {
         "{err}"
     );
     assert_eq!(resume_point(&err), k, "{err}");
-    assert_eq!(rec.bytes_at_error, Some(rec.bytes.len()), "bytes sent after error:2");
+    assert_eq!(
+        rec.bytes_at_error,
+        Some(rec.bytes.len()),
+        "bytes sent after error:2"
+    );
     let expected: String = sent.iter().map(|(l, _)| format!("{l}\n")).collect();
     assert!(expected.starts_with(&*String::from_utf8_lossy(&rec.bytes)));
 }
@@ -430,17 +449,30 @@ fn grbl_disconnect_is_reported_and_from_sends_exactly_the_rest() {
     assert_eq!(out.status.code(), Some(1), "{err}");
     assert!(err.contains("disconnected"), "{err}");
     let n = resume_point(&err);
-    assert_eq!(n, rec.acked + 1, "resume at the first line not acknowledged: {err}");
+    assert_eq!(
+        n,
+        rec.acked + 1,
+        "resume at the first line not acknowledged: {err}"
+    );
 
     let sim = Sim::start(Device::Grbl { error_at: None }, None);
-    let out = trazo(&["send", file.to_str().unwrap(), "--port", port(&sim), "--from", &n.to_string()]);
+    let out = trazo(&[
+        "send",
+        file.to_str().unwrap(),
+        "--port",
+        port(&sim),
+        "--from",
+        &n.to_string(),
+    ]);
     let rec = sim.finish();
     assert!(out.status.success(), "{}", stderr(&out));
     // The documented preamble: units and absolute mode, pen up, travel to where command N-1
     // left the pen, the motion mode and feed; then exactly the rest.
     let mut expected = String::from("G21 G90\nM3 S0\n");
     let before = &sent[n - 2].0;
-    let target = before.split_whitespace().filter(|w| w.starts_with(['X', 'Y']));
+    let target = before
+        .split_whitespace()
+        .filter(|w| w.starts_with(['X', 'Y']));
     expected += &format!("G0 {}\nG1 F2000\n", target.collect::<Vec<_>>().join(" "));
     for (l, _) in &sent[n - 1..] {
         expected += &format!("{l}\n");
@@ -462,11 +494,22 @@ fn hpgl_disconnect_then_resume_sends_the_rest_after_the_state() {
     assert!(n > 2 && rec.bytes.starts_with(before.as_bytes()), "{err}");
 
     let sim = Sim::start(Device::Hpgl(Handshake::Enq), None);
-    let out = trazo(&["send", file.to_str().unwrap(), "--port", port(&sim), "--from", &n.to_string()]);
+    let out = trazo(&[
+        "send",
+        file.to_str().unwrap(),
+        "--port",
+        port(&sim),
+        "--from",
+        &n.to_string(),
+    ]);
     let rec = sim.finish();
     assert!(out.status.success(), "{}", stderr(&out));
     // Pen up, the last pen selected, an absolute pen-up move to where the pen was; then the rest.
-    let pen = if commands[..n - 1].iter().any(|c| c == "SP2;") { 2 } else { 1 };
+    let pen = if commands[..n - 1].iter().any(|c| c == "SP2;") {
+        2
+    } else {
+        1
+    };
     let at = commands[..n - 1]
         .iter()
         .rev()
@@ -488,7 +531,8 @@ fn sigint_lifts_the_pen_and_says_where_to_resume() {
         .spawn()
         .unwrap();
     let start = Instant::now();
-    while sim.record.lock().unwrap().bytes.len() < 1500 && start.elapsed() < Duration::from_secs(10) {
+    while sim.record.lock().unwrap().bytes.len() < 1500 && start.elapsed() < Duration::from_secs(10)
+    {
         std::thread::sleep(Duration::from_millis(5));
     }
     // SAFETY: signalling our own child.
@@ -514,7 +558,8 @@ fn sigint_on_grbl_waits_for_the_buffer_and_lifts_the_pen() {
         .spawn()
         .unwrap();
     let start = Instant::now();
-    while sim.record.lock().unwrap().bytes.len() < 1000 && start.elapsed() < Duration::from_secs(10) {
+    while sim.record.lock().unwrap().bytes.len() < 1000 && start.elapsed() < Duration::from_secs(10)
+    {
         std::thread::sleep(Duration::from_millis(5));
     }
     // SAFETY: signalling our own child.
@@ -524,7 +569,10 @@ fn sigint_on_grbl_waits_for_the_buffer_and_lifts_the_pen() {
     let err = stderr(&out);
     assert_eq!(out.status.code(), Some(130), "{err}");
     let n = resume_point(&err);
-    let mut expected: String = sent[..n - 1].iter().map(|(l, _)| format!("{l}\n")).collect();
+    let mut expected: String = sent[..n - 1]
+        .iter()
+        .map(|(l, _)| format!("{l}\n"))
+        .collect();
     expected += "M3 S0\n";
     assert_eq!(String::from_utf8_lossy(&rec.bytes), expected);
     assert_eq!(rec.acked, n, "every line and the pen-up acknowledged");
@@ -536,12 +584,24 @@ fn bad_ports_and_silent_devices_give_clear_errors() {
     let f = file.to_str().unwrap();
     let out = trazo(&["send", f, "--port", "/dev/does-not-exist"]);
     assert_eq!(out.status.code(), Some(1));
-    assert!(stderr(&out).contains("/dev/does-not-exist: no such serial port"), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("/dev/does-not-exist: no such serial port"),
+        "{}",
+        stderr(&out)
+    );
     let out = trazo(&["send", f, "--port", f]);
-    assert!(stderr(&out).contains("not a serial port"), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("not a serial port"),
+        "{}",
+        stderr(&out)
+    );
     let out = trazo(&["send", f, "--port", "/dev/null"]);
     assert_eq!(out.status.code(), Some(1));
-    assert!(stderr(&out).contains("/dev/null: not a serial port"), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("/dev/null: not a serial port"),
+        "{}",
+        stderr(&out)
+    );
 
     let sim = Sim::start(Device::Silent, None);
     let p = port(&sim).to_string();
@@ -556,12 +616,22 @@ fn bad_ports_and_silent_devices_give_clear_errors() {
 
     let (g, sent) = gcode_file("silent.gcode", 2);
     let sim = Sim::start(Device::Silent, None);
-    let out = trazo(&["send", g.to_str().unwrap(), "--port", port(&sim), "--timeout", "0.3"]);
+    let out = trazo(&[
+        "send",
+        g.to_str().unwrap(),
+        "--port",
+        port(&sim),
+        "--timeout",
+        "0.3",
+    ]);
     sim.finish();
     let err = stderr(&out);
     assert_eq!(out.status.code(), Some(1), "{err}");
     assert!(
-        err.contains(&format!("waited for 'ok' to command 1 (line {}) '{}'", sent[0].1, sent[0].0)),
+        err.contains(&format!(
+            "waited for 'ok' to command 1 (line {}) '{}'",
+            sent[0].1, sent[0].0
+        )),
         "{err}"
     );
 }

@@ -67,7 +67,9 @@ pub fn detect_protocol(path: &Path, text: &str) -> Result<Protocol> {
     if b.len() >= 2 && b[0].is_ascii_alphabetic() && b[1].is_ascii_alphabetic() {
         return Ok(Protocol::Hpgl);
     }
-    if b.first().is_some_and(|c| c.is_ascii_alphabetic() || *c == b'$') {
+    if b.first()
+        .is_some_and(|c| c.is_ascii_alphabetic() || *c == b'$')
+    {
         return Ok(Protocol::Grbl);
     }
     Err(Error::invalid(
@@ -97,6 +99,16 @@ const NUMERIC: &[&[u8; 2]] = &[
     b"SR", b"DI", b"DR", b"CP", b"TL", b"XT", b"YT", b"FS", b"VA", b"VN", b"PW", b"CT",
 ];
 
+/// The other HP-GL, HP-GL/2 and RTL mnemonics (their parameters are passed on as written).
+const OTHER: &[&[u8; 2]] = &[
+    b"LB", b"DT", b"WD", b"SM", b"BL", b"PB", b"CS", b"CA", b"SS", b"SA", b"DL", b"UC", b"ES",
+    b"LO", b"DV", b"DS", b"OI", b"OS", b"OE", b"OP", b"OC", b"OA", b"OF", b"OH", b"OW", b"OD",
+    b"OG", b"OK", b"OL", b"DC", b"DP", b"IM", b"SG", b"PG", b"NR", b"AF", b"AH", b"EP", b"FP",
+    b"PM", b"CV", b"BP", b"PE", b"MC", b"MG", b"CR", b"NP", b"PC", b"LA", b"SV", b"TR", b"QL",
+    b"RF", b"UL", b"WU", b"CO", b"BR", b"BZ", b"BJ", b"CF", b"CM", b"CC", b"GC", b"KY", b"AP",
+    b"AS", b"RP", b"AC", b"AT", b"RT", b"PL", b"EC", b"FR", b"MT", b"RS", b"ST", b"VR",
+];
+
 /// Mnemonics that take coordinate pairs.
 const PAIRS: &[&[u8; 2]] = &[b"PU", b"PD", b"PA", b"PR"];
 
@@ -123,8 +135,7 @@ fn split_hpgl(text: &str, source: &Path) -> Result<Vec<Command>> {
                  (--flow); remove it",
             ));
         }
-        if !c.is_ascii_alphabetic() || i + 1 >= bytes.len() || !bytes[i + 1].is_ascii_alphabetic()
-        {
+        if !c.is_ascii_alphabetic() || i + 1 >= bytes.len() || !bytes[i + 1].is_ascii_alphabetic() {
             let found = if c.is_ascii_graphic() {
                 format!("'{}'", char::from(c))
             } else {
@@ -132,7 +143,9 @@ fn split_hpgl(text: &str, source: &Path) -> Result<Vec<Command>> {
             };
             return Err(Error::parse(
                 at(line),
-                format!("unexpected {found} at offset {i}; expected an HP-GL command (two letters)"),
+                format!(
+                    "unexpected {found} at offset {i}; expected an HP-GL command (two letters)"
+                ),
             ));
         }
         let start = i;
@@ -171,13 +184,18 @@ fn split_hpgl(text: &str, source: &Path) -> Result<Vec<Command>> {
             i = (i + 1).min(bytes.len());
         } else if NUMERIC.contains(&&mnemonic) {
             let p = i;
-            while i < bytes.len() && (bytes[i].is_ascii_digit() || b" ,+-.\t\r\n".contains(&bytes[i]))
+            while i < bytes.len()
+                && (bytes[i].is_ascii_digit() || b" ,+-.\t\r\n".contains(&bytes[i]))
             {
                 i += 1;
             }
             let params = &text[p..i];
             line += params.matches('\n').count();
-            if i < bytes.len() && bytes[i] != b';' && !bytes[i].is_ascii_alphabetic() {
+            let next_is_command = bytes.get(i..i + 2).is_some_and(|m| {
+                let m = [m[0].to_ascii_uppercase(), m[1].to_ascii_uppercase()];
+                NUMERIC.contains(&&m) || OTHER.contains(&&m)
+            });
+            if i < bytes.len() && bytes[i] != b';' && !next_is_command {
                 return Err(Error::parse(
                     at(line),
                     format!(
@@ -197,6 +215,11 @@ fn split_hpgl(text: &str, source: &Path) -> Result<Vec<Command>> {
             if bytes.get(i) == Some(&b';') {
                 i += 1;
             }
+        } else if !OTHER.contains(&&mnemonic) {
+            return Err(Error::parse(
+                at(start_line),
+                format!("unknown HP-GL command '{name}' at offset {start}"),
+            ));
         } else {
             while i < bytes.len() && bytes[i] != b';' {
                 let b = bytes[i];
@@ -285,7 +308,9 @@ pub fn gcode_pen_up(text: &str) -> Option<String> {
         return Some(cmd.trim().to_string());
     }
     text.lines()
-        .filter_map(|l| crate::stats::gcode::words(crate::stats::gcode::strip_comments(l).trim()).ok())
+        .filter_map(|l| {
+            crate::stats::gcode::words(crate::stats::gcode::strip_comments(l).trim()).ok()
+        })
         .flatten()
         .filter(|(letter, _)| letter.eq_ignore_ascii_case(&'Z'))
         .map(|(_, z)| z)
@@ -311,7 +336,8 @@ mod tests {
 
     #[test]
     fn hpgl_commands_labels_and_lines() {
-        let c = hp("IN;SP1;\nPU0,0;PD10,10\n,20,0;LBhi;there\x03;DT#;LBa\nb#PU5,5PD6,6\nVS10;").unwrap();
+        let c = hp("IN;SP1;\nPU0,0;PD10,10\n,20,0;LBhi;there\x03;DT#;LBa\nb#PU5,5PD6,6\nVS10;")
+            .unwrap();
         assert_eq!(
             texts(&c),
             [
@@ -335,15 +361,17 @@ mod tests {
     #[test]
     fn hpgl_bad_input_names_the_line() {
         for (bad, line, what) in [
-            ("IN;\nPDnan,0;", 2, "finite"),
+            ("IN;\nPDnan,0;", 2, "expected a number"),
             ("IN;\nPD1,2,3;", 2, "odd"),
             ("IN;\n\n\u{1}", 3, "0x01"),
             ("IN;\x1b.B", 1, "escape"),
             ("IN;LBnever ends;", 1, "terminator"),
             ("IN;PD1,2x;", 1, "'x'"),
-            ("IN;\nPD1e999,0;", 2, "finite"),
+            ("IN;\nPD1e999,0;", 2, "expected a number"),
+            ("IN;\nPD1,2,3.4.5;", 2, "finite"),
             ("I", 1, "two letters"),
             ("IN;WD\u{7}x;", 1, "control"),
+            ("IN;\nQQ1;", 2, "unknown HP-GL command 'QQ'"),
         ] {
             let e = hp(bad).unwrap_err().to_string();
             assert!(e.starts_with(&format!("t.hpgl:{line}:")), "{bad:?}: {e}");
@@ -353,7 +381,8 @@ mod tests {
 
     #[test]
     fn gcode_lines_without_comments() {
-        let c = gc("; header\nG21 G90\n\n(full comment)\nM3 S0 ; up\n%\n$H\nG1 X1.5 (mid) Y2\n").unwrap();
+        let c = gc("; header\nG21 G90\n\n(full comment)\nM3 S0 ; up\n%\n$H\nG1 X1.5 (mid) Y2\n")
+            .unwrap();
         assert_eq!(texts(&c), ["G21 G90", "M3 S0", "$H", "G1 X1.5  Y2"]);
         assert_eq!(c.iter().map(|c| c.line).collect::<Vec<_>>(), [2, 5, 7, 8]);
         for (bad, line) in [

@@ -254,7 +254,9 @@ impl<P: Read + Write, C: Clock> Grbl<'_, '_, '_, '_, P, C> {
                     });
                 }
                 let next = self.stream.items.len();
-                self.link.write_all(b"?").map_err(|f| self.failure(&f, next))?;
+                self.link
+                    .write_all(b"?")
+                    .map_err(|f| self.failure(&f, next))?;
                 probed = true;
                 since = self.link.clock.now();
             }
@@ -278,7 +280,11 @@ impl<P: Read + Write, C: Clock> Grbl<'_, '_, '_, '_, P, C> {
         if let Some(code) = lower.strip_prefix("error:") {
             let Some(l) = self.in_flight.front() else {
                 return Err(SendError::Failed {
-                    message: format!("{}: GRBL {} with no line pending", self.stream.port, describe("error", code)),
+                    message: format!(
+                        "{}: GRBL {} with no line pending",
+                        self.stream.port,
+                        describe("error", code)
+                    ),
                     resume: None,
                 });
             };
@@ -300,7 +306,10 @@ impl<P: Read + Write, C: Clock> Grbl<'_, '_, '_, '_, P, C> {
         }
         if let Some(code) = lower.strip_prefix("alarm:") {
             let (item, running) = match self.in_flight.front() {
-                Some(l) => (l.item, format!(" while {} was pending", self.describe_item(l.item))),
+                Some(l) => (
+                    l.item,
+                    format!(" while {} was pending", self.describe_item(l.item)),
+                ),
                 None => (self.stream.items.len(), String::new()),
             };
             return Err(SendError::Failed {
@@ -315,7 +324,10 @@ impl<P: Read + Write, C: Clock> Grbl<'_, '_, '_, '_, P, C> {
             });
         }
         if answer.starts_with("Grbl ") {
-            let item = self.in_flight.front().map_or(self.stream.items.len(), |l| l.item);
+            let item = self
+                .in_flight
+                .front()
+                .map_or(self.stream.items.len(), |l| l.item);
             return Err(SendError::Failed {
                 message: format!(
                     "{}: GRBL restarted during the stream ('{}'); nothing more was sent",

@@ -15,6 +15,10 @@
 //!   pseudo-terminal there are no modem lines: this can only be configured, not exercised.
 //! - [`Flow::None`]: written as fast as the port takes it.
 //!
+//! After a disconnect the resume point is, with `ESC.B`, the first command not confirmed by a
+//! later answer (the plotter had the bytes written before it); with the other handshakes the
+//! first command not completely written (bytes still in the serial driver may be lost).
+//!
 //! A command may be split across blocks (the plotter's buffer holds bytes, not commands). On
 //! Ctrl-C the command in progress is completed, then `PU;` is sent with the same handshake.
 
@@ -50,7 +54,10 @@ pub(crate) fn send<P: Read + Write, C: Clock>(
         }
         let room = match flow {
             Flow::Enq => {
+                let written = stream.pos;
                 let space = query_space(link, stream)?;
+                // The answer came after every byte written before the query.
+                stream.confirmed = Some(written);
                 let wanted = stream.remaining_in_current().min(CHUNK);
                 if space < wanted {
                     link.clock.sleep(RETRY);

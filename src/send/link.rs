@@ -135,7 +135,10 @@ impl<'a, P: Read + Write, C: Clock> Link<'a, P, C> {
     /// if any.
     pub fn take_line(&mut self) -> Option<String> {
         loop {
-            let end = self.pending.iter().position(|&b| b == b'\n' || b == b'\r')?;
+            let end = self
+                .pending
+                .iter()
+                .position(|&b| b == b'\n' || b == b'\r')?;
             let line: Vec<u8> = self.pending.drain(..=end).collect();
             let text = String::from_utf8_lossy(&line[..end]).trim().to_string();
             if !text.is_empty() {

@@ -89,7 +89,10 @@ impl std::fmt::Display for SendError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             Self::Interrupted { resume } => {
-                write!(f, "stopped at command {resume}; resume with --from {resume}")
+                write!(
+                    f,
+                    "stopped at command {resume}; resume with --from {resume}"
+                )
             }
             Self::Failed {
                 message,
@@ -136,6 +139,7 @@ pub fn send<P: Read + Write, C: Clock>(
         items,
         pos: 0,
         interrupted_at: None,
+        confirmed: None,
     };
     let mut progress = Progress {
         callback: progress,
@@ -176,6 +180,9 @@ pub(crate) struct Stream<'a> {
     pub pos: usize,
     /// First file command dropped by [`Stream::stop_after_current`].
     pub interrupted_at: Option<usize>,
+    /// Bytes the device is known to have received (for HP-GL `ESC.B`: those written before
+    /// its last answer); `None` when the protocol cannot tell.
+    pub confirmed: Option<usize>,
 }
 
 impl Stream<'_> {
@@ -250,11 +257,16 @@ impl Stream<'_> {
 
     /// File commands completely sent (counted from the start of the file).
     pub fn completed(&self) -> usize {
+        self.completed_at(self.pos)
+    }
+
+    /// File commands completely within the first `pos` bytes.
+    fn completed_at(&self, pos: usize) -> usize {
         let mut start = 0;
         let mut done = self.first;
         for item in &self.items {
             start += item.text.len();
-            if start > self.pos {
+            if start > pos {
                 break;
             }
             if let Some(k) = item.command {
@@ -270,9 +282,13 @@ impl Stream<'_> {
         self.interrupted_at.unwrap_or_else(|| self.completed()) + 1
     }
 
-    /// A failure of the link, with the resume point.
+    /// A failure of the link, with the resume point: the first command not confirmed, or
+    /// without confirmations the first not completely sent.
     pub fn link_error(&self, what: String) -> SendError {
-        let resume = self.resume_point();
+        let resume = match self.confirmed {
+            Some(pos) => self.completed_at(pos) + 1,
+            None => self.resume_point(),
+        };
         SendError::Failed {
             message: format!(
                 "{}: {what} after {} of {} commands",
@@ -314,3 +330,6 @@ impl Progress<'_> {
         (self.callback)(done, self.total);
     }
 }
+
+#[cfg(test)]
+mod tests;

@@ -39,7 +39,10 @@ pub fn preamble(
     if from == 0 || from > commands.len() {
         return Err(Error::invalid(
             "--from",
-            format!("{from}: expected a command number from 1 to {}", commands.len()),
+            format!(
+                "{from}: expected a command number from 1 to {}",
+                commands.len()
+            ),
         ));
     }
     if from == 1 {
@@ -117,17 +120,21 @@ fn hpgl(before: &[Command]) -> Resume {
         commands: vec!["PU;".into()],
         notes: Vec::new(),
     };
-    out.commands
-        .extend(last.iter().map(|(_, t)| (*t).to_string()).map(|t| terminated(&t)));
+    out.commands.extend(
+        last.iter()
+            .map(|(_, t)| (*t).to_string())
+            .map(|t| terminated(&t)),
+    );
     match at {
         Some((x, y)) => {
             out.commands.push("PA;".into());
-            out.commands.push(format!("PU{},{};", hpgl_number(x), hpgl_number(y)));
+            out.commands
+                .push(format!("PU{},{};", hpgl_number(x), hpgl_number(y)));
         }
         None => out.notes.push(match lost_by {
-            Some(line) => format!(
-                "the pen position after line {line} is not known: no move before resuming"
-            ),
+            Some(line) => {
+                format!("the pen position after line {line} is not known: no move before resuming")
+            }
             None => "no pen position before this command: no move before resuming".into(),
         }),
     }
@@ -232,7 +239,10 @@ mod tests {
     fn hpgl_state_replayed_without_in() {
         let text = "IN;SP1;VS10;PU0,0;PD100,0;SP2;PR;PU10,10;PD5,0;PU3,4;PD1,1;";
         let r = resume(text, Protocol::Hpgl, 11);
-        assert_eq!(r.commands, ["PU;", "VS10;", "SP2;", "PA;", "PU118,14;", "PR;"]);
+        assert_eq!(
+            r.commands,
+            ["PU;", "VS10;", "SP2;", "PA;", "PU118,14;", "PR;"]
+        );
         assert!(r.notes.is_empty());
         // An arc of 90° about (0,0) from (10,0) ends at (0,10).
         let r = resume("IN;PU10,0;PD;AA0,0,90;PU;PD;", Protocol::Hpgl, 5);

@@ -103,7 +103,10 @@ pub fn run(args: SendArgs) -> Result<()> {
     if !(args.timeout.is_finite() && args.timeout > 0.0 && args.timeout <= MAX_TIMEOUT_S) {
         return Err(Error::invalid(
             "timeout",
-            format!("--timeout {}: expected 0 to {MAX_TIMEOUT_S} s", args.timeout),
+            format!(
+                "--timeout {}: expected 0 to {MAX_TIMEOUT_S} s",
+                args.timeout
+            ),
         ));
     }
     if args.baud == 0 {
@@ -288,10 +291,7 @@ impl ProgressBar {
     /// Model time of everything up to byte `offset`.
     fn time_at(timeline: &[(usize, f64)], offset: usize) -> f64 {
         let k = timeline.partition_point(|(o, _)| *o < offset);
-        timeline
-            .get(k)
-            .or(timeline.last())
-            .map_or(0.0, |(_, t)| *t)
+        timeline.get(k).or(timeline.last()).map_or(0.0, |(_, t)| *t)
     }
 
     fn update(&mut self, done: usize, total: usize) {
@@ -299,7 +299,11 @@ impl ProgressBar {
             return;
         }
         let now = Instant::now();
-        if done < total && self.last.is_some_and(|t| now - t < Duration::from_millis(100)) {
+        if done < total
+            && self
+                .last
+                .is_some_and(|t| now - t < Duration::from_millis(100))
+        {
             return;
         }
         self.last = Some(now);
