@@ -43,6 +43,13 @@ fn open_pty() -> Pty {
         )
     };
     assert_eq!(rc, 0, "openpty failed");
+    // Not inherited by the trazo processes (of this test or others running at the same time):
+    // a hang-up must reach trazo when the simulator closes the master.
+    // SAFETY: fcntl on the descriptors just opened.
+    unsafe {
+        assert_eq!(libc::fcntl(master, libc::F_SETFD, libc::FD_CLOEXEC), 0);
+        assert_eq!(libc::fcntl(slave, libc::F_SETFD, libc::FD_CLOEXEC), 0);
+    }
     // Raw mode, so that nothing is echoed or translated before trazo configures the port.
     // SAFETY: plain termios calls on the descriptor just opened.
     unsafe {
@@ -116,8 +123,15 @@ struct Sim {
 }
 
 const HPGL_BUFFER: usize = 256;
-/// Bytes per millisecond that the HP-GL plotter draws from its buffer.
-const HPGL_DRAIN_PER_MS: f64 = 8.0;
+/// Bytes per millisecond that the HP-GL plotter draws from its buffer; with Xon/Xoff, less than
+/// the 3.84 bytes per millisecond of the 38400 baud used, so that the buffer fills.
+fn drain_per_ms(handshake: Handshake) -> f64 {
+    if handshake == Handshake::XonXoff {
+        2.0
+    } else {
+        8.0
+    }
+}
 const GRBL_RX: usize = 128;
 
 impl Sim {
@@ -166,13 +180,20 @@ fn run_device(
     let mut next_exec = Instant::now();
     let mut total = 0usize;
     let mut buf = [0u8; 512];
-    while !stop.load(Ordering::SeqCst) {
+    let mut quiet_since = Instant::now();
+    loop {
         let mut got = 0;
         if readable(&master, 1) {
             match master.read(&mut buf) {
                 Ok(n) => got = n,
                 Err(_) => std::thread::sleep(Duration::from_millis(1)),
             }
+        }
+        if got > 0 {
+            quiet_since = Instant::now();
+        } else if stop.load(Ordering::SeqCst) && quiet_since.elapsed() > Duration::from_millis(50) {
+            // Asked to stop, and everything written has been read.
+            return;
         }
         let mut rec = record.lock().unwrap();
         let now = Instant::now();
@@ -182,7 +203,8 @@ fn run_device(
         match device {
             Device::Silent => rec.bytes.extend_from_slice(&buf[..got]),
             Device::Hpgl(handshake) => {
-                fill = (fill - (now - last).as_secs_f64() * 1000.0 * HPGL_DRAIN_PER_MS).max(0.0);
+                fill =
+                    (fill - (now - last).as_secs_f64() * 1000.0 * drain_per_ms(handshake)).max(0.0);
                 last = now;
                 for &b in &buf[..got] {
                     if b == 0x1b || !escape.is_empty() {
@@ -469,11 +491,23 @@ fn grbl_disconnect_is_reported_and_from_sends_exactly_the_rest() {
     // The documented preamble: units and absolute mode, pen up, travel to where command N-1
     // left the pen, the motion mode and feed; then exactly the rest.
     let mut expected = String::from("G21 G90\nM3 S0\n");
-    let before = &sent[n - 2].0;
-    let target = before
+    let before = &sent[..n - 1];
+    let last_move = before.iter().rev().find(|(l, _)| l.contains('X')).unwrap();
+    let target = last_move
+        .0
         .split_whitespace()
         .filter(|w| w.starts_with(['X', 'Y']));
-    expected += &format!("G0 {}\nG1 F2000\n", target.collect::<Vec<_>>().join(" "));
+    expected += &format!("G0 {}\n", target.collect::<Vec<_>>().join(" "));
+    let mode = before
+        .iter()
+        .rev()
+        .find(|(l, _)| l.starts_with('G'))
+        .unwrap();
+    expected += if mode.0.starts_with("G1") {
+        "G1 F2000\n"
+    } else {
+        "F2000\n"
+    };
     for (l, _) in &sent[n - 1..] {
         expected += &format!("{l}\n");
     }

@@ -15,10 +15,9 @@
 //! alive and the wait goes on; no answer within another timeout is an error. On Ctrl-C the
 //! lines GRBL holds are let finish (their `ok`s awaited), then the pen-up command is sent.
 
-use super::link::{Clock, Link, LinkFailure};
+use super::link::{Clock, Link, LinkFailure, Port};
 use super::{Progress, SendError, SendOptions, Stream};
 use std::collections::VecDeque;
-use std::io::{Read, Write};
 
 /// GRBL's receive buffer, bytes.
 pub const RX_BUFFER: usize = 128;
@@ -93,7 +92,7 @@ struct Grbl<'s, 'a, 'l, 'p, P, C> {
 }
 
 /// Streams the items of `stream` to GRBL.
-pub(crate) fn send<P: Read + Write, C: Clock>(
+pub(crate) fn send<P: Port, C: Clock>(
     link: &mut Link<'_, P, C>,
     stream: &mut Stream<'_>,
     options: &SendOptions,
@@ -126,7 +125,7 @@ pub(crate) fn send<P: Read + Write, C: Clock>(
         g.held += len;
         next += 1;
         // Take the answers already there without waiting.
-        while g.link.poll().map_err(|f| g.failure(&f, next))? {}
+        while g.link.poll_now().map_err(|f| g.failure(&f, next))? {}
         while let Some(answer) = g.link.take_line() {
             g.handle(&answer)?;
         }
@@ -163,7 +162,7 @@ pub(crate) fn send<P: Read + Write, C: Clock>(
     }
 }
 
-impl<P: Read + Write, C: Clock> Grbl<'_, '_, '_, '_, P, C> {
+impl<P: Port, C: Clock> Grbl<'_, '_, '_, '_, P, C> {
     fn wait_for_banner(&mut self, options: &SendOptions) -> Result<(), SendError> {
         let start = self.link.clock.now();
         while self.link.clock.now() - start < options.banner_wait && !self.link.cancelled() {

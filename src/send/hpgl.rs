@@ -22,9 +22,8 @@
 //! A command may be split across blocks (the plotter's buffer holds bytes, not commands). On
 //! Ctrl-C the command in progress is completed, then `PU;` is sent with the same handshake.
 
-use super::link::{Clock, Link, LinkFailure};
+use super::link::{Clock, Link, LinkFailure, Port};
 use super::{Flow, Progress, SendError, Stream};
-use std::io::{Read, Write};
 use std::time::Duration;
 
 const ENQ_QUERY: &[u8] = b"\x1b.B";
@@ -35,7 +34,7 @@ const CHUNK: usize = 16;
 const RETRY: Duration = Duration::from_millis(20);
 
 /// Streams `stream` (preamble and file commands) with `flow` at `baud` (for pacing).
-pub(crate) fn send<P: Read + Write, C: Clock>(
+pub(crate) fn send<P: Port, C: Clock>(
     link: &mut Link<'_, P, C>,
     stream: &mut Stream<'_>,
     flow: Flow,
@@ -105,7 +104,7 @@ fn link_failure_message(f: &LinkFailure, timeout: Duration) -> String {
 }
 
 /// Asks `ESC.B` and reads the decimal answer ended by CR.
-fn query_space<P: Read + Write, C: Clock>(
+fn query_space<P: Port, C: Clock>(
     link: &mut Link<'_, P, C>,
     stream: &Stream<'_>,
 ) -> Result<usize, SendError> {
@@ -136,13 +135,13 @@ fn query_space<P: Read + Write, C: Clock>(
 }
 
 /// Consumes XON/XOFF bytes received so far (other bytes are ignored).
-fn read_flow_bytes<P: Read + Write, C: Clock>(
+fn read_flow_bytes<P: Port, C: Clock>(
     link: &mut Link<'_, P, C>,
     stream: &Stream<'_>,
     xoff: &mut bool,
 ) -> Result<(), SendError> {
     while link
-        .poll()
+        .poll_now()
         .map_err(|f| stream.link_error(link_failure_message(&f, link.timeout)))?
     {}
     for b in link.pending.drain(..) {
@@ -155,7 +154,7 @@ fn read_flow_bytes<P: Read + Write, C: Clock>(
     Ok(())
 }
 
-fn wait_for_xon<P: Read + Write, C: Clock>(
+fn wait_for_xon<P: Port, C: Clock>(
     link: &mut Link<'_, P, C>,
     stream: &Stream<'_>,
     xoff: &mut bool,

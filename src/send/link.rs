@@ -1,5 +1,5 @@
-//! The serial link as the protocols see it: any `Read + Write` port, a [`Clock`] for timeouts,
-//! and the cancel flag.
+//! The serial link as the protocols see it: any `Read + Write` port ([`Port`]), a [`Clock`] for
+//! timeouts, and the cancel flag.
 //!
 //! The port's own read timeout should be short (the CLI uses 20 ms): a read that times out
 //! (`TimedOut` or `WouldBlock`) only means "nothing yet", and the protocol code decides from the
@@ -44,6 +44,19 @@ impl Clock for SystemClock {
     }
 }
 
+/// A serial port as the sender needs it: `Read + Write`, and a check for received bytes that
+/// does not wait.
+pub trait Port: Read + Write {
+    /// Whether received bytes are waiting to be read, without waiting. The default answers
+    /// yes, so that a read is tried (which waits at most the port's own timeout).
+    ///
+    /// # Errors
+    /// An I/O error of the port.
+    fn input_waiting(&mut self) -> std::io::Result<bool> {
+        Ok(true)
+    }
+}
+
 /// Why the link cannot be used any more.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub(crate) enum LinkFailure {
@@ -63,7 +76,7 @@ pub(crate) struct Link<'a, P, C> {
     pub pending: Vec<u8>,
 }
 
-impl<'a, P: Read + Write, C: Clock> Link<'a, P, C> {
+impl<'a, P: Port, C: Clock> Link<'a, P, C> {
     pub fn new(port: &'a mut P, clock: &'a C, timeout: Duration, cancel: &'a AtomicBool) -> Self {
         Self {
             port,
@@ -90,6 +103,15 @@ impl<'a, P: Read + Write, C: Clock> Link<'a, P, C> {
             }
             Err(e) if matches!(e.kind(), ErrorKind::TimedOut | ErrorKind::WouldBlock) => Ok(false),
             Err(e) if e.kind() == ErrorKind::Interrupted => Ok(false),
+            Err(e) => Err(LinkFailure::Disconnected(e.to_string())),
+        }
+    }
+
+    /// Takes the bytes already received, without waiting; true when there were some.
+    pub fn poll_now(&mut self) -> Result<bool, LinkFailure> {
+        match self.port.input_waiting() {
+            Ok(true) => self.poll(),
+            Ok(false) => Ok(false),
             Err(e) => Err(LinkFailure::Disconnected(e.to_string())),
         }
     }

@@ -25,10 +25,9 @@ mod link;
 pub mod resume;
 
 pub use commands::{detect_protocol, split, Command, Protocol};
-pub use link::{Clock, SystemClock};
+pub use link::{Clock, Port, SystemClock};
 
 use link::Link;
-use std::io::{Read, Write};
 use std::sync::atomic::AtomicBool;
 use std::time::Duration;
 
@@ -105,12 +104,13 @@ impl std::fmt::Display for SendError {
 
 impl std::error::Error for SendError {}
 
-/// Streams `commands[options.from - 1..]` (after the preamble) to `port`; `progress` is called
+/// Streams `commands[options.from - 1..]` (after the preamble) to `port` (any `Read + Write`,
+/// see [`Port`]); `progress` is called
 /// with (commands done, total) as they are sent (HP-GL) or acknowledged (GRBL).
 ///
 /// # Errors
 /// [`SendError::Interrupted`] when `cancel` was set, [`SendError::Failed`] otherwise.
-pub fn send<P: Read + Write, C: Clock>(
+pub fn send<P: Port, C: Clock>(
     port: &mut P,
     clock: &C,
     commands: &[Command],

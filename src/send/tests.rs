@@ -4,7 +4,7 @@
 use super::*;
 use std::cell::Cell;
 use std::collections::VecDeque;
-use std::io::{self, ErrorKind};
+use std::io::{self, ErrorKind, Read, Write};
 use std::path::Path;
 use std::rc::Rc;
 
@@ -66,8 +66,16 @@ impl FakeDevice {
     }
 }
 
-impl Read for FakeDevice {
-    fn read(&mut self, buf: &mut [u8]) -> io::Result<usize> {
+impl Port for FakeDevice {
+    fn input_waiting(&mut self) -> io::Result<bool> {
+        self.step();
+        Ok(!self.out.is_empty())
+    }
+}
+
+impl FakeDevice {
+    /// The device's work between two looks at the line.
+    fn step(&mut self) {
         match self.kind {
             Kind::Grbl(error_at) => {
                 // Execute one line every fourth read (slower than the sender).
@@ -91,6 +99,12 @@ impl Read for FakeDevice {
             }
             Kind::Silent => {}
         }
+    }
+}
+
+impl Read for FakeDevice {
+    fn read(&mut self, buf: &mut [u8]) -> io::Result<usize> {
+        self.step();
         if self.out.is_empty() {
             self.clock.sleep(Duration::from_millis(1));
             return Err(ErrorKind::TimedOut.into());

@@ -231,7 +231,7 @@ fn timeline(
 }
 
 /// Opens `path` as a serial port, with a clear error for a missing or non-serial path.
-fn open_port(path: &Path, baud: u32, flow: FlowArg) -> Result<Box<dyn serialport::SerialPort>> {
+fn open_port(path: &Path, baud: u32, flow: FlowArg) -> Result<SerialLink> {
     let name = path.display();
     let meta = std::fs::metadata(path).map_err(|e| {
         Error::invalid(
@@ -258,6 +258,7 @@ fn open_port(path: &Path, baud: u32, flow: FlowArg) -> Result<Box<dyn serialport
         .timeout(POLL)
         .flow_control(flow_control)
         .open()
+        .map(SerialLink)
         .map_err(|e| {
             let why = match e.kind() {
                 serialport::ErrorKind::Io(std::io::ErrorKind::Other)
@@ -266,6 +267,30 @@ fn open_port(path: &Path, baud: u32, flow: FlowArg) -> Result<Box<dyn serialport
             };
             Error::invalid("port", format!("{name}: {why}"))
         })
+}
+
+/// A serial port for [`send::send`]: reads, writes, and `FIONREAD` for a check that does not wait.
+struct SerialLink(Box<dyn serialport::SerialPort>);
+
+impl std::io::Read for SerialLink {
+    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+        self.0.read(buf)
+    }
+}
+
+impl std::io::Write for SerialLink {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        self.0.write(buf)
+    }
+    fn flush(&mut self) -> std::io::Result<()> {
+        self.0.flush()
+    }
+}
+
+impl send::Port for SerialLink {
+    fn input_waiting(&mut self) -> std::io::Result<bool> {
+        Ok(self.0.bytes_to_read()? > 0)
+    }
 }
 
 /// `send [#####.....] 120/480 25% 0:03:10 left` on standard error.
