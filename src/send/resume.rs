@@ -170,10 +170,10 @@ fn gcode(before: &[Command], pen_up: &str) -> Resume {
         let scale = |inches| if inches { 25.4 } else { 1.0 };
         for &(letter, value) in &words {
             match (letter.to_ascii_uppercase(), value) {
-                ('G', v) if v == 20.0 => inches = true,
-                ('G', v) if v == 21.0 => inches = false,
-                ('G', v) if v == 90.0 => relative = false,
-                ('G', v) if v == 91.0 => relative = true,
+                ('G', 20.0) => inches = true,
+                ('G', 21.0) => inches = false,
+                ('G', 90.0) => relative = false,
+                ('G', 91.0) => relative = true,
                 ('G', v) if [0.0, 1.0, 2.0, 3.0].contains(&v) => mode = v as u32,
                 ('F', v) => feed = Some(v),
                 _ => {}

@@ -43,6 +43,11 @@ struct FakeDevice {
     queries_seen: usize,
     status_queries: usize,
     reads: usize,
+    /// What GRBL answers at the failing line.
+    failure: &'static [u8],
+    /// GRBL executes a line only this often (a long move), when set.
+    slow: Option<Duration>,
+    next_exec: Duration,
     /// Sets the cancel flag once this many bytes were received.
     cancel_at: Option<(usize, &'static AtomicBool)>,
 }
@@ -61,6 +66,9 @@ impl FakeDevice {
             queries_seen: 0,
             status_queries: 0,
             reads: 0,
+            failure: b"error:2\r\n",
+            slow: None,
+            next_exec: Duration::ZERO,
             cancel_at: None,
         }
     }
@@ -80,12 +88,20 @@ impl FakeDevice {
             Kind::Grbl(error_at) => {
                 // Execute one line every fourth read (slower than the sender).
                 self.reads += 1;
-                if self.reads % 4 != 0 {
+                let due = match self.slow {
+                    Some(every) if self.clock.now() >= self.next_exec => {
+                        self.next_exec = self.clock.now() + every;
+                        true
+                    }
+                    Some(_) => false,
+                    None => self.reads % 4 == 0,
+                };
+                if !due {
                 } else if let Some(end) = self.rx.iter().position(|&b| b == b'\n') {
                     self.rx.drain(..=end);
                     self.lines += 1;
                     let answer: &[u8] = if error_at == Some(self.lines) {
-                        b"error:2\r\n"
+                        self.failure
                     } else {
                         b"ok\r\n"
                     };
@@ -327,4 +343,47 @@ fn resume_sends_the_preamble_then_the_rest() {
     );
     assert_eq!(seen.first(), Some(&7));
     assert_eq!(seen.last(), Some(&10));
+}
+
+#[test]
+fn grbl_alarm_stops_the_stream() {
+    let clock = FakeClock::default();
+    let mut dev = FakeDevice::new(Kind::Grbl(Some(3)), &clock);
+    dev.failure = b"ALARM:1\r\n";
+    let (r, _) = run(
+        &mut dev,
+        &clock,
+        &gcode(40),
+        &options(Protocol::Grbl),
+        &AtomicBool::new(false),
+    );
+    let Err(SendError::Failed { message, resume }) = r else {
+        panic!("{r:?}")
+    };
+    assert!(
+        message.contains("ALARM:1 (hard limit triggered")
+            && message.contains("while command 3 (line 3) 'G1 X2 Y1' was pending"),
+        "{message}"
+    );
+    assert_eq!(resume, Some(3));
+    assert!(dev.received.iter().filter(|&&b| b == b'\n').count() < 3 + 127 / 9);
+}
+
+#[test]
+fn a_busy_grbl_that_answers_status_queries_is_not_a_timeout() {
+    let clock = FakeClock::default();
+    let mut dev = FakeDevice::new(Kind::Grbl(None), &clock);
+    // Each line takes 2.5 timeouts to be acknowledged (a long move holding the planner).
+    dev.slow = Some(Duration::from_millis(2500));
+    let commands = gcode(30);
+    let (r, _) = run(
+        &mut dev,
+        &clock,
+        &commands,
+        &options(Protocol::Grbl),
+        &AtomicBool::new(false),
+    );
+    assert_eq!(r, Ok(()));
+    assert_eq!(dev.lines, 30);
+    assert!(dev.status_queries >= 30, "{}", dev.status_queries);
 }
