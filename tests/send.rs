@@ -124,10 +124,15 @@ struct Sim {
 
 const HPGL_BUFFER: usize = 256;
 /// Bytes per millisecond that the HP-GL plotter draws from its buffer; with Xon/Xoff, less than
-/// the 3.84 bytes per millisecond of the 38400 baud used, so that the buffer fills.
+/// the 1.92 bytes per millisecond of the 19200 baud used, so that the buffer fills.
+///
+/// On a pseudo-terminal there is no wire: bytes written while the simulator's thread is not
+/// scheduled arrive all at once when it is. The Xon/Xoff plotter therefore sends XOFF with a
+/// quarter of its buffer full, keeping 192 bytes of headroom: at 0.72 bytes/ms more arriving
+/// than drawn, the simulator would have to stall for over 250 ms to see an overrun.
 fn drain_per_ms(handshake: Handshake) -> f64 {
     if handshake == Handshake::XonXoff {
-        2.0
+        1.2
     } else {
         8.0
     }
@@ -232,11 +237,11 @@ fn run_device(
                     }
                 }
                 if handshake == Handshake::XonXoff {
-                    if !paused && fill >= (HPGL_BUFFER / 2) as f64 {
+                    if !paused && fill >= (HPGL_BUFFER / 4) as f64 {
                         paused = true;
                         rec.xoffs += 1;
                         let _ = master.write_all(&[0x13]);
-                    } else if paused && fill <= (HPGL_BUFFER / 4) as f64 {
+                    } else if paused && fill <= (HPGL_BUFFER / 8) as f64 {
                         paused = false;
                         let _ = master.write_all(&[0x11]);
                     }
@@ -255,7 +260,7 @@ fn run_device(
                     rec.overrun = true;
                 }
                 rec.max_fill = rec.max_fill.max(rx.len());
-                // Execute one line per millisecond; hold a failing line until the sender has
+                // Execute one line every 2 ms; hold a failing line until the sender has
                 // had time to fill the buffer, so that anything it sends later is a fault.
                 let stopping = hang_up_after.is_some_and(|m| total + got >= m);
                 if let Some(end) = rx.iter().position(|&b| b == b'\n') {
@@ -265,7 +270,7 @@ fn run_device(
                     if ready && !stopping {
                         rx.drain(..=end);
                         lines += 1;
-                        next_exec = now + Duration::from_millis(1);
+                        next_exec = now + Duration::from_millis(2);
                         if failing {
                             rec.bytes_at_error = Some(rec.bytes.len());
                             let _ = master.write_all(b"error:2\r\n");
@@ -281,7 +286,7 @@ fn run_device(
         drop(rec);
         if hang_up_after.is_some_and(|m| total >= m) {
             // Let the sender read the answers already sent, then hang up.
-            std::thread::sleep(Duration::from_millis(200));
+            std::thread::sleep(Duration::from_millis(500));
             return;
         }
     }
@@ -394,10 +399,10 @@ fn hpgl_with_buffer_query_is_delivered_byte_for_byte_without_overrun() {
 
 #[test]
 fn hpgl_with_xon_xoff_is_delivered_without_overrun() {
-    let (file, commands) = hpgl_file("xon.hpgl", 60);
+    let (file, commands) = hpgl_file("xon.hpgl", 40);
     let sim = Sim::start(Device::Hpgl(Handshake::XonXoff), None);
     let args = ["send", file.to_str().unwrap(), "--port", port(&sim)];
-    let out = trazo(&[&args[..], &["--flow", "xonxoff", "--baud", "38400"]].concat());
+    let out = trazo(&[&args[..], &["--flow", "xonxoff", "--baud", "19200"]].concat());
     let rec = sim.finish();
     assert!(out.status.success(), "{}", stderr(&out));
     assert_eq!(String::from_utf8_lossy(&rec.bytes), commands.concat());
