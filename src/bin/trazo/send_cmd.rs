@@ -143,7 +143,11 @@ pub fn run(args: SendArgs) -> Result<()> {
     for note in &resume.notes {
         eprintln!("trazo: note: --from {}: {note}", args.from);
     }
-    let timeline = timeline(&text, &args.file, protocol, args.device.as_deref());
+    let hpgl_unit_mm = match (protocol, args.device.as_deref()) {
+        (Protocol::Hpgl, Some(d)) => Some(trazo::device::resolve(d)?.unit_mm),
+        _ => None,
+    };
+    let timeline = timeline(&text, &args.file, protocol, hpgl_unit_mm);
     let port_name = args.port.display().to_string();
     let mut port = open_port(&args.port, args.baud, flow)?;
     install_cancel_handler();
@@ -214,18 +218,17 @@ fn gcode_pen_up(text: &str, device: Option<&str>) -> Result<String> {
     })
 }
 
-/// The motion model's time line for the ETA, or `None` when the file cannot be estimated.
+/// The motion model's time line for the ETA, or `None` when the file cannot be estimated (the
+/// stats reader refuses HP-GL labels, for one).
 fn timeline(
     text: &str,
     file: &Path,
     protocol: Protocol,
-    device: Option<&str>,
+    hpgl_unit_mm: Option<f64>,
 ) -> Option<Vec<(usize, f64)>> {
     let mut options = StatsOptions::default();
-    if protocol == Protocol::Hpgl {
-        if let Some(d) = device {
-            options.hpgl_unit_mm = trazo::device::resolve(d).ok()?.unit_mm;
-        }
+    if let Some(unit) = hpgl_unit_mm {
+        options.hpgl_unit_mm = unit;
     }
     trazo::stats::plot_timeline(text, file, protocol == Protocol::Hpgl, &options).ok()
 }
