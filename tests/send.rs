@@ -690,3 +690,35 @@ fn a_bad_file_is_refused_before_anything_is_sent() {
     assert!(stderr(&out2).contains("bad.gcode:2:"), "{}", stderr(&out2));
     assert!(rec.bytes.is_empty() && rec.queries == 0, "nothing sent");
 }
+
+#[test]
+fn sigint_without_a_pen_up_in_the_file_uses_the_device_profile() {
+    // No trazo header and no Z moves: the pen-up comes from --device (grbl-z: G0 Z5).
+    let text: String = (0..400)
+        .map(|k| format!("G0 X{} Y1\nG1 X{} Y2 F900\n", k % 50, k % 50 + 3))
+        .collect();
+    let file = dir().join("plain.nc");
+    std::fs::write(&file, &text).unwrap();
+    let sim = Sim::start(Device::Grbl { error_at: None }, None);
+    let child = Command::new(env!("CARGO_BIN_EXE_trazo"))
+        .args(["send", file.to_str().unwrap(), "--port", port(&sim)])
+        .args(["--device", "grbl-z"])
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let start = Instant::now();
+    while sim.record.lock().unwrap().bytes.len() < 600 && start.elapsed() < Duration::from_secs(10)
+    {
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    // SAFETY: signalling our own child.
+    unsafe { libc::kill(child.id() as libc::pid_t, libc::SIGINT) };
+    let out = child.wait_with_output().unwrap();
+    let rec = sim.finish();
+    let err = stderr(&out);
+    assert_eq!(out.status.code(), Some(130), "{err}");
+    let n = resume_point(&err);
+    let lines: Vec<&str> = text.lines().collect();
+    let expected = lines[..n - 1].join("\n") + "\nG0 Z5\n";
+    assert_eq!(String::from_utf8_lossy(&rec.bytes), expected);
+}
