@@ -114,12 +114,17 @@ impl Pen {
         self.layer_drew = false;
     }
 
+    /// The plot time of what was drawn so far.
+    fn time(&self, o: &StatsOptions) -> f64 {
+        let s = &self.stats;
+        s.pen_down / o.pen_down_speed
+            + s.pen_up / o.pen_up_speed
+            + s.pen_lifts as f64 * o.pen_lift_time
+    }
+
     fn finish(mut self, o: &StatsOptions) -> Stats {
         self.end_layer();
-        let s = &mut self.stats;
-        s.plot_time = s.pen_down / o.pen_down_speed
-            + s.pen_up / o.pen_up_speed
-            + s.pen_lifts as f64 * o.pen_lift_time;
+        self.stats.plot_time = self.time(o);
         self.stats
     }
 }
@@ -204,6 +209,17 @@ pub fn stats_from_file_with(path: &Path, options: &StatsOptions) -> Result<Stats
 /// # Errors
 /// [`Error::Parse`] with the line of a bad parameter or an odd coordinate count.
 pub fn hpgl_stats(text: &str, source: &Path, options: &StatsOptions) -> Result<Stats> {
+    hpgl_stats_observed(text, source, options, &mut |_, _| {})
+}
+
+/// [`hpgl_stats`], calling `observe(offset, seconds)` at the start of each command with the
+/// estimated plot time of everything before that byte offset.
+fn hpgl_stats_observed(
+    text: &str,
+    source: &Path,
+    options: &StatsOptions,
+    observe: &mut dyn FnMut(usize, f64),
+) -> Result<Stats> {
     let mut pen = Pen::default();
     let mut relative = false;
     let mut pen_used = std::collections::BTreeSet::new();
@@ -216,6 +232,9 @@ pub fn hpgl_stats(text: &str, source: &Path, options: &StatsOptions) -> Result<S
         let c = bytes[i];
         if c == b'\n' {
             line += 1;
+        }
+        if c.is_ascii_alphabetic() {
+            observe(i, pen.time(options));
         }
         if !c.is_ascii_alphabetic() {
             if c.is_ascii_whitespace() || c == b';' || c == b',' {
@@ -336,12 +355,13 @@ pub fn hpgl_stats(text: &str, source: &Path, options: &StatsOptions) -> Result<S
             }
         }
     }
+    observe(bytes.len(), pen.time(options));
     let mut stats = pen.finish(options);
     stats.layers = pen_used.len();
     Ok(stats)
 }
 
-fn parse_params(s: &str) -> std::result::Result<Vec<f64>, String> {
+pub(crate) fn parse_params(s: &str) -> std::result::Result<Vec<f64>, String> {
     s.split(|c: char| c == ',' || c.is_ascii_whitespace())
         .filter(|t| !t.is_empty())
         .map(|t| {
@@ -359,10 +379,33 @@ fn parse_params(s: &str) -> std::result::Result<Vec<f64>, String> {
         .collect()
 }
 
+/// The motion model's time line of an HP-GL (`hpgl`) or G-code file: `(offset, seconds)` pairs
+/// in increasing offset, the estimated plot time of everything before each byte offset (one
+/// pair at the start of each command, and one at the end of the text). Used for the ETA of
+/// [`crate::send`].
+///
+/// # Errors
+/// As [`hpgl_stats`] and [`gcode_stats`].
+pub fn plot_timeline(
+    text: &str,
+    source: &Path,
+    hpgl: bool,
+    options: &StatsOptions,
+) -> Result<Vec<(usize, f64)>> {
+    let mut out = Vec::new();
+    let mut observe = |offset, time| out.push((offset, time));
+    if hpgl {
+        hpgl_stats_observed(text, source, options, &mut observe)?;
+    } else {
+        gcode::gcode_stats_observed(text, source, options, &mut observe)?;
+    }
+    Ok(out)
+}
+
 mod svg;
 pub use svg::svg_stats;
 
-mod gcode;
+pub(crate) mod gcode;
 pub use gcode::gcode_stats;
 
 #[cfg(test)]
@@ -391,6 +434,27 @@ mod tests {
         );
         let t = 50.0 / 40.0 + 10.0 / 200.0 + 3.0 * 0.1;
         assert!((s.plot_time - t).abs() < 1e-12);
+    }
+
+    #[test]
+    fn timeline_adds_up_to_the_plot_time() {
+        let o = StatsOptions::default();
+        let text = "IN;SP1;PU0,0;PD400,0;\nPU800,0;PD800,400;SP0;";
+        let tl = plot_timeline(text, Path::new("t.hpgl"), true, &o).unwrap();
+        let total = hpgl_stats(text, Path::new("t.hpgl"), &o).unwrap().plot_time;
+        assert_eq!(tl.first(), Some(&(0, 0.0)));
+        assert_eq!(tl.last(), Some(&(text.len(), total)));
+        assert!(tl.windows(2).all(|w| w[0].0 < w[1].0 && w[0].1 <= w[1].1));
+        // Before `PU800,0;` the 10 mm line (0.25 s) and its pen lift (0.1 s) are done.
+        let at = text.find("PU800").unwrap();
+        let t = tl.iter().find(|(o, _)| *o == at).unwrap().1;
+        assert!((t - 0.35).abs() < 1e-12, "{t}");
+        let g = "G21\r\nG1 X10 F600\r\nG1 X20\r\n";
+        let tl = plot_timeline(g, Path::new("t.gcode"), false, &o).unwrap();
+        let offsets: Vec<_> = tl.iter().map(|p| p.0).collect();
+        assert_eq!(offsets, [0, 5, 18, g.len()]);
+        assert_eq!(tl[2].1, 1.0);
+        assert_eq!(tl[3].1, 2.0);
     }
 
     #[test]
