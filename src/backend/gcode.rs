@@ -244,24 +244,12 @@ impl<'a> Program<'a> {
         self.text.push('\n');
     }
 
-    fn num(&self, v: f64) -> String {
-        fixed(v, self.dev.decimals)
-    }
-
     fn pen_up_command(&self) -> String {
-        match self.dev.pen {
-            PenLift::Servo { up, .. } => format!("M3 S{}", self.num(up)),
-            PenLift::Z { up, .. } => format!("G0 Z{}", self.num(up)),
-        }
+        self.dev.pen_up_command()
     }
 
     fn pen_down_command(&self) -> String {
-        match self.dev.pen {
-            PenLift::Servo { down, .. } => format!("M3 S{}", self.num(down)),
-            PenLift::Z { down, feed, .. } => {
-                format!("G1 Z{} F{}", self.num(down), fixed(feed, 1))
-            }
-        }
+        self.dev.pen_down_command()
     }
 
     fn dwell(&mut self) {

@@ -121,6 +121,21 @@ pub fn find(profiles: &[GcodeProfile], name: &str) -> Result<GcodeProfile> {
     super::find_named(profiles, name, |p| &p.name)
 }
 
+/// The G-code machine a spec names: a built-in profile (`grbl-servo`, `grbl-z`) or
+/// `NAME@FILE.json`; the HP-GL default `hp7475a` (what `--device` says when not given) means
+/// `grbl-servo`.
+///
+/// # Errors
+/// [`Error::Invalid`](crate::Error::Invalid) for an unknown name; the errors of
+/// [`load_profiles`] for the file.
+pub fn resolve(spec: &str) -> Result<GcodeProfile> {
+    match spec.split_once('@') {
+        Some((name, file)) => find(&load_profiles(Path::new(file))?, name),
+        None if spec == "hp7475a" => find(&builtin_profiles(), "grbl-servo"),
+        None => find(&builtin_profiles(), spec),
+    }
+}
+
 /// Reads a JSON array of G-code profiles from a file.
 ///
 /// # Errors
@@ -139,6 +154,26 @@ pub fn parse_profiles(text: &str, source: &Path) -> Result<Vec<GcodeProfile>> {
 }
 
 impl GcodeProfile {
+    /// The command that lifts the pen: `M3 S<up>` (servo) or `G0 Z<up>`.
+    pub fn pen_up_command(&self) -> String {
+        let num = |v| crate::backend::number::fixed(v, self.decimals);
+        match self.pen {
+            PenLift::Servo { up, .. } => format!("M3 S{}", num(up)),
+            PenLift::Z { up, .. } => format!("G0 Z{}", num(up)),
+        }
+    }
+
+    /// The command that lowers the pen: `M3 S<down>` (servo) or `G1 Z<down> F<feed>`.
+    pub fn pen_down_command(&self) -> String {
+        let num = |v| crate::backend::number::fixed(v, self.decimals);
+        match self.pen {
+            PenLift::Servo { down, .. } => format!("M3 S{}", num(down)),
+            PenLift::Z { down, feed, .. } => {
+                format!("G1 Z{} F{}", num(down), crate::backend::number::fixed(feed, 1))
+            }
+        }
+    }
+
     /// Checks feeds, pens, bed and numbers.
     ///
     /// # Errors

@@ -183,14 +183,7 @@ impl OutputArgs {
 
     /// The G-code machine `--device` names; the HPGL default (`hp7475a`) means `grbl-servo`.
     fn gcode_profile(&self) -> Result<trazo::device::gcode::GcodeProfile> {
-        use trazo::device::gcode;
-        match self.device.split_once('@') {
-            Some((name, file)) => gcode::find(&gcode::load_profiles(Path::new(file))?, name),
-            None if self.device == "hp7475a" => {
-                gcode::find(&gcode::builtin_profiles(), "grbl-servo")
-            }
-            None => gcode::find(&gcode::builtin_profiles(), &self.device),
-        }
+        trazo::device::gcode::resolve(&self.device)
     }
 
     /// Writes the drawing where `-o` says (atomically for files), after the plotter stage when

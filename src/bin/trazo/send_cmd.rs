@@ -205,17 +205,8 @@ fn gcode_pen_up(text: &str, device: Option<&str>) -> Result<String> {
     if let Some(cmd) = send::commands::gcode_pen_up(text) {
         return Ok(cmd);
     }
-    use trazo::device::gcode::{self, PenLift};
-    let profile = match device.map(|d| d.split_once('@').map_or((d, None), |(n, f)| (n, Some(f)))) {
-        Some((name, Some(file))) => gcode::find(&gcode::load_profiles(Path::new(file))?, name)?,
-        Some((name, None)) => gcode::find(&gcode::builtin_profiles(), name)?,
-        None => gcode::find(&gcode::builtin_profiles(), "grbl-servo")?,
-    };
-    let num = |v| trazo::backend::number::fixed(v, profile.decimals);
-    Ok(match profile.pen {
-        PenLift::Servo { up, .. } => format!("M3 S{}", num(up)),
-        PenLift::Z { up, .. } => format!("G0 Z{}", num(up)),
-    })
+    let profile = trazo::device::gcode::resolve(device.unwrap_or("grbl-servo"))?;
+    Ok(profile.pen_up_command())
 }
 
 /// The motion model's time line for the ETA, or `None` when the file cannot be estimated (the
