@@ -307,13 +307,33 @@ pub(crate) fn binary(op: BinOp, a: f64, b: f64) -> f64 {
         BinOp::Mul => a * b,
         BinOp::Div => a / b,
         BinOp::Rem => a % b,
-        BinOp::Pow => a.powf(b),
+        BinOp::Pow => pow_integer_exponent(a, b),
         BinOp::Lt => cmp(a < b),
         BinOp::Le => cmp(a <= b),
         BinOp::Gt => cmp(a > b),
         BinOp::Ge => cmp(a >= b),
         BinOp::Eq => cmp(a == b),
         BinOp::Ne => cmp(a != b),
+    }
+}
+
+/// `a ** b` for an integer exponent `b` carried in an `f64`: `powf`, except that an undefined
+/// operand stays undefined (`powf(NaN, 0)` would be 1).
+fn pow_integer_exponent(a: f64, b: f64) -> f64 {
+    if a.is_nan() || b.is_nan() {
+        f64::NAN
+    } else {
+        a.powf(b)
+    }
+}
+
+/// `a ** b` for a real exponent `b`: `powf` for a base `>= 0`, NaN for a negative base (where
+/// gnuplot's result is complex: [`Compiled`](super::Compiled) then asks the value program).
+pub(crate) fn pow_real(a: f64, b: f64) -> f64 {
+    if a >= 0.0 && !b.is_nan() {
+        a.powf(b)
+    } else {
+        f64::NAN
     }
 }
 

@@ -1,7 +1,18 @@
-//! The compiled form: an expanded, constant-folded tree lowered to a flat stack program.
+//! The compiled form: an expanded, constant-folded tree lowered to a flat `f64` stack program
+//! (the fast path), and the [`Program`] over gnuplot's values for what it cannot do.
+//!
+//! The fast program has static types (parameters are real) and no complex numbers: where
+//! gnuplot's value would be complex it gives NaN, and [`Compiled::eval_with`] then runs the
+//! value program, so a NaN costs a second evaluation and everything else costs nothing. Its
+//! typing is exact: an expression whose run-time type it cannot know (recursion, complex
+//! constants, a `?:` with an integer and a real branch feeding `/`, `%` or `**`) has no fast
+//! program.
 
 use super::builtins::{self, Rng};
 use super::parser::{BinOp, UnOp};
+use super::program::Program;
+use super::value::{EvalError, Value};
+use std::sync::Arc;
 
 /// A node of the expanded tree: user functions inlined, names resolved to slots or constants.
 #[derive(Debug, Clone)]
@@ -74,6 +85,23 @@ impl Node {
         }
     }
 
+    /// Whether the value may be an integer at run time: a `?:` with an integer branch, or an
+    /// operation on such values. Static typing holds where this equals [`is_integer`](Self::is_integer).
+    pub(crate) fn maybe_integer(&self) -> bool {
+        match self {
+            Node::Cond(_, a, b) => a.maybe_integer() || b.maybe_integer(),
+            Node::Bin(op, a, b) if !is_comparison(*op) => a.maybe_integer() && b.maybe_integer(),
+            Node::Un(UnOp::Neg, a) => a.maybe_integer(),
+            Node::Let(_, _, body) => body.maybe_integer(),
+            other => other.is_integer(),
+        }
+    }
+
+    /// Whether the static type may differ from gnuplot's run-time type.
+    pub(crate) fn mixed_type(&self) -> bool {
+        self.maybe_integer() && !self.is_integer()
+    }
+
     pub(crate) fn un(op: UnOp, a: Node) -> Node {
         if let (UnOp::Neg, Node::Int(i)) = (op, &a) {
             if let Some(n) = i.checked_neg() {
@@ -92,6 +120,10 @@ impl Node {
     }
 
     pub(crate) fn bin(op: BinOp, a: Node, b: Node) -> Node {
+        if op == BinOp::Pow && !b.is_integer() {
+            // A real exponent: a negative base needs the complex power (the value program).
+            return Node::f2(builtins::pow_real, a, b);
+        }
         if a.is_integer() && b.is_integer() && !is_comparison(op) {
             return match (&a, &b) {
                 (Node::Int(x), Node::Int(y)) => match builtins::int_binary(op, *x, *y) {
@@ -205,7 +237,9 @@ enum Op {
 /// variables at compile time; redefining a variable later does not change it.
 #[derive(Debug, Clone)]
 pub struct Compiled {
+    /// The fast program; empty when the expression needs the value program.
     ops: Vec<Op>,
+    program: Arc<Program>,
     params: Vec<String>,
     slots: usize,
     max_stack: usize,
@@ -325,22 +359,50 @@ impl Emitter {
 
 impl Compiled {
     /// Lowers an expanded tree whose slots `0..params.len()` are the parameters.
-    pub(crate) fn new(node: &Node, params: Vec<String>, slots: usize) -> Compiled {
+    /// Lowers an expanded tree (when there is one) whose slots `0..params.len()` are the
+    /// parameters, next to the value program of the same expression.
+    pub(crate) fn new(
+        node: Option<&Node>,
+        program: Program,
+        params: Vec<String>,
+        slots: usize,
+    ) -> Compiled {
         let mut e = Emitter {
             ops: Vec::new(),
             depth: 0,
             max: 0,
             uses_rand: false,
         };
-        e.emit(node);
+        if let Some(node) = node {
+            e.emit(node);
+        }
         Compiled {
             ops: e.ops,
             params,
             slots: slots.max(1),
             max_stack: e.max.max(1),
-            uses_rand: e.uses_rand,
-            integer: node.is_integer(),
+            uses_rand: e.uses_rand || program.uses_rand(),
+            integer: node.is_some_and(Node::is_integer),
+            program: Arc::new(program),
         }
+    }
+
+    /// Whether the expression runs on the fast `f64` program (else only the value program).
+    pub fn is_fast(&self) -> bool {
+        !self.ops.is_empty()
+    }
+
+    /// The value at `args` as gnuplot computes it (integer, real or complex), drawing `rand`
+    /// values from `rng`.
+    ///
+    /// # Errors
+    /// gnuplot's evaluation errors, as a message (`recursion depth limit exceeded`, …).
+    pub fn eval_value(&self, args: &[f64], rng: &mut Rng) -> Result<Value, EvalError> {
+        if args.len() != self.params.len() {
+            return Ok(Value::Real(f64::NAN));
+        }
+        let values: Vec<Value> = args.iter().map(|&x| Value::Real(x)).collect();
+        self.program.run(&values, rng)
     }
 
     /// The parameter names, in the order [`eval`](Self::eval) takes their values.
@@ -353,8 +415,8 @@ impl Compiled {
         self.uses_rand
     }
 
-    /// Whether the value is an integer in gnuplot's sense (`1/2`, `floor(x)`, `n!`): `print`
-    /// shows it without a decimal point and a constant defined from it stays an integer.
+    /// Whether the fast program's value is an integer in gnuplot's sense (`1/2`, `floor(x)`,
+    /// `n!`); false without a fast program (use [`eval_value`](Self::eval_value) for the type).
     pub fn is_integer(&self) -> bool {
         self.integer
     }
@@ -379,10 +441,37 @@ impl Compiled {
     }
 
     /// The value at `args`, drawing `rand` values from `rng` (which it advances).
+    ///
+    /// The real a plot draws: gnuplot's value when it is real, its real part when the imaginary
+    /// part is at most [`DEFAULT_ZERO`](super::DEFAULT_ZERO) (gnuplot's `set zero` rule), NaN
+    /// (an undefined point) for other complex values and for evaluation errors.
     pub fn eval_with(&self, args: &[f64], rng: &mut Rng) -> f64 {
         if args.len() != self.params.len() {
             return f64::NAN;
         }
+        if self.ops.is_empty() {
+            return self.eval_values(args, rng);
+        }
+        let saved = *rng;
+        let v = self.eval_fast(args, rng);
+        if !v.is_nan() {
+            return v;
+        }
+        // Undefined on the fast path: the value may be complex (`sqrt(-4)`), or complex on the
+        // way to a real (`real(sqrt(x))`, `abs(log(x))`). Same `rand` values the second time.
+        *rng = saved;
+        self.eval_values(args, rng)
+    }
+
+    #[cold]
+    fn eval_values(&self, args: &[f64], rng: &mut Rng) -> f64 {
+        match self.eval_value(args, rng) {
+            Ok(v) => v.to_plot(super::DEFAULT_ZERO),
+            Err(_) => f64::NAN,
+        }
+    }
+
+    fn eval_fast(&self, args: &[f64], rng: &mut Rng) -> f64 {
         let need = self.slots + self.max_stack;
         if need <= 64 {
             let mut buf = [0.0f64; 64];

@@ -3,10 +3,13 @@
 
 use super::builtins::{self, Builtin, Rng};
 use super::compiled::{Compiled, Node};
+use super::program::Program;
+use super::value::Value;
 use super::lexer::{tokenize, Tok};
 use super::parser::{BinOp, Expr, ExprKind, Parser, UnOp};
 use crate::error::{Error, Result};
-use std::collections::{BTreeMap, BTreeSet};
+use std::collections::BTreeMap;
+use std::sync::Arc;
 
 /// The most parameters a user function may have (gnuplot's limit).
 pub const MAX_PARAMS: usize = 5;
@@ -52,7 +55,8 @@ impl Options {
 struct Function {
     params: Vec<String>,
     body: Expr,
-    source: String,
+    /// The text of the definitions it came from (shared by all of one `define_all`).
+    source: Arc<str>,
 }
 
 /// User constants and functions, as gnuplot keeps them between commands.
@@ -67,9 +71,8 @@ struct Function {
 /// ```
 #[derive(Debug, Clone)]
 pub struct Context {
-    vars: BTreeMap<String, f64>,
-    /// The user constants whose value is an integer (`n = 5`, not `x = 5.0`).
-    integers: BTreeSet<String>,
+    /// User constants: integers (`n = 5`), reals (`x = 5.0`) and complex values.
+    vars: BTreeMap<String, Value>,
     funcs: BTreeMap<String, Function>,
     options: Options,
     rng: Rng,
@@ -96,19 +99,38 @@ impl Context {
     /// A context with the constant `pi` and the given limits.
     pub fn with_options(options: Options) -> Self {
         let mut vars = BTreeMap::new();
-        vars.insert("pi".to_string(), std::f64::consts::PI);
+        vars.insert("pi".to_string(), Value::Real(std::f64::consts::PI));
         Context {
             vars,
-            integers: BTreeSet::new(),
             funcs: BTreeMap::new(),
             options,
             rng: Rng::default(),
         }
     }
 
-    /// The value of a user constant.
+    /// The value of a user constant (the real part of a complex one).
     pub fn variable(&self, name: &str) -> Option<f64> {
+        self.vars.get(name).map(|v| v.re())
+    }
+
+    /// The value of a user constant, integer, real or complex.
+    pub fn value_of(&self, name: &str) -> Option<Value> {
         self.vars.get(name).copied()
+    }
+
+    pub(crate) fn has_function(&self, name: &str) -> bool {
+        self.funcs.contains_key(name)
+    }
+
+    pub(crate) fn function_arity(&self, name: &str) -> Option<usize> {
+        self.funcs.get(name).map(|f| f.params.len())
+    }
+
+    /// A user function's parameters, body and the text it was defined in.
+    pub(crate) fn function_parts(&self, name: &str) -> Option<(&[String], &Expr, &str)> {
+        self.funcs
+            .get(name)
+            .map(|f| (&f.params[..], &f.body, &*f.source))
     }
 
     /// Sets a constant from code.
@@ -125,8 +147,7 @@ impl Context {
                 format!("{name} = {value}"),
             ));
         }
-        self.vars.insert(name.to_string(), value);
-        self.integers.remove(name);
+        self.vars.insert(name.to_string(), Value::Real(value));
         Ok(())
     }
 
@@ -135,15 +156,14 @@ impl Context {
     /// # Errors
     /// [`Error::Invalid`] when `name` is not a name.
     pub fn set_integer(&mut self, name: &str, value: i64) -> Result<()> {
-        self.set_variable(name, value as f64)?;
-        self.integers.insert(name.to_string());
+        self.set_variable(name, 0.0)?;
+        self.vars.insert(name.to_string(), Value::Int(value));
         Ok(())
     }
 
     /// Removes the user constant or function `name` (gnuplot's `undefine`); whether there was
     /// one.
     pub fn undefine(&mut self, name: &str) -> bool {
-        self.integers.remove(name);
         let var = self.vars.remove(name).is_some();
         let func = self.funcs.remove(name).is_some();
         var || func
@@ -165,9 +185,10 @@ impl Context {
     /// definitions before the failing one stay defined.
     pub fn define_all(&mut self, text: &str) -> Result<()> {
         let mut offset = 0;
+        let shared: Arc<str> = Arc::from(text);
         for piece in text.split(';') {
             if !piece.trim().is_empty() {
-                self.define_at(piece, offset, text)?;
+                self.define_at(piece, offset, &shared)?;
             }
             offset += piece.chars().count() + 1;
         }
@@ -179,14 +200,15 @@ impl Context {
     ///
     /// # Errors
     /// [`Error::Expression`]: bad syntax, a constant whose value is not finite, more than five
-    /// or repeated parameters, redefining a built-in function, a definition that would make a
-    /// function call itself (directly or through others), or, for a constant, any error of
-    /// [`compile`](Self::compile).
+    /// or repeated parameters, redefining a built-in function, or, for a constant, any error of
+    /// [`compile`](Self::compile) and an evaluation error. A function may call itself
+    /// (gnuplot's recursion; see [`program`](super::program) for its limits).
     pub fn define(&mut self, text: &str) -> Result<()> {
-        self.define_at(text, 0, text)
+        self.define_at(text, 0, &Arc::from(text))
     }
 
-    fn define_at(&mut self, piece: &str, offset: usize, full: &str) -> Result<()> {
+    fn define_at(&mut self, piece: &str, offset: usize, shared: &Arc<str>) -> Result<()> {
+        let full: &str = shared;
         let tokens = tokenize(piece, offset, full)?;
         let err = |column: usize, m: String| Error::expression(full, column, m);
         let form = "expected `name = expression` or `name(a, b) = expression`";
@@ -199,17 +221,17 @@ impl Context {
             let mut p = Parser::new(&tokens[2..], full, max_depth);
             let body = p.parse_complete()?;
             let compiled = self.compile_expr(&body, full, &[])?;
-            let value = compiled.eval_with(&[], &mut self.rng);
-            if !value.is_finite() {
+            let value = compiled
+                .eval_value(&[], &mut self.rng)
+                .map_err(|m| err(tokens[2].column, m))?;
+            if !(value.re().is_finite() && value.im().is_finite()) {
                 return Err(err(
                     tokens[2].column,
-                    format!("`{name}` would be {value}; constants must be finite"),
+                    format!(
+                        "`{name}` would be {}; constants must be finite",
+                        super::format_value(value)
+                    ),
                 ));
-            }
-            if compiled.is_integer() {
-                self.integers.insert(name.clone());
-            } else {
-                self.integers.remove(&name);
             }
             self.vars.insert(name, value);
             return Ok(());
@@ -256,56 +278,15 @@ impl Context {
         }
         let mut p = Parser::new(&tokens[i + 2..], full, max_depth);
         let body = p.parse_complete()?;
-        if let Some((column, via)) = self.find_call(&body, &name, &mut Vec::new()) {
-            let how = if via.is_empty() {
-                String::new()
-            } else {
-                format!(" through {}", via.join(", "))
-            };
-            return Err(err(
-                column,
-                format!("recursive definition: `{name}` would call itself{how}"),
-            ));
-        }
         self.funcs.insert(
             name,
             Function {
                 params,
                 body,
-                source: full.to_string(),
+                source: Arc::clone(shared),
             },
         );
         Ok(())
-    }
-
-    /// Whether evaluating `e` can reach a call to `target`: the column of the call in `e` that
-    /// leads there and the functions it goes through.
-    fn find_call(
-        &self,
-        e: &Expr,
-        target: &str,
-        seen: &mut Vec<String>,
-    ) -> Option<(usize, Vec<String>)> {
-        let mut found = None;
-        visit(e, &mut |n| {
-            if found.is_some() {
-                return;
-            }
-            if let ExprKind::Call(name, _) = &n.kind {
-                if name == target {
-                    found = Some((n.column, Vec::new()));
-                } else if !seen.contains(name) {
-                    seen.push(name.clone());
-                    if let Some(f) = self.funcs.get(name) {
-                        if let Some((_, mut via)) = self.find_call(&f.body, target, seen) {
-                            via.insert(0, name.clone());
-                            found = Some((n.column, via));
-                        }
-                    }
-                }
-            }
-        });
-        found
     }
 
     /// Compiles `text` as a function of `params` (their values are passed to
@@ -327,20 +308,35 @@ impl Context {
     }
 
     fn compile_expr(&self, e: &Expr, source: &str, params: &[&str]) -> Result<Compiled> {
+        // The value program first: it finds every unknown name and wrong arity, in every
+        // function the expression reaches, and refuses call chains past the recursion limit.
+        let program = Program::compile(self, e, source, params)?;
         let mut x = Expander {
             ctx: self,
             next_slot: params.len() as u32,
             nodes: 0,
             calling: Vec::new(),
+            unsupported: false,
         };
         let scope: Vec<(String, Node)> = params
             .iter()
             .enumerate()
             .map(|(i, p)| (p.to_string(), Node::Slot(i as u32)))
             .collect();
-        let node = x.expand(e, &scope, source, 0)?;
         let names = params.iter().map(|p| p.to_string()).collect();
-        Ok(Compiled::new(&node, names, x.next_slot as usize))
+        match x.expand(e, &scope, source, 0) {
+            Ok(node) if !x.unsupported => Ok(Compiled::new(
+                Some(&node),
+                program,
+                names,
+                x.next_slot as usize,
+            )),
+            // Recursion, complex constants, mixed-type `?:` or a very deep expansion: only
+            // the value program can run it.
+            _ if x.unsupported => Ok(Compiled::new(None, program, names, 0)),
+            Ok(_) => unreachable!("handled above"),
+            Err(e) => Err(e),
+        }
     }
 
     /// Compiles and evaluates `text` with no parameters, drawing `rand` values from the
@@ -357,10 +353,24 @@ impl Context {
     /// that `print 2**62` shows `4611686018427387904`).
     ///
     /// # Errors
-    /// As [`compile`](Self::compile).
+    /// As [`eval_value`](Self::eval_value).
     pub fn eval_typed(&mut self, text: &str) -> Result<(f64, bool)> {
+        Ok(match self.eval_value(text)? {
+            Value::Int(n) => (n as f64, true),
+            v => (v.to_plot(super::DEFAULT_ZERO), false),
+        })
+    }
+
+    /// Evaluates `text` as gnuplot's `print` does: an integer, a real or a complex value (see
+    /// [`format_value`](super::format_value)). An undefined result is a NaN value, not an error.
+    ///
+    /// # Errors
+    /// As [`compile`](Self::compile), and gnuplot's evaluation errors (`non-integer operand for
+    /// %` on a value known only at run time, `recursion depth limit exceeded`, …) at column 1.
+    pub fn eval_value(&mut self, text: &str) -> Result<Value> {
         let c = self.compile(text, &[])?;
-        Ok((c.eval_with(&[], &mut self.rng), c.is_integer()))
+        c.eval_value(&[], &mut self.rng)
+            .map_err(|m| Error::expression(text, 1, m))
     }
 
     /// Evaluates a parsed tree by walking it, looking names up at every node: the simple
@@ -384,10 +394,17 @@ impl Context {
         Ok(match &e.kind {
             ExprKind::Num(v) => (*v, false),
             ExprKind::Int(n) => (*n as f64, true),
+            ExprKind::Complex(..) => {
+                return Err(err("the tree walker has no complex values".into()))
+            }
             ExprKind::Var(name) => match env.iter().find(|(n, _)| n == name) {
                 Some((_, v)) => *v,
                 None => match self.vars.get(name) {
-                    Some(v) => (*v, self.integers.contains(name)),
+                    Some(Value::Int(n)) => (*n as f64, true),
+                    Some(Value::Real(v)) => (*v, false),
+                    Some(Value::Complex(..)) => {
+                        return Err(err(format!("`{name}` is complex (not in the tree walker)")))
+                    }
                     None => return Err(err(format!("unknown variable `{name}`"))),
                 },
             },
@@ -416,6 +433,8 @@ impl Context {
                     (builtins::binary(*op, x, y), true)
                 } else if xi && yi {
                     (builtins::int_binary_f64(*op, x, y), true)
+                } else if *op == BinOp::Pow && !yi {
+                    (builtins::pow_real(x, y), false)
                 } else {
                     (builtins::binary(*op, x, y), false)
                 }
@@ -461,8 +480,11 @@ impl Context {
                     if f.params.len() != vals.len() {
                         return Err(err(arity_message(name, f.params.len(), vals.len())));
                     }
-                    if calls > self.funcs.len() {
-                        return Err(err(format!("recursive call of `{name}`")));
+                    if calls >= MAX_WALK_CALLS {
+                        return Err(err(format!(
+                            "calls of `{name}` nested more than {MAX_WALK_CALLS} deep (the tree \
+                             walker's limit)"
+                        )));
                     }
                     let inner: Vec<(&str, Typed)> =
                         f.params.iter().map(|p| p.as_str()).zip(vals).collect();
@@ -475,30 +497,14 @@ impl Context {
     }
 }
 
+/// How deep the tree walker nests user-function calls (it recurses on the Rust stack).
+const MAX_WALK_CALLS: usize = 16;
+
 /// A value and whether it is an integer, for the tree walker.
 type Typed = (f64, bool);
 
 fn arity_message(name: &str, expected: usize, got: usize) -> String {
     format!("wrong number of arguments to `{name}`: expected {expected}, got {got}")
-}
-
-/// Calls `f` on every node of `e`, parents first.
-fn visit(e: &Expr, f: &mut dyn FnMut(&Expr)) {
-    f(e);
-    match &e.kind {
-        ExprKind::Num(_) | ExprKind::Int(_) | ExprKind::Var(_) => {}
-        ExprKind::Unary(_, a) => visit(a, f),
-        ExprKind::Binary(_, a, b) | ExprKind::And(a, b) | ExprKind::Or(a, b) => {
-            visit(a, f);
-            visit(b, f);
-        }
-        ExprKind::Cond(c, a, b) => {
-            visit(c, f);
-            visit(a, f);
-            visit(b, f);
-        }
-        ExprKind::Call(_, args) => args.iter().for_each(|a| visit(a, f)),
-    }
 }
 
 /// Expands a tree into a [`Node`] tree: names resolved, user functions inlined.
@@ -508,6 +514,14 @@ struct Expander<'c> {
     nodes: usize,
     /// The user functions being expanded, outermost first.
     calling: Vec<String>,
+    /// Set when the expression needs the value program (recursion, complex constants, `?:`
+    /// with an integer and a real branch, expansion too deep); expanding then stops.
+    unsupported: bool,
+}
+
+/// The error that stops an expansion the fast program cannot hold (never shown).
+fn unsupported() -> Error {
+    Error::invalid("fast program", "not supported")
 }
 
 fn has_rand(n: &Node) -> bool {
@@ -526,6 +540,13 @@ fn has_rand(n: &Node) -> bool {
 }
 
 impl Expander<'_> {
+    /// Marks the expression as one for the value program only, and stops expanding.
+    #[cold]
+    fn need_values(&mut self) -> Error {
+        self.unsupported = true;
+        unsupported()
+    }
+
     fn expand(
         &mut self,
         e: &Expr,
@@ -541,24 +562,26 @@ impl Expander<'_> {
                 self.ctx.options.max_nodes
             )));
         }
-        if depth > 4 * self.ctx.options.max_depth {
-            return Err(err(format!(
-                "expression nested deeper than {} after expanding user functions",
-                4 * self.ctx.options.max_depth
-            )));
+        if depth > super::parser::CHAIN_FACTOR * self.ctx.options.max_depth {
+            return Err(self.need_values());
         }
         let d = depth + 1;
         Ok(match &e.kind {
             ExprKind::Num(v) => Node::Num(*v),
             ExprKind::Int(n) => Node::Int(*n),
+            ExprKind::Complex(..) => {
+                return Err(self.need_values());
+            }
             ExprKind::Var(name) => {
                 if let Some((_, n)) = scope.iter().find(|(p, _)| p == name) {
                     n.clone()
                 } else if let Some(v) = self.ctx.vars.get(name) {
-                    if self.ctx.integers.contains(name) {
-                        Node::Int(*v as i64)
-                    } else {
-                        Node::Num(*v)
+                    match v {
+                        Value::Int(n) => Node::Int(*n),
+                        Value::Real(x) => Node::Num(*x),
+                        Value::Complex(..) => {
+                            return Err(self.need_values());
+                        }
                     }
                 } else if builtins::builtin(name).is_some() || self.ctx.funcs.contains_key(name) {
                     return Err(err(format!(
@@ -570,6 +593,9 @@ impl Expander<'_> {
             }
             ExprKind::Unary(op, a) => {
                 let a = self.expand(a, scope, src, d)?;
+                if *op == UnOp::Fact && a.mixed_type() {
+                    return Err(self.need_values());
+                }
                 if *op == UnOp::Fact && !a.is_integer() {
                     return Err(err("factorial (!) argument must be an integer".to_string()));
                 }
@@ -578,6 +604,12 @@ impl Expander<'_> {
             ExprKind::Binary(op, a, b) => {
                 let a = self.expand(a, scope, src, d)?;
                 let b = self.expand(b, scope, src, d)?;
+                // `?:` with an integer and a real branch has the type of the branch taken:
+                // where that changes the result, only the value program knows it.
+                let typed = matches!(op, BinOp::Div | BinOp::Rem | BinOp::Pow);
+                if typed && (a.mixed_type() || b.mixed_type()) {
+                    return Err(self.need_values());
+                }
                 if *op == BinOp::Rem && !(a.is_integer() && b.is_integer()) {
                     return Err(err("non-integer operand for %".to_string()));
                 }
@@ -594,7 +626,8 @@ impl Expander<'_> {
             ExprKind::Cond(c, a, b) => {
                 let c = self.expand(c, scope, src, d)?;
                 let a = self.expand(a, scope, src, d)?;
-                Node::cond(c, a, self.expand(b, scope, src, d)?)
+                let b = self.expand(b, scope, src, d)?;
+                Node::cond(c, a, b)
             }
             ExprKind::Call(name, args) => self.expand_call(e, name, args, scope, src, d)?,
         })
@@ -645,14 +678,14 @@ impl Expander<'_> {
                 ));
             }
             if self.calling.iter().any(|c| c == name) {
-                return Err(Error::expression(
-                    src,
-                    e.column,
-                    format!("recursive call of `{name}`"),
-                ));
+                // Recursion: the value program calls instead of inlining.
+                return Err(self.need_values());
             }
             // Arguments are evaluated once (call by value): simple ones are substituted,
             // the others stored in fresh slots.
+            if vals.iter().any(Node::mixed_type) {
+                return Err(self.need_values());
+            }
             let mut inner = Vec::with_capacity(vals.len());
             let mut lets = Vec::new();
             for (p, v) in f.params.iter().zip(vals) {

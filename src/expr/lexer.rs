@@ -27,7 +27,7 @@ pub(crate) struct Token {
 /// Operators, longest first so that `**` wins over `*`.
 const OPS: &[&str] = &[
     "**", "<=", ">=", "==", "!=", "&&", "||", "+", "-", "*", "/", "%", "!", "<", ">", "=", "?",
-    ":", "(", ")", ",", ";",
+    ":", "(", ")", ",", ";", "{", "}",
 ];
 
 /// Splits `text` into tokens; the last one is [`Tok::End`] at one past the last column.

@@ -47,8 +47,10 @@ mod compiled;
 mod context;
 mod lexer;
 mod parser;
+pub mod program;
 mod range;
 mod table;
+mod value;
 #[cfg(test)]
 mod tests;
 
@@ -58,3 +60,4 @@ pub use context::{Context, Options, MAX_PARAMS};
 pub use parser::Expr;
 pub use range::parse_range;
 pub use table::{format_g, sample, table, DEFAULT_ZERO};
+pub use value::{format_value, Value};

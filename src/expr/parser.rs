@@ -17,12 +17,18 @@
 //!
 //! So `-2**2` is `-(2**2) = -4`, `2**3**2 = 2**9`, `-3!` is `-(3!)`, `2**3!` is `2**6`.
 //!
-//! Depth is bounded: both the parser's recursion (parentheses, unary chains, `**` chains) and the
-//! depth of the tree it builds count against `max_depth`, so that `((((…` ten thousand deep is an
-//! error and never a stack overflow. One level of parentheses costs about 10 KB of stack in an
+//! Depth is bounded: the parser's recursion (parentheses, calls, unary chains, `**` chains)
+//! counts against `max_depth`, so that `((((…` ten thousand deep is an error and never a stack
+//! overflow; the depth of the tree (which a flat chain `1+1+…` also makes deep) is bounded by
+//! [`CHAIN_FACTOR`] times `max_depth`. One level of parentheses costs about 10 KB of stack in an
 //! unoptimised build (five recursive frames), much less optimised.
 
 use super::lexer::{Tok, Token};
+
+/// How many times `max_depth` the tree may be deep: a flat chain `1+1+…+1` is not nesting (it
+/// costs no parser recursion) but every later pass walks its tree recursively, so its length is
+/// bounded too (1024 operations with the default `max_depth`, which fits a 2 MiB thread stack).
+pub(crate) const CHAIN_FACTOR: usize = 16;
 use crate::error::{Error, Result};
 use std::fmt;
 
@@ -78,6 +84,8 @@ impl BinOp {
 pub(crate) enum ExprKind {
     Num(f64),
     Int(i64),
+    /// A complex constant `{re, im}`.
+    Complex(f64, f64),
     Var(String),
     Unary(UnOp, Box<Expr>),
     Binary(BinOp, Box<Expr>, Box<Expr>),
@@ -111,6 +119,7 @@ impl fmt::Display for Expr {
             // `{:?}` prints the shortest text that reads back as the same f64.
             ExprKind::Num(v) => write!(f, "{v:?}"),
             ExprKind::Int(n) => write!(f, "{n}"),
+            ExprKind::Complex(re, im) => write!(f, "{{{re:?}, {im:?}}}"),
             ExprKind::Var(name) => write!(f, "{name}"),
             ExprKind::Unary(UnOp::Neg, a) => write!(f, "(-{a})"),
             ExprKind::Unary(UnOp::Not, a) => write!(f, "(!{a})"),
@@ -221,7 +230,10 @@ impl<'a> Parser<'a> {
         if self.recursion > self.max_depth {
             Err(self.error(
                 self.peek().column,
-                format!("expression nested deeper than {}", self.max_depth),
+                format!(
+                    "expression nested deeper than {} (parentheses, calls, unary or `**` chains)",
+                    self.max_depth
+                ),
             ))
         } else {
             Ok(())
@@ -231,7 +243,7 @@ impl<'a> Parser<'a> {
     #[inline(never)]
     fn node(&self, kind: ExprKind, column: usize) -> Result<Expr> {
         let depth = 1 + match &kind {
-            ExprKind::Num(_) | ExprKind::Int(_) | ExprKind::Var(_) => 0,
+            ExprKind::Num(_) | ExprKind::Int(_) | ExprKind::Complex(..) | ExprKind::Var(_) => 0,
             ExprKind::Unary(_, a) => a.depth,
             ExprKind::Binary(_, a, b) | ExprKind::And(a, b) | ExprKind::Or(a, b) => {
                 a.depth.max(b.depth)
@@ -239,10 +251,11 @@ impl<'a> Parser<'a> {
             ExprKind::Cond(c, a, b) => c.depth.max(a.depth).max(b.depth),
             ExprKind::Call(_, args) => args.iter().map(|a| a.depth).max().unwrap_or(0),
         };
-        if depth > self.max_depth {
+        let longest = self.max_depth.saturating_mul(CHAIN_FACTOR);
+        if depth > longest {
             return Err(self.error(
                 column,
-                format!("expression nested deeper than {}", self.max_depth),
+                format!("expression more than {longest} operations deep (a chain that long is refused)"),
             ));
         }
         Ok(Expr {
@@ -408,6 +421,44 @@ impl<'a> Parser<'a> {
         )
     }
 
+    /// A complex constant after its `{`: `{re, im}`, each part a number with an optional sign
+    /// (gnuplot takes constants only).
+    fn complex(&mut self, column: usize) -> Result<Expr> {
+        self.bump();
+        let re = self.signed_number()?;
+        self.expect(",", "between the parts of a complex constant `{re, im}`")?;
+        let im = self.signed_number()?;
+        self.expect("}", "to close the complex constant `{re, im}`")?;
+        self.node(ExprKind::Complex(re, im), column)
+    }
+
+    fn signed_number(&mut self) -> Result<f64> {
+        let sign = match self.peek().tok {
+            Tok::Op("-") => -1.0,
+            Tok::Op("+") => 1.0,
+            _ => 0.0,
+        };
+        if sign != 0.0 {
+            self.bump();
+        }
+        let t = self.peek().clone();
+        let v = match t.tok {
+            Tok::Num(v) => v,
+            Tok::Int(n) => n as f64,
+            other => {
+                return Err(self.error(
+                    t.column,
+                    format!(
+                        "expected a number in the complex constant `{{re, im}}`, found {}",
+                        Self::describe(&other)
+                    ),
+                ))
+            }
+        };
+        self.bump();
+        Ok(if sign < 0.0 { -v } else { v })
+    }
+
     /// Numbers, names, calls `f(a, b)` and parentheses.
     fn primary(&mut self) -> Result<Expr> {
         let t = self.peek().clone();
@@ -428,6 +479,7 @@ impl<'a> Parser<'a> {
                 self.bump();
                 self.call(name, t.column)
             }
+            Tok::Op("{") => self.complex(t.column),
             Tok::Op("(") => {
                 self.bump();
                 let e = self.expression()?;

@@ -405,12 +405,12 @@ impl Session {
             .map_err(|e| self.locate(c, a, &text, e))
     }
 
-    /// Evaluates the expression next in `c`, with whether its value is an integer.
-    fn number_typed(&mut self, c: &mut Cursor<'_>) -> Result<(f64, bool)> {
+    /// Evaluates the expression next in `c` to gnuplot's value (integer, real or complex).
+    fn value(&mut self, c: &mut Cursor<'_>) -> Result<crate::expr::Value> {
         let (a, b) = c.expression(false)?;
         let text = c.script.text[a..b].to_string();
         self.ctx
-            .eval_typed(&text)
+            .eval_value(&text)
             .map_err(|e| self.locate(c, a, &text, e))
     }
 
@@ -464,14 +464,14 @@ impl Session {
             match self.string_value(c) {
                 Some(s) => parts.push(s),
                 None => {
-                    // Integers in full (gnuplot's `%d`), reals with the seed's 6 digits.
+                    // Integers in full (gnuplot's `%d`), reals with the seed's 6 digits,
+                    // complex values as `{re, im}` (see `expr::format_value`).
                     let at = c.offset();
-                    match self.number_typed(c)? {
-                        (v, _) if v.is_nan() => {
+                    match self.value(c)? {
+                        v if v.is_undefined() => {
                             return Err(c.error_at(at, "undefined value".to_string()).into())
                         }
-                        (v, true) if v.is_finite() => parts.push(format!("{}", v as i64)),
-                        (v, _) => parts.push(format_g(v, 6)),
+                        v => parts.push(crate::expr::format_value(v)),
                     }
                 }
             }
