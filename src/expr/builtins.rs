@@ -53,18 +53,18 @@ pub(crate) fn builtin(name: &str) -> Option<Builtin> {
         "besj1" => F1(libm::j1),
         "besy0" => F1(libm::y0),
         "besy1" => F1(libm::y1),
-        "ceil" => F1Int(f64::ceil),
+        "ceil" => F1Int(ceil),
         "cos" => F1(f64::cos),
         "cosh" => F1(f64::cosh),
         "erf" => F1(libm::erf),
         "erfc" => F1(libm::erfc),
         "exp" => F1(f64::exp),
-        "floor" => F1Int(f64::floor),
+        "floor" => F1Int(floor),
         "gamma" => F1(libm::tgamma),
         "ibeta" => F3(ibeta),
         "igamma" => F2(igamma),
         "imag" => F1(imag),
-        "int" => F1Int(f64::trunc),
+        "int" => F1Int(int),
         "inverf" => F1(inverf),
         "invnorm" => F1(invnorm),
         "lgamma" => F1(libm::lgamma),
@@ -81,6 +81,38 @@ pub(crate) fn builtin(name: &str) -> Option<Builtin> {
         "tanh" => F1(f64::tanh),
         _ => return None,
     })
+}
+
+/// An integer-valued result of `floor`, `ceil` or `int`: NaN when it is not an integer
+/// gnuplot can hold (`int(1e30)` prints `NaN` in gnuplot 5.4).
+fn integer_or_nan(v: f64) -> f64 {
+    if is_exact_integer(v) {
+        v
+    } else {
+        f64::NAN
+    }
+}
+
+fn floor(x: f64) -> f64 {
+    integer_or_nan(x.floor())
+}
+
+fn ceil(x: f64) -> f64 {
+    integer_or_nan(x.ceil())
+}
+
+fn int(x: f64) -> f64 {
+    integer_or_nan(x.trunc())
+}
+
+/// Real division as gnuplot: division by zero is undefined (NaN), not ±inf.
+#[inline]
+pub(crate) fn divide(a: f64, b: f64) -> f64 {
+    if b == 0.0 {
+        f64::NAN
+    } else {
+        a / b
+    }
 }
 
 /// `arg(x)` of a real number: 0 for `x >= 0`, pi for `x < 0`.
@@ -305,7 +337,7 @@ pub(crate) fn binary(op: BinOp, a: f64, b: f64) -> f64 {
         BinOp::Add => a + b,
         BinOp::Sub => a - b,
         BinOp::Mul => a * b,
-        BinOp::Div => a / b,
+        BinOp::Div => divide(a, b),
         BinOp::Rem => a % b,
         BinOp::Pow => pow_integer_exponent(a, b),
         BinOp::Lt => cmp(a < b),
@@ -548,7 +580,7 @@ mod tests {
         assert!(f1("acos")(2.0).is_nan());
         assert!(f1("inverf")(2.0).is_nan());
         assert!(!f1("gamma")(-1.0).is_finite());
-        assert_eq!(binary(BinOp::Div, 1.0, 0.0), f64::INFINITY);
+        assert!(binary(BinOp::Div, 1.0, 0.0).is_nan());
         assert!(binary(BinOp::Rem, 1.0, 0.0).is_nan());
     }
 

@@ -517,7 +517,7 @@ impl Compiled {
                 }
                 Op::Div => {
                     sp -= 1;
-                    stack[sp - 1] /= stack[sp];
+                    stack[sp - 1] = builtins::divide(stack[sp - 1], stack[sp]);
                 }
                 Op::Bin(op) => {
                     sp -= 1;

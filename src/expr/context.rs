@@ -386,11 +386,28 @@ impl Context {
             .copied()
             .zip(args.iter().map(|&v| (v, false)))
             .collect();
-        Ok(self.walk(e, &env, rng, 0)?.0)
+        Ok(self.walk(e, &env, rng, 0, 0)?.0)
     }
 
-    fn walk(&self, e: &Expr, env: &[(&str, Typed)], rng: &mut Rng, calls: usize) -> Result<Typed> {
+    fn walk(
+        &self,
+        e: &Expr,
+        env: &[(&str, Typed)],
+        rng: &mut Rng,
+        calls: usize,
+        depth: usize,
+    ) -> Result<Typed> {
         let err = |m: String| Error::expression(e.to_string(), 1, m);
+        if depth > 4 * self.options.max_depth {
+            return Err(Error::expression(
+                "",
+                1,
+                format!(
+                    "expression deeper than {} for the tree walker",
+                    4 * self.options.max_depth
+                ),
+            ));
+        }
         Ok(match &e.kind {
             ExprKind::Num(v) => (*v, false),
             ExprKind::Int(n) => (*n as f64, true),
@@ -409,7 +426,7 @@ impl Context {
                 },
             },
             ExprKind::Unary(op, a) => {
-                let (x, int) = self.walk(a, env, rng, calls)?;
+                let (x, int) = self.walk(a, env, rng, calls, depth + 1)?;
                 if *op == UnOp::Fact && !int {
                     return Err(err("factorial (!) argument must be an integer".into()));
                 }
@@ -420,8 +437,8 @@ impl Context {
                 }
             }
             ExprKind::Binary(op, a, b) => {
-                let (x, xi) = self.walk(a, env, rng, calls)?;
-                let (y, yi) = self.walk(b, env, rng, calls)?;
+                let (x, xi) = self.walk(a, env, rng, calls, depth + 1)?;
+                let (y, yi) = self.walk(b, env, rng, calls, depth + 1)?;
                 let comparison = !matches!(
                     op,
                     BinOp::Add | BinOp::Sub | BinOp::Mul | BinOp::Div | BinOp::Rem | BinOp::Pow
@@ -441,25 +458,25 @@ impl Context {
             }
             ExprKind::And(a, b) | ExprKind::Or(a, b) => {
                 let and = matches!(e.kind, ExprKind::And(..));
-                match builtins::is_true(self.walk(a, env, rng, calls)?.0) {
+                match builtins::is_true(self.walk(a, env, rng, calls, depth + 1)?.0) {
                     None => (f64::NAN, true),
                     Some(v) if v != and => (f64::from(u8::from(v)), true),
                     Some(_) => {
-                        let b = self.walk(b, env, rng, calls)?.0;
+                        let b = self.walk(b, env, rng, calls, depth + 1)?.0;
                         let not = |v| builtins::unary(UnOp::Not, v);
                         (not(not(b)), true)
                     }
                 }
             }
-            ExprKind::Cond(c, a, b) => match builtins::is_true(self.walk(c, env, rng, calls)?.0) {
+            ExprKind::Cond(c, a, b) => match builtins::is_true(self.walk(c, env, rng, calls, depth + 1)?.0) {
                 None => (f64::NAN, false),
-                Some(true) => self.walk(a, env, rng, calls)?,
-                Some(false) => self.walk(b, env, rng, calls)?,
+                Some(true) => self.walk(a, env, rng, calls, depth + 1)?,
+                Some(false) => self.walk(b, env, rng, calls, depth + 1)?,
             },
             ExprKind::Call(name, args) => {
                 let mut vals = Vec::with_capacity(args.len());
                 for a in args {
-                    vals.push(self.walk(a, env, rng, calls)?);
+                    vals.push(self.walk(a, env, rng, calls, depth + 1)?);
                 }
                 let all_int = vals.iter().all(|v| v.1);
                 if let Some(b) = builtins::builtin(name) {
@@ -488,7 +505,7 @@ impl Context {
                     }
                     let inner: Vec<(&str, Typed)> =
                         f.params.iter().map(|p| p.as_str()).zip(vals).collect();
-                    self.walk(&f.body, &inner, rng, calls + 1)?
+                    self.walk(&f.body, &inner, rng, calls + 1, depth + 1)?
                 } else {
                     return Err(err(format!("unknown function `{name}`")));
                 }
@@ -562,7 +579,9 @@ impl Expander<'_> {
                 self.ctx.options.max_nodes
             )));
         }
-        if depth > super::parser::CHAIN_FACTOR * self.ctx.options.max_depth {
+        // Inlining recurses on the Rust stack with large frames: past four times the nesting
+        // limit, the value program (which calls instead of inlining) takes over.
+        if depth > 4 * self.ctx.options.max_depth {
             return Err(self.need_values());
         }
         let d = depth + 1;

@@ -565,7 +565,6 @@ mod tests {
             "(".repeat(10_000) + "1" + &")".repeat(10_000),
             "-".repeat(10_000) + "1",
             "2**".repeat(10_000) + "1",
-            "1".to_string() + &"+1".repeat(10_000),
             "sin(".repeat(10_000) + "1" + &")".repeat(10_000),
             "a?".repeat(10_000) + "1" + &":2".repeat(10_000),
         ] {
@@ -575,8 +574,11 @@ mod tests {
         // Just inside the limit parses.
         let ok = "(".repeat(60) + "1" + &")".repeat(60);
         assert!(parse(&ok).is_ok());
-        let ok = "1".to_string() + &"+1".repeat(60);
+        // A flat chain is no nesting: long ones parse, a very long one is refused.
+        let ok = "1".to_string() + &"+1".repeat(1000);
         assert!(parse(&ok).is_ok());
+        let (_, m) = column_of(parse(&("1".to_string() + &"+1".repeat(10_000))));
+        assert!(m.contains("more than 1024 operations deep"), "{m}");
     }
 
     #[test]

@@ -121,7 +121,62 @@ impl Builder<'_> {
 
     /// Emits `e`; `params` are the names of the current call's arguments, `caller` the user
     /// function being compiled (`None` for the expression itself).
+    ///
+    /// A left-leaning chain (`1+1+…+1`, `a&&b&&…`) is walked in a loop, not by recursion, so
+    /// that the longest chain the parser accepts needs little stack.
     fn emit(&mut self, e: &Expr, params: &[String], src: &str, caller: Option<u32>) -> Result<()> {
+        let mut spine = Vec::new();
+        let mut leftmost = e;
+        while let ExprKind::Binary(_, a, _) | ExprKind::And(a, _) | ExprKind::Or(a, _) =
+            &leftmost.kind
+        {
+            spine.push(leftmost);
+            leftmost = a;
+        }
+        self.emit_node(leftmost, params, src, caller)?;
+        for node in spine.into_iter().rev() {
+            self.emit_after_left(node, params, src, caller)?;
+        }
+        Ok(())
+    }
+
+    /// The rest of a binary node whose left operand is already on the stack.
+    fn emit_after_left(
+        &mut self,
+        e: &Expr,
+        params: &[String],
+        src: &str,
+        caller: Option<u32>,
+    ) -> Result<()> {
+        match &e.kind {
+            ExprKind::Binary(op, _, b) => {
+                self.emit(b, params, src, caller)?;
+                self.push(VOp::Bin(*op));
+            }
+            ExprKind::And(_, b) | ExprKind::Or(_, b) => {
+                let at = if matches!(e.kind, ExprKind::And(..)) {
+                    self.push(VOp::AndJump(0))
+                } else {
+                    self.push(VOp::OrJump(0))
+                };
+                self.emit(b, params, src, caller)?;
+                self.push(VOp::Truth);
+                let end = self.here();
+                self.patch(at, end);
+            }
+            _ => self.emit_node(e, params, src, caller)?,
+        }
+        Ok(())
+    }
+
+    /// Emits one node that is not a binary operator (those go through [`emit`](Self::emit)).
+    fn emit_node(
+        &mut self,
+        e: &Expr,
+        params: &[String],
+        src: &str,
+        caller: Option<u32>,
+    ) -> Result<()> {
         let err = |m: String| Error::expression(src, e.column, m);
         match &e.kind {
             ExprKind::Num(v) => {
@@ -151,22 +206,8 @@ impl Builder<'_> {
                 self.emit(a, params, src, caller)?;
                 self.push(VOp::Un(*op));
             }
-            ExprKind::Binary(op, a, b) => {
-                self.emit(a, params, src, caller)?;
-                self.emit(b, params, src, caller)?;
-                self.push(VOp::Bin(*op));
-            }
-            ExprKind::And(a, b) | ExprKind::Or(a, b) => {
-                self.emit(a, params, src, caller)?;
-                let at = if matches!(e.kind, ExprKind::And(..)) {
-                    self.push(VOp::AndJump(0))
-                } else {
-                    self.push(VOp::OrJump(0))
-                };
-                self.emit(b, params, src, caller)?;
-                self.push(VOp::Truth);
-                let end = self.here();
-                self.patch(at, end);
+            ExprKind::Binary(..) | ExprKind::And(..) | ExprKind::Or(..) => {
+                self.emit(e, params, src, caller)?;
             }
             ExprKind::Cond(c, a, b) => {
                 self.emit(c, params, src, caller)?;

@@ -193,13 +193,16 @@ fn non_finite_results_are_values_not_errors() {
     let ctx = Context::new();
     assert!(value(&ctx, "sqrt(-1)").is_nan());
     assert_eq!(value(&ctx, "log(0)"), f64::NEG_INFINITY);
-    assert_eq!(value(&ctx, "1./0"), f64::INFINITY);
-    assert!(value(&ctx, "1/0").is_nan()); // integer division by zero: undefined
+    // Division by zero is gnuplot's undefined value, real or integer.
+    assert!(value(&ctx, "1./0").is_nan());
+    assert!(value(&ctx, "1/0").is_nan());
     let f = ctx.compile("1/x", &["x"]).unwrap();
-    assert_eq!(f.eval(&[0.0]), f64::INFINITY);
+    assert!(f.eval(&[0.0]).is_nan());
+    assert!(value(&ctx, "int(1e30)").is_nan());
     assert!(f.eval(&[]).is_nan()); // wrong argument count: NaN, no panic
+    // gnuplot compares the real part of sqrt(-1) = {0, 1}: the condition is true.
     let g = ctx.compile("sqrt(x) < 1 ? 1 : 2", &["x"]).unwrap();
-    assert!(g.eval(&[-1.0]).is_nan());
+    assert_eq!(g.eval(&[-1.0]), 1.0);
 }
 
 #[test]
@@ -280,16 +283,20 @@ fn error_display_has_a_caret() {
 }
 
 #[test]
-fn recursion_is_an_error() {
+fn recursion_runs_like_gnuplot() {
     let mut ctx = Context::new();
-    let (c, m) = expression_error(ctx.define("fact(n) = n <= 0 ? 1 : n * fact(n-1)"));
-    assert_eq!(c, 28);
-    assert!(m.contains("recursive"), "{m}");
+    ctx.define("fact(n) = n <= 0 ? 1 : n * fact(n-1)").unwrap();
+    assert_eq!(ctx.eval_value("fact(10)").unwrap(), Value::Int(3_628_800));
+    assert_eq!(format_value(ctx.eval_value("fact(25.)").unwrap()), "1.55112e+25");
     ctx.define("a(x) = b(x) + 1").unwrap(); // b not yet defined: allowed
-    let (_, m) = expression_error(ctx.define("b(x) = a(x) * 2"));
-    assert!(m.contains("through a"), "{m}");
     ctx.define("b(x) = x * 2").unwrap();
     assert_eq!(value(&ctx, "a(3)"), 7.0);
+    // Mutual recursion without end: gnuplot's message, never a stack overflow.
+    ctx.define("b(x) = a(x) * 2").unwrap();
+    let (c, m) = expression_error(ctx.eval_value("a(1)"));
+    assert_eq!((c, m.as_str()), (1, "recursion depth limit exceeded"));
+    // In a plot the point is undefined.
+    assert!(ctx.compile("a(x)", &["x"]).unwrap().eval(&[1.0]).is_nan());
 }
 
 #[test]
@@ -298,9 +305,17 @@ fn nesting_and_size_limits() {
     let deep = "(".repeat(10_000) + "x" + &")".repeat(10_000);
     let (_, m) = expression_error(ctx.compile(&deep, &["x"]));
     assert!(m.contains("nested deeper than 64"), "{m}");
-    let deep = "x".to_string() + &"+1".repeat(10_000);
-    let (_, m) = expression_error(ctx.compile(&deep, &["x"]));
+    // A flat chain is not nesting: 65 terms are fine, only a very long chain is refused.
+    let flat = "x".to_string() + &"+1".repeat(64);
+    assert_eq!(ctx.compile(&flat, &["x"]).unwrap().eval(&[0.0]), 64.0);
+    let flat = "x".to_string() + &"+1".repeat(10_000);
+    let (_, m) = expression_error(ctx.compile(&flat, &["x"]));
+    assert!(m.contains("more than 1024 operations deep"), "{m}");
+    // 65 nested parentheses are refused.
+    let deep = "(".repeat(65) + "x" + &")".repeat(65);
+    let (c, m) = expression_error(ctx.compile(&deep, &["x"]));
     assert!(m.contains("nested deeper than 64"), "{m}");
+    assert!(c <= 65, "{c}");
     let ctx = Context::with_options(Options::default().with_max_depth(8));
     assert!(ctx.compile("((((((x))))))", &["x"]).is_ok());
     assert!(ctx.compile("((((((((((x))))))))))", &["x"]).is_err());
@@ -343,8 +358,19 @@ fn deepest_accepted_inputs_fit_a_small_thread_stack() {
                 ctx.define(&format!("g{i}(x) = g{p}(x){long}", p = i - 1))
                     .unwrap();
             }
-            let (_, m) = expression_error(ctx.compile("g5(x)", &["x"]));
-            assert!(m.contains("after expanding"), "{m}");
+            // Past the inlining limit the value program runs it (no inlining, no deep stack).
+            let c = ctx.compile("g5(x)", &["x"]).unwrap();
+            assert!(!c.is_fast());
+            assert_eq!(c.eval(&[1.0]), 361.0);
+            // The longest flat chain the parser takes, compiled and evaluated here too.
+            let sum = "x".to_string() + &"+1".repeat(1022);
+            let c = ctx.compile(&sum, &["x"]).unwrap();
+            assert_eq!(c.eval(&[0.5]), 1022.5);
+            // gnuplot's recursion limit, reached on the heap: 251 nested calls run.
+            ctx.define("h(n) = n <= 0 ? 0 : 1 + h(n - 1)").unwrap();
+            assert_eq!(ctx.eval_value("h(250)").unwrap(), crate::expr::Value::Int(250));
+            let (_, m) = expression_error(ctx.eval_value("h(251)"));
+            assert_eq!(m, "recursion depth limit exceeded");
         })
         .unwrap();
     assert!(worker.join().is_ok());
@@ -418,6 +444,12 @@ fn same(a: f64, b: f64) -> bool {
     a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan())
 }
 
+/// The same point of a plot: equal, or both undefined (NaN and ±inf are all undefined points;
+/// gnuplot's `x/0.` is undefined where the fast program carries inf).
+fn same_point(a: f64, b: f64) -> bool {
+    same(a, b) || (!a.is_finite() && !b.is_finite())
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(300))]
     #[test]
@@ -429,11 +461,21 @@ proptest! {
         let mut r1 = Rng::default();
         let mut r2 = Rng::default();
         let want = ctx.interpret(&e, &["x", "y"], &[x, y], &mut r1).unwrap();
+        let mut r3 = Rng::default();
         let got = c.eval_with(&[x, y], &mut r2);
-        prop_assert!(same(got, want), "{text}: compiled {got}, tree {want}");
-        prop_assert_eq!(r1, r2);
+        // The value program is gnuplot's answer; the fast path must give the same.
+        let gnuplot = c.eval_value(&[x, y], &mut r3).map_or(f64::NAN, |v| v.to_plot(DEFAULT_ZERO));
+        prop_assert!(same_point(got, gnuplot), "{text}: compiled {got}, value program {gnuplot}");
+        prop_assert_eq!(r2, r3);
+        // The real-only tree walker agrees where it is defined (it has no complex values:
+        // `floor(log(-4))` is NaN there and 1 in gnuplot).
+        if !want.is_nan() {
+            prop_assert!(same(got, want), "{text}: compiled {got}, tree {want}");
+            prop_assert_eq!(r1, r2);
+        }
         // Printing the tree and parsing it back gives the same value.
         let reparsed = ctx.compile(&e.to_string(), &["x", "y"]).unwrap();
         prop_assert!(same(reparsed.eval(&[x, y]), c.eval(&[x, y])), "{}", e);
     }
 }
+
