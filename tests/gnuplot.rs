@@ -212,7 +212,10 @@ fn errors_name_file_line_and_command_and_keep_earlier_pages() {
         ),
         ("set samples 0", "sampling rate must be from 2"),
         ("set samples 1e12", "sampling rate must be from 2"),
-        ("f(n) = n <= 1 ? 1 : n*f(n-1)", "recursive"),
+        (
+            "f(n) = f(n+1); print f(1)",
+            "recursion depth limit exceeded",
+        ),
         ("if (1) { print 1", "never closed"),
         ("set terminal nosuchterm", "unknown terminal"),
         ("replot", "no previous plot"),

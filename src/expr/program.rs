@@ -25,7 +25,7 @@ use std::collections::HashMap;
 pub const RECURSION_LIMIT: usize = 250;
 
 /// Most instructions one evaluation may run.
-pub const MAX_STEPS: u64 = 50_000_000;
+pub const MAX_STEPS: u64 = 10_000_000;
 
 /// One instruction.
 #[derive(Debug, Clone, Copy)]
