@@ -258,8 +258,7 @@ fn expected_pages(script: &str) -> usize {
 }
 
 /// gnuplot's own demos (Debian's gnuplot-doc), run unmodified with `-o`: no error, one page a
-/// plot command, each page a valid SVG. (`surface1.dem` stops at its complex-number page:
-/// docs/gnuplot.md.)
+/// plot command, each page a valid SVG.
 #[test]
 fn gnuplot_demos_run_unmodified() {
     let Some(dir) = common::gnuplot_examples("gp-demos") else {
@@ -268,6 +267,7 @@ fn gnuplot_demos_run_unmodified() {
     for (demo, pages) in [
         ("simple", 8),
         ("param", 8),
+        ("surface1", 26),
         ("hidden", 7),
         ("contours", 23),
         ("polar", 9),
