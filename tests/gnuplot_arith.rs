@@ -126,7 +126,10 @@ const GNUPLOT: &[(&str, &str)] = &[
     ("erf({1,1})", "0.842700792949715"),
     ("gamma({1,1})", "1.0"),
     ("norm({1,1})", "0.841344746068543"),
-    ("besj0({1,1})", "error: can only do bessel functions of reals"),
+    (
+        "besj0({1,1})",
+        "error: can only do bessel functions of reals",
+    ),
     ("{1,2}>1", "0"),
     ("{1,1}==1", "0"),
     ("{1,0}==1", "1"),
@@ -186,7 +189,10 @@ fn agrees(theirs: &str, ours: &str) -> bool {
 
 /// What `trazo gnuplot -e 'DEFINITIONS; print e'` prints, or `error: message`.
 fn ours(dir: &Path, e: &str) -> String {
-    let out = trazo(dir, &["gnuplot", "-e", &format!("{DEFINITIONS}; print {e}")]);
+    let out = trazo(
+        dir,
+        &["gnuplot", "-e", &format!("{DEFINITIONS}; print {e}")],
+    );
     if out.status.success() {
         text(&out.stderr)
     } else {
@@ -240,7 +246,10 @@ fn the_table_is_what_gnuplot_prints() {
     }
     // One gnuplot reading a pipe: it reports an error and goes on with the next line.
     let script: String = format!("{DEFINITIONS}\n")
-        + &GNUPLOT.iter().map(|(e, _)| format!("print {e}\n")).collect::<String>();
+        + &GNUPLOT
+            .iter()
+            .map(|(e, _)| format!("print {e}\n"))
+            .collect::<String>();
     let mut child = Command::new("gnuplot")
         .stdin(Stdio::piped())
         .stderr(Stdio::piped())
@@ -248,14 +257,21 @@ fn the_table_is_what_gnuplot_prints() {
         .spawn()
         .unwrap();
     use std::io::Write;
-    child.stdin.take().unwrap().write_all(script.as_bytes()).unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(script.as_bytes())
+        .unwrap();
     let out = child.wait_with_output().unwrap();
     let err = String::from_utf8_lossy(&out.stderr).to_string();
     let mut answers = Vec::new();
     let mut lines = err.lines().map(str::trim).filter(|l| !l.is_empty());
     while let Some(l) = lines.next() {
         if l.starts_with("gnuplot> ") {
-            let message = lines.find_map(|l| l.strip_prefix("line 0: ")).unwrap_or("?");
+            let message = lines
+                .find_map(|l| l.strip_prefix("line 0: "))
+                .unwrap_or("?");
             answers.push(format!("error: {message}"));
         } else if let Some(message) = l.strip_prefix("line 0: ") {
             // Errors found while evaluating come without the command and caret.
@@ -282,7 +298,11 @@ fn table_points(t: &str) -> Vec<(f64, f64, bool)> {
             let l = l.trim();
             if let Some(rest) = l.strip_prefix("i x=").or_else(|| l.strip_prefix("u x=")) {
                 let (x, y) = rest.split_once(" y=")?;
-                return Some((x.parse().ok()?, y.parse().unwrap_or(f64::NAN), l.starts_with('i')));
+                return Some((
+                    x.parse().ok()?,
+                    y.parse().unwrap_or(f64::NAN),
+                    l.starts_with('i'),
+                ));
             }
             let f: Vec<&str> = l.split_whitespace().collect();
             if f.len() == 3 && !l.starts_with('#') {
@@ -309,7 +329,11 @@ fn complex_intermediates_plot_as_gnuplot() {
     let ours_table = |plot: &str| {
         let out = trazo(
             &dir,
-            &["gnuplot", "-e", &format!("set samples 200; set table; {plot}")],
+            &[
+                "gnuplot",
+                "-e",
+                &format!("set samples 200; set table; {plot}"),
+            ],
         );
         assert!(out.status.success(), "{}", text(&out.stderr));
         table_points(&String::from_utf8_lossy(&out.stdout))
@@ -328,18 +352,34 @@ fn complex_intermediates_plot_as_gnuplot() {
     for (plot, ours) in [
         ("plot [-10:10] real(sin(x)**besj0(x))", &whole),
         ("plot [-10:10] sin(x)**besj0(x)", &bare),
-        ("plot [-3:3] abs(log(x)) + imag(sqrt(x))", &ours_table("plot [-3:3] abs(log(x)) + imag(sqrt(x))")),
-        ("plot [-2:2] (x-0.5)**1.5", &ours_table("plot [-2:2] (x-0.5)**1.5")),
+        (
+            "plot [-3:3] abs(log(x)) + imag(sqrt(x))",
+            &ours_table("plot [-3:3] abs(log(x)) + imag(sqrt(x))"),
+        ),
+        (
+            "plot [-2:2] (x-0.5)**1.5",
+            &ours_table("plot [-2:2] (x-0.5)**1.5"),
+        ),
     ] {
         let theirs = table_points(&gnuplot_table(plot));
         assert_eq!(theirs.len(), ours.len(), "{plot}");
         for (t, o) in theirs.iter().zip(ours.iter()) {
-            assert_eq!(t.2, o.2, "{plot}: defined at x = {}? gnuplot {t:?}, trazo {o:?}", o.0);
+            assert_eq!(
+                t.2, o.2,
+                "{plot}: defined at x = {}? gnuplot {t:?}, trazo {o:?}",
+                o.0
+            );
             // gnuplot prints whatever was in memory for an undefined point: compare the
             // defined ones.
             if t.2 {
-                assert!((t.0 - o.0).abs() <= 5e-6 * t.0.abs().max(1e-3), "{plot}: {t:?} {o:?}");
-                assert!((t.1 - o.1).abs() <= 5e-6 * t.1.abs().max(1e-5), "{plot}: {t:?} {o:?}");
+                assert!(
+                    (t.0 - o.0).abs() <= 5e-6 * t.0.abs().max(1e-3),
+                    "{plot}: {t:?} {o:?}"
+                );
+                assert!(
+                    (t.1 - o.1).abs() <= 5e-6 * t.1.abs().max(1e-5),
+                    "{plot}: {t:?} {o:?}"
+                );
             }
         }
     }
@@ -348,7 +388,14 @@ fn complex_intermediates_plot_as_gnuplot() {
 #[test]
 fn rand_draws_a_new_value_at_every_sample() {
     let dir = common::scratch("arith-rand");
-    let out = trazo(&dir, &["gnuplot", "-e", "set samples 50; set table; plot [0:1] rand(0)"]);
+    let out = trazo(
+        &dir,
+        &[
+            "gnuplot",
+            "-e",
+            "set samples 50; set table; plot [0:1] rand(0)",
+        ],
+    );
     assert!(out.status.success(), "{}", text(&out.stderr));
     let points = table_points(&String::from_utf8_lossy(&out.stdout));
     assert_eq!(points.len(), 50);
@@ -364,7 +411,11 @@ fn recursion_runs_and_stops_with_gnuplots_message() {
     let dir = common::scratch("arith-recursion");
     let out = trazo(
         &dir,
-        &["gnuplot", "-e", "fact(n) = n<=1 ? 1 : n*fact(n-1); print fact(10)"],
+        &[
+            "gnuplot",
+            "-e",
+            "fact(n) = n<=1 ? 1 : n*fact(n-1); print fact(10)",
+        ],
     );
     assert!(out.status.success(), "{}", text(&out.stderr));
     assert_eq!(text(&out.stderr), "3628800");
@@ -376,17 +427,28 @@ fn recursion_runs_and_stops_with_gnuplots_message() {
         let out = trazo(&dir, &["gnuplot", "-e", &format!("{h}; print {call}")]);
         assert!(!out.status.success());
         let err = text(&out.stderr);
-        assert!(err.contains("-e:1: recursion depth limit exceeded"), "{err}");
+        assert!(
+            err.contains("-e:1: recursion depth limit exceeded"),
+            "{err}"
+        );
         assert!(!err.contains("overflow"), "{err}");
     }
     // An exponential recursion stops at the step limit instead of hanging.
     let started = Instant::now();
     let out = trazo(
         &dir,
-        &["gnuplot", "-e", "fib(n) = n<2 ? n : fib(n-1)+fib(n-2); print fib(60)"],
+        &[
+            "gnuplot",
+            "-e",
+            "fib(n) = n<2 ? n : fib(n-1)+fib(n-2); print fib(60)",
+        ],
     );
     assert!(!out.status.success());
-    assert!(text(&out.stderr).contains("evaluation stopped after"), "{}", text(&out.stderr));
+    assert!(
+        text(&out.stderr).contains("evaluation stopped after"),
+        "{}",
+        text(&out.stderr)
+    );
     eprintln!("fib(60) stopped after {:?}", started.elapsed());
 }
 
@@ -396,7 +458,8 @@ fn deep_recursion_fits_a_default_thread_stack() {
     let worker = std::thread::spawn(|| {
         let mut ctx = trazo::expr::Context::new();
         ctx.define("h(n) = n<=0 ? 0 : 1 + h(n-1)").unwrap();
-        ctx.define("g(n) = n<=0 ? 0 : g(n-1) + 0*sin(((((((((((n)))))))))))").unwrap();
+        ctx.define("g(n) = n<=0 ? 0 : g(n-1) + 0*sin(((((((((((n)))))))))))")
+            .unwrap();
         let h = ctx.eval_value("h(250)").unwrap();
         let g = ctx.eval_value("g(250)").unwrap();
         let e = ctx.eval_value("h(100000)").unwrap_err().to_string();
@@ -448,28 +511,49 @@ fn thousands_of_chained_definitions_are_quick() {
     assert!(!o.status.success());
     let err = text(&o.stderr);
     assert!(err.contains("recursion depth limit exceeded"), "{err}");
-    assert!(err.len() < 400, "the error quotes the expression, not the definitions: {err}");
+    assert!(
+        err.len() < 400,
+        "the error quotes the expression, not the definitions: {err}"
+    );
     assert!(!out.exists());
     // 240 chained definitions are within the limit: drawn, each level adding 1.
-    let args: Vec<String> = ["table", "f_240(x)", "-d", &chain(240), "--samples", "3", "--xrange", "[0:2]"]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
+    let args: Vec<String> = [
+        "table",
+        "f_240(x)",
+        "-d",
+        &chain(240),
+        "--samples",
+        "3",
+        "--xrange",
+        "[0:2]",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
     let (o, took) = run_with_timeout(&args, Duration::from_secs(30));
     eprintln!("240 chained definitions: {took:?}");
     assert!(o.status.success(), "{}", text(&o.stderr));
     let points = table_points(&String::from_utf8_lossy(&o.stdout));
-    assert_eq!(points, vec![(0.0, 240.0, true), (1.0, 241.0, true), (2.0, 242.0, true)]);
+    assert_eq!(
+        points,
+        vec![(0.0, 240.0, true), (1.0, 241.0, true), (2.0, 242.0, true)]
+    );
 }
 
 #[test]
 fn nesting_is_limited_not_chain_length() {
     let dir = common::scratch("arith-depth");
     let flat = "x".to_string() + &"+1".repeat(64);
-    let out = trazo(&dir, &["table", &flat, "--samples", "2", "--xrange", "[0:1]"]);
+    let out = trazo(
+        &dir,
+        &["table", &flat, "--samples", "2", "--xrange", "[0:1]"],
+    );
     assert!(out.status.success(), "{}", text(&out.stderr));
     let nested = "(".repeat(65) + "x" + &")".repeat(65);
-    let out = trazo(&dir, &["table", &nested, "--samples", "2", "--xrange", "[0:1]"]);
+    let out = trazo(
+        &dir,
+        &["table", &nested, "--samples", "2", "--xrange", "[0:1]"],
+    );
     assert!(!out.status.success());
     let err = text(&out.stderr);
     assert!(err.contains("nested deeper than 64"), "{err}");

@@ -3,10 +3,10 @@
 
 use super::builtins::{self, Builtin, Rng};
 use super::compiled::{Compiled, Node};
-use super::program::Program;
-use super::value::Value;
 use super::lexer::{tokenize, Tok};
 use super::parser::{BinOp, Expr, ExprKind, Parser, UnOp};
+use super::program::Program;
+use super::value::Value;
 use crate::error::{Error, Result};
 use std::collections::BTreeMap;
 use std::sync::Arc;
@@ -468,11 +468,13 @@ impl Context {
                     }
                 }
             }
-            ExprKind::Cond(c, a, b) => match builtins::is_true(self.walk(c, env, rng, calls, depth + 1)?.0) {
-                None => (f64::NAN, false),
-                Some(true) => self.walk(a, env, rng, calls, depth + 1)?,
-                Some(false) => self.walk(b, env, rng, calls, depth + 1)?,
-            },
+            ExprKind::Cond(c, a, b) => {
+                match builtins::is_true(self.walk(c, env, rng, calls, depth + 1)?.0) {
+                    None => (f64::NAN, false),
+                    Some(true) => self.walk(a, env, rng, calls, depth + 1)?,
+                    Some(false) => self.walk(b, env, rng, calls, depth + 1)?,
+                }
+            }
             ExprKind::Call(name, args) => {
                 let mut vals = Vec::with_capacity(args.len());
                 for a in args {

@@ -50,9 +50,9 @@ mod parser;
 pub mod program;
 mod range;
 mod table;
-mod value;
 #[cfg(test)]
 mod tests;
+mod value;
 
 pub use builtins::Rng;
 pub use compiled::Compiled;

@@ -255,7 +255,9 @@ impl<'a> Parser<'a> {
         if depth > longest {
             return Err(self.error(
                 column,
-                format!("expression more than {longest} operations deep (a chain that long is refused)"),
+                format!(
+                    "expression more than {longest} operations deep (a chain that long is refused)"
+                ),
             ));
         }
         Ok(Expr {

@@ -193,8 +193,7 @@ impl Builder<'_> {
                     self.push(VOp::Load(i as u32));
                 } else if let Some(v) = self.ctx.value_of(name) {
                     self.push(VOp::Const(v));
-                } else if super::builtins::builtin(name).is_some() || self.ctx.has_function(name)
-                {
+                } else if super::builtins::builtin(name).is_some() || self.ctx.has_function(name) {
                     return Err(err(format!(
                         "`{name}` is a function: call it as `{name}(...)`"
                     )));
@@ -301,9 +300,9 @@ impl Program {
         while next < b.names.len() {
             let name = b.names[next].clone();
             entries.push(b.here());
-            let (fparams, body, fsrc) = ctx
-                .function_parts(&name)
-                .ok_or_else(|| Error::expression(src, e.column, format!("unknown function `{name}`")))?;
+            let (fparams, body, fsrc) = ctx.function_parts(&name).ok_or_else(|| {
+                Error::expression(src, e.column, format!("unknown function `{name}`"))
+            })?;
             b.emit(body, fparams, fsrc, Some(next as u32))?;
             b.push(VOp::Return);
             next += 1;

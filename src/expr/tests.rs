@@ -200,7 +200,7 @@ fn non_finite_results_are_values_not_errors() {
     assert!(f.eval(&[0.0]).is_nan());
     assert!(value(&ctx, "int(1e30)").is_nan());
     assert!(f.eval(&[]).is_nan()); // wrong argument count: NaN, no panic
-    // gnuplot compares the real part of sqrt(-1) = {0, 1}: the condition is true.
+                                   // gnuplot compares the real part of sqrt(-1) = {0, 1}: the condition is true.
     let g = ctx.compile("sqrt(x) < 1 ? 1 : 2", &["x"]).unwrap();
     assert_eq!(g.eval(&[-1.0]), 1.0);
 }
@@ -287,7 +287,10 @@ fn recursion_runs_like_gnuplot() {
     let mut ctx = Context::new();
     ctx.define("fact(n) = n <= 0 ? 1 : n * fact(n-1)").unwrap();
     assert_eq!(ctx.eval_value("fact(10)").unwrap(), Value::Int(3_628_800));
-    assert_eq!(format_value(ctx.eval_value("fact(25.)").unwrap()), "1.55112e+25");
+    assert_eq!(
+        format_value(ctx.eval_value("fact(25.)").unwrap()),
+        "1.55112e+25"
+    );
     ctx.define("a(x) = b(x) + 1").unwrap(); // b not yet defined: allowed
     ctx.define("b(x) = x * 2").unwrap();
     assert_eq!(value(&ctx, "a(3)"), 7.0);
@@ -368,7 +371,10 @@ fn deepest_accepted_inputs_fit_a_small_thread_stack() {
             assert_eq!(c.eval(&[0.5]), 1022.5);
             // gnuplot's recursion limit, reached on the heap: 251 nested calls run.
             ctx.define("h(n) = n <= 0 ? 0 : 1 + h(n - 1)").unwrap();
-            assert_eq!(ctx.eval_value("h(250)").unwrap(), crate::expr::Value::Int(250));
+            assert_eq!(
+                ctx.eval_value("h(250)").unwrap(),
+                crate::expr::Value::Int(250)
+            );
             let (_, m) = expression_error(ctx.eval_value("h(251)"));
             assert_eq!(m, "recursion depth limit exceeded");
         })
@@ -478,4 +484,3 @@ proptest! {
         prop_assert!(same(reparsed.eval(&[x, y]), c.eval(&[x, y])), "{}", e);
     }
 }
-

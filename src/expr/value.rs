@@ -215,7 +215,10 @@ pub(crate) fn binary(op: BinOp, a: Value, b: Value) -> VResult {
             BinOp::Rem => Int(x.checked_rem(y).unwrap_or(0)),
             BinOp::Pow if y < 0 && x == 0 => Real(f64::NAN),
             BinOp::Pow if y < 0 => Real(fx.powf(fy)),
-            BinOp::Pow => int_or_real(u32::try_from(y).ok().and_then(|e| x.checked_pow(e)), fx.powf(fy)),
+            BinOp::Pow => int_or_real(
+                u32::try_from(y).ok().and_then(|e| x.checked_pow(e)),
+                fx.powf(fy),
+            ),
             BinOp::Lt => Int(i64::from(x < y)),
             BinOp::Le => Int(i64::from(x <= y)),
             BinOp::Gt => Int(i64::from(x > y)),
@@ -357,11 +360,15 @@ fn v_log10(a: Value) -> VResult {
 }
 
 fn v_sin(a: Value) -> VResult {
-    lift(a, f64::sin, |(x, y)| (x.sin() * y.cosh(), x.cos() * y.sinh()))
+    lift(a, f64::sin, |(x, y)| {
+        (x.sin() * y.cosh(), x.cos() * y.sinh())
+    })
 }
 
 fn v_cos(a: Value) -> VResult {
-    lift(a, f64::cos, |(x, y)| (x.cos() * y.cosh(), -x.sin() * y.sinh()))
+    lift(a, f64::cos, |(x, y)| {
+        (x.cos() * y.cosh(), -x.sin() * y.sinh())
+    })
 }
 
 fn v_tan(a: Value) -> VResult {
@@ -373,11 +380,15 @@ fn v_tan(a: Value) -> VResult {
 }
 
 fn v_sinh(a: Value) -> VResult {
-    lift(a, f64::sinh, |(x, y)| (x.sinh() * y.cos(), x.cosh() * y.sin()))
+    lift(a, f64::sinh, |(x, y)| {
+        (x.sinh() * y.cos(), x.cosh() * y.sin())
+    })
 }
 
 fn v_cosh(a: Value) -> VResult {
-    lift(a, f64::cosh, |(x, y)| (x.cosh() * y.cos(), x.sinh() * y.sin()))
+    lift(a, f64::cosh, |(x, y)| {
+        (x.cosh() * y.cos(), x.sinh() * y.sin())
+    })
 }
 
 fn v_tanh(a: Value) -> VResult {
@@ -438,7 +449,11 @@ fn v_atanh(a: Value) -> VResult {
     if a.im() == 0.0 {
         // gnuplot: undefined for real |x| >= 1.
         let x = a.re();
-        return Ok(Value::Real(if x.abs() >= 1.0 { f64::NAN } else { x.atanh() }));
+        return Ok(Value::Real(if x.abs() >= 1.0 {
+            f64::NAN
+        } else {
+            x.atanh()
+        }));
     }
     // ½·ln((1 + z)/(1 - z))
     let (x, y) = a.parts();
