@@ -66,7 +66,7 @@ pub enum Error {
     },
     /// A user-typed expression or definition (gnuplot syntax, see [`crate::expr`]) that cannot be
     /// parsed or compiled. `Display` shows the message, the column and the text with a caret.
-    #[error("{message} at column {column}\n  {expression}\n  {caret}", caret = caret_line(*column))]
+    #[error("{message} at column {column}\n{}", quoted_with_caret(expression, *column))]
     Expression {
         /// The text as the user typed it.
         expression: String,
@@ -118,6 +118,28 @@ impl Error {
             source,
         }
     }
+}
+
+/// The expression indented on one line and a caret under 1-based `column` on the next; a long
+/// expression (more than 100 characters: 5,000 definitions in one `-d`) is cut to the 80
+/// characters around the column, with `…` where it was cut.
+fn quoted_with_caret(expression: &str, column: usize) -> String {
+    const LONG: usize = 100;
+    const HALF: usize = 40;
+    let chars: Vec<char> = expression.chars().collect();
+    if chars.len() <= LONG {
+        return format!("  {expression}\n  {}", caret_line(column));
+    }
+    let at = column.saturating_sub(1).min(chars.len());
+    let start = at.saturating_sub(HALF);
+    let end = (at + HALF).min(chars.len());
+    let mut line: String = if start > 0 { "…".into() } else { String::new() };
+    let caret_column = column - start + usize::from(start > 0);
+    line.extend(&chars[start..end]);
+    if end < chars.len() {
+        line.push('…');
+    }
+    format!("  {line}\n  {}", caret_line(caret_column))
 }
 
 /// A line with a caret under 1-based `column`.
