@@ -133,7 +133,11 @@ fn quoted_with_caret(expression: &str, column: usize) -> String {
     let at = column.saturating_sub(1).min(chars.len());
     let start = at.saturating_sub(HALF);
     let end = (at + HALF).min(chars.len());
-    let mut line: String = if start > 0 { "…".into() } else { String::new() };
+    let mut line: String = if start > 0 {
+        "…".into()
+    } else {
+        String::new()
+    };
     let caret_column = column - start + usize::from(start > 0);
     line.extend(&chars[start..end]);
     if end < chars.len() {

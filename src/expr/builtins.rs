@@ -1,8 +1,10 @@
 //! Built-in functions, operator semantics and the `rand` generator.
 //!
-//! Values are `f64`; gnuplot's integer operations are [`int_binary`] on integers carried in them. Where gnuplot would return a complex number (`sqrt(-1)`,
-//! `log(-1)`, `(-8)**(1/3.)`, `asin(2)`) the result here is NaN; poles give ±inf (`1/0`,
-//! `log(0)`). Evaluation never fails: the caller treats non-finite values as undefined points.
+//! These are the real functions of the fast `f64` program; gnuplot's integer operations are
+//! [`int_binary`] on integers carried in `f64`s. Where gnuplot's value is complex (`sqrt(-1)`,
+//! `log(-1)`, `(-8)**(1/3.)`, `asin(2)`) the result here is NaN and the value program (see
+//! `value.rs`) computes it; division by zero is NaN (gnuplot's undefined value), `log(0)` is
+//! -inf. Evaluation never fails: the caller treats non-finite values as undefined points.
 //!
 //! Special functions come from two pure-Rust crates: `libm` (the musl maths library: Bessel
 //! `j0 j1 y0 y1`, `erf`, `erfc`, `tgamma`, `lgamma`) and `puruspe` (inverse error function

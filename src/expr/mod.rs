@@ -20,21 +20,26 @@
 //!
 //! # Syntax
 //! Numbers (`1`, `1.5`, `1e-3`, `.5`), names, `+ - * / % **`, unary `-` `+` `!`, postfix `!`
-//! (factorial), `< <= > >= == !=`, `&&` `||` (short-circuit), `?:`, parentheses, calls. The
+//! (factorial), `< <= > >= == !=`, `&&` `||` (short-circuit), `?:`, parentheses, calls,
+//! complex constants `{re, im}`. The
 //! precedence table is in the parser's docs: `**` is right-associative and binds tighter than
 //! unary minus (`-2**2 = -4`). Bitwise operators (`& | ^ ~ << >>`) and strings are not supported.
 //!
-//! # Differences from gnuplot
+//! # Values, as in gnuplot
 //! - Integers are kept apart from reals as in gnuplot (`1/2 = 0`, `7/2*2 = 6`, `floor(3.5)/2 =
-//!   1`; `%` and `!` take integers only), but statically: every node of the compiled expression
-//!   has a type (parameters are real), see [`Compiled::is_integer`] and docs/gnuplot.md. The
-//!   values are `f64`s, integers carried exactly where an `f64` holds them.
-//! - No complex numbers: where gnuplot would give one (`sqrt(-1)`, `(-8)**(1/3.)`) the result is
-//!   NaN. Out-of-domain and overflowing results are NaN or ±inf, never an error: the caller
-//!   (plotting) treats non-finite values as undefined points. A NaN condition (`NaN < 1`,
-//!   `NaN ? a : b`, `NaN && x`) gives NaN: an undefined point stays undefined.
-//! - Recursive user functions are rejected (gnuplot would run them); the check happens when a
-//!   definition would close a cycle, and again when expanding.
+//!   1`; `%` and `!` take integers only), and complex values exist: `{1,2}`, `sqrt(-4) =
+//!   {0.0, 2.0}`, `log(-1)`, `(-8)**(1/3.)`, `real imag abs arg` (see [`Value`] and the rules
+//!   in its module). [`Context::eval_value`] gives gnuplot's value, [`format_value`] prints it.
+//! - Recursive user functions run (`fact(n) = n<=1 ? 1 : n*fact(n-1)`), `?:`, `&&`, `||` being
+//!   lazy; limits in [`program`].
+//! - A [`Compiled`] expression has two programs: a fast `f64` one (user functions inlined,
+//!   constants folded, static types) and the value program; [`Compiled::eval`] gives the real
+//!   a plot draws (NaN where gnuplot's value is complex or undefined), running the value
+//!   program only where the fast one gives NaN.
+//! - Differences: a real is accepted as a condition (`0.5 ? a : b`; gnuplot wants an
+//!   integer); a NaN condition (`NaN < 1`, `NaN ? a : b`) gives NaN: an undefined point stays
+//!   undefined. Evaluation errors are NaN in [`Compiled::eval`] and errors in
+//!   [`Context::eval_value`].
 //! - User constants are captured when an expression is compiled.
 //!
 //! # `rand` and threads

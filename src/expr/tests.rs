@@ -492,12 +492,18 @@ fn long_texts_are_quoted_around_the_error() {
     let shown = ctx.define_all(&text).unwrap_err().to_string();
     let lines: Vec<&str> = shown.lines().collect();
     assert_eq!(lines.len(), 3, "{shown}");
-    assert!(lines[0].starts_with("unknown variable `q` at column 10003"), "{shown}");
+    assert!(
+        lines[0].starts_with("unknown variable `q` at column 10003"),
+        "{shown}"
+    );
     assert!(shown.len() < 300, "{shown}");
     let quoted: Vec<char> = lines[1].chars().collect();
     let caret = lines[2].chars().position(|c| c == '^').unwrap();
     assert_eq!(quoted[caret], 'q', "{shown}");
-    assert!(lines[1].starts_with("  …") && lines[1].ends_with('…'), "{shown}");
+    assert!(
+        lines[1].starts_with("  …") && lines[1].ends_with('…'),
+        "{shown}"
+    );
     // Short texts are quoted whole.
     let shown = ctx.define_all("b = q").unwrap_err().to_string();
     assert!(shown.ends_with("\n  b = q\n      ^"), "{shown}");
