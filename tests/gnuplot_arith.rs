@@ -559,6 +559,8 @@ fn nesting_is_limited_not_chain_length() {
     assert!(err.contains("nested deeper than 64"), "{err}");
     // One message line, the expression once, one caret.
     assert_eq!(err.lines().count(), 3, "{err}");
-    assert_eq!(err.matches(&nested[..]).count(), 1, "{err}");
+    let quoted = err.lines().nth(1).unwrap();
+    assert_eq!(quoted.matches('x').count(), 1, "{err}");
+    assert!(quoted.chars().count() < 90, "cut around the column: {err}");
     assert_eq!(err.matches('^').count(), 1, "{err}");
 }
