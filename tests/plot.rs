@@ -158,7 +158,9 @@ fn square_root_draws_nothing_left_of_zero() {
         .unwrap();
     let lines = curve(&p, "curve 1: sqrt(x)");
     assert_eq!(lines.len(), 1);
-    assert!(lines[0].iter().all(|q| q.x >= 0.0));
+    // gnuplot's rule draws a complex value whose imaginary part is at most `zero` (1e-8) at its
+    // real part: sqrt(x) is drawn (as 0) down to x = -1e-16, which the refinement finds.
+    assert!(lines[0].iter().all(|q| q.x >= -1e-15), "{:?}", lines[0][0]);
     assert!(
         lines[0][0].x < 1e-9,
         "starts at the domain edge: {:?}",
