@@ -452,21 +452,13 @@ impl Compiled {
         if self.ops.is_empty() {
             return self.eval_values(args, rng);
         }
-        if !self.uses_rand {
-            let v = self.eval_fast(args, rng);
-            if !v.is_nan() {
-                return v;
-            }
-            // Undefined on the fast path: the value may be complex (`sqrt(-4)`), or complex on
-            // the way to a real (`real(sqrt(x))`, `abs(log(x))`).
-            return self.eval_values(args, rng);
-        }
         let saved = *rng;
         let v = self.eval_fast(args, rng);
         if !v.is_nan() {
             return v;
         }
-        // The same `rand` values the second time.
+        // Undefined on the fast path: the value may be complex (`sqrt(-4)`), or complex on the
+        // way to a real (`real(sqrt(x))`, `abs(log(x))`). Same `rand` values the second time.
         *rng = saved;
         self.eval_values(args, rng)
     }
