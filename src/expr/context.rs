@@ -290,13 +290,15 @@ impl Context {
     }
 
     /// Compiles `text` as a function of `params` (their values are passed to
-    /// [`Compiled::eval`] in this order). User functions are inlined and constants folded.
+    /// [`Compiled::eval`] in this order). The fast program inlines user functions and folds
+    /// constants; the value program calls them (see [`Compiled`]).
     ///
     /// # Errors
     /// [`Error::Expression`]: syntax errors, an unknown variable or function, a wrong number of
-    /// arguments, recursion, or an expression too deep or too large after expansion (the error
-    /// then quotes the definition where it was found). [`Error::Invalid`] for a bad or repeated
-    /// parameter name.
+    /// arguments (in every function the expression reaches), a chain of user functions nested
+    /// past gnuplot's recursion limit, an expression too large after inlining, `%` or `!` on a
+    /// value known to be real (the error then quotes the definition where it was found).
+    /// [`Error::Invalid`] for a bad or repeated parameter name.
     pub fn compile(&self, text: &str, params: &[&str]) -> Result<Compiled> {
         for (i, p) in params.iter().enumerate() {
             if !is_ident(p) || params[..i].contains(p) {
