@@ -212,7 +212,10 @@ fn errors_name_file_line_and_command_and_keep_earlier_pages() {
         ),
         ("set samples 0", "sampling rate must be from 2"),
         ("set samples 1e12", "sampling rate must be from 2"),
-        ("f(n) = n <= 1 ? 1 : n*f(n-1)", "recursive"),
+        (
+            "f(n) = f(n+1); print f(1)",
+            "recursion depth limit exceeded",
+        ),
         ("if (1) { print 1", "never closed"),
         ("set terminal nosuchterm", "unknown terminal"),
         ("replot", "no previous plot"),
@@ -255,8 +258,8 @@ fn expected_pages(script: &str) -> usize {
 }
 
 /// gnuplot's own demos (Debian's gnuplot-doc), run unmodified with `-o`: no error, one page a
-/// plot command, each page a valid SVG. (`surface1.dem` stops at its complex-number page:
-/// docs/gnuplot.md.)
+/// plot command, each page a valid SVG. (`surface1.dem` now runs to its end, but makes 26 pages
+/// for its 23 plot commands: docs/gnuplot.md.)
 #[test]
 fn gnuplot_demos_run_unmodified() {
     let Some(dir) = common::gnuplot_examples("gp-demos") else {
@@ -291,7 +294,7 @@ const CORPUS_DEFINITIONS: &str = "comb(n,k) = n!/(k!*(n-k)!)\nn = 7\nr = 7.0\nh 
 
 /// Expressions (real and integer arithmetic, the special functions) printed by gnuplot 5.4 and
 /// by trazo, compared to 6 significant digits; where gnuplot prints an integer, trazo must
-/// print the same digits. gnuplot's complex cases are not here yet (docs/gnuplot.md).
+/// print the same digits. Complex values, recursion and errors: tests/gnuplot_arith.rs.
 const CORPUS: &[&str] = &[
     "1/2",
     "7/2*2",
