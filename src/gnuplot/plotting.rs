@@ -15,7 +15,9 @@ use crate::error::{Error, Result};
 use crate::expr::{sample, table, Compiled};
 use crate::geom::{Point2, Point3};
 use crate::plot::{Plot2d, Sampler, DEFAULT_X_RANGE};
-use crate::surface::{splot, ContourOptions, IsoLines, SplotOptions, SurfaceGrid, SurfacePlot};
+use crate::surface::{
+    splot, ContourOptions, GnuplotFrame, IsoLines, SplotOptions, SurfaceGrid, SurfacePlot,
+};
 use std::rc::Rc;
 
 /// What an item draws.
@@ -788,6 +790,7 @@ impl Session {
         let mut surfaces = Vec::new();
         let mut any_function = false;
         let mut table_blocks = Vec::new();
+        let mut key = Vec::new();
         for item in &items {
             let bad = |e: Error| Error::from(c.error_at(item.at, e.to_string()));
             let sampler: Box<dyn Fn(usize, usize) -> Result<SurfaceGrid>> = match &item.source {
@@ -867,6 +870,14 @@ impl Session {
                         .into())
                 }
             }
+            let titled = match &item.title {
+                None => Some(default_title(item)),
+                Some(t) if t.is_empty() => None,
+                Some(t) => Some(t.clone()),
+            };
+            if s.key && s.surface && !item.nosurface {
+                key.extend(titled);
+            }
             if !s.surface || item.nosurface {
                 if contours {
                     surfaces.push(
@@ -918,17 +929,19 @@ impl Session {
             }),
             axes: true,
             page: self.sink.page_setup(),
+            frame: Some(GnuplotFrame::svg(usize::from(s.title.is_some()))),
+            key,
             ..SplotOptions::default()
         };
-        let (options, band) = titled_page(options, s.title.is_some());
         if !self.labels.is_empty() || !self.arrows.is_empty() {
             self.note("set label/arrow: drawn on 2D plots only; not on this splot");
         }
         let plot = splot(&surfaces, &options)
             .map_err(|e| Error::from(c.error_at(c.start, e.to_string())))?;
         let mut drawing = plot.drawing;
-        if let Some(title) = &s.title {
-            add_title(&mut drawing, title, band)
+        if let (Some(title), Some(frame)) = (&s.title, options.frame) {
+            let (w, h) = options.page.dimensions();
+            add_title(&mut drawing, title, frame.title_at(w, h))
                 .map_err(|e| Error::from(c.error_at(c.start, e.to_string())))?;
         }
         let notes = self.sink.page(drawing)?;
@@ -939,37 +952,13 @@ impl Session {
     }
 }
 
-/// Cap height of a 3D page's title, mm (the 2D plot's title size).
-const TITLE_SIZE: f64 = 4.5;
+/// Cap height of a 3D page's title, mm (gnuplot writes it in the svg terminal's 12 pt font).
+const TITLE_SIZE: f64 = 2.3;
 
-/// The options with the page shortened by a band for the title at the top (when there is one)
-/// and the band's height.
-fn titled_page(mut options: SplotOptions, titled: bool) -> (SplotOptions, f64) {
-    if !titled {
-        return (options, 0.0);
-    }
-    let (w, h) = options.page.dimensions();
-    let band = 2.0 * TITLE_SIZE;
-    options.page = options
-        .page
-        .with_size(crate::drawing::PaperSize::Custom {
-            width: w,
-            height: (h - band).max(h / 2.0),
-        })
-        .with_landscape(false);
-    (options, band)
-}
-
-/// Grows the page by `band` at the top and writes `title` there, centred, in stroke text.
-fn add_title(drawing: &mut crate::drawing::Drawing, title: &str, band: f64) -> Result<()> {
+/// Writes `title` centred on `at` (gnuplot's title position), in stroke text.
+fn add_title(drawing: &mut crate::drawing::Drawing, title: &str, at: Point2) -> Result<()> {
     use crate::text::{Anchor, StrokeFont};
-    drawing.page.height += band;
-    let at = Point2::new(
-        drawing.page.width / 2.0,
-        drawing.page.height - 0.5 * (band - TITLE_SIZE),
-    );
-    let strokes =
-        StrokeFont::roman_simplex().layout(title, TITLE_SIZE, at, Anchor::CENTRE_TOP, 0.0)?;
+    let strokes = StrokeFont::roman_simplex().layout(title, TITLE_SIZE, at, Anchor::CENTRE, 0.0)?;
     let pen = crate::drawing::Pen {
         number: 1,
         color: crate::drawing::Color::BLACK,

@@ -37,12 +37,14 @@
 
 mod axis;
 mod frame;
+mod gnuplot_tics;
 mod marks;
 mod plot2d;
 mod sampler;
 
 pub use axis::{tick_count, tick_label, Axis};
 pub use frame::{Frame, FrameStyle, KeyPlace};
+pub(crate) use gnuplot_tics::{gnuplot_autoscale, widened, TicStep};
 pub use marks::{mark, CurveStyle};
 pub use plot2d::{Aspect, Plot2d, PlotDrawing, DEFAULT_T_RANGE, DEFAULT_X_RANGE};
 pub use sampler::{Sampler, MAX_REFINE_EVALS, MAX_SAMPLES};

@@ -33,7 +33,8 @@ pub use axes::{axes, Axes, BoxMap, TicLabel};
 pub use contour::{contour_lines, ContourLine, Levels};
 pub use gnuplot_view::GnuplotView;
 pub use splot::{
-    splot, ContourOptions, ContourPlace, IsoLines, SplotOptions, Splotted, SurfacePlot,
+    splot, ContourOptions, ContourPlace, GnuplotFrame, IsoLines, SplotOptions, Splotted,
+    SurfacePlot,
 };
 pub use surface_grid::SurfaceGrid;
 

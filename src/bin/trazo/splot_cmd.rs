@@ -252,6 +252,7 @@ pub fn run(args: SplotArgs) -> Result<()> {
             width: 0.25,
         }),
         scale,
+        ..SplotOptions::default()
     };
     let plot = splot(&surfaces, &options)?;
     args.out.write(&plot.drawing)

@@ -20,13 +20,16 @@ use crate::curve::{bspline, bspline_closed, nice_range};
 use crate::drawing::scale::{ScaleChoice, Units};
 use crate::drawing::{Color, Drawing, PageSetup, Pen};
 use crate::error::{Error, Result};
+mod frame;
 mod page;
 
-use page::{add_axes, add_key, page_drawing};
+pub use frame::GnuplotFrame;
+use page::{add_axes, add_gnuplot_key, add_key, page_drawing};
 
 use crate::geom::clip::{clip_segment, ClipBox};
 use crate::geom::{Point2, Point3, Transform2, Vector3};
 use crate::hidden::{ScreenEdge, ScreenTriangle, NO_FACE};
+use crate::plot::TicStep;
 use crate::render::screen::{project_segment, push_view_triangle};
 use crate::render::{all_visible, split_screen, RenderStats, ScreenScene};
 use crate::view::View;
@@ -167,6 +170,13 @@ pub struct SplotOptions {
     /// largest standard one that fits for [`ScaleChoice::Auto`]), data read in these units, so
     /// that a face-on view (`view 0,0`) measures true on paper; too big a plot is an error.
     pub scale: Option<(ScaleChoice, Units)>,
+    /// `None` (default): the plot, text included, fitted to the page. `Some`: placed as
+    /// gnuplot places it on a terminal of the page's size (the z range and the ticslevel gap
+    /// together the box height, the picture taking the page's shape; [`GnuplotFrame`]).
+    pub frame: Option<GnuplotFrame>,
+    /// Key entries (a title and a line sample each) at the top right, above the contour
+    /// levels; drawn with gnuplot's placement ([`SplotOptions::frame`]) only.
+    pub key: Vec<String>,
 }
 
 impl Default for SplotOptions {
@@ -185,6 +195,8 @@ impl Default for SplotOptions {
             pen: Pen::default(),
             back_pen: None,
             scale: None,
+            frame: None,
+            key: Vec::new(),
         }
     }
 }
@@ -222,10 +234,17 @@ const LABELS: &str = "labels";
 
 /// The plotted range: the given one or the data's widened to tick values. A given x or y range
 /// keeps its order, so `--xrange 2:-2` mirrors the plot as in gnuplot (`reversed`); z is sorted.
-fn range_of(given: Option<(f64, f64)>, lo: f64, hi: f64, what: &'static str) -> Result<(f64, f64)> {
+fn range_of(
+    given: Option<(f64, f64)>,
+    lo: f64,
+    hi: f64,
+    what: &'static str,
+    gnuplot: bool,
+) -> Result<(f64, f64)> {
     let (a, b) = match given {
         Some((a, b)) if what != "z range" => (a, b),
         Some((a, b)) => (a.min(b), a.max(b)),
+        None if gnuplot => crate::plot::gnuplot_autoscale(lo, hi),
         None => nice_range(lo, hi, 7),
     };
     if !(a.is_finite() && b.is_finite()) {
@@ -263,16 +282,41 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
         .filter_map(|s| s.grid.bounds())
         .reduce(|(l1, h1), (l2, h2)| (l1.min(l2), h1.max(h2)))
         .ok_or_else(|| Error::invalid("surface", "no defined point to draw"))?;
-    let x = range_of(options.xrange, data.0.x, data.1.x, "x range")?;
-    let y = range_of(options.yrange, data.0.y, data.1.y, "y range")?;
-    let z = range_of(options.zrange, data.0.z, data.1.z, "z range")?;
+    let gnuplot = options.frame.is_some();
+    // gnuplot's tic step comes from the range given, or else from the data's extent (before
+    // the range is widened to it).
+    let step = |given: Option<(f64, f64)>, lo: f64, hi: f64| {
+        let (a, b) = given.unwrap_or_else(|| crate::plot::widened(lo, hi));
+        TicStep::for_span(b - a)
+    };
+    let tic_steps = gnuplot.then(|| {
+        [
+            step(options.xrange, data.0.x, data.1.x),
+            step(options.yrange, data.0.y, data.1.y),
+            step(options.zrange, data.0.z, data.1.z),
+        ]
+    });
+    let x = range_of(options.xrange, data.0.x, data.1.x, "x range", gnuplot)?;
+    let y = range_of(options.yrange, data.0.y, data.1.y, "y range", gnuplot)?;
+    let z = range_of(options.zrange, data.0.z, data.1.z, "z range", gnuplot)?;
+    // gnuplot fits the z range and the gap below it into the box height together.
+    let scale_z = match options.frame {
+        Some(_) => options.view.scale_z / (1.0 + options.ticslevel),
+        None => options.view.scale_z,
+    };
     let map = BoxMap {
         lo: Point3::new(x.0, y.0, z.0),
         hi: Point3::new(x.1, y.1, z.1),
-        scale_z: options.view.scale_z,
+        scale_z,
         ticslevel: options.ticslevel,
         half: Vector3::ONE,
     };
+    if options.scale.is_some() && options.frame.is_some() {
+        return Err(Error::invalid(
+            "scale",
+            "a true scale and gnuplot's page placement exclude each other",
+        ));
+    }
     let (map, data_per_box_unit) = if options.scale.is_some() {
         if options.view.scale != 1.0 {
             return Err(Error::invalid(
@@ -324,20 +368,51 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
         Some(c) => add_contours(&mut screen, surfaces, &map, c)?,
         None => Vec::new(),
     };
+    // With gnuplot's placement the page map is known before the text is laid out, so text is
+    // set in page millimetres (undistorted by the page's shape).
+    let to_page = options.frame.map(|f| {
+        let (w, h) = options.page.dimensions();
+        f.screen_to_page(w, h, options.view.scale)
+    });
     if options.axes {
-        add_axes(&mut screen, &map, &options.pen)?;
-    }
-    if let Some(c) = &options.contour {
-        if c.per_level && !levels.is_empty() {
-            add_key(&mut screen, &levels)?;
+        add_axes(&mut screen, &map, &options.pen, to_page, tic_steps)?;
+        if options.frame.is_some() {
+            let style = screen.style(AXES, &options.pen);
+            for [p, q] in corner_poles(surfaces, &map, &view, clip.is_some()) {
+                screen.push_segment(p, q, [NO_FACE; 2], style);
+            }
         }
+    }
+    let key_levels = match &options.contour {
+        Some(c) if c.per_level => levels.as_slice(),
+        _ => &[],
+    };
+    match options.frame.zip(to_page) {
+        Some(gnuplot) if !(key_levels.is_empty() && options.key.is_empty()) => {
+            let titles: Vec<(&str, u32)> = options
+                .key
+                .iter()
+                .map(|t| (t.as_str(), front_style))
+                .collect();
+            add_gnuplot_key(&mut screen, &titles, key_levels, gnuplot, &options.page)?;
+        }
+        None if !key_levels.is_empty() => add_key(&mut screen, key_levels)?,
+        _ => {}
     }
     let visible = if options.hidden3d {
         split_screen(&screen, &|_, _| {})
     } else {
         all_visible(&screen)
     };
-    page_drawing(screen, &visible, map, levels, options, data_per_box_unit)
+    page_drawing(
+        screen,
+        &visible,
+        map,
+        levels,
+        options,
+        data_per_box_unit,
+        to_page,
+    )
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -458,6 +533,75 @@ fn surface_primitives(
     for (e, style) in rows.into_iter().flatten() {
         screen.push_edge(e, style, false);
     }
+}
+
+/// gnuplot's corner poles (`draw_3d_graphbox`): at each corner of the base other than the z
+/// axis's, a vertical from the base plane to the highest surface corner standing over it (box
+/// space), when a drawn surface's grid corner lies on that corner of the x and y ranges and in
+/// the z range.
+fn corner_poles(
+    surfaces: &[SurfacePlot],
+    map: &BoxMap,
+    view: &View,
+    z_clipped: bool,
+) -> Vec<[Point3; 2]> {
+    let base = map.apply(Point3::new(0.0, 0.0, map.base_z())).z;
+    // [x side][y side] → (lowest, highest) box z over that corner, from the base plane.
+    let mut extent = [[(base, base); 2]; 2];
+    let tol = |lo: f64, hi: f64| 1e-8 * (hi - lo).abs().max(1e-300);
+    let side = |v: f64, lo: f64, hi: f64| {
+        if (v - lo).abs() <= tol(lo, hi) {
+            Some(0)
+        } else if (v - hi).abs() <= tol(lo, hi) {
+            Some(1)
+        } else {
+            None
+        }
+    };
+    for s in surfaces.iter().filter(|s| s.lines != IsoLines::None) {
+        let (nu, nv) = s.grid.size();
+        for (i, j) in [(0, 0), (nu - 1, 0), (0, nv - 1), (nu - 1, nv - 1)] {
+            let Some(p) = s.grid.point(i, j) else {
+                continue;
+            };
+            let in_z = (map.lo.z.min(map.hi.z)..=map.lo.z.max(map.hi.z)).contains(&p.z);
+            if z_clipped && !in_z {
+                continue;
+            }
+            let (Some(a), Some(b)) = (side(p.x, map.lo.x, map.hi.x), side(p.y, map.lo.y, map.hi.y))
+            else {
+                continue;
+            };
+            let z = map.apply(p).z;
+            let e = &mut extent[a][b];
+            *e = (e.0.min(z), e.1.max(z));
+        }
+    }
+    let corner = |a: usize, b: usize| {
+        let c = map.apply(Point3::new(
+            [map.lo.x, map.hi.x][a],
+            [map.lo.y, map.hi.y][b],
+            map.lo.z,
+        ));
+        (c.x, c.y)
+    };
+    // The z axis stands at the corner leftmost on the screen (as in `axes`).
+    let screen_x = |(x, y): (f64, f64)| view.project(Point3::new(x, y, base)).map_or(0.0, |s| s.x);
+    let corners = [(0, 0), (1, 0), (1, 1), (0, 1)];
+    let z_axis = corners
+        .iter()
+        .copied()
+        .min_by(|&(a, b), &(c, d)| screen_x(corner(a, b)).total_cmp(&screen_x(corner(c, d))))
+        .unwrap_or((0, 0));
+    corners
+        .iter()
+        .filter(|&&c| c != z_axis)
+        .filter_map(|&(a, b)| {
+            let (lo, hi) = extent[a][b];
+            let (x, y) = corner(a, b);
+            (hi > lo).then(|| [Point3::new(x, y, lo), Point3::new(x, y, hi)])
+        })
+        .collect()
 }
 
 fn add_contours(

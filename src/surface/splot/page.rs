@@ -1,20 +1,67 @@
 //! The page side of [`splot`](super::splot): tic labels and the contour key in stroke text,
 //! and the walk from visible intervals to a fitted page [`Drawing`].
 
-use super::{SplotOptions, Splotted, AXES, LABELS};
-use crate::drawing::{Drawing, Pen};
+use super::{GnuplotFrame, SplotOptions, Splotted, AXES, LABELS};
+use crate::drawing::{Drawing, PageSetup, Pen};
 use crate::error::Result;
 use crate::geom::{Point2, Transform2};
 use crate::hidden::NO_FACE;
+use crate::plot::TicStep;
 use crate::render::{assemble, page_map_for_extent, Assembly, RenderOptions, ScreenScene};
-use crate::surface::axes::{axes, screen_direction, BoxMap};
+use crate::surface::axes::{axes, axes_with_tics, screen_direction, BoxMap};
 use crate::text::{Anchor, HAlign, StrokeFont, VAlign};
 
 const LABEL_HEIGHT: f64 = 0.06;
+/// Cap height of tic labels and key entries on a page placed as gnuplot's, mm (the cap height
+/// of gnuplot's 12 pt svg font).
+const LABEL_MM: f64 = 2.3;
 
-pub(super) fn add_axes(screen: &mut ScreenScene, map: &BoxMap, pen: &Pen) -> Result<()> {
+/// Alignment of a label pushed along direction `d` (unit) from its anchor point.
+fn anchor_for(d: Point2) -> Anchor {
+    let h = if d.x > 0.35 {
+        HAlign::Left
+    } else if d.x < -0.35 {
+        HAlign::Right
+    } else {
+        HAlign::Centre
+    };
+    let v = if d.y > 0.5 {
+        VAlign::Baseline
+    } else if d.y < -0.5 {
+        VAlign::Top
+    } else {
+        VAlign::Middle
+    };
+    Anchor::new(h, v)
+}
+
+/// Strokes laid out on the page (mm) carried back to screen units, for the page map to place.
+fn page_text_to_screen(strokes: Vec<Vec<Point2>>, to_page: &Transform2) -> Vec<Vec<Point2>> {
+    let back = to_page.inverse().unwrap_or(Transform2::IDENTITY);
+    strokes
+        .into_iter()
+        .map(|s| s.into_iter().map(|p| back.apply(p)).collect())
+        .collect()
+}
+
+/// Box edges, tics and tic labels. With `to_page` (gnuplot's placement) the labels are laid out
+/// in page millimetres; otherwise in screen units, to be fitted with the rest. With
+/// `tic_steps`, the tics of x, y and z are the multiples of those steps (none for `None`);
+/// otherwise 1–2–5 steps.
+pub(super) fn add_axes(
+    screen: &mut ScreenScene,
+    map: &BoxMap,
+    pen: &Pen,
+    to_page: Option<Transform2>,
+    tic_steps: Option<[Option<TicStep>; 3]>,
+) -> Result<()> {
     let view = screen.view;
-    let a = axes(map, &view);
+    let a = match tic_steps {
+        Some(steps) => axes_with_tics(map, &view, &|k, lo, hi| {
+            steps[k].map_or_else(Vec::new, |s| s.tics(lo, hi))
+        }),
+        None => axes(map, &view),
+    };
     let style = screen.style(AXES, pen);
     for [p, q] in a.segments {
         screen.push_segment(p, q, [NO_FACE; 2], style);
@@ -26,42 +73,85 @@ pub(super) fn add_axes(screen: &mut ScreenScene, map: &BoxMap, pen: &Pen) -> Res
             continue;
         };
         let d = screen_direction(&view, l.at, l.outward);
-        let h = if d.x > 0.35 {
-            HAlign::Left
-        } else if d.x < -0.35 {
-            HAlign::Right
-        } else {
-            HAlign::Centre
+        let strokes = match &to_page {
+            None => {
+                let origin = at.truncate() + d * (1.2 * LABEL_HEIGHT);
+                font.layout(&l.text, LABEL_HEIGHT, origin, anchor_for(d), 0.0)?
+            }
+            Some(m) => {
+                let d = m.apply_vector(d).normalize_or_zero();
+                let origin = m.apply(at.truncate()) + d * (1.5 * LABEL_MM);
+                let strokes = font.layout(&l.text, LABEL_MM, origin, anchor_for(d), 0.0)?;
+                page_text_to_screen(strokes, m)
+            }
         };
-        let v = if d.y > 0.5 {
-            VAlign::Baseline
-        } else if d.y < -0.5 {
-            VAlign::Top
-        } else {
-            VAlign::Middle
-        };
-        let origin = at.truncate() + d * (1.2 * LABEL_HEIGHT);
-        let strokes = font.layout(&l.text, LABEL_HEIGHT, origin, Anchor::new(h, v), 0.0)?;
         screen.texts.push((label_style, strokes));
+    }
+    Ok(())
+}
+
+/// The style of the contour layer of `level`.
+fn level_style(screen: &ScreenScene, level: f64) -> u32 {
+    screen
+        .styles
+        .find_layer(&format!("contour {}", crate::expr::format_g(level, 6)))
+        .unwrap_or(0)
+}
+
+/// gnuplot's key: at the plot area's top right, one entry a line, its text right-aligned
+/// before its line sample: the `titles` (each with its sample's style), then the contour
+/// levels.
+pub(super) fn add_gnuplot_key(
+    screen: &mut ScreenScene,
+    titles: &[(&str, u32)],
+    levels: &[f64],
+    (frame, to_page): (GnuplotFrame, Transform2),
+    page: &PageSetup,
+) -> Result<()> {
+    let font = StrokeFont::roman_simplex();
+    let label_style = screen.style(LABELS, &Pen::default());
+    let (w, h) = page.dimensions();
+    let corner = frame.key_corner(w, h);
+    let sample = 4.0 * frame.char_width + frame.tic;
+    let entries = titles
+        .iter()
+        .map(|&(t, style)| (t.to_string(), style))
+        .chain(
+            levels
+                .iter()
+                .rev()
+                .map(|&l| (crate::expr::format_g(l, 6), level_style(screen, l))),
+        )
+        .collect::<Vec<_>>();
+    for (row, (text, style)) in entries.into_iter().enumerate() {
+        let y = corner.y - (row as f64 + 0.5) * frame.char_height;
+        let x1 = corner.x - frame.char_width;
+        let line = vec![Point2::new(x1 - sample, y), Point2::new(x1, y)];
+        let at = Point2::new(x1 - sample - frame.char_width, y);
+        let strokes = font.layout(&text, LABEL_MM, at, Anchor::RIGHT_MIDDLE, 0.0)?;
+        screen
+            .texts
+            .push((style, page_text_to_screen(vec![line], &to_page)));
+        screen
+            .texts
+            .push((label_style, page_text_to_screen(strokes, &to_page)));
     }
     Ok(())
 }
 
 /// A key: for each level a line sample on its layer and the level value, right of the plot.
 pub(super) fn add_key(screen: &mut ScreenScene, levels: &[f64]) -> Result<()> {
+    let font = StrokeFont::roman_simplex();
+    let label_style = screen.style(LABELS, &Pen::default());
     let (lo, hi) = screen.edge_bounds().unwrap_or((Point2::ZERO, Point2::ONE));
     let x0 = hi.x + 0.15;
-    let font = StrokeFont::roman_simplex();
     for (k, level) in levels.iter().enumerate().rev() {
         let row = (levels.len() - 1 - k) as f64;
         let y = hi.y - row * 1.8 * LABEL_HEIGHT;
         if y < lo.y {
             break;
         }
-        let style = screen
-            .styles
-            .find_layer(&format!("contour {}", crate::expr::format_g(*level, 6)))
-            .unwrap_or(0);
+        let style = level_style(screen, *level);
         let line = vec![Point2::new(x0, y), Point2::new(x0 + 0.2, y)];
         screen.texts.push((style, vec![line]));
         let text = crate::expr::format_g(*level, 6);
@@ -72,7 +162,6 @@ pub(super) fn add_key(screen: &mut ScreenScene, levels: &[f64]) -> Result<()> {
             Anchor::new(HAlign::Left, VAlign::Middle),
             0.0,
         )?;
-        let label_style = screen.style(LABELS, &Pen::default());
         screen.texts.push((label_style, strokes));
     }
     Ok(())
@@ -92,10 +181,12 @@ pub(super) fn page_drawing(
     levels: Vec<f64>,
     options: &SplotOptions,
     data_per_box_unit: f64,
+    to_page: Option<Transform2>,
 ) -> Result<Splotted> {
     let bounds = screen.bounds_with_text();
-    let fit = match options.scale {
-        Some(scale) => {
+    let fit = match (to_page, options.scale) {
+        (Some(m), _) => m,
+        (None, Some(scale)) => {
             let in_data = Transform2::scale(data_per_box_unit, data_per_box_unit);
             let extent = bounds.map(|(lo, hi)| (in_data.apply(lo), in_data.apply(hi)));
             let how = RenderOptions {
@@ -105,7 +196,7 @@ pub(super) fn page_drawing(
             };
             in_data.then(page_map_for_extent(extent, &how)?)
         }
-        None => {
+        (None, None) => {
             let (lo, hi) = bounds.unwrap_or((Point2::ZERO, Point2::ONE));
             let (w, h) = options.page.dimensions();
             options.page.fit(lo, hi).then(
