@@ -1,7 +1,9 @@
-//! trazo's pages of gnuplot's 2D demos against gnuplot's own: both as SVG, rendered to PNG by
-//! rsvg-convert, compared as ink masks inside their plot frames (found as the longest dark rows
-//! and columns, then resampled to one grid), so that a curve in the wrong place, a missing
-//! curve or a wrong range fails while fonts and key layouts may differ.
+//! trazo's pages of gnuplot's demos against gnuplot's own: both as SVG, rendered to PNG by
+//! rsvg-convert, compared as ink masks. 2D pages are compared inside their plot frames (found
+//! as the longest dark rows and columns, then resampled to one grid), so that a curve in the
+//! wrong place, a missing curve or a wrong range fails while fonts and key layouts may differ.
+//! 3D pages are placed on the page as gnuplot places them, so they are compared whole, on a
+//! pixel for pixel (a pixel of slack): a surface drawn taller, shifted or at another view fails.
 
 mod common;
 
@@ -61,14 +63,34 @@ fn png_mask(svg: &Path) -> Mask {
     common::ink_mask(&std::fs::read(&png).unwrap())
 }
 
-/// `demo` with `set output "g-NN.svg"` before each plot command, for gnuplot's svg terminal.
+/// Whether `word` is gnuplot's `plot`, `splot` or `replot` or an abbreviation gnuplot takes
+/// (`p`, `sp`, `rep`).
+fn is_plot_word(word: &str) -> bool {
+    let abbreviates = |full: &str, shortest: usize| {
+        word.len() >= shortest && word.len() <= full.len() && full.starts_with(word)
+    };
+    abbreviates("plot", 1) || abbreviates("splot", 2) || abbreviates("replot", 3)
+}
+
+/// `demo` with `set output "g-NN.svg"` before each plot command, for gnuplot's svg terminal (a
+/// whole `set multiplot` … `unset multiplot` is one page, as in trazo).
 fn numbered_for_gnuplot(demo: &str) -> (String, usize) {
     let mut out = String::from("set terminal svg size 600,480\n");
     let mut n = 0;
     let mut continued = false;
+    let mut in_multiplot = false;
     for line in demo.lines() {
         let t = line.trim_start();
-        let is_plot = t.starts_with("plot ") || t.starts_with("splot ") || t.starts_with("replot");
+        let mut words = t.split(|c: char| c.is_whitespace() || c == ';');
+        let word = words.next();
+        let second = words.find(|w| !w.is_empty()).unwrap_or("");
+        let multiplot = second.len() >= 5 && "multiplot".starts_with(second);
+        let starts_multiplot = word == Some("set") && multiplot;
+        if word == Some("unset") && multiplot {
+            in_multiplot = false;
+        }
+        let is_plot = word.is_some_and(is_plot_word) && !in_multiplot || starts_multiplot;
+        in_multiplot |= starts_multiplot;
         if is_plot && !continued {
             n += 1;
             out.push_str(&format!("set output \"g-{n:02}.svg\"\n"));
@@ -109,37 +131,7 @@ fn two_d_demo_pages_match_gnuplots_own() {
     let mut report = Vec::new();
     let mut failures = Vec::new();
     for (demo, pages) in demos {
-        let text = std::fs::read_to_string(dir.join(format!("{demo}.dem"))).unwrap();
-        let (script, _) = numbered_for_gnuplot(&text);
-        let sub = dir.join(demo);
-        std::fs::create_dir_all(&sub).unwrap();
-        for entry in std::fs::read_dir(&dir).unwrap() {
-            let p = entry.unwrap().path();
-            if p.is_file() {
-                std::fs::copy(&p, sub.join(p.file_name().unwrap())).unwrap();
-            }
-        }
-        std::fs::write(sub.join("g.gp"), script).unwrap();
-        let out = Command::new("gnuplot")
-            .current_dir(&sub)
-            .arg("g.gp")
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "gnuplot {demo}: {}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        let out = Command::new(env!("CARGO_BIN_EXE_trazo"))
-            .current_dir(&sub)
-            .args(["gnuplot", &format!("{demo}.dem"), "-o", "t-%02d.svg"])
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "trazo {demo}: {}",
-            String::from_utf8_lossy(&out.stderr)
-        );
+        let sub = run_both(&dir, demo);
         for &n in *pages {
             let ours = png_mask(&sub.join(format!("t-{n:02}.svg")));
             let theirs = png_mask(&sub.join(format!("g-{n:02}.svg")));
@@ -169,10 +161,166 @@ fn two_d_demo_pages_match_gnuplots_own() {
         }
     }
     eprintln!("{}", report.join("\n"));
-    // docs/gnuplot-demo-table.py reads this report into the table of docs/gnuplot.md.
-    if let Some(path) = std::env::var_os("TRAZO_PICTURE_REPORT") {
-        std::fs::write(path, report.join("\n") + "\n").unwrap();
-    }
+    write_report("2d", &report);
     assert!(failures.is_empty(), "{}", failures.join("\n"));
     assert_eq!(compared, 17);
+}
+
+/// docs/gnuplot-demo-table.py reads these reports (`TRAZO_PICTURE_REPORT=FILE`: the 2D pages'
+/// in FILE, the 3D pages' in FILE.3d) into the table of docs/gnuplot.md.
+fn write_report(which: &str, report: &[String]) {
+    if let Some(path) = std::env::var_os("TRAZO_PICTURE_REPORT") {
+        let mut path = std::path::PathBuf::from(path);
+        if which == "3d" {
+            path.as_mut_os_string().push(".3d");
+        }
+        std::fs::write(path, report.join("\n") + "\n").unwrap();
+    }
+}
+
+/// Runs `demo` (copied with the examples into `dir/demo/`) through gnuplot, one numbered SVG a
+/// plot command (`g-NN.svg`), and through `trazo gnuplot -o t-%02d.svg`; both must succeed.
+fn run_both(dir: &Path, demo: &str) -> std::path::PathBuf {
+    let text = std::fs::read_to_string(dir.join(format!("{demo}.dem"))).unwrap();
+    let (script, _) = numbered_for_gnuplot(&text);
+    let sub = dir.join(demo);
+    std::fs::create_dir_all(&sub).unwrap();
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let p = entry.unwrap().path();
+        if p.is_file() {
+            std::fs::copy(&p, sub.join(p.file_name().unwrap())).unwrap();
+        }
+    }
+    std::fs::write(sub.join("g.gp"), script).unwrap();
+    let out = Command::new("gnuplot")
+        .current_dir(&sub)
+        .arg("g.gp")
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "gnuplot {demo}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let out = Command::new(env!("CARGO_BIN_EXE_trazo"))
+        .current_dir(&sub)
+        .args(["gnuplot", &format!("{demo}.dem"), "-o", "t-%02d.svg"])
+        .output()
+        .unwrap();
+    // surface1.dem stops at line 228 (`{1,0}`: complex values, docs/gnuplot.md "Not done
+    // yet"), after the pages compared here.
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        out.status.success() || (demo == "surface1" && stderr.contains("surface1.dem:228:")),
+        "trazo {demo}: {stderr}"
+    );
+    sub
+}
+
+/// Cell size, pixels, of the 3D comparison.
+const CELL: usize = 1;
+
+/// The mask on a grid of `cell`-pixel cells (a cell has ink when a pixel in it has).
+fn coarse(mask: &Mask, cell: usize) -> Mask {
+    let (w, h, ink) = mask;
+    let (cw, ch) = (w.div_ceil(cell), h.div_ceil(cell));
+    let mut out = vec![false; cw * ch];
+    for y in 0..*h {
+        for x in 0..*w {
+            if ink[y * w + x] {
+                out[(y / cell) * cw + x / cell] = true;
+            }
+        }
+    }
+    (cw, ch, out)
+}
+
+/// The 3D pages whose ink agrees with gnuplot's to 85 % both ways (whole pages, text included;
+/// the others to 70 %).
+const MATCHING_3D: &[(&str, usize)] = &[
+    ("hidden", 1),
+    ("hidden", 2),
+    ("hidden", 3),
+    ("hidden", 5),
+    ("surface1", 3),
+    ("surface1", 4),
+    ("surface1", 5),
+    ("surface1", 6),
+    ("surface1", 7),
+    ("surface1", 8),
+    ("contours", 1),
+    ("contours", 2),
+    ("contours", 4),
+    ("contours", 5),
+    ("contours", 6),
+];
+
+#[test]
+fn three_d_demo_pages_overlay_gnuplots_own() {
+    let Some(dir) = common::gnuplot_examples("gp-pictures-3d") else {
+        return;
+    };
+    if !common::tool("gnuplot") || !common::tool("rsvg-convert") {
+        return;
+    }
+    // (demo, pages): trazo's page n is gnuplot's page n for these demos.
+    let demos: &[(&str, &[usize])] = &[
+        ("hidden", &[1, 2, 3, 4, 5, 6, 7]),
+        ("surface1", &[2, 3, 4, 5, 6, 7, 8, 9]),
+        ("contours", &[1, 2, 3, 4, 5, 6]),
+    ];
+    let mut compared = 0;
+    let mut report = Vec::new();
+    let mut failures = Vec::new();
+    for (demo, pages) in demos {
+        let sub = run_both(&dir, demo);
+        for &n in *pages {
+            let ours = coarse(&png_mask(&sub.join(format!("t-{n:02}.svg"))), CELL);
+            let theirs = coarse(&png_mask(&sub.join(format!("g-{n:02}.svg"))), CELL);
+            let ours_in_theirs = common::ink_agreement(&ours, &theirs);
+            let theirs_in_ours = common::ink_agreement(&theirs, &ours);
+            report.push(format!(
+                "{demo} page {n}: {ours_in_theirs:.3} of ours on gnuplot's ink, {theirs_in_ours:.3} of gnuplot's on ours"
+            ));
+            let floor = if MATCHING_3D.contains(&(*demo, n)) {
+                0.85
+            } else {
+                0.7
+            };
+            if !(ours_in_theirs > floor && theirs_in_ours > floor) {
+                failures.push(format!(
+                    "{demo} page {n} differs from gnuplot's: {ours_in_theirs:.3} / {theirs_in_ours:.3} (pictures in {})",
+                    sub.display()
+                ));
+            }
+            compared += 1;
+        }
+    }
+    // The measure tells pictures apart: our first hidden.dem page against gnuplot's third (the
+    // same box and view, another surface), and against its own first page moved by 8 pixels
+    // (a third of a character), agree far less than the pages above.
+    let hidden = dir.join("hidden");
+    let ours = png_mask(&hidden.join("t-01.svg"));
+    let shifted = {
+        let (w, h, ink) = &ours;
+        let moved = (0..w * h)
+            .map(|i| i % w >= 8 && ink[i - 8])
+            .collect::<Vec<bool>>();
+        (*w, *h, moved)
+    };
+    let theirs = coarse(&png_mask(&hidden.join("g-01.svg")), CELL);
+    let other = coarse(&png_mask(&hidden.join("g-03.svg")), CELL);
+    let ours = coarse(&ours, CELL);
+    for (what, a, b) in [
+        ("another surface", &ours, &other),
+        ("moved by 8 px", &coarse(&shifted, CELL), &theirs),
+    ] {
+        let (x, y) = (common::ink_agreement(a, b), common::ink_agreement(b, a));
+        eprintln!("control, {what}: {x:.3} / {y:.3}");
+        assert!(x.max(y) < 0.6, "{what}: {x:.3} / {y:.3}");
+    }
+    eprintln!("{}", report.join("\n"));
+    write_report("3d", &report);
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+    assert_eq!(compared, 21);
 }
