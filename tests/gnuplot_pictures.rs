@@ -324,3 +324,91 @@ fn three_d_demo_pages_overlay_gnuplots_own() {
     assert!(failures.is_empty(), "{}", failures.join("\n"));
     assert_eq!(compared, 21);
 }
+
+/// A script drawn by gnuplot (svg, 600 × 480) and by trazo, both rendered by rsvg-convert: the
+/// ink agreement of the whole pages, ours on gnuplot's and gnuplot's on ours. `name` names the
+/// scratch directory, returned (the pictures `g.svg` and `t.svg` stay there).
+fn script_agreement(name: &str, script: &str) -> (f64, f64, std::path::PathBuf) {
+    let dir = common::scratch(name);
+    std::fs::write(dir.join("t.gp"), script).unwrap();
+    let g = format!("set terminal svg size 600,480\nset output \"g.svg\"\n{script}");
+    std::fs::write(dir.join("g.gp"), g).unwrap();
+    let out = Command::new("gnuplot")
+        .current_dir(&dir)
+        .arg("g.gp")
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "gnuplot {name}");
+    let out = Command::new(env!("CARGO_BIN_EXE_trazo"))
+        .current_dir(&dir)
+        .args(["gnuplot", "t.gp", "-o", "t.svg"])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "trazo {name}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let ours = coarse(&png_mask(&dir.join("t.svg")), CELL);
+    let theirs = coarse(&png_mask(&dir.join("g.svg")), CELL);
+    (
+        common::ink_agreement(&ours, &theirs),
+        common::ink_agreement(&theirs, &ours),
+        dir,
+    )
+}
+
+fn gnuplot_and_rsvg() -> bool {
+    if !common::tool("gnuplot") || !common::tool("rsvg-convert") {
+        return false;
+    }
+    true
+}
+
+/// hidden3d's folds: a coarse surface seen from low down has cells whose triangles show both
+/// sides; gnuplot draws their diagonals (`bentover`, the default) or not (`nobentover`). The
+/// folds are gnuplot's ink of the first page that its second lacks; trazo's `bentover` page
+/// must cover them, its `nobentover` page must not, and both pages overlay gnuplot's.
+#[test]
+fn hidden3d_draws_the_folds_of_cells_that_bend_over() {
+    if !gnuplot_and_rsvg() {
+        return;
+    }
+    let script = |option: &str| {
+        format!(
+            "set isosamples 7\nset hidden3d {option}\nset view 80,20\nset xrange [-2:2]\n\
+             set yrange [-2:2]\nsplot sin(x*2)*cos(y*1.5)*2\n"
+        )
+    };
+    let mut pages = Vec::new();
+    for option in ["bentover", "nobentover"] {
+        let (a, b, dir) = script_agreement(&format!("gp-fold-{option}"), &script(option));
+        eprintln!("{option}: {a:.3} / {b:.3}");
+        assert!(a > 0.75 && b > 0.85, "{option}: {a:.3} / {b:.3}");
+        pages.push((png_mask(&dir.join("g.svg")), png_mask(&dir.join("t.svg"))));
+    }
+    let [(g_bent, t_bent), (g_flat, t_flat)] = [pages.remove(0), pages.remove(0)];
+    // gnuplot's folds: ink of its bentover page farther than a pixel from its nobentover ink.
+    let (w, h, _) = g_bent;
+    let near = |m: &Mask, x: usize, y: usize| {
+        (y.saturating_sub(1)..=(y + 1).min(h - 1))
+            .any(|y| (x.saturating_sub(1)..=(x + 1).min(w - 1)).any(|x| m.2[y * w + x]))
+    };
+    let folds: Vec<(usize, usize)> = (0..w * h)
+        .map(|i| (i % w, i / w))
+        .filter(|&(x, y)| g_bent.2[y * w + x] && !near(&g_flat, x, y))
+        .collect();
+    assert!(
+        folds.len() > 300,
+        "gnuplot draws folds: {} pixels",
+        folds.len()
+    );
+    let covered = |t: &Mask| {
+        folds.iter().filter(|&&(x, y)| near(t, x, y)).count() as f64 / folds.len() as f64
+    };
+    let (with, without) = (covered(&t_bent), covered(&t_flat));
+    eprintln!(
+        "gnuplot's folds covered by trazo's bentover page {with:.3}, nobentover {without:.3}"
+    );
+    assert!(with > 0.8 && without < 0.5, "{with:.3} / {without:.3}");
+}

@@ -917,6 +917,7 @@ impl Session {
             view: s.view,
             perspective: None,
             hidden3d: s.hidden3d,
+            bentover: s.bentover,
             xrange: xr.both().or(any_function.then_some(x_fun)),
             yrange: yr.both().or(any_function.then_some(y_fun)),
             zrange: zr.both(),

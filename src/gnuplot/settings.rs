@@ -147,6 +147,9 @@ pub struct Settings {
     pub polar: bool,
     /// `set hidden3d`.
     pub hidden3d: bool,
+    /// `set hidden3d bentover` (gnuplot's default): the diagonal of a cell whose two triangles
+    /// show different sides is drawn; `nobentover` leaves it out.
+    pub bentover: bool,
     /// `set surface` / `unset surface`.
     pub surface: bool,
     /// `set contour base|surface|both`.
@@ -193,6 +196,7 @@ impl Default for Settings {
             parametric: false,
             polar: false,
             hidden3d: false,
+            bentover: true,
             surface: true,
             contour: None,
             levels: Levels::default(),
@@ -425,7 +429,14 @@ impl Session {
             s.dummy = ["t".into(), "y".into()];
         } else if is("hid$den3d") {
             s.hidden3d = true;
-            c.rest();
+            let (_, rest) = c.rest();
+            for word in rest.split_whitespace() {
+                match word {
+                    "bentover" => s.bentover = true,
+                    "nobentover" => s.bentover = false,
+                    _ => {}
+                }
+            }
         } else if is("su$rface") {
             s.surface = true;
             c.rest();

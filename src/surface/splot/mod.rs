@@ -147,6 +147,10 @@ pub struct SplotOptions {
     pub perspective: Option<f64>,
     /// Remove hidden lines (gnuplot's `set hidden3d`); off: a wire frame.
     pub hidden3d: bool,
+    /// With `hidden3d`, also draw the diagonal of a cell whose two triangles show different
+    /// sides to the viewer (gnuplot's `bentover`, its default): the fold of a cell that bends
+    /// over. Off (default here): only the iso lines.
+    pub bentover: bool,
     /// x range of the box (default: the data's, widened to nice values).
     pub xrange: Option<(f64, f64)>,
     /// y range of the box.
@@ -185,6 +189,7 @@ impl Default for SplotOptions {
             view: GnuplotView::default(),
             perspective: None,
             hidden3d: false,
+            bentover: false,
             xrange: None,
             yrange: None,
             zrange: None,
@@ -358,6 +363,7 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
             &map,
             clip,
             options.hidden3d,
+            options.hidden3d && options.bentover,
             face_base,
             [front_style, back_style],
         );
@@ -422,6 +428,7 @@ fn surface_primitives(
     map: &BoxMap,
     clip: Option<ClipBox<Point3>>,
     hidden3d: bool,
+    bentover: bool,
     face_base: u32,
     [front_style, back_style]: [u32; 2],
 ) {
@@ -533,6 +540,53 @@ fn surface_primitives(
     for (e, style) in rows.into_iter().flatten() {
         screen.push_edge(e, style, false);
     }
+    if bentover && s.lines != IsoLines::None {
+        for (a, b, faces) in folds(g, map, &view, face) {
+            let Some((pa, pb)) = (match &clip {
+                Some(slab) => clip_segment(a, b, slab),
+                None => Some((a, b)),
+            }) else {
+                continue;
+            };
+            if let Some(e) = project_segment(&view, map.apply(pa), map.apply(pb), faces) {
+                screen.push_edge(e, front_style, false);
+            }
+        }
+    }
+}
+
+/// The folds of a grid: the diagonal `(i, j)–(i+1, j+1)` (the split of
+/// [`SurfaceGrid::cell_triangles`]) of every cell whose two triangles face opposite ways from
+/// the viewer, with the cell's face (its own triangles never hide it).
+fn folds(
+    g: &SurfaceGrid,
+    map: &BoxMap,
+    view: &View,
+    face: impl Fn(usize, usize) -> u32,
+) -> Vec<(Point3, Point3, [u32; 2])> {
+    let (nu, nv) = g.size();
+    let mut out = Vec::new();
+    for j in 0..nv - 1 {
+        for i in 0..nu - 1 {
+            if !g.cell_defined(i, j) {
+                continue;
+            }
+            let facing = |tri: [(usize, usize); 3]| {
+                let p = tri.map(|(a, b)| map.apply(g.point(a, b).unwrap_or_default()));
+                let n = (p[1] - p[0]).cross(p[2] - p[0]);
+                n.dot(view.toward_viewer((p[0] + p[1] + p[2]) * (1.0 / 3.0)))
+            };
+            let [t1, t2] = SurfaceGrid::cell_triangles(i, j);
+            let (f1, f2) = (facing(t1), facing(t2));
+            if f1 * f2 < 0.0 {
+                let (a, b) = (g.point(i, j), g.point(i + 1, j + 1));
+                if let (Some(a), Some(b)) = (a, b) {
+                    out.push((a, b, [face(i, j), NO_FACE]));
+                }
+            }
+        }
+    }
+    out
 }
 
 /// gnuplot's corner poles (`draw_3d_graphbox`): at each corner of the base other than the z
