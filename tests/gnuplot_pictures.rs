@@ -412,3 +412,43 @@ fn hidden3d_draws_the_folds_of_cells_that_bend_over() {
     );
     assert!(with > 0.8 && without < 0.5, "{with:.3} / {without:.3}");
 }
+
+/// `set view equal xy|xyz` (the plot area made square, x and y — and z — at one scale) and
+/// `set view map` (scale 1.425, the key in the frame's corner, gnuplot's automatic contour
+/// levels `5, 0` for this saddle) overlay gnuplot's pages; each page fails against another's.
+#[test]
+fn view_equal_and_map_overlay_gnuplots_pages() {
+    if !gnuplot_and_rsvg() {
+        return;
+    }
+    let scripts = [
+        (
+            "equal-xyz",
+            "set view equal xyz\nset xrange [-3:3]\nset yrange [-1:1]\nsplot x*y/2\n",
+        ),
+        (
+            "equal-xy",
+            "set view equal xy\nset xrange [-3:3]\nset yrange [-1:1]\nsplot x*y\n",
+        ),
+        (
+            "map",
+            "set view map\nset contour\nunset surface\nset xrange [-3:3]\nset yrange [-2:2]\n\
+             splot x**2-y**2\n",
+        ),
+    ];
+    let mut dirs = Vec::new();
+    for (name, script) in scripts {
+        let (a, b, dir) = script_agreement(&format!("gp-view-{name}"), script);
+        eprintln!("{name}: {a:.3} / {b:.3}");
+        assert!(a > 0.8 && b > 0.8, "{name}: {a:.3} / {b:.3}");
+        dirs.push(dir);
+    }
+    // The equal-xyz page is flatter than the equal-xy one: each fails against the other.
+    let xyz = coarse(&png_mask(&dirs[0].join("t.svg")), CELL);
+    let xy = coarse(&png_mask(&dirs[1].join("g.svg")), CELL);
+    let (a, b) = (
+        common::ink_agreement(&xyz, &xy),
+        common::ink_agreement(&xy, &xyz),
+    );
+    assert!(a.min(b) < 0.7, "xyz against xy: {a:.3} / {b:.3}");
+}

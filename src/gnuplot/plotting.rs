@@ -16,7 +16,8 @@ use crate::expr::{sample, table, Compiled};
 use crate::geom::{Point2, Point3};
 use crate::plot::{Plot2d, Sampler, DEFAULT_X_RANGE};
 use crate::surface::{
-    splot, ContourOptions, GnuplotFrame, IsoLines, SplotOptions, SurfaceGrid, SurfacePlot,
+    splot, ContourOptions, GnuplotFrame, GnuplotView, IsoLines, SplotOptions, SurfaceGrid,
+    SurfacePlot,
 };
 use std::rc::Rc;
 
@@ -913,8 +914,18 @@ impl Session {
             self.note("nothing left to draw in this splot; no page");
             return Ok(());
         }
+        // gnuplot's map view is drawn at 1.425 times `set view map scale`.
+        let view = if s.view_map {
+            GnuplotView {
+                scale: 1.425 * s.view.scale,
+                ..s.view
+            }
+        } else {
+            s.view
+        };
         let options = SplotOptions {
-            view: s.view,
+            view,
+            equal: s.view_equal,
             perspective: None,
             hidden3d: s.hidden3d,
             bentover: s.bentover,

@@ -9,7 +9,7 @@ use super::words::Cursor;
 use crate::error::Result;
 use crate::expr::format_g;
 use crate::plot::{CurveStyle, KeyPlace, MAX_SAMPLES};
-use crate::surface::{ContourPlace, GnuplotView, Levels};
+use crate::surface::{ContourPlace, GnuplotView, Levels, ViewEqual};
 
 /// An axis range; `None` is autoscaled (`*`).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -160,6 +160,10 @@ pub struct Settings {
     pub smooth_contours: bool,
     /// `set view`.
     pub view: GnuplotView,
+    /// `set view equal xy|xyz` (`noequal`: [`ViewEqual::Off`]).
+    pub view_equal: ViewEqual,
+    /// `set view map`: gnuplot's map view (scale 1.3 times `set view map scale`).
+    pub view_map: bool,
     /// `set ticslevel` / `set xyplane relative`.
     pub ticslevel: f64,
     /// `set dummy`: the variables of curves and surfaces.
@@ -202,6 +206,8 @@ impl Default for Settings {
             levels: Levels::default(),
             smooth_contours: false,
             view: GnuplotView::default(),
+            view_equal: ViewEqual::Off,
+            view_map: false,
             ticslevel: 0.5,
             dummy: ["x".into(), "y".into()],
             zero: 1e-8,
@@ -764,19 +770,42 @@ impl Session {
 
     fn view(&mut self, c: &mut Cursor<'_>) -> Result<()> {
         if c.eat("map") {
-            c.eat("scale");
-            if !c.at_end() {
-                self.number(c, false)?;
+            let mut scale = 1.0;
+            if c.eat("scale") {
+                let at = c.offset();
+                scale = self.number(c, false)?;
+                if !(scale.is_finite() && scale > 0.0) {
+                    return Err(c.error_at(at, "expected a positive scale").into());
+                }
             }
             self.settings.view.rot_x = 0.0;
             self.settings.view.rot_z = 0.0;
+            self.settings.view.scale = scale;
+            self.settings.view_map = true;
             return Ok(());
         }
-        if c.eat("eq$ual") || c.eat("noeq$ual") || c.eat("az$imuth") {
+        if c.eat("eq$ual") {
+            self.settings.view_equal = if c.at_end() || c.eat("xy") {
+                ViewEqual::Xy
+            } else if c.eat("xyz") {
+                ViewEqual::Xyz
+            } else {
+                return Err(c.error("expected xy or xyz").into());
+            };
+            c.expect_end()?;
+            return Ok(());
+        }
+        if c.eat("noeq$ual") {
+            self.settings.view_equal = ViewEqual::Off;
+            c.expect_end()?;
+            return Ok(());
+        }
+        if c.eat("az$imuth") {
             c.rest();
-            self.note("set view equal/azimuth: not applied");
+            self.note("set view azimuth: not applied");
             return Ok(());
         }
+        self.settings.view_map = false;
         let mut v = self.settings.view;
         let at = c.offset();
         for slot in 0..4 {
@@ -864,6 +893,8 @@ impl Session {
             s.isosamples = d.isosamples;
         } else if is("vi$ew") {
             s.view = d.view;
+            s.view_equal = d.view_equal;
+            s.view_map = false;
         } else if NOT_DRAWN.iter().any(|spec| is(spec)) {
             c.rest();
             return Ok(());

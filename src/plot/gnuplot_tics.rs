@@ -30,13 +30,19 @@ impl TicStep {
     /// 0.05, 0.1, 0.2, 0.5, 1 or 2 times `p` as `20 / n` passes 40, 20, 10, 4, 2 and 0.5, and
     /// `ceil(n) · p` below that.
     pub fn for_span(span: f64) -> Option<TicStep> {
+        Self::for_span_aiming(span, GUIDE)
+    }
+
+    /// The step for `span` aiming at `guide` tics instead of 20 (gnuplot's contour levels
+    /// use `2 (levels + 1)`).
+    pub fn for_span_aiming(span: f64, guide: f64) -> Option<TicStep> {
         let span = span.abs();
         if !(span.is_finite() && span > 0.0) {
             return None;
         }
         let e = span.log10().floor() as i32;
         let xnorm = span / scale10(1.0, e);
-        let per_decade = GUIDE / xnorm;
+        let per_decade = guide / xnorm;
         let (mantissa, exponent) = if per_decade > 40.0 {
             (5.0, e - 2)
         } else if per_decade > 20.0 {

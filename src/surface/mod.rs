@@ -34,7 +34,7 @@ pub use contour::{contour_lines, ContourLine, Levels};
 pub use gnuplot_view::GnuplotView;
 pub use splot::{
     splot, ContourOptions, ContourPlace, GnuplotFrame, IsoLines, SplotOptions, Splotted,
-    SurfacePlot,
+    SurfacePlot, ViewEqual,
 };
 pub use surface_grid::SurfaceGrid;
 

@@ -25,6 +25,8 @@ pub struct GnuplotFrame {
     pub char_height: f64,
     /// Tic length, mm (`h_tic`, `v_tic`).
     pub tic: f64,
+    /// The plot area cut to a centred square (gnuplot does so for `set view equal`).
+    pub square: bool,
 }
 
 impl GnuplotFrame {
@@ -36,6 +38,7 @@ impl GnuplotFrame {
             char_width: 8.4 * PX,
             char_height: 18.0 * PX,
             tic: 9.0 * PX,
+            square: false,
         }
     }
 
@@ -43,7 +46,16 @@ impl GnuplotFrame {
     pub fn plot_bounds(&self, width: f64, height: f64) -> [f64; 4] {
         let side = 2.0 * self.char_width + self.tic;
         let top = height - self.char_height * (self.title_lines as f64 + 1.5) - PX;
-        [side, width - side, 2.5 * self.char_height + PX, top]
+        let [l, r, b, t] = [side, width - side, 2.5 * self.char_height + PX, top];
+        if !self.square {
+            return [l, r, b, t];
+        }
+        let cut = 0.5 * ((r - l) - (t - b));
+        if cut > 0.0 {
+            [l + cut, r - cut, b, t]
+        } else {
+            [l, r, b - cut, t + cut]
+        }
     }
 
     /// The map from the view's screen (box units, the box centred at the origin) to the page:

@@ -95,6 +95,18 @@ impl SurfacePlot {
     }
 }
 
+/// gnuplot's `set view equal`: the same scale on x and y (`Xy`), and on z too (`Xyz`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ViewEqual {
+    /// Each axis fills the box (default).
+    #[default]
+    Off,
+    /// x and y at one scale, the longer filling the box.
+    Xy,
+    /// x, y and z at one scale (the view's `scale_z` no longer applies).
+    Xyz,
+}
+
 /// Where contours are drawn (gnuplot's `set contour base|surface|both`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum ContourPlace {
@@ -181,6 +193,8 @@ pub struct SplotOptions {
     /// Key entries (a title and a line sample each) at the top right, above the contour
     /// levels; drawn with gnuplot's placement ([`SplotOptions::frame`]) only.
     pub key: Vec<String>,
+    /// `set view equal xy|xyz` (with gnuplot's placement the plot area is also made square).
+    pub equal: ViewEqual,
 }
 
 impl Default for SplotOptions {
@@ -202,6 +216,7 @@ impl Default for SplotOptions {
             scale: None,
             frame: None,
             key: Vec::new(),
+            equal: ViewEqual::Off,
         }
     }
 }
@@ -322,6 +337,20 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
             "a true scale and gnuplot's page placement exclude each other",
         ));
     }
+    let map = match options.equal {
+        ViewEqual::Off => map,
+        equal => {
+            let range = map.hi - map.lo;
+            let longer = range.x.abs().max(range.y.abs());
+            let mut m = map;
+            m.half = Vector3::new(range.x.abs() / longer, range.y.abs() / longer, 1.0);
+            if equal == ViewEqual::Xyz {
+                // z at the scale of x and y, the ticslevel gap included in gnuplot's box.
+                m.scale_z = range.z.abs() / longer;
+            }
+            m
+        }
+    };
     let (map, data_per_box_unit) = if options.scale.is_some() {
         if options.view.scale != 1.0 {
             return Err(Error::invalid(
@@ -371,13 +400,17 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
         face_base += ((nu - 1) * (nv - 1)) as u32;
     }
     let levels = match &options.contour {
-        Some(c) => add_contours(&mut screen, surfaces, &map, c)?,
+        Some(c) => add_contours(&mut screen, surfaces, &map, c, options.frame.is_some())?,
         None => Vec::new(),
     };
     // With gnuplot's placement the page map is known before the text is laid out, so text is
     // set in page millimetres (undistorted by the page's shape).
     let to_page = options.frame.map(|f| {
         let (w, h) = options.page.dimensions();
+        let f = GnuplotFrame {
+            square: f.square || options.equal != ViewEqual::Off,
+            ..f
+        };
         f.screen_to_page(w, h, options.view.scale)
     });
     if options.axes {
@@ -394,13 +427,26 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
         _ => &[],
     };
     match options.frame.zip(to_page) {
-        Some(gnuplot) if !(key_levels.is_empty() && options.key.is_empty()) => {
+        Some((frame, m)) if !(key_levels.is_empty() && options.key.is_empty()) => {
             let titles: Vec<(&str, u32)> = options
                 .key
                 .iter()
                 .map(|t| (t.as_str(), front_style))
                 .collect();
-            add_gnuplot_key(&mut screen, &titles, key_levels, gnuplot, &options.page)?;
+            let (w, h) = options.page.dimensions();
+            // A map (seen from straight above) has its key in the frame's corner, as a 2D plot.
+            let corner = if options.view.rot_x == 0.0 {
+                let (hx, hy) = (map.half.x, map.half.y);
+                let top = [(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)]
+                    .into_iter()
+                    .filter_map(|(x, y)| view.project(Point3::new(x, y, map.z_half())))
+                    .map(|p| m.apply(p.truncate()))
+                    .fold(Point2::splat(f64::NEG_INFINITY), Point2::max);
+                top - Point2::splat(frame.tic)
+            } else {
+                frame.key_corner(w, h)
+            };
+            add_gnuplot_key(&mut screen, &titles, key_levels, (frame, m), corner)?;
         }
         None if !key_levels.is_empty() => add_key(&mut screen, key_levels)?,
         _ => {}
@@ -589,6 +635,20 @@ fn folds(
     out
 }
 
+/// gnuplot's `cntrparam levels auto n` (contour.c): the step is the tic step gnuplot would
+/// choose for the data's z extent aiming at `2 (n + 1)` tics, and the levels are its multiples
+/// above the one at or below `zmin`, up to `zmax`.
+fn gnuplot_auto_levels(n: usize, zmin: f64, zmax: f64) -> Vec<f64> {
+    match TicStep::for_span_aiming(zmax - zmin, 2.0 * (n as f64 + 1.0)) {
+        Some(step) => step
+            .tics(zmin, zmax)
+            .into_iter()
+            .filter(|z| *z > zmin)
+            .collect(),
+        None => Vec::new(),
+    }
+}
+
 /// gnuplot's corner poles (`draw_3d_graphbox`): at each corner of the base other than the z
 /// axis's, a vertical from the base plane to the highest surface corner standing over it (box
 /// space), when a drawn surface's grid corner lies on that corner of the x and y ranges and in
@@ -663,6 +723,7 @@ fn add_contours(
     surfaces: &[SurfacePlot],
     map: &BoxMap,
     c: &ContourOptions,
+    gnuplot_levels: bool,
 ) -> Result<Vec<f64>> {
     // Automatic levels come from the data's z extent (within the z range), not from the box,
     // which is widened to tick values.
@@ -680,9 +741,11 @@ fn add_contours(
     } else {
         (map.lo.z, map.hi.z)
     };
-    let levels: Vec<f64> = c
-        .levels
-        .values(zmin, zmax)?
+    let values = match (&c.levels, gnuplot_levels) {
+        (Levels::Auto(n), true) => gnuplot_auto_levels(*n, zmin, zmax),
+        (levels, _) => levels.values(zmin, zmax)?,
+    };
+    let levels: Vec<f64> = values
         .into_iter()
         .filter(|l| (map.lo.z..=map.hi.z).contains(l))
         .collect();

@@ -2,7 +2,7 @@
 //! and the walk from visible intervals to a fitted page [`Drawing`].
 
 use super::{GnuplotFrame, SplotOptions, Splotted, AXES, LABELS};
-use crate::drawing::{Drawing, PageSetup, Pen};
+use crate::drawing::{Drawing, Pen};
 use crate::error::Result;
 use crate::geom::{Point2, Transform2};
 use crate::hidden::NO_FACE;
@@ -98,7 +98,7 @@ fn level_style(screen: &ScreenScene, level: f64) -> u32 {
         .unwrap_or(0)
 }
 
-/// gnuplot's key: at the plot area's top right, one entry a line, its text right-aligned
+/// gnuplot's key: from its top right `corner` (page mm) down, one entry a line, its text right-aligned
 /// before its line sample: the `titles` (each with its sample's style), then the contour
 /// levels.
 pub(super) fn add_gnuplot_key(
@@ -106,12 +106,10 @@ pub(super) fn add_gnuplot_key(
     titles: &[(&str, u32)],
     levels: &[f64],
     (frame, to_page): (GnuplotFrame, Transform2),
-    page: &PageSetup,
+    corner: Point2,
 ) -> Result<()> {
     let font = StrokeFont::roman_simplex();
     let label_style = screen.style(LABELS, &Pen::default());
-    let (w, h) = page.dimensions();
-    let corner = frame.key_corner(w, h);
     let sample = 4.0 * frame.char_width + frame.tic;
     let entries = titles
         .iter()

@@ -211,3 +211,17 @@ fn a_reversed_x_range_mirrors_the_plot() {
     assert!(ap.x < aq.x, "x grows to the right at view 60,30");
     assert!(bp.x > bq.x, "with xrange 3:-3 it grows to the left");
 }
+
+/// gnuplot 5.4's `levels auto 5` on the page's own data extents (its key lists these levels).
+#[test]
+fn automatic_levels_as_gnuplot_picks_them() {
+    // splot [-3:3] [-2:2] x**2-y**2: z from -4 to 9; gnuplot's key shows 5 and 0.
+    assert_eq!(super::gnuplot_auto_levels(5, -4.0, 9.0), vec![0.0, 5.0]);
+    // hidden.dem page 6 (glass.dat using 1, z from -0.666926 to 0.681825): 0.5, 0, -0.5.
+    assert_eq!(
+        super::gnuplot_auto_levels(5, -0.666926, 0.681825),
+        vec![-0.5, 0.0, 0.5]
+    );
+    // An empty extent has none.
+    assert!(super::gnuplot_auto_levels(5, 1.0, 1.0).is_empty());
+}
