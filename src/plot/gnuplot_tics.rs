@@ -162,3 +162,165 @@ mod tests {
         assert!(TicStep::for_span(0.0).is_none() && gnuplot_tics(1.0, f64::NAN).is_empty());
     }
 }
+
+/// `set xtics start, incr, end` (start and end optional: `set xtics incr`, `set xtics a, b`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TicSeries {
+    /// First tic (`None`: the multiples of `incr` from the range's start).
+    pub start: Option<f64>,
+    /// Step; negative steps run down from `start`.
+    pub incr: f64,
+    /// Last tic at most (`None`: the range's end).
+    pub end: Option<f64>,
+}
+
+/// One axis's tic settings, as gnuplot's `set xtics`/`unset xtics` leave them.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AxisTics {
+    /// Tics drawn at all (`unset xtics`: no tics, no labels).
+    pub on: bool,
+    /// Tic marks repeated on the opposite border (`mirror`, gnuplot's default for x and y).
+    pub mirror: bool,
+    /// A series instead of automatic tics.
+    pub series: Option<TicSeries>,
+    /// Explicit tics `("label" pos, …)`: these alone, or added to the series or automatic ones
+    /// with `add`. A `None` label prints the value.
+    pub list: Vec<(f64, Option<String>)>,
+    /// `add`: the list comes on top of the other tics.
+    pub add: bool,
+}
+
+impl Default for AxisTics {
+    fn default() -> Self {
+        Self {
+            on: true,
+            mirror: true,
+            series: None,
+            list: Vec::new(),
+            add: false,
+        }
+    }
+}
+
+/// Most tics a series or list gives one axis.
+const MAX_AXIS_TICS: usize = 1000;
+
+impl AxisTics {
+    /// Whether automatic tics are replaced (by a series or a list).
+    pub fn is_given(&self) -> bool {
+        self.series.is_some() || !self.list.is_empty()
+    }
+
+    /// The tics inside `min..=max` (either order) with their labels, in increasing value:
+    /// none when off; else the series' (or `auto`'s) values labelled by `label`, with the
+    /// list's tics instead or added.
+    pub fn tics(
+        &self,
+        min: f64,
+        max: f64,
+        auto: &dyn Fn(f64, f64) -> Vec<f64>,
+        label: &dyn Fn(f64) -> String,
+    ) -> Vec<(f64, String)> {
+        if !self.on {
+            return Vec::new();
+        }
+        let (lo, hi) = (min.min(max), min.max(max));
+        let slack = 1e-9 * (hi - lo).abs();
+        let inside = |v: f64| v >= lo - slack && v <= hi + slack;
+        let mut out: Vec<(f64, String)> = Vec::new();
+        if self.list.is_empty() || self.add {
+            let values = match self.series {
+                Some(s) => series_values(s, lo, hi),
+                None => auto(lo, hi),
+            };
+            out.extend(values.into_iter().map(|v| (v, label(v))));
+        }
+        for (v, text) in &self.list {
+            if inside(*v) {
+                // A listed tic replaces a computed one at the same place.
+                out.retain(|(w, _)| (w - v).abs() > slack);
+                out.push((*v, text.clone().unwrap_or_else(|| label(*v))));
+            }
+        }
+        out.retain(|(v, _)| inside(*v));
+        out.sort_by(|a, b| a.0.total_cmp(&b.0));
+        out.truncate(MAX_AXIS_TICS);
+        out
+    }
+}
+
+/// The values of a series inside `lo..=hi`, `start + k·incr` (clean of `-0`).
+fn series_values(s: TicSeries, lo: f64, hi: f64) -> Vec<f64> {
+    let incr = s.incr.abs();
+    if !(incr.is_finite() && incr > 0.0) {
+        return Vec::new();
+    }
+    // A negative step runs down from start: the same values, from end up to start.
+    let (first, last) = if s.incr > 0.0 {
+        (s.start, s.end)
+    } else {
+        (s.end, s.start)
+    };
+    let from = first.map_or(lo, |f| f.max(lo));
+    let to = last.map_or(hi, |l| l.min(hi));
+    let origin = first.unwrap_or(0.0);
+    let slack = 1e-9;
+    let k0 = ((from - origin) / incr - slack).ceil();
+    let k1 = ((to - origin) / incr + slack).floor();
+    let mut out = Vec::new();
+    let mut k = k0;
+    while k <= k1 && out.len() < MAX_AXIS_TICS {
+        // To 12 significant digits: away goes the binary noise of k·incr (0.8999999999999999
+        // is 0.9).
+        let v: f64 = format!("{:.11e}", origin + k * incr)
+            .parse()
+            .unwrap_or(origin + k * incr);
+        out.push(if v == 0.0 { 0.0 } else { v });
+        k += 1.0;
+    }
+    out
+}
+
+#[cfg(test)]
+mod axis_tics_tests {
+    use super::*;
+
+    fn label(v: f64) -> String {
+        crate::expr::format_g(v, 6)
+    }
+
+    #[test]
+    fn series_lists_and_unset() {
+        let auto = |lo: f64, hi: f64| TicStep::for_span(hi - lo).unwrap().tics(lo, hi);
+        let series = |start, incr, end| AxisTics {
+            series: Some(TicSeries { start, incr, end }),
+            ..AxisTics::default()
+        };
+        let values = |t: &AxisTics, lo, hi| -> Vec<f64> {
+            t.tics(lo, hi, &auto, &label).into_iter().map(|(v, _)| v).collect()
+        };
+        // hidden.dem: set ztics -1,0.5,1 on z -1…1.
+        assert_eq!(values(&series(Some(-1.0), 0.5, Some(1.0)), -1.0, 1.0), [-1.0, -0.5, 0.0, 0.5, 1.0]);
+        // set xtics 0.3 on 0…1: multiples of the step, clean decimals.
+        assert_eq!(values(&series(None, 0.3, None), 0.0, 1.0), [0.0, 0.3, 0.6, 0.9]);
+        assert_eq!(values(&series(None, 0.1, None), 0.25, 0.75), [0.3, 0.4, 0.5, 0.6, 0.7]);
+        // set xtics 2,5 on 0…20: from 2 upwards.
+        assert_eq!(values(&series(Some(2.0), 5.0, None), 0.0, 20.0), [2.0, 7.0, 12.0, 17.0]);
+        // A negative step counts down from start.
+        assert_eq!(values(&series(Some(10.0), -5.0, Some(0.0)), -20.0, 20.0), [0.0, 5.0, 10.0]);
+        let list = AxisTics {
+            list: vec![(1.0, Some("a".into())), (2.0, None), (9.0, Some("out".into()))],
+            ..AxisTics::default()
+        };
+        assert_eq!(
+            list.tics(0.0, 5.0, &auto, &label),
+            vec![(1.0, "a".to_string()), (2.0, "2".to_string())]
+        );
+        let added = AxisTics { add: true, ..list };
+        let both = added.tics(0.0, 2.0, &auto, &label);
+        assert_eq!(values(&added, 0.0, 2.0), [0.0, 0.5, 1.0, 1.5, 2.0]);
+        assert_eq!(both[2].1, "a", "the listed label wins");
+        let off = AxisTics { on: false, ..AxisTics::default() };
+        assert!(off.tics(0.0, 1.0, &auto, &label).is_empty());
+    }
+}
