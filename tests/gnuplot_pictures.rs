@@ -452,3 +452,62 @@ fn view_equal_and_map_overlay_gnuplots_pages() {
     );
     assert!(a.min(b) < 0.7, "xyz against xy: {a:.3} / {b:.3}");
 }
+
+/// The share of the pixels of `only` that `t` has ink within a pixel of.
+fn covered(only: &[(usize, usize)], t: &Mask) -> f64 {
+    let (w, h, ink) = t;
+    let near = |x: usize, y: usize| {
+        (y.saturating_sub(1)..=(y + 1).min(h - 1))
+            .any(|y| (x.saturating_sub(1)..=(x + 1).min(w - 1)).any(|x| ink[y * w + x]))
+    };
+    only.iter().filter(|&&(x, y)| near(x, y)).count() as f64 / only.len().max(1) as f64
+}
+
+/// The ink of `a` farther than a pixel from any ink of `b`.
+fn only_in(a: &Mask, b: &Mask) -> Vec<(usize, usize)> {
+    let (w, h, ink) = a;
+    (0..w * h)
+        .map(|i| (i % w, i / w))
+        .filter(|&(x, y)| ink[y * w + x] && covered(&[(x, y)], b) == 0.0)
+        .collect()
+}
+
+/// `set ztics start,incr,end`, a labelled `set xtics` list and `unset ytics` on a 3D page:
+/// trazo's page overlays gnuplot's. What the settings change in gnuplot's picture (ink they
+/// add: the list's labels, the finer z tics; ink they remove: the y tics) is what they change
+/// in trazo's.
+#[test]
+fn tic_settings_on_a_3d_page_as_gnuplots() {
+    if !gnuplot_and_rsvg() {
+        return;
+    }
+    let surface = "set xrange [-3:3]\nset yrange [-3:3]\nsplot sin(x)*cos(y)\n";
+    let tics =
+        "set ztics -1,0.25,1\nset xtics (\"left\" -3, \"mid\" 0, \"right\" 3)\nunset ytics\n";
+    let (a, b, with) = script_agreement("gp-tics-3d", &format!("{tics}{surface}"));
+    eprintln!("tics: {a:.3} / {b:.3}");
+    assert!(a > 0.8 && b > 0.8, "tics: {a:.3} / {b:.3}");
+    let (.., without) = script_agreement("gp-tics-3d-auto", surface);
+    let page = |dir: &Path, who: &str| png_mask(&dir.join(format!("{who}.svg")));
+    let (g_with, g_without) = (page(&with, "g"), page(&without, "g"));
+    let (t_with, t_without) = (page(&with, "t"), page(&without, "t"));
+    let added = only_in(&g_with, &g_without);
+    let removed = only_in(&g_without, &g_with);
+    let (add_with, add_without) = (covered(&added, &t_with), covered(&added, &t_without));
+    let (rem_with, rem_without) = (covered(&removed, &t_with), covered(&removed, &t_without));
+    eprintln!(
+        "ink the settings add ({} px): trazo {add_with:.3} with them, {add_without:.3} without; \
+         ink they remove ({} px): {rem_with:.3} with, {rem_without:.3} without",
+        added.len(),
+        removed.len()
+    );
+    assert!(added.len() > 200 && removed.len() > 200);
+    assert!(
+        add_with > add_without + 0.25,
+        "{add_with:.3} / {add_without:.3}"
+    );
+    assert!(
+        rem_without > rem_with + 0.25,
+        "{rem_with:.3} / {rem_without:.3}"
+    );
+}

@@ -34,6 +34,7 @@ mod session;
 mod settings;
 mod shapes;
 mod show;
+mod tics;
 mod words;
 
 pub use output::{PageSink, Terminal};

@@ -550,6 +550,8 @@ impl Session {
             .with_sampler(sampler)
             .with_key(s.key)
             .with_key_place(s.key_place)
+            .with_tics(0, s.tics[0].clone())
+            .with_tics(1, s.tics[1].clone())
             .with_zero_axes(s.zero_axes)
             .with_aspect(if s.equal_axes {
                 crate::plot::Aspect::Equal
@@ -926,6 +928,7 @@ impl Session {
         let options = SplotOptions {
             view,
             equal: s.view_equal,
+            tics: s.tics.clone(),
             perspective: None,
             hidden3d: s.hidden3d,
             bentover: s.bentover,

@@ -8,7 +8,7 @@ use super::session::Session;
 use super::words::Cursor;
 use crate::error::Result;
 use crate::expr::format_g;
-use crate::plot::{CurveStyle, KeyPlace, MAX_SAMPLES};
+use crate::plot::{AxisTics, CurveStyle, KeyPlace, MAX_SAMPLES};
 use crate::surface::{ContourPlace, GnuplotView, Levels, ViewEqual};
 
 /// An axis range; `None` is autoscaled (`*`).
@@ -162,6 +162,8 @@ pub struct Settings {
     pub view: GnuplotView,
     /// `set view equal xy|xyz` (`noequal`: [`ViewEqual::Off`]).
     pub view_equal: ViewEqual,
+    /// `set xtics`, `set ytics`, `set ztics` (x, y, z).
+    pub tics: [AxisTics; 3],
     /// `set view map`: gnuplot's map view (scale 1.3 times `set view map scale`).
     pub view_map: bool,
     /// `set ticslevel` / `set xyplane relative`.
@@ -208,6 +210,7 @@ impl Default for Settings {
             view: GnuplotView::default(),
             view_equal: ViewEqual::Off,
             view_map: false,
+            tics: Default::default(),
             ticslevel: 0.5,
             dummy: ["x".into(), "y".into()],
             zero: 1e-8,
@@ -227,9 +230,6 @@ impl Settings {
 
 /// Options trazo accepts without drawing them yet (a note says so).
 const NOT_DRAWN: &[&str] = &[
-    "xti$cs",
-    "yti$cs",
-    "zti$cs",
     "x2ti$cs",
     "y2ti$cs",
     "mxt$ics",
@@ -241,7 +241,6 @@ const NOT_DRAWN: &[&str] = &[
     "form$at",
     "st$yle",
     "orig$in",
-    "tics",
     "ticsc$ale",
     "lmarg$in",
     "rmarg$in",
@@ -329,6 +328,9 @@ impl Session {
             }
         }
         c.pos += 1;
+        if let Some(axes) = super::tics::tics_axes(&word) {
+            return self.set_tics(c, axes);
+        }
         let s = &mut self.settings;
         let is = |spec: &str| super::words::abbreviates(&word, spec);
         if is("sa$mples") {
@@ -834,6 +836,11 @@ impl Session {
             return Err(c.error("expected an option after `unset`").into());
         };
         c.pos += 1;
+        if let Some(axes) = super::tics::tics_axes(&word) {
+            c.expect_end()?;
+            self.unset_tics(axes);
+            return Ok(());
+        }
         let d = Settings::default();
         let s = &mut self.settings;
         let is = |spec: &str| super::words::abbreviates(&word, spec);
@@ -975,6 +982,7 @@ fn unset_knows(word: &str) -> bool {
         "ar$row",
     ];
     range_name(word).is_some()
+        || super::tics::tics_axes(word).is_some()
         || UNSET
             .iter()
             .chain(NOT_DRAWN)

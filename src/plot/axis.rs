@@ -13,6 +13,10 @@ pub struct Axis {
     pub max: f64,
     /// Tick values, increasing, inside the range; exact decimals (`0.3`, never `-0`).
     pub ticks: Vec<f64>,
+    /// The ticks' labels when given (gnuplot's tic lists), one a tick; `None`: the values.
+    pub texts: Option<Vec<String>>,
+    /// Tic marks repeated on the opposite side of the frame.
+    pub mirror: bool,
 }
 
 /// Most ticks an axis of `length` mm gets when ticks are at least `spacing` mm apart.
@@ -69,6 +73,8 @@ impl Axis {
             min,
             max,
             ticks: Vec::new(),
+            texts: None,
+            mirror: true,
         };
         axis.retick(max_ticks);
         Ok(axis)
@@ -77,6 +83,27 @@ impl Axis {
     /// Recomputes the ticks for at most `max_ticks` of them, keeping the range.
     pub fn retick(&mut self, max_ticks: usize) {
         self.ticks = nice_ticks(self.min, self.max, max_ticks);
+        self.texts = None;
+    }
+
+    /// The tics and labels of gnuplot's tic settings instead of the automatic ones (automatic
+    /// tics, when the settings keep them, are today's); the mirror setting.
+    pub fn apply_tics(&mut self, tics: &crate::plot::AxisTics) {
+        self.mirror = tics.mirror;
+        if tics.on && !tics.is_given() {
+            return;
+        }
+        let auto_ticks = self.ticks.clone();
+        let auto = |lo: f64, hi: f64| {
+            auto_ticks
+                .iter()
+                .copied()
+                .filter(|v| *v >= lo && *v <= hi)
+                .collect()
+        };
+        let given = tics.tics(self.min, self.max, &auto, &|v| tick_label(v));
+        self.ticks = given.iter().map(|(v, _)| *v).collect();
+        self.texts = Some(given.into_iter().map(|(_, t)| t).collect());
     }
 
     /// The tick labels, one a tick.
@@ -84,6 +111,9 @@ impl Axis {
     /// Six significant digits, as gnuplot's `%g`, or more when six would print two ticks alike
     /// (a narrow range far from zero, such as 1e6 to 1e6 + 1).
     pub fn labels(&self) -> Vec<String> {
+        if let Some(texts) = &self.texts {
+            return texts.clone();
+        }
         for digits in 6..=15 {
             let labels: Vec<String> = self
                 .ticks
@@ -118,6 +148,40 @@ impl Axis {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::plot::{AxisTics, TicSeries};
+
+    #[test]
+    fn gnuplot_tic_settings_replace_the_automatic_ticks() {
+        let mut x = Axis::new("x range", Some((-10.0, 10.0)), (0.0, 1.0), 5).unwrap();
+        let auto = x.ticks.clone();
+        x.apply_tics(&AxisTics::default());
+        assert_eq!((x.ticks.clone(), x.mirror), (auto, true));
+        x.apply_tics(&AxisTics {
+            series: Some(TicSeries {
+                start: Some(-9.0),
+                incr: 6.0,
+                end: Some(9.0),
+            }),
+            mirror: false,
+            ..AxisTics::default()
+        });
+        assert_eq!(x.ticks, [-9.0, -3.0, 3.0, 9.0]);
+        assert_eq!(x.labels(), ["-9", "-3", "3", "9"]);
+        assert!(!x.mirror);
+        x.apply_tics(&AxisTics {
+            list: vec![(-5.0, Some("low".into())), (5.0, None)],
+            ..AxisTics::default()
+        });
+        assert_eq!(
+            (x.ticks.clone(), x.labels()),
+            (vec![-5.0, 5.0], vec!["low".to_string(), "5".to_string()])
+        );
+        x.apply_tics(&AxisTics {
+            on: false,
+            ..AxisTics::default()
+        });
+        assert!(x.ticks.is_empty() && x.labels().is_empty());
+    }
 
     #[test]
     fn labels_are_clean_decimals() {

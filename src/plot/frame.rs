@@ -120,8 +120,10 @@ impl Frame {
             let x = self.to_page(Point2::new(*v, self.y.min)).x;
             d.border
                 .push(vec![Point2::new(x, lo.y), Point2::new(x, lo.y + tic)]);
-            d.border
-                .push(vec![Point2::new(x, hi.y), Point2::new(x, hi.y - tic)]);
+            if self.x.mirror {
+                d.border
+                    .push(vec![Point2::new(x, hi.y), Point2::new(x, hi.y - tic)]);
+            }
             let at = Point2::new(x, lo.y - gap);
             d.text
                 .extend(font.layout(&text, style.font_size, at, Anchor::CENTRE_TOP, 0.0)?);
@@ -130,8 +132,10 @@ impl Frame {
             let y = self.to_page(Point2::new(self.x.min, *v)).y;
             d.border
                 .push(vec![Point2::new(lo.x, y), Point2::new(lo.x + tic, y)]);
-            d.border
-                .push(vec![Point2::new(hi.x, y), Point2::new(hi.x - tic, y)]);
+            if self.y.mirror {
+                d.border
+                    .push(vec![Point2::new(hi.x, y), Point2::new(hi.x - tic, y)]);
+            }
             let at = Point2::new(lo.x - gap, y);
             d.text
                 .extend(font.layout(&text, style.font_size, at, Anchor::RIGHT_MIDDLE, 0.0)?);

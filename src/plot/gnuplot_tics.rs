@@ -297,19 +297,41 @@ mod axis_tics_tests {
             ..AxisTics::default()
         };
         let values = |t: &AxisTics, lo, hi| -> Vec<f64> {
-            t.tics(lo, hi, &auto, &label).into_iter().map(|(v, _)| v).collect()
+            t.tics(lo, hi, &auto, &label)
+                .into_iter()
+                .map(|(v, _)| v)
+                .collect()
         };
         // hidden.dem: set ztics -1,0.5,1 on z -1…1.
-        assert_eq!(values(&series(Some(-1.0), 0.5, Some(1.0)), -1.0, 1.0), [-1.0, -0.5, 0.0, 0.5, 1.0]);
+        assert_eq!(
+            values(&series(Some(-1.0), 0.5, Some(1.0)), -1.0, 1.0),
+            [-1.0, -0.5, 0.0, 0.5, 1.0]
+        );
         // set xtics 0.3 on 0…1: multiples of the step, clean decimals.
-        assert_eq!(values(&series(None, 0.3, None), 0.0, 1.0), [0.0, 0.3, 0.6, 0.9]);
-        assert_eq!(values(&series(None, 0.1, None), 0.25, 0.75), [0.3, 0.4, 0.5, 0.6, 0.7]);
+        assert_eq!(
+            values(&series(None, 0.3, None), 0.0, 1.0),
+            [0.0, 0.3, 0.6, 0.9]
+        );
+        assert_eq!(
+            values(&series(None, 0.1, None), 0.25, 0.75),
+            [0.3, 0.4, 0.5, 0.6, 0.7]
+        );
         // set xtics 2,5 on 0…20: from 2 upwards.
-        assert_eq!(values(&series(Some(2.0), 5.0, None), 0.0, 20.0), [2.0, 7.0, 12.0, 17.0]);
+        assert_eq!(
+            values(&series(Some(2.0), 5.0, None), 0.0, 20.0),
+            [2.0, 7.0, 12.0, 17.0]
+        );
         // A negative step counts down from start.
-        assert_eq!(values(&series(Some(10.0), -5.0, Some(0.0)), -20.0, 20.0), [0.0, 5.0, 10.0]);
+        assert_eq!(
+            values(&series(Some(10.0), -5.0, Some(0.0)), -20.0, 20.0),
+            [0.0, 5.0, 10.0]
+        );
         let list = AxisTics {
-            list: vec![(1.0, Some("a".into())), (2.0, None), (9.0, Some("out".into()))],
+            list: vec![
+                (1.0, Some("a".into())),
+                (2.0, None),
+                (9.0, Some("out".into())),
+            ],
             ..AxisTics::default()
         };
         assert_eq!(
@@ -320,7 +342,10 @@ mod axis_tics_tests {
         let both = added.tics(0.0, 2.0, &auto, &label);
         assert_eq!(values(&added, 0.0, 2.0), [0.0, 0.5, 1.0, 1.5, 2.0]);
         assert_eq!(both[2].1, "a", "the listed label wins");
-        let off = AxisTics { on: false, ..AxisTics::default() };
+        let off = AxisTics {
+            on: false,
+            ..AxisTics::default()
+        };
         assert!(off.tics(0.0, 1.0, &auto, &label).is_empty());
     }
 }

@@ -2,6 +2,7 @@
 
 use super::axis::{tick_count, Axis};
 use super::frame::{margins, Frame, FrameStyle, KeyPlace, Labels};
+use super::gnuplot_tics::AxisTics;
 use super::marks::{mark, CurveStyle};
 use super::sampler::Sampler;
 use crate::drawing::{Color, Drawing, PageSetup, Pen, Polyline};
@@ -100,6 +101,7 @@ pub struct Plot2d {
     page: PageSetup,
     aspect: Aspect,
     style: FrameStyle,
+    tics: [AxisTics; 2],
 }
 
 impl Default for Plot2d {
@@ -152,7 +154,18 @@ impl Plot2d {
             page: PageSetup::default(),
             aspect: Aspect::Fill,
             style: FrameStyle::default(),
+            tics: Default::default(),
         }
+    }
+
+    /// With gnuplot's tic settings for x (`axis` 0) or y (1): off, a series, a list,
+    /// `nomirror`. Automatic tics stay this plot's 1–2–5 ones.
+    #[must_use]
+    pub fn with_tics(mut self, axis: usize, tics: AxisTics) -> Self {
+        if let Some(slot) = self.tics.get_mut(axis) {
+            *slot = tics;
+        }
+        self
     }
 
     /// Adds the curve `y = f(x)`, named `title` in the key.
@@ -430,6 +443,8 @@ impl Plot2d {
             x.retick(tick_count(size.x, st.x_tic_spacing));
             y.retick(tick_count(size.y, st.y_tic_spacing));
         }
+        x.apply_tics(&self.tics[0]);
+        y.apply_tics(&self.tics[1]);
         Ok(Frame {
             rect: Rect::new(lo, hi)?,
             x,

@@ -93,15 +93,20 @@ const TIC: f64 = 0.04;
 /// (gnuplot's default `border 31`), and tics: x tics on the x edge nearer the viewer, y tics on
 /// the nearer y edge, z tics on the vertical axis, all at nice values of the data ranges.
 pub fn axes(map: &BoxMap, view: &View) -> Axes {
-    axes_with_tics(map, view, &|_, lo, hi| nice_ticks(lo, hi, TICS))
+    axes_with_tics(map, view, &|_, lo, hi| {
+        nice_ticks(lo, hi, TICS)
+            .into_iter()
+            .map(|v| (v, format_g(v, 6)))
+            .collect()
+    })
 }
 
-/// [`axes`] with the tic values of each range given by `tics(axis, min, max)` (axis 0, 1, 2 for
-/// x, y, z).
+/// [`axes`] with the tics of each range, values and labels, given by `tics(axis, min, max)`
+/// (axis 0, 1, 2 for x, y, z).
 pub fn axes_with_tics(
     map: &BoxMap,
     view: &View,
-    tics: &dyn Fn(usize, f64, f64) -> Vec<f64>,
+    tics: &dyn Fn(usize, f64, f64) -> Vec<(f64, String)>,
 ) -> Axes {
     let zb = -(1.0 + 2.0 * map.ticslevel) * map.z_half();
     let (hx, hy) = (map.half.x, map.half.y);
@@ -135,7 +140,7 @@ pub fn axes_with_tics(
     // x tics: along the edge y = ±half.y nearer the viewer.
     let y_edge = nearer(Point3::new(0.0, -hy, zb), Point3::new(0.0, hy, zb)).y;
     let y_side = y_edge.signum();
-    for v in tics(0, map.lo.x, map.hi.x).into_iter().filter(|_| x_seen) {
+    for (v, text) in tics(0, map.lo.x, map.hi.x).into_iter().filter(|_| x_seen) {
         let x = map.apply(Point3::new(v, map.lo.y, map.lo.z)).x;
         let at = Point3::new(x, y_edge, zb);
         out.segments
@@ -143,12 +148,12 @@ pub fn axes_with_tics(
         out.labels.push(TicLabel {
             at,
             outward: Vector3::new(0.0, y_side, 0.0),
-            text: format_g(v, 6),
+            text,
         });
     }
     let x_edge = nearer(Point3::new(-hx, 0.0, zb), Point3::new(hx, 0.0, zb)).x;
     let x_side = x_edge.signum();
-    for v in tics(1, map.lo.y, map.hi.y).into_iter().filter(|_| y_seen) {
+    for (v, text) in tics(1, map.lo.y, map.hi.y).into_iter().filter(|_| y_seen) {
         let y = map.apply(Point3::new(map.lo.x, v, map.lo.z)).y;
         let at = Point3::new(x_edge, y, zb);
         out.segments
@@ -156,7 +161,7 @@ pub fn axes_with_tics(
         out.labels.push(TicLabel {
             at,
             outward: Vector3::new(x_side, 0.0, 0.0),
-            text: format_g(v, 6),
+            text,
         });
     }
     // The z axis at the leftmost base corner, from the base plane to the top of the z range.
@@ -169,14 +174,14 @@ pub fn axes_with_tics(
     out.segments.push([left, top]);
     let inward = Vector3::new(-left.x, -left.y, 0.0).normalize_or_zero();
     let z_seen = seen(left, top);
-    for v in tics(2, map.lo.z, map.hi.z).into_iter().filter(|_| z_seen) {
+    for (v, text) in tics(2, map.lo.z, map.hi.z).into_iter().filter(|_| z_seen) {
         let z = map.apply(Point3::new(map.lo.x, map.lo.y, v)).z;
         let at = Point3::new(left.x, left.y, z);
         out.segments.push([at, at + inward * TIC]);
         out.labels.push(TicLabel {
             at,
             outward: -inward,
-            text: format_g(v, 6),
+            text,
         });
     }
     out

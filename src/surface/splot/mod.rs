@@ -29,7 +29,7 @@ use page::{add_axes, add_gnuplot_key, add_key, page_drawing};
 use crate::geom::clip::{clip_segment, ClipBox};
 use crate::geom::{Point2, Point3, Transform2, Vector3};
 use crate::hidden::{ScreenEdge, ScreenTriangle, NO_FACE};
-use crate::plot::TicStep;
+use crate::plot::{AxisTics, TicStep};
 use crate::render::screen::{project_segment, push_view_triangle};
 use crate::render::{all_visible, split_screen, RenderStats, ScreenScene};
 use crate::view::View;
@@ -195,6 +195,9 @@ pub struct SplotOptions {
     pub key: Vec<String>,
     /// `set view equal xy|xyz` (with gnuplot's placement the plot area is also made square).
     pub equal: ViewEqual,
+    /// Tic settings of x, y and z (gnuplot's `set xtics` …), applied with gnuplot's placement:
+    /// off, a series, a list.
+    pub tics: [AxisTics; 3],
 }
 
 impl Default for SplotOptions {
@@ -217,6 +220,7 @@ impl Default for SplotOptions {
             frame: None,
             key: Vec::new(),
             equal: ViewEqual::Off,
+            tics: Default::default(),
         }
     }
 }
@@ -414,7 +418,8 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
         f.screen_to_page(w, h, options.view.scale)
     });
     if options.axes {
-        add_axes(&mut screen, &map, &options.pen, to_page, tic_steps)?;
+        let gnuplot_tics = tic_steps.map(|steps| (steps, &options.tics));
+        add_axes(&mut screen, &map, &options.pen, to_page, gnuplot_tics)?;
         if options.frame.is_some() {
             let style = screen.style(AXES, &options.pen);
             for [p, q] in corner_poles(surfaces, &map, &view, clip.is_some()) {

@@ -6,7 +6,7 @@ use crate::drawing::{Drawing, Pen};
 use crate::error::Result;
 use crate::geom::{Point2, Transform2};
 use crate::hidden::NO_FACE;
-use crate::plot::TicStep;
+use crate::plot::{AxisTics, TicStep};
 use crate::render::{assemble, page_map_for_extent, Assembly, RenderOptions, ScreenScene};
 use crate::surface::axes::{axes, axes_with_tics, screen_direction, BoxMap};
 use crate::text::{Anchor, HAlign, StrokeFont, VAlign};
@@ -46,19 +46,21 @@ fn page_text_to_screen(strokes: Vec<Vec<Point2>>, to_page: &Transform2) -> Vec<V
 
 /// Box edges, tics and tic labels. With `to_page` (gnuplot's placement) the labels are laid out
 /// in page millimetres; otherwise in screen units, to be fitted with the rest. With
-/// `tic_steps`, the tics of x, y and z are the multiples of those steps (none for `None`);
-/// otherwise 1–2–5 steps.
+/// `gnuplot_tics`, the tics of x, y and z follow their settings, automatic tics being the
+/// multiples of the steps given (none for `None`); otherwise 1–2–5 steps.
 pub(super) fn add_axes(
     screen: &mut ScreenScene,
     map: &BoxMap,
     pen: &Pen,
     to_page: Option<Transform2>,
-    tic_steps: Option<[Option<TicStep>; 3]>,
+    gnuplot_tics: Option<([Option<TicStep>; 3], &[AxisTics; 3])>,
 ) -> Result<()> {
     let view = screen.view;
-    let a = match tic_steps {
-        Some(steps) => axes_with_tics(map, &view, &|k, lo, hi| {
-            steps[k].map_or_else(Vec::new, |s| s.tics(lo, hi))
+    let a = match gnuplot_tics {
+        Some((steps, settings)) => axes_with_tics(map, &view, &|k, lo, hi| {
+            let auto = |lo: f64, hi: f64| steps[k].map_or_else(Vec::new, |s| s.tics(lo, hi));
+            let label = |v: f64| crate::plot::tick_label(v);
+            settings[k].tics(lo, hi, &auto, &label)
         }),
         None => axes(map, &view),
     };

@@ -1,0 +1,230 @@
+//! `set xtics|ytics|ztics|tics …` and `unset …tics`: the tic settings of each axis
+//! ([`AxisTics`]): on or off, `mirror`/`nomirror`, a series `start, incr, end`, a list
+//! `("label" pos, …)`, `add`, `autofreq`. Options that change only the look of the tics
+//! (`in`/`out`, `scale`, `rotate`, `offset`, `font`, `textcolor`, justification, `format`) are
+//! accepted; those trazo does not apply are noted.
+
+use super::session::Session;
+use super::words::{Cursor, Kind};
+use crate::error::Result;
+use crate::plot::{AxisTics, TicSeries};
+
+/// The axes a tics option names: `xtics` 0, `ytics` 1, `ztics` 2, `tics` all three. `None` for
+/// another word (`x2tics`, `cbtics` and the minor tics stay noted options).
+pub(super) fn tics_axes(word: &str) -> Option<&'static [usize]> {
+    let is = |spec: &str| super::words::abbreviates(word, spec);
+    if is("xti$cs") {
+        Some(&[0])
+    } else if is("yti$cs") {
+        Some(&[1])
+    } else if is("zti$cs") {
+        Some(&[2])
+    } else if word == "tics" {
+        Some(&[0, 1, 2])
+    } else {
+        None
+    }
+}
+
+impl Session {
+    /// `set xtics …` for `axes` (the option word already taken).
+    pub(super) fn set_tics(&mut self, c: &mut Cursor<'_>, axes: &[usize]) -> Result<()> {
+        let mut t = self.settings.tics[axes[0]].clone();
+        t.on = true;
+        let mut given = None::<(Option<TicSeries>, Vec<(f64, Option<String>)>)>;
+        let mut unapplied = Vec::new();
+        while !c.at_end() {
+            if c.eat("nomi$rror") {
+                t.mirror = false;
+            } else if c.eat("mi$rror") {
+                t.mirror = true;
+            } else if c.eat("add") {
+                t.add = true;
+            } else if c.eat("autof$req") {
+                given = Some((None, Vec::new()));
+            } else if c.eat("ax$is") {
+                // Tics on the zero axis instead of the border: trazo keeps them on the border.
+                unapplied.push("axis");
+            } else if c.eat("bo$rder") {
+            } else if c.eat("in") || c.eat("out") {
+                unapplied.push("in/out");
+            } else if c.eat("sc$ale") {
+                self.skip_numbers(c)?;
+                unapplied.push("scale");
+            } else if c.eat("rot$ate") {
+                if c.eat("by") {
+                    self.number(c, false)?;
+                }
+                unapplied.push("rotate");
+            } else if c.eat("norot$ate") || c.eat("enh$anced") || c.eat("noenh$anced") {
+            } else if c.eat("left") || c.eat("right") || c.eat("cen$tre") || c.eat("center") {
+                unapplied.push("justification");
+            } else if c.eat("autoj$ustify") {
+            } else if c.eat("off$set") {
+                self.skip_position(c)?;
+                unapplied.push("offset");
+            } else if c.eat("font") {
+                // Stroke text has one face.
+                self.string_arg(c, "a font name in quotes")?;
+            } else if c.eat("f$ormat") {
+                self.string_arg(c, "a format in quotes")?;
+                unapplied.push("format");
+            } else if c.eat("tc") || c.eat("textc$olor") || c.eat("lt") || c.eat("lc") {
+                c.rest();
+                unapplied.push("textcolor");
+            } else if c.eat("nolog$scale") || c.eat("log$scale") || c.eat("rangel$imited") {
+                unapplied.push("logscale/rangelimited");
+            } else if c.eat("numeric") || c.eat("timedate") || c.eat("geographic") {
+            } else if c.is_op("(") {
+                let list = self.tic_list(c)?;
+                let series = given.and_then(|(s, _)| s);
+                given = Some((series, list));
+            } else {
+                let series = self.tic_series(c)?;
+                given = Some((Some(series), Vec::new()));
+            }
+        }
+        if let Some((series, list)) = given {
+            if t.add {
+                t.list.extend(list);
+            } else {
+                t.series = series;
+                t.list = list;
+            }
+        }
+        for &k in axes {
+            self.settings.tics[k] = t.clone();
+        }
+        if !unapplied.is_empty() {
+            unapplied.dedup();
+            self.note(&format!(
+                "set tics {}: not applied by trazo",
+                unapplied.join(", ")
+            ));
+        }
+        Ok(())
+    }
+
+    /// `start, incr[, end]` or `incr`.
+    fn tic_series(&mut self, c: &mut Cursor<'_>) -> Result<TicSeries> {
+        let at = c.offset();
+        let mut values = vec![self.number(c, false)?];
+        while values.len() < 3 && c.eat_op(",") {
+            values.push(self.number(c, false)?);
+        }
+        let bad = |what: &str| -> crate::Error { c.error_at(at, what.to_string()).into() };
+        if values.iter().any(|v| !v.is_finite()) {
+            return Err(bad("tic positions must be finite numbers"));
+        }
+        let series = match values[..] {
+            [incr] => TicSeries {
+                start: None,
+                incr,
+                end: None,
+            },
+            [start, incr] => TicSeries {
+                start: Some(start),
+                incr,
+                end: None,
+            },
+            [start, incr, end] => TicSeries {
+                start: Some(start),
+                incr,
+                end: Some(end),
+            },
+            _ => return Err(bad("expected start, incr, end")),
+        };
+        if series.incr == 0.0 {
+            return Err(bad("the tic increment must not be zero"));
+        }
+        Ok(series)
+    }
+
+    /// `("label" pos [level], pos, …)`.
+    fn tic_list(&mut self, c: &mut Cursor<'_>) -> Result<Vec<(f64, Option<String>)>> {
+        let open = c.offset();
+        c.eat_op("(");
+        let mut list = Vec::new();
+        loop {
+            if c.at_end() {
+                return Err(c.error_at(open, "unbalanced `(` in the tic list").into());
+            }
+            let label = c.string();
+            // The position: the words up to a `,` or `)` at this depth; a trailing number
+            // after a complete position is the tic level (minor tics are drawn as major).
+            let first = c.pos;
+            let mut depth = 0usize;
+            while let Some(w) = c.peek() {
+                match &w.kind {
+                    Kind::Op(o) if (o == "," || o == ")") && depth == 0 => break,
+                    Kind::Op(o) if o == "(" => depth += 1,
+                    Kind::Op(o) if o == ")" => depth -= 1,
+                    _ => {}
+                }
+                c.pos += 1;
+            }
+            let mut last = c.pos;
+            if last - first >= 2
+                && matches!(c.words[last - 1].kind, Kind::Number)
+                && !matches!(c.words[last - 2].kind, Kind::Op(_))
+            {
+                last -= 1;
+            }
+            if last == first {
+                return Err(c.error("expected a tic position").into());
+            }
+            let (a, b) = (c.words[first].start, c.words[last - 1].end);
+            let text = c.script.text[a..b].to_string();
+            let value = self
+                .ctx
+                .eval(&text)
+                .map_err(|e| self.locate(c, a, &text, e))?;
+            if !value.is_finite() {
+                return Err(c
+                    .error_at(a, "a tic position must be a finite number")
+                    .into());
+            }
+            list.push((value, label));
+            if c.eat_op(")") {
+                break;
+            }
+            if !c.eat_op(",") {
+                return Err(c.error("expected `,` or `)` in the tic list").into());
+            }
+        }
+        Ok(list)
+    }
+
+    /// Numbers separated by commas (`scale 1, 0.5`).
+    fn skip_numbers(&mut self, c: &mut Cursor<'_>) -> Result<()> {
+        if c.eat("def$ault") {
+            return Ok(());
+        }
+        self.number(c, false)?;
+        while c.eat_op(",") {
+            self.number(c, false)?;
+        }
+        Ok(())
+    }
+
+    /// A position `[first|graph|screen|character] x, y[, z]`.
+    fn skip_position(&mut self, c: &mut Cursor<'_>) -> Result<()> {
+        loop {
+            while c.eat("fi$rst") || c.eat("gr$aph") || c.eat("sc$reen") || c.eat("ch$aracter") {}
+            self.number(c, false)?;
+            if !c.eat_op(",") {
+                return Ok(());
+            }
+        }
+    }
+
+    /// `unset xtics` (no tics, no labels on that axis).
+    pub(super) fn unset_tics(&mut self, axes: &[usize]) {
+        for &k in axes {
+            self.settings.tics[k] = AxisTics {
+                on: false,
+                ..AxisTics::default()
+            };
+        }
+    }
+}
