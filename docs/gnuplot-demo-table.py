@@ -2,10 +2,11 @@
 """Writes the per-command table of docs/gnuplot.md: every command of gnuplot's seven demos
 (Debian's gnuplot-doc), run unmodified by `trazo gnuplot -o`, with what trazo did with it.
 
-Usage: docs/gnuplot-demo-table.py TRAZO_BINARY [PICTURE_REPORT] > table.md
+Usage: docs/gnuplot-demo-table.py TRAZO_BINARY [PICTURE_REPORT...] > table.md
 
-PICTURE_REPORT is the file `TRAZO_PICTURE_REPORT=FILE cargo test --test gnuplot_pictures`
-writes: the ink agreement of each compared page with gnuplot's own.
+PICTURE_REPORTs are the files `TRAZO_PICTURE_REPORT=FILE cargo test --test gnuplot_pictures`
+writes (FILE for the 2D pages, FILE.3d for the 3D ones): the ink agreement of each compared
+page with gnuplot's own.
 """
 
 import os
@@ -49,8 +50,8 @@ def commands(text):
 def main():
     trazo = os.path.abspath(sys.argv[1])
     scores = {}
-    if len(sys.argv) > 2:
-        for line in open(sys.argv[2]):
+    for report in sys.argv[2:]:
+        for line in open(report):
             m = re.match(r"(\w+) page (\d+): ([\d.]+) of ours on gnuplot's ink, ([\d.]+)", line)
             if m:
                 scores[(m.group(1), int(m.group(2)))] = (float(m.group(3)), float(m.group(4)))
@@ -84,6 +85,9 @@ def main():
                 status = f"**error**: {error}"
             else:
                 parts = []
+                if re.match(r"^set multi", cmd):
+                    page += 1
+                    parts.append(f"page {page} (one page to `unset multiplot`)")
                 if re.match(r"^(s?plot|rep(lot)?)\b", cmd) or re.match(r"^(p|sp|rep)\s", cmd):
                     if not in_multiplot:
                         page += 1
