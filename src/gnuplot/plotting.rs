@@ -929,6 +929,13 @@ impl Session {
             view,
             equal: s.view_equal,
             tics: s.tics.clone(),
+            axis_labels: [&s.xlabel, &s.ylabel, &s.zlabel]
+                .into_iter()
+                .zip(s.axis_label_offsets)
+                .map(|(l, offset)| l.clone().map(|l| (l, offset)))
+                .collect::<Vec<_>>()
+                .try_into()
+                .unwrap_or_default(),
             perspective: None,
             hidden3d: s.hidden3d,
             bentover: s.bentover,

@@ -129,6 +129,8 @@ pub struct Settings {
     pub title: Option<String>,
     /// `set xlabel`.
     pub xlabel: Option<String>,
+    /// `offset x, y` of `set xlabel`, `ylabel`, `zlabel` (characters).
+    pub axis_label_offsets: [(f64, f64); 3],
     /// `set ylabel`.
     pub ylabel: Option<String>,
     /// `set zlabel`.
@@ -193,6 +195,7 @@ impl Default for Settings {
             vrange: Range::fixed(-5.0, 5.0),
             title: None,
             xlabel: None,
+            axis_label_offsets: [(0.0, 0.0); 3],
             ylabel: None,
             zlabel: None,
             key: true,
@@ -356,8 +359,25 @@ impl Session {
             } else {
                 Some(self.string_arg(c, "a title in quotes")?)
             };
-            // Placement and font options: the stroke font has one face and size.
-            c.rest();
+            // `offset x[,y]` (in characters) moves the axis labels of 3D pages; the other
+            // placement and font options are ignored: the stroke font has one face and size.
+            let mut offset = (0.0, 0.0);
+            while !c.at_end() {
+                if c.eat("off$set") {
+                    while c.eat("ch$aracter") || c.eat("fi$rst") || c.eat("gr$aph") {}
+                    offset.0 = self.number(c, false)?;
+                    if c.eat_op(",") {
+                        while c.eat("ch$aracter") || c.eat("fi$rst") || c.eat("gr$aph") {}
+                        offset.1 = self.number(c, false)?;
+                    }
+                } else {
+                    c.pos += 1;
+                }
+            }
+            let axis = ["xl$abel", "yl$abel", "zl$abel"].iter().position(|a| is(a));
+            if let Some(k) = axis {
+                self.settings.axis_label_offsets[k] = offset;
+            }
             let s = &mut self.settings;
             let slot = if is("tit$le") {
                 &mut s.title

@@ -70,6 +70,12 @@ impl GnuplotFrame {
         Transform2::scale(kx, ky).then(Transform2::translation(0.5 * (l + r), 0.5 * (b + t)))
     }
 
+    /// gnuplot's `xscaler` and `yscaler` (mm): 4/7 of the plot area's width and height.
+    pub fn scalers(&self, width: f64, height: f64) -> (f64, f64) {
+        let [l, r, b, t] = self.plot_bounds(width, height);
+        ((r - l) * 4.0 / 7.0, (t - b) * 4.0 / 7.0)
+    }
+
     /// Where gnuplot centres the title: the plot area's middle, `title_lines` character widths
     /// above its top.
     pub fn title_at(&self, width: f64, height: f64) -> Point2 {

@@ -24,7 +24,7 @@ mod frame;
 mod page;
 
 pub use frame::GnuplotFrame;
-use page::{add_axes, add_gnuplot_key, add_key, page_drawing};
+use page::{add_axes, add_axis_labels, add_gnuplot_key, add_key, page_drawing, AxisLabelPlacement};
 
 use crate::geom::clip::{clip_segment, ClipBox};
 use crate::geom::{Point2, Point3, Transform2, Vector3};
@@ -198,6 +198,9 @@ pub struct SplotOptions {
     /// Tic settings of x, y and z (gnuplot's `set xtics` …), applied with gnuplot's placement:
     /// off, a series, a list.
     pub tics: [AxisTics; 3],
+    /// Axis labels of x, y and z (`set xlabel` …) with their offsets in characters (x right,
+    /// y up), drawn with gnuplot's placement only.
+    pub axis_labels: [Option<(String, (f64, f64))>; 3],
 }
 
 impl Default for SplotOptions {
@@ -221,6 +224,7 @@ impl Default for SplotOptions {
             key: Vec::new(),
             equal: ViewEqual::Off,
             tics: Default::default(),
+            axis_labels: Default::default(),
         }
     }
 }
@@ -409,17 +413,26 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
     };
     // With gnuplot's placement the page map is known before the text is laid out, so text is
     // set in page millimetres (undistorted by the page's shape).
-    let to_page = options.frame.map(|f| {
-        let (w, h) = options.page.dimensions();
-        let f = GnuplotFrame {
-            square: f.square || options.equal != ViewEqual::Off,
-            ..f
-        };
-        f.screen_to_page(w, h, options.view.scale)
+    let frame = options.frame.map(|f| GnuplotFrame {
+        square: f.square || options.equal != ViewEqual::Off,
+        ..f
     });
+    let (page_w, page_h) = options.page.dimensions();
+    let to_page = frame.map(|f| f.screen_to_page(page_w, page_h, options.view.scale));
     if options.axes {
         let gnuplot_tics = tic_steps.map(|steps| (steps, &options.tics));
         add_axes(&mut screen, &map, &options.pen, to_page, gnuplot_tics)?;
+        if let (Some(f), Some(m)) = (frame, to_page) {
+            let placement = AxisLabelPlacement {
+                scalers: f.scalers(page_w, page_h),
+                tic: f.tic,
+                char: (f.char_width, f.char_height),
+                scale: options.view.scale,
+                to_page: m,
+                page: (page_w, page_h),
+            };
+            add_axis_labels(&mut screen, &map, &options.axis_labels, &placement)?;
+        }
         if options.frame.is_some() {
             let style = screen.style(AXES, &options.pen);
             for [p, q] in corner_poles(surfaces, &map, &view, clip.is_some()) {

@@ -4,7 +4,7 @@
 use super::{GnuplotFrame, SplotOptions, Splotted, AXES, LABELS};
 use crate::drawing::{Drawing, Pen};
 use crate::error::Result;
-use crate::geom::{Point2, Transform2};
+use crate::geom::{Point2, Point3, Transform2, Vector3};
 use crate::hidden::NO_FACE;
 use crate::plot::{AxisTics, TicStep};
 use crate::render::{assemble, page_map_for_extent, Assembly, RenderOptions, ScreenScene};
@@ -88,6 +88,99 @@ pub(super) fn add_axes(
             }
         };
         screen.texts.push((label_style, strokes));
+    }
+    Ok(())
+}
+
+/// What gnuplot's axis labels are placed by: its `xscaler`/`yscaler` (mm), tic and character
+/// sizes (mm), the view's scale and the screen-to-page map.
+pub(super) struct AxisLabelPlacement {
+    pub scalers: (f64, f64),
+    pub tic: f64,
+    pub char: (f64, f64),
+    pub scale: f64,
+    pub to_page: Transform2,
+    pub page: (f64, f64),
+}
+
+/// gnuplot's x, y and z axis labels on a 3D page (graph3d.c): the x label at the middle of the
+/// x axis's edge of the base, pushed outward by ten tics along the projected y edge (in units
+/// of `xyscaler`), the y label likewise, the z label seven characters left of the z axis's
+/// middle; centred, each moved by its offset (characters), left out when that puts it off
+/// the page.
+pub(super) fn add_axis_labels(
+    screen: &mut ScreenScene,
+    map: &BoxMap,
+    labels: &[Option<(String, (f64, f64))>; 3],
+    p: &AxisLabelPlacement,
+) -> Result<()> {
+    if labels.iter().all(Option::is_none) {
+        return Ok(());
+    }
+    let view = screen.view;
+    let style = screen.style(LABELS, &Pen::default());
+    let font = StrokeFont::roman_simplex();
+    let zb = -(1.0 + 2.0 * map.ticslevel) * map.z_half();
+    let (hx, hy) = (map.half.x, map.half.y);
+    let toward = view.toward_viewer(map.centre());
+    // The edges carrying the tics (as in `axes`): the nearer y edge for x, the nearer x edge
+    // for y.
+    let y_edge = if Vector3::new(0.0, -hy, 0.0).dot(toward) >= 0.0 {
+        -hy
+    } else {
+        hy
+    };
+    let x_edge = if Vector3::new(-hx, 0.0, 0.0).dot(toward) >= 0.0 {
+        -hx
+    } else {
+        hx
+    };
+    let (xs, ys) = p.scalers;
+    let xy = (xs * ys).sqrt();
+    let page = |b: Point3| view.project(b).map(|s| p.to_page.apply(s.truncate()));
+    // Moves page point `at` out by `ten tics` along the projection of box vector `edge`
+    // (gnuplot normalises by xyscaler, then scales x by xscaler and y by yscaler).
+    let pushed = |at: Point2, from: Point3, edge: Vector3| -> Option<Point2> {
+        let a = view.project(from)?;
+        let b = view.project(from + edge)?;
+        let d = (b - a).truncate() * (0.5 * p.scale);
+        let k = 10.0 * p.tic / xy;
+        Some(Point2::new(at.x - k * d.x * xs, at.y - k * d.y * ys))
+    };
+    let mut place = |(text, (dx, dy)): &(String, (f64, f64)), at: Option<Point2>| -> Result<()> {
+        if let Some(at) = at {
+            let at = at + Point2::new(dx * p.char.0, dy * p.char.1);
+            // gnuplot leaves out a label whose anchor is off the page.
+            if !(0.0..=p.page.0).contains(&at.x) || !(0.0..=p.page.1).contains(&at.y) {
+                return Ok(());
+            }
+            let strokes = font.layout(text, LABEL_MM, at, Anchor::CENTRE, 0.0)?;
+            screen
+                .texts
+                .push((style, page_text_to_screen(strokes, &p.to_page)));
+        }
+        Ok(())
+    };
+    if let Some(text) = &labels[0] {
+        let mid = Point3::new(0.0, y_edge, zb);
+        let at = page(mid).and_then(|at| pushed(at, mid, Vector3::new(0.0, -2.0 * y_edge, 0.0)));
+        place(text, at)?;
+    }
+    if let Some(text) = &labels[1] {
+        let mid = Point3::new(x_edge, 0.0, zb);
+        let at = page(mid).and_then(|at| pushed(at, mid, Vector3::new(-2.0 * x_edge, 0.0, 0.0)));
+        place(text, at)?;
+    }
+    if let Some(text) = &labels[2] {
+        // The z axis stands at the base corner leftmost on the page.
+        let corner = [(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)]
+            .into_iter()
+            .filter_map(|(x, y)| page(Point3::new(x, y, zb)).map(|q| (q.x, x, y)))
+            .min_by(|a, b| a.0.total_cmp(&b.0));
+        let at = corner
+            .and_then(|(_, x, y)| page(Point3::new(x, y, 0.0)))
+            .map(|q| Point2::new(q.x - 7.0 * p.char.0, q.y));
+        place(text, at)?;
     }
     Ok(())
 }
