@@ -512,3 +512,32 @@ fn tic_settings_on_a_3d_page_as_gnuplots() {
         "{rem_with:.3} / {rem_without:.3}"
     );
 }
+
+/// `set border 4095` (the whole box) and `set border 1+2+4+8` (the base alone) on a 3D page:
+/// trazo's page overlays gnuplot's, and the ink the full box adds to gnuplot's page is on
+/// trazo's full-box page and not on its base-only page.
+#[test]
+fn border_settings_on_a_3d_page_as_gnuplots() {
+    if !gnuplot_and_rsvg() {
+        return;
+    }
+    let surface = "set xrange [-3:3]\nset yrange [-3:3]\nsplot sin(x)*cos(y)\n";
+    let mut pages = Vec::new();
+    for border in [4095, 15] {
+        let script = format!("set border {border}\n{surface}");
+        let (a, b, dir) = script_agreement(&format!("gp-border-{border}"), &script);
+        eprintln!("border {border}: {a:.3} / {b:.3}");
+        assert!(a > 0.85 && b > 0.85, "border {border}: {a:.3} / {b:.3}");
+        pages.push((png_mask(&dir.join("g.svg")), png_mask(&dir.join("t.svg"))));
+    }
+    let added = only_in(&pages[0].0, &pages[1].0);
+    let (with, without) = (covered(&added, &pages[0].1), covered(&added, &pages[1].1));
+    eprintln!(
+        "the box's ink ({} px): {with:.3} on trazo's 4095 page, {without:.3} on its 15",
+        added.len()
+    );
+    assert!(
+        added.len() > 500 && with > 0.8 && without < 0.4,
+        "{with:.3} / {without:.3}"
+    );
+}

@@ -550,6 +550,7 @@ impl Session {
             .with_sampler(sampler)
             .with_key(s.key)
             .with_key_place(s.key_place)
+            .with_border(s.border)
             .with_tics(0, s.tics[0].clone())
             .with_tics(1, s.tics[1].clone())
             .with_zero_axes(s.zero_axes)
@@ -929,6 +930,7 @@ impl Session {
             view,
             equal: s.view_equal,
             tics: s.tics.clone(),
+            border: s.border,
             axis_labels: [&s.xlabel, &s.ylabel, &s.zlabel]
                 .into_iter()
                 .zip(s.axis_label_offsets)

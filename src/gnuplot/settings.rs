@@ -164,6 +164,8 @@ pub struct Settings {
     pub view: GnuplotView,
     /// `set view equal xy|xyz` (`noequal`: [`ViewEqual::Off`]).
     pub view_equal: ViewEqual,
+    /// `set border N` (`unset border`: 0).
+    pub border: u32,
     /// `set xtics`, `set ytics`, `set ztics` (x, y, z).
     pub tics: [AxisTics; 3],
     /// `set view map`: gnuplot's map view (scale 1.3 times `set view map scale`).
@@ -214,6 +216,7 @@ impl Default for Settings {
             view_equal: ViewEqual::Off,
             view_map: false,
             tics: Default::default(),
+            border: 31,
             ticslevel: 0.5,
             dummy: ["x".into(), "y".into()],
             zero: 1e-8,
@@ -240,7 +243,6 @@ const NOT_DRAWN: &[&str] = &[
     "mzt$ics",
     "cbti$cs",
     "g$rid",
-    "bor$der",
     "form$at",
     "st$yle",
     "orig$in",
@@ -455,6 +457,21 @@ impl Session {
         } else if is("pol$ar") {
             s.polar = true;
             s.dummy = ["t".into(), "y".into()];
+        } else if is("bor$der") {
+            let mut border = 31;
+            if !c.at_end() && c.ident().is_none() {
+                let at = c.offset();
+                let v = self.number(c, false)?;
+                if !((0.0..4096.0).contains(&v) && v.fract() == 0.0) {
+                    return Err(c.error_at(at, "expected a border code 0 to 4095").into());
+                }
+                border = v as u32;
+            }
+            if !c.at_end() {
+                c.rest();
+                self.note("set border: line and layer options are not applied");
+            }
+            self.settings.border = border;
         } else if is("hid$den3d") {
             s.hidden3d = true;
             let (_, rest) = c.rest();
@@ -868,6 +885,8 @@ impl Session {
             return self.unset_annotation(c, is("ar$row"));
         } else if is("k$ey") {
             s.key = false;
+        } else if is("bor$der") {
+            s.border = 0;
         } else if is("zeroa$xis") || is("xzeroa$xis") || is("yzeroa$xis") {
             s.zero_axes = false;
         } else if is("si$ze") {
@@ -1000,6 +1019,7 @@ fn unset_knows(word: &str) -> bool {
         "si$ze",
         "lab$el",
         "ar$row",
+        "bor$der",
     ];
     range_name(word).is_some()
         || super::tics::tics_axes(word).is_some()

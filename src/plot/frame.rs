@@ -103,17 +103,33 @@ impl Frame {
         style: &FrameStyle,
         labels: &Labels<'_>,
         zero_axes: bool,
+        border: u32,
     ) -> Result<Decoration> {
         let font = StrokeFont::roman_simplex();
         let (lo, hi) = (self.rect.min, self.rect.max);
         let mut d = Decoration::default();
-        d.border.push(vec![
-            lo,
-            Point2::new(hi.x, lo.y),
-            hi,
-            Point2::new(lo.x, hi.y),
-            lo,
-        ]);
+        if border & 15 == 15 {
+            d.border.push(vec![
+                lo,
+                Point2::new(hi.x, lo.y),
+                hi,
+                Point2::new(lo.x, hi.y),
+                lo,
+            ]);
+        } else {
+            // gnuplot's `set border` bits: 1 bottom, 2 left, 4 top, 8 right.
+            let sides = [
+                (1, [lo, Point2::new(hi.x, lo.y)]),
+                (2, [lo, Point2::new(lo.x, hi.y)]),
+                (4, [Point2::new(lo.x, hi.y), hi]),
+                (8, [Point2::new(hi.x, lo.y), hi]),
+            ];
+            for (bit, [a, b]) in sides {
+                if border & bit != 0 {
+                    d.border.push(vec![a, b]);
+                }
+            }
+        }
         let tic = style.tic_length.min(0.25 * (hi - lo).min_element());
         let gap = style.gap();
         for (v, text) in self.x.ticks.iter().zip(self.x.labels()) {
@@ -296,10 +312,38 @@ mod tests {
     }
 
     #[test]
+    fn border_bits_draw_gnuplots_sides() {
+        let f = frame();
+        let sides = |border| {
+            let d = f
+                .decorate(&FrameStyle::default(), &Labels::default(), false, border)
+                .unwrap();
+            // Tic marks are 2-point lines too; the sides are the ones as long as the frame.
+            d.border
+                .into_iter()
+                .filter(|l| {
+                    let len = (l[l.len() - 1] - l[0]).length();
+                    len > 10.0 || l.len() == 5
+                })
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(sides(15).len(), 1, "the whole frame as one closed line");
+        let (lo, hi) = (f.rect.min, f.rect.max);
+        assert_eq!(
+            sides(3),
+            vec![
+                vec![lo, Point2::new(hi.x, lo.y)],
+                vec![lo, Point2::new(lo.x, hi.y)]
+            ]
+        );
+        assert!(sides(0).is_empty());
+    }
+
+    #[test]
     fn decoration_has_border_tics_and_axes() {
         let f = frame();
         let d = f
-            .decorate(&FrameStyle::default(), &Labels::default(), true)
+            .decorate(&FrameStyle::default(), &Labels::default(), true, 15)
             .unwrap();
         // Border + 2 tics for each of the 5 x ticks and 3 y ticks.
         assert_eq!(d.border.len(), 1 + 2 * 5 + 2 * 3);

@@ -102,6 +102,7 @@ pub struct Plot2d {
     aspect: Aspect,
     style: FrameStyle,
     tics: [AxisTics; 2],
+    border: u32,
 }
 
 impl Default for Plot2d {
@@ -155,6 +156,7 @@ impl Plot2d {
             aspect: Aspect::Fill,
             style: FrameStyle::default(),
             tics: Default::default(),
+            border: 15,
         }
     }
 
@@ -165,6 +167,14 @@ impl Plot2d {
         if let Some(slot) = self.tics.get_mut(axis) {
             *slot = tics;
         }
+        self
+    }
+
+    /// With gnuplot's `set border` bits (1 bottom, 2 left, 4 top, 8 right; default 15, the
+    /// whole frame). The tics stay where they are.
+    #[must_use]
+    pub fn with_border(mut self, border: u32) -> Self {
+        self.border = border;
         self
     }
 
@@ -465,7 +475,7 @@ impl Plot2d {
         };
         let frame = self.layout(&labels)?;
         let mut drawing = Drawing::for_page(&self.page);
-        let deco = frame.decorate(&self.style, &labels, self.zero_axes)?;
+        let deco = frame.decorate(&self.style, &labels, self.zero_axes, self.border)?;
         let thin = |width: f64| Pen {
             number: 1,
             color: Color::BLACK,

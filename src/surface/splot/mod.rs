@@ -20,6 +20,7 @@ use crate::curve::{bspline, bspline_closed, nice_range};
 use crate::drawing::scale::{ScaleChoice, Units};
 use crate::drawing::{Color, Drawing, PageSetup, Pen};
 use crate::error::{Error, Result};
+mod border;
 mod frame;
 mod page;
 
@@ -201,6 +202,8 @@ pub struct SplotOptions {
     /// Axis labels of x, y and z (`set xlabel` …) with their offsets in characters (x right,
     /// y up), drawn with gnuplot's placement only.
     pub axis_labels: [Option<(String, (f64, f64))>; 3],
+    /// gnuplot's `set border N` (default 31), applied with gnuplot's placement.
+    pub border: u32,
 }
 
 impl Default for SplotOptions {
@@ -225,6 +228,7 @@ impl Default for SplotOptions {
             equal: ViewEqual::Off,
             tics: Default::default(),
             axis_labels: Default::default(),
+            border: border::DEFAULT_BORDER,
         }
     }
 }
@@ -435,7 +439,12 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
         }
         if options.frame.is_some() {
             let style = screen.style(AXES, &options.pen);
-            for [p, q] in corner_poles(surfaces, &map, &view, clip.is_some()) {
+            let drawn = surfaces.iter().any(|s| s.lines != IsoLines::None);
+            let edges = border::border_segments(&map, &view, options.border, drawn);
+            let poles = corner_poles(surfaces, &map, &view, clip.is_some())
+                .into_iter()
+                .filter(|[p, _]| !border::has_vertical(&map, &view, options.border, (p.x, p.y)));
+            for [p, q] in edges.into_iter().chain(poles) {
                 screen.push_segment(p, q, [NO_FACE; 2], style);
             }
         }
@@ -667,14 +676,14 @@ fn gnuplot_auto_levels(n: usize, zmin: f64, zmax: f64) -> Vec<f64> {
     }
 }
 
-/// gnuplot's corner poles (`draw_3d_graphbox`): at each corner of the base other than the z
-/// axis's, a vertical from the base plane to the highest surface corner standing over it (box
+/// gnuplot's corner poles (`draw_3d_graphbox`): at each corner of the base (those with a border
+/// vertical are left out by the caller), a vertical from the base plane to the highest surface corner standing over it (box
 /// space), when a drawn surface's grid corner lies on that corner of the x and y ranges and in
 /// the z range.
 fn corner_poles(
     surfaces: &[SurfacePlot],
     map: &BoxMap,
-    view: &View,
+    _view: &View,
     z_clipped: bool,
 ) -> Vec<[Point3; 2]> {
     let base = map.apply(Point3::new(0.0, 0.0, map.base_z())).z;
@@ -717,17 +726,9 @@ fn corner_poles(
         ));
         (c.x, c.y)
     };
-    // The z axis stands at the corner leftmost on the screen (as in `axes`).
-    let screen_x = |(x, y): (f64, f64)| view.project(Point3::new(x, y, base)).map_or(0.0, |s| s.x);
     let corners = [(0, 0), (1, 0), (1, 1), (0, 1)];
-    let z_axis = corners
-        .iter()
-        .copied()
-        .min_by(|&(a, b), &(c, d)| screen_x(corner(a, b)).total_cmp(&screen_x(corner(c, d))))
-        .unwrap_or((0, 0));
     corners
         .iter()
-        .filter(|&&c| c != z_axis)
         .filter_map(|&(a, b)| {
             let (lo, hi) = extent[a][b];
             let (x, y) = corner(a, b);

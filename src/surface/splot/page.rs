@@ -65,7 +65,14 @@ pub(super) fn add_axes(
         None => axes(map, &view),
     };
     let style = screen.style(AXES, pen);
+    // With gnuplot's tics the box edges and the z axis come from the border settings instead
+    // (`border.rs`): segments between two corners of the box are left out here.
+    let (hx, hy) = (map.half.x, map.half.y);
+    let at_corner = |p: Point3| p.x.abs() == hx && p.y.abs() == hy;
     for [p, q] in a.segments {
+        if gnuplot_tics.is_some() && at_corner(p) && at_corner(q) {
+            continue;
+        }
         screen.push_segment(p, q, [NO_FACE; 2], style);
     }
     let label_style = screen.style(LABELS, pen);
