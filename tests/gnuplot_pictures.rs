@@ -244,6 +244,7 @@ const MATCHING_3D: &[(&str, usize)] = &[
     ("hidden", 5),
     ("hidden", 6),
     ("hidden", 7),
+    ("surface1", 2),
     ("surface1", 3),
     ("surface1", 4),
     ("surface1", 5),

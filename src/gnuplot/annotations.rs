@@ -30,6 +30,8 @@ pub struct Position {
     pub x: f64,
     /// y.
     pub y: f64,
+    /// z (3D pages only; 0 when not given).
+    pub z: f64,
 }
 
 impl Position {
@@ -99,7 +101,7 @@ impl Session {
         p.y = self.number(c, false)?;
         if c.eat_op(",") {
             system(c);
-            self.number(c, false)?;
+            p.z = self.number(c, false)?;
         }
         Ok(p)
     }
@@ -173,6 +175,7 @@ impl Session {
         }
         if relative {
             arrow.to.x += arrow.from.x;
+            arrow.to.z += arrow.from.z;
             arrow.to.y += arrow.from.y;
             arrow.to.coords = arrow.from.coords;
         }
@@ -198,12 +201,47 @@ impl Session {
 
     /// Draws the labels and arrows on a built 2D plot.
     pub(super) fn annotate(&self, drawing: &mut Drawing, frame: &Frame) -> Result<()> {
+        let page = (drawing.page.width, drawing.page.height);
+        self.annotate_with(drawing, &|p: Position| Some(p.to_page(frame, page)), 3.0)
+    }
+
+    /// The labels and arrows on a 3D page: `first` positions are data points (x, y, z),
+    /// `graph` ones fractions of the box's x, y and z ranges, `screen` ones of the page; text
+    /// the size of gnuplot's 12 pt svg font.
+    pub(super) fn annotate_3d(
+        &self,
+        drawing: &mut Drawing,
+        plot: &crate::surface::Splotted,
+    ) -> Result<()> {
+        let page = (drawing.page.width, drawing.page.height);
+        let (lo, hi) = (plot.map.lo, plot.map.hi);
+        self.annotate_with(
+            drawing,
+            &|p: Position| match p.coords {
+                Coords::First => plot.to_page(crate::geom::Point3::new(p.x, p.y, p.z)),
+                Coords::Graph => plot.to_page(crate::geom::Point3::new(
+                    lo.x + p.x * (hi.x - lo.x),
+                    lo.y + p.y * (hi.y - lo.y),
+                    lo.z + p.z * (hi.z - lo.z),
+                )),
+                Coords::Screen => Some(Point2::new(p.x * page.0, p.y * page.1)),
+            },
+            2.3,
+        )
+    }
+
+    /// The labels (cap height `size`, mm) and arrows, each position placed on the page by
+    /// `to_page` (`None`: left out).
+    fn annotate_with(
+        &self,
+        drawing: &mut Drawing,
+        to_page: &dyn Fn(Position) -> Option<Point2>,
+        size: f64,
+    ) -> Result<()> {
         if self.labels.is_empty() && self.arrows.is_empty() {
             return Ok(());
         }
-        let page = (drawing.page.width, drawing.page.height);
         let font = StrokeFont::roman_simplex();
-        let size = 3.0;
         let pen = Pen {
             number: 1,
             color: Color::BLACK,
@@ -211,7 +249,9 @@ impl Session {
         };
         let mut strokes: Vec<Vec<Point2>> = Vec::new();
         for label in self.labels.values() {
-            let at = label.at.to_page(frame, page);
+            let Some(at) = to_page(label.at) else {
+                continue;
+            };
             for (k, line) in label.text.split('\n').enumerate() {
                 let p = Point2::new(at.x, at.y - 1.6 * size * k as f64);
                 let anchor = Anchor::new(label.align, VAlign::Middle);
@@ -219,10 +259,9 @@ impl Session {
             }
         }
         for arrow in self.arrows.values() {
-            let (a, b) = (
-                arrow.from.to_page(frame, page),
-                arrow.to.to_page(frame, page),
-            );
+            let (Some(a), Some(b)) = (to_page(arrow.from), to_page(arrow.to)) else {
+                continue;
+            };
             strokes.push(vec![a, b]);
             let d = b - a;
             let len = d.length();
@@ -267,7 +306,8 @@ mod tests {
             Position {
                 coords: Coords::Graph,
                 x: 0.5,
-                y: 1.0
+                y: 1.0,
+                z: 0.0
             }
         );
         assert_eq!(s.labels[&3].text, "c");

@@ -957,12 +957,11 @@ impl Session {
             key,
             ..SplotOptions::default()
         };
-        if !self.labels.is_empty() || !self.arrows.is_empty() {
-            self.note("set label/arrow: drawn on 2D plots only; not on this splot");
-        }
         let plot = splot(&surfaces, &options)
             .map_err(|e| Error::from(c.error_at(c.start, e.to_string())))?;
-        let mut drawing = plot.drawing;
+        let mut drawing = plot.drawing.clone();
+        self.annotate_3d(&mut drawing, &plot)
+            .map_err(|e| Error::from(c.error_at(c.start, e.to_string())))?;
         if let (Some(title), Some(frame)) = (&s.title, options.frame) {
             let (w, h) = options.page.dimensions();
             add_title(&mut drawing, title, frame.title_at(w, h))
