@@ -542,3 +542,53 @@ fn border_settings_on_a_3d_page_as_gnuplots() {
         "{with:.3} / {without:.3}"
     );
 }
+
+/// `set format` prints tic labels with C's printf: trazo's formats against gnuplot 5.4's
+/// printing of the same values (`print sprintf(…)`, C's printf as gnuplot's tic labels use it).
+#[test]
+fn tic_formats_print_as_gnuplots() {
+    if !common::tool("gnuplot") {
+        return;
+    }
+    let formats = [
+        "%.1f", "%05.1f", "%+.2e", "%g", "%3.0f", "%.3g", "%-6.2f|", "$%.2f", "%x", "%.0f%%", "%E",
+        "%G",
+    ];
+    let values = [-2.5, -0.001, 0.125, 3.0, 1500.0, 255.0, 1e-5, 123456789.0];
+    let mut script = String::new();
+    for format in formats {
+        for v in values {
+            script.push_str(&format!("print sprintf(\"{format}\", {v:e})\n"));
+        }
+    }
+    let dir = common::scratch("gp-formats");
+    std::fs::write(dir.join("f.gp"), script).unwrap();
+    let out = Command::new("gnuplot")
+        .current_dir(&dir)
+        .arg("f.gp")
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "gnuplot: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let printed = String::from_utf8_lossy(&out.stderr).to_string();
+    let mut theirs = printed.lines();
+    for format in formats {
+        let f = trazo::plot::TicFormat::parse(format).unwrap();
+        for v in values {
+            let (ours, t) = (f.apply(v), theirs.next().unwrap_or_default());
+            // gnuplot keeps the minus of a value that prints as zero ("-00.0"); trazo never
+            // writes -0 ("000.0"): the same otherwise.
+            let zero = |t: &str| t.chars().filter(char::is_ascii_digit).all(|c| c == '0');
+            let bare = |t: &str| {
+                let t = t.replacen('-', "", 1).replace(' ', "");
+                t.trim_start_matches('0').to_string()
+            };
+            let same =
+                t == ours || (t.contains('-') && zero(t) && zero(&ours) && bare(t) == bare(&ours));
+            assert!(same, "{format} of {v}: trazo {ours:?}, gnuplot {t:?}");
+        }
+    }
+}

@@ -243,7 +243,6 @@ const NOT_DRAWN: &[&str] = &[
     "mzt$ics",
     "cbti$cs",
     "g$rid",
-    "form$at",
     "st$yle",
     "orig$in",
     "ticsc$ale",
@@ -335,6 +334,9 @@ impl Session {
         c.pos += 1;
         if let Some(axes) = super::tics::tics_axes(&word) {
             return self.set_tics(c, axes);
+        }
+        if super::words::abbreviates(&word, "form$at") {
+            return self.set_format(c);
         }
         let s = &mut self.settings;
         let is = |spec: &str| super::words::abbreviates(&word, spec);
@@ -887,6 +889,10 @@ impl Session {
             s.key = false;
         } else if is("bor$der") {
             s.border = 0;
+        } else if is("form$at") {
+            for t in s.tics.iter_mut() {
+                t.format = None;
+            }
         } else if is("zeroa$xis") || is("xzeroa$xis") || is("yzeroa$xis") {
             s.zero_axes = false;
         } else if is("si$ze") {
@@ -1020,6 +1026,7 @@ fn unset_knows(word: &str) -> bool {
         "lab$el",
         "ar$row",
         "bor$der",
+        "form$at",
     ];
     range_name(word).is_some()
         || super::tics::tics_axes(word).is_some()

@@ -1,13 +1,13 @@
 //! `set xtics|ytics|ztics|tics …` and `unset …tics`: the tic settings of each axis
 //! ([`AxisTics`]): on or off, `mirror`/`nomirror`, a series `start, incr, end`, a list
-//! `("label" pos, …)`, `add`, `autofreq`. Options that change only the look of the tics
-//! (`in`/`out`, `scale`, `rotate`, `offset`, `font`, `textcolor`, justification, `format`) are
-//! accepted; those trazo does not apply are noted.
+//! `("label" pos, …)`, `add`, `autofreq`, `format`; and `set format` ([`TicFormat`]). Options
+//! that change only the look of the tics (`in`/`out`, `scale`, `rotate`, `offset`, `font`,
+//! `textcolor`, justification) are accepted; those trazo does not apply are noted.
 
 use super::session::Session;
 use super::words::{Cursor, Kind};
 use crate::error::Result;
-use crate::plot::{AxisTics, TicSeries};
+use crate::plot::{AxisTics, TicFormat, TicSeries};
 
 /// The axes a tics option names: `xtics` 0, `ytics` 1, `ztics` 2, `tics` all three. `None` for
 /// another word (`x2tics`, `cbtics` and the minor tics stay noted options).
@@ -67,8 +67,12 @@ impl Session {
                 // Stroke text has one face.
                 self.string_arg(c, "a font name in quotes")?;
             } else if c.eat("f$ormat") {
-                self.string_arg(c, "a format in quotes")?;
-                unapplied.push("format");
+                let at = c.offset();
+                let text = self.string_arg(c, "a format in quotes")?;
+                t.format = Some(
+                    TicFormat::parse(&text)
+                        .map_err(|e| crate::Error::from(c.error_at(at, e.to_string())))?,
+                );
             } else if c.eat("tc") || c.eat("textc$olor") || c.eat("lt") || c.eat("lc") {
                 c.rest();
                 unapplied.push("textcolor");
@@ -218,13 +222,47 @@ impl Session {
         }
     }
 
-    /// `unset xtics` (no tics, no labels on that axis).
+    /// `unset xtics` (no tics, no labels on that axis; its format stays).
     pub(super) fn unset_tics(&mut self, axes: &[usize]) {
         for &k in axes {
+            let format = self.settings.tics[k].format.take();
             self.settings.tics[k] = AxisTics {
                 on: false,
+                format,
                 ..AxisTics::default()
             };
         }
+    }
+
+    /// `set format [x|y|z|xy|xyz…] ["fmt"]` (no format: back to gnuplot's `%h`, printed as
+    /// `%g`); `unset format` is `set format` for every axis.
+    pub(super) fn set_format(&mut self, c: &mut Cursor<'_>) -> Result<()> {
+        let mut axes = vec![0, 1, 2];
+        let mut others = false;
+        if let Some(word) = c.ident().map(str::to_string) {
+            let letters: Vec<usize> = word.chars().filter_map(|ch| "xyz".find(ch)).collect();
+            if word.chars().all(|ch| "xyz2cb".contains(ch)) {
+                c.pos += 1;
+                others = word.contains('2') || word.contains("cb");
+                axes = letters;
+            }
+        }
+        let format = if c.at_end() {
+            None
+        } else {
+            let at = c.offset();
+            let text = self.string_arg(c, "a format in quotes")?;
+            let parsed = TicFormat::parse(&text)
+                .map_err(|e| crate::Error::from(c.error_at(at, e.to_string())))?;
+            Some(parsed)
+        };
+        c.expect_end()?;
+        if others {
+            self.note("set format x2|y2|cb: trazo draws no such axis; ignored");
+        }
+        for k in axes {
+            self.settings.tics[k].format = format.clone();
+        }
+        Ok(())
     }
 }

@@ -188,6 +188,8 @@ pub struct AxisTics {
     pub list: Vec<(f64, Option<String>)>,
     /// `add`: the list comes on top of the other tics.
     pub add: bool,
+    /// `set format`: how the values are printed (`None`: `%g`-like, 6 digits).
+    pub format: Option<super::TicFormat>,
 }
 
 impl Default for AxisTics {
@@ -198,6 +200,7 @@ impl Default for AxisTics {
             series: None,
             list: Vec::new(),
             add: false,
+            format: None,
         }
     }
 }
@@ -206,9 +209,9 @@ impl Default for AxisTics {
 const MAX_AXIS_TICS: usize = 1000;
 
 impl AxisTics {
-    /// Whether automatic tics are replaced (by a series or a list).
+    /// Whether automatic tics are replaced (by a series or a list) or printed by a format.
     pub fn is_given(&self) -> bool {
-        self.series.is_some() || !self.list.is_empty()
+        self.series.is_some() || !self.list.is_empty() || self.format.is_some()
     }
 
     /// The tics inside `min..=max` (either order) with their labels, in increasing value:
@@ -224,6 +227,8 @@ impl AxisTics {
         if !self.on {
             return Vec::new();
         }
+        let formatted = |v: f64| self.format.as_ref().map(|f| f.apply(v));
+        let label = |v: f64| formatted(v).unwrap_or_else(|| label(v));
         let (lo, hi) = (min.min(max), min.max(max));
         let slack = 1e-9 * (hi - lo).abs();
         let inside = |v: f64| v >= lo - slack && v <= hi + slack;

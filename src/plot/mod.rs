@@ -41,6 +41,7 @@ mod gnuplot_tics;
 mod marks;
 mod plot2d;
 mod sampler;
+mod tic_format;
 
 pub use axis::{tick_count, tick_label, Axis};
 pub use frame::{Frame, FrameStyle, KeyPlace};
@@ -49,3 +50,4 @@ pub use gnuplot_tics::{AxisTics, TicSeries};
 pub use marks::{mark, CurveStyle};
 pub use plot2d::{Aspect, Plot2d, PlotDrawing, DEFAULT_T_RANGE, DEFAULT_X_RANGE};
 pub use sampler::{Sampler, MAX_REFINE_EVALS, MAX_SAMPLES};
+pub use tic_format::TicFormat;
