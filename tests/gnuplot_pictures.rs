@@ -241,6 +241,7 @@ const MATCHING_3D: &[(&str, usize)] = &[
     ("hidden", 1),
     ("hidden", 2),
     ("hidden", 3),
+    ("hidden", 4),
     ("hidden", 5),
     ("hidden", 6),
     ("hidden", 7),
