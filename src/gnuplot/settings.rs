@@ -8,8 +8,8 @@ use super::session::Session;
 use super::words::Cursor;
 use crate::error::Result;
 use crate::expr::format_g;
-use crate::plot::{CurveStyle, KeyPlace, MAX_SAMPLES};
-use crate::surface::{ContourPlace, GnuplotView, Levels};
+use crate::plot::{AxisTics, CurveStyle, KeyPlace, MAX_SAMPLES};
+use crate::surface::{ContourPlace, GnuplotView, Levels, ViewEqual};
 
 /// An axis range; `None` is autoscaled (`*`).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -129,6 +129,8 @@ pub struct Settings {
     pub title: Option<String>,
     /// `set xlabel`.
     pub xlabel: Option<String>,
+    /// `offset x, y` of `set xlabel`, `ylabel`, `zlabel` (characters).
+    pub axis_label_offsets: [(f64, f64); 3],
     /// `set ylabel`.
     pub ylabel: Option<String>,
     /// `set zlabel`.
@@ -147,6 +149,9 @@ pub struct Settings {
     pub polar: bool,
     /// `set hidden3d`.
     pub hidden3d: bool,
+    /// `set hidden3d bentover` (gnuplot's default): the diagonal of a cell whose two triangles
+    /// show different sides is drawn; `nobentover` leaves it out.
+    pub bentover: bool,
     /// `set surface` / `unset surface`.
     pub surface: bool,
     /// `set contour base|surface|both`.
@@ -157,6 +162,14 @@ pub struct Settings {
     pub smooth_contours: bool,
     /// `set view`.
     pub view: GnuplotView,
+    /// `set view equal xy|xyz` (`noequal`: [`ViewEqual::Off`]).
+    pub view_equal: ViewEqual,
+    /// `set border N` (`unset border`: 0).
+    pub border: u32,
+    /// `set xtics`, `set ytics`, `set ztics` (x, y, z).
+    pub tics: [AxisTics; 3],
+    /// `set view map`: gnuplot's map view (scale 1.3 times `set view map scale`).
+    pub view_map: bool,
     /// `set ticslevel` / `set xyplane relative`.
     pub ticslevel: f64,
     /// `set dummy`: the variables of curves and surfaces.
@@ -184,6 +197,7 @@ impl Default for Settings {
             vrange: Range::fixed(-5.0, 5.0),
             title: None,
             xlabel: None,
+            axis_label_offsets: [(0.0, 0.0); 3],
             ylabel: None,
             zlabel: None,
             key: true,
@@ -193,11 +207,16 @@ impl Default for Settings {
             parametric: false,
             polar: false,
             hidden3d: false,
+            bentover: true,
             surface: true,
             contour: None,
             levels: Levels::default(),
             smooth_contours: false,
             view: GnuplotView::default(),
+            view_equal: ViewEqual::Off,
+            view_map: false,
+            tics: Default::default(),
+            border: 31,
             ticslevel: 0.5,
             dummy: ["x".into(), "y".into()],
             zero: 1e-8,
@@ -217,9 +236,6 @@ impl Settings {
 
 /// Options trazo accepts without drawing them yet (a note says so).
 const NOT_DRAWN: &[&str] = &[
-    "xti$cs",
-    "yti$cs",
-    "zti$cs",
     "x2ti$cs",
     "y2ti$cs",
     "mxt$ics",
@@ -227,11 +243,8 @@ const NOT_DRAWN: &[&str] = &[
     "mzt$ics",
     "cbti$cs",
     "g$rid",
-    "bor$der",
-    "form$at",
     "st$yle",
     "orig$in",
-    "tics",
     "ticsc$ale",
     "lmarg$in",
     "rmarg$in",
@@ -319,6 +332,12 @@ impl Session {
             }
         }
         c.pos += 1;
+        if let Some(axes) = super::tics::tics_axes(&word) {
+            return self.set_tics(c, axes);
+        }
+        if super::words::abbreviates(&word, "form$at") {
+            return self.set_format(c);
+        }
         let s = &mut self.settings;
         let is = |spec: &str| super::words::abbreviates(&word, spec);
         if is("sa$mples") {
@@ -344,8 +363,25 @@ impl Session {
             } else {
                 Some(self.string_arg(c, "a title in quotes")?)
             };
-            // Placement and font options: the stroke font has one face and size.
-            c.rest();
+            // `offset x[,y]` (in characters) moves the axis labels of 3D pages; the other
+            // placement and font options are ignored: the stroke font has one face and size.
+            let mut offset = (0.0, 0.0);
+            while !c.at_end() {
+                if c.eat("off$set") {
+                    while c.eat("ch$aracter") || c.eat("fi$rst") || c.eat("gr$aph") {}
+                    offset.0 = self.number(c, false)?;
+                    if c.eat_op(",") {
+                        while c.eat("ch$aracter") || c.eat("fi$rst") || c.eat("gr$aph") {}
+                        offset.1 = self.number(c, false)?;
+                    }
+                } else {
+                    c.pos += 1;
+                }
+            }
+            let axis = ["xl$abel", "yl$abel", "zl$abel"].iter().position(|a| is(a));
+            if let Some(k) = axis {
+                self.settings.axis_label_offsets[k] = offset;
+            }
             let s = &mut self.settings;
             let slot = if is("tit$le") {
                 &mut s.title
@@ -423,9 +459,31 @@ impl Session {
         } else if is("pol$ar") {
             s.polar = true;
             s.dummy = ["t".into(), "y".into()];
+        } else if is("bor$der") {
+            let mut border = 31;
+            if !c.at_end() && c.ident().is_none() {
+                let at = c.offset();
+                let v = self.number(c, false)?;
+                if !((0.0..4096.0).contains(&v) && v.fract() == 0.0) {
+                    return Err(c.error_at(at, "expected a border code 0 to 4095").into());
+                }
+                border = v as u32;
+            }
+            if !c.at_end() {
+                c.rest();
+                self.note("set border: line and layer options are not applied");
+            }
+            self.settings.border = border;
         } else if is("hid$den3d") {
             s.hidden3d = true;
-            c.rest();
+            let (_, rest) = c.rest();
+            for word in rest.split_whitespace() {
+                match word {
+                    "bentover" => s.bentover = true,
+                    "nobentover" => s.bentover = false,
+                    _ => {}
+                }
+            }
         } else if is("su$rface") {
             s.surface = true;
             c.rest();
@@ -753,19 +811,42 @@ impl Session {
 
     fn view(&mut self, c: &mut Cursor<'_>) -> Result<()> {
         if c.eat("map") {
-            c.eat("scale");
-            if !c.at_end() {
-                self.number(c, false)?;
+            let mut scale = 1.0;
+            if c.eat("scale") {
+                let at = c.offset();
+                scale = self.number(c, false)?;
+                if !(scale.is_finite() && scale > 0.0) {
+                    return Err(c.error_at(at, "expected a positive scale").into());
+                }
             }
             self.settings.view.rot_x = 0.0;
             self.settings.view.rot_z = 0.0;
+            self.settings.view.scale = scale;
+            self.settings.view_map = true;
             return Ok(());
         }
-        if c.eat("eq$ual") || c.eat("noeq$ual") || c.eat("az$imuth") {
+        if c.eat("eq$ual") {
+            self.settings.view_equal = if c.at_end() || c.eat("xy") {
+                ViewEqual::Xy
+            } else if c.eat("xyz") {
+                ViewEqual::Xyz
+            } else {
+                return Err(c.error("expected xy or xyz").into());
+            };
+            c.expect_end()?;
+            return Ok(());
+        }
+        if c.eat("noeq$ual") {
+            self.settings.view_equal = ViewEqual::Off;
+            c.expect_end()?;
+            return Ok(());
+        }
+        if c.eat("az$imuth") {
             c.rest();
-            self.note("set view equal/azimuth: not applied");
+            self.note("set view azimuth: not applied");
             return Ok(());
         }
+        self.settings.view_map = false;
         let mut v = self.settings.view;
         let at = c.offset();
         for slot in 0..4 {
@@ -794,6 +875,11 @@ impl Session {
             return Err(c.error("expected an option after `unset`").into());
         };
         c.pos += 1;
+        if let Some(axes) = super::tics::tics_axes(&word) {
+            c.expect_end()?;
+            self.unset_tics(axes);
+            return Ok(());
+        }
         let d = Settings::default();
         let s = &mut self.settings;
         let is = |spec: &str| super::words::abbreviates(&word, spec);
@@ -801,6 +887,12 @@ impl Session {
             return self.unset_annotation(c, is("ar$row"));
         } else if is("k$ey") {
             s.key = false;
+        } else if is("bor$der") {
+            s.border = 0;
+        } else if is("form$at") {
+            for t in s.tics.iter_mut() {
+                t.format = None;
+            }
         } else if is("zeroa$xis") || is("xzeroa$xis") || is("yzeroa$xis") {
             s.zero_axes = false;
         } else if is("si$ze") {
@@ -853,6 +945,8 @@ impl Session {
             s.isosamples = d.isosamples;
         } else if is("vi$ew") {
             s.view = d.view;
+            s.view_equal = d.view_equal;
+            s.view_map = false;
         } else if NOT_DRAWN.iter().any(|spec| is(spec)) {
             c.rest();
             return Ok(());
@@ -931,8 +1025,11 @@ fn unset_knows(word: &str) -> bool {
         "si$ze",
         "lab$el",
         "ar$row",
+        "bor$der",
+        "form$at",
     ];
     range_name(word).is_some()
+        || super::tics::tics_axes(word).is_some()
         || UNSET
             .iter()
             .chain(NOT_DRAWN)

@@ -2,6 +2,7 @@
 
 use super::axis::{tick_count, Axis};
 use super::frame::{margins, Frame, FrameStyle, KeyPlace, Labels};
+use super::gnuplot_tics::AxisTics;
 use super::marks::{mark, CurveStyle};
 use super::sampler::Sampler;
 use crate::drawing::{Color, Drawing, PageSetup, Pen, Polyline};
@@ -100,6 +101,8 @@ pub struct Plot2d {
     page: PageSetup,
     aspect: Aspect,
     style: FrameStyle,
+    tics: [AxisTics; 2],
+    border: u32,
 }
 
 impl Default for Plot2d {
@@ -152,7 +155,27 @@ impl Plot2d {
             page: PageSetup::default(),
             aspect: Aspect::Fill,
             style: FrameStyle::default(),
+            tics: Default::default(),
+            border: 15,
         }
+    }
+
+    /// With gnuplot's tic settings for x (`axis` 0) or y (1): off, a series, a list,
+    /// `nomirror`. Automatic tics stay this plot's 1–2–5 ones.
+    #[must_use]
+    pub fn with_tics(mut self, axis: usize, tics: AxisTics) -> Self {
+        if let Some(slot) = self.tics.get_mut(axis) {
+            *slot = tics;
+        }
+        self
+    }
+
+    /// With gnuplot's `set border` bits (1 bottom, 2 left, 4 top, 8 right; default 15, the
+    /// whole frame). The tics stay where they are.
+    #[must_use]
+    pub fn with_border(mut self, border: u32) -> Self {
+        self.border = border;
+        self
     }
 
     /// Adds the curve `y = f(x)`, named `title` in the key.
@@ -430,6 +453,8 @@ impl Plot2d {
             x.retick(tick_count(size.x, st.x_tic_spacing));
             y.retick(tick_count(size.y, st.y_tic_spacing));
         }
+        x.apply_tics(&self.tics[0]);
+        y.apply_tics(&self.tics[1]);
         Ok(Frame {
             rect: Rect::new(lo, hi)?,
             x,
@@ -450,7 +475,7 @@ impl Plot2d {
         };
         let frame = self.layout(&labels)?;
         let mut drawing = Drawing::for_page(&self.page);
-        let deco = frame.decorate(&self.style, &labels, self.zero_axes)?;
+        let deco = frame.decorate(&self.style, &labels, self.zero_axes, self.border)?;
         let thin = |width: f64| Pen {
             number: 1,
             color: Color::BLACK,

@@ -20,13 +20,17 @@ use crate::curve::{bspline, bspline_closed, nice_range};
 use crate::drawing::scale::{ScaleChoice, Units};
 use crate::drawing::{Color, Drawing, PageSetup, Pen};
 use crate::error::{Error, Result};
+mod border;
+mod frame;
 mod page;
 
-use page::{add_axes, add_key, page_drawing};
+pub use frame::GnuplotFrame;
+use page::{add_axes, add_axis_labels, add_gnuplot_key, add_key, page_drawing, AxisLabelPlacement};
 
 use crate::geom::clip::{clip_segment, ClipBox};
 use crate::geom::{Point2, Point3, Transform2, Vector3};
 use crate::hidden::{ScreenEdge, ScreenTriangle, NO_FACE};
+use crate::plot::{AxisTics, TicStep};
 use crate::render::screen::{project_segment, push_view_triangle};
 use crate::render::{all_visible, split_screen, RenderStats, ScreenScene};
 use crate::view::View;
@@ -92,6 +96,18 @@ impl SurfacePlot {
     }
 }
 
+/// gnuplot's `set view equal`: the same scale on x and y (`Xy`), and on z too (`Xyz`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ViewEqual {
+    /// Each axis fills the box (default).
+    #[default]
+    Off,
+    /// x and y at one scale, the longer filling the box.
+    Xy,
+    /// x, y and z at one scale (the view's `scale_z` no longer applies).
+    Xyz,
+}
+
 /// Where contours are drawn (gnuplot's `set contour base|surface|both`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum ContourPlace {
@@ -144,6 +160,10 @@ pub struct SplotOptions {
     pub perspective: Option<f64>,
     /// Remove hidden lines (gnuplot's `set hidden3d`); off: a wire frame.
     pub hidden3d: bool,
+    /// With `hidden3d`, also draw the diagonal of a cell whose two triangles show different
+    /// sides to the viewer (gnuplot's `bentover`, its default): the fold of a cell that bends
+    /// over. Off (default here): only the iso lines.
+    pub bentover: bool,
     /// x range of the box (default: the data's, widened to nice values).
     pub xrange: Option<(f64, f64)>,
     /// y range of the box.
@@ -167,6 +187,23 @@ pub struct SplotOptions {
     /// largest standard one that fits for [`ScaleChoice::Auto`]), data read in these units, so
     /// that a face-on view (`view 0,0`) measures true on paper; too big a plot is an error.
     pub scale: Option<(ScaleChoice, Units)>,
+    /// `None` (default): the plot, text included, fitted to the page. `Some`: placed as
+    /// gnuplot places it on a terminal of the page's size (the z range and the ticslevel gap
+    /// together the box height, the picture taking the page's shape; [`GnuplotFrame`]).
+    pub frame: Option<GnuplotFrame>,
+    /// Key entries (a title and a line sample each) at the top right, above the contour
+    /// levels; drawn with gnuplot's placement ([`SplotOptions::frame`]) only.
+    pub key: Vec<String>,
+    /// `set view equal xy|xyz` (with gnuplot's placement the plot area is also made square).
+    pub equal: ViewEqual,
+    /// Tic settings of x, y and z (gnuplot's `set xtics` …), applied with gnuplot's placement:
+    /// off, a series, a list.
+    pub tics: [AxisTics; 3],
+    /// Axis labels of x, y and z (`set xlabel` …) with their offsets in characters (x right,
+    /// y up), drawn with gnuplot's placement only.
+    pub axis_labels: [Option<(String, (f64, f64))>; 3],
+    /// gnuplot's `set border N` (default 31), applied with gnuplot's placement.
+    pub border: u32,
 }
 
 impl Default for SplotOptions {
@@ -175,6 +212,7 @@ impl Default for SplotOptions {
             view: GnuplotView::default(),
             perspective: None,
             hidden3d: false,
+            bentover: false,
             xrange: None,
             yrange: None,
             zrange: None,
@@ -185,6 +223,12 @@ impl Default for SplotOptions {
             pen: Pen::default(),
             back_pen: None,
             scale: None,
+            frame: None,
+            key: Vec::new(),
+            equal: ViewEqual::Off,
+            tics: Default::default(),
+            axis_labels: Default::default(),
+            border: border::DEFAULT_BORDER,
         }
     }
 }
@@ -222,10 +266,17 @@ const LABELS: &str = "labels";
 
 /// The plotted range: the given one or the data's widened to tick values. A given x or y range
 /// keeps its order, so `--xrange 2:-2` mirrors the plot as in gnuplot (`reversed`); z is sorted.
-fn range_of(given: Option<(f64, f64)>, lo: f64, hi: f64, what: &'static str) -> Result<(f64, f64)> {
+fn range_of(
+    given: Option<(f64, f64)>,
+    lo: f64,
+    hi: f64,
+    what: &'static str,
+    gnuplot: bool,
+) -> Result<(f64, f64)> {
     let (a, b) = match given {
         Some((a, b)) if what != "z range" => (a, b),
         Some((a, b)) => (a.min(b), a.max(b)),
+        None if gnuplot => crate::plot::gnuplot_autoscale(lo, hi),
         None => nice_range(lo, hi, 7),
     };
     if !(a.is_finite() && b.is_finite()) {
@@ -263,15 +314,54 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
         .filter_map(|s| s.grid.bounds())
         .reduce(|(l1, h1), (l2, h2)| (l1.min(l2), h1.max(h2)))
         .ok_or_else(|| Error::invalid("surface", "no defined point to draw"))?;
-    let x = range_of(options.xrange, data.0.x, data.1.x, "x range")?;
-    let y = range_of(options.yrange, data.0.y, data.1.y, "y range")?;
-    let z = range_of(options.zrange, data.0.z, data.1.z, "z range")?;
+    let gnuplot = options.frame.is_some();
+    // gnuplot's tic step comes from the range given, or else from the data's extent (before
+    // the range is widened to it).
+    let step = |given: Option<(f64, f64)>, lo: f64, hi: f64| {
+        let (a, b) = given.unwrap_or_else(|| crate::plot::widened(lo, hi));
+        TicStep::for_span(b - a)
+    };
+    let tic_steps = gnuplot.then(|| {
+        [
+            step(options.xrange, data.0.x, data.1.x),
+            step(options.yrange, data.0.y, data.1.y),
+            step(options.zrange, data.0.z, data.1.z),
+        ]
+    });
+    let x = range_of(options.xrange, data.0.x, data.1.x, "x range", gnuplot)?;
+    let y = range_of(options.yrange, data.0.y, data.1.y, "y range", gnuplot)?;
+    let z = range_of(options.zrange, data.0.z, data.1.z, "z range", gnuplot)?;
+    // gnuplot fits the z range and the gap below it into the box height together.
+    let scale_z = match options.frame {
+        Some(_) => options.view.scale_z / (1.0 + options.ticslevel),
+        None => options.view.scale_z,
+    };
     let map = BoxMap {
         lo: Point3::new(x.0, y.0, z.0),
         hi: Point3::new(x.1, y.1, z.1),
-        scale_z: options.view.scale_z,
+        scale_z,
         ticslevel: options.ticslevel,
         half: Vector3::ONE,
+    };
+    if options.scale.is_some() && options.frame.is_some() {
+        return Err(Error::invalid(
+            "scale",
+            "a true scale and gnuplot's page placement exclude each other",
+        ));
+    }
+    let map = match options.equal {
+        ViewEqual::Off => map,
+        equal => {
+            let range = map.hi - map.lo;
+            let longer = range.x.abs().max(range.y.abs());
+            let mut m = map;
+            m.half = Vector3::new(range.x.abs() / longer, range.y.abs() / longer, 1.0);
+            if equal == ViewEqual::Xyz {
+                // z at the scale of x and y, the ticslevel gap included in gnuplot's box.
+                m.scale_z = range.z.abs() / longer;
+            }
+            m
+        }
     };
     let (map, data_per_box_unit) = if options.scale.is_some() {
         if options.view.scale != 1.0 {
@@ -314,6 +404,7 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
             &map,
             clip,
             options.hidden3d,
+            options.hidden3d && options.bentover,
             face_base,
             [front_style, back_style],
         );
@@ -321,23 +412,86 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
         face_base += ((nu - 1) * (nv - 1)) as u32;
     }
     let levels = match &options.contour {
-        Some(c) => add_contours(&mut screen, surfaces, &map, c)?,
+        Some(c) => add_contours(&mut screen, surfaces, &map, c, options.frame.is_some())?,
         None => Vec::new(),
     };
+    // With gnuplot's placement the page map is known before the text is laid out, so text is
+    // set in page millimetres (undistorted by the page's shape).
+    let frame = options.frame.map(|f| GnuplotFrame {
+        square: f.square || options.equal != ViewEqual::Off,
+        ..f
+    });
+    let (page_w, page_h) = options.page.dimensions();
+    let to_page = frame.map(|f| f.screen_to_page(page_w, page_h, options.view.scale));
     if options.axes {
-        add_axes(&mut screen, &map, &options.pen)?;
-    }
-    if let Some(c) = &options.contour {
-        if c.per_level && !levels.is_empty() {
-            add_key(&mut screen, &levels)?;
+        let gnuplot_tics = tic_steps.map(|steps| (steps, &options.tics));
+        add_axes(&mut screen, &map, &options.pen, to_page, gnuplot_tics)?;
+        if let (Some(f), Some(m)) = (frame, to_page) {
+            let placement = AxisLabelPlacement {
+                scalers: f.scalers(page_w, page_h),
+                tic: f.tic,
+                char: (f.char_width, f.char_height),
+                scale: options.view.scale,
+                to_page: m,
+                page: (page_w, page_h),
+            };
+            add_axis_labels(&mut screen, &map, &options.axis_labels, &placement)?;
         }
+        if options.frame.is_some() {
+            let style = screen.style(AXES, &options.pen);
+            let drawn = surfaces.iter().any(|s| s.lines != IsoLines::None);
+            let edges = border::border_segments(&map, &view, options.border, drawn);
+            let poles = corner_poles(surfaces, &map, &view, clip.is_some())
+                .into_iter()
+                .filter(|[p, _]| !border::has_vertical(&map, &view, options.border, (p.x, p.y)));
+            for [p, q] in edges.into_iter().chain(poles) {
+                screen.push_segment(p, q, [NO_FACE; 2], style);
+            }
+        }
+    }
+    let key_levels = match &options.contour {
+        Some(c) if c.per_level => levels.as_slice(),
+        _ => &[],
+    };
+    match options.frame.zip(to_page) {
+        Some((frame, m)) if !(key_levels.is_empty() && options.key.is_empty()) => {
+            let titles: Vec<(&str, u32)> = options
+                .key
+                .iter()
+                .map(|t| (t.as_str(), front_style))
+                .collect();
+            let (w, h) = options.page.dimensions();
+            // A map (seen from straight above) has its key in the frame's corner, as a 2D plot.
+            let corner = if options.view.rot_x == 0.0 {
+                let (hx, hy) = (map.half.x, map.half.y);
+                let top = [(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)]
+                    .into_iter()
+                    .filter_map(|(x, y)| view.project(Point3::new(x, y, map.z_half())))
+                    .map(|p| m.apply(p.truncate()))
+                    .fold(Point2::splat(f64::NEG_INFINITY), Point2::max);
+                top - Point2::splat(frame.tic)
+            } else {
+                frame.key_corner(w, h)
+            };
+            add_gnuplot_key(&mut screen, &titles, key_levels, (frame, m), corner)?;
+        }
+        None if !key_levels.is_empty() => add_key(&mut screen, key_levels)?,
+        _ => {}
     }
     let visible = if options.hidden3d {
         split_screen(&screen, &|_, _| {})
     } else {
         all_visible(&screen)
     };
-    page_drawing(screen, &visible, map, levels, options, data_per_box_unit)
+    page_drawing(
+        screen,
+        &visible,
+        map,
+        levels,
+        options,
+        data_per_box_unit,
+        to_page,
+    )
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -347,6 +501,7 @@ fn surface_primitives(
     map: &BoxMap,
     clip: Option<ClipBox<Point3>>,
     hidden3d: bool,
+    bentover: bool,
     face_base: u32,
     [front_style, back_style]: [u32; 2],
 ) {
@@ -458,6 +613,128 @@ fn surface_primitives(
     for (e, style) in rows.into_iter().flatten() {
         screen.push_edge(e, style, false);
     }
+    if bentover && s.lines != IsoLines::None {
+        for (a, b, faces) in folds(g, map, &view, face) {
+            let Some((pa, pb)) = (match &clip {
+                Some(slab) => clip_segment(a, b, slab),
+                None => Some((a, b)),
+            }) else {
+                continue;
+            };
+            if let Some(e) = project_segment(&view, map.apply(pa), map.apply(pb), faces) {
+                screen.push_edge(e, front_style, false);
+            }
+        }
+    }
+}
+
+/// The folds of a grid: the diagonal `(i, j)–(i+1, j+1)` (the split of
+/// [`SurfaceGrid::cell_triangles`]) of every cell whose two triangles face opposite ways from
+/// the viewer, with the cell's face (its own triangles never hide it).
+fn folds(
+    g: &SurfaceGrid,
+    map: &BoxMap,
+    view: &View,
+    face: impl Fn(usize, usize) -> u32,
+) -> Vec<(Point3, Point3, [u32; 2])> {
+    let (nu, nv) = g.size();
+    let mut out = Vec::new();
+    for j in 0..nv - 1 {
+        for i in 0..nu - 1 {
+            if !g.cell_defined(i, j) {
+                continue;
+            }
+            let facing = |tri: [(usize, usize); 3]| {
+                let p = tri.map(|(a, b)| map.apply(g.point(a, b).unwrap_or_default()));
+                let n = (p[1] - p[0]).cross(p[2] - p[0]);
+                n.dot(view.toward_viewer((p[0] + p[1] + p[2]) * (1.0 / 3.0)))
+            };
+            let [t1, t2] = SurfaceGrid::cell_triangles(i, j);
+            let (f1, f2) = (facing(t1), facing(t2));
+            if f1 * f2 < 0.0 {
+                let (a, b) = (g.point(i, j), g.point(i + 1, j + 1));
+                if let (Some(a), Some(b)) = (a, b) {
+                    out.push((a, b, [face(i, j), NO_FACE]));
+                }
+            }
+        }
+    }
+    out
+}
+
+/// gnuplot's `cntrparam levels auto n` (contour.c): the step is the tic step gnuplot would
+/// choose for the data's z extent aiming at `2 (n + 1)` tics, and the levels are its multiples
+/// above the one at or below `zmin`, up to `zmax`.
+fn gnuplot_auto_levels(n: usize, zmin: f64, zmax: f64) -> Vec<f64> {
+    match TicStep::for_span_aiming(zmax - zmin, 2.0 * (n as f64 + 1.0)) {
+        Some(step) => step
+            .tics(zmin, zmax)
+            .into_iter()
+            .filter(|z| *z > zmin)
+            .collect(),
+        None => Vec::new(),
+    }
+}
+
+/// gnuplot's corner poles (`draw_3d_graphbox`): at each corner of the base (those with a border
+/// vertical are left out by the caller), a vertical from the base plane to the highest surface corner standing over it (box
+/// space), when a drawn surface's grid corner lies on that corner of the x and y ranges and in
+/// the z range.
+fn corner_poles(
+    surfaces: &[SurfacePlot],
+    map: &BoxMap,
+    _view: &View,
+    z_clipped: bool,
+) -> Vec<[Point3; 2]> {
+    let base = map.apply(Point3::new(0.0, 0.0, map.base_z())).z;
+    // [x side][y side] → (lowest, highest) box z over that corner, from the base plane.
+    let mut extent = [[(base, base); 2]; 2];
+    let tol = |lo: f64, hi: f64| 1e-8 * (hi - lo).abs().max(1e-300);
+    let side = |v: f64, lo: f64, hi: f64| {
+        if (v - lo).abs() <= tol(lo, hi) {
+            Some(0)
+        } else if (v - hi).abs() <= tol(lo, hi) {
+            Some(1)
+        } else {
+            None
+        }
+    };
+    for s in surfaces.iter().filter(|s| s.lines != IsoLines::None) {
+        let (nu, nv) = s.grid.size();
+        for (i, j) in [(0, 0), (nu - 1, 0), (0, nv - 1), (nu - 1, nv - 1)] {
+            let Some(p) = s.grid.point(i, j) else {
+                continue;
+            };
+            let in_z = (map.lo.z.min(map.hi.z)..=map.lo.z.max(map.hi.z)).contains(&p.z);
+            if z_clipped && !in_z {
+                continue;
+            }
+            let (Some(a), Some(b)) = (side(p.x, map.lo.x, map.hi.x), side(p.y, map.lo.y, map.hi.y))
+            else {
+                continue;
+            };
+            let z = map.apply(p).z;
+            let e = &mut extent[a][b];
+            *e = (e.0.min(z), e.1.max(z));
+        }
+    }
+    let corner = |a: usize, b: usize| {
+        let c = map.apply(Point3::new(
+            [map.lo.x, map.hi.x][a],
+            [map.lo.y, map.hi.y][b],
+            map.lo.z,
+        ));
+        (c.x, c.y)
+    };
+    let corners = [(0, 0), (1, 0), (1, 1), (0, 1)];
+    corners
+        .iter()
+        .filter_map(|&(a, b)| {
+            let (lo, hi) = extent[a][b];
+            let (x, y) = corner(a, b);
+            (hi > lo).then(|| [Point3::new(x, y, lo), Point3::new(x, y, hi)])
+        })
+        .collect()
 }
 
 fn add_contours(
@@ -465,6 +742,7 @@ fn add_contours(
     surfaces: &[SurfacePlot],
     map: &BoxMap,
     c: &ContourOptions,
+    gnuplot_levels: bool,
 ) -> Result<Vec<f64>> {
     // Automatic levels come from the data's z extent (within the z range), not from the box,
     // which is widened to tick values.
@@ -482,9 +760,11 @@ fn add_contours(
     } else {
         (map.lo.z, map.hi.z)
     };
-    let levels: Vec<f64> = c
-        .levels
-        .values(zmin, zmax)?
+    let values = match (&c.levels, gnuplot_levels) {
+        (Levels::Auto(n), true) => gnuplot_auto_levels(*n, zmin, zmax),
+        (levels, _) => levels.values(zmin, zmax)?,
+    };
+    let levels: Vec<f64> = values
         .into_iter()
         .filter(|l| (map.lo.z..=map.hi.z).contains(l))
         .collect();
