@@ -66,6 +66,7 @@ pub mod optimize;
 pub mod painter;
 pub mod plot;
 pub mod prelude;
+pub mod readback;
 pub mod render;
 pub mod scene;
 pub mod sheet;

@@ -1,27 +1,27 @@
 //! Statistics of a drawing file: SVG, HP-GL, G-code or trazo JSON.
 //!
-//! [`stats_from_file`] reports layers, paths, segments, pen-down and pen-up length, pen lifts,
-//! bounding box and an estimated plot time ([`StatsOptions`] speeds). Lengths are in mm:
+//! Every format is first read into a [`Plot`] by [`crate::readback`] (SVG through the same
+//! `usvg` reader as `trazo plotter`; HP-GL with its arcs; G-code with its arcs, feeds and
+//! dwells; JSON drawings), then [`measure`] — the one measurement for all formats — reports
+//! layers, paths, segments, pen-down and pen-up length, pen lifts, bounding box, the figures of
+//! each layer and an estimated plot time. Lengths are in mm, in the page frame (origin
+//! bottom-left, y up), computed in `f64`.
 //!
-//! - **SVG** (parsed with the `svg` crate): `path` (M/L/H/V/Z absolute and relative; C/S/Q/T
-//!   curves flattened into 16 chords each; A arcs counted as their chord, with a warning),
-//!   `line`, `polyline`, `polygon` and `rect`. User units are converted to mm through the root
-//!   `width`/`height` and `viewBox`; coordinates keep SVG's y-down frame. `transform`
-//!   attributes are not applied (a warning says so). Layers are Inkscape layer groups (at
-//!   least one when anything is drawn).
-//! - **HP-GL**: `IN PU PD PA PR SP` (others such as `VS`, `PS` are skipped); plotter units are
-//!   converted with [`StatsOptions::hpgl_unit_mm`]. Layers are the pens that drew.
-//! - **G-code**: see [`gcode_stats`] (moves, arcs, dwells, feeds; the motion model's time).
-//! - **JSON**: a drawing written by [`write_json`](crate::backend::json::write_json).
-//!
-//! For SVG and JSON the pen travels from the origin to each path in file order. Malformed
-//! input (garbage, truncated files, `NaN`) gives an [`Error::Parse`] naming the file and line;
-//! nothing here panics on input.
+//! The time is the file's own (G-code: each move at its feed, plus dwells) when it has one,
+//! otherwise `pen-down / pen_down_speed + pen-up / pen_up_speed + lifts × pen_lift_time`
+//! ([`StatsOptions`]). Malformed input (garbage, NUL bytes, truncated files, `NaN`) gives an
+//! [`Error::Parse`] naming the file and line; nothing here panics on input.
 
-use crate::drawing::Polyline;
-use crate::error::{Error, Location, Result};
+use crate::error::{Error, Result};
 use crate::geom::Point2;
+use crate::readback::{read_plot_file, Plot, ReadOptions};
 use std::path::Path;
+
+/// Slowest and fastest pen speeds accepted, mm/s, and the longest pen lift, s: bounds that keep
+/// the estimated time finite and meaningful.
+pub const SPEED_RANGE: (f64, f64) = (0.01, 100_000.0);
+/// Longest pen lift accepted, s.
+pub const MAX_PEN_LIFT_S: f64 = 60.0;
 
 /// Speeds and units for [`stats_from_file_with`].
 #[derive(Debug, Clone, PartialEq)]
@@ -47,10 +47,71 @@ impl Default for StatsOptions {
     }
 }
 
+impl StatsOptions {
+    /// Checks the speeds ([`SPEED_RANGE`]), the pen lift time (0 to [`MAX_PEN_LIFT_S`]) and the
+    /// unit.
+    ///
+    /// # Errors
+    /// [`Error::Invalid`] naming the option and its accepted range.
+    pub fn validate(&self) -> Result<()> {
+        let (lo, hi) = SPEED_RANGE;
+        for (name, v) in [
+            ("pen-down-speed", self.pen_down_speed),
+            ("pen-up-speed", self.pen_up_speed),
+        ] {
+            if !(v.is_finite() && (lo..=hi).contains(&v)) {
+                return Err(Error::invalid(
+                    "speed",
+                    format!("--{name}: expected {lo} to {hi} mm/s"),
+                ));
+            }
+        }
+        let t = self.pen_lift_time;
+        if !(t.is_finite() && (0.0..=MAX_PEN_LIFT_S).contains(&t)) {
+            return Err(Error::invalid(
+                "pen lift time",
+                format!("--pen-lift-time: expected 0 to {MAX_PEN_LIFT_S} s"),
+            ));
+        }
+        let u = self.hpgl_unit_mm;
+        if !(u.is_finite() && (1e-6..=10.0).contains(&u)) {
+            return Err(Error::invalid(
+                "HPGL unit",
+                "plotter unit: expected 1e-6 to 10 mm",
+            ));
+        }
+        Ok(())
+    }
+
+    /// The reader options these statistics need.
+    pub fn read_options(&self) -> ReadOptions {
+        ReadOptions {
+            hpgl_unit_mm: self.hpgl_unit_mm,
+            gcode_feeds: (self.pen_down_speed * 60.0, self.pen_up_speed * 60.0),
+            ..ReadOptions::default()
+        }
+    }
+}
+
+/// The figures of one layer.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct LayerStats {
+    /// Layer name.
+    pub name: String,
+    /// Pen number.
+    pub pen: u32,
+    /// Pen-down runs.
+    pub paths: usize,
+    /// Straight segments.
+    pub segments: usize,
+    /// Drawn length, mm.
+    pub pen_down: f64,
+}
+
 /// What a drawing file contains.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Stats {
-    /// Layers (SVG layer groups, HP-GL pens, JSON layers) that draw something.
+    /// Layers that draw something.
     pub layers: usize,
     /// Pen-down runs.
     pub paths: usize,
@@ -66,66 +127,66 @@ pub struct Stats {
     pub bounds: Option<(Point2, Point2)>,
     /// Estimated plot time, s.
     pub plot_time: f64,
+    /// The layers that draw, in plot order of first use.
+    pub per_layer: Vec<LayerStats>,
     /// Things the reader could not take into account.
     pub warnings: Vec<String>,
 }
 
-/// Pen tracker shared by the readers.
-#[derive(Default)]
-struct Pen {
-    stats: Stats,
-    at: Point2,
-    down: bool,
-    layer_drew: bool,
+impl Stats {
+    /// The report `trazo stats` prints (and the HTML preview tabulates): a label and a value
+    /// per row, numbers at 0.001 mm.
+    pub fn rows(&self) -> Vec<(String, String)> {
+        let mut rows = vec![
+            ("layers".to_string(), self.layers.to_string()),
+            ("paths".to_string(), self.paths.to_string()),
+            ("segments".to_string(), self.segments.to_string()),
+            ("pen-down".to_string(), format!("{} mm", mm(self.pen_down))),
+            ("pen-up".to_string(), format!("{} mm", mm(self.pen_up))),
+            ("pen lifts".to_string(), self.pen_lifts.to_string()),
+            (
+                "bounds".to_string(),
+                match self.bounds {
+                    Some((lo, hi)) => {
+                        format!("{} {} – {} {} mm", mm(lo.x), mm(lo.y), mm(hi.x), mm(hi.y))
+                    }
+                    None => "(nothing drawn)".to_string(),
+                },
+            ),
+        ];
+        let t = self.plot_time.round() as u64;
+        rows.push((
+            "plot time".to_string(),
+            format!("{}:{:02}:{:02} (estimated)", t / 3600, t / 60 % 60, t % 60),
+        ));
+        for l in &self.per_layer {
+            rows.push((
+                format!("layer {}", l.name),
+                format!(
+                    "pen {}, {} paths, {} segments, {} mm",
+                    l.pen,
+                    l.paths,
+                    l.segments,
+                    mm(l.pen_down)
+                ),
+            ));
+        }
+        rows.extend(
+            self.warnings
+                .iter()
+                .map(|w| ("warning".to_string(), w.clone())),
+        );
+        rows
+    }
 }
 
-impl Pen {
-    fn move_to(&mut self, p: Point2) {
-        self.down = false;
-        self.stats.pen_up += self.at.distance(p);
-        self.at = p;
-    }
-
-    fn line_to(&mut self, p: Point2) {
-        if !self.down {
-            self.down = true;
-            self.stats.paths += 1;
-            self.stats.pen_lifts += 1;
-            self.grow(self.at);
-        }
-        self.layer_drew = true;
-        self.stats.segments += 1;
-        self.stats.pen_down += self.at.distance(p);
-        self.grow(p);
-        self.at = p;
-    }
-
-    fn grow(&mut self, p: Point2) {
-        self.stats.bounds = Some(match self.stats.bounds {
-            None => (p, p),
-            Some((lo, hi)) => (lo.min(p), hi.max(p)),
-        });
-    }
-
-    fn end_layer(&mut self) {
-        if self.layer_drew {
-            self.stats.layers += 1;
-        }
-        self.layer_drew = false;
-    }
-
-    fn finish(mut self, o: &StatsOptions) -> Stats {
-        self.end_layer();
-        let s = &mut self.stats;
-        s.plot_time = s.pen_down / o.pen_down_speed
-            + s.pen_up / o.pen_up_speed
-            + s.pen_lifts as f64 * o.pen_lift_time;
-        self.stats
-    }
+/// `v` at 0.001 mm, without `-0.000`.
+fn mm(v: f64) -> String {
+    crate::backend::number::fixed(v, 3)
 }
 
 /// Statistics of `path` with the default [`StatsOptions`]; the format is chosen by extension
-/// (`.svg`, `.hpgl`/`.plt`, `.json`).
+/// (`.svg`, `.hpgl`/`.plt`, `.gcode`/`.nc`, `.json`).
 ///
 /// # Errors
 /// [`Error::Io`] if the file cannot be read, [`Error::Invalid`] for another extension,
@@ -137,282 +198,59 @@ pub fn stats_from_file(path: &Path) -> Result<Stats> {
 /// Statistics of `path` with `options` (see [`stats_from_file`]).
 ///
 /// # Errors
-/// As [`stats_from_file`], and [`Error::Invalid`] for non-positive speeds or unit.
+/// As [`stats_from_file`], and [`Error::Invalid`] for options out of range
+/// ([`StatsOptions::validate`]).
 pub fn stats_from_file_with(path: &Path, options: &StatsOptions) -> Result<Stats> {
-    let positive = |v: f64| v.is_finite() && v > 0.0;
-    if !(positive(options.pen_down_speed)
-        && positive(options.pen_up_speed)
-        && positive(options.hpgl_unit_mm)
-        && options.pen_lift_time.is_finite()
-        && options.pen_lift_time >= 0.0)
-    {
-        return Err(Error::invalid("stats", "speeds and unit must be positive"));
-    }
-    use crate::backend::Format;
-    let format = Format::from_path(path)?;
-    if !matches!(
-        format,
-        Format::Svg | Format::Hpgl | Format::Json | Format::Gcode
-    ) {
-        return Err(Error::invalid(
-            "stats",
-            format!(
-                "{}: stats reads SVG, HPGL (.hpgl, .plt), G-code (.gcode, .nc) and trazo JSON drawings, not this format",
-                path.display()
-            ),
-        ));
-    }
-    let text = crate::input_text::read_text(path, crate::input_text::SIDE_FILE_LIMIT)?;
-    match format {
-        Format::Svg => svg_stats(&text, path, options),
-        Format::Hpgl => hpgl_stats(&text, path, options),
-        Format::Gcode => gcode_stats(&text, path, options),
-        Format::Json => {
-            let d = crate::backend::json::read_json(&text, path)?;
-            let mut pen = Pen::default();
-            for layer in &d.layers {
-                // Outlined fills are stroked like closed polylines (as the SVG reader counts them).
-                let outlines = layer
-                    .fills
-                    .iter()
-                    .filter(|f| f.outline && f.points.len() >= 2)
-                    .map(|f| Polyline::closed(f.points.clone()));
-                let lines = layer
-                    .polylines
-                    .iter()
-                    .filter(|l| l.points.len() >= 2)
-                    .cloned();
-                for line in outlines.chain(lines) {
-                    pen.move_to(line.points[0]);
-                    for (_, b) in line.segments() {
-                        pen.line_to(b);
-                    }
-                }
-                pen.end_layer();
-            }
-            Ok(pen.finish(options))
-        }
-        _ => Err(Error::invalid(
-            "stats",
-            format!("{}: no statistics for this format", path.display()),
-        )),
-    }
+    options.validate()?;
+    let plot = read_plot_file(path, &options.read_options())?;
+    Ok(measure(&plot, options))
 }
 
-/// HP-GL statistics of `text` (see the module docs); `source` names it in errors.
-///
-/// # Errors
-/// [`Error::Parse`] with the line of a bad parameter or an odd coordinate count.
-pub fn hpgl_stats(text: &str, source: &Path, options: &StatsOptions) -> Result<Stats> {
-    let mut pen = Pen::default();
-    let mut relative = false;
-    let mut pen_used = std::collections::BTreeSet::new();
-    let mut current_pen = 0u32;
-    let bytes = text.as_bytes();
-    let mut i = 0;
-    let mut line = 1;
-    let unit = options.hpgl_unit_mm;
-    while i < bytes.len() {
-        let c = bytes[i];
-        if c == b'\n' {
-            line += 1;
-        }
-        if !c.is_ascii_alphabetic() {
-            if c.is_ascii_whitespace() || c == b';' || c == b',' {
-                i += 1;
-                continue;
-            }
-            return Err(Error::parse(
-                Location::new(source, line),
-                format!("unexpected byte 0x{c:02x} at offset {i}; expected a command"),
-            ));
-        }
-        if i + 1 >= bytes.len() || !bytes[i + 1].is_ascii_alphabetic() {
-            return Err(Error::parse(
-                Location::new(source, line),
-                format!("truncated command at offset {i}"),
-            ));
-        }
-        let cmd = [
-            bytes[i].to_ascii_uppercase(),
-            bytes[i + 1].to_ascii_uppercase(),
-        ];
-        i += 2;
-        let start = i;
-        let known = matches!(&cmd, b"IN" | b"PU" | b"PD" | b"PA" | b"PR" | b"SP");
-        let param_byte = |b: u8| b.is_ascii_digit() || b" ,+-.\t\r\n".contains(&b);
-        while i < bytes.len() && param_byte(bytes[i]) {
-            i += 1;
-        }
-        let params_text = &text[start..i];
-        let cmd_line = line;
-        line += params_text.matches('\n').count();
-        if known && i < bytes.len() && bytes[i] != b';' && !bytes[i].is_ascii_uppercase() {
-            return Err(Error::parse(
-                Location::new(source, line),
-                format!(
-                    "{}{}: unexpected {:?} at offset {i}; expected a number, ',' or ';'",
-                    cmd[0] as char,
-                    cmd[1] as char,
-                    char::from(bytes[i])
-                ),
-            ));
-        }
-        if !known {
-            // Skip to the terminator: other commands may take text or other parameters.
-            while i < bytes.len() && bytes[i] != b';' && !bytes[i].is_ascii_uppercase() {
-                if bytes[i] == b'\n' {
-                    line += 1;
-                }
-                i += 1;
-            }
-        }
-        if !known {
-            // Skip other commands with their parameters (labels `LB` are not supported).
-            if &cmd == b"LB" {
-                return Err(Error::parse(
-                    Location::new(source, cmd_line),
-                    "LB labels are not supported",
-                ));
-            }
+/// Measures a plot: the one measurement of every format (see the module docs).
+pub fn measure(plot: &Plot, options: &StatsOptions) -> Stats {
+    let mut s = Stats::default();
+    let mut per_layer: Vec<Option<LayerStats>> = vec![None; plot.layers.len()];
+    let mut order = Vec::new();
+    for run in &plot.runs {
+        let length = run.length();
+        if !run.down {
+            s.pen_up += length;
             continue;
         }
-        let params = parse_params(params_text).map_err(|m| {
-            Error::parse(
-                Location::new(source, cmd_line),
-                format!("{}{}: {m}", cmd[0] as char, cmd[1] as char),
-            )
-        })?;
-        match &cmd {
-            b"IN" => {
-                relative = false;
-                pen.move_to(pen.at);
-                if current_pen != 0 {
-                    pen.end_layer();
+        let segments = run.points.len() - 1;
+        s.paths += 1;
+        s.pen_lifts += 1;
+        s.segments += segments;
+        s.pen_down += length;
+        if let Some(slot) = per_layer.get_mut(run.layer) {
+            let l = slot.get_or_insert_with(|| {
+                order.push(run.layer);
+                let layer = &plot.layers[run.layer];
+                LayerStats {
+                    name: layer.name.clone(),
+                    pen: layer.pen,
+                    ..LayerStats::default()
                 }
-                current_pen = 0;
-            }
-            b"SP" => {
-                let n = params.first().copied().unwrap_or(0.0);
-                pen.move_to(pen.at);
-                current_pen = n as u32;
-            }
-            _ => {
-                match &cmd {
-                    b"PA" => relative = false,
-                    b"PR" => relative = true,
-                    b"PU" => pen.down = false,
-                    _ => {}
-                }
-                if params.len() % 2 != 0 {
-                    return Err(Error::parse(
-                        Location::new(source, cmd_line),
-                        format!(
-                            "{}{}: odd number of coordinates",
-                            cmd[0] as char, cmd[1] as char
-                        ),
-                    ));
-                }
-                let drawing = &cmd == b"PD" || (matches!(&cmd, b"PA" | b"PR") && pen.down);
-                if &cmd == b"PD" && params.is_empty() && !pen.down {
-                    // Pen down in place: a dot is drawn only by the next move; count the path.
-                    pen.down = true;
-                    pen.stats.paths += 1;
-                    pen.stats.pen_lifts += 1;
-                }
-                for xy in params.chunks(2) {
-                    let q = Point2::new(xy[0], xy[1]) * unit;
-                    let p = if relative { pen.at + q } else { q };
-                    if drawing {
-                        pen.line_to(p);
-                        pen_used.insert(current_pen);
-                    } else {
-                        pen.move_to(p);
-                    }
-                }
-                if &cmd == b"PD" {
-                    pen.down = true;
-                }
-            }
+            });
+            l.paths += 1;
+            l.segments += segments;
+            l.pen_down += length;
         }
     }
-    let mut stats = pen.finish(options);
-    stats.layers = pen_used.len();
-    Ok(stats)
+    s.per_layer = order
+        .into_iter()
+        .filter_map(|i| per_layer[i].take())
+        .collect();
+    s.layers = s.per_layer.len();
+    s.bounds = plot.bounds(true);
+    s.plot_time = plot.file_time.unwrap_or(
+        s.pen_down / options.pen_down_speed
+            + s.pen_up / options.pen_up_speed
+            + s.pen_lifts as f64 * options.pen_lift_time,
+    );
+    s.warnings = plot.notes.clone();
+    s
 }
-
-fn parse_params(s: &str) -> std::result::Result<Vec<f64>, String> {
-    s.split(|c: char| c == ',' || c.is_ascii_whitespace())
-        .filter(|t| !t.is_empty())
-        .map(|t| {
-            let ok = t
-                .bytes()
-                .all(|b| b.is_ascii_digit() || matches!(b, b'-' | b'+' | b'.'));
-            match t.parse::<f64>() {
-                Ok(v) if ok && v.is_finite() => Ok(v),
-                _ => Err(format!(
-                    "'{}' is not a finite number",
-                    crate::input_text::quote(t)
-                )),
-            }
-        })
-        .collect()
-}
-
-mod svg;
-pub use svg::svg_stats;
-
-mod gcode;
-pub use gcode::gcode_stats;
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn hp(text: &str) -> Result<Stats> {
-        let o = StatsOptions {
-            hpgl_unit_mm: 1.0,
-            ..StatsOptions::default()
-        };
-        hpgl_stats(text, Path::new("t.hpgl"), &o)
-    }
-
-    #[test]
-    fn hpgl_absolute_and_relative() {
-        let s =
-            hp("IN;SP1;PU0,0;PD10,0,10,10;PU20,10;PD20,0;SP2;PR;PU0,-0;PD-20,0;PA;PU0,0;SP0;\n")
-                .unwrap();
-        assert_eq!((s.layers, s.paths, s.segments, s.pen_lifts), (2, 3, 4, 3));
-        assert_eq!(s.pen_down, 50.0);
-        assert_eq!(s.pen_up, 10.0 + 0.0 + 0.0);
-        assert_eq!(
-            s.bounds,
-            Some((Point2::new(0.0, 0.0), Point2::new(20.0, 10.0)))
-        );
-        let t = 50.0 / 40.0 + 10.0 / 200.0 + 3.0 * 0.1;
-        assert!((s.plot_time - t).abs() < 1e-12);
-    }
-
-    #[test]
-    fn hpgl_errors_name_the_line() {
-        let e = hp("IN;\nSP1;\nPDnan,0;\n").unwrap_err().to_string();
-        assert!(e.starts_with("t.hpgl:3:") && e.contains("offset 11"), "{e}");
-        assert!(hp("IN;PD1,2,3;").is_err(), "odd count");
-        assert!(hp("IN;P").is_err(), "truncated");
-        assert!(hp("\u{1}\u{2}garbage").is_err());
-        assert!(hp("IN;PD1e400,0;").is_err(), "exponent");
-        assert!(
-            hp(&format!("IN;PD{},0;", "9".repeat(400))).is_err(),
-            "overflow"
-        );
-        // Unknown commands are skipped with their parameters.
-        assert_eq!(
-            hp("IN;VS10;LBtext;\nSP1;PD3,4;").map(|s| s.pen_down).ok(),
-            None,
-            "LB refused"
-        );
-        assert_eq!(hp("IN;VS10;PS4;SP1;PD3,4;").unwrap().pen_down, 5.0);
-        // A truncated last command without ';' is still read.
-        assert_eq!(hp("IN;SP1;PD3,4").unwrap().pen_down, 5.0);
-    }
-}
+mod tests;

@@ -8,6 +8,7 @@ mod atomic;
 pub mod dxf;
 pub mod gcode;
 pub mod hpgl;
+pub mod html;
 pub mod json;
 pub mod number;
 pub mod pdf;
@@ -24,6 +25,7 @@ pub use atomic::{remove_pending_temp, write_file_atomic};
 pub use dxf::{write_dxf, DxfOptions};
 pub use gcode::{write_gcode, GcodeOptions};
 pub use hpgl::{write_hpgl, HpglOptions};
+pub use html::{html_string, write_html, HtmlOptions};
 pub use json::{read_json, write_json};
 pub use pdf::{pdf_pages_bytes, write_pdf, PdfOptions};
 pub use png::{write_png, PngOptions};
@@ -47,6 +49,8 @@ pub enum Format {
     Dxf,
     /// `.gcode` or `.nc`: G-code for GRBL-style pen plotters.
     Gcode,
+    /// `.html`: a self-contained preview page of the plot ([`html`]).
+    Html,
 }
 
 impl Format {
@@ -61,6 +65,7 @@ impl Format {
         ("dxf", Format::Dxf),
         ("gcode", Format::Gcode),
         ("nc", Format::Gcode),
+        ("html", Format::Html),
     ];
 
     /// The format selected by `path`'s extension (case-insensitive).
@@ -123,6 +128,8 @@ pub struct Options {
     pub dxf: DxfOptions,
     /// G-code writer options (machine profile).
     pub gcode: GcodeOptions,
+    /// HTML preview options.
+    pub html: HtmlOptions,
 }
 
 impl Default for Options {
@@ -136,6 +143,7 @@ impl Default for Options {
             png: PngOptions::default(),
             dxf: DxfOptions::default(),
             gcode: GcodeOptions::default(),
+            html: HtmlOptions::default(),
         }
     }
 }
@@ -181,6 +189,7 @@ impl Options {
     pub fn with_precision(mut self, precision: u32) -> Self {
         self.svg.precision = precision;
         self.json_precision = precision;
+        self.html.precision = precision;
         self
     }
 }
@@ -207,6 +216,7 @@ pub fn write(
         Format::Png => write_png(drawing, &options.png, out).map(|()| Vec::new()),
         Format::Dxf => write_dxf(drawing, &options.dxf, out).map(|()| Vec::new()),
         Format::Gcode => write_gcode(drawing, &options.gcode, out),
+        Format::Html => write_html(drawing, &options.html, out).map(|()| Vec::new()),
     }
 }
 

@@ -260,6 +260,7 @@ mod tests {
                     .collect(),
             }],
             report: SvgReport::default(),
+            largest_coordinate_mm: w.max(h),
         }
     }
 

@@ -138,6 +138,10 @@ pub struct SvgDocument {
     pub layers: Vec<SvgLayer>,
     /// What was drawn and skipped.
     pub report: SvgReport,
+    /// Largest magnitude of the numbers usvg held for the drawn paths, mm: path coordinates
+    /// times the transform's scale plus its translation. usvg's 32-bit floats resolve each point
+    /// only to about this × 2⁻²⁴ (see [`crate::readback::svg`]).
+    pub largest_coordinate_mm: f64,
 }
 
 impl SvgDocument {
@@ -250,6 +254,7 @@ pub fn read_svg(text: &str, source: &Path, options: &SvgReadOptions) -> Result<S
             ..SvgReport::default()
         },
         default_name: name.clone(),
+        largest: 0.0,
     };
     walk.group(tree.root(), None);
     walk.report.texts_without_font = scan.texts.saturating_sub(walk.report.texts);
@@ -262,6 +267,7 @@ pub fn read_svg(text: &str, source: &Path, options: &SvgReadOptions) -> Result<S
         height: mm(size.height()),
         layers: walk.layers,
         report: walk.report,
+        largest_coordinate_mm: walk.largest * MM_PER_PX,
     })
 }
 
@@ -305,6 +311,9 @@ struct Walk<'a> {
     index: HashMap<String, usize>,
     report: SvgReport,
     default_name: String,
+    /// Largest magnitude of the numbers of the drawn paths, px (see
+    /// [`SvgDocument::largest_coordinate_mm`]).
+    largest: f64,
 }
 
 impl Walk<'_> {
@@ -375,7 +384,15 @@ impl Walk<'_> {
             LayerMode::Single => self.default_name.clone(),
             LayerMode::Auto => layer.unwrap_or(&self.default_name).to_string(),
         };
-        let polylines = flatten_path(path.data(), path.abs_transform(), self.options.tolerance);
+        let t = path.abs_transform();
+        let b = path.data().bounds();
+        let raw = [b.left(), b.top(), b.right(), b.bottom()]
+            .into_iter()
+            .fold(0.0f64, |m, v| m.max(f64::from(v).abs()));
+        let scale = f64::from(t.sx.abs() + t.kx.abs()).max(f64::from(t.ky.abs() + t.sy.abs()));
+        let shift = f64::from(t.tx.abs()).max(f64::from(t.ty.abs()));
+        self.largest = self.largest.max(raw * scale + shift);
+        let polylines = flatten_path(path.data(), t, self.options.tolerance);
         if polylines.is_empty() {
             return;
         }

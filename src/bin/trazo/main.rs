@@ -4,6 +4,7 @@ mod gnuplot_cmd;
 mod output;
 mod plot_cmd;
 mod plotter_cmd;
+mod preview_cmd;
 mod progress;
 mod render_cmd;
 mod sheet_cmd;
@@ -40,8 +41,12 @@ enum Command {
     Table(table_cmd::TableArgs),
     /// Read SVG files (Inkscape's or anyone's) and write an optimised plot at true size.
     Plotter(Box<plotter_cmd::PlotterArgs>),
-    /// Report layers, paths, pen-down and pen-up length and plot time of an SVG, HPGL or JSON file.
+    /// Report layers, paths, pen-down and pen-up length and plot time of an SVG, HPGL, G-code or
+    /// JSON file.
     Stats(stats_cmd::StatsArgs),
+    /// Write a self-contained HTML page previewing an SVG, HPGL, G-code or JSON drawing: layers,
+    /// pen-up travel, plot order and statistics.
+    Preview(Box<preview_cmd::PreviewArgs>),
 }
 
 fn main() -> ExitCode {
@@ -56,6 +61,7 @@ fn main() -> ExitCode {
         Command::Gnuplot(args) => gnuplot_cmd::run(args),
         Command::Stats(args) => stats_cmd::run(args),
         Command::Plotter(args) => plotter_cmd::run(*args),
+        Command::Preview(args) => preview_cmd::run(*args),
     });
     match result {
         Ok(()) => ExitCode::SUCCESS,

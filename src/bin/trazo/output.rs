@@ -15,7 +15,7 @@ use trazo::{Error, Result};
 #[derive(Args, Debug, Clone)]
 pub struct OutputArgs {
     /// Output file; the format follows its extension: .svg, .pdf, .hpgl/.plt, .gcode/.nc,
-    /// .json, .png, .dxf.
+    /// .json, .png, .dxf, .html (a preview page).
     /// `-` writes SVG to standard output.
     #[arg(short, long)]
     pub output: Option<PathBuf>,
@@ -128,7 +128,7 @@ impl OutputArgs {
         self.output.as_deref().ok_or_else(|| {
             Error::invalid(
                 "output",
-                "no output file: give -o FILE (.svg, .pdf, .hpgl, .plt, .json, .png, .dxf) or -o -",
+                "no output file: give -o FILE (.svg, .pdf, .hpgl, .plt, .gcode, .nc, .json, .png, .dxf, .html) or -o -",
             )
         })
     }

@@ -1,30 +1,35 @@
-//! G-code read back for [`crate::stats`]: pen-down and pen-up length, lifts and plot time.
+//! G-code read back: pen moves, arcs, pen changes and the plot time the file's feeds give.
 //!
 //! Words are read per line (`;` and `( … )` comments removed): `G0`/`G1` moves, `G2`/`G3`
 //! arcs (centre by `I J`, flattened within 0.01 mm), `G4 P` dwells (seconds, as GRBL), `G20`/
-//! `G21` units, `G90`/`G91` absolute and relative, `F` feeds, `M0` pen changes (each starts a
-//! layer). The pen state comes from the header trazo writes (`; trazo pen-up: …`,
+//! `G21` units, `G90`/`G91` absolute and relative, `F` feeds, `M0`/`M1` pen changes (each
+//! starts a layer `tool N`). The pen state comes from the header trazo writes (`; trazo pen-up: …`,
 //! `; trazo pen-down: …`); for other files a `Z` at or below 0 means the pen is down, and
 //! without any `Z`, `G1` draws and `G0` travels. The plot time follows the motion model: each
-//! move at its feed (`G0` at the header's `; trazo rapid:` speed, else
-//! [`StatsOptions::pen_up_speed`]), plus dwells. Other commands are counted in a warning.
+//! move at its feed (`G0` at the header's `; trazo rapid:` speed, else the travel feed of
+//! [`ReadOptions::gcode_feeds`]), plus dwells; it becomes [`Plot::file_time`]. Other commands
+//! are counted in a note.
 
-use super::{Pen, Stats, StatsOptions};
+use super::{Builder, Plot, PlotLayer, ReadOptions};
 use crate::error::{Error, Location, Result};
 use crate::geom::Point2;
 use std::collections::BTreeSet;
 use std::path::Path;
 
-/// G-code statistics of `text`; `source` names it in errors.
+/// Reads G-code text into a plot; `source` names it in errors.
 ///
 /// # Errors
-/// [`Error::Parse`] with the line of a malformed word or a non-finite number.
-pub fn gcode_stats(text: &str, source: &Path, options: &StatsOptions) -> Result<Stats> {
-    let mut pen = Pen::default();
+/// [`Error::Parse`] with the line of a malformed word, a non-finite number, a feed that is not
+/// positive or a plot over [`super::MAX_PLOT_POINTS`].
+pub fn read_gcode(text: &str, source: &Path, options: &ReadOptions) -> Result<Plot> {
+    let mut pen = Builder::new(Point2::ZERO);
+    let mut tool = 0usize;
+    let mut tool_drew = false;
+    let mut plot = Plot::default();
     let (mut pen_up_cmd, mut pen_down_cmd) = (None::<String>, None::<String>);
-    let mut rapid = options.pen_up_speed * 60.0;
+    let mut rapid = options.gcode_feeds.1;
     let (mut absolute, mut scale) = (true, 1.0);
-    let (mut mode, mut feed) = (0u32, options.pen_down_speed * 60.0);
+    let (mut mode, mut feed) = (0u32, options.gcode_feeds.0);
     let mut z: Option<f64> = None;
     let mut down = false;
     let mut time = 0.0;
@@ -57,6 +62,7 @@ pub fn gcode_stats(text: &str, source: &Path, options: &StatsOptions) -> Result<
         }
         if pen_up_cmd.as_deref() == Some(code.as_str()) {
             down = false;
+            pen.lift();
             continue;
         }
         if pen_down_cmd.as_deref() == Some(code.as_str()) {
@@ -94,7 +100,13 @@ pub fn gcode_stats(text: &str, source: &Path, options: &StatsOptions) -> Result<
                 'I' => ij.0 = value * scale,
                 'J' => ij.1 = value * scale,
                 'F' => feed = value * scale,
-                'M' if value == 0.0 || value == 1.0 => pen.end_layer(),
+                'M' if value == 0.0 || value == 1.0 => {
+                    if tool_drew {
+                        tool += 1;
+                        tool_drew = false;
+                    }
+                    pen.lift();
+                }
                 'M' if [2.0, 3.0, 4.0, 5.0, 30.0].contains(&value) => {}
                 'P' | 'S' | 'N' => {}
                 other => {
@@ -112,13 +124,17 @@ pub fn gcode_stats(text: &str, source: &Path, options: &StatsOptions) -> Result<
             time += (nz - z.unwrap_or(nz)).abs() / speed * 60.0;
             z = Some(nz);
             if pen_up_cmd.is_none() {
-                down = nz <= 0.0;
+                let now_down = nz <= 0.0;
+                if now_down != down {
+                    pen.lift();
+                }
+                down = now_down;
             }
         }
         if x.is_none() && y.is_none() {
             continue;
         }
-        let from = pen.at;
+        let from = pen.at();
         let to = if absolute {
             Point2::new(x.unwrap_or(from.x), y.unwrap_or(from.y))
         } else {
@@ -137,33 +153,50 @@ pub fn gcode_stats(text: &str, source: &Path, options: &StatsOptions) -> Result<
             ));
         }
         let points = if mode == 2 || mode == 3 {
-            arc(from, to, from + Point2::new(ij.0, ij.1), mode == 2)
+            arc(
+                from,
+                to,
+                from + Point2::new(ij.0, ij.1),
+                mode == 2,
+                options.tolerance,
+            )
         } else {
             vec![to]
         };
-        for p in points {
-            time += pen.at.distance(p) / speed * 60.0;
-            if drawing {
-                pen.line_to(p);
-            } else {
-                pen.move_to(p);
+        if !pen.room_for(points.len()) {
+            return Err(Builder::too_many(at()));
+        }
+        if drawing {
+            if !tool_drew && plot.layers.len() == tool {
+                plot.layers.push(PlotLayer {
+                    name: format!("tool {}", tool + 1),
+                    pen: tool as u32 + 1,
+                    color: super::hpgl::pen_color(tool as u32 + 1),
+                });
             }
+            tool_drew = true;
+        }
+        let layer = tool.min(plot.layers.len().saturating_sub(1));
+        for p in points {
+            time += pen.at().distance(p) / speed * 60.0;
+            pen.move_to(layer, drawing, p);
         }
     }
-    let mut stats = pen.finish(options);
-    stats.plot_time = time;
+    plot.runs = pen.finish();
+    plot.file_time = Some(time);
     if !ignored.is_empty() {
         let list: Vec<_> = ignored.into_iter().collect();
-        stats.warnings.push(format!(
+        plot.notes.push(format!(
             "G-code words not taken into account: {}",
             list.join(" ")
         ));
     }
-    Ok(stats)
+    Ok(plot)
 }
 
-/// Points after `from` along the arc to `to` about `centre` (clockwise for G2), within 0.01 mm.
-fn arc(from: Point2, to: Point2, centre: Point2, clockwise: bool) -> Vec<Point2> {
+/// Points after `from` along the arc to `to` about `centre` (clockwise for G2), within
+/// `tolerance` mm (at most 100,000 chords).
+fn arc(from: Point2, to: Point2, centre: Point2, clockwise: bool, tolerance: f64) -> Vec<Point2> {
     let r = from.distance(centre);
     if r.is_nan() || r <= 1e-9 {
         return vec![to];
@@ -176,7 +209,7 @@ fn arc(from: Point2, to: Point2, centre: Point2, clockwise: bool) -> Vec<Point2>
     if sweep < 1e-12 {
         sweep = tau; // a full circle
     }
-    let step = 2.0 * (1.0 - (0.01 / r).min(1.0)).acos();
+    let step = 2.0 * (1.0 - (tolerance / r).min(1.0)).acos();
     let n = ((sweep / step.max(1e-6)).ceil() as usize).clamp(1, 100_000);
     let mut out: Vec<Point2> = (1..n)
         .map(|k| {
@@ -245,9 +278,16 @@ fn words(code: &str) -> std::result::Result<Vec<(char, f64)>, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::stats::{measure, Stats, StatsOptions};
 
     fn stats(text: &str) -> Stats {
-        gcode_stats(text, Path::new("t.gcode"), &StatsOptions::default()).unwrap()
+        let o = StatsOptions::default();
+        let plot = read_gcode(text, Path::new("t.gcode"), &o.read_options()).unwrap();
+        measure(&plot, &o)
+    }
+
+    fn gcode_stats(text: &str, source: &Path, o: &StatsOptions) -> Result<Stats> {
+        Ok(measure(&read_gcode(text, source, &o.read_options())?, o))
     }
 
     #[test]
