@@ -161,9 +161,10 @@ impl Stats {
         ));
         for l in &self.per_layer {
             rows.push((
-                format!("layer {}", l.name),
+                "layer".to_string(),
                 format!(
-                    "pen {}, {} paths, {} segments, {} mm",
+                    "{} (pen {}): {} paths, {} segments, {} mm",
+                    l.name,
                     l.pen,
                     l.paths,
                     l.segments,

@@ -246,7 +246,7 @@ label{display:block}\n\
 .swatch{display:inline-block;width:10px;height:10px;border:1px solid #888}\n\
 #upto{width:100%}\n\
 table{border-collapse:collapse}\n\
-th{text-align:left;font-weight:normal;color:#555;padding-right:8px;vertical-align:top}\n";
+th{text-align:left;font-weight:normal;color:#555;padding-right:8px;vertical-align:top;white-space:nowrap}\n";
 
 /// The page's script: controls ↔ fragment ↔ visibility. Strokes and travel are indexed by
 /// their `data-k` so that moving the slider touches only the paths that change.

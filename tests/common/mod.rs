@@ -330,3 +330,69 @@ pub fn svg_layer_box(path: &Path, layer: &str) -> ((f64, f64), (f64, f64)) {
         |((x0, y0), (x1, y1)), (x, y)| ((x0.min(x), y0.min(y)), (x1.max(x), y1.max(y))),
     )
 }
+
+/// A headless Chromium screenshot of `page` (an HTML file) with URL `fragment` (without `#`)
+/// in a `width × height` window, as RGBA pixels `(width, height, bytes)`. `None` (with a
+/// notice) when Chromium is not installed; under CI a failure (`.ci/run` installs `chromium`).
+pub fn chromium_screenshot(
+    page: &Path,
+    fragment: &str,
+    size: (u32, u32),
+) -> Option<(usize, usize, Vec<u8>)> {
+    if !tool("chromium") || !tool("timeout") {
+        return None;
+    }
+    let page = page.canonicalize().unwrap();
+    let dir = page.parent().unwrap();
+    let stem = format!(
+        "shot-{}",
+        fragment
+            .chars()
+            .map(|c| if c.is_ascii_alphanumeric() { c } else { '_' })
+            .collect::<String>()
+    );
+    let png = dir.join(format!("{stem}.png"));
+    let _ = std::fs::remove_file(&png);
+    let out = Command::new("timeout")
+        .arg("60")
+        .arg("chromium")
+        .args([
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--hide-scrollbars",
+            "--force-device-scale-factor=1",
+            "--no-first-run",
+        ])
+        .arg(format!(
+            "--user-data-dir={}",
+            dir.join(format!("{stem}.profile")).display()
+        ))
+        .arg(format!("--screenshot={}", png.display()))
+        .arg(format!("--window-size={},{}", size.0, size.1))
+        .arg(format!("file://{}#{fragment}", page.display()))
+        .stdin(std::process::Stdio::null())
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success() && png.exists(),
+        "chromium {}: {}",
+        page.display(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let bytes = std::fs::read(&png).unwrap();
+    let decoder = png::Decoder::new(std::io::Cursor::new(bytes));
+    let mut reader = decoder.read_info().unwrap();
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    let channels = info.color_type.samples();
+    let rgba: Vec<u8> = buf[..info.buffer_size()]
+        .chunks(channels)
+        .flat_map(|p| match channels {
+            4 => [p[0], p[1], p[2], p[3]],
+            3 => [p[0], p[1], p[2], 255],
+            _ => [p[0], p[0], p[0], 255],
+        })
+        .collect();
+    Some((info.width as usize, info.height as usize, rgba))
+}
