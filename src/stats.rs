@@ -34,6 +34,11 @@ pub struct StatsOptions {
     pub pen_lift_time: f64,
     /// Length of one HP-GL plotter unit, mm. Default 0.025.
     pub hpgl_unit_mm: f64,
+    /// Largest distance between a curve or arc and its chords, mm. Default 0.01.
+    pub tolerance: f64,
+    /// SVG: count the outlines of fill-only shapes as ink (as `trazo plotter --fill outline`
+    /// draws them). Default false.
+    pub outline_fills: bool,
 }
 
 impl Default for StatsOptions {
@@ -43,6 +48,8 @@ impl Default for StatsOptions {
             pen_up_speed: 200.0,
             pen_lift_time: 0.1,
             hpgl_unit_mm: 0.025,
+            tolerance: 0.01,
+            outline_fills: false,
         }
     }
 }
@@ -80,14 +87,23 @@ impl StatsOptions {
                 "plotter unit: expected 1e-6 to 10 mm",
             ));
         }
+        let tol = self.tolerance;
+        if !(tol.is_finite() && (1e-6..=100.0).contains(&tol)) {
+            return Err(Error::invalid(
+                "tolerance",
+                "--tolerance: expected 1e-6 to 100 mm",
+            ));
+        }
         Ok(())
     }
 
     /// The reader options these statistics need.
     pub fn read_options(&self) -> ReadOptions {
         ReadOptions {
+            tolerance: self.tolerance,
             hpgl_unit_mm: self.hpgl_unit_mm,
             gcode_feeds: (self.pen_down_speed * 60.0, self.pen_up_speed * 60.0),
+            outline_fills: self.outline_fills,
             ..ReadOptions::default()
         }
     }

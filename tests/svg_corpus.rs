@@ -1,7 +1,8 @@
 //! A real SVG corpus nobody here wrote: the icons Debian's `adwaita-icon-theme` installs. Every
 //! file must read without error, and the ink length (outlines of every painted shape, as
 //! `--fill outline` draws them) must agree within 0.5 % with an independent flattening by
-//! Python's `svgelements` (`tests/corpus/stroke_length.py`).
+//! Python's `svgelements` (`tests/corpus/stroke_length.py`) — both through the library's reader
+//! and through `trazo stats --fill outline` (the readback reader of every plotter format).
 //!
 //! `.ci/run` installs the theme and `svgelements`; elsewhere a missing one skips with a notice.
 
@@ -70,6 +71,7 @@ fn adwaita_icons_read_and_their_ink_agrees_with_svgelements() {
         let doc = read_svg_file(f, &options).unwrap_or_else(|e| panic!("{e}"));
         ours.push(doc.length());
     }
+    let from_stats = stats_pen_down(&files);
     let Some(py) = python() else {
         return;
     };
@@ -77,7 +79,12 @@ fn adwaita_icons_read_and_their_ink_agrees_with_svgelements() {
     let mut compared = 0;
     let mut over = 0;
     let mut worst = (0.0f64, String::new());
-    for (chunk, lengths) in files.chunks(200).zip(ours.chunks(200)) {
+    let mut stats_over = 0;
+    for ((chunk, lengths), stats) in files
+        .chunks(200)
+        .zip(ours.chunks(200))
+        .zip(from_stats.chunks(200))
+    {
         let out = Command::new(&py).arg(&script).args(chunk).output().unwrap();
         assert!(
             out.status.success(),
@@ -85,7 +92,7 @@ fn adwaita_icons_read_and_their_ink_agrees_with_svgelements() {
             String::from_utf8_lossy(&out.stderr)
         );
         let text = String::from_utf8(out.stdout).unwrap();
-        for ((line, f), ours) in text.lines().zip(chunk).zip(lengths) {
+        for (((line, f), ours), stats) in text.lines().zip(chunk).zip(lengths).zip(stats) {
             let (name, value) = line.split_once('\t').unwrap();
             assert_eq!(Path::new(name), f.as_path());
             let Ok(theirs) = value.parse::<f64>() else {
@@ -96,6 +103,11 @@ fn adwaita_icons_read_and_their_ink_agrees_with_svgelements() {
             if rel > 0.005 {
                 over += 1;
                 eprintln!("differs: {name}: {ours} mm vs svgelements {theirs} mm");
+            }
+            // `trazo stats` prints 0.001 mm: half of that is allowed on top of the 0.5 %.
+            if (stats - theirs).abs() > 0.005 * theirs + 0.0005 {
+                stats_over += 1;
+                eprintln!("trazo stats differs: {name}: {stats} mm vs svgelements {theirs} mm");
             }
             if theirs > 0.0 && rel > worst.0 {
                 worst = (rel, format!("{name}: {ours} mm vs svgelements {theirs} mm"));
@@ -118,4 +130,42 @@ fn adwaita_icons_read_and_their_ink_agrees_with_svgelements() {
         "{over} files differ by more than 0.5 %; worst {}",
         worst.1
     );
+    assert_eq!(
+        stats_over, 0,
+        "{stats_over} files differ by more than 0.5 % through trazo stats"
+    );
+}
+
+/// `trazo stats --fill outline` of every file (200 per run): the pen-down length of each, in
+/// the order given.
+fn stats_pen_down(files: &[PathBuf]) -> Vec<f64> {
+    let mut out = Vec::with_capacity(files.len());
+    for chunk in files.chunks(200) {
+        let run = Command::new(env!("CARGO_BIN_EXE_trazo"))
+            .args(["stats", "--fill", "outline", "--tolerance", "0.0002"])
+            .args(chunk)
+            .output()
+            .unwrap();
+        assert!(
+            run.status.success(),
+            "trazo stats: {}",
+            String::from_utf8_lossy(&run.stderr)
+        );
+        let text = String::from_utf8(run.stdout).unwrap();
+        let reports: Vec<&str> = text.split("\n\n").collect();
+        assert_eq!(reports.len(), chunk.len(), "one report per file");
+        for (report, file) in reports.iter().zip(chunk) {
+            let field = |key: &str| {
+                report
+                    .lines()
+                    .find(|l| l.starts_with(key))
+                    .unwrap_or_else(|| panic!("no {key} in {report}"))[12..]
+                    .to_string()
+            };
+            assert_eq!(Path::new(&field("file")), file.as_path());
+            let pen_down = field("pen-down");
+            out.push(pen_down.trim_end_matches(" mm").parse().unwrap());
+        }
+    }
+    out
 }

@@ -46,6 +46,9 @@ pub struct ReadOptions {
     /// The finest detail that must survive reading, mm: a note is given where the SVG reader's
     /// 32-bit floats are coarser. Default 0.0005 (half the printed 0.001 mm).
     pub resolution: f64,
+    /// SVG: draw the outlines of fill-only shapes (else they are skipped and counted).
+    /// Default false.
+    pub outline_fills: bool,
 }
 
 impl Default for ReadOptions {
@@ -55,6 +58,7 @@ impl Default for ReadOptions {
             hpgl_unit_mm: 0.025,
             gcode_feeds: (2400.0, 12_000.0),
             resolution: 0.0005,
+            outline_fills: false,
         }
     }
 }

@@ -1,7 +1,8 @@
 //! SVG read back through the `usvg` reader of `trazo plotter` ([`crate::input::svg`]).
 //!
 //! Each layer of the document (Inkscape layers, else one) becomes a plot layer with pens 1, 2, …
-//! in order; its stroked paths are drawn in document order, the pen travelling from the page's
+//! in order; its stroked paths (and with [`ReadOptions::outline_fills`] the outlines of
+//! fill-only shapes) are drawn in document order, the pen travelling from the page's
 //! bottom-left corner. Coordinates are flipped into the page frame (y up) and are `f64` from
 //! there on; fill-only shapes, text without a font, images and ignored clip paths are counted in
 //! the plot's notes.
@@ -33,7 +34,11 @@ pub fn read_svg_plot(text: &str, source: &Path, options: &ReadOptions) -> Result
         source,
         &SvgReadOptions {
             tolerance: options.tolerance,
-            fill: FillMode::Skip,
+            fill: if options.outline_fills {
+                FillMode::Outline
+            } else {
+                FillMode::Skip
+            },
             layers: LayerMode::Auto,
             max_bytes: crate::input_text::SIDE_FILE_LIMIT,
             system_fonts: true,

@@ -16,9 +16,6 @@ pub struct PreviewArgs {
     /// The page to write (.html); default: FILE with its extension replaced by .html.
     #[arg(short, long)]
     pub output: Option<PathBuf>,
-    /// Largest distance between a curve or arc and its chords, mm.
-    #[arg(long, default_value_t = 0.01)]
-    pub tolerance: f64,
     #[command(flatten)]
     pub speeds: SpeedArgs,
 }
@@ -39,11 +36,7 @@ pub fn run(args: PreviewArgs) -> Result<()> {
             format!("{}: expected a .html file", output.display()),
         ));
     }
-    let read = trazo::readback::ReadOptions {
-        tolerance: args.tolerance,
-        ..stats_options.read_options()
-    };
-    let plot = read_plot_file(&args.file, &read)?;
+    let plot = read_plot_file(&args.file, &stats_options.read_options())?;
     let stats = measure(&plot, &stats_options);
     for w in &stats.warnings {
         eprintln!("trazo: {}: {w}", args.file.display());
