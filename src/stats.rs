@@ -39,6 +39,8 @@ pub struct StatsOptions {
     /// SVG: count the outlines of fill-only shapes as ink (as `trazo plotter --fill outline`
     /// draws them). Default false.
     pub outline_fills: bool,
+    /// G-code: the machine's pen lift for files without trazo's header. Default none.
+    pub gcode_pen: Option<crate::device::gcode::PenLift>,
 }
 
 impl Default for StatsOptions {
@@ -50,11 +52,23 @@ impl Default for StatsOptions {
             hpgl_unit_mm: 0.025,
             tolerance: 0.01,
             outline_fills: false,
+            gcode_pen: None,
         }
     }
 }
 
 impl StatsOptions {
+    /// Speeds from a G-code machine profile: its drawing feed, its travel feed (or rapid speed)
+    /// and its pen dwell (one after the lift, one after the drop), with its pen lift for reading
+    /// G-code.
+    pub fn with_gcode_profile(mut self, p: &crate::device::gcode::GcodeProfile) -> Self {
+        self.pen_down_speed = p.draw_feed / 60.0;
+        self.pen_up_speed = p.travel_feed.unwrap_or(p.rapid_feed) / 60.0;
+        self.pen_lift_time = 2.0 * p.pen_dwell;
+        self.gcode_pen = Some(p.pen);
+        self
+    }
+
     /// Checks the speeds ([`SPEED_RANGE`]), the pen lift time (0 to [`MAX_PEN_LIFT_S`]) and the
     /// unit.
     ///
@@ -104,6 +118,7 @@ impl StatsOptions {
             hpgl_unit_mm: self.hpgl_unit_mm,
             gcode_feeds: (self.pen_down_speed * 60.0, self.pen_up_speed * 60.0),
             outline_fills: self.outline_fills,
+            gcode_pen: self.gcode_pen,
             ..ReadOptions::default()
         }
     }

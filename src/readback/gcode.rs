@@ -4,13 +4,16 @@
 //! arcs (centre by `I J`, flattened within 0.01 mm), `G4 P` dwells (seconds, as GRBL), `G20`/
 //! `G21` units, `G90`/`G91` absolute and relative, `F` feeds, `M0`/`M1` pen changes (each
 //! starts a layer `tool N`). The pen state comes from the header trazo writes (`; trazo pen-up: …`,
-//! `; trazo pen-down: …`); for other files a `Z` at or below 0 means the pen is down, and
-//! without any `Z`, `G1` draws and `G0` travels. The plot time follows the motion model: each
+//! `; trazo pen-down: …`); for other files the machine profile's pen lift when one is given
+//! ([`ReadOptions::gcode_pen`]: a servo's `M3 S` value nearer the pen-down value than the
+//! pen-up one lowers the pen, a Z nearer the pen-down height does), else a `Z` at or below 0
+//! means the pen is down, and without any `Z`, `G1` draws and `G0` travels. The plot time follows the motion model: each
 //! move at its feed (`G0` at the header's `; trazo rapid:` speed, else the travel feed of
 //! [`ReadOptions::gcode_feeds`]), plus dwells; it becomes [`Plot::file_time`]. Other commands
 //! are counted in a note.
 
 use super::{Builder, Plot, PlotLayer, ReadOptions};
+use crate::device::gcode::PenLift;
 use crate::error::{Error, Location, Result};
 use crate::geom::Point2;
 use std::collections::BTreeSet;
@@ -35,6 +38,7 @@ pub fn read_gcode(text: &str, source: &Path, options: &ReadOptions) -> Result<Pl
     let mut time = 0.0;
     let mut ignored = BTreeSet::new();
     let mut uses_z = false;
+    let mut servo = false;
     for (i, raw) in text.lines().enumerate() {
         let at = || Location::new(source, i + 1);
         let trimmed = raw.trim();
@@ -117,14 +121,31 @@ pub fn read_gcode(text: &str, source: &Path, options: &ReadOptions) -> Result<Pl
         if let Some(m) = motion {
             mode = m;
         }
+        if let (None, Some(PenLift::Servo { up, down: s_down })) = (&pen_up_cmd, options.gcode_pen)
+        {
+            let spindle = words
+                .iter()
+                .any(|w| w.0 == 'M' && (w.1 == 3.0 || w.1 == 4.0));
+            if let Some(&(_, sv)) = words.iter().find(|w| w.0 == 'S').filter(|_| spindle) {
+                let now_down = (sv - s_down).abs() < (sv - up).abs();
+                if now_down != down {
+                    pen.lift();
+                }
+                down = now_down;
+                servo = true;
+            }
+        }
         if let Some(nz) = zw {
             let nz = if absolute { nz } else { z.unwrap_or(0.0) + nz };
             uses_z = true;
             let speed = if mode == 0 { rapid } else { feed };
             time += (nz - z.unwrap_or(nz)).abs() / speed * 60.0;
             z = Some(nz);
-            if pen_up_cmd.is_none() {
-                let now_down = nz <= 0.0;
+            if pen_up_cmd.is_none() && !servo {
+                let now_down = match options.gcode_pen {
+                    Some(PenLift::Z { up, down, .. }) => (nz - down).abs() < (nz - up).abs(),
+                    _ => nz <= 0.0,
+                };
                 if now_down != down {
                     pen.lift();
                 }
@@ -140,7 +161,7 @@ pub fn read_gcode(text: &str, source: &Path, options: &ReadOptions) -> Result<Pl
         } else {
             from + Point2::new(x.unwrap_or(0.0), y.unwrap_or(0.0))
         };
-        let drawing = if pen_up_cmd.is_some() || uses_z {
+        let drawing = if pen_up_cmd.is_some() || uses_z || servo {
             down
         } else {
             mode != 0
@@ -344,6 +365,42 @@ mod tests {
         assert!(s.warnings[0].contains("G28"), "{:?}", s.warnings);
         let plain = stats("G0 X10\nG1 X20 F600\nG0 X0\n");
         assert_eq!((plain.pen_down, plain.pen_up), (10.0, 30.0));
+    }
+
+    #[test]
+    fn foreign_gcode_pen_state_from_the_machine_profile() {
+        let text = "G21 G90\nM3 S0\nG0 X10 Y0\nM3 S90\nG0 X20 Y0\nM3 S0\nG0 X0 Y0\n";
+        let servo = ReadOptions {
+            gcode_pen: Some(PenLift::Servo {
+                up: 0.0,
+                down: 90.0,
+            }),
+            ..ReadOptions::default()
+        };
+        let plot = read_gcode(text, Path::new("s.gcode"), &servo).unwrap();
+        let s = measure(&plot, &StatsOptions::default());
+        // G0 moves, but the servo is down between the second and the third.
+        assert_eq!((s.paths, s.pen_down, s.pen_up), (1, 10.0, 30.0));
+        // Without the profile every G0 is travel.
+        let none = measure(
+            &read_gcode(text, Path::new("s.gcode"), &ReadOptions::default()).unwrap(),
+            &StatsOptions::default(),
+        );
+        assert_eq!((none.paths, none.pen_up), (0, 40.0));
+        let z = ReadOptions {
+            gcode_pen: Some(PenLift::Z {
+                up: 5.0,
+                down: 1.0,
+                feed: 500.0,
+            }),
+            ..ReadOptions::default()
+        };
+        let zt = "G0 Z5\nG0 X10\nG1 Z1\nG1 X20\nG0 Z5\n";
+        let s = measure(
+            &read_gcode(zt, Path::new("z.gcode"), &z).unwrap(),
+            &StatsOptions::default(),
+        );
+        assert_eq!((s.paths, s.pen_down, s.pen_up), (1, 10.0, 10.0));
     }
 
     #[test]

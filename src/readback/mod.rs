@@ -49,6 +49,9 @@ pub struct ReadOptions {
     /// SVG: draw the outlines of fill-only shapes (else they are skipped and counted).
     /// Default false.
     pub outline_fills: bool,
+    /// G-code: the machine's pen lift, for files without trazo's header (see [`gcode`]).
+    /// Default none.
+    pub gcode_pen: Option<crate::device::gcode::PenLift>,
 }
 
 impl Default for ReadOptions {
@@ -59,6 +62,7 @@ impl Default for ReadOptions {
             gcode_feeds: (2400.0, 12_000.0),
             resolution: 0.0005,
             outline_fills: false,
+            gcode_pen: None,
         }
     }
 }

@@ -17,17 +17,21 @@ pub enum FillArg {
 /// Speeds, plotter units and reading options of `trazo stats` and `trazo preview`.
 #[derive(Args, Debug)]
 pub struct SpeedArgs {
-    /// Drawing speed with the pen down, mm/s (0.01 to 100000).
-    #[arg(long, default_value_t = 40.0)]
-    pub pen_down_speed: f64,
-    /// Travel speed with the pen up, mm/s (0.01 to 100000).
-    #[arg(long, default_value_t = 200.0)]
-    pub pen_up_speed: f64,
-    /// Time of one pen lift and drop, s (0 to 60).
-    #[arg(long, default_value_t = 0.1)]
-    pub pen_lift_time: f64,
-    /// For HPGL: the plotter whose units the file uses (hp7475a: 0.02488 mm; default: the
-    /// nominal 0.025 mm, 40 units per mm), a built-in profile or NAME@FILE.json.
+    /// Drawing speed with the pen down, mm/s (0.01 to 100000). Default 40, or the G-code
+    /// profile's drawing feed.
+    #[arg(long)]
+    pub pen_down_speed: Option<f64>,
+    /// Travel speed with the pen up, mm/s (0.01 to 100000). Default 200, or the G-code
+    /// profile's travel feed.
+    #[arg(long)]
+    pub pen_up_speed: Option<f64>,
+    /// Time of one pen lift and drop, s (0 to 60). Default 0.1, or the G-code profile's dwells.
+    #[arg(long)]
+    pub pen_lift_time: Option<f64>,
+    /// The plotter: an HPGL profile gives the units of an HPGL file (hp7475a: 0.02488 mm;
+    /// default: the nominal 0.025 mm, 40 units per mm); a G-code profile (grbl-servo, grbl-z)
+    /// gives the speeds and, for G-code without trazo's header, the pen commands. A built-in
+    /// name or NAME@FILE.json.
     #[arg(long)]
     pub device: Option<String>,
     /// Largest distance between a curve or arc and its chords, mm (1e-6 to 100).
@@ -41,20 +45,40 @@ pub struct SpeedArgs {
 impl SpeedArgs {
     /// The statistics options, checked.
     pub fn options(&self) -> Result<StatsOptions> {
-        let hpgl_unit_mm = match self.device.as_deref() {
-            None => StatsOptions::default().hpgl_unit_mm,
-            Some(d) => trazo::device::resolve(d)?.unit_mm,
-        };
-        let options = StatsOptions {
-            pen_down_speed: self.pen_down_speed,
-            pen_up_speed: self.pen_up_speed,
-            pen_lift_time: self.pen_lift_time,
-            hpgl_unit_mm,
+        let mut options = StatsOptions {
             tolerance: self.tolerance,
             outline_fills: self.fill == FillArg::Outline,
+            ..StatsOptions::default()
         };
+        if let Some(spec) = self.device.as_deref() {
+            match gcode_profile(spec) {
+                Some(p) => options = options.with_gcode_profile(&p),
+                None => options.hpgl_unit_mm = trazo::device::resolve(spec)?.unit_mm,
+            }
+        }
+        if let Some(v) = self.pen_down_speed {
+            options.pen_down_speed = v;
+        }
+        if let Some(v) = self.pen_up_speed {
+            options.pen_up_speed = v;
+        }
+        if let Some(v) = self.pen_lift_time {
+            options.pen_lift_time = v;
+        }
         options.validate()?;
         Ok(options)
+    }
+}
+
+/// The G-code profile `spec` names (built-in, or NAME@FILE.json holding G-code profiles), if it
+/// names one; HPGL profiles and errors are left to the HPGL lookup.
+fn gcode_profile(spec: &str) -> Option<trazo::device::gcode::GcodeProfile> {
+    use trazo::device::gcode;
+    match spec.split_once('@') {
+        Some((name, file)) => gcode::load_profiles(std::path::Path::new(file))
+            .ok()
+            .and_then(|list| gcode::find(&list, name).ok()),
+        None => gcode::find(&gcode::builtin_profiles(), spec).ok(),
     }
 }
 
