@@ -194,14 +194,14 @@ fn frame(plot: &Plot) -> (Point2, Point2) {
         }
         (None, None) => (Point2::ZERO, Point2::ONE),
     };
-    if !(hi.x - lo.x > 0.0) {
-        hi.x = lo.x + 1.0;
-    }
-    if !(hi.y - lo.y > 0.0) {
-        hi.y = lo.y + 1.0;
-    }
     if !(lo.is_finite() && hi.is_finite()) {
         (lo, hi) = (Point2::ZERO, Point2::ONE);
+    }
+    if hi.x <= lo.x {
+        hi.x = lo.x + 1.0;
+    }
+    if hi.y <= lo.y {
+        hi.y = lo.y + 1.0;
     }
     (lo, hi)
 }
