@@ -15,7 +15,8 @@
 //! - [`view`]: the seed's viewing parameters and every projection it describes.
 //! - [`render`] + [`hidden`]: the line pipeline; [`painter`] (with [`painter::shade`]): filled, lit faces.
 //! - [`expr`], [`plot`], [`surface`]: gnuplot's expressions, `plot` and `splot`; [`text`].
-//! - [`drawing`], [`optimize`], [`device`], [`backend`], [`stats`]: the page, plotters, output.
+//! - [`drawing`], [`optimize`], [`device`], [`backend`], [`readback`], [`stats`]: the page,
+//!   plotters, output, and plot files read back and measured.
 //! - [`sheet`] + [`drawing::scale`]: technical drawing sheets (standard views, ISO frame and title
 //!   block) and true scale.
 //!

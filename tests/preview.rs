@@ -172,6 +172,8 @@ fn every_command_writes_html_and_preview_reads_every_plotter_format() {
         vec!["plot", "sin(x)"],
         vec!["splot", "x*y"],
         vec!["plotter", s(&svg)],
+        vec!["gnuplot", "-e", "plot sin(x)"],
+        vec!["sheet", s(&cube)],
     ];
     for (k, mut args) in cases.into_iter().enumerate() {
         let out = dir.join(format!("{k}.html"));

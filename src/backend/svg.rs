@@ -3,7 +3,7 @@
 //! The document is written by hand rather than through the `svg` crate: that crate stores every
 //! number as `f32` and prints it with `to_string()`, so it can neither honour a fixed precision
 //! nor guarantee byte-identical output (README, design notes, has the measurement). The `svg`
-//! crate's parser is used to read SVG files back (`trazo stats`, tests).
+//! crate's parser is used by tests and benchmarks; `trazo stats` reads SVG back through usvg.
 //!
 //! Output is deterministic: layers in drawing order, items in layer order, numbers through
 //! [`push_fixed`], y flipped so that page y-up becomes SVG y-down.

@@ -280,7 +280,7 @@ impl Reader {
             2.0 * (1.0 - self.tolerance / radius).acos()
         };
         let steps = sweep.to_radians().abs() / theta.clamp(1e-12, std::f64::consts::FRAC_PI_2);
-        if !(steps.is_finite() && self.builder.room_for(steps as usize + 2)) {
+        if !(steps.is_finite() && self.builder.room_for((steps as usize).saturating_add(2))) {
             return Err(Problem::TooMany);
         }
         crate::curve::arc(

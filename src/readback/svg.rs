@@ -40,8 +40,9 @@ pub fn read_svg_plot(text: &str, source: &Path, options: &ReadOptions) -> Result
                 FillMode::Skip
             },
             layers: LayerMode::Auto,
-            max_bytes: crate::input_text::SIDE_FILE_LIMIT,
             system_fonts: true,
+            // The 64 MiB of `trazo plotter`: usvg's tree takes many times the text's size.
+            ..SvgReadOptions::default()
         },
     )?;
     let mut plot = Plot {

@@ -121,6 +121,11 @@ fn hpgl_dashed_strokes_and_errors() {
     // A circle too large to flatten within the point limit is refused, not allocated.
     let e = hp("IN;SP1;CI9999999999999;").unwrap_err().to_string();
     assert!(e.contains("more than"), "{e}");
+    // A sweep of 6.7e25 degrees (found by the fuzzer: the chord count overflowed).
+    let e = hp("IN;SP1;PU100,100;AR50,0,66666666666666666666666666,90;")
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("more than"), "{e}");
 }
 
 #[test]
