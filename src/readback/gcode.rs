@@ -243,8 +243,11 @@ fn arc(from: Point2, to: Point2, centre: Point2, clockwise: bool, tolerance: f64
     out
 }
 
+/// Largest magnitude of a G-code value (1000 km in mm): lengths stay finite.
+const MAX_VALUE: f64 = 1e9;
+
 fn number(s: &str) -> Option<f64> {
-    s.parse::<f64>().ok().filter(|v| v.is_finite())
+    s.parse::<f64>().ok().filter(|v| v.abs() <= MAX_VALUE)
 }
 
 /// Upper-case, single spaces.
@@ -288,8 +291,12 @@ fn words(code: &str) -> std::result::Result<Vec<(char, f64)>, String> {
             j += 1;
         }
         let digits: String = chars[start..j].iter().collect();
-        let value = number(&digits)
-            .ok_or_else(|| format!("{letter}{digits}: expected a finite number after {letter}"))?;
+        let value = number(&digits).ok_or_else(|| {
+            format!(
+                "{letter}{}: expected a number within ±1e9 after {letter}",
+                crate::input_text::quote(&digits)
+            )
+        })?;
         out.push((letter, value));
         i = j;
     }

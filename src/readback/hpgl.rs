@@ -343,6 +343,9 @@ pub fn pen_color(pen: u32) -> Color {
     COLORS[(pen.max(1) as usize - 1) % COLORS.len()]
 }
 
+/// Largest parameter magnitude: HP-GL's coordinate range, 2³⁰ − 1 plotter units.
+const MAX_PARAMETER: f64 = 1_073_741_823.0;
+
 fn parse_params(s: &str) -> std::result::Result<Vec<f64>, String> {
     s.split(|c: char| c == ',' || c.is_ascii_whitespace())
         .filter(|t| !t.is_empty())
@@ -351,7 +354,11 @@ fn parse_params(s: &str) -> std::result::Result<Vec<f64>, String> {
                 .bytes()
                 .all(|b| b.is_ascii_digit() || matches!(b, b'-' | b'+' | b'.'));
             match t.parse::<f64>() {
-                Ok(v) if ok && v.is_finite() => Ok(v),
+                Ok(v) if ok && v.abs() <= MAX_PARAMETER => Ok(v),
+                Ok(v) if ok && v.is_finite() => Err(format!(
+                    "'{}' is outside HP-GL's range of ±{MAX_PARAMETER}",
+                    crate::input_text::quote(t)
+                )),
                 _ => Err(format!(
                     "'{}' is not a finite number",
                     crate::input_text::quote(t)

@@ -120,9 +120,15 @@ fn hpgl_dashed_strokes_and_errors() {
     assert_eq!(hp("IN;SP1;PD3,4").unwrap().pen_down, 5.0);
     // A circle too large to flatten within the point limit is refused, not allocated.
     let e = hp("IN;SP1;CI9999999999999;").unwrap_err().to_string();
-    assert!(e.contains("more than"), "{e}");
-    // A sweep of 6.7e25 degrees (found by the fuzzer: the chord count overflowed).
-    let e = hp("IN;SP1;PU100,100;AR50,0,66666666666666666666666666,90;")
+    assert!(e.contains("outside HP-GL's range"), "{e}");
+    // Coordinates beyond HP-GL's range (found by the fuzzer: lengths became infinite).
+    let e = hp(&format!("IN;SP1;PD{},0;", "1".repeat(150)))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("outside HP-GL's range of ±1073741823"), "{e}");
+    // A sweep of 10⁹ degrees: more chords than the point limit (the fuzzer found 6.7e25 degrees
+    // overflowing the chord count before the range check).
+    let e = hp("IN;SP1;PU100,100;AR50,0,1000000000,90;")
         .unwrap_err()
         .to_string();
     assert!(e.contains("more than"), "{e}");
