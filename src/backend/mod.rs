@@ -8,6 +8,7 @@ mod atomic;
 pub(crate) mod dxf;
 pub(crate) mod gcode;
 pub(crate) mod hpgl;
+pub(crate) mod html;
 pub(crate) mod json;
 pub(crate) mod number;
 pub(crate) mod pdf;
@@ -24,6 +25,7 @@ pub use atomic::{remove_pending_temp, write_file_atomic};
 pub use dxf::{write_dxf, DxfOptions};
 pub use gcode::{write_gcode, GcodeOptions};
 pub use hpgl::{write_hpgl, HpglOptions};
+pub use html::{html_string, write_html, HtmlOptions};
 pub use json::{read_json, write_json};
 pub use number::MAX_PRECISION;
 pub use pdf::{pdf_bytes, pdf_pages_bytes, write_pdf, PdfOptions};
@@ -49,6 +51,8 @@ pub enum Format {
     Dxf,
     /// `.gcode` or `.nc`: G-code for GRBL-style pen plotters.
     Gcode,
+    /// `.html`: a self-contained preview page of the plot ([`html`]).
+    Html,
 }
 
 impl Format {
@@ -63,6 +67,7 @@ impl Format {
         ("dxf", Format::Dxf),
         ("gcode", Format::Gcode),
         ("nc", Format::Gcode),
+        ("html", Format::Html),
     ];
 
     /// The format selected by `path`'s extension (case-insensitive).
@@ -125,6 +130,8 @@ pub struct Options {
     pub dxf: DxfOptions,
     /// G-code writer options (machine profile).
     pub gcode: GcodeOptions,
+    /// HTML preview options.
+    pub html: HtmlOptions,
 }
 
 impl Default for Options {
@@ -138,6 +145,7 @@ impl Default for Options {
             png: PngOptions::default(),
             dxf: DxfOptions::default(),
             gcode: GcodeOptions::default(),
+            html: HtmlOptions::default(),
         }
     }
 }
@@ -183,6 +191,7 @@ impl Options {
     pub fn with_precision(mut self, precision: u32) -> Self {
         self.svg.precision = precision;
         self.json_precision = precision;
+        self.html.precision = precision;
         self
     }
 }
@@ -209,6 +218,7 @@ pub fn write(
         Format::Png => write_png(drawing, &options.png, out).map(|()| Vec::new()),
         Format::Dxf => write_dxf(drawing, &options.dxf, out).map(|()| Vec::new()),
         Format::Gcode => write_gcode(drawing, &options.gcode, out),
+        Format::Html => write_html(drawing, &options.html, out).map(|()| Vec::new()),
     }
 }
 

@@ -169,7 +169,11 @@ impl GcodeProfile {
         match self.pen {
             PenLift::Servo { down, .. } => format!("M3 S{}", num(down)),
             PenLift::Z { down, feed, .. } => {
-                format!("G1 Z{} F{}", num(down), crate::backend::number::fixed(feed, 1))
+                format!(
+                    "G1 Z{} F{}",
+                    num(down),
+                    crate::backend::number::fixed(feed, 1)
+                )
             }
         }
     }

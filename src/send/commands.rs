@@ -60,7 +60,7 @@ pub fn detect_protocol(path: &Path, text: &str) -> Result<Protocol> {
     }
     let first = text
         .lines()
-        .map(|l| crate::stats::gcode::strip_comments(l).trim().to_string())
+        .map(|l| crate::readback::gcode::strip_comments(l).trim().to_string())
         .find(|l| !l.is_empty())
         .unwrap_or_default();
     let b = first.as_bytes();
@@ -204,7 +204,7 @@ fn split_hpgl(text: &str, source: &Path) -> Result<Vec<Command>> {
                     ),
                 ));
             }
-            let values = crate::stats::parse_params(params)
+            let values = crate::readback::hpgl::parse_params(params)
                 .map_err(|m| Error::parse(at(start_line), format!("{name}: {m}")))?;
             if PAIRS.contains(&&mnemonic) && values.len() % 2 != 0 {
                 return Err(Error::parse(
@@ -259,7 +259,7 @@ fn split_gcode(text: &str, source: &Path) -> Result<Vec<Command>> {
     for (n, raw) in text.split_inclusive('\n').enumerate() {
         offset += raw.len();
         let at = || Location::new(source, n + 1);
-        let code = crate::stats::gcode::strip_comments(raw);
+        let code = crate::readback::gcode::strip_comments(raw);
         let code = code.trim();
         if code.is_empty() || code == "%" {
             continue;
@@ -277,7 +277,7 @@ fn split_gcode(text: &str, source: &Path) -> Result<Vec<Command>> {
             ));
         }
         if !code.starts_with('$') {
-            crate::stats::gcode::words(code).map_err(|m| Error::parse(at(), m))?;
+            crate::readback::gcode::words(code).map_err(|m| Error::parse(at(), m))?;
         }
         if code.len() + 1 > GRBL_LINE_LIMIT {
             return Err(Error::parse(
@@ -309,7 +309,7 @@ pub fn gcode_pen_up(text: &str) -> Option<String> {
     }
     text.lines()
         .filter_map(|l| {
-            crate::stats::gcode::words(crate::stats::gcode::strip_comments(l).trim()).ok()
+            crate::readback::gcode::words(crate::readback::gcode::strip_comments(l).trim()).ok()
         })
         .flatten()
         .filter(|(letter, _)| letter.eq_ignore_ascii_case(&'Z'))

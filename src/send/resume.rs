@@ -60,7 +60,7 @@ const HPGL_MODAL: &[&str] = &[
 ];
 
 fn numbers(params: &str) -> Vec<f64> {
-    crate::stats::parse_params(params).unwrap_or_default()
+    crate::readback::hpgl::parse_params(params).unwrap_or_default()
 }
 
 fn hpgl(before: &[Command]) -> Resume {
@@ -164,7 +164,7 @@ fn gcode(before: &[Command], pen_up: &str) -> Resume {
     let mut mode = 0u32;
     let mut feed = None::<f64>;
     for c in before.iter().filter(|c| !c.text.starts_with('$')) {
-        let Ok(words) = crate::stats::gcode::words(&c.text) else {
+        let Ok(words) = crate::readback::gcode::words(&c.text) else {
             continue;
         };
         let scale = |inches| if inches { 25.4 } else { 1.0 };

@@ -5,6 +5,7 @@ mod gnuplot_cmd;
 mod output;
 mod plot_cmd;
 mod plotter_cmd;
+mod preview_cmd;
 mod progress;
 mod render_cmd;
 mod send_cmd;
@@ -42,10 +43,14 @@ enum Command {
     Table(table_cmd::TableArgs),
     /// Read SVG files (Inkscape's or anyone's) and write an optimised plot at true size.
     Plotter(Box<plotter_cmd::PlotterArgs>),
-    /// Report layers, paths, pen-down and pen-up length and plot time of an SVG, HPGL or JSON file.
+    /// Report layers, paths, pen-down and pen-up length and plot time of an SVG, HPGL, G-code or
+    /// JSON file.
     Stats(stats_cmd::StatsArgs),
     /// Stream HP-GL or G-code to a plotter on a serial port (buffer handshake, GRBL protocol).
     Send(Box<send_cmd::SendArgs>),
+    /// Write a self-contained HTML page previewing an SVG, HPGL, G-code or JSON drawing: layers,
+    /// pen-up travel, plot order and statistics.
+    Preview(Box<preview_cmd::PreviewArgs>),
 }
 
 fn main() -> ExitCode {
@@ -68,6 +73,7 @@ fn main() -> ExitCode {
         Command::Stats(args) => stats_cmd::run(args),
         Command::Plotter(args) => plotter_cmd::run(*args),
         Command::Send(args) => send_cmd::run(*args),
+        Command::Preview(args) => preview_cmd::run(*args),
     });
     match result {
         Ok(()) => ExitCode::SUCCESS,

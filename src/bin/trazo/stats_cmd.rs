@@ -1,90 +1,112 @@
-//! `trazo stats FILE`: what a plotter would do with an SVG, HPGL or JSON drawing.
+//! `trazo stats FILE`: what a plotter would do with an SVG, HPGL, G-code or JSON drawing.
 
 use clap::Args;
 use std::path::PathBuf;
 use trazo::stats::{stats_from_file_with, StatsOptions};
-use trazo::{Error, Result};
+use trazo::Result;
 
-/// Slowest and fastest pen speeds accepted, mm/s, and the longest pen lift, s: bounds that keep
-/// the estimated time finite and meaningful.
-const MIN_SPEED: f64 = 0.01;
-const MAX_SPEED: f64 = 100_000.0;
-const MAX_PEN_LIFT_S: f64 = 60.0;
+/// What to do with filled shapes that have no stroke.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum FillArg {
+    /// Leave them out (a plotter draws lines), with a count in the warnings.
+    Skip,
+    /// Count their outlines, as `trazo plotter --fill outline` draws them.
+    Outline,
+}
+
+/// Speeds, plotter units and reading options of `trazo stats` and `trazo preview`.
+#[derive(Args, Debug)]
+pub struct SpeedArgs {
+    /// Drawing speed with the pen down, mm/s (0.01 to 100000). Default 40, or the G-code
+    /// profile's drawing feed.
+    #[arg(long)]
+    pub pen_down_speed: Option<f64>,
+    /// Travel speed with the pen up, mm/s (0.01 to 100000). Default 200, or the G-code
+    /// profile's travel feed.
+    #[arg(long)]
+    pub pen_up_speed: Option<f64>,
+    /// Time of one pen lift and drop, s (0 to 60). Default 0.1, or the G-code profile's dwells.
+    #[arg(long)]
+    pub pen_lift_time: Option<f64>,
+    /// The plotter: an HPGL profile gives the units of an HPGL file (hp7475a: 0.02488 mm;
+    /// default: the nominal 0.025 mm, 40 units per mm); a G-code profile (grbl-servo, grbl-z)
+    /// gives the speeds and, for G-code without trazo's header, the pen commands. A built-in
+    /// name or NAME@FILE.json.
+    #[arg(long)]
+    pub device: Option<String>,
+    /// Largest distance between a curve or arc and its chords, mm (1e-6 to 100).
+    #[arg(long, default_value_t = 0.01)]
+    pub tolerance: f64,
+    /// SVG shapes filled but not stroked.
+    #[arg(long, value_enum, default_value_t = FillArg::Skip)]
+    pub fill: FillArg,
+}
+
+impl SpeedArgs {
+    /// The statistics options, checked.
+    pub fn options(&self) -> Result<StatsOptions> {
+        let mut options = StatsOptions {
+            tolerance: self.tolerance,
+            outline_fills: self.fill == FillArg::Outline,
+            ..StatsOptions::default()
+        };
+        if let Some(spec) = self.device.as_deref() {
+            match gcode_profile(spec) {
+                Some(p) => options = options.with_gcode_profile(&p),
+                None => options.hpgl_unit_mm = trazo::device::resolve(spec)?.unit_mm,
+            }
+        }
+        if let Some(v) = self.pen_down_speed {
+            options.pen_down_speed = v;
+        }
+        if let Some(v) = self.pen_up_speed {
+            options.pen_up_speed = v;
+        }
+        if let Some(v) = self.pen_lift_time {
+            options.pen_lift_time = v;
+        }
+        options.validate()?;
+        Ok(options)
+    }
+}
+
+/// The G-code profile `spec` names (built-in, or NAME@FILE.json holding G-code profiles), if it
+/// names one; HPGL profiles and errors are left to the HPGL lookup.
+fn gcode_profile(spec: &str) -> Option<trazo::device::gcode::GcodeProfile> {
+    use trazo::device::gcode;
+    match spec.split_once('@') {
+        Some((name, file)) => gcode::load_profiles(std::path::Path::new(file))
+            .ok()
+            .and_then(|list| gcode::find(&list, name).ok()),
+        None => gcode::find(&gcode::builtin_profiles(), spec).ok(),
+    }
+}
 
 /// Arguments of `trazo stats`.
 #[derive(Args, Debug)]
 pub struct StatsArgs {
-    /// An SVG, HPGL (.hpgl/.plt) or trazo JSON drawing (ours or anyone's).
-    pub file: PathBuf,
-    /// Drawing speed with the pen down, mm/s.
-    #[arg(long, default_value_t = 40.0)]
-    pub pen_down_speed: f64,
-    /// Travel speed with the pen up, mm/s.
-    #[arg(long, default_value_t = 200.0)]
-    pub pen_up_speed: f64,
-    /// Time of one pen lift and drop, s.
-    #[arg(long, default_value_t = 0.1)]
-    pub pen_lift_time: f64,
-    /// For HPGL: the plotter whose units the file uses (hp7475a: 0.02488 mm; default: the
-    /// nominal 0.025 mm, 40 units per mm), a built-in profile or NAME@FILE.json.
-    #[arg(long)]
-    pub device: Option<String>,
+    /// SVG, HPGL (.hpgl/.plt), G-code (.gcode/.nc) or trazo JSON drawings (ours or anyone's);
+    /// one report each, separated by a blank line.
+    #[arg(required = true)]
+    pub files: Vec<PathBuf>,
+    #[command(flatten)]
+    pub speeds: SpeedArgs,
 }
 
 /// Runs the command.
 pub fn run(args: StatsArgs) -> Result<()> {
-    for (name, v) in [
-        ("pen-down-speed", args.pen_down_speed),
-        ("pen-up-speed", args.pen_up_speed),
-    ] {
-        if !(v.is_finite() && (MIN_SPEED..=MAX_SPEED).contains(&v)) {
-            return Err(Error::invalid(
-                "speed",
-                format!("--{name}: expected {MIN_SPEED} to {MAX_SPEED} mm/s"),
-            ));
+    let options = args.speeds.options()?;
+    // Every file is read before anything is printed: an error leaves no partial report.
+    let mut text = String::new();
+    for (i, file) in args.files.iter().enumerate() {
+        let s = stats_from_file_with(file, &options)?;
+        if i > 0 {
+            text.push('\n');
+        }
+        text.push_str(&format!("{:<12}{}\n", "file", file.display()));
+        for (label, value) in s.rows() {
+            text.push_str(&format!("{label:<12}{value}\n"));
         }
     }
-    if !(args.pen_lift_time.is_finite() && (0.0..=MAX_PEN_LIFT_S).contains(&args.pen_lift_time)) {
-        return Err(Error::invalid(
-            "pen lift time",
-            format!("--pen-lift-time: expected 0 to {MAX_PEN_LIFT_S} s"),
-        ));
-    }
-    let hpgl_unit_mm = match args.device.as_deref() {
-        None => StatsOptions::default().hpgl_unit_mm,
-        Some(d) => trazo::device::resolve(d)?.unit_mm,
-    };
-    let options = StatsOptions {
-        pen_down_speed: args.pen_down_speed,
-        pen_up_speed: args.pen_up_speed,
-        pen_lift_time: args.pen_lift_time,
-        hpgl_unit_mm,
-    };
-    let s = stats_from_file_with(&args.file, &options)?;
-    let mut lines = vec![
-        format!("file        {}", args.file.display()),
-        format!("layers      {}", s.layers),
-        format!("paths       {}", s.paths),
-        format!("segments    {}", s.segments),
-        format!("pen-down    {:.3} mm", s.pen_down),
-        format!("pen-up      {:.3} mm", s.pen_up),
-        format!("pen lifts   {}", s.pen_lifts),
-        match s.bounds {
-            Some((lo, hi)) => format!(
-                "bounds      {:.3} {:.3} – {:.3} {:.3} mm",
-                lo.x, lo.y, hi.x, hi.y
-            ),
-            None => "bounds      (nothing drawn)".to_string(),
-        },
-    ];
-    let t = s.plot_time.round() as u64;
-    lines.push(format!(
-        "plot time   {}:{:02}:{:02} (estimated)",
-        t / 3600,
-        t / 60 % 60,
-        t % 60
-    ));
-    lines.extend(s.warnings.iter().map(|w| format!("warning     {w}")));
-    lines.push(String::new());
-    crate::stdout::write(lines.join("\n").as_bytes())
+    crate::stdout::write(text.as_bytes())
 }
