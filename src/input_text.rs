@@ -81,6 +81,15 @@ pub fn strip_bom(bytes: &[u8]) -> &[u8] {
 /// [`Error::Parse`] for bytes that are not UTF-8.
 pub fn text<'a>(bytes: &'a [u8], source: &Path) -> Result<&'a str> {
     let bytes = strip_bom(bytes);
+    // A NUL byte is never text: a binary or sparse file (`truncate -s 1G`) is refused at its
+    // first one, before a gigabyte of it is scanned as tokens.
+    if let Some(at) = bytes.iter().position(|&b| b == 0) {
+        let line = 1 + bytes[..at].iter().filter(|&&b| b == b'\n').count();
+        return Err(Error::parse(
+            Location::new(source, line),
+            "a NUL byte: expected text (is it a binary file?)",
+        ));
+    }
     std::str::from_utf8(bytes).map_err(|e| utf8_error(bytes, e, source))
 }
 
@@ -119,6 +128,11 @@ mod tests {
         assert_eq!(text(b"v 0 0 0\n", path).unwrap(), "v 0 0 0\n");
         let e = text(b"a\nb\n\xFF\n", path).unwrap_err().to_string();
         assert_eq!(e, "x.obj:3: the file is not UTF-8 text");
+        let e = text(b"a\nb\0\n", path).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "x.obj:2: a NUL byte: expected text (is it a binary file?)"
+        );
         let file = temp("bom.txt", b"\xEF\xBB\xBF1 2\n");
         assert_eq!(read_text(&file, 100).unwrap(), "1 2\n");
     }

@@ -618,7 +618,146 @@ fn a_blank_page_says_why() {
         } else {
             assert!(!dir.join(out).exists());
         }
+        // With --strict the warning is an error: exit 1, the reason, no output.
+        let _ = std::fs::remove_file(dir.join(out));
+        let strict = run(&dir, &[args, &["--strict"]].concat());
+        assert_eq!(strict.code, Some(1), "{args:?} --strict: {}", strict.stderr);
+        let last = strict.stderr.lines().last().unwrap_or("");
+        assert!(
+            last.starts_with("trazo: ")
+                && (last.contains("the page is blank") || last.contains("collapsed")),
+            "{args:?} --strict: {}",
+            strict.stderr
+        );
+        assert!(!dir.join(out).exists(), "{args:?} --strict wrote {out}");
     }
+}
+
+#[test]
+fn a_weld_that_collapses_faces_says_how_many() {
+    // --weld 3.5 on the house merges corners of its small faces: 9 segments instead of 15, and
+    // it used to say nothing.
+    let dir = common::scratch("hostile-weld-collapse");
+    let house = common::fixture("house.geo");
+    let house = house.to_str().unwrap();
+    let all = run(&dir, &["render", house, "-o", "all.svg"]);
+    assert_eq!(all.code, Some(0), "{}", all.stderr);
+    assert!(!all.stderr.contains("collapsed"), "{}", all.stderr);
+    let r = run(
+        &dir,
+        &["render", house, "--weld", "3.5", "-o", "welded.svg"],
+    );
+    succeeded(&r, &dir, &["all.svg", "welded.svg"]);
+    let faces = std::fs::read_to_string(house).unwrap();
+    let total: usize = faces.split_whitespace().nth(1).unwrap().parse().unwrap();
+    let warning = r
+        .stderr
+        .lines()
+        .find(|l| l.contains("collapsed"))
+        .unwrap_or_else(|| panic!("no collapse warning: {}", r.stderr));
+    assert!(
+        warning.starts_with("trazo: warning: ")
+            && warning.contains("house.geo: --weld 3.5 collapsed ")
+            && warning.contains(&format!(" of {total} face(s)")),
+        "{warning}"
+    );
+    // The count is the faces that are gone: the welded drawing has fewer lines.
+    assert!(svg_paths(&dir.join("welded.svg")) < svg_paths(&dir.join("all.svg")));
+    for command in ["render", "sheet"] {
+        let r = run(
+            &dir,
+            &[
+                command,
+                house,
+                "--weld",
+                "3.5",
+                "--strict",
+                "-o",
+                "strict.svg",
+            ],
+        );
+        refused(&r, "collapsed", &dir, &["all.svg", "welded.svg"]);
+    }
+    let r = run(&dir, &["sheet", house, "--weld", "3.5", "-o", "sheet.svg"]);
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    assert!(r.stderr.contains("--weld 3.5 collapsed"), "{}", r.stderr);
+}
+
+#[test]
+fn a_gigabyte_of_nul_bytes_is_refused_at_the_first() {
+    // `truncate -s 1G x.geo`: one 1 GiB "token" ran for minutes; NUL is never text.
+    let dir = common::scratch("hostile-nul");
+    let file = std::fs::File::create(dir.join("x.geo")).unwrap();
+    file.set_len(1 << 30).unwrap();
+    drop(file);
+    let r = capped(&dir, &["render", "x.geo", "-o", "out.svg"]);
+    refused(&r, "x.geo:1: a NUL byte: expected text", &dir, &["x.geo"]);
+    let _ = std::fs::remove_file(dir.join("x.geo"));
+}
+
+#[test]
+fn a_huge_token_gives_a_short_message_in_every_reader() {
+    let dir = common::scratch("hostile-token-readers");
+    let token = "7".repeat(4 << 20);
+    let cases = [
+        ("t.obj", format!("v {token} 0 0\n")),
+        ("t.stl", format!("solid x\nfacet normal {token}\n")),
+        ("t.json", format!("{{\"models\": [{token}]}}\n")),
+        ("t.dat", format!("{token}\n")),
+    ];
+    for (name, body) in &cases {
+        write(&dir, name, body.as_bytes());
+    }
+    let inputs: Vec<&str> = {
+        let mut v: Vec<&str> = cases.iter().map(|(n, _)| *n).collect();
+        v.sort();
+        v
+    };
+    for (name, _) in &cases {
+        let args: Vec<&str> = if name.ends_with(".dat") {
+            vec!["splot", "--data", name, "-o", "out.svg"]
+        } else {
+            vec!["render", name, "-o", "out.svg"]
+        };
+        let r = capped(&dir, &args);
+        refused(&r, name, &dir, &inputs);
+    }
+}
+
+#[test]
+fn obj_errors_name_the_line() {
+    // Errors that came from tobj carried no line ("OBJ: face texcoord index out of bounds").
+    let dir = common::scratch("hostile-obj-lines");
+    let head = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+    let cases = [
+        ("vt.obj", format!("{head}vt 0 0\nf 1/1 2/2 3/1\n"), "vt.obj:5: texture coordinate index 2 is out of range"),
+        ("vn.obj", format!("{head}vn 0 0 1\nf 1//1 2//2 3//1\n"), "vn.obj:5: normal index 2 is out of range; expected 1 to 1"),
+        ("w.obj", format!("v 0 0 0 0\n{head}f 1 2 3\n"), "w.obj:1: the weight w is 0"),
+        ("cont.obj", format!("{head}f 1 \\\n 2 9\n"), "cont.obj:4: vertex index 9 is out of range"),
+        ("colour.obj", format!("v 0 0 0 1 1\n{head}f 1 2 3\n"), "colour.obj:1: expected 'v x y z' (3 coordinates, optionally w or r g b), found 5 numbers"),
+    ];
+    let mut inputs: Vec<&str> = cases.iter().map(|c| c.0).collect();
+    inputs.sort();
+    for (name, body, _) in &cases {
+        write(&dir, name, body.as_bytes());
+    }
+    for (name, _, message) in &cases {
+        let r = run(&dir, &["render", name, "-o", "out.svg"]);
+        refused(&r, message, &dir, &inputs);
+    }
+    // Polylines are counted, not drawn, and not an error.
+    write(
+        &dir,
+        "l.obj",
+        format!("{head}l 1 2 3\nf 1 2 3\n").as_bytes(),
+    );
+    let r = run(&dir, &["render", "l.obj", "-o", "l.svg"]);
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    assert!(
+        r.stderr.contains("1 polyline(s) ('l') not drawn"),
+        "{}",
+        r.stderr
+    );
 }
 
 #[test]

@@ -20,6 +20,10 @@ const MAX_CELLS_PER_SIDE: usize = 4096;
 /// Most cells a side that a triangle's box may span on its level.
 const MAX_SPAN: usize = 8;
 
+/// Most triangles indexed with [`MAX_SPAN`]: beyond, a triangle enters one cell, so that the
+/// entries (at most `MAX_SPAN²` a triangle) always fit the `u32` offsets.
+const MAX_SPANNED_TRIANGLES: usize = u32::MAX as usize / (MAX_SPAN * MAX_SPAN);
+
 /// Cells with more triangles than this are ordered nearest first (smaller ones are walked whole).
 pub const SORTED_FROM: usize = 32;
 
@@ -27,17 +31,20 @@ pub const SORTED_FROM: usize = 32;
 #[derive(Debug, Clone)]
 pub struct Grid {
     origin: Point2,
+    /// Most cells a side a triangle's box spans on its level: [`MAX_SPAN`], or 1 for more than
+    /// [`MAX_SPANNED_TRIANGLES`] triangles.
+    span: usize,
     levels: Vec<Level>,
 }
 
 /// One level: `nx × ny` square cells of side `cell`, stored compactly (prefix sums of the counts
-/// and one flat index array).
+/// and one flat index array; 32-bit offsets, as compact as the flat grid's).
 #[derive(Debug, Clone)]
 struct Level {
     cell: f64,
     nx: usize,
     ny: usize,
-    start: Vec<usize>,
+    start: Vec<u32>,
     items: Vec<u32>,
 }
 
@@ -65,7 +72,7 @@ impl Level {
     }
 
     fn cell_items(&self, cell: usize) -> &[u32] {
-        &self.items[self.start[cell]..self.start[cell + 1]]
+        &self.items[self.start[cell] as usize..self.start[cell + 1] as usize]
     }
 }
 
@@ -121,14 +128,21 @@ impl Grid {
             };
             levels.push(next);
         }
-        let mut grid = Self { origin: lo, levels };
-        // Counting pass, then fill (two passes over the triangles keep it compact).
-        let mut counts: Vec<Vec<usize>> =
-            grid.levels.iter().map(|l| vec![0; l.nx * l.ny]).collect();
-        let mut placed = Vec::with_capacity(triangles.len());
+        let span = if triangles.len() <= MAX_SPANNED_TRIANGLES {
+            MAX_SPAN
+        } else {
+            1
+        };
+        let mut grid = Self {
+            origin: lo,
+            span,
+            levels,
+        };
+        // Counting pass, then fill (two passes over the triangles keep it compact). At most
+        // `span²` entries a triangle and at most `u32::MAX` triangles, so the counts fit `u32`.
+        let mut counts: Vec<Vec<u32>> = grid.levels.iter().map(|l| vec![0; l.nx * l.ny]).collect();
         for t in triangles {
             let (level, (x0, y0, x1, y1)) = grid.place(t);
-            placed.push((level as u8, [x0, y0, x1, y1].map(|c| c as u16)));
             let nx = grid.levels[level].nx;
             for y in y0..=y1 {
                 for x in x0..=x1 {
@@ -136,44 +150,40 @@ impl Grid {
                 }
             }
         }
-        for (level, counts) in grid.levels.iter_mut().zip(&counts) {
+        for (level, counts) in grid.levels.iter_mut().zip(&mut counts) {
             level.start = Vec::with_capacity(counts.len() + 1);
-            let mut acc = 0usize;
-            for &c in counts {
+            let mut acc = 0u32;
+            for c in counts.iter_mut() {
                 level.start.push(acc);
-                acc += c;
+                acc += *c;
+                // The count becomes the cell's fill cursor.
+                *c = acc - *c;
             }
             level.start.push(acc);
-            level.items = vec![0; acc];
+            level.items = vec![0; acc as usize];
         }
-        let mut fill: Vec<Vec<usize>> = grid
-            .levels
-            .iter()
-            .map(|l| l.start[..l.nx * l.ny].to_vec())
-            .collect();
-        for (id, &(level, cells)) in placed.iter().enumerate() {
-            let [x0, y0, x1, y1] = cells.map(usize::from);
-            let level = usize::from(level);
+        let mut fill = counts;
+        for (id, t) in triangles.iter().enumerate() {
+            let (level, (x0, y0, x1, y1)) = grid.place(t);
             let l = &mut grid.levels[level];
             for y in y0..=y1 {
                 for x in x0..=x1 {
                     let slot = &mut fill[level][y * l.nx + x];
-                    l.items[*slot] = id as u32;
+                    l.items[*slot as usize] = id as u32;
                     *slot += 1;
                 }
             }
         }
         // Nearest first within each crowded cell (ties by index); a cell of a few triangles is
         // cheaper to walk whole than to sort. The keys sit in one flat array (sequential reads).
-        let crowded = grid
-            .levels
-            .iter()
-            .any(|l| (0..l.nx * l.ny).any(|c| l.start[c + 1] - l.start[c] > SORTED_FROM));
+        let crowded = grid.levels.iter().any(|l| {
+            (0..l.nx * l.ny).any(|c| (l.start[c + 1] - l.start[c]) as usize > SORTED_FROM)
+        });
         if crowded {
             let keys: Vec<f64> = triangles.iter().map(depth_key).collect();
             for l in &mut grid.levels {
                 for cell in 0..l.nx * l.ny {
-                    let items = &mut l.items[l.start[cell]..l.start[cell + 1]];
+                    let items = &mut l.items[l.start[cell] as usize..l.start[cell + 1] as usize];
                     if items.len() > SORTED_FROM {
                         items.sort_unstable_by(|&a, &b| {
                             keys[a as usize]
@@ -187,13 +197,13 @@ impl Grid {
         grid
     }
 
-    /// The finest level where the triangle's box spans at most [`MAX_SPAN`] cells each way, and its
+    /// The finest level where the triangle's box spans at most `span` cells each way, and its
     /// cells.
     fn place(&self, t: &PreparedTriangle) -> (usize, (usize, usize, usize, usize)) {
         let bounds = t.bounds();
         for (i, level) in self.levels.iter().enumerate() {
             let r = level.cell_range(self.origin, bounds);
-            if r.2 - r.0 < MAX_SPAN && r.3 - r.1 < MAX_SPAN {
+            if r.2 - r.0 < self.span && r.3 - r.1 < self.span {
                 return (i, r);
             }
         }
@@ -232,7 +242,8 @@ impl Grid {
                 let (c0, _) = level.cell_of(self.origin, Point2::new(x_min - eps, self.origin.y));
                 let (c1, _) = level.cell_of(self.origin, Point2::new(x_max + eps, self.origin.y));
                 let row = y * level.nx;
-                let ids = &level.items[level.start[row + c0]..level.start[row + c1 + 1]];
+                let ids = &level.items
+                    [level.start[row + c0] as usize..level.start[row + c1 + 1] as usize];
                 if visit(ids) {
                     return true;
                 }

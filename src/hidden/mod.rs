@@ -115,6 +115,8 @@ struct Scratch {
     generation: u32,
     candidates: Vec<u32>,
     hidden: Vec<(f64, f64)>,
+    /// Triangles read so far (each once an edge): how far the walks went, for tests.
+    looked_at: usize,
 }
 
 fn visible_pieces(
@@ -152,6 +154,7 @@ fn visible_pieces(
         generation,
         candidates,
         hidden,
+        looked_at,
     } = scratch;
     candidates.clear();
     hidden.clear();
@@ -171,6 +174,7 @@ fn visible_pieces(
                 continue;
             }
             *mark = *generation;
+            *looked_at += 1;
             let t = &prepared[id as usize];
             if t.min_depth > deepest || t.face == edge.faces[0] || t.face == edge.faces[1] {
                 continue;
@@ -231,4 +235,63 @@ pub fn hidden_from_visible(visible: &[(f64, f64)]) -> Vec<(f64, f64)> {
         out.push((cursor, 1.0));
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `n` unit squares stacked in depth (two triangles each, face `k` for square `k`), the
+    /// nearest last in index order.
+    fn stacked_squares(n: u32) -> Vec<ScreenTriangle> {
+        let mut out = Vec::new();
+        for k in 0..n {
+            let z = f64::from(n - k);
+            let p = |x: f64, y: f64| Point3::new(x, y, z);
+            out.push(ScreenTriangle {
+                v: [p(0.0, 0.0), p(1.0, 0.0), p(1.0, 1.0)],
+                face: k,
+            });
+            out.push(ScreenTriangle {
+                v: [p(0.0, 0.0), p(1.0, 1.0), p(0.0, 1.0)],
+                face: k,
+            });
+        }
+        out
+    }
+
+    #[test]
+    fn an_edge_hidden_by_its_first_occluder_stops_there() {
+        let n = 2000;
+        let triangles = stacked_squares(n);
+        let edge = |k: u32| ScreenEdge {
+            a: Point3::new(0.1, 0.5, f64::from(n - k)),
+            b: Point3::new(0.9, 0.5, f64::from(n - k)),
+            faces: [k, NO_FACE],
+        };
+        let tol = scene_tolerance(&[edge(0)], &triangles);
+        let prepared: Vec<PreparedTriangle> = triangles
+            .iter()
+            .filter_map(|t| PreparedTriangle::new(t.v, t.face, &tol))
+            .collect();
+        let grid = grid::Grid::new(&prepared);
+        let mut scratch = Scratch::default();
+        // The farthest square's edge: every other square hides it; the nearest is met first.
+        assert!(visible_pieces(&edge(0), &prepared, &grid, &mut scratch, &tol).is_empty());
+        assert!(
+            scratch.looked_at <= 4,
+            "looked at {} of {} triangles",
+            scratch.looked_at,
+            prepared.len()
+        );
+        // The nearest square's edge is visible whole, after looking at what lies in front: its
+        // own two triangles and nothing else.
+        scratch.looked_at = 0;
+        assert_eq!(
+            visible_pieces(&edge(n - 1), &prepared, &grid, &mut scratch, &tol),
+            vec![(0.0, 1.0)]
+        );
+        // Every triangle is read once (each is rejected as lying behind).
+        assert!(scratch.looked_at <= prepared.len(), "{}", scratch.looked_at);
+    }
 }

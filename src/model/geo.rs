@@ -14,7 +14,7 @@
 //! Every error names the file, the line and what was expected there. Counts are checked against
 //! [`GeoLimits`] before anything is allocated for them.
 
-use super::mesh::{Faces, Mesh, Winding};
+use super::mesh::{Dropped, Faces, Mesh, Winding};
 use crate::error::{Error, Location, Result};
 use crate::geom::Point3;
 use std::path::Path;
@@ -158,7 +158,13 @@ pub fn parse_geo(text: &str, source: &Path, limits: &GeoLimits) -> Result<Mesh> 
             format!("expected the end of the file after {np} points and {ne} faces"),
         ));
     }
-    Ok(Mesh::from_valid_parts(vertices, faces, Winding::Clockwise))
+    let degenerate = ne - faces.len();
+    Ok(
+        Mesh::from_valid_parts(vertices, faces, Winding::Clockwise).with_dropped(Dropped {
+            degenerate,
+            ..Dropped::default()
+        }),
+    )
 }
 
 /// Reads face `k` (`n i1 … in`, 1-based) into `indices` (0-based), checking it.

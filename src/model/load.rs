@@ -10,7 +10,7 @@
 use super::geo::{parse_geo, GeoLimits};
 use super::{obj, stl, weld};
 use crate::error::{Error, Result};
-use crate::model::Mesh;
+use crate::model::{Dropped, Mesh};
 use crate::scene::{EdgeSelection, Model};
 use std::path::Path;
 
@@ -186,7 +186,11 @@ fn triangle_model(name: String, mesh: Mesh) -> Model {
 
 fn welded(mesh: Mesh, tolerance: f64) -> Result<Mesh> {
     let w = weld::weld(mesh.vertices(), mesh.faces(), tolerance);
-    Mesh::new(w.vertices, w.faces, mesh.winding())
+    let dropped = Dropped {
+        collapsed: mesh.dropped().collapsed + w.collapsed,
+        ..mesh.dropped()
+    };
+    Ok(Mesh::new(w.vertices, w.faces, mesh.winding())?.with_dropped(dropped))
 }
 
 #[cfg(test)]

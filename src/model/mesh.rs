@@ -136,6 +136,19 @@ pub struct Mesh {
     vertices: Vec<Point3>,
     faces: Faces,
     winding: Winding,
+    dropped: Dropped,
+}
+
+/// The faces of the file that a reader left out of a mesh, so that a front-end can say so (a
+/// drawing with fewer faces than the file is never silently smaller).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Dropped {
+    /// Faces welding left with fewer than three distinct corners (`--weld`).
+    pub collapsed: usize,
+    /// Degenerate faces left out (`--skip-degenerate`).
+    pub degenerate: usize,
+    /// Polylines of the file (OBJ `l`), which are not drawn.
+    pub lines: usize,
 }
 
 impl Mesh {
@@ -185,6 +198,7 @@ impl Mesh {
             }
         }
         Ok(Self {
+            dropped: Dropped::default(),
             vertices,
             faces,
             winding,
@@ -203,6 +217,7 @@ impl Mesh {
             vertices,
             faces,
             winding,
+            dropped: Dropped::default(),
         }
     }
 
@@ -261,7 +276,19 @@ impl Mesh {
             vertices: self.vertices.iter().map(|v| t.apply(*v)).collect(),
             faces: self.faces.clone(),
             winding,
+            dropped: self.dropped,
         }
+    }
+
+    /// The faces of the file its reader left out (none for a mesh built in code).
+    pub fn dropped(&self) -> Dropped {
+        self.dropped
+    }
+
+    /// The mesh with `dropped` recorded as the faces its reader left out.
+    pub fn with_dropped(mut self, dropped: Dropped) -> Self {
+        self.dropped = dropped;
+        self
     }
 
     /// The undirected edges of all faces, each once (an edge shared by two faces appears once),

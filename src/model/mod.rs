@@ -14,5 +14,5 @@ pub mod weld;
 
 pub use geo::{parse_geo, read_geo, GeoLimits};
 pub use load::{file_stem, load, load_bytes, LoadOptions};
-pub use mesh::{Faces, Mesh, Winding};
+pub use mesh::{Dropped, Faces, Mesh, Winding};
 pub use primitives::{icosphere, unit_cube};

@@ -1,27 +1,33 @@
-//! Wavefront OBJ: reader (through `tobj`) and writer.
+//! Wavefront OBJ: reader and writer.
 //!
-//! Read: vertices (`v x y z [w]`, or with a colour `v x y z r g b`), polygon faces of any size
-//! (`f i`, `f i/t`, `f i//n`, `f i/t/n`, negative indices counting back from the last vertex),
-//! and `o` / `g` groups, each returned as a separate mesh. Texture coordinates, normals,
-//! materials, points (`p`) and lines (`l`) are ignored. Faces are **counter-clockwise seen from
-//! outside** ([`Winding::CounterClockwise`]), the format's convention.
+//! Read: vertices (`v x y z`, `v x y z w` — divided by `w` — or with a colour `v x y z r g b`),
+//! polygon faces of any size (`f i`, `f i/t`, `f i//n`, `f i/t/n`, negative indices counting
+//! back from the last vertex), and `o` / `g` groups, each returned as a separate mesh whose
+//! vertices are those its faces use, in order of first use. Faces are **counter-clockwise seen
+//! from outside** ([`Winding::CounterClockwise`]), the format's convention. Texture coordinates
+//! and normals are checked (numbers, and the indices faces give them, against those defined
+//! before the face when there are any) but not used; polylines
+//! (`l`) are not drawn and are counted in [`Dropped::lines`]; points (`p`), materials
+//! (`usemtl`, `mtllib`), smoothing groups (`s`) and other statements are ignored.
 //!
-//! `tobj` does not say where a file is wrong, so a first pass of trazo's own checks every
-//! vertex and face line (numbers, finiteness, index ranges, face sizes, degenerate faces,
-//! limits) and reports the file, line and what was expected; `tobj` then assembles the groups.
-//! `tobj` is used with `triangulate: false` (faces stay polygons), `single_index: false`, and
-//! `ignore_points`/`ignore_lines` (its presets' choice too).
+//! The text comes through [`crate::input_text`] (size-bounded, UTF-8 checked, a byte-order mark
+//! dropped); a `#` starts a comment anywhere on a line, and a line ending in `\` continues on the
+//! next. Every error names the file, the line (the first of a continued line) and what was
+//! expected there.
 
 use super::load::LoadOptions;
-use super::mesh::{Mesh, Winding};
+use super::mesh::{Dropped, Mesh, Winding};
 use super::weld::{degenerate, weld};
 use crate::error::{Error, Location, Result};
 use crate::geom::Point3;
+use crate::input_text::quote;
 use std::io::Write;
 use std::path::Path;
 
 /// Parses OBJ bytes; `source` names them in messages. Returns `(group name, mesh)` for every
-/// group that has faces, in file order, each welded with `options.weld_tolerance`.
+/// group that has faces, in file order, each welded with `options.weld_tolerance`; what was
+/// left out (collapsed or skipped degenerate faces, polylines) is recorded in the meshes'
+/// [`Mesh::dropped`].
 ///
 /// # Errors
 /// [`Error::Parse`] naming the line and what was expected.
@@ -31,216 +37,350 @@ pub fn parse_obj(
     options: &LoadOptions,
 ) -> Result<Vec<(String, Mesh)>> {
     let text = crate::input_text::text(bytes, source)?;
-    let faces = check(text, source, options)?;
-    if faces == 0 {
-        return Err(Error::parse(
-            Location::new(source, 0),
-            "no faces: expected at least one 'f i j k' line",
-        ));
+    let mut reader = Reader::new(source, options);
+    for (line, content) in logical_lines(text) {
+        reader.statement(line, content)?;
     }
-    let load = tobj::LoadOptions {
-        single_index: false,
-        triangulate: false,
-        ignore_points: true,
-        ignore_lines: true,
-    };
-    // tobj reads a trailing comment (`v 0 0 0 # c`) as data: it gets the lines without them.
-    let uncommented: String = text
-        .lines()
-        .flat_map(|l| [l.split('#').next().unwrap_or(""), "\n"])
-        .collect();
-    let mut reader = std::io::Cursor::new(uncommented.as_bytes());
-    let (models, _materials) =
-        tobj::load_obj_buf(&mut reader, &load, |_| Err(tobj::LoadError::OpenFileFailed))
-            .map_err(|e| Error::parse(Location::new(source, 0), format!("OBJ: {e}")))?;
-    let mut out = Vec::new();
-    for m in models {
-        let mesh = &m.mesh;
-        let vertices: Vec<Point3> = mesh
-            .positions
-            .chunks_exact(3)
-            .map(|c| Point3::new(c[0], c[1], c[2]))
-            .collect();
-        let arities: Vec<usize> = if mesh.face_arities.is_empty() {
-            vec![3; mesh.indices.len() / 3]
-        } else {
-            mesh.face_arities.iter().map(|&a| a as usize).collect()
-        };
-        let mut faces = Vec::with_capacity(arities.len());
-        let mut next = 0usize;
-        for a in arities {
-            let Some(face) = mesh.indices.get(next..next + a) else {
-                break;
-            };
-            next += a;
-            let face = face.to_vec();
-            if face.iter().any(|&i| i as usize >= vertices.len()) {
-                return Err(Error::parse(
-                    Location::new(source, 0),
-                    format!("OBJ: group '{}': a face index is out of range", m.name),
-                ));
-            }
-            if degenerate(&face, &vertices).is_some() {
-                // Only reachable with `skip_degenerate` (the first pass refuses them otherwise).
-                continue;
-            }
-            faces.push(face);
-        }
-        if faces.is_empty() {
-            continue;
-        }
-        let w = weld(
-            &vertices,
-            faces.iter().map(Vec::as_slice),
-            options.weld_tolerance,
-        );
-        let mesh = Mesh::new(w.vertices, w.faces, Winding::CounterClockwise).map_err(|e| {
-            Error::parse(Location::new(source, 0), format!("group '{}': {e}", m.name))
-        })?;
-        let name = if m.name.is_empty() || m.name == "unnamed_object" {
-            super::load::file_stem(source)
-        } else {
-            m.name
-        };
-        out.push((name, mesh));
-    }
-    Ok(out)
+    reader.finish()
 }
 
-/// The first pass: checks every `v` and `f` line; returns the number of faces.
-fn check(text: &str, source: &Path, options: &LoadOptions) -> Result<usize> {
-    let mut positions: Vec<Point3> = Vec::new();
-    let mut faces = 0usize;
-    let mut face: Vec<u32> = Vec::new();
-    for (i, raw) in text.lines().enumerate() {
-        let line = i + 1;
-        let at = || Location::new(source, line);
-        let content = raw.split('#').next().unwrap_or("");
+/// The lines of `text` with `\`-continued lines joined, comments (from `#`) removed, each with
+/// the number of its first physical line.
+fn logical_lines(text: &str) -> impl Iterator<Item = (usize, String)> + '_ {
+    let mut physical = text.lines().enumerate().peekable();
+    std::iter::from_fn(move || {
+        let (i, first) = physical.next()?;
+        let mut joined = String::new();
+        let mut part = first;
+        loop {
+            let content = part.split('#').next().unwrap_or("");
+            match content.strip_suffix('\\') {
+                // A comment ends the line, continued or not.
+                Some(head) if content.len() == part.len() => {
+                    joined.push_str(head);
+                    joined.push(' ');
+                    match physical.next() {
+                        Some((_, next)) => part = next,
+                        None => break,
+                    }
+                }
+                _ => {
+                    joined.push_str(content);
+                    break;
+                }
+            }
+        }
+        Some((i + 1, joined))
+    })
+}
+
+/// The state of a read: every vertex so far, and the faces of the current group.
+struct Reader<'a> {
+    source: &'a Path,
+    options: &'a LoadOptions,
+    positions: Vec<Point3>,
+    texture_coordinates: usize,
+    normals: usize,
+    face_lines: usize,
+    group: Group,
+    out: Vec<(String, Mesh)>,
+    /// What was left out of groups that ended with no face, and polylines: recorded on the first
+    /// mesh.
+    pending: Dropped,
+}
+
+/// The group being read: its name and its faces (indices into all the file's vertices).
+#[derive(Default)]
+struct Group {
+    name: String,
+    indices: Vec<u32>,
+    sizes: Vec<u32>,
+    degenerate: usize,
+}
+
+impl<'a> Reader<'a> {
+    fn new(source: &'a Path, options: &'a LoadOptions) -> Self {
+        Self {
+            source,
+            options,
+            positions: Vec::new(),
+            texture_coordinates: 0,
+            normals: 0,
+            face_lines: 0,
+            group: Group::default(),
+            out: Vec::new(),
+            pending: Dropped::default(),
+        }
+    }
+
+    fn error(&self, line: usize, message: impl Into<String>) -> Error {
+        Error::parse(Location::new(self.source, line), message)
+    }
+
+    fn statement(&mut self, line: usize, content: String) -> Result<()> {
         let mut words = content.split_whitespace();
         match words.next() {
-            Some("v") => {
-                let mut v = Vec::with_capacity(3);
-                for w in words {
-                    let x: f64 = w.parse().map_err(|_| {
-                        Error::parse(
-                            at(),
-                            format!(
-                                "'{}' is not a number; expected 'v x y z'",
-                                crate::input_text::quote(w)
-                            ),
-                        )
-                    })?;
-                    if !x.is_finite() {
-                        return Err(Error::parse(
-                            at(),
-                            format!("'{}' is not a finite number", crate::input_text::quote(w)),
-                        ));
-                    }
-                    v.push(x);
-                }
-                if !matches!(v.len(), 3 | 4 | 6) {
-                    return Err(Error::parse(
-                        at(),
-                        format!(
-                            "expected 'v x y z' (3 coordinates, optionally w or r g b), found {} numbers",
-                            v.len()
-                        ),
-                    ));
-                }
-                if positions.len() >= options.max_vertices {
-                    return Err(Error::parse(
-                        at(),
-                        format!("more than {} vertices (the limit)", options.max_vertices),
-                    ));
-                }
-                positions.push(Point3::new(v[0], v[1], v[2]));
+            Some("v") => self.vertex(line, words),
+            Some("vt") => {
+                self.numbers(line, words, 1..=3, "'vt u [v [w]]'")?;
+                self.texture_coordinates += 1;
+                Ok(())
             }
-            Some("f") => {
-                faces += 1;
-                if faces > options.max_faces {
-                    return Err(Error::parse(
-                        at(),
-                        format!("more than {} faces (the limit)", options.max_faces),
-                    ));
-                }
-                face.clear();
-                for w in words {
-                    if face.len() >= options.max_face_vertices {
-                        return Err(Error::parse(
-                            at(),
-                            format!(
-                                "a face with more than {} vertices (the limit)",
-                                options.max_face_vertices
-                            ),
-                        ));
-                    }
-                    face.push(index(w, positions.len(), line, source)?);
-                }
-                if face.len() < 3 {
-                    return Err(Error::parse(
-                        at(),
-                        format!("a face needs at least 3 vertices, found {}", face.len()),
-                    ));
-                }
-                if !options.skip_degenerate {
-                    if let Some(why) = degenerate(&face, &positions) {
-                        return Err(Error::parse(at(), format!("face {faces}: {why}")));
-                    }
-                }
+            Some("vn") => {
+                self.numbers(line, words, 3..=3, "'vn x y z'")?;
+                self.normals += 1;
+                Ok(())
             }
-            _ => {}
+            Some("f") => self.face(line, words),
+            Some("l") => {
+                self.pending.lines += 1;
+                Ok(())
+            }
+            Some("o" | "g") => {
+                self.end_group();
+                let name = content.trim_start()[1..].trim();
+                self.group.name = name.to_string();
+                Ok(())
+            }
+            _ => Ok(()),
         }
     }
-    Ok(faces)
-}
 
-/// The 0-based vertex index of a face token `i`, `i/t`, `i//n` or `i/t/n`.
-fn index(token: &str, count: usize, line: usize, source: &Path) -> Result<u32> {
-    let at = || Location::new(source, line);
-    let parts: Vec<&str> = token.split('/').collect();
-    if parts.len() > 3 {
-        return Err(Error::parse(
-            at(),
-            format!(
-                "'{}' is not a face vertex; expected i, i/t, i//n or i/t/n",
-                crate::input_text::quote(token)
-            ),
-        ));
+    /// Finite numbers, as many as `count` allows.
+    fn numbers<'w>(
+        &self,
+        line: usize,
+        words: impl Iterator<Item = &'w str>,
+        count: std::ops::RangeInclusive<usize>,
+        expected: &str,
+    ) -> Result<Vec<f64>> {
+        let mut values = Vec::with_capacity(*count.end());
+        let mut found = 0usize;
+        for w in words {
+            let x: f64 = w.parse().map_err(|_| {
+                self.error(
+                    line,
+                    format!("'{}' is not a number; expected {expected}", quote(w)),
+                )
+            })?;
+            if !x.is_finite() {
+                return Err(self.error(line, format!("'{}' is not a finite number", quote(w))));
+            }
+            found += 1;
+            if found <= *count.end() {
+                values.push(x);
+            }
+        }
+        if !count.contains(&found) {
+            return Err(self.error(line, format!("expected {expected}, found {found} numbers")));
+        }
+        Ok(values)
     }
-    for (k, p) in parts.iter().enumerate().skip(1) {
-        if !(p.is_empty() && k == 1 || p.parse::<i64>().is_ok_and(|v| v != 0)) {
-            return Err(Error::parse(
-                at(),
+
+    fn vertex<'w>(&mut self, line: usize, words: impl Iterator<Item = &'w str>) -> Result<()> {
+        let v = self
+            .numbers(line, words, 3..=6, "'v x y z' (3 coordinates, optionally w or r g b)")
+            .and_then(|v| {
+                if v.len() == 5 {
+                    Err(self.error(
+                        line,
+                        "expected 'v x y z' (3 coordinates, optionally w or r g b), found 5 numbers",
+                    ))
+                } else {
+                    Ok(v)
+                }
+            })?;
+        let mut p = Point3::new(v[0], v[1], v[2]);
+        if v.len() == 4 {
+            if v[3] == 0.0 {
+                return Err(self.error(line, "the weight w is 0: expected 'v x y z w' with w ≠ 0"));
+            }
+            p /= v[3];
+            if !p.is_finite() {
+                return Err(self.error(line, "x/w, y/w or z/w is not a finite number"));
+            }
+        }
+        if self.positions.len() >= self.options.max_vertices {
+            return Err(self.error(
+                line,
                 format!(
-                    "'{token_q}': '{p}' is not a texture or normal index",
-                    token_q = crate::input_text::quote(token)
+                    "more than {} vertices (the limit)",
+                    self.options.max_vertices
                 ),
             ));
         }
+        self.positions.push(p);
+        Ok(())
     }
-    let v: i64 = parts[0].parse().map_err(|_| {
-        Error::parse(
-            at(),
-            format!(
-                "'{}' is not a face vertex; expected an integer index i, i/t, i//n or i/t/n",
-                crate::input_text::quote(token)
-            ),
-        )
-    })?;
-    let n = count as i64;
-    let resolved = if v > 0 { v - 1 } else { n + v };
-    if v == 0 || resolved < 0 || resolved >= n {
-        let range = if n == 0 {
-            "there are no vertices yet".to_string()
-        } else {
-            format!("expected 1 to {n} or -1 to -{n}")
+
+    fn face<'w>(&mut self, line: usize, words: impl Iterator<Item = &'w str>) -> Result<()> {
+        self.face_lines += 1;
+        let options = self.options;
+        if self.face_lines > options.max_faces {
+            return Err(self.error(
+                line,
+                format!("more than {} faces (the limit)", options.max_faces),
+            ));
+        }
+        let first = self.group.indices.len();
+        for w in words {
+            if self.group.indices.len() - first >= options.max_face_vertices {
+                return Err(self.error(
+                    line,
+                    format!(
+                        "a face with more than {} vertices (the limit)",
+                        options.max_face_vertices
+                    ),
+                ));
+            }
+            let i = self.face_vertex(w, line)?;
+            self.group.indices.push(i);
+        }
+        let face = &self.group.indices[first..];
+        let size = face.len();
+        if size < 3 {
+            return Err(self.error(
+                line,
+                format!("a face needs at least 3 vertices, found {size}"),
+            ));
+        }
+        match degenerate(face, &self.positions) {
+            None => self.group.sizes.push(size as u32),
+            Some(_) if options.skip_degenerate => {
+                self.group.indices.truncate(first);
+                self.group.degenerate += 1;
+            }
+            Some(why) => return Err(self.error(line, format!("face {}: {why}", self.face_lines))),
+        }
+        Ok(())
+    }
+
+    /// The 0-based vertex index of a face token `i`, `i/t`, `i//n` or `i/t/n`, each index checked
+    /// against what the file has defined so far.
+    fn face_vertex(&self, token: &str, line: usize) -> Result<u32> {
+        let mut parts = token.split('/');
+        let v = parts.next().unwrap_or("");
+        let t = parts.next();
+        let n = parts.next();
+        if parts.next().is_some() {
+            return Err(self.error(
+                line,
+                format!(
+                    "'{}' is not a face vertex; expected i, i/t, i//n or i/t/n",
+                    quote(token)
+                ),
+            ));
+        }
+        let resolve = |part: &str, count: usize, what: &str, plural: &str| -> Result<usize> {
+            let i: i64 = part.parse().map_err(|_| {
+                self.error(
+                    line,
+                    format!(
+                        "'{}': '{}' is not an integer {what} index; expected i, i/t, i//n or i/t/n",
+                        quote(token),
+                        quote(part)
+                    ),
+                )
+            })?;
+            let n = count as i64;
+            let resolved = if i > 0 { i - 1 } else { n + i };
+            if i == 0 || resolved < 0 || resolved >= n {
+                let range = if n == 0 {
+                    format!("there are no {plural} yet")
+                } else {
+                    format!("expected 1 to {n} or -1 to -{n}")
+                };
+                return Err(self.error(line, format!("{what} index {i} is out of range; {range}")));
+            }
+            Ok(resolved as usize)
         };
-        return Err(Error::parse(
-            at(),
-            format!("vertex index {v} is out of range; {range}"),
-        ));
+        let vertex = resolve(v, self.positions.len(), "vertex", "vertices")?;
+        // Texture and normal indices are unused: when the file has defined none (yet), they are
+        // only checked to be integers (files that name absent ones were always accepted).
+        let check = |part: &str, count: usize, what: &str, plural: &str| -> Result<()> {
+            if count > 0 {
+                resolve(part, count, what, plural)?;
+            } else if !part.parse::<i64>().is_ok_and(|i| i != 0) {
+                resolve(part, 1, what, plural)?;
+            }
+            Ok(())
+        };
+        if let Some(t) = t.filter(|t| !t.is_empty()) {
+            check(
+                t,
+                self.texture_coordinates,
+                "texture coordinate",
+                "texture coordinates",
+            )?;
+        }
+        if let Some(n) = n {
+            check(n, self.normals, "normal", "normals")?;
+        }
+        Ok(vertex as u32)
     }
-    Ok(resolved as u32)
+
+    /// Ends the current group: its mesh (vertices in order of first use, welded), if it has faces.
+    fn end_group(&mut self) {
+        let group = std::mem::take(&mut self.group);
+        if group.sizes.is_empty() {
+            self.pending.degenerate += group.degenerate;
+            return;
+        }
+        let mut new_index = vec![u32::MAX; self.positions.len()];
+        let mut vertices = Vec::new();
+        let local: Vec<u32> = group
+            .indices
+            .iter()
+            .map(|&i| {
+                let slot = &mut new_index[i as usize];
+                if *slot == u32::MAX {
+                    *slot = vertices.len() as u32;
+                    vertices.push(self.positions[i as usize]);
+                }
+                *slot
+            })
+            .collect();
+        let mut faces = Vec::with_capacity(group.sizes.len());
+        let mut next = 0usize;
+        for &size in &group.sizes {
+            faces.push(&local[next..next + size as usize]);
+            next += size as usize;
+        }
+        let w = weld(&vertices, faces, self.options.weld_tolerance);
+        let dropped = Dropped {
+            collapsed: w.collapsed,
+            degenerate: group.degenerate,
+            lines: 0,
+        };
+        // The faces passed the reader's checks and welding keeps three distinct corners.
+        let mesh = Mesh::from_valid_parts(w.vertices, w.faces, Winding::CounterClockwise)
+            .with_dropped(dropped);
+        let name = if group.name.is_empty() {
+            super::load::file_stem(self.source)
+        } else {
+            group.name
+        };
+        self.out.push((name, mesh));
+    }
+
+    fn finish(mut self) -> Result<Vec<(String, Mesh)>> {
+        self.end_group();
+        if self.face_lines == 0 {
+            return Err(Error::parse(
+                Location::new(self.source, 0),
+                "no faces: expected at least one 'f i j k' line",
+            ));
+        }
+        if let Some((_, first)) = self.out.first_mut() {
+            let d = first.dropped();
+            *first = std::mem::take(first).with_dropped(Dropped {
+                collapsed: d.collapsed + self.pending.collapsed,
+                degenerate: d.degenerate + self.pending.degenerate,
+                lines: d.lines + self.pending.lines,
+            });
+        }
+        Ok(self.out)
+    }
 }
 
 /// Writes meshes as OBJ, one `o name` group each, 1-based indices, coordinates with up to 9
@@ -318,7 +458,7 @@ mod tests {
         write_obj([("a", &m), ("b", &m)], &mut out).unwrap();
         let back = parse(std::str::from_utf8(&out).unwrap()).unwrap();
         assert_eq!(back.len(), 2);
-        // tobj numbers vertices in order of first use: compare the faces' corner positions.
+        // Vertices are numbered in order of first use: compare the faces' corner positions.
         let corners = |m: &Mesh| -> Vec<Vec<Point3>> {
             m.faces()
                 .iter()
@@ -349,5 +489,87 @@ mod tests {
             e("v 0 0 0\n"),
             "t.obj: no faces: expected at least one 'f i j k' line"
         );
+        // What tobj reported without a line.
+        assert_eq!(
+            e("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/2 3/1\n"),
+            "t.obj:5: texture coordinate index 2 is out of range; expected 1 to 1 or -1 to -1"
+        );
+        assert_eq!(
+            e("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//-2 3//1\n"),
+            "t.obj:5: normal index -2 is out of range; expected 1 to 1 or -1 to -1"
+        );
+        assert_eq!(
+            e("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1//1 2//0 3//1\n"),
+            "t.obj:4: normal index 0 is out of range; expected 1 to 1 or -1 to -1"
+        );
+        assert_eq!(
+            e("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 x\n"),
+            "t.obj:4: 'x' is not a number; expected 'vn x y z'"
+        );
+        assert_eq!(
+            e("v 0 0 0 0\n"),
+            "t.obj:1: the weight w is 0: expected 'v x y z w' with w ≠ 0"
+        );
+        assert_eq!(
+            e("v 0 0 0 1 1\n"),
+            "t.obj:1: expected 'v x y z' (3 coordinates, optionally w or r g b), found 5 numbers"
+        );
+        assert_eq!(
+            e("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2/x 3\n"),
+            "t.obj:4: '2/x': 'x' is not an integer texture coordinate index; expected i, i/t, i//n or i/t/n"
+        );
+        assert_eq!(
+            e("v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 \\\n 2 3\n"),
+            "t.obj:4: face 1: degenerate, its vertices are collinear"
+        );
+    }
+
+    #[test]
+    fn comments_continuations_bom_weights_and_ignored_statements() {
+        let plain = parse("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
+        let decorated = parse(
+            "\u{feff}# exported\nmtllib a.mtl\nv 0 0 0 # origin\nv 2 0 0 2\nv 0 1 0 0.5 0.5 0.5\n\
+             vt 0 0\nvn 0 0 1\ns off\nusemtl red\nl 1 2\np 1\nf 1/1/1 \\\n 2//1 3/1 # the face\n",
+        )
+        .unwrap();
+        assert_eq!(decorated.len(), 1);
+        assert_eq!(decorated[0].1.vertices(), plain[0].1.vertices());
+        assert_eq!(decorated[0].1.faces(), plain[0].1.faces());
+        assert_eq!(decorated[0].1.dropped().lines, 1, "the polyline is counted");
+    }
+
+    #[test]
+    fn groups_take_the_vertices_they_use_in_order_of_first_use() {
+        let groups =
+            parse("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\no a\nf 3 2 1\ng\nf 4 1 2\n").unwrap();
+        assert_eq!(groups[0].0, "a");
+        assert_eq!(
+            groups[0].1.vertices(),
+            &[Point3::Y, Point3::X, Point3::ZERO][..]
+        );
+        assert_eq!(groups[1].0, "t", "an unnamed group takes the file's name");
+        assert_eq!(
+            groups[1].1.vertices(),
+            &[Point3::Z, Point3::ZERO, Point3::X][..]
+        );
+        assert_eq!(groups[1].1.faces().to_nested(), vec![vec![0, 1, 2]]);
+    }
+
+    #[test]
+    fn dropped_faces_are_counted() {
+        let skip = LoadOptions::default().with_skip_degenerate(true);
+        let text = "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 4\n";
+        let m = parse_obj(text.as_bytes(), Path::new("t.obj"), &skip).unwrap();
+        assert_eq!(m[0].1.faces().len(), 1);
+        assert_eq!(m[0].1.dropped().degenerate, 1);
+        let weld = LoadOptions::default().with_weld_tolerance(1.5);
+        let m = parse_obj(
+            b"v 0 0 0\nv 1 0 0\nv 0 5 0\nv 5 0 0\nf 1 2 3\nf 1 4 3\n",
+            Path::new("t.obj"),
+            &weld,
+        )
+        .unwrap();
+        assert_eq!(m[0].1.dropped().collapsed, 1);
+        assert_eq!(m[0].1.faces().len(), 1);
     }
 }

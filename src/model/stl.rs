@@ -13,7 +13,7 @@
 //! wrong, and trusts the triangle count for allocation.
 
 use super::load::LoadOptions;
-use super::mesh::{Mesh, Winding};
+use super::mesh::{Dropped, Mesh, Winding};
 use super::weld::{degenerate, weld};
 use crate::error::{Error, Location, Result};
 use crate::geom::Point3;
@@ -87,6 +87,7 @@ fn binary(bytes: &[u8], count: u32, source: &Path, options: &LoadOptions) -> Res
     }
     let mut vertices = Vec::with_capacity(3 * n);
     let mut faces = Vec::with_capacity(n);
+    let mut skipped = 0;
     for t in 0..n {
         let base = 84 + 50 * t;
         let mut corner = [Point3::ZERO; 3];
@@ -114,6 +115,7 @@ fn binary(bytes: &[u8], count: u32, source: &Path, options: &LoadOptions) -> Res
         if let Some(why) = degenerate(&face, &vertices) {
             if options.skip_degenerate {
                 vertices.truncate(first as usize);
+                skipped += 1;
                 continue;
             }
             return Err(Error::parse(
@@ -123,12 +125,14 @@ fn binary(bytes: &[u8], count: u32, source: &Path, options: &LoadOptions) -> Res
         }
         faces.push(face);
     }
-    finish(vertices, faces, source, options)
+    finish(vertices, faces, skipped, source, options)
 }
 
+/// The mesh of a solid's triangles, welded; `skipped` degenerate triangles were left out.
 fn finish(
     vertices: Vec<Point3>,
     faces: Vec<Vec<u32>>,
+    skipped: usize,
     source: &Path,
     options: &LoadOptions,
 ) -> Result<Mesh> {
@@ -137,8 +141,14 @@ fn finish(
         faces.iter().map(Vec::as_slice),
         options.weld_tolerance,
     );
-    Mesh::new(w.vertices, w.faces, Winding::CounterClockwise)
-        .map_err(|e| Error::parse(Location::new(source, 0), format!("after welding: {e}")))
+    let dropped = Dropped {
+        collapsed: w.collapsed,
+        degenerate: skipped,
+        lines: 0,
+    };
+    Ok(Mesh::new(w.vertices, w.faces, Winding::CounterClockwise)
+        .map_err(|e| Error::parse(Location::new(source, 0), format!("after welding: {e}")))?
+        .with_dropped(dropped))
 }
 
 /// ASCII grammar, one keyword group per line (as every exporter writes it):
@@ -151,6 +161,7 @@ fn ascii(bytes: &[u8], source: &Path, options: &LoadOptions) -> Result<Vec<(Stri
     let mut name = String::new();
     let mut vertices: Vec<Point3> = Vec::new();
     let mut faces: Vec<Vec<u32>> = Vec::new();
+    let mut skipped = 0;
     let mut corners: Vec<Point3> = Vec::with_capacity(3);
     let mut facet_line = 0;
     let mut last = 0;
@@ -188,6 +199,7 @@ fn ascii(bytes: &[u8], source: &Path, options: &LoadOptions) -> Result<Vec<(Stri
                 let mesh = finish(
                     std::mem::take(&mut vertices),
                     std::mem::take(&mut faces),
+                    std::mem::take(&mut skipped),
                     source,
                     options,
                 )?;
@@ -234,7 +246,10 @@ fn ascii(bytes: &[u8], source: &Path, options: &LoadOptions) -> Result<Vec<(Stri
                 vertices.extend_from_slice(&corners);
                 let face = vec![first, first + 1, first + 2];
                 match degenerate(&face, &vertices) {
-                    Some(_) if options.skip_degenerate => vertices.truncate(first as usize),
+                    Some(_) if options.skip_degenerate => {
+                        vertices.truncate(first as usize);
+                        skipped += 1;
+                    }
                     Some(why) => return Err(Error::parse(at(facet_line), format!("facet: {why}"))),
                     None => faces.push(face),
                 }

@@ -1,17 +1,18 @@
 //! The `trazo` command line: one subcommand per job, each a thin layer over the library.
 
-mod gnuplot_cmd;
-mod output;
-mod plot_cmd;
-mod plotter_cmd;
-mod progress;
-mod render_cmd;
-mod sheet_cmd;
-mod signals;
-mod splot_cmd;
-mod stats_cmd;
-mod stdout;
-mod table_cmd;
+pub(crate) mod gnuplot_cmd;
+pub(crate) mod output;
+pub(crate) mod plot_cmd;
+pub(crate) mod plotter_cmd;
+pub(crate) mod progress;
+pub(crate) mod render_cmd;
+pub(crate) mod sheet_cmd;
+pub(crate) mod signals;
+pub(crate) mod splot_cmd;
+pub(crate) mod stats_cmd;
+pub(crate) mod stdout;
+pub(crate) mod table_cmd;
+pub(crate) mod warnings;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -19,7 +20,7 @@ use std::process::ExitCode;
 /// Exact vector line drawings from 2D and 3D geometry.
 #[derive(Parser)]
 #[command(name = "trazo", version, about)]
-struct Cli {
+pub(crate) struct Cli {
     #[command(subcommand)]
     command: Command,
 }
@@ -44,8 +45,18 @@ enum Command {
     Stats(stats_cmd::StatsArgs),
 }
 
+/// Parses a command line (the program name first) without exiting: the fuzz target
+/// `fuzz/fuzz_targets/cli_parse.rs` calls it on arbitrary arguments.
+pub(crate) fn parse_args<I, T>(args: I) -> Result<Cli, clap::Error>
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    Cli::try_parse_from(args)
+}
+
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = parse_args(std::env::args_os()).unwrap_or_else(|e| e.exit());
     signals::install();
     let result = stdout::thread_pool().and_then(|()| match cli.command {
         Command::Render(args) => render_cmd::run(*args),
@@ -64,5 +75,25 @@ fn main() -> ExitCode {
             eprintln!("trazo: {e}");
             ExitCode::FAILURE
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_command_definitions_are_consistent() {
+        // clap's own checks of the definitions (conflicting names, bad defaults), which would
+        // otherwise panic only when a user reaches the faulty option.
+        <Cli as clap::CommandFactory>::command().debug_assert();
+    }
+
+    #[test]
+    fn parse_args_parses_and_refuses_without_exiting() {
+        assert!(parse_args(["trazo", "render", "m.geo", "--strict", "-o", "m.svg"]).is_ok());
+        let e = parse_args(["trazo", "render", "--weld"]).err().unwrap();
+        assert!(e.to_string().contains("--weld"), "{e}");
+        assert!(parse_args(["trazo", "\u{0}", "--"]).is_err());
     }
 }

@@ -11,6 +11,8 @@ use trazo::drawing::{Drawing, PageSetup, PaperSize};
 use trazo::optimize::{optimize, OptimizeOptions};
 use trazo::{Error, Result};
 
+use crate::warnings::Warnings;
+
 /// Page and output options.
 #[derive(Args, Debug, Clone)]
 pub struct OutputArgs {
@@ -196,6 +198,12 @@ impl OutputArgs {
     /// Writes the drawing where `-o` says (atomically for files), after the plotter stage when
     /// it is on, and prints the writer's warnings on standard error.
     pub fn write(&self, drawing: &Drawing) -> Result<()> {
+        self.write_warning(drawing, Warnings::new(false))
+    }
+
+    /// [`OutputArgs::write`], the writer's warnings going to `warnings`: with `--strict` the
+    /// first is an error and nothing is written (the bytes are made in memory first).
+    pub fn write_warning(&self, drawing: &Drawing, warnings: Warnings) -> Result<()> {
         let format = self.format()?;
         let options = self.options()?;
         let run_optimizer =
@@ -223,23 +231,23 @@ impl OutputArgs {
             drawing
         };
         let path = self.path()?;
-        let warnings = if path.as_os_str() == "-" {
+        let written = if path.as_os_str() == "-" {
+            let mut bytes = Vec::new();
+            let w = backend::write(format, drawing, &options, &mut bytes)?;
+            w.iter().try_for_each(|w| warnings.check(w))?;
             let stdout = std::io::stdout();
             let mut lock = stdout.lock();
-            let w = backend::write(format, drawing, &options, &mut lock)?;
+            lock.write_all(&bytes)?;
             lock.flush()?;
             w
         } else {
-            let mut warnings = Vec::new();
+            let mut written = Vec::new();
             write_file_atomic(path, |out| {
-                warnings = backend::write(format, drawing, &options, out)?;
-                Ok(())
+                written = backend::write(format, drawing, &options, out)?;
+                written.iter().try_for_each(|w| warnings.check(w))
             })?;
-            warnings
+            written
         };
-        for w in warnings {
-            eprintln!("trazo: warning: {w}");
-        }
-        Ok(())
+        written.iter().try_for_each(|w| warnings.warn(w))
     }
 }

@@ -1,6 +1,7 @@
 //! `trazo render MODEL -o OUT`: a 3D model drawn with hidden lines.
 
 use crate::output::OutputArgs;
+use crate::warnings::Warnings;
 use clap::Args;
 use std::path::Path;
 use std::path::PathBuf;
@@ -80,6 +81,10 @@ pub struct RenderArgs {
     /// Print the JSON scene this command line describes and exit (no -o needed).
     #[arg(long)]
     pub dump_scene: bool,
+    /// Warnings become errors: faces collapsed by --weld, a blank page, a writer's warning —
+    /// the command then exits non-zero and writes nothing.
+    #[arg(long)]
+    pub strict: bool,
     #[command(flatten)]
     pub out: OutputArgs,
 }
@@ -121,12 +126,19 @@ pub fn run(args: RenderArgs) -> Result<()> {
             "the input is already a scene file",
         ));
     }
+    let warnings = Warnings::new(args.strict);
+    let welding = if is_scene {
+        "welding (the scene file's 'weld')".to_string()
+    } else {
+        format!("--weld {}", args.weld)
+    };
+    warnings.dropped_faces(&scene, &args.model, &welding)?;
     let mut options = options.with_intersections(args.intersections);
     let units: Units = args.units.parse()?;
     if args.scale != "fit" {
         options = options.with_scale(args.scale.parse::<ScaleChoice>()?, units);
     }
-    match lighting_of(&args, &scene)? {
+    match lighting_of(&args, &scene, warnings)? {
         None => {
             let rendered =
                 render_with_progress(&scene, &options, &crate::progress::bar("hidden lines"))
@@ -134,20 +146,25 @@ pub fn run(args: RenderArgs) -> Result<()> {
             warn_if_blank(
                 &scene,
                 rendered.stats.visible_pieces + rendered.stats.hidden_pieces,
-            );
-            args.out.write(&rendered.drawing)
+                warnings,
+            )?;
+            args.out.write_warning(&rendered.drawing, warnings)
         }
         Some((scene, lighting)) => {
             let painted = render_filled(&scene, &options, lighting.as_ref())
                 .map_err(|e| naming_the_model(e, &args.model))?;
-            args.out.write(&painted.drawing)
+            args.out.write_warning(&painted.drawing, warnings)
         }
     }
 }
 
 /// For filled output (`--fill`, `--light`, `--lighting`, `--opacity`): the scene with the fill
 /// colour and opacity applied, and the lighting; `None` for line drawings.
-fn lighting_of(args: &RenderArgs, scene: &Scene) -> Result<Option<(Scene, Option<Lighting>)>> {
+fn lighting_of(
+    args: &RenderArgs,
+    scene: &Scene,
+    warnings: Warnings,
+) -> Result<Option<(Scene, Option<Lighting>)>> {
     let filled = args.fill.is_some()
         || !args.light.is_empty()
         || args.lighting.is_some()
@@ -156,16 +173,15 @@ fn lighting_of(args: &RenderArgs, scene: &Scene) -> Result<Option<(Scene, Option
         return Ok(None);
     }
     if args.out.is_plotter() {
-        eprintln!(
-            "trazo: a pen plotter cannot paint fills: plotting the hidden-line drawing instead"
-        );
+        warnings
+            .warn("a pen plotter cannot paint fills: plotting the hidden-line drawing instead")?;
         return Ok(None);
     }
     if args.hidden != "remove" {
-        eprintln!(
-            "trazo: --hidden {} has no effect on filled output (faces paint over what they hide)",
+        warnings.warn(format!(
+            "--hidden {} has no effect on filled output (faces paint over what they hide)",
             args.hidden
-        );
+        ))?;
     }
     let mut scene = scene.clone();
     if let Some(colour) = &args.fill {
@@ -222,9 +238,9 @@ fn naming_the_model(e: Error, model: &Path) -> Error {
 
 /// A blank page is a legal result (everything culled or clipped), but never a silent one: say
 /// why when nothing is drawn.
-fn warn_if_blank(scene: &Scene, drawn: usize) {
+fn warn_if_blank(scene: &Scene, drawn: usize, warnings: Warnings) -> Result<()> {
     if drawn > 0 {
-        return;
+        return Ok(());
     }
     let faces: usize = scene.models.iter().map(|m| m.mesh.faces().len()).sum();
     let lines: usize = scene.lines.len();
@@ -233,7 +249,7 @@ fn warn_if_blank(scene: &Scene, drawn: usize) {
     } else {
         format!("{faces} face(s) and {lines} line(s), none visible in this view")
     };
-    eprintln!("trazo: warning: the page is blank: {why}");
+    warnings.warn(format!("the page is blank: {why}"))
 }
 
 /// A scene file sets the view, rotations, hidden mode, culling, edges, welding and page itself:

@@ -1,6 +1,7 @@
 //! `trazo sheet MODEL -o OUT`: a technical drawing sheet with the standard views at a true scale.
 
 use crate::output::OutputArgs;
+use crate::warnings::Warnings;
 use clap::Args;
 use std::path::PathBuf;
 use std::time::{SystemTime, UNIX_EPOCH};
@@ -74,6 +75,10 @@ pub struct SheetArgs {
     /// Drop degenerate faces instead of refusing the file.
     #[arg(long)]
     pub skip_degenerate: bool,
+    /// Warnings become errors: faces collapsed by --weld, a writer's warning — the command then
+    /// exits non-zero and writes nothing.
+    #[arg(long)]
+    pub strict: bool,
     #[command(flatten)]
     pub out: OutputArgs,
 }
@@ -169,6 +174,7 @@ pub fn run(args: SheetArgs) -> Result<()> {
     } else {
         load(&args.model, &load_options)?
     };
+    let warnings = Warnings::new(args.strict);
     let mut scene = Scene::new();
     for mut model in models {
         if is_scene_file && edges.is_none() {
@@ -183,6 +189,12 @@ pub fn run(args: SheetArgs) -> Result<()> {
         }
         scene = scene.with_model(model);
     }
+    let welding = if is_scene_file {
+        "welding (the scene file's 'weld')".to_string()
+    } else {
+        format!("--weld {}", args.weld)
+    };
+    warnings.dropped_faces(&scene, &args.model, &welding)?;
     let options = SheetOptions {
         views,
         method,
@@ -205,7 +217,7 @@ pub fn run(args: SheetArgs) -> Result<()> {
     let what = format!("{} sheet", args.out.page);
     args.out
         .check_fixed_page_on_plotter(&sheet.drawing, &what)?;
-    args.out.write(&sheet.drawing)
+    args.out.write_warning(&sheet.drawing, warnings)
 }
 
 /// The models of a JSON scene file, placed and styled as the file says. A sheet draws its own
