@@ -46,7 +46,10 @@ pub fn read_bytes(path: &Path, max_bytes: u64) -> Result<Vec<u8>> {
     if metadata.len() > max_bytes {
         return Err(too_big());
     }
-    let mut bytes = Vec::new();
+    // A regular file is read into a buffer of its size (growing by doubling would ask for twice
+    // the memory of a large file); a device or pipe (length 0) grows as it is read.
+    let mut bytes =
+        Vec::with_capacity(usize::try_from(metadata.len()).map_or(0, |n| n.saturating_add(1)));
     file.take(max_bytes.saturating_add(1))
         .read_to_end(&mut bytes)
         .map_err(|e| Error::io(path, e))?;
