@@ -130,7 +130,7 @@ pub fn run(args: RenderArgs) -> Result<()> {
     let welding = if is_scene {
         "welding (the scene file's 'weld')".to_string()
     } else {
-        format!("--weld {}", args.weld)
+        crate::warnings::weld_flag(args.weld)
     };
     warnings.dropped_faces(&scene, &args.model, &welding)?;
     let mut options = options.with_intersections(args.intersections);

@@ -192,7 +192,7 @@ pub fn run(args: SheetArgs) -> Result<()> {
     let welding = if is_scene_file {
         "welding (the scene file's 'weld')".to_string()
     } else {
-        format!("--weld {}", args.weld)
+        crate::warnings::weld_flag(args.weld)
     };
     warnings.dropped_faces(&scene, &args.model, &welding)?;
     let options = SheetOptions {

@@ -80,3 +80,25 @@ impl Warnings {
         Ok(())
     }
 }
+
+/// `--weld W` as a message shows it: `W` as given for ordinary sizes, in exponent form for huge
+/// or tiny ones (`--weld 1e308`, not 309 digits).
+pub fn weld_flag(tolerance: f64) -> String {
+    if tolerance == 0.0 || (1e-4..1e9).contains(&tolerance) {
+        format!("--weld {tolerance}")
+    } else {
+        format!("--weld {tolerance:e}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn weld_tolerances_print_short() {
+        assert_eq!(weld_flag(3.5), "--weld 3.5");
+        assert_eq!(weld_flag(1e308), "--weld 1e308");
+        assert_eq!(weld_flag(1e-16), "--weld 1e-16");
+    }
+}
