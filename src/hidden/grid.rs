@@ -138,15 +138,19 @@ impl Grid {
             span,
             levels,
         };
-        // Counting pass, then fill (two passes over the triangles keep it compact). At most
-        // `span²` entries a triangle and at most `u32::MAX` triangles, so the counts fit `u32`.
+        // Counting pass, then fill (two passes keep it compact; each triangle is placed once, its
+        // level and cells kept for the fill). At most `span²` entries a triangle and at most
+        // `u32::MAX` triangles, so the counts fit `u32`.
         let mut counts: Vec<Vec<u32>> = grid.levels.iter().map(|l| vec![0; l.nx * l.ny]).collect();
+        let mut placed: Vec<(u8, [u16; 4])> = Vec::with_capacity(triangles.len());
         for t in triangles {
             let (level, (x0, y0, x1, y1)) = grid.place(t);
+            placed.push((level as u8, [x0, y0, x1, y1].map(|c| c as u16)));
             let nx = grid.levels[level].nx;
+            let counts = &mut counts[level];
             for y in y0..=y1 {
-                for x in x0..=x1 {
-                    counts[level][y * nx + x] += 1;
+                for c in &mut counts[y * nx + x0..=y * nx + x1] {
+                    *c += 1;
                 }
             }
         }
@@ -163,17 +167,19 @@ impl Grid {
             level.items = vec![0; acc as usize];
         }
         let mut fill = counts;
-        for (id, t) in triangles.iter().enumerate() {
-            let (level, (x0, y0, x1, y1)) = grid.place(t);
+        for (id, &(level, cells)) in placed.iter().enumerate() {
+            let [x0, y0, x1, y1] = cells.map(usize::from);
+            let level = usize::from(level);
             let l = &mut grid.levels[level];
+            let fill = &mut fill[level];
             for y in y0..=y1 {
-                for x in x0..=x1 {
-                    let slot = &mut fill[level][y * l.nx + x];
+                for slot in &mut fill[y * l.nx + x0..=y * l.nx + x1] {
                     l.items[*slot as usize] = id as u32;
                     *slot += 1;
                 }
             }
         }
+        drop(placed);
         // Nearest first within each crowded cell (ties by index); a cell of a few triangles is
         // cheaper to walk whole than to sort. The keys sit in one flat array (sequential reads).
         let crowded = grid.levels.iter().any(|l| {
@@ -194,11 +200,14 @@ impl Grid {
                 }
             }
         }
+        // Queries visit only the levels that hold triangles.
+        grid.levels.retain(|l| !l.items.is_empty());
         grid
     }
 
     /// The finest level where the triangle's box spans at most `span` cells each way, and its
     /// cells.
+    #[inline]
     fn place(&self, t: &PreparedTriangle) -> (usize, (usize, usize, usize, usize)) {
         let bounds = t.bounds();
         for (i, level) in self.levels.iter().enumerate() {
@@ -223,7 +232,7 @@ impl Grid {
         mut visit: impl FnMut(&[u32]) -> bool,
     ) -> bool {
         let dy = b.y - a.y;
-        for level in self.levels.iter().filter(|l| !l.items.is_empty()) {
+        for level in &self.levels {
             let eps = level.cell * 1e-9;
             let (_, y0) = level.cell_of(self.origin, Point2::new(a.x, a.y.min(b.y) - eps));
             let (_, y1) = level.cell_of(self.origin, Point2::new(a.x, a.y.max(b.y) + eps));
@@ -262,7 +271,7 @@ impl Grid {
         bounds: impl Fn(u32) -> (Point2, Point2),
         mut visit: impl FnMut(u32),
     ) {
-        for level in self.levels.iter().filter(|l| !l.items.is_empty()) {
+        for level in &self.levels {
             let (x0, y0, x1, y1) = level.cell_range(self.origin, (lo, hi));
             for y in y0..=y1 {
                 for x in x0..=x1 {
