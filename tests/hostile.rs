@@ -844,3 +844,55 @@ fn skip_degenerate_works_for_geo_and_huge_solids_are_not_collinear() {
         );
     }
 }
+
+#[test]
+fn sparse_gigabyte_side_files_are_refused_by_their_size() {
+    // A 2 GB sparse --data file aborted; `stats` on a 2 GB all-NUL .svg said "0 paths".
+    let dir = common::scratch("hostile-sparse");
+    for name in ["big.dat", "big.svg"] {
+        let file = std::fs::File::create(dir.join(name)).unwrap();
+        file.set_len(2 << 30).unwrap();
+    }
+    let limit = "larger than the limit of 268435456 bytes";
+    let r = capped(&dir, &["splot", "--data", "big.dat", "-o", "s.svg"]);
+    refused(
+        &r,
+        &format!("big.dat: the file is {limit}"),
+        &dir,
+        &["big.dat", "big.svg"],
+    );
+    let r = capped(&dir, &["stats", "big.svg"]);
+    refused(
+        &r,
+        &format!("big.svg: the file is {limit}"),
+        &dir,
+        &["big.dat", "big.svg"],
+    );
+    assert!(r.stdout.is_empty(), "{}", r.stdout);
+}
+
+#[test]
+fn a_self_intersecting_quad_and_an_overflowing_view_say_what_they_are() {
+    let dir = common::scratch("hostile-bow-tie");
+    write(
+        &dir,
+        "bow.geo",
+        b"4 1 5\n0 0 0\n1 1 0\n1 0 0\n0 1 0\n4 1 2 3 4\n",
+    );
+    let r = run(&dir, &["render", "bow.geo", "-o", "o.svg"]);
+    refused(
+        &r,
+        "bow.geo:6: face 1: degenerate, it crosses itself and its area cancels out",
+        &dir,
+        &["bow.geo"],
+    );
+    // A view distance past f64 in a scene file: the error names the file and the line.
+    let cube = common::fixture("cube.geo");
+    let scene = format!(
+        "{{\"models\": [{{\"file\": {:?}}}], \"camera\": {{\"reference\": [0, 0, 0], \"normal\": [1, 1, 1], \"distance\": 1e400, \"up\": [0, 0, 1]}}}}\n",
+        cube.to_str().unwrap()
+    );
+    write(&dir, "far.json", scene.as_bytes());
+    let r = run(&dir, &["render", "far.json", "-o", "o.svg"]);
+    refused(&r, "far.json:1: ", &dir, &["bow.geo", "far.json"]);
+}
