@@ -273,6 +273,15 @@ impl<'a> Reader<'a> {
         }
         let resolve = |part: &str, count: usize, what: &str, plural: &str| -> Result<usize> {
             let i: i64 = part.parse().map_err(|_| {
+                if what == "vertex" {
+                    return self.error(
+                        line,
+                        format!(
+                            "'{}' is not a face vertex; expected an integer index i, i/t, i//n or i/t/n",
+                            quote(token)
+                        ),
+                    );
+                }
                 self.error(
                     line,
                     format!(
