@@ -46,7 +46,10 @@ pub fn read_bytes(path: &Path, max_bytes: u64) -> Result<Vec<u8>> {
     if metadata.len() > max_bytes {
         return Err(too_big());
     }
-    let mut bytes = Vec::new();
+    // A regular file is read into a buffer of its size (growing by doubling would ask for twice
+    // the memory of a large file); a device or pipe (length 0) grows as it is read.
+    let mut bytes =
+        Vec::with_capacity(usize::try_from(metadata.len()).map_or(0, |n| n.saturating_add(1)));
     file.take(max_bytes.saturating_add(1))
         .read_to_end(&mut bytes)
         .map_err(|e| Error::io(path, e))?;
@@ -81,6 +84,15 @@ pub fn strip_bom(bytes: &[u8]) -> &[u8] {
 /// [`Error::Parse`] for bytes that are not UTF-8.
 pub fn text<'a>(bytes: &'a [u8], source: &Path) -> Result<&'a str> {
     let bytes = strip_bom(bytes);
+    // A NUL byte is never text: a binary or sparse file (`truncate -s 1G`) is refused at its
+    // first one, before a gigabyte of it is scanned as tokens.
+    if let Some(at) = bytes.iter().position(|&b| b == 0) {
+        let line = 1 + bytes[..at].iter().filter(|&&b| b == b'\n').count();
+        return Err(Error::parse(
+            Location::new(source, line),
+            "a NUL byte: expected text (is it a binary file?)",
+        ));
+    }
     std::str::from_utf8(bytes).map_err(|e| utf8_error(bytes, e, source))
 }
 
@@ -119,6 +131,11 @@ mod tests {
         assert_eq!(text(b"v 0 0 0\n", path).unwrap(), "v 0 0 0\n");
         let e = text(b"a\nb\n\xFF\n", path).unwrap_err().to_string();
         assert_eq!(e, "x.obj:3: the file is not UTF-8 text");
+        let e = text(b"a\nb\0\n", path).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "x.obj:2: a NUL byte: expected text (is it a binary file?)"
+        );
         let file = temp("bom.txt", b"\xEF\xBB\xBF1 2\n");
         assert_eq!(read_text(&file, 100).unwrap(), "1 2\n");
     }

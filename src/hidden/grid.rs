@@ -20,6 +20,10 @@ const MAX_CELLS_PER_SIDE: usize = 4096;
 /// Most cells a side that a triangle's box may span on its level.
 const MAX_SPAN: usize = 8;
 
+/// Most triangles indexed with [`MAX_SPAN`]: beyond, a triangle enters one cell, so that the
+/// entries (at most `MAX_SPAN²` a triangle) always fit the `u32` offsets.
+const MAX_SPANNED_TRIANGLES: usize = u32::MAX as usize / (MAX_SPAN * MAX_SPAN);
+
 /// Cells with more triangles than this are ordered nearest first (smaller ones are walked whole).
 pub const SORTED_FROM: usize = 32;
 
@@ -27,17 +31,20 @@ pub const SORTED_FROM: usize = 32;
 #[derive(Debug, Clone)]
 pub struct Grid {
     origin: Point2,
+    /// Most cells a side a triangle's box spans on its level: [`MAX_SPAN`], or 1 for more than
+    /// [`MAX_SPANNED_TRIANGLES`] triangles.
+    span: usize,
     levels: Vec<Level>,
 }
 
 /// One level: `nx × ny` square cells of side `cell`, stored compactly (prefix sums of the counts
-/// and one flat index array).
+/// and one flat index array; 32-bit offsets, as compact as the flat grid's).
 #[derive(Debug, Clone)]
 struct Level {
     cell: f64,
     nx: usize,
     ny: usize,
-    start: Vec<usize>,
+    start: Vec<u32>,
     items: Vec<u32>,
 }
 
@@ -65,7 +72,7 @@ impl Level {
     }
 
     fn cell_items(&self, cell: usize) -> &[u32] {
-        &self.items[self.start[cell]..self.start[cell + 1]]
+        &self.items[self.start[cell] as usize..self.start[cell + 1] as usize]
     }
 }
 
@@ -121,59 +128,68 @@ impl Grid {
             };
             levels.push(next);
         }
-        let mut grid = Self { origin: lo, levels };
-        // Counting pass, then fill (two passes over the triangles keep it compact).
-        let mut counts: Vec<Vec<usize>> =
-            grid.levels.iter().map(|l| vec![0; l.nx * l.ny]).collect();
-        let mut placed = Vec::with_capacity(triangles.len());
+        let span = if triangles.len() <= MAX_SPANNED_TRIANGLES {
+            MAX_SPAN
+        } else {
+            1
+        };
+        let mut grid = Self {
+            origin: lo,
+            span,
+            levels,
+        };
+        // Counting pass, then fill (two passes keep it compact; each triangle is placed once, its
+        // level and cells kept for the fill). At most `span²` entries a triangle and at most
+        // `u32::MAX` triangles, so the counts fit `u32`.
+        let mut counts: Vec<Vec<u32>> = grid.levels.iter().map(|l| vec![0; l.nx * l.ny]).collect();
+        let mut placed: Vec<(u8, [u16; 4])> = Vec::with_capacity(triangles.len());
         for t in triangles {
             let (level, (x0, y0, x1, y1)) = grid.place(t);
             placed.push((level as u8, [x0, y0, x1, y1].map(|c| c as u16)));
             let nx = grid.levels[level].nx;
+            let counts = &mut counts[level];
             for y in y0..=y1 {
-                for x in x0..=x1 {
-                    counts[level][y * nx + x] += 1;
+                for c in &mut counts[y * nx + x0..=y * nx + x1] {
+                    *c += 1;
                 }
             }
         }
-        for (level, counts) in grid.levels.iter_mut().zip(&counts) {
+        for (level, counts) in grid.levels.iter_mut().zip(&mut counts) {
             level.start = Vec::with_capacity(counts.len() + 1);
-            let mut acc = 0usize;
-            for &c in counts {
+            let mut acc = 0u32;
+            for c in counts.iter_mut() {
                 level.start.push(acc);
-                acc += c;
+                acc += *c;
+                // The count becomes the cell's fill cursor.
+                *c = acc - *c;
             }
             level.start.push(acc);
-            level.items = vec![0; acc];
+            level.items = vec![0; acc as usize];
         }
-        let mut fill: Vec<Vec<usize>> = grid
-            .levels
-            .iter()
-            .map(|l| l.start[..l.nx * l.ny].to_vec())
-            .collect();
+        let mut fill = counts;
         for (id, &(level, cells)) in placed.iter().enumerate() {
             let [x0, y0, x1, y1] = cells.map(usize::from);
             let level = usize::from(level);
             let l = &mut grid.levels[level];
+            let fill = &mut fill[level];
             for y in y0..=y1 {
-                for x in x0..=x1 {
-                    let slot = &mut fill[level][y * l.nx + x];
-                    l.items[*slot] = id as u32;
+                for slot in &mut fill[y * l.nx + x0..=y * l.nx + x1] {
+                    l.items[*slot as usize] = id as u32;
                     *slot += 1;
                 }
             }
         }
+        drop(placed);
         // Nearest first within each crowded cell (ties by index); a cell of a few triangles is
         // cheaper to walk whole than to sort. The keys sit in one flat array (sequential reads).
-        let crowded = grid
-            .levels
-            .iter()
-            .any(|l| (0..l.nx * l.ny).any(|c| l.start[c + 1] - l.start[c] > SORTED_FROM));
+        let crowded = grid.levels.iter().any(|l| {
+            (0..l.nx * l.ny).any(|c| (l.start[c + 1] - l.start[c]) as usize > SORTED_FROM)
+        });
         if crowded {
             let keys: Vec<f64> = triangles.iter().map(depth_key).collect();
             for l in &mut grid.levels {
                 for cell in 0..l.nx * l.ny {
-                    let items = &mut l.items[l.start[cell]..l.start[cell + 1]];
+                    let items = &mut l.items[l.start[cell] as usize..l.start[cell + 1] as usize];
                     if items.len() > SORTED_FROM {
                         items.sort_unstable_by(|&a, &b| {
                             keys[a as usize]
@@ -184,16 +200,19 @@ impl Grid {
                 }
             }
         }
+        // Queries visit only the levels that hold triangles.
+        grid.levels.retain(|l| !l.items.is_empty());
         grid
     }
 
-    /// The finest level where the triangle's box spans at most [`MAX_SPAN`] cells each way, and its
+    /// The finest level where the triangle's box spans at most `span` cells each way, and its
     /// cells.
+    #[inline]
     fn place(&self, t: &PreparedTriangle) -> (usize, (usize, usize, usize, usize)) {
         let bounds = t.bounds();
         for (i, level) in self.levels.iter().enumerate() {
             let r = level.cell_range(self.origin, bounds);
-            if r.2 - r.0 < MAX_SPAN && r.3 - r.1 < MAX_SPAN {
+            if r.2 - r.0 < self.span && r.3 - r.1 < self.span {
                 return (i, r);
             }
         }
@@ -213,7 +232,7 @@ impl Grid {
         mut visit: impl FnMut(&[u32]) -> bool,
     ) -> bool {
         let dy = b.y - a.y;
-        for level in self.levels.iter().filter(|l| !l.items.is_empty()) {
+        for level in &self.levels {
             let eps = level.cell * 1e-9;
             let (_, y0) = level.cell_of(self.origin, Point2::new(a.x, a.y.min(b.y) - eps));
             let (_, y1) = level.cell_of(self.origin, Point2::new(a.x, a.y.max(b.y) + eps));
@@ -232,7 +251,8 @@ impl Grid {
                 let (c0, _) = level.cell_of(self.origin, Point2::new(x_min - eps, self.origin.y));
                 let (c1, _) = level.cell_of(self.origin, Point2::new(x_max + eps, self.origin.y));
                 let row = y * level.nx;
-                let ids = &level.items[level.start[row + c0]..level.start[row + c1 + 1]];
+                let ids = &level.items
+                    [level.start[row + c0] as usize..level.start[row + c1 + 1] as usize];
                 if visit(ids) {
                     return true;
                 }
@@ -251,7 +271,7 @@ impl Grid {
         bounds: impl Fn(u32) -> (Point2, Point2),
         mut visit: impl FnMut(u32),
     ) {
-        for level in self.levels.iter().filter(|l| !l.items.is_empty()) {
+        for level in &self.levels {
             let (x0, y0, x1, y1) = level.cell_range(self.origin, (lo, hi));
             for y in y0..=y1 {
                 for x in x0..=x1 {
