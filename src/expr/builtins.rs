@@ -70,8 +70,10 @@ pub(crate) fn builtin(name: &str) -> Option<Builtin> {
         "inverf" => F1(inverf),
         "invnorm" => F1(invnorm),
         "lgamma" => F1(libm::lgamma),
-        "log" => F1(f64::ln),
-        "log10" => F1(f64::log10),
+        // gnuplot: the logarithm of 0 is undefined, not -inf (which `!` or a comparison would
+        // turn into a defined value).
+        "log" => F1(|x| if x == 0.0 { f64::NAN } else { x.ln() }),
+        "log10" => F1(|x| if x == 0.0 { f64::NAN } else { x.log10() }),
         "norm" => F1(norm),
         "rand" => Rand,
         "real" => F1(real),
@@ -577,7 +579,7 @@ mod tests {
     #[test]
     fn out_of_domain_is_non_finite_not_an_error() {
         assert!(f1("sqrt")(-1.0).is_nan());
-        assert_eq!(f1("log")(0.0), f64::NEG_INFINITY);
+        assert!(f1("log")(0.0).is_nan());
         assert!(f1("log")(-1.0).is_nan());
         assert!(f1("acos")(2.0).is_nan());
         assert!(f1("inverf")(2.0).is_nan());

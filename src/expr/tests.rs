@@ -192,7 +192,7 @@ fn integer_constants_stay_integers() {
 fn non_finite_results_are_values_not_errors() {
     let ctx = Context::new();
     assert!(value(&ctx, "sqrt(-1)").is_nan());
-    assert_eq!(value(&ctx, "log(0)"), f64::NEG_INFINITY);
+    assert!(value(&ctx, "log(0)").is_nan(), "gnuplot: undefined value");
     // Division by zero is gnuplot's undefined value, real or integer.
     assert!(value(&ctx, "1./0").is_nan());
     assert!(value(&ctx, "1/0").is_nan());
@@ -463,7 +463,14 @@ proptest! {
         let mut ctx = Context::new();
         ctx.define_all("sq(a) = a*a; hyp(a, b) = sqrt(sq(a) + sq(b))").unwrap();
         let e = ctx.parse(&text).unwrap();
-        let c = ctx.compile(&text, &["x", "y"]).unwrap();
+        // `%` of a real (`x * floor(x) % 2`) is refused when compiled, as gnuplot refuses it.
+        let c = match ctx.compile(&text, &["x", "y"]) {
+            Ok(c) => c,
+            Err(err) => {
+                prop_assert!(err.to_string().contains("non-integer operand for %"), "{text}: {err}");
+                return Ok(());
+            }
+        };
         let mut r1 = Rng::default();
         let mut r2 = Rng::default();
         let want = ctx.interpret(&e, &["x", "y"], &[x, y], &mut r1).unwrap();

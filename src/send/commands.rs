@@ -276,9 +276,6 @@ fn split_gcode(text: &str, source: &Path) -> Result<Vec<Command>> {
                 ),
             ));
         }
-        if !code.starts_with('$') {
-            crate::readback::gcode::words(code).map_err(|m| Error::parse(at(), m))?;
-        }
         if code.len() + 1 > GRBL_LINE_LIMIT {
             return Err(Error::parse(
                 at(),
@@ -288,6 +285,9 @@ fn split_gcode(text: &str, source: &Path) -> Result<Vec<Command>> {
                     GRBL_LINE_LIMIT - 1
                 ),
             ));
+        }
+        if !code.starts_with('$') {
+            crate::readback::gcode::words(code).map_err(|m| Error::parse(at(), m))?;
         }
         out.push(Command {
             text: code.to_string(),
