@@ -896,3 +896,43 @@ fn a_self_intersecting_quad_and_an_overflowing_view_say_what_they_are() {
     let r = run(&dir, &["render", "far.json", "-o", "o.svg"]);
     refused(&r, "far.json:1: ", &dir, &["bow.geo", "far.json"]);
 }
+
+/// Issue 12, point 8: a device whose plotter unit is absurdly small (1e-300 mm) once said
+/// "0 mm of line removed" after clipping everything; the profile is now refused where it is read,
+/// naming the file, the field and the range, and nothing is written.
+#[test]
+fn a_device_with_an_absurd_unit_is_refused() {
+    let dir = common::scratch("hostile-unit");
+    let house = common::fixture("house.geo");
+    for unit in ["1e-300", "0", "-0.025", "1e300"] {
+        std::fs::write(
+            dir.join("tiny.json"),
+            format!(
+                r#"[{{"name": "tiny", "description": "absurd unit", "unit_mm": {unit}, "pens": 2,
+  "papers": [{{"name": "A4", "width_mm": 297.0, "height_mm": 210.0, "origin": "lower_left",
+    "x_min": 0, "y_min": 0, "x_max": 11040, "y_max": 7721}}]}}]"#
+            ),
+        )
+        .unwrap();
+        let args = [
+            "render",
+            house.to_str().unwrap(),
+            "--device",
+            "tiny@tiny.json",
+            "-o",
+            "out.hpgl",
+        ];
+        let r = run(&dir, &args);
+        refused(
+            &r,
+            "tiny.json: invalid device: tiny: unit_mm",
+            &dir,
+            &["tiny.json"],
+        );
+        assert!(
+            r.stderr.contains("expected 1e-6 to 10 mm"),
+            "{unit}: {}",
+            r.stderr
+        );
+    }
+}
