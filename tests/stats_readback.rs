@@ -52,7 +52,7 @@ fn hostile_files_and_options_of_issue_12() {
     // All NUL and garbage: errors naming the file and line, not "0 paths".
     put("nul.svg", &[0u8; 1 << 16]);
     let e = refused(&trazo(&dir, &["stats", "nul.svg"]));
-    assert!(e.starts_with("trazo: nul.svg:1: NUL byte"), "{e}");
+    assert!(e.starts_with("trazo: nul.svg:1: a NUL byte"), "{e}");
     put("junk.svg", b"\x01\x02 not xml at all <<<");
     let e = refused(&trazo(&dir, &["stats", "junk.svg"]));
     assert!(

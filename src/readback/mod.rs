@@ -230,14 +230,8 @@ pub fn read_plot_file(path: &Path, options: &ReadOptions) -> Result<Plot> {
             ),
         ));
     }
+    // The bounded reader refuses NUL bytes (binary files) with their line.
     let text = crate::input_text::read_text(path, crate::input_text::SIDE_FILE_LIMIT)?;
-    if let Some(offset) = text.find('\0') {
-        let line = text[..offset].matches('\n').count() + 1;
-        return Err(Error::parse(
-            Location::new(path, line),
-            format!("NUL byte at offset {offset}; expected a text drawing"),
-        ));
-    }
     match format {
         Format::Svg => svg::read_svg_plot(&text, path, options),
         Format::Hpgl => hpgl::read_hpgl(&text, path, options),
