@@ -194,7 +194,7 @@ fn enumerated_options_list_their_values() {
     ] {
         assert!(help.contains(value), "render --help lists {value}:\n{help}");
     }
-    let cases: [(&[&str], &str); 5] = [
+    let cases: [(&[&str], &str); 6] = [
         (
             &["render", "m.geo", "--hidden", "maybe"],
             "invalid value 'maybe' for '--hidden <HIDDEN>'; possible values: remove, dashed, none",
@@ -210,6 +210,10 @@ fn enumerated_options_list_their_values() {
         (
             &["splot", "x*y", "--units", "ft"],
             "'--units <UNITS>'; possible values: mm, cm, m, in",
+        ),
+        (
+            &["splot", "x*y", "--contour", "sideways"],
+            "'--contour [<CONTOUR>]'; possible values: base, surface, both",
         ),
         (&["render"], "required arguments were not provided: <MODEL>"),
     ];

@@ -59,9 +59,9 @@ pub struct SplotArgs {
     /// Central projection instead of gnuplot's parallel one; eye distance in half box widths.
     #[arg(long, num_args = 0..=1, default_missing_value = "5")]
     pub perspective: Option<f64>,
-    /// Contours: base, surface or both.
-    #[arg(long, num_args = 0..=1, default_missing_value = "base")]
-    pub contour: Option<String>,
+    /// Contours (`--contour` alone: base).
+    #[arg(long, value_enum, num_args = 0..=1, default_missing_value = "base")]
+    pub contour: Option<ContourPlace>,
     /// Contour levels: auto:N, discrete:z1,z2,... or incremental:start,step,end.
     #[arg(long, default_value = "auto:5", allow_hyphen_values = true)]
     pub levels: String,
@@ -212,9 +212,9 @@ pub fn run(args: SplotArgs) -> Result<()> {
         "fit" => None,
         s => Some((s.parse::<ScaleChoice>()?, units)),
     };
-    let contour = match &args.contour {
+    let contour = match args.contour {
         Some(place) => Some(ContourOptions {
-            place: place.parse::<ContourPlace>()?,
+            place,
             levels: args.levels.parse::<Levels>()?,
             per_level: !args.single_contour_layer,
             smooth: args.smooth,

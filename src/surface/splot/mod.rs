@@ -120,21 +120,11 @@ pub enum ContourPlace {
     Both,
 }
 
-impl std::str::FromStr for ContourPlace {
-    type Err = Error;
-
-    fn from_str(s: &str) -> Result<Self> {
-        match s {
-            "base" => Ok(ContourPlace::Base),
-            "surface" => Ok(ContourPlace::Surface),
-            "both" => Ok(ContourPlace::Both),
-            _ => Err(Error::invalid(
-                "contour",
-                format!("'{s}': expected base, surface or both"),
-            )),
-        }
-    }
-}
+crate::choice::choices!(ContourPlace, "contour", [
+    ContourPlace::Base => "base": "On the base plane",
+    ContourPlace::Surface => "surface": "On the surface, hidden where it covers them",
+    ContourPlace::Both => "both": "Both",
+]);
 
 /// Contour options.
 #[derive(Debug, Clone, PartialEq, Default)]
