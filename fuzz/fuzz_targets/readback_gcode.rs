@@ -3,7 +3,7 @@
 #![no_main]
 use libfuzzer_sys::fuzz_target;
 use std::path::Path;
-use trazo::readback::{gcode::read_gcode, ReadOptions};
+use trazo::readback::{read_gcode, ReadOptions};
 use trazo::stats::{measure, StatsOptions};
 
 fuzz_target!(|data: &[u8]| {

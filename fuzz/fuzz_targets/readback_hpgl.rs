@@ -3,7 +3,7 @@
 #![no_main]
 use libfuzzer_sys::fuzz_target;
 use std::path::Path;
-use trazo::readback::{hpgl::read_hpgl, ReadOptions};
+use trazo::readback::{read_hpgl, ReadOptions};
 use trazo::stats::{measure, StatsOptions};
 
 fuzz_target!(|data: &[u8]| {

@@ -5,7 +5,7 @@
 use libfuzzer_sys::fuzz_target;
 use std::path::Path;
 use trazo::backend::{html_string, HtmlOptions};
-use trazo::readback::{svg::read_svg_plot, ReadOptions};
+use trazo::readback::{read_svg_plot, ReadOptions};
 use trazo::stats::{measure, StatsOptions};
 
 fuzz_target!(|data: &[u8]| {

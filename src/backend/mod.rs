@@ -51,7 +51,7 @@ pub enum Format {
     Dxf,
     /// `.gcode` or `.nc`: G-code for GRBL-style pen plotters.
     Gcode,
-    /// `.html`: a self-contained preview page of the plot ([`html`]).
+    /// `.html`: a self-contained preview page of the plot ([`write_html`]).
     Html,
 }
 

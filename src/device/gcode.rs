@@ -126,7 +126,7 @@ pub fn find(profiles: &[GcodeProfile], name: &str) -> Result<GcodeProfile> {
 /// `grbl-servo`.
 ///
 /// # Errors
-/// [`Error::Invalid`](crate::Error::Invalid) for an unknown name; the errors of
+/// [`crate::Error::Invalid`] for an unknown name; the errors of
 /// [`load_profiles`] for the file.
 pub fn resolve(spec: &str) -> Result<GcodeProfile> {
     match spec.split_once('@') {

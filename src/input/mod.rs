@@ -5,9 +5,9 @@
 //! (mm, y down) with a report of what was skipped; [`layout::place`] puts one or several
 //! documents on a page (true size by default; fit, centre, scale, rotate) and clips to it.
 
-pub mod flatten;
-pub mod layout;
-pub mod svg;
+pub(crate) mod flatten;
+pub(crate) mod layout;
+pub(crate) mod svg;
 
 pub use layout::{place, PlaceOptions, Placed};
 pub use svg::{

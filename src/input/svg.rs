@@ -140,7 +140,7 @@ pub struct SvgDocument {
     pub report: SvgReport,
     /// Largest magnitude of the numbers usvg held for the drawn paths, mm: path coordinates
     /// times the transform's scale plus its translation. usvg's 32-bit floats resolve each point
-    /// only to about this × 2⁻²⁴ (see [`crate::readback::svg`]).
+    /// only to about this × 2⁻²⁴ (see [`crate::readback::read_svg_plot`]).
     pub largest_coordinate_mm: f64,
 }
 

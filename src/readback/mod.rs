@@ -2,28 +2,32 @@
 //!
 //! One reader per format, chosen by extension ([`read_plot_file`]):
 //!
-//! - **SVG** through the same `usvg` reader `trazo plotter` uses ([`crate::input::svg`]): units,
+//! - **SVG** through the same `usvg` reader `trazo plotter` uses ([`crate::input::read_svg`]): units,
 //!   `viewBox`, nested transforms, `<use>`, CSS, every shape; curves flattened within
 //!   [`ReadOptions::tolerance`] (mm on paper). Stroked paths only (fill-only shapes are skipped
 //!   and counted in a note), in document order, one layer per Inkscape layer. usvg keeps
 //!   coordinates as 32-bit floats; where the drawing lies so far from the origin that their
 //!   resolution is coarser than [`ReadOptions::resolution`], a note gives the figure (see
-//!   [`svg`]).
-//! - **HP-GL** ([`hpgl`]): `IN PU PD PA PR SP LT` and the arcs `CI AA AR` (flattened within the
+//!   [`read_svg_plot`]).
+//! - **HP-GL** ([`read_hpgl`]): `IN PU PD PA PR SP LT` and the arcs `CI AA AR` (flattened within the
 //!   tolerance); every other instruction is counted in a note.
-//! - **G-code** ([`gcode`]): `G0 G1 G2 G3` (arcs flattened), pen state from the pen commands the
+//! - **G-code** ([`read_gcode`]): `G0 G1 G2 G3` (arcs flattened), pen state from the pen commands the
 //!   file's header names, feeds and dwells for the plot time.
 //! - **trazo JSON**: a [`Drawing`] written by [`crate::backend::write_json`].
 //!
 //! A [`Plot`] keeps the page frame of a [`Drawing`] (mm, origin bottom-left, y up; the SVG's
 //! y-down frame is flipped) and lists [`Run`]s in plot order: pen-down strokes and the pen-up
 //! travel between them, exactly as the file moves the pen. [`crate::stats`] measures it and
-//! [`crate::backend::html`] previews it. [`Plot::from_drawing`] gives the plot of a drawing
+//! [`crate::backend::write_html`] previews it. [`Plot::from_drawing`] gives the plot of a drawing
 //! trazo has made, drawn layer by layer in order (what every backend writes).
 
-pub mod gcode;
-pub mod hpgl;
-pub mod svg;
+pub(crate) mod gcode;
+pub(crate) mod hpgl;
+pub(crate) mod svg;
+
+pub use gcode::read_gcode;
+pub use hpgl::read_hpgl;
+pub use svg::read_svg_plot;
 
 use crate::drawing::{Color, Drawing, Pen, Polyline};
 use crate::error::{Error, Location, Result};
@@ -49,7 +53,7 @@ pub struct ReadOptions {
     /// SVG: draw the outlines of fill-only shapes (else they are skipped and counted).
     /// Default false.
     pub outline_fills: bool,
-    /// G-code: the machine's pen lift, for files without trazo's header (see [`gcode`]).
+    /// G-code: the machine's pen lift, for files without trazo's header (see [`read_gcode`]).
     /// Default none.
     pub gcode_pen: Option<crate::device::gcode::PenLift>,
 }
