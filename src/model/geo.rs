@@ -239,21 +239,48 @@ fn face(
     Ok(true)
 }
 
-/// The tokens of a line, separated by white space or commas (a byte scan for ASCII lines, the
-/// usual case; Unicode white space also separates in other lines).
-fn tokens(content: &str) -> Box<dyn Iterator<Item = &str> + '_> {
+/// The tokens of a line, separated by white space or commas: a byte scan for ASCII lines, the
+/// usual case; Unicode white space also separates in other lines.
+fn tokens(content: &str) -> Tokens<'_> {
     if content.is_ascii() {
-        Box::new(
-            content
-                .split(|c: char| c.is_ascii_whitespace() || c == ',')
-                .filter(|t| !t.is_empty()),
-        )
+        Tokens::Ascii(content)
     } else {
-        Box::new(
+        Tokens::Unicode(Box::new(
             content
                 .split(|c: char| c.is_whitespace() || c == ',')
                 .filter(|t| !t.is_empty()),
-        )
+        ))
+    }
+}
+
+/// The iterator of [`tokens`].
+enum Tokens<'a> {
+    /// What is left of an ASCII line.
+    Ascii(&'a str),
+    /// A line with other characters.
+    Unicode(Box<dyn Iterator<Item = &'a str> + 'a>),
+}
+
+impl<'a> Iterator for Tokens<'a> {
+    type Item = &'a str;
+
+    fn next(&mut self) -> Option<&'a str> {
+        match self {
+            Tokens::Ascii(rest) => {
+                let separator = |b: &u8| b.is_ascii_whitespace() || *b == b',';
+                let bytes = rest.as_bytes();
+                let start = bytes.iter().position(|b| !separator(b))?;
+                let end = bytes[start..]
+                    .iter()
+                    .position(separator)
+                    .map_or(bytes.len(), |n| start + n);
+                // Separators are ASCII: the cuts fall on character boundaries.
+                let token = &rest[start..end];
+                *rest = &rest[end..];
+                Some(token)
+            }
+            Tokens::Unicode(tokens) => tokens.next(),
+        }
     }
 }
 
@@ -314,6 +341,17 @@ mod tests {
     }
 
     const TETRA: &str = "4 4 12\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 1 2 3\n3 1 4 2\n3 2 4 3\n3 3 4 1\n";
+
+    #[test]
+    fn tokens_split_at_white_space_and_commas() {
+        fn all(t: &str) -> Vec<&str> {
+            tokens(t).collect()
+        }
+        assert_eq!(all(" 1, 2\t3,,4 "), ["1", "2", "3", "4"]);
+        assert_eq!(all(",, \t"), Vec::<&str>::new());
+        // Another script's white space (no-break space) separates too, and a letter is kept.
+        assert_eq!(all("1\u{a0}2 é,3"), ["1", "2", "é", "3"]);
+    }
 
     #[test]
     fn reads_the_seed_format() {
