@@ -108,7 +108,7 @@ pub fn gcode_string(drawing: &Drawing, options: &GcodeOptions) -> Result<(String
     let mut g = Program::new(dev);
     let mut warnings = Vec::new();
     g.line(&format!("; trazo G-code for {}", dev.name));
-    let (up, down) = (g.pen_up_command(), g.pen_down_command());
+    let (up, down) = (g.dev.pen_up_command(), g.dev.pen_down_command());
     g.line(&format!("; trazo pen-up: {up}"));
     g.line(&format!("; trazo pen-down: {down}"));
     if dev.travel_feed.is_none() {
@@ -244,14 +244,6 @@ impl<'a> Program<'a> {
         self.text.push('\n');
     }
 
-    fn pen_up_command(&self) -> String {
-        self.dev.pen_up_command()
-    }
-
-    fn pen_down_command(&self) -> String {
-        self.dev.pen_down_command()
-    }
-
     fn dwell(&mut self) {
         if self.dev.pen_dwell > 0.0 {
             let s = format!("G4 P{}", fixed(self.dev.pen_dwell, 3));
@@ -261,7 +253,7 @@ impl<'a> Program<'a> {
 
     fn pen_up(&mut self) {
         if self.down {
-            let s = self.pen_up_command();
+            let s = self.dev.pen_up_command();
             self.line(&s);
             self.dwell();
             self.down = false;
@@ -270,7 +262,7 @@ impl<'a> Program<'a> {
 
     fn pen_down(&mut self) {
         if !self.down {
-            let s = self.pen_down_command();
+            let s = self.dev.pen_down_command();
             self.line(&s);
             self.dwell();
             self.down = true;

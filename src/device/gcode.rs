@@ -122,8 +122,7 @@ pub fn find(profiles: &[GcodeProfile], name: &str) -> Result<GcodeProfile> {
 }
 
 /// The G-code machine a spec names: a built-in profile (`grbl-servo`, `grbl-z`) or
-/// `NAME@FILE.json`; the HP-GL default `hp7475a` (what `--device` says when not given) means
-/// `grbl-servo`.
+/// `NAME@FILE.json`.
 ///
 /// # Errors
 /// [`crate::Error::Invalid`] for an unknown name; the errors of
@@ -131,7 +130,6 @@ pub fn find(profiles: &[GcodeProfile], name: &str) -> Result<GcodeProfile> {
 pub fn resolve(spec: &str) -> Result<GcodeProfile> {
     match spec.split_once('@') {
         Some((name, file)) => find(&load_profiles(Path::new(file))?, name),
-        None if spec == "hp7475a" => find(&builtin_profiles(), "grbl-servo"),
         None => find(&builtin_profiles(), spec),
     }
 }

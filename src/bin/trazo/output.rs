@@ -185,7 +185,12 @@ impl OutputArgs {
 
     /// The G-code machine `--device` names; the HPGL default (`hp7475a`) means `grbl-servo`.
     fn gcode_profile(&self) -> Result<trazo::device::gcode::GcodeProfile> {
-        trazo::device::gcode::resolve(&self.device)
+        // `--device` defaults to the HP-GL plotter; for G-code that default means grbl-servo.
+        let spec = match self.device.as_str() {
+            "hp7475a" => "grbl-servo",
+            spec => spec,
+        };
+        trazo::device::gcode::resolve(spec)
     }
 
     /// Writes the drawing where `-o` says (atomically for files), after the plotter stage when

@@ -73,13 +73,7 @@ impl SpeedArgs {
 /// The G-code profile `spec` names (built-in, or NAME@FILE.json holding G-code profiles), if it
 /// names one; HPGL profiles and errors are left to the HPGL lookup.
 fn gcode_profile(spec: &str) -> Option<trazo::device::gcode::GcodeProfile> {
-    use trazo::device::gcode;
-    match spec.split_once('@') {
-        Some((name, file)) => gcode::load_profiles(std::path::Path::new(file))
-            .ok()
-            .and_then(|list| gcode::find(&list, name).ok()),
-        None => gcode::find(&gcode::builtin_profiles(), spec).ok(),
-    }
+    trazo::device::gcode::resolve(spec).ok()
 }
 
 /// Arguments of `trazo stats`.
