@@ -60,7 +60,7 @@ fn run_case(name: &str) {
     let t_project = start.elapsed().as_secs_f64();
     let visible = split_screen(&screen, &|_, _| {});
     let t_hide = start.elapsed().as_secs_f64() - t_project;
-    let rendered = assemble_render(&screen, &visible, &options);
+    let rendered = assemble_render(&screen, &visible.into(), &options);
     let render_time = start.elapsed().as_secs_f64();
     let t_assemble = render_time - t_project - t_hide;
     let start = Instant::now();

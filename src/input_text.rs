@@ -86,7 +86,12 @@ pub fn text<'a>(bytes: &'a [u8], source: &Path) -> Result<&'a str> {
     let bytes = strip_bom(bytes);
     // A NUL byte is never text: a binary or sparse file (`truncate -s 1G`) is refused at its
     // first one, before a gigabyte of it is scanned as tokens.
-    if let Some(at) = bytes.iter().position(|&b| b == 0) {
+    // (`contains` is a word-at-a-time scan; the position is looked for only when there is one.)
+    if let Some(at) = bytes
+        .contains(&0)
+        .then(|| bytes.iter().position(|&b| b == 0))
+        .flatten()
+    {
         let line = 1 + bytes[..at].iter().filter(|&&b| b == b'\n').count();
         return Err(Error::parse(
             Location::new(source, line),

@@ -6,6 +6,12 @@
 //! rasterised or an optimiser runs), every error removes it and is reported under the target's
 //! name, and while it exists its path is registered so that a signal handler (the CLI installs one
 //! for SIGINT, SIGTERM and SIGHUP) can remove it with [`remove_pending_temp`] before exiting.
+//!
+//! The file is not `fsync`ed before the rename (gnuplot and vpype do not sync either): the
+//! rename is what makes the output all-or-nothing for readers, and a sync cost as much as
+//! writing a 6 MB drawing (10 ms here). Durability through a power cut is left to the file
+//! system (ext4's default `auto_da_alloc` flushes a file's data before a rename that replaces
+//! another file commits).
 
 use crate::error::{Error, Result};
 use std::fs;
@@ -103,7 +109,6 @@ pub fn write_file_atomic(
     let result = (|| {
         let mut file = fs::File::create(&tmp)?;
         file.write_all(&bytes)?;
-        file.sync_all()?;
         drop(file);
         fs::rename(&tmp, path)
     })();

@@ -9,10 +9,14 @@
 //! [`push_fixed`], y flipped so that page y-up becomes SVG y-down.
 
 use super::number::push_fixed;
-use crate::drawing::{Drawing, Layer};
+use crate::drawing::{Drawing, Layer, Polyline};
 use crate::error::Result;
 use crate::geom::Point2;
+use rayon::prelude::*;
 use std::io::Write;
+
+/// Polylines printed by one task of the parallel writer.
+const PATHS_PER_BLOCK: usize = 4096;
 
 /// Options of the SVG writer.
 #[derive(Debug, Clone, PartialEq)]
@@ -55,16 +59,29 @@ impl SvgOptions {
 /// is written then); [`Error::Write`](crate::Error::Write) if the writer fails.
 pub fn write_svg(drawing: &Drawing, options: &SvgOptions, mut out: impl Write) -> Result<()> {
     drawing.validate()?;
-    let text = svg_string(drawing, options);
-    out.write_all(text.as_bytes())?;
+    for part in svg_parts(drawing, options) {
+        out.write_all(part.as_bytes())?;
+    }
     Ok(())
 }
 
 /// The SVG document as a string (see [`write_svg`]).
 pub fn svg_string(drawing: &Drawing, options: &SvgOptions) -> String {
+    let parts = svg_parts(drawing, options);
+    let mut s = String::with_capacity(parts.iter().map(String::len).sum());
+    for part in &parts {
+        s.push_str(part);
+    }
+    s
+}
+
+/// The document in pieces, in order: the header and each layer's opening tag, and each layer's
+/// paths in blocks of [`PATHS_PER_BLOCK`] printed in parallel — the same bytes for any number of
+/// threads.
+fn svg_parts(drawing: &Drawing, options: &SvgOptions) -> Vec<String> {
     let p = options.precision;
     let (w, h) = (drawing.page.width, drawing.page.height);
-    let mut s = String::with_capacity(1024 + 16 * drawing.segment_count());
+    let mut s = String::with_capacity(1024);
     s.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     s.push_str("<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\" version=\"1.1\" width=\"");
     push_fixed(&mut s, w, p);
@@ -80,17 +97,29 @@ pub fn svg_string(drawing: &Drawing, options: &SvgOptions) -> String {
         s.push_str(&bg.hex());
         s.push_str("\"/>\n");
     }
+    let mut parts = Vec::new();
     for (i, layer) in drawing.layers.iter().enumerate() {
         if layer.is_empty() {
             continue;
         }
-        write_layer(&mut s, i + 1, layer, h, p);
+        write_layer_head(&mut s, i + 1, layer, h, p);
+        parts.push(std::mem::take(&mut s));
+        parts.extend(
+            layer
+                .polylines
+                .par_chunks(PATHS_PER_BLOCK)
+                .map(|lines| path_block(lines, h, p))
+                .collect::<Vec<String>>(),
+        );
+        s.push_str("</g>\n");
     }
     s.push_str("</svg>\n");
-    s
+    parts.push(s);
+    parts
 }
 
-fn write_layer(s: &mut String, index: usize, layer: &Layer, page_height: f64, p: u32) {
+/// A layer's opening tag and its fills.
+fn write_layer_head(s: &mut String, index: usize, layer: &Layer, page_height: f64, p: u32) {
     s.push_str("<g id=\"layer");
     s.push_str(&index.to_string());
     s.push_str("\" inkscape:groupmode=\"layer\" inkscape:label=\"");
@@ -127,15 +156,20 @@ fn write_layer(s: &mut String, index: usize, layer: &Layer, page_height: f64, p:
         }
         s.push_str("/>\n");
     }
-    for line in &layer.polylines {
+}
+
+/// The `<path>` elements of `lines` (a polyline of fewer than two points has none).
+fn path_block(lines: &[Polyline], page_height: f64, p: u32) -> String {
+    let mut block = String::with_capacity(40 * lines.len());
+    for line in lines {
         if line.points.len() < 2 {
             continue;
         }
-        s.push_str("<path d=\"");
-        push_path(s, &line.points, line.closed, page_height, p);
-        s.push_str("\"/>\n");
+        block.push_str("<path d=\"");
+        push_path(&mut block, &line.points, line.closed, page_height, p);
+        block.push_str("\"/>\n");
     }
-    s.push_str("</g>\n");
+    block
 }
 
 fn push_path(s: &mut String, points: &[Point2], closed: bool, page_height: f64, p: u32) {

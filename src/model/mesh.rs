@@ -59,6 +59,13 @@ impl Faces {
         self.starts.push(end);
     }
 
+    /// Appends every face of `other`, in order.
+    pub fn extend(&mut self, other: &Faces) {
+        for face in other.iter() {
+            self.push(face);
+        }
+    }
+
     /// How many faces.
     pub fn len(&self) -> usize {
         self.starts.len() - 1
@@ -190,7 +197,7 @@ impl Mesh {
                     ),
                 ));
             }
-            if !has_three_distinct(face) {
+            if super::weld::count_distinct(face) < 3 {
                 return Err(Error::invalid(
                     "mesh",
                     format!("face {} has fewer than 3 distinct vertices", f + 1),
@@ -337,19 +344,6 @@ impl Mesh {
         match self.winding {
             Winding::CounterClockwise => n,
             Winding::Clockwise => -n,
-        }
-    }
-}
-
-/// Whether a face has at least three distinct vertices (without allocating for triangles).
-fn has_three_distinct(face: &[u32]) -> bool {
-    match *face {
-        [a, b, c] => a != b && b != c && a != c,
-        _ => {
-            let mut v = face.to_vec();
-            v.sort_unstable();
-            v.dedup();
-            v.len() >= 3
         }
     }
 }

@@ -71,7 +71,7 @@ pub fn weld<'a>(
         while f.len() > 1 && f.first() == f.last() {
             f.pop();
         }
-        if valid && distinct(&f) >= 3 {
+        if valid && count_distinct(&f) >= 3 {
             out.face_map.push(Some(out.faces.len() as u32));
             out.faces.push(&f);
         } else {
@@ -156,12 +156,32 @@ fn near_map(vertices: &[Point3], tol: f64) -> Vec<u32> {
     remap
 }
 
-fn distinct(face: &[u32]) -> usize {
-    let mut v = face.to_vec();
-    v.sort_unstable();
-    v.dedup();
-    v.len()
+/// How many different values `items` holds: pairwise for a few (the triangles and quads of
+/// every mesh, without an allocation), by sorting for more.
+pub(crate) fn count_distinct<T: Ord + Copy>(items: &[T]) -> usize {
+    if let [a, b, c] = *items {
+        return if a == b && b == c {
+            1
+        } else if a == b || b == c || a == c {
+            2
+        } else {
+            3
+        };
+    }
+    if items.len() <= SMALL_FACE {
+        (0..items.len())
+            .filter(|&k| !items[..k].contains(&items[k]))
+            .count()
+    } else {
+        let mut v = items.to_vec();
+        v.sort_unstable();
+        v.dedup();
+        v.len()
+    }
 }
+
+/// Faces of at most this many vertices are judged on the stack.
+const SMALL_FACE: usize = 8;
 
 /// Why a face is degenerate, or `None` when it is a proper polygon: fewer than three distinct
 /// vertices (by index or by position), all vertices collinear, or a self-intersecting polygon
@@ -169,11 +189,31 @@ fn distinct(face: &[u32]) -> usize {
 /// so it means the same for a solid of 1e-150 or 1e154 units (the cross products of the raw
 /// coordinates underflow or overflow there); zero area is 1e-12 relative to the face's size.
 pub fn degenerate(face: &[u32], vertices: &[Point3]) -> Option<&'static str> {
-    let p: Vec<Point3> = face.iter().map(|&i| vertices[i as usize]).collect();
-    let mut keys: Vec<[u64; 3]> = p.iter().map(|v| key(*v)).collect();
-    keys.sort_unstable();
-    keys.dedup();
-    if distinct(face) < 3 || keys.len() < 3 {
+    let position = |&i: &u32| vertices[i as usize];
+    if face.len() <= SMALL_FACE {
+        let mut p = [Point3::ZERO; SMALL_FACE];
+        for (slot, i) in p.iter_mut().zip(face) {
+            *slot = position(i);
+        }
+        degenerate_polygon(face, &p[..face.len()])
+    } else {
+        let p: Vec<Point3> = face.iter().map(position).collect();
+        degenerate_polygon(face, &p)
+    }
+}
+
+/// [`degenerate`] of the face `face` whose vertex positions are `p`.
+fn degenerate_polygon(face: &[u32], p: &[Point3]) -> Option<&'static str> {
+    let distinct_positions = if p.len() <= SMALL_FACE {
+        let mut keys = [[0u64; 3]; SMALL_FACE];
+        for (slot, v) in keys.iter_mut().zip(p) {
+            *slot = key(*v);
+        }
+        count_distinct(&keys[..p.len()])
+    } else {
+        count_distinct(&p.iter().map(|v| key(*v)).collect::<Vec<_>>())
+    };
+    if count_distinct(face) < 3 || distinct_positions < 3 {
         return Some("fewer than 3 distinct vertices");
     }
     let scale = p
@@ -183,15 +223,16 @@ pub fn degenerate(face: &[u32], vertices: &[Point3]) -> Option<&'static str> {
     if !(scale.is_finite() && scale > 0.0) {
         return Some("fewer than 3 distinct vertices");
     }
-    let q: Vec<Vector3> = p.iter().map(|v| (*v - p[0]) / scale).collect();
+    let unit = |v: Point3| -> Vector3 { (v - p[0]) / scale };
     let mut area = Vector3::ZERO;
     let mut largest_part = 0.0f64;
     let mut size = 0.0f64;
-    for k in 1..q.len() - 1 {
-        let part = q[k].cross(q[k + 1]);
+    for k in 1..p.len() - 1 {
+        let (a, b) = (unit(p[k]), unit(p[k + 1]));
+        let part = a.cross(b);
         area += part;
         largest_part = largest_part.max(part.length());
-        size = size.max(q[k].length()).max(q[k + 1].length());
+        size = size.max(a.length()).max(b.length());
     }
     let zero = 1e-12 * size * size;
     if area.length() > zero {

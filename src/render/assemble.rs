@@ -36,9 +36,29 @@ pub fn split_screen(
         .collect()
 }
 
-/// Every edge whole: the visible intervals of a wire frame.
-pub fn all_visible(screen: &ScreenScene) -> Vec<Vec<(f64, f64)>> {
-    vec![vec![(0.0, 1.0)]; screen.edges.len()]
+/// Which parameter intervals of each edge of a screen scene are visible.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Visibility {
+    /// Every edge whole: a wire frame (nothing is allocated per edge).
+    Whole,
+    /// Edge `i` is visible on `intervals[i]` (from [`split_screen`]).
+    Split(Vec<Vec<(f64, f64)>>),
+}
+
+impl Visibility {
+    /// The visible intervals of edge `edge`.
+    pub fn of(&self, edge: usize) -> &[(f64, f64)] {
+        match self {
+            Visibility::Whole => &[(0.0, 1.0)],
+            Visibility::Split(intervals) => &intervals[edge],
+        }
+    }
+}
+
+impl From<Vec<Vec<(f64, f64)>>> for Visibility {
+    fn from(intervals: Vec<Vec<(f64, f64)>>) -> Self {
+        Visibility::Split(intervals)
+    }
 }
 
 /// How visible intervals become page polylines.
@@ -72,7 +92,7 @@ impl Assembly {
 /// (an empty drawing of the right page), in style order.
 pub fn assemble(
     screen: &ScreenScene,
-    visible: &[Vec<(f64, f64)>],
+    visible: &Visibility,
     mut drawing: Drawing,
     how: &Assembly,
 ) -> (Drawing, RenderStats) {
@@ -96,7 +116,7 @@ pub fn assemble(
         let (a, b) = (e.a.truncate(), e.b.truncate());
         let at = |s: f64| fit.apply(a + (b - a) * s);
         let target = drawing.layer_mut(layer, pen.clone());
-        for &(s, t) in &visible[i] {
+        for &(s, t) in visible.of(i) {
             let (p, q) = (at(s), at(t));
             stats.visible_pieces += 1;
             let end = &mut last_end[style as usize];
@@ -108,7 +128,7 @@ pub fn assemble(
         }
         if hidden {
             let len = (b - a).length();
-            for (s, t) in hidden::hidden_from_visible(&visible[i]) {
+            for (s, t) in hidden::hidden_from_visible(visible.of(i)) {
                 if (t - s) * len > 0.0 {
                     drawing.layers[0]
                         .polylines

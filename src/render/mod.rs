@@ -21,7 +21,8 @@ mod styles;
 pub(crate) mod world;
 
 pub use assemble::split_screen;
-pub(crate) use assemble::{all_visible, assemble, Assembly};
+pub use assemble::Visibility;
+pub(crate) use assemble::{assemble, Assembly};
 pub use project::project_scene;
 pub use screen::ScreenScene;
 pub(crate) use styles::Styles;
@@ -210,8 +211,8 @@ pub fn render_with_progress(
     let screen = project_scene(scene, options)?;
     let map = page_map(&screen, options)?;
     let visible = match options.hidden {
-        HiddenMode::None => all_visible(&screen),
-        _ => split_screen(&screen, progress),
+        HiddenMode::None => Visibility::Whole,
+        _ => split_screen(&screen, progress).into(),
     };
     Ok(assemble_mapped(&screen, &visible, options, &map))
 }
@@ -269,7 +270,7 @@ pub fn page_map_for_extent(
 /// when `options.hidden` is [`HiddenMode::Dashed`].
 pub fn assemble_render(
     screen: &ScreenScene,
-    visible: &[Vec<(f64, f64)>],
+    visible: &Visibility,
     options: &RenderOptions,
 ) -> Rendered {
     let fit = screen
@@ -283,7 +284,7 @@ pub fn assemble_render(
 /// hidden pieces dashed on their own layer when `options.hidden` is [`HiddenMode::Dashed`].
 pub fn assemble_mapped(
     screen: &ScreenScene,
-    visible: &[Vec<(f64, f64)>],
+    visible: &Visibility,
     options: &RenderOptions,
     fit: &Transform2,
 ) -> Rendered {

@@ -345,7 +345,7 @@ pub fn make_sheet(scene: &Scene, options: &SheetOptions) -> Result<Sheet> {
                     HiddenMode::Remove
                 });
         let screen = render::project_scene(scene, &render_options)?;
-        let visible = render::split_screen(&screen, &|_, _| {});
+        let visible = render::split_screen(&screen, &|_, _| {}).into();
         let rendered = render::assemble_mapped(&screen, &visible, &render_options, &map);
         for layer in rendered.drawing.layers {
             if layer.name == "hidden" {

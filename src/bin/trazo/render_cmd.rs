@@ -147,7 +147,12 @@ pub fn run(args: RenderArgs) -> Result<()> {
                 rendered.stats.visible_pieces + rendered.stats.hidden_pieces,
                 warnings,
             )?;
-            args.out.write_warning(&rendered.drawing, warnings)
+            let written = args.out.write_warning(&rendered.drawing, warnings);
+            // The process ends after this: the operating system takes the memory back at once,
+            // where dropping a drawing of 100k polylines one by one costs 5 % of the command.
+            std::mem::forget(rendered);
+            std::mem::forget(scene);
+            written
         }
         Some((scene, lighting)) => {
             let painted = render_filled(&scene, &options, lighting.as_ref())

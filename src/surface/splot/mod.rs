@@ -32,7 +32,7 @@ use crate::geom::{Point2, Point3, Transform2, Vector3};
 use crate::hidden::{ScreenEdge, ScreenTriangle, NO_FACE};
 use crate::plot::{AxisTics, TicStep};
 use crate::render::screen::{project_segment, push_view_triangle};
-use crate::render::{all_visible, split_screen, RenderStats, ScreenScene};
+use crate::render::{split_screen, RenderStats, ScreenScene, Visibility};
 use crate::view::View;
 use rayon::prelude::*;
 
@@ -469,9 +469,9 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
         _ => {}
     }
     let visible = if options.hidden3d {
-        split_screen(&screen, &|_, _| {})
+        split_screen(&screen, &|_, _| {}).into()
     } else {
-        all_visible(&screen)
+        Visibility::Whole
     };
     page_drawing(
         screen,

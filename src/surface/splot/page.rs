@@ -7,7 +7,9 @@ use crate::error::Result;
 use crate::geom::{Point2, Point3, Transform2, Vector3};
 use crate::hidden::NO_FACE;
 use crate::plot::{AxisTics, TicStep};
-use crate::render::{assemble, page_map_for_extent, Assembly, RenderOptions, ScreenScene};
+use crate::render::{
+    assemble, page_map_for_extent, Assembly, RenderOptions, ScreenScene, Visibility,
+};
 use crate::surface::axes::{axes, axes_with_tics, screen_direction, BoxMap};
 use crate::text::{Anchor, HAlign, StrokeFont, VAlign};
 
@@ -276,7 +278,7 @@ pub(super) fn add_key(screen: &mut ScreenScene, levels: &[f64]) -> Result<()> {
 /// As [`crate::render::page_map_for_extent`]: the plot does not fit the page at the scale.
 pub(super) fn page_drawing(
     screen: ScreenScene,
-    visible: &[Vec<(f64, f64)>],
+    visible: &Visibility,
     map: BoxMap,
     levels: Vec<f64>,
     options: &SplotOptions,
