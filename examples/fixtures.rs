@@ -8,9 +8,8 @@ use std::collections::HashMap;
 use std::f64::consts::TAU;
 use std::path::Path;
 use trazo::geom::{Point3, Vector3};
-use trazo::model::obj::write_obj;
-use trazo::model::stl::{write_stl_ascii, write_stl_binary};
-use trazo::model::weld::is_closed;
+use trazo::model::is_closed;
+use trazo::model::{write_obj, write_stl_ascii, write_stl_binary};
 use trazo::model::{Mesh, Winding};
 
 /// A mesh under construction, sharing vertices at equal positions.

@@ -8,8 +8,7 @@
 use std::path::PathBuf;
 use trazo::backend::write_file_atomic;
 use trazo::model::icosphere;
-use trazo::model::obj::write_obj;
-use trazo::model::stl::write_stl_binary;
+use trazo::model::{write_obj, write_stl_binary};
 
 fn main() -> std::process::ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();

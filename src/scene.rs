@@ -57,7 +57,7 @@ impl Model {
     /// faces may be culled) when the mesh is — every edge shared by exactly two faces running
     /// through it in opposite directions — never by assumption.
     pub fn new(name: impl Into<String>, mesh: Mesh) -> Self {
-        let closed = crate::model::weld::is_closed(mesh.faces());
+        let closed = crate::model::is_closed(mesh.faces());
         Self {
             name: name.into(),
             mesh,

@@ -57,7 +57,7 @@ pub fn read_geo(path: &Path, limits: &GeoLimits) -> Result<Mesh> {
 
 /// Parses `.geo` text; `source` names it in error messages.
 ///
-/// After the header, the text is cut into pieces of about [`CHUNK_BYTES`] at line ends and the
+/// After the header, the text is cut into pieces of about 256 KiB at line ends and the
 /// pieces are read in parallel (points first, then faces, which are checked against the
 /// points); the first error in file order is reported, so the result and every message are the
 /// same for any number of threads.

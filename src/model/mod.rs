@@ -7,12 +7,15 @@
 mod geo;
 mod load;
 mod mesh;
-pub mod obj;
+mod obj;
 mod primitives;
-pub mod stl;
-pub mod weld;
+mod stl;
+mod weld;
 
 pub use geo::{parse_geo, read_geo, GeoLimits};
 pub use load::{file_stem, load, load_bytes, LoadOptions};
 pub use mesh::{Dropped, Faces, Mesh, Winding};
+pub use obj::{parse_obj, write_obj};
 pub use primitives::{icosphere, unit_cube};
+pub use stl::{parse_stl, write_stl_ascii, write_stl_binary};
+pub use weld::{degenerate, is_closed, weld, Welded};

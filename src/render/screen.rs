@@ -138,11 +138,12 @@ pub fn push_view_triangle(view: &View, v: [Point3; 3], face: u32, out: &mut Vec<
 /// Appends the occluding triangles of a world polygon (a face): taken to view space,
 /// triangulated when it has more than three corners, near-clipped, projected.
 pub fn push_face_occluders(view: &View, face: &[Point3], id: u32, out: &mut Vec<ScreenTriangle>) {
-    let pts: Vec<Point3> = face.iter().map(|p| view.to_view(*p)).collect();
-    if pts.len() == 3 {
-        push_view_triangle(view, [pts[0], pts[1], pts[2]], id, out);
+    if let [a, b, c] = *face {
+        // Most faces: no allocation.
+        push_view_triangle(view, [a, b, c].map(|p| view.to_view(p)), id, out);
         return;
     }
+    let pts: Vec<Point3> = face.iter().map(|p| view.to_view(*p)).collect();
     for tri in triangulate(&pts) {
         push_view_triangle(view, tri.map(|k| pts[k]), id, out);
     }

@@ -1,37 +1,39 @@
 //! Streaming a plot file to a serial plotter: HP-GL with a buffer handshake, G-code to GRBL.
 //!
-//! The file is first split into commands and validated as a whole ([`commands::split`]):
+//! The file is first split into commands and validated as a whole ([`split`]):
 //! nothing is sent from a file with an error. [`send`] then streams the commands over any
 //! `Read + Write` port (the CLI opens a serial port; tests use a simulated device), with a
 //! [`Clock`] for timeouts:
 //!
-//! - HP-GL: see [`hpgl`] for the handshakes ([`Flow`]: `ESC.B` buffer-space query, Xon/Xoff,
+//! - HP-GL: the handshakes of [`Flow`] (`src/send/hpgl.rs`: `ESC.B` buffer-space query, Xon/Xoff,
 //!   RTS/CTS, none).
-//! - GRBL: see [`grbl`] (character counting against the 128-byte receive buffer, `ok` per line,
+//! - GRBL (`src/send/grbl.rs`: character counting against the 128-byte receive buffer, `ok` per line,
 //!   `error:N` and `ALARM:N` stop the stream).
 //!
 //! Commands are numbered from 1 in file order (for G-code, the lines that are sent). Resuming
-//! at command N (`--from N`) first sends the state the earlier commands set ([`resume`]).
+//! at command N (`--from N`) first sends the state the earlier commands set ([`preamble`]).
 //! Setting the cancel flag (Ctrl-C) stops the stream cleanly: the command in progress and those
 //! the device already holds are completed, the pen is lifted, and the result is
 //! [`SendError::Interrupted`] with the command to resume at. Every failure (timeout, device
 //! error, disconnect) is a [`SendError::Failed`] naming the port and, where it makes sense, the
 //! command to resume at; nothing here panics on what the device sends.
 
-pub mod commands;
-pub mod grbl;
-pub mod hpgl;
+mod commands;
+mod grbl;
+mod hpgl;
 mod link;
-pub mod resume;
+mod resume;
 
-pub use commands::{detect_protocol, split, Command, Protocol};
+pub use commands::{detect_protocol, gcode_pen_up, split, Command, Protocol};
+pub use hpgl::PEN_UP as HPGL_PEN_UP;
 pub use link::{Clock, Port, SystemClock};
+pub use resume::preamble;
 
 use link::Link;
 use std::sync::atomic::AtomicBool;
 use std::time::Duration;
 
-/// HP-GL handshake (see [`hpgl`]).
+/// HP-GL handshake (`src/send/hpgl.rs`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Flow {
     /// No handshake.

@@ -136,10 +136,10 @@ pub fn run(args: SendArgs) -> Result<()> {
         ));
     }
     let pen_up = match protocol {
-        Protocol::Hpgl => send::hpgl::PEN_UP.to_string(),
+        Protocol::Hpgl => send::HPGL_PEN_UP.to_string(),
         Protocol::Grbl => gcode_pen_up(&text, args.device.as_deref())?,
     };
-    let resume = send::resume::preamble(protocol, &commands, args.from, &pen_up)?;
+    let resume = send::preamble(protocol, &commands, args.from, &pen_up)?;
     for note in &resume.notes {
         eprintln!("trazo: note: --from {}: {note}", args.from);
     }
@@ -202,7 +202,7 @@ pub fn run(args: SendArgs) -> Result<()> {
 /// The G-code pen-up command: the file's own (trazo's header `; trazo pen-up:`, or a `G0 Z` at
 /// the highest Z the file uses), else the device profile's.
 fn gcode_pen_up(text: &str, device: Option<&str>) -> Result<String> {
-    if let Some(cmd) = send::commands::gcode_pen_up(text) {
+    if let Some(cmd) = send::gcode_pen_up(text) {
         return Ok(cmd);
     }
     let profile = trazo::device::gcode::resolve(device.unwrap_or("grbl-servo"))?;
