@@ -181,7 +181,10 @@ fn row_values(
             Ok(v) if v.is_finite() => Ok(Some(v)),
             _ => Err(Error::parse(
                 at(),
-                format!("column {n} is `{text}`, not a number"),
+                format!(
+                    "column {n} is `{}`, not a number",
+                    crate::input_text::quote(text)
+                ),
             )),
         }
     };

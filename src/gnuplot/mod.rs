@@ -27,6 +27,7 @@
 
 mod annotations;
 mod data;
+mod front_end;
 mod output;
 mod plotting;
 mod script;
@@ -37,6 +38,7 @@ mod show;
 mod tics;
 mod words;
 
+pub use front_end::{FrontItem, Layout};
 pub use output::{PageSink, Terminal};
 pub use script::{Script, Statement};
 pub use session::{Session, SessionOptions, MAX_CALL_DEPTH};
@@ -74,6 +76,10 @@ impl std::error::Error for GnuplotError {}
 
 impl From<GnuplotError> for crate::Error {
     fn from(e: GnuplotError) -> Self {
+        if e.command.is_empty() && e.line == 0 {
+            // A subcommand's flags (`Script::flags`): nothing to quote.
+            return crate::Error::parse(crate::Location::new(&e.file, 0), e.message);
+        }
         let caret = " ".repeat(e.column.saturating_sub(1));
         crate::Error::parse(
             crate::Location::new(&e.file, e.line),

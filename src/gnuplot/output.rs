@@ -85,6 +85,8 @@ pub struct PageSink {
     pages: usize,
     override_noted: bool,
     multiplot: Option<Multiplot>,
+    /// [`PageSink::kept`]: the page every plot is laid out on, and the pages made.
+    kept: Option<(PageSetup, Vec<Drawing>)>,
 }
 
 /// A page being composed by `set multiplot`: plots overlaid, or one a cell of a layout.
@@ -108,7 +110,25 @@ impl PageSink {
             pages: 0,
             override_noted: false,
             multiplot: None,
+            kept: None,
         }
+    }
+
+    /// A sink that keeps its pages in memory, every one laid out on `page` (the subcommands
+    /// write them with their own output options): [`take_kept`](Self::take_kept).
+    pub fn kept(page: PageSetup) -> Self {
+        Self {
+            kept: Some((page, Vec::new())),
+            ..Self::new(None)
+        }
+    }
+
+    /// The pages a [`kept`](Self::kept) sink holds, taken out of it.
+    pub fn take_kept(&mut self) -> Vec<Drawing> {
+        self.kept
+            .as_mut()
+            .map(|(_, pages)| std::mem::take(pages))
+            .unwrap_or_default()
     }
 
     /// Pages made so far.
@@ -193,6 +213,9 @@ impl PageSink {
     }
 
     fn whole_page(&self) -> PageSetup {
+        if let Some((page, _)) = &self.kept {
+            return *page;
+        }
         let terminal = match (&self.pattern, self.terminal) {
             (Some(p), _) => match Format::from_path(p) {
                 Ok(Format::Pdf) => Terminal::Pdf,
@@ -313,6 +336,10 @@ impl PageSink {
             return Ok(Vec::new());
         }
         self.pages += 1;
+        if let Some((_, pages)) = &mut self.kept {
+            pages.push(drawing);
+            return Ok(Vec::new());
+        }
         let n = self.pages;
         let mut notes = Vec::new();
         if let Some(pattern) = self.pattern.clone() {

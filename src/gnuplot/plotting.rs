@@ -22,7 +22,7 @@ use crate::surface::{
 use std::rc::Rc;
 
 /// What an item draws.
-enum Source {
+pub(super) enum Source {
     /// One expression (`plot`, `splot`), two (parametric `plot`) or three (parametric `splot`):
     /// their text and byte offset.
     Functions(Vec<(String, usize)>),
@@ -39,7 +39,7 @@ enum Source {
 }
 
 /// One comma-separated item of a plot command.
-struct Item {
+pub(super) struct Item {
     source: Source,
     /// `None`: the default title; `Some("")`: `notitle`.
     title: Option<String>,
@@ -52,10 +52,12 @@ struct Item {
     at: usize,
     /// The item's text as typed (the default title).
     text: String,
+    /// The item's own dummy variables (the subcommands mix curves of x and of t in one plot).
+    dummy: Option<[String; 2]>,
 }
 
 /// Ranges typed before the items: their dummy-variable names and ends.
-type Ranges = Vec<(Option<String>, Range)>;
+pub(super) type Ranges = Vec<(Option<String>, Range)>;
 
 impl Session {
     /// `plot …` / `splot …` (the command word already taken).
@@ -184,6 +186,7 @@ impl Session {
             smooth: None,
             at,
             text: String::new(),
+            dummy: None,
         };
         let head_end = c.words[c.pos - 1].end;
         item.text = c.script.text[c.words[first].start..head_end].to_string();
@@ -452,7 +455,7 @@ impl Session {
             .map_err(|e| self.locate(c, at, text, e))
     }
 
-    fn draw_plot(
+    pub(super) fn draw_plot(
         &mut self,
         c: &Cursor<'_>,
         ranges: &Ranges,
@@ -496,7 +499,7 @@ impl Session {
                             .into());
                     }
                     let blocks = read_columns(file, *index, every, &cols)
-                        .map_err(|e| Error::from(c.error_at(item.at, e.to_string())))?;
+                        .map_err(|e| c.placed(item.at, e))?;
                     if bar_style {
                         if cols.len() < 3 {
                             return Err(c
@@ -545,6 +548,7 @@ impl Session {
         }
         let page = self.sink.page_setup();
         let sampler = Sampler::default().with_samples(s.samples.0);
+        let sampler = self.layout.sampler(sampler);
         let mut plot = Plot2d::new()
             .with_page(page)
             .with_sampler(sampler)
@@ -569,6 +573,7 @@ impl Session {
             self.note("a half-open y range is autoscaled at both ends");
         }
         for ((item, points), bar) in items.iter().zip(data).zip(bars) {
+            let dummy = item.dummy.as_ref().unwrap_or(dummy);
             let title = match &item.title {
                 Some(t) => t.clone(),
                 None => default_title(item),
@@ -661,12 +666,10 @@ impl Session {
         if let Some(t) = &s.ylabel {
             plot = plot.with_y_label(t);
         }
-        let built = plot
-            .build()
-            .map_err(|e| Error::from(c.error_at(c.start, e.to_string())))?;
+        let built = plot.build().map_err(|e| c.placed(c.start, e))?;
         let mut drawing = built.drawing;
         self.annotate(&mut drawing, &built.frame)
-            .map_err(|e| Error::from(c.error_at(c.start, e.to_string())))?;
+            .map_err(|e| c.placed(c.start, e))?;
         let notes = self.sink.page(drawing)?;
         for n in notes {
             self.note(&n);
@@ -687,6 +690,7 @@ impl Session {
         let s = self.settings.clone();
         let mut blocks = Vec::new();
         for (k, (item, points)) in items.iter().zip(data).enumerate() {
+            let dummy = item.dummy.as_ref().unwrap_or(dummy);
             let pts: Vec<(f64, f64)> = match (&item.source, points) {
                 (_, Some(runs)) => runs.iter().flatten().map(|p| (p.x, p.y)).collect(),
                 (Source::Functions(exprs), None) => {
@@ -716,7 +720,7 @@ impl Session {
             .iter()
             .map(|(t, at)| self.compile(c, t, *at, &names))
             .collect::<Result<_>>()?;
-        let bad = |e: Error| Error::from(c.error_at(c.start, e.to_string()));
+        let bad = |e: Error| c.placed(c.start, e);
         let mut rng = self.rng.borrow_mut();
         Ok(match f.as_slice() {
             [r] if polar => sample(|t| t, t_range.0, t_range.1, samples)
@@ -766,7 +770,7 @@ impl Session {
         }
     }
 
-    fn draw_splot(
+    pub(super) fn draw_splot(
         &mut self,
         c: &Cursor<'_>,
         ranges: &Ranges,
@@ -796,7 +800,7 @@ impl Session {
         let mut table_blocks = Vec::new();
         let mut key = Vec::new();
         for item in &items {
-            let bad = |e: Error| Error::from(c.error_at(item.at, e.to_string()));
+            let bad = |e: Error| c.placed(item.at, e);
             let sampler: Box<dyn Fn(usize, usize) -> Result<SurfaceGrid>> = match &item.source {
                 Source::Functions(exprs) if exprs.len() == 1 => {
                     any_function = true;
@@ -957,15 +961,15 @@ impl Session {
             key,
             ..SplotOptions::default()
         };
-        let plot = splot(&surfaces, &options)
-            .map_err(|e| Error::from(c.error_at(c.start, e.to_string())))?;
+        let options = self.layout.splot_options(options);
+        let plot = splot(&surfaces, &options).map_err(|e| c.placed(c.start, e))?;
         let mut drawing = plot.drawing.clone();
         self.annotate_3d(&mut drawing, &plot)
-            .map_err(|e| Error::from(c.error_at(c.start, e.to_string())))?;
+            .map_err(|e| c.placed(c.start, e))?;
         if let (Some(title), Some(frame)) = (&s.title, options.frame) {
             let (w, h) = options.page.dimensions();
             add_title(&mut drawing, title, frame.title_at(w, h))
-                .map_err(|e| Error::from(c.error_at(c.start, e.to_string())))?;
+                .map_err(|e| c.placed(c.start, e))?;
         }
         let notes = self.sink.page(drawing)?;
         for n in notes {
@@ -1004,5 +1008,41 @@ fn default_title(item: &Item) -> String {
             Some(u) => format!("\"{}\" using {u}", file.source),
             None => format!("\"{}\"", file.source),
         },
+    }
+}
+
+impl Source {
+    /// Expressions typed on a subcommand's command line (no script text to point into).
+    pub(super) fn expressions<S: AsRef<str>>(texts: &[S]) -> Source {
+        Source::Functions(texts.iter().map(|t| (t.as_ref().to_string(), 0)).collect())
+    }
+
+    /// A whole data file, its default columns.
+    pub(super) fn data_file(file: DataFile) -> Source {
+        Source::Data {
+            file,
+            using: None,
+            using_text: None,
+            index: None,
+            every: Every::default(),
+            matrix: false,
+        }
+    }
+}
+
+impl Item {
+    /// An item of a subcommand's flags: `source` with the default style, titled `text`, with
+    /// its own dummy variables (`None`: the command's).
+    pub(super) fn from_flags(source: Source, text: &str, dummy: Option<[String; 2]>) -> Item {
+        Item {
+            source,
+            title: None,
+            style: None,
+            nosurface: false,
+            smooth: None,
+            at: 0,
+            text: text.to_string(),
+            dummy,
+        }
     }
 }

@@ -17,6 +17,8 @@ pub struct Script {
     pub text: String,
     /// The 1-based physical line of every byte of `text`.
     line_of: Vec<usize>,
+    /// A subcommand's flags, not a script ([`Script::flags`]).
+    from_flags: bool,
 }
 
 /// One unit of work: a command (a byte range of the script's text) or a datablock.
@@ -62,7 +64,25 @@ impl Script {
             name: name.into(),
             text: joined,
             line_of,
+            from_flags: false,
         }
+    }
+
+    /// No text: the command line flags of a subcommand (`trazo plot`, `splot`, `table`) that
+    /// draws through the session. Errors of its commands are not placed in a text: they are
+    /// returned as they are ([`Cursor::placed`](super::words::Cursor::placed)).
+    pub fn flags(name: impl Into<String>) -> Self {
+        Self {
+            name: name.into(),
+            text: String::new(),
+            line_of: Vec::new(),
+            from_flags: true,
+        }
+    }
+
+    /// Whether this is a subcommand's flags ([`Script::flags`]), not a script.
+    pub fn is_flags(&self) -> bool {
+        self.from_flags
     }
 
     /// The same script counted from line `first` (text typed at a prompt, line by line).
@@ -243,7 +263,7 @@ impl Script {
             + 1;
         GnuplotError {
             file: self.name.clone(),
-            line: self.line(at),
+            line: if self.from_flags { 0 } else { self.line(at) },
             command,
             column,
             message,

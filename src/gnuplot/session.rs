@@ -56,6 +56,8 @@ pub struct Session {
     pub(super) print_to: Option<PathBuf>,
     pub(super) labels: BTreeMap<usize, super::annotations::Label>,
     pub(super) arrows: BTreeMap<usize, super::annotations::Arrow>,
+    /// The subcommands' page options (gnuplot's own pages by default).
+    pub(super) layout: super::front_end::Layout,
     capture: bool,
     /// The generator `rand` draws from in 2D plots: one sequence for the session, as gnuplot.
     pub(super) rng: Rc<std::cell::RefCell<crate::expr::Rng>>,
@@ -88,6 +90,7 @@ impl Session {
             print_to: None,
             labels: BTreeMap::new(),
             arrows: BTreeMap::new(),
+            layout: super::front_end::Layout::default(),
             capture: options.capture,
             here: None,
             rng: Rc::default(),
@@ -379,6 +382,10 @@ impl Session {
 
     /// An expression error at its place in the command; other errors at `at`.
     pub(super) fn locate(&self, c: &Cursor<'_>, at: usize, text: &str, e: Error) -> Error {
+        if c.script.is_flags() {
+            // A subcommand's flag: the error quotes the flag's own text.
+            return e;
+        }
         match e {
             Error::Expression {
                 column, message, ..

@@ -273,6 +273,16 @@ impl<'a> Cursor<'a> {
             .error_at(at, self.start, self.end, message.into())
     }
 
+    /// `e`, an error of this command's work, placed at byte `at` (its message under the command
+    /// with a caret); as it is for a subcommand's flags ([`Script::flags`]), which have no text.
+    pub fn placed(&self, at: usize, e: crate::Error) -> crate::Error {
+        if self.script.is_flags() {
+            e
+        } else {
+            self.error_at(at, e.to_string()).into()
+        }
+    }
+
     /// Requires that the command is over.
     ///
     /// # Errors

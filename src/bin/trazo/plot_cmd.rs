@@ -1,10 +1,12 @@
-//! `trazo plot 'sin(x)' -o sin.svg`: gnuplot's `plot` for functions and parametric curves.
+//! `trazo plot 'sin(x)' -o sin.svg`: gnuplot's `plot` for functions and parametric curves, a
+//! front-end of the gnuplot session (`trazo::gnuplot::Session::plot_items`): the flags are its
+//! settings, the page is drawn by the same code as a script's `plot`.
 
 use crate::choices::AspectArg;
 use crate::output::OutputArgs;
 use clap::Args;
-use trazo::expr::{parse_range, Context};
-use trazo::plot::{Aspect, Plot2d, Sampler};
+use trazo::drawing::PageSetup;
+use trazo::gnuplot::{FrontItem, Layout, Session};
 use trazo::{Error, Result};
 
 /// Curve options shared by `trazo plot` and `trazo table`.
@@ -31,24 +33,35 @@ pub struct CurveArgs {
 }
 
 impl CurveArgs {
-    /// The context with every `--define` run in order.
-    pub fn context(&self) -> Result<Context> {
-        let mut ctx = Context::new();
+    /// A session for these curves: the definitions run, the ranges and samples set.
+    pub fn session(&self, page: PageSetup, layout: Layout) -> Result<Session> {
+        self.check_not_empty()?;
+        let mut session = Session::front_end(page, layout);
         for d in &self.defines {
-            ctx.define_all(d)?;
+            session.define_all(d)?;
         }
-        Ok(ctx)
+        if let Some(r) = &self.xrange {
+            session.settings_mut().xrange = session.fixed_range("xrange", r)?;
+        }
+        if let Some(r) = &self.trange {
+            session.settings_mut().trange = session.fixed_range("trange", r)?;
+        }
+        session.settings_mut().samples = (self.samples, self.samples);
+        Ok(session)
     }
 
-    /// The `(x, y)` expression pairs of `--parametric`.
-    pub fn parametric_pairs(&self) -> impl Iterator<Item = (&str, &str)> {
-        self.parametric
+    /// The curves: functions of x first, then the parametric curves.
+    pub fn items(&self) -> Vec<FrontItem> {
+        let functions = self.functions.iter().cloned().map(FrontItem::Function);
+        let parametric = self
+            .parametric
             .chunks_exact(2)
-            .map(|p| (p[0].as_str(), p[1].as_str()))
+            .map(|p| FrontItem::Parametric(p[0].clone(), p[1].clone()));
+        functions.chain(parametric).collect()
     }
 
     /// Checks that there is something to draw.
-    pub fn check_not_empty(&self) -> Result<()> {
+    fn check_not_empty(&self) -> Result<()> {
         if self.functions.is_empty() && self.parametric.is_empty() {
             return Err(Error::invalid(
                 "arguments",
@@ -56,6 +69,14 @@ impl CurveArgs {
             ));
         }
         Ok(())
+    }
+}
+
+/// Passes the session's notes on to standard error.
+pub fn forward_notes(session: &mut Session) {
+    let notes = session.take_stderr();
+    if !notes.is_empty() {
+        eprint!("{notes}");
     }
 }
 
@@ -95,49 +116,24 @@ pub struct PlotArgs {
 /// Runs the command.
 pub fn run(args: PlotArgs) -> Result<()> {
     let c = &args.curves;
-    c.check_not_empty()?;
-    let mut ctx = c.context()?;
     let page = args.out.page_setup()?;
-    let aspect = match args.aspect {
-        AspectArg::Fill => Aspect::Fill,
-        AspectArg::Equal => Aspect::Equal,
+    let layout = Layout {
+        tolerance: Some(args.tolerance),
+        ..Layout::default()
     };
-    let sampler = Sampler::default()
-        .with_samples(c.samples)
-        .with_tolerance(args.tolerance);
-    let mut plot = Plot2d::new()
-        .with_page(page)
-        .with_aspect(aspect)
-        .with_sampler(sampler)
-        .with_key(!args.no_key)
-        .with_zero_axes(!args.no_zero_axes);
-    if let Some(r) = &c.xrange {
-        let (a, b) = parse_range("xrange", r, &mut ctx)?;
-        plot = plot.with_x_range(a, b);
-    }
+    let mut session = c.session(page, layout)?;
     if let Some(r) = &args.yrange {
-        let (a, b) = parse_range("yrange", r, &mut ctx)?;
-        plot = plot.with_y_range(a, b);
+        session.settings_mut().yrange = session.fixed_range("yrange", r)?;
     }
-    if let Some(r) = &c.trange {
-        let (a, b) = parse_range("trange", r, &mut ctx)?;
-        plot = plot.with_t_range(a, b);
-    }
-    for f in &c.functions {
-        plot = plot.with_expression(&ctx, f)?;
-    }
-    for (fx, fy) in c.parametric_pairs() {
-        plot = plot.with_parametric_expressions(&ctx, fx, fy)?;
-    }
-    if let Some(t) = &args.title {
-        plot = plot.with_title(t);
-    }
-    if let Some(t) = &args.xlabel {
-        plot = plot.with_x_label(t);
-    }
-    if let Some(t) = &args.ylabel {
-        plot = plot.with_y_label(t);
-    }
-    let built = plot.build()?;
-    args.out.write(&built.drawing)
+    let s = session.settings_mut();
+    s.key = !args.no_key;
+    // The zero axes are drawn unless asked not to (gnuplot's `set zeroaxis`).
+    s.zero_axes = !args.no_zero_axes;
+    s.equal_axes = args.aspect == AspectArg::Equal;
+    s.title.clone_from(&args.title);
+    s.xlabel.clone_from(&args.xlabel);
+    s.ylabel.clone_from(&args.ylabel);
+    let drawing = session.plot_items(&c.items());
+    forward_notes(&mut session);
+    args.out.write(&drawing?)
 }

@@ -1,17 +1,17 @@
 //! `trazo splot EXPR -o OUT`: gnuplot's splot — a surface z = f(x, y), a parametric surface or a
-//! data grid, drawn as iso lines with exact hidden lines, contours and 3D axes.
+//! data grid, drawn as iso lines with exact hidden lines, contours and 3D axes. A front-end of
+//! the gnuplot session (`trazo::gnuplot::Session::splot_items`): the flags are its settings,
+//! and what gnuplot's pages do not have (the plot fitted to the page, a central projection, a
+//! drawing scale, a back pen, no axes) its [`Layout`].
 
 use crate::output::OutputArgs;
+use crate::plot_cmd::forward_notes;
 use clap::Args;
 use std::path::PathBuf;
 use trazo::drawing::scale::{ScaleChoice, Units};
 use trazo::drawing::{Color, Pen};
-use trazo::expr::{parse_range, Context};
-use trazo::geom::Point3;
-use trazo::surface::{
-    splot, ContourOptions, ContourPlace, GnuplotView, IsoLines, Levels, SplotOptions, SurfaceGrid,
-    SurfacePlot,
-};
+use trazo::gnuplot::{FrontItem, Layout, Range, Session};
+use trazo::surface::{ContourPlace, GnuplotView, Levels};
 use trazo::{Error, Result};
 
 /// Arguments of `trazo splot`.
@@ -106,9 +106,8 @@ fn parse_pair(text: &str, what: &'static str) -> Result<(usize, usize)> {
     }
 }
 
-/// The surfaces to draw, sampled as gnuplot does: with hidden3d an iso grid; without, each
-/// iso-line family sampled at `samples` points, plus an iso grid for contours.
-fn surfaces(args: &SplotArgs, ctx: &mut Context, contours: bool) -> Result<Vec<SurfacePlot>> {
+/// What to draw: the data grid, three expressions in u and v, or one in x and y.
+fn items(args: &SplotArgs) -> Result<Vec<FrontItem>> {
     if let Some(path) = &args.data {
         if !args.expressions.is_empty() {
             return Err(Error::invalid(
@@ -116,92 +115,53 @@ fn surfaces(args: &SplotArgs, ctx: &mut Context, contours: bool) -> Result<Vec<S
                 "give expressions or --data, not both",
             ));
         }
-        let text = trazo::input_text::read_text(path, trazo::input_text::SIDE_FILE_LIMIT)?;
-        let grid = SurfaceGrid::from_data(&text, &path.to_string_lossy())?;
-        let (nu, nv) = grid.size();
-        trazo::limits::check_grid("data", nu, nv)?;
-        return Ok(vec![SurfacePlot::new(grid)]);
+        return Ok(vec![FrontItem::Data(path.clone())]);
     }
-    let (iu, iv) = parse_pair(&args.isosamples, "isosamples")?;
-    let (su, sv) = parse_pair(&args.samples, "samples")?;
-    // Every grid to be sampled, checked before any is allocated.
-    if args.hidden3d || contours {
-        trazo::limits::check_grid("isosamples", iu, iv)?;
-    }
-    if !args.hidden3d {
-        trazo::limits::check_grid("samples × isosamples", su, iv)?;
-        trazo::limits::check_grid("samples × isosamples", iu, sv)?;
-    }
-    let sample: Box<dyn Fn(usize, usize) -> Result<SurfaceGrid>> = if args.parametric {
+    if args.parametric {
         let [ex, ey, ez] = args.expressions.as_slice() else {
             return Err(Error::invalid(
                 "splot",
                 "--parametric takes three expressions x(u,v) y(u,v) z(u,v)",
             ));
         };
-        let f = [ex, ey, ez]
-            .map(|e| ctx.compile(e, &["u", "v"]))
-            .into_iter()
-            .collect::<Result<Vec<_>>>()?;
-        let u = args
-            .urange
-            .as_deref()
-            .map_or(Ok((-5.0, 5.0)), |r| parse_range("u range", r, ctx))?;
-        let v = args
-            .vrange
-            .as_deref()
-            .map_or(Ok((-5.0, 5.0)), |r| parse_range("v range", r, ctx))?;
-        Box::new(move |nu, nv| {
-            let xyz = |a: f64, b: f64| {
-                let args = [a, b];
-                Point3::new(f[0].eval(&args), f[1].eval(&args), f[2].eval(&args))
-            };
-            SurfaceGrid::parametric(xyz, u, v, nu, nv)
-        })
-    } else {
-        let [e] = args.expressions.as_slice() else {
-            return Err(Error::invalid(
-                "splot",
-                "expected one expression in x and y (or --parametric with three)",
-            ));
-        };
-        let f = ctx.compile(e, &["x", "y"])?;
-        let x = args
-            .xrange
-            .as_deref()
-            .map_or(Ok((-10.0, 10.0)), |r| parse_range("x range", r, ctx))?;
-        let y = args
-            .yrange
-            .as_deref()
-            .map_or(Ok((-10.0, 10.0)), |r| parse_range("y range", r, ctx))?;
-        Box::new(move |nx, ny| SurfaceGrid::function(|a, b| f.eval(&[a, b]), x, y, nx, ny))
+        return Ok(vec![FrontItem::ParametricSurface([
+            ex.clone(),
+            ey.clone(),
+            ez.clone(),
+        ])]);
+    }
+    let [e] = args.expressions.as_slice() else {
+        return Err(Error::invalid(
+            "splot",
+            "expected one expression in x and y (or --parametric with three)",
+        ));
     };
-    if args.hidden3d {
-        return Ok(vec![SurfacePlot::new(sample(iu, iv)?)]);
-    }
-    let mut out = vec![
-        SurfacePlot::new(sample(su, iv)?)
-            .with_lines(IsoLines::AlongU)
-            .with_contours(false),
-        SurfacePlot::new(sample(iu, sv)?)
-            .with_lines(IsoLines::AlongV)
-            .with_contours(false),
-    ];
-    if contours {
-        out.push(SurfacePlot::new(sample(iu, iv)?).with_lines(IsoLines::None));
-    }
-    Ok(out)
+    Ok(vec![FrontItem::Surface(e.clone())])
 }
 
-/// Runs the command.
-pub fn run(args: SplotArgs) -> Result<()> {
-    let page = args.out.page_setup()?;
-    let mut ctx = Context::new();
-    for d in &args.define {
-        ctx.define_all(d)?;
+/// The sampling flags as gnuplot's `set samples` and `set isosamples`, every grid they make
+/// checked before any is allocated: with hidden3d an iso grid; without, each iso-line family
+/// sampled at `samples` points, plus the iso grid for contours.
+fn set_sampling(args: &SplotArgs, session: &mut Session) -> Result<()> {
+    let (iu, iv) = parse_pair(&args.isosamples, "isosamples")?;
+    let (su, sv) = parse_pair(&args.samples, "samples")?;
+    if args.data.is_none() {
+        if args.hidden3d || args.contour.is_some() {
+            trazo::limits::check_grid("isosamples", iu, iv)?;
+        }
+        if !args.hidden3d {
+            trazo::limits::check_grid("samples × isosamples", su, iv)?;
+            trazo::limits::check_grid("samples × isosamples", iu, sv)?;
+        }
     }
-    let view: GnuplotView = args.view.parse()?;
-    let units = args.units;
+    let s = session.settings_mut();
+    s.isosamples = (iu, iv);
+    s.samples = (su, sv);
+    Ok(())
+}
+
+/// The page options gnuplot's pages do not have.
+fn layout(args: &SplotArgs) -> Result<Layout> {
     let scale = match args.scale.as_str() {
         "fit" if args.units != Units::Millimetre => {
             return Err(Error::invalid(
@@ -210,50 +170,68 @@ pub fn run(args: SplotArgs) -> Result<()> {
             ))
         }
         "fit" => None,
-        s => Some((s.parse::<ScaleChoice>()?, units)),
+        s => Some((s.parse::<ScaleChoice>()?, args.units)),
     };
-    let contour = match args.contour {
-        Some(place) => Some(ContourOptions {
-            place,
-            levels: args.levels.parse::<Levels>()?,
-            per_level: !args.single_contour_layer,
-            smooth: args.smooth,
-        }),
-        None => None,
-    };
-    let surfaces = surfaces(&args, &mut ctx, contour.is_some())?;
-    let range = |r: &Option<String>, what, ctx: &mut Context| {
-        r.as_deref().map(|r| parse_range(what, r, ctx)).transpose()
-    };
-    let parametric_or_data = args.parametric || args.data.is_some();
-    let options = SplotOptions {
-        view,
+    Ok(Layout {
+        fit_to_page: true,
         perspective: args.perspective,
-        hidden3d: args.hidden3d,
-        xrange: if parametric_or_data {
-            range(&args.xrange, "x range", &mut ctx)?
-        } else {
-            Some(range(&args.xrange, "x range", &mut ctx)?.unwrap_or((-10.0, 10.0)))
-        },
-        yrange: if parametric_or_data {
-            range(&args.yrange, "y range", &mut ctx)?
-        } else {
-            Some(range(&args.yrange, "y range", &mut ctx)?.unwrap_or((-10.0, 10.0)))
-        },
-        zrange: range(&args.zrange, "z range", &mut ctx)?,
-        ticslevel: args.ticslevel,
-        contour,
-        axes: !args.no_axes,
-        page,
-        pen: Pen::default(),
+        no_axes: args.no_axes,
+        single_contour_layer: args.single_contour_layer,
         back_pen: args.back_pen.map(|number| Pen {
             number,
             color: Color::rgb(90, 110, 170),
             width: 0.25,
         }),
         scale,
-        ..SplotOptions::default()
+        ..Layout::default()
+    })
+}
+
+/// Runs the command.
+pub fn run(args: SplotArgs) -> Result<()> {
+    let page = args.out.page_setup()?;
+    let mut session = Session::front_end(page, layout(&args)?);
+    for d in &args.define {
+        session.define_all(d)?;
+    }
+    let view: GnuplotView = args.view.parse()?;
+    let levels = args.levels.parse::<Levels>()?;
+    let items = items(&args)?;
+    set_sampling(&args, &mut session)?;
+    let mut range = |r: &Option<String>, what| -> Result<Option<Range>> {
+        r.as_deref()
+            .map(|r| session.fixed_range(what, r))
+            .transpose()
     };
-    let plot = splot(&surfaces, &options)?;
-    args.out.write(&plot.drawing)
+    let (x, y, z) = (
+        range(&args.xrange, "x range")?,
+        range(&args.yrange, "y range")?,
+        range(&args.zrange, "z range")?,
+    );
+    let (u, v) = (
+        range(&args.urange, "u range")?,
+        range(&args.vrange, "v range")?,
+    );
+    let s = session.settings_mut();
+    // Functions are sampled on -10:10 by default, parametric surfaces on -5:5 in u and v;
+    // the ranges of those and of data grids are autoscaled from what is drawn.
+    s.xrange = x.unwrap_or_default();
+    s.yrange = y.unwrap_or_default();
+    s.zrange = z.unwrap_or_default();
+    s.urange = u.unwrap_or(s.urange);
+    s.vrange = v.unwrap_or(s.vrange);
+    s.parametric = args.parametric;
+    s.view = view;
+    s.hidden3d = args.hidden3d;
+    // The cells that bend over keep no diagonal (gnuplot's `set hidden3d nobentover`).
+    s.bentover = false;
+    s.ticslevel = args.ticslevel;
+    s.contour = args.contour;
+    s.levels = levels;
+    s.smooth_contours = args.smooth;
+    // No key of surfaces: the page is the surface (the contour levels keep theirs).
+    s.key = false;
+    let drawing = session.splot_items(&items);
+    forward_notes(&mut session);
+    args.out.write(&drawing?)
 }

@@ -1,12 +1,13 @@
 //! `trazo table 'sin(x)' --xrange 0:pi --samples 10`: gnuplot's `table` terminal, the sampled
-//! points printed as text instead of drawn.
+//! points printed as text instead of drawn — the gnuplot session's `set table` of the curves
+//! (`trazo::gnuplot::Session::table_items`).
 
-use crate::plot_cmd::CurveArgs;
+use crate::plot_cmd::{forward_notes, CurveArgs};
 use clap::Args;
 use std::path::PathBuf;
 use trazo::backend::write_file_atomic;
-use trazo::expr::{parse_range, sample, table, DEFAULT_ZERO};
-use trazo::plot::{DEFAULT_T_RANGE, DEFAULT_X_RANGE};
+use trazo::drawing::PageSetup;
+use trazo::gnuplot::Layout;
 use trazo::Result;
 
 /// Arguments of `trazo table`.
@@ -22,33 +23,10 @@ pub struct TableArgs {
 /// The table text: one `Curve N, M points` block a curve (functions first, then parametric
 /// curves), blocks separated by an empty line.
 pub fn table_text(c: &CurveArgs) -> Result<String> {
-    c.check_not_empty()?;
-    let mut ctx = c.context()?;
-    let (x0, x1) = match &c.xrange {
-        Some(r) => parse_range("xrange", r, &mut ctx)?,
-        None => DEFAULT_X_RANGE,
-    };
-    let (t0, t1) = match &c.trange {
-        Some(r) => parse_range("trange", r, &mut ctx)?,
-        None => DEFAULT_T_RANGE,
-    };
-    let mut blocks = Vec::new();
-    for f in &c.functions {
-        let compiled = ctx.compile(f, &["x"])?;
-        let points = sample(|x| compiled.eval(&[x]), x0, x1, c.samples)?;
-        blocks.push(table(blocks.len(), &points, DEFAULT_ZERO));
-    }
-    for (fx, fy) in c.parametric_pairs() {
-        let cx = ctx.compile(fx, &["t"])?;
-        let cy = ctx.compile(fy, &["t"])?;
-        let ts = sample(|t| t, t0, t1, c.samples)?;
-        let points: Vec<(f64, f64)> = ts
-            .iter()
-            .map(|&(t, _)| (cx.eval(&[t]), cy.eval(&[t])))
-            .collect();
-        blocks.push(table(blocks.len(), &points, DEFAULT_ZERO));
-    }
-    Ok(blocks.join("\n"))
+    let mut session = c.session(PageSetup::default(), Layout::default())?;
+    let text = session.table_items(&c.items());
+    forward_notes(&mut session);
+    text
 }
 
 /// Runs the command.
