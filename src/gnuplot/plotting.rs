@@ -154,15 +154,7 @@ impl Session {
         let at = c.offset();
         let first = c.pos;
         let source = if let Some(Kind::Str(_)) | Some(Kind::Dollar(_)) = c.peek().map(|w| &w.kind) {
-            let file = self.data_source(c)?;
-            Source::Data {
-                file,
-                using: None,
-                using_text: None,
-                index: None,
-                every: Every::default(),
-                matrix: false,
-            }
+            Source::data_file(self.data_source(c)?)
         } else {
             let mut exprs = Vec::new();
             for k in 0..per_item {

@@ -1,12 +1,12 @@
 //! [`SurfaceGrid`]: a surface sampled on a rectangular grid of nodes (gnuplot's "grid data"),
-//! from a function z = f(x, y), a parametric surface, or a data file.
+//! from a function z = f(x, y), a parametric surface, or a data file (read by `gnuplot`).
 //!
 //! Node `(i, j)` is the `i`-th point of the `j`-th iso line: `i` runs along u (x for z = f(x, y)),
 //! `j` along v (y). A node may be *undefined* (the function was not finite there, or the data
 //! file had `?`); cells touching an undefined node are dropped and so are iso-line segments
 //! ending at one, which leaves holes rather than spikes.
 
-use crate::error::{Error, Location, Result};
+use crate::error::{Error, Result};
 use crate::geom::Point3;
 use crate::model::{Mesh, Winding};
 use crate::scene::{EdgeSelection, Model};
@@ -135,100 +135,6 @@ impl SurfaceGrid {
         Self::new(nu, nv, points)
     }
 
-    /// Reads gnuplot's grid data: lines of `x y z` (extra columns ignored), one iso line per
-    /// block, blocks separated by one or more blank lines, `#` starting a comment. A `?` in a
-    /// column marks an undefined node. `source` names the input in messages.
-    ///
-    /// # Errors
-    /// [`Error::Parse`] naming the line for a bad number, a non-finite one, fewer than three
-    /// columns, or a block whose length differs from the first; for fewer than two blocks or
-    /// two points a block (line 0).
-    pub fn from_data(text: &str, source: &str) -> Result<Self> {
-        let mut blocks: Vec<Vec<Option<Point3>>> = Vec::new();
-        let mut open = false;
-        for (n, raw) in text.lines().enumerate() {
-            let line_no = n + 1;
-            let at = || Location::new(source, line_no);
-            let line = raw.split('#').next().unwrap_or("").trim();
-            if line.is_empty() {
-                if raw.trim().is_empty() {
-                    open = false;
-                }
-                continue;
-            }
-            let cols: Vec<&str> = line.split_whitespace().collect();
-            if cols.len() < 3 {
-                return Err(Error::parse(
-                    at(),
-                    format!(
-                        "'{}': expected three columns x y z",
-                        crate::input_text::quote(line)
-                    ),
-                ));
-            }
-            let mut xyz = [0.0; 3];
-            let mut missing = false;
-            for (k, c) in cols[..3].iter().enumerate() {
-                if *c == "?" {
-                    missing = true;
-                    continue;
-                }
-                match c.parse::<f64>() {
-                    Ok(v) if v.is_finite() => xyz[k] = v,
-                    _ => {
-                        return Err(Error::parse(
-                            at(),
-                            format!("'{c}': expected a finite number or ? in column {}", k + 1),
-                        ))
-                    }
-                }
-            }
-            if !open {
-                if let (Some(first), Some(last)) = (blocks.first(), blocks.last()) {
-                    if last.len() != first.len() {
-                        return Err(Error::parse(
-                            at(),
-                            format!(
-                                "the block before this line has {} points, the first block {}",
-                                last.len(),
-                                first.len()
-                            ),
-                        ));
-                    }
-                }
-                blocks.push(Vec::new());
-                open = true;
-            }
-            let point = (!missing).then(|| Point3::from_array(xyz));
-            blocks.last_mut().expect("a block is open").push(point);
-            if blocks.len() > 1 && blocks.last().map(Vec::len) > blocks.first().map(Vec::len) {
-                return Err(Error::parse(
-                    at(),
-                    format!(
-                        "this block is longer than the first one ({} points)",
-                        blocks[0].len()
-                    ),
-                ));
-            }
-        }
-        let whole = Location::new(source, 0);
-        let nu = blocks.first().map_or(0, Vec::len);
-        if blocks.len() < 2 || nu < 2 {
-            return Err(Error::parse(
-                whole,
-                "expected at least two blocks of at least two points, separated by blank lines",
-            ));
-        }
-        if blocks.last().map(Vec::len) != Some(nu) {
-            return Err(Error::parse(
-                Location::new(source, text.lines().count()),
-                format!("the last block has fewer points than the first ({nu})"),
-            ));
-        }
-        let nv = blocks.len();
-        Self::new(nu, nv, blocks.into_iter().flatten().collect())
-    }
-
     /// Nodes along u and along v.
     pub fn size(&self) -> (usize, usize) {
         (self.nu, self.nv)
@@ -335,23 +241,6 @@ mod tests {
             assert!(n.z > 0.0, "{n}");
         }
         assert!(!g.to_model("s").closed);
-    }
-
-    #[test]
-    fn data_blocks_make_rows_and_errors_name_the_line() {
-        let text = "# x y z\n0 0 1\n1 0 2\n\n0 1 3\n1 1 ?\n";
-        let g = SurfaceGrid::from_data(text, "d.dat").unwrap();
-        assert_eq!(g.size(), (2, 2));
-        assert_eq!(g.point(0, 1), Some(Point3::new(0.0, 1.0, 3.0)));
-        assert_eq!(g.point(1, 1), None);
-        let bad = SurfaceGrid::from_data("0 0 1\n1 0 x\n\n0 1 1\n1 1 1\n", "d.dat").unwrap_err();
-        assert!(bad.to_string().starts_with("d.dat:2:"), "{bad}");
-        let short = SurfaceGrid::from_data("0 0 1\n1 0 1\n\n0 1 1\n", "d.dat").unwrap_err();
-        assert!(short.to_string().starts_with("d.dat:4:"), "{short}");
-        let long = SurfaceGrid::from_data("0 0 1\n1 0 1\n\n0 1 1\n1 1 1\n2 1 1\n", "d.dat");
-        assert!(long.unwrap_err().to_string().starts_with("d.dat:6:"));
-        let inf = SurfaceGrid::from_data("0 0 inf\n1 0 1\n\n0 1 1\n1 1 1\n", "d.dat");
-        assert!(inf.unwrap_err().to_string().starts_with("d.dat:1:"));
     }
 
     #[test]
