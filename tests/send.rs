@@ -14,13 +14,15 @@
 
 use std::fs::File;
 use std::io::{Read, Write};
-use std::os::fd::{AsRawFd, FromRawFd};
+use std::os::fd::AsRawFd;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
+
+mod common;
 
 /// A pseudo-terminal: the master for the simulator, the slave kept open so that the line
 /// stays up before and after `trazo` uses it.
@@ -31,36 +33,19 @@ struct Pty {
 }
 
 fn open_pty() -> Pty {
-    let (mut master, mut slave) = (0, 0);
-    // SAFETY: openpty writes two descriptors; the name, termios and winsize pointers are null.
-    let rc = unsafe {
-        libc::openpty(
-            &mut master,
-            &mut slave,
-            std::ptr::null_mut(),
-            std::ptr::null(),
-            std::ptr::null(),
-        )
-    };
-    assert_eq!(rc, 0, "openpty failed");
-    // Not inherited by the trazo processes (of this test or others running at the same time):
-    // a hang-up must reach trazo when the simulator closes the master.
-    // SAFETY: fcntl on the descriptors just opened.
-    unsafe {
-        assert_eq!(libc::fcntl(master, libc::F_SETFD, libc::FD_CLOEXEC), 0);
-        assert_eq!(libc::fcntl(slave, libc::F_SETFD, libc::FD_CLOEXEC), 0);
-    }
+    // Close-on-exec: not inherited by the trazo processes (of this test or others running at
+    // the same time): a hang-up must reach trazo when the simulator closes the master.
+    let (master, slave) = common::pty::openpty();
     // Raw mode, so that nothing is echoed or translated before trazo configures the port.
     // SAFETY: plain termios calls on the descriptor just opened.
     unsafe {
         let mut t: libc::termios = std::mem::zeroed();
-        assert_eq!(libc::tcgetattr(slave, &mut t), 0);
+        assert_eq!(libc::tcgetattr(slave.as_raw_fd(), &mut t), 0);
         libc::cfmakeraw(&mut t);
-        assert_eq!(libc::tcsetattr(slave, libc::TCSANOW, &t), 0);
+        assert_eq!(libc::tcsetattr(slave.as_raw_fd(), libc::TCSANOW, &t), 0);
     }
-    let path = std::fs::read_link(format!("/proc/self/fd/{slave}")).expect("pty name");
-    // SAFETY: the descriptors are ours, each owned by one File.
-    let (master, slave) = unsafe { (File::from_raw_fd(master), File::from_raw_fd(slave)) };
+    let path =
+        std::fs::read_link(format!("/proc/self/fd/{}", slave.as_raw_fd())).expect("pty name");
     Pty {
         master,
         _slave: slave,

@@ -1,9 +1,10 @@
 //! `trazo gnuplot [FILE...] [-e CMDS] [-o OUT]`: gnuplot's command language (see
 //! `trazo::gnuplot`). Files run in order, then the `-e` commands; with neither, commands come
-//! from standard input: a `gnuplot> ` prompt on a terminal, the whole stream from a pipe.
+//! from standard input: a `gnuplot> ` prompt with line editing and history on a terminal
+//! (`gnuplot_prompt`), the whole stream from a pipe.
 
 use clap::Args;
-use std::io::{BufRead, IsTerminal, Write};
+use std::io::{BufRead, IsTerminal};
 use std::path::PathBuf;
 use trazo::gnuplot::{Session, SessionOptions};
 use trazo::Result;
@@ -56,7 +57,7 @@ fn run_all(session: &mut Session, args: &GnuplotArgs) -> Result<()> {
     }
     let stdin = std::io::stdin();
     if stdin.is_terminal() {
-        interactive(session)
+        crate::gnuplot_prompt::interactive(session)
     } else {
         let mut text = String::new();
         for line in stdin.lock().lines() {
@@ -65,72 +66,4 @@ fn run_all(session: &mut Session, args: &GnuplotArgs) -> Result<()> {
         }
         session.run_text("<stdin>", &text).map(|_| ())
     }
-}
-
-/// The prompt: a command per line (lines ending in `\` or inside an open `{` continue), an
-/// error is shown and the session goes on, as in gnuplot.
-fn interactive(session: &mut Session) -> Result<()> {
-    let stdin = std::io::stdin();
-    let mut lines = stdin.lock().lines();
-    let mut line_no = 0;
-    loop {
-        print!("gnuplot> ");
-        std::io::stdout().flush()?;
-        let mut text = String::new();
-        let first = line_no + 1;
-        loop {
-            let Some(line) = lines.next() else {
-                println!();
-                return Ok(());
-            };
-            let line = line?;
-            line_no += 1;
-            text.push_str(&line);
-            text.push('\n');
-            if line.ends_with('\\') || open_braces(&text) > 0 {
-                print!("> ");
-                std::io::stdout().flush()?;
-                continue;
-            }
-            break;
-        }
-        match session.run_text_at("<stdin>", &text, first) {
-            Ok(true) => {}
-            Ok(false) => return Ok(()),
-            Err(e) => eprintln!("{e}"),
-        }
-    }
-}
-
-/// `{` minus `}` outside strings and comments.
-fn open_braces(text: &str) -> i64 {
-    let mut depth = 0;
-    let mut quote = None;
-    let mut comment = false;
-    let mut escaped = false;
-    for c in text.chars() {
-        if comment {
-            comment = c != '\n';
-            continue;
-        }
-        match quote {
-            Some(q) => {
-                if escaped {
-                    escaped = false;
-                } else if c == '\\' && q == '"' {
-                    escaped = true;
-                } else if c == q || c == '\n' {
-                    quote = None;
-                }
-            }
-            None => match c {
-                '"' | '\'' => quote = Some(c),
-                '#' => comment = true,
-                '{' => depth += 1,
-                '}' => depth -= 1,
-                _ => {}
-            },
-        }
-    }
-    depth
 }

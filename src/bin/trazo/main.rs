@@ -2,6 +2,7 @@
 
 pub(crate) mod choices;
 pub(crate) mod gnuplot_cmd;
+pub(crate) mod gnuplot_prompt;
 pub(crate) mod output;
 pub(crate) mod plot_cmd;
 pub(crate) mod plotter_cmd;
