@@ -263,3 +263,201 @@ impl Session {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::drawing::PaperSize;
+
+    fn page() -> PageSetup {
+        PageSetup::default()
+            .with_size(PaperSize::Custom {
+                width: 200.0,
+                height: 150.0,
+            })
+            .with_margin(5.0)
+    }
+
+    fn session(layout: Layout) -> Session {
+        Session::front_end(page(), layout)
+    }
+
+    /// What the script's own command draws in a session with the same page.
+    fn from_script(script: &str) -> (Drawing, Settings) {
+        let mut s = session(Layout::default());
+        s.run_text("t.gp", script).unwrap();
+        let mut pages = s.sink.take_kept();
+        assert_eq!(pages.len(), 1, "{script}");
+        (pages.remove(0), s.settings().clone())
+    }
+
+    #[test]
+    fn items_draw_what_the_scripts_commands_draw() {
+        let f = |t: &str| FrontItem::Function(t.into());
+        let cases: Vec<(&str, Vec<FrontItem>, bool)> = vec![
+            (
+                "set zeroaxis; plot [-2:3] sin(x), x**2/4",
+                vec![f("sin(x)"), f("x**2/4")],
+                false,
+            ),
+            (
+                "set parametric; set trange [0:2*pi]; plot cos(t), sin(t)",
+                vec![FrontItem::Parametric("cos(t)".into(), "sin(t)".into())],
+                false,
+            ),
+            (
+                "set hidden3d; set contour both; set isosamples 12; splot x*y",
+                vec![FrontItem::Surface("x*y".into())],
+                true,
+            ),
+            (
+                "set contour base; set cntrparam levels 3; splot x**2-y**2",
+                vec![FrontItem::Surface("x**2-y**2".into())],
+                true,
+            ),
+            (
+                "set parametric; set hidden3d; splot cos(u)*cos(v), sin(u)*cos(v), sin(v)",
+                vec![FrontItem::ParametricSurface([
+                    "cos(u)*cos(v)".into(),
+                    "sin(u)*cos(v)".into(),
+                    "sin(v)".into(),
+                ])],
+                true,
+            ),
+        ];
+        for (script, items, splot) in cases {
+            let (want, settings) = from_script(script);
+            let mut s = session(Layout::default());
+            *s.settings_mut() = settings;
+            if !splot {
+                // The command's own range, as a setting.
+                if script.contains("[-2:3]") {
+                    s.settings_mut().xrange = Range::fixed(-2.0, 3.0);
+                }
+            }
+            let got = if splot {
+                s.splot_items(&items).unwrap()
+            } else {
+                s.plot_items(&items).unwrap()
+            };
+            assert!(got.layers.iter().map(|l| l.polylines.len()).sum::<usize>() > 10);
+            assert_eq!(got, want, "{script}");
+        }
+    }
+
+    #[test]
+    fn tables_are_the_scripts_tables() {
+        let mut s = session(Layout::default());
+        s.run_text("t.gp", "set samples 5; set table; plot [0:1] x**2, exp(x)")
+            .unwrap();
+        let want = s.take_stdout();
+        let mut s = session(Layout::default());
+        s.settings_mut().samples = (5, 5);
+        s.settings_mut().xrange = s.fixed_range("xrange", "0:1").unwrap();
+        let items = [
+            FrontItem::Function("x**2".into()),
+            FrontItem::Function("exp(x)".into()),
+        ];
+        assert_eq!(s.table_items(&items).unwrap(), want);
+        assert!(want.starts_with("Curve 0, 5 points\ni x=0 y=0\ni x=0.25 y=0.0625\n"));
+        // A drawing after the table is a drawing again.
+        assert!(s.plot_items(&items).is_ok());
+    }
+
+    #[test]
+    fn a_plot_mixes_curves_of_x_and_of_t() {
+        let mut s = session(Layout::default());
+        let page = s
+            .plot_items(&[
+                FrontItem::Function("sin(x)".into()),
+                FrontItem::Parametric("cos(t)".into(), "sin(t)".into()),
+            ])
+            .unwrap();
+        assert!(page.layer("curve 1: sin(x)").is_some());
+        assert!(page.layer("curve 2: cos(t), sin(t)").is_some());
+        // Both are named by their own variable: `t` in a function of x is an error.
+        let e = s
+            .plot_items(&[FrontItem::Function("sin(t)".into())])
+            .unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "unknown variable `t` at column 5\n  sin(t)\n      ^"
+        );
+    }
+
+    /// The drawing's extent: its lower left and upper right corners.
+    fn extent(d: &Drawing) -> (f64, f64, f64, f64) {
+        let (lo, hi) = d.bounds().expect("something drawn");
+        (lo.x, lo.y, hi.x, hi.y)
+    }
+
+    #[test]
+    fn the_layout_fits_a_3d_plot_to_the_page() {
+        let items = [FrontItem::Surface("x*y".into())];
+        let gnuplot_page = session(Layout::default()).splot_items(&items).unwrap();
+        let fitted = session(Layout {
+            fit_to_page: true,
+            ..Layout::default()
+        })
+        .splot_items(&items)
+        .unwrap();
+        assert_ne!(gnuplot_page, fitted);
+        // Fitted: the picture touches the margins on two opposite sides and stays inside.
+        let (x0, y0, x1, y1) = extent(&fitted);
+        let eps = 1e-6;
+        assert!(x0 >= 5.0 - eps && y0 >= 5.0 - eps && x1 <= 195.0 + eps && y1 <= 145.0 + eps);
+        let touches_x = (x0 - 5.0).abs() < 1e-3 && (x1 - 195.0).abs() < 1e-3;
+        let touches_y = (y0 - 5.0).abs() < 1e-3 && (y1 - 145.0).abs() < 1e-3;
+        assert!(touches_x || touches_y, "{:?}", extent(&fitted));
+        // No axes: only the surface (and nothing named axes or labels).
+        let bare = session(Layout {
+            fit_to_page: true,
+            no_axes: true,
+            ..Layout::default()
+        })
+        .splot_items(&items)
+        .unwrap();
+        assert!(fitted.layer("axes").is_some() && fitted.layer("labels").is_some());
+        let names: Vec<&str> = bare.layers.iter().map(|l| l.name.as_str()).collect();
+        assert_eq!(names, ["surface"]);
+    }
+
+    #[test]
+    fn data_grids_are_read_with_gnuplots_rules_and_errors_name_the_line() {
+        let dir = std::env::temp_dir().join(format!("trazo-front-end-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let splot = |name: &str, text: &str| {
+            let path = dir.join(name);
+            std::fs::write(&path, text).unwrap();
+            let mut s = session(Layout {
+                fit_to_page: true,
+                ..Layout::default()
+            });
+            s.splot_items(&[FrontItem::Data(path)])
+                .map_err(|e| e.to_string())
+        };
+        // Comments, `?` and `nan` (missing), two blank lines between blocks: one grid.
+        let grid = "# x y z\n0 0 1\n1 0 2\n\n\n0 1 ?\n1 1 nan\n\n0 2 3\n1 2 4\n";
+        assert!(splot("ok.dat", grid).is_ok());
+        let e = splot("bad.dat", "0 0 1\n1 0 2\n\n0 1 3\n1 1 zz\n").unwrap_err();
+        assert!(
+            e.ends_with("bad.dat:5: column 3 is `zz`, not a number"),
+            "{e}"
+        );
+        let e = splot("short.dat", "0 0 1\n1 0 2\n\n0 1 3\n").unwrap_err();
+        assert!(
+            e.ends_with("short.dat:4: this block (iso line) has 1 points, the first one 2: every block needs the same number"),
+            "{e}"
+        );
+        let e = splot("two.dat", "0 0\n1 0\n").unwrap_err();
+        assert!(
+            e.ends_with("two.dat:1: using column 3, but this line has 2 columns"),
+            "{e}"
+        );
+        let e = splot("one.dat", "0 0 1\n1 0 2\n").unwrap_err();
+        assert!(e.contains("one.dat: "), "the file is named: {e}");
+        let e = splot("missing.dat", "").unwrap_err();
+        assert!(e.contains("missing.dat"), "{e}");
+        std::fs::remove_dir_all(&dir).ok();
+    }
+}
