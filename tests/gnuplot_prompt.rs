@@ -173,6 +173,11 @@ fn a_session_at_the_prompt() {
     p.type_keys("\x1b[A\r");
     p.expect("print 7\n7\n");
     p.expect("gnuplot> ");
+    // Lines typed ahead (or pasted without bracketed paste) each run in turn.
+    p.type_keys("print 11\rprint 12\r");
+    p.expect("\n11\n");
+    p.expect("\n12\n");
+    p.expect("gnuplot> ");
     // Ctrl-D on an empty line ends the session.
     p.type_keys("\x04");
     let all = plain(&p.output.lock().unwrap());
@@ -195,7 +200,7 @@ fn a_session_at_the_prompt() {
     let mut p = Prompt::start(&home);
     p.expect("gnuplot> ");
     p.type_keys("\x1b[A\r");
-    p.expect("print 7\n7\n");
+    p.expect("print 12\n12\n");
     p.expect("gnuplot> ");
     p.type_keys("exit\r");
     assert_eq!(p.finish(), Some(0));
