@@ -6,7 +6,7 @@
 //!
 //! ```
 //! use trazo::drawing::PageSetup;
-//! use trazo::gnuplot::{FrontItem, Layout, Range, Session};
+//! use trazo::gnuplot::{FrontItem, Layout, Session};
 //! let mut session = Session::front_end(PageSetup::default(), Layout::default());
 //! session.define_all("w = 2")?;
 //! session.settings_mut().xrange = session.fixed_range("xrange", "0:pi")?;

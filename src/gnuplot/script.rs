@@ -70,7 +70,7 @@ impl Script {
 
     /// No text: the command line flags of a subcommand (`trazo plot`, `splot`, `table`) that
     /// draws through the session. Errors of its commands are not placed in a text: they are
-    /// returned as they are ([`Cursor::placed`](super::words::Cursor::placed)).
+    /// returned as they are, without a quote of the text and a caret.
     pub fn flags(name: impl Into<String>) -> Self {
         Self {
             name: name.into(),
