@@ -149,6 +149,6 @@ mod tests {
         assert_eq!(open_braces("if (1) {\n"), 1);
         assert_eq!(open_braces("if (1) { print 1 }\n"), 0);
         assert_eq!(open_braces("print \"{\" # {\n"), 0);
-        assert_eq!(open_braces("print '\\'' {\n"), 1);
+        assert_eq!(open_braces("print 'it''s' {\n"), 1);
     }
 }
