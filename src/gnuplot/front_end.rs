@@ -188,10 +188,14 @@ impl Session {
         });
         self.draw_items("trazo splot", items, true)
             .map_err(|e| match (e, &file) {
-                // The grid's shape is the file's: name it.
-                (e @ Error::Invalid { .. }, Some(path)) => {
-                    Error::parse(Location::new(path, 0), e.to_string())
-                }
+                // The grid's shape and values are the file's: name it.
+                (
+                    e @ Error::Invalid {
+                        what: "data grid" | "surface grid" | "surface",
+                        ..
+                    },
+                    Some(path),
+                ) => Error::parse(Location::new(path, 0), e.to_string()),
                 (e, _) => e,
             })?;
         self.take_page("splot")

@@ -39,7 +39,8 @@ enum Command {
     Plot(Box<plot_cmd::PlotArgs>),
     /// Draw a surface (gnuplot's splot) with exact hidden lines, contours and 3D axes.
     Splot(Box<splot_cmd::SplotArgs>),
-    /// Run gnuplot scripts: files, -e commands, a pipe or a prompt (gnuplot's command language).
+    /// Run gnuplot scripts: files, -e commands, a pipe, or a prompt with line editing and history
+    /// (gnuplot's command language).
     Gnuplot(gnuplot_cmd::GnuplotArgs),
     /// Print sampled values of functions (gnuplot's table terminal).
     Table(table_cmd::TableArgs),
