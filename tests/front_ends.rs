@@ -68,6 +68,20 @@ fn table_prints_what_a_scripts_set_table_prints() {
     );
     assert_eq!(sub.stdout, script.stdout);
     assert_eq!(String::from_utf8_lossy(&sub.stdout).lines().count(), 6);
+    // `rand` runs one sequence through the samples (it gave one value at every sample).
+    let sub = trazo(&dir, &["table", "rand(0)", "--samples", "4"]);
+    let script = trazo(
+        &dir,
+        &["gnuplot", "-e", "set samples 4; set table; plot rand(0)"],
+    );
+    assert_eq!(sub.stdout, script.stdout);
+    let text = String::from_utf8_lossy(&sub.stdout).into_owned();
+    let ys: std::collections::BTreeSet<&str> = text
+        .lines()
+        .skip(1)
+        .filter_map(|l| l.split(" y=").nth(1))
+        .collect();
+    assert_eq!(ys.len(), 4, "{text}");
 }
 
 #[test]
