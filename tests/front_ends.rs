@@ -119,3 +119,30 @@ fn data_grids_follow_gnuplots_data_rules() {
     assert_eq!(svgs[3], svgs[4]);
     assert_ne!(svgs[1], svgs[2]);
 }
+
+#[test]
+fn data_files_are_read_with_one_size_limit() {
+    let dir = common::scratch("front-limit");
+    for args in [
+        &["splot", "--data", "/dev/zero", "-o", "s.svg"][..],
+        &["gnuplot", "-e", "plot '/dev/zero'", "-o", "p.svg"],
+        &["gnuplot", "-e", "splot '/dev/zero'", "-o", "p.svg"],
+    ] {
+        let out = Command::new(env!("CARGO_BIN_EXE_trazo"))
+            .current_dir(&dir)
+            .args(args)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success(), "{args:?}");
+        assert!(
+            err.contains("/dev/zero: the file is larger than the limit of 268435456 bytes"),
+            "{args:?}: {err}"
+        );
+        assert_eq!(
+            std::fs::read_dir(&dir).unwrap().count(),
+            0,
+            "nothing written"
+        );
+    }
+}

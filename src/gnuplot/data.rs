@@ -25,6 +25,19 @@ pub struct DataFile {
 }
 
 impl DataFile {
+    /// Reads the data file `name` (at most [`SIDE_FILE_LIMIT`](crate::input_text::SIDE_FILE_LIMIT)
+    /// bytes; bytes that are not UTF-8 are taken as replacement characters, as old files have
+    /// them) and splits it.
+    ///
+    /// # Errors
+    /// [`Error::Io`] when it cannot be read, [`Error::Parse`] when it is over the limit.
+    pub fn read(name: &str) -> Result<Self> {
+        let path = std::path::Path::new(name);
+        let bytes = crate::input_text::read_bytes(path, crate::input_text::SIDE_FILE_LIMIT)?;
+        let text = String::from_utf8_lossy(crate::input_text::strip_bom(&bytes));
+        Ok(Self::parse(name, text.lines().map(str::to_string)))
+    }
+
     /// Splits `text` into index blocks and blocks.
     pub fn parse(source: &str, lines: impl Iterator<Item = String>) -> Self {
         let mut indexes: Vec<Vec<Vec<Row>>> = vec![vec![Vec::new()]];

@@ -246,9 +246,8 @@ impl Session {
                 None,
             ),
             FrontItem::Data(path) => {
-                let text = crate::input_text::read_text(path, crate::input_text::SIDE_FILE_LIMIT)?;
                 let name = path.to_string_lossy();
-                let file = DataFile::parse(&name, text.lines().map(str::to_string));
+                let file = DataFile::read(&name)?;
                 // Checked before the grid is made, naming the line where a block differs.
                 let blocks: Vec<&Vec<super::data::Row>> = file.indexes.iter().flatten().collect();
                 let (nu, nv) = (blocks.first().map_or(0, |b| b.len()), blocks.len());

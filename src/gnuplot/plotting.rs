@@ -319,11 +319,12 @@ impl Session {
                 )
                 .into());
         }
-        let text = std::fs::read(&name).map_err(|e| {
-            Error::from(c.error_at(at, format!("cannot read data file '{name}': {e}")))
-        })?;
-        let text = String::from_utf8_lossy(&text);
-        Ok(DataFile::parse(&name, text.lines().map(str::to_string)))
+        DataFile::read(&name).map_err(|e| match e {
+            Error::Io { source, .. } => {
+                Error::from(c.error_at(at, format!("cannot read data file '{name}': {source}")))
+            }
+            other => c.placed(at, other),
+        })
     }
 
     /// gnuplot's special files: `'+'` the x samples (one column), `'++'` a grid of u, v
