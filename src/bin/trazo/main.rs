@@ -2,6 +2,7 @@
 
 pub(crate) mod choices;
 pub(crate) mod gnuplot_cmd;
+pub(crate) mod gnuplot_prompt;
 pub(crate) mod output;
 pub(crate) mod plot_cmd;
 pub(crate) mod plotter_cmd;
@@ -38,7 +39,8 @@ enum Command {
     Plot(Box<plot_cmd::PlotArgs>),
     /// Draw a surface (gnuplot's splot) with exact hidden lines, contours and 3D axes.
     Splot(Box<splot_cmd::SplotArgs>),
-    /// Run gnuplot scripts: files, -e commands, a pipe or a prompt (gnuplot's command language).
+    /// Run gnuplot scripts: files, -e commands, a pipe, or a prompt with line editing and history
+    /// (gnuplot's command language).
     Gnuplot(gnuplot_cmd::GnuplotArgs),
     /// Print sampled values of functions (gnuplot's table terminal).
     Table(table_cmd::TableArgs),
