@@ -28,7 +28,7 @@
 //! curve passes through it (with a corner there). [`repeat_point`] builds such lists.
 
 use super::section::{flatten_sections, Section};
-use super::{check_points, CurvePoint, Poly3};
+use super::{ControlPolygon, CurvePoint, Poly3};
 use crate::error::Result;
 
 /// The seed's uniform cubic B-spline functions `B1..B4` (middle sections).
@@ -68,8 +68,7 @@ pub fn mirrored(b: &[Poly3; 4]) -> [Poly3; 4] {
 /// A uniform cubic B-spline: open (clamped to its end points) or closed.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BSpline<P> {
-    points: Vec<P>,
-    closed: bool,
+    control: ControlPolygon<P>,
 }
 
 impl<P: CurvePoint> BSpline<P> {
@@ -78,10 +77,8 @@ impl<P: CurvePoint> BSpline<P> {
     /// # Errors
     /// [`Error::Invalid`](crate::Error::Invalid) if a point is not finite.
     pub fn open(points: Vec<P>) -> Result<Self> {
-        check_points(&points)?;
         Ok(Self {
-            points,
-            closed: false,
+            control: ControlPolygon::new(points, false)?,
         })
     }
 
@@ -90,22 +87,20 @@ impl<P: CurvePoint> BSpline<P> {
     /// # Errors
     /// [`Error::Invalid`](crate::Error::Invalid) if a point is not finite.
     pub fn closed(points: Vec<P>) -> Result<Self> {
-        check_points(&points)?;
         Ok(Self {
-            points,
-            closed: true,
+            control: ControlPolygon::new(points, true)?,
         })
     }
 
     /// The control points.
     pub fn points(&self) -> &[P] {
-        &self.points
+        &self.control.points
     }
 
     pub(crate) fn sections(&self) -> Vec<Section<P>> {
-        let p = &self.points;
+        let p = &self.control.points;
         let n = p.len();
-        if self.closed {
+        if self.control.closed {
             let mut out: Vec<Section<P>> = (0..n)
                 .map(|i| {
                     let w = [p[i], p[(i + 1) % n], p[(i + 2) % n], p[(i + 3) % n]];
@@ -167,7 +162,11 @@ impl<P: CurvePoint> BSpline<P> {
     pub fn flatten(&self, tolerance: f64) -> Result<Vec<P>> {
         super::check_tolerance(tolerance)?;
         let sections = self.sections();
-        let start = match (self.closed, sections.first(), self.points.first()) {
+        let start = match (
+            self.control.closed,
+            sections.first(),
+            self.control.points.first(),
+        ) {
             (true, Some(s), _) => s.eval(0.0),
             (_, _, Some(p)) => *p,
             (_, _, None) => return Ok(Vec::new()),

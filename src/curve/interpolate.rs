@@ -18,7 +18,7 @@
 //! `u = −1, 0, 1`), two a straight line, one a single point, none an empty polyline.
 
 use super::section::{flatten_sections, Section};
-use super::{check_points, CurvePoint, Poly3};
+use super::{ControlPolygon, CurvePoint, Poly3};
 use crate::error::Result;
 
 /// The seed's four blending functions `B1..B4` (Lagrange, nodes `u = −1, 0, 1, 2`).
@@ -30,8 +30,7 @@ pub fn blending_functions() -> [Poly3; 4] {
 /// A curve through every control point, built from the seed's blending functions.
 #[derive(Debug, Clone, PartialEq)]
 pub struct InterpolatingCurve<P> {
-    points: Vec<P>,
-    closed: bool,
+    control: ControlPolygon<P>,
 }
 
 impl<P: CurvePoint> InterpolatingCurve<P> {
@@ -40,10 +39,8 @@ impl<P: CurvePoint> InterpolatingCurve<P> {
     /// # Errors
     /// [`Error::Invalid`](crate::Error::Invalid) if a point is not finite.
     pub fn open(points: Vec<P>) -> Result<Self> {
-        check_points(&points)?;
         Ok(Self {
-            points,
-            closed: false,
+            control: ControlPolygon::new(points, false)?,
         })
     }
 
@@ -52,24 +49,22 @@ impl<P: CurvePoint> InterpolatingCurve<P> {
     /// # Errors
     /// [`Error::Invalid`](crate::Error::Invalid) if a point is not finite.
     pub fn closed(points: Vec<P>) -> Result<Self> {
-        check_points(&points)?;
         Ok(Self {
-            points,
-            closed: true,
+            control: ControlPolygon::new(points, true)?,
         })
     }
 
     /// The control points.
     pub fn points(&self) -> &[P] {
-        &self.points
+        &self.control.points
     }
 
     /// The polynomial sections, in order.
     pub(crate) fn sections(&self) -> Vec<Section<P>> {
-        let p = &self.points;
+        let p = &self.control.points;
         let n = p.len();
         let basis = blending_functions();
-        if self.closed {
+        if self.control.closed {
             return (0..n)
                 .map(|i| {
                     let w = [p[(i + n - 1) % n], p[i], p[(i + 1) % n], p[(i + 2) % n]];
@@ -131,7 +126,7 @@ impl<P: CurvePoint> InterpolatingCurve<P> {
     /// or so fine that more than [`MAX_POINTS`](super::MAX_POINTS) points would be needed.
     pub fn flatten(&self, tolerance: f64) -> Result<Vec<P>> {
         super::check_tolerance(tolerance)?;
-        let Some(&first) = self.points.first() else {
+        let Some(&first) = self.control.points.first() else {
             return Ok(Vec::new());
         };
         let mut out = vec![first];

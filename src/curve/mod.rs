@@ -141,13 +141,26 @@ pub(crate) fn check_tolerance(tolerance: f64) -> Result<()> {
     }
 }
 
-/// Checks that every point is finite.
-pub(crate) fn check_points<P: CurvePoint>(points: &[P]) -> Result<()> {
-    match points.iter().position(|p| !p.is_finite()) {
-        None => Ok(()),
-        Some(i) => Err(Error::invalid(
-            "control points",
-            format!("point {} is not finite: {:?}", i + 1, points[i]),
-        )),
+/// The control points of a curve and whether it closes round: what [`BSpline`] and
+/// [`InterpolatingCurve`] are made of, every point checked finite.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct ControlPolygon<P> {
+    pub(crate) points: Vec<P>,
+    pub(crate) closed: bool,
+}
+
+impl<P: CurvePoint> ControlPolygon<P> {
+    /// `points`, checked.
+    ///
+    /// # Errors
+    /// [`Error::Invalid`] naming the first point that is not finite.
+    pub(crate) fn new(points: Vec<P>, closed: bool) -> Result<Self> {
+        match points.iter().position(|p| !p.is_finite()) {
+            None => Ok(Self { points, closed }),
+            Some(i) => Err(Error::invalid(
+                "control points",
+                format!("point {} is not finite: {:?}", i + 1, points[i]),
+            )),
+        }
     }
 }

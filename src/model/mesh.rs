@@ -325,15 +325,7 @@ impl Mesh {
 
     /// For each vertex, the index of the first vertex at exactly the same position.
     pub fn canonical_vertices(&self) -> Vec<u32> {
-        let mut first: HashMap<[u64; 3], u32> = HashMap::with_capacity(self.vertices.len());
-        self.vertices
-            .iter()
-            .enumerate()
-            .map(|(i, v)| {
-                let key = [v.x, v.y, v.z].map(|c| (c + 0.0).to_bits());
-                *first.entry(key).or_insert(i as u32)
-            })
-            .collect()
+        super::weld::exact_map(&self.vertices)
     }
 
     /// The (unnormalised) outward normal of face `f` by Newell's method, following the winding:

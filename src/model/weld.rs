@@ -82,11 +82,13 @@ pub fn weld<'a>(
     out
 }
 
+/// A position as a hashable key: the bits of its coordinates, `-0` taken as `0`.
 fn key(p: Point3) -> [u64; 3] {
     [p.x, p.y, p.z].map(|c| (c + 0.0).to_bits())
 }
 
-fn exact_map(vertices: &[Point3]) -> Vec<u32> {
+/// For each vertex, the index of the first vertex at exactly the same position.
+pub(crate) fn exact_map(vertices: &[Point3]) -> Vec<u32> {
     let mut first: HashMap<[u64; 3], u32> = HashMap::with_capacity(vertices.len());
     vertices
         .iter()
