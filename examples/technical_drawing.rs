@@ -9,14 +9,15 @@
 //! How this example is tested: it is declared with `test = true` in `Cargo.toml`, so
 //! `cargo test` (or `cargo test --example technical_drawing`) compiles this very file with its
 //! `tests` module below, which calls the same [`export`] that `main` calls and measures the
-//! written SVG on paper. Only high-level API is used: `model::load`, `scene`, `sheet::make_sheet`
+//! written SVG on paper. Only high-level API is used: `scene::load`, `scene`, `sheet::make_sheet`
 //! and the `backend` writers.
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use trazo::backend::{write_file_atomic, write_pdf, write_svg, PdfOptions, SvgOptions};
 use trazo::drawing::scale::{Scale, ScaleChoice, Units};
-use trazo::model::{load, LoadOptions};
+use trazo::model::LoadOptions;
+use trazo::scene::load;
 use trazo::scene::Scene;
 use trazo::sheet::{make_sheet, Sheet, SheetOptions, TitleFields};
 

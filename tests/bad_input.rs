@@ -3,7 +3,8 @@
 //! failing `trazo render` exits non-zero with a one-line message and leaves no output file.
 
 use std::path::{Path, PathBuf};
-use trazo::model::{load, LoadOptions};
+use trazo::model::LoadOptions;
+use trazo::scene::load;
 
 fn case(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))

@@ -527,7 +527,7 @@ fn a_filled_triangle_mesh_is_outlined_along_its_features_only() {
             .count()
     };
     let options = RenderOptions::default().with_preset(ViewPreset::Isometric);
-    let stl = trazo::model::load(
+    let stl = trazo::scene::load(
         &Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/cube-ascii.stl"),
         &Default::default(),
     )

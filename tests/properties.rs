@@ -7,8 +7,9 @@ use std::path::Path;
 use trazo::backend::{write_svg, SvgOptions};
 use trazo::geom::{Point3, Transform3, Vector3};
 use trazo::hidden::{scene_tolerance, split_edges, ScreenEdge, ScreenTriangle, NO_FACE};
-use trazo::model::{load, LoadOptions, Mesh};
+use trazo::model::{LoadOptions, Mesh};
 use trazo::render::{render, RenderOptions};
+use trazo::scene::load;
 use trazo::scene::{Model, Scene};
 use trazo::view::{Camera, Projection, View, ViewPreset};
 

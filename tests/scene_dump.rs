@@ -4,8 +4,9 @@
 use std::ffi::OsString;
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use trazo::model::{load, LoadOptions};
+use trazo::model::LoadOptions;
 use trazo::render::{render, HiddenMode, RenderOptions};
+use trazo::scene::load;
 use trazo::scene::{EdgeSelection, Scene};
 
 fn fixture(name: &str) -> PathBuf {

@@ -944,7 +944,8 @@ fn uncovered_length(s: Seg, cover: &[Seg], tol: f64) -> f64 {
 
 #[test]
 fn the_bracket_views_agree_with_the_brute_force_oracle() {
-    use trazo::model::{load, read_geo, GeoLimits, LoadOptions};
+    use trazo::model::{read_geo, GeoLimits, LoadOptions};
+    use trazo::scene::load;
     use trazo::scene::{Model, Scene};
     // The polygon bracket (every edge drawn) and the CAD-like triangle bracket with its hole
     // (feature edges: creases and the hole's silhouettes, which differ from view to view).

@@ -2,7 +2,8 @@
 #![no_main]
 use libfuzzer_sys::fuzz_target;
 use std::path::Path;
-use trazo::model::{load_bytes, LoadOptions};
+use trazo::model::LoadOptions;
+use trazo::scene::load_bytes;
 
 fuzz_target!(|data: &[u8]| {
     let options = LoadOptions::default().with_max_counts(100_000, 100_000);

@@ -197,7 +197,7 @@ impl Mesh {
                     ),
                 ));
             }
-            if super::weld::count_distinct(face) < 3 {
+            if super::identity::count_distinct(face) < 3 {
                 return Err(Error::invalid(
                     "mesh",
                     format!("face {} has fewer than 3 distinct vertices", f + 1),
@@ -325,7 +325,7 @@ impl Mesh {
 
     /// For each vertex, the index of the first vertex at exactly the same position.
     pub fn canonical_vertices(&self) -> Vec<u32> {
-        super::weld::exact_map(&self.vertices)
+        super::identity::exact_map(&self.vertices)
     }
 
     /// The (unnormalised) outward normal of face `f` by Newell's method, following the winding:

@@ -15,8 +15,8 @@
 //! next. Every error names the file, the line (the first of a continued line) and what was
 //! expected there.
 
-use super::load::LoadOptions;
 use super::mesh::{Dropped, Mesh, Winding};
+use super::options::LoadOptions;
 use super::weld::{degenerate, weld};
 use crate::error::{Error, Location, Result};
 use crate::geom::Point3;
@@ -365,7 +365,7 @@ impl<'a> Reader<'a> {
         let mesh = Mesh::from_valid_parts(w.vertices, w.faces, Winding::CounterClockwise)
             .with_dropped(dropped);
         let name = if group.name.is_empty() {
-            super::load::file_stem(self.source)
+            super::options::file_stem(self.source)
         } else {
             group.name
         };

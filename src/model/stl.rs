@@ -12,8 +12,8 @@
 //! ASCII errors a line. This is trazo's own reader: `stl_io` does not report where a file is
 //! wrong, and trusts the triangle count for allocation.
 
-use super::load::LoadOptions;
 use super::mesh::{Dropped, Mesh, Winding};
+use super::options::LoadOptions;
 use super::weld::{degenerate, weld};
 use crate::error::{Error, Location, Result};
 use crate::geom::Point3;

@@ -14,6 +14,7 @@
 //! by welding (two corners merged) keeps its distinct corners in order; one left with fewer than
 //! three is dropped and counted in [`Welded::collapsed`].
 
+use super::identity::{count_distinct, exact_map, key};
 use super::mesh::Faces;
 use crate::geom::{Point3, Vector3};
 use std::collections::HashMap;
@@ -82,21 +83,6 @@ pub fn weld<'a>(
     out
 }
 
-/// A position as a hashable key: the bits of its coordinates, `-0` taken as `0`.
-fn key(p: Point3) -> [u64; 3] {
-    [p.x, p.y, p.z].map(|c| (c + 0.0).to_bits())
-}
-
-/// For each vertex, the index of the first vertex at exactly the same position.
-pub(crate) fn exact_map(vertices: &[Point3]) -> Vec<u32> {
-    let mut first: HashMap<[u64; 3], u32> = HashMap::with_capacity(vertices.len());
-    vertices
-        .iter()
-        .enumerate()
-        .map(|(i, v)| *first.entry(key(*v)).or_insert(i as u32))
-        .collect()
-}
-
 /// The cell index of the weld grid: cells of side `tol` — or wider, up to 2⁻⁴⁰ of the model's
 /// extent, so that the index never saturates `i64` (a tiny tolerance far from the origin put
 /// every vertex in one cell and made the weld quadratic) — counted from the bounding box's
@@ -156,30 +142,6 @@ fn near_map(vertices: &[Point3], tol: f64) -> Vec<u32> {
         }
     }
     remap
-}
-
-/// How many different values `items` holds: pairwise for a few (the triangles and quads of
-/// every mesh, without an allocation), by sorting for more.
-pub(crate) fn count_distinct<T: Ord + Copy>(items: &[T]) -> usize {
-    if let [a, b, c] = *items {
-        return if a == b && b == c {
-            1
-        } else if a == b || b == c || a == c {
-            2
-        } else {
-            3
-        };
-    }
-    if items.len() <= SMALL_FACE {
-        (0..items.len())
-            .filter(|&k| !items[..k].contains(&items[k]))
-            .count()
-    } else {
-        let mut v = items.to_vec();
-        v.sort_unstable();
-        v.dedup();
-        v.len()
-    }
 }
 
 /// Faces of at most this many vertices are judged on the stack.

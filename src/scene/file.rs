@@ -36,8 +36,9 @@
 use crate::drawing::{Color, PageSetup, PaperSize, Pen};
 use crate::error::{Error, Location, Result};
 use crate::geom::{Point3, Transform3, Vector3};
-use crate::model::{load, LoadOptions, Mesh, Winding};
+use crate::model::{LoadOptions, Mesh, Winding};
 use crate::render::{HiddenMode, RenderOptions};
+use crate::scene::load;
 use crate::scene::{EdgeSelection, Model, Scene};
 use crate::view::{Camera, Projection, View, ViewPreset};
 use serde::{Deserialize, Serialize};

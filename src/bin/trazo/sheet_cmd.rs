@@ -7,8 +7,9 @@ use clap::Args;
 use std::path::PathBuf;
 use std::time::{SystemTime, UNIX_EPOCH};
 use trazo::drawing::scale::{ScaleChoice, Units};
-use trazo::model::{load, LoadOptions};
+use trazo::model::LoadOptions;
 use trazo::scene::file::{CameraEntry, PageEntry, SceneFile, MAX_SCENE_BYTES};
+use trazo::scene::load;
 use trazo::scene::{EdgeSelection, Scene};
 use trazo::sheet::{
     make_sheet, parse_views, Method, SheetFormat, SheetOptions, SheetSize, TitleFields,
