@@ -13,6 +13,7 @@
 
 use super::splitter::PreparedTriangle;
 use crate::geom::Point2;
+use rayon::prelude::*;
 
 /// Most cells a side of the finest level.
 const MAX_CELLS_PER_SIDE: usize = 4096;
@@ -142,10 +143,18 @@ impl Grid {
         // level and cells kept for the fill). At most `span²` entries a triangle and at most
         // `u32::MAX` triangles, so the counts fit `u32`.
         let mut counts: Vec<Vec<u32>> = grid.levels.iter().map(|l| vec![0; l.nx * l.ny]).collect();
-        let mut placed: Vec<(u8, [u16; 4])> = Vec::with_capacity(triangles.len());
-        for t in triangles {
-            let (level, (x0, y0, x1, y1)) = grid.place(t);
-            placed.push((level as u8, [x0, y0, x1, y1].map(|c| c as u16)));
+        // Where each triangle goes is found in parallel (in triangle order); the counts then
+        // run in order.
+        let placed: Vec<(u8, [u16; 4])> = triangles
+            .par_iter()
+            .map(|t| {
+                let (level, (x0, y0, x1, y1)) = grid.place(t);
+                (level as u8, [x0, y0, x1, y1].map(|c| c as u16))
+            })
+            .collect();
+        for &(level, cells) in &placed {
+            let [x0, y0, x1, y1] = cells.map(usize::from);
+            let level = usize::from(level);
             let nx = grid.levels[level].nx;
             let counts = &mut counts[level];
             for y in y0..=y1 {

@@ -44,18 +44,28 @@ pub struct ScreenTriangle {
 
 /// The tolerances for a set of edges and triangles, from their screen extent and depth range.
 pub fn scene_tolerance(edges: &[ScreenEdge], triangles: &[ScreenTriangle]) -> Tolerance {
-    let points = edges
-        .iter()
-        .flat_map(|e| [e.a, e.b])
-        .chain(triangles.iter().flat_map(|t| t.v));
-    let (mut lo, mut hi) = (
-        Point3::splat(f64::INFINITY),
-        Point3::splat(f64::NEG_INFINITY),
-    );
-    for p in points {
-        lo = lo.min(p);
-        hi = hi.max(p);
-    }
+    // The bounding box, in parallel (minima and maxima come out the same in any order).
+    let empty = || {
+        (
+            Point3::splat(f64::INFINITY),
+            Point3::splat(f64::NEG_INFINITY),
+        )
+    };
+    let join = |(a, b): (Point3, Point3), (c, d): (Point3, Point3)| (a.min(c), b.max(d));
+    let of_edges = edges
+        .par_iter()
+        .map(|e| (e.a.min(e.b), e.a.max(e.b)))
+        .reduce(empty, join);
+    let of_triangles = triangles
+        .par_iter()
+        .map(|t| {
+            (
+                t.v[0].min(t.v[1]).min(t.v[2]),
+                t.v[0].max(t.v[1]).max(t.v[2]),
+            )
+        })
+        .reduce(empty, join);
+    let (lo, hi) = join(of_edges, of_triangles);
     if lo.x > hi.x {
         return Tolerance::for_scene(1.0, 1.0);
     }
@@ -83,7 +93,7 @@ pub fn split_edges_with_progress(
 ) -> Vec<Vec<(f64, f64)>> {
     const BLOCK: usize = 1 << 16;
     let prepared: Vec<PreparedTriangle> = triangles
-        .iter()
+        .par_iter()
         .filter_map(|t| PreparedTriangle::new(t.v, t.face, tol))
         .collect();
     let grid = grid::Grid::new(&prepared);
