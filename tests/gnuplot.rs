@@ -234,21 +234,29 @@ fn errors_name_file_line_and_command_and_keep_earlier_pages() {
     assert!(text(&out.stderr).contains("self.gp:1: load/call nested more than"));
 }
 
-/// The pages a demo should make: one a plot command, a `set multiplot` … `unset multiplot`
-/// once.
+/// Whether `word` is gnuplot's `plot`, `splot` or `replot` or one of the abbreviations gnuplot
+/// accepts for them (`p`, `sp`, `rep`, …).
+fn is_plot_word(word: &str) -> bool {
+    let abbreviates = |full: &str, shortest: usize| {
+        word.len() >= shortest && word.len() <= full.len() && full.starts_with(word)
+    };
+    abbreviates("plot", 1) || abbreviates("splot", 2) || abbreviates("replot", 3)
+}
+
+/// The pages a demo should make: one a plot command (gnuplot's abbreviations included:
+/// surface1's `rep`), a `set multiplot` … `unset multiplot` once.
 fn expected_pages(script: &str) -> usize {
     let (mut pages, mut in_multiplot, mut continued) = (0, false, false);
     for line in script.lines() {
         let t = line.trim_start();
         if !continued {
+            let word = t.split(|c: char| c.is_whitespace() || c == ';').next();
             if t.starts_with("set multiplot") {
                 in_multiplot = true;
                 pages += 1;
             } else if t.starts_with("unset multiplot") {
                 in_multiplot = false;
-            } else if !in_multiplot
-                && (t.starts_with("plot ") || t.starts_with("splot ") || t.starts_with("replot"))
-            {
+            } else if !in_multiplot && word.is_some_and(is_plot_word) {
                 pages += 1;
             }
         }
@@ -257,9 +265,32 @@ fn expected_pages(script: &str) -> usize {
     pages
 }
 
+/// The pages gnuplot 5.4 itself makes of `demo` (its SVG documents written to one file), when
+/// gnuplot is installed.
+fn gnuplots_own_pages(dir: &std::path::Path, demo: &str) -> Option<usize> {
+    if !common::tool("gnuplot") {
+        return None;
+    }
+    let script = std::fs::read_to_string(dir.join(format!("{demo}.dem"))).unwrap();
+    let wrapped = format!("set terminal svg\nset output \"gp-{demo}.svg\"\n{script}");
+    std::fs::write(dir.join(format!("gp-{demo}.gp")), wrapped).unwrap();
+    let out = Command::new("gnuplot")
+        .current_dir(dir)
+        .arg(format!("gp-{demo}.gp"))
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "gnuplot {demo}: {}",
+        text(&out.stderr)
+    );
+    let svg = std::fs::read_to_string(dir.join(format!("gp-{demo}.svg"))).unwrap();
+    Some(svg.matches("<svg").count())
+}
+
 /// gnuplot's own demos (Debian's gnuplot-doc), run unmodified with `-o`: no error, one page a
-/// plot command, each page a valid SVG. (`surface1.dem` now runs to its end, but makes 26 pages
-/// for its 23 plot commands: docs/gnuplot.md.)
+/// plot command (as many as gnuplot's own run makes, where gnuplot is installed), each page a
+/// valid SVG.
 #[test]
 fn gnuplot_demos_run_unmodified() {
     let Some(dir) = common::gnuplot_examples("gp-demos") else {
@@ -268,6 +299,7 @@ fn gnuplot_demos_run_unmodified() {
     for (demo, pages) in [
         ("simple", 8),
         ("param", 8),
+        ("surface1", 26),
         ("hidden", 7),
         ("contours", 23),
         ("polar", 9),
@@ -280,6 +312,9 @@ fn gnuplot_demos_run_unmodified() {
         assert!(out.status.success(), "{demo}: {}", text(&out.stderr));
         let script = std::fs::read_to_string(dir.join(format!("{demo}.dem"))).unwrap();
         assert_eq!(expected_pages(&script), pages, "{demo}: plot commands");
+        if let Some(own) = gnuplots_own_pages(&dir, demo) {
+            assert_eq!(own, pages, "{demo}: gnuplot's own pages");
+        }
         for n in 1..=pages {
             let page = dir.join(format!("{demo}-{n:02}.svg"));
             assert!(page.exists(), "{}", page.display());

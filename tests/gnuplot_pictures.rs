@@ -207,13 +207,8 @@ fn run_both(dir: &Path, demo: &str) -> std::path::PathBuf {
         .args(["gnuplot", &format!("{demo}.dem"), "-o", "t-%02d.svg"])
         .output()
         .unwrap();
-    // surface1.dem stops at line 228 (`{1,0}`: complex values, docs/gnuplot.md "Not done
-    // yet"), after the pages compared here.
     let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(
-        out.status.success() || (demo == "surface1" && stderr.contains("surface1.dem:228:")),
-        "trazo {demo}: {stderr}"
-    );
+    assert!(out.status.success(), "trazo {demo}: {stderr}");
     sub
 }
 
