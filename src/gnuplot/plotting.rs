@@ -8,13 +8,13 @@ use super::session::Session;
 use super::settings::{Range, Style};
 use super::shapes::{
     columns_to_params, default_columns, error_bars, grid_from_blocks, matrix_grid, runs_2d, shaped,
-    smoothed, split_runs, surface_table, Smooth,
+    smoothed, split_runs, surface_table, vectors, Smooth,
 };
 use super::words::{Cursor, Kind};
 use crate::error::{Error, Result};
 use crate::expr::{sample, table, Compiled};
 use crate::geom::{Point2, Point3};
-use crate::plot::{Plot2d, Sampler, DEFAULT_X_RANGE};
+use crate::plot::{CurveStyle, Plot2d, Sampler, DEFAULT_X_RANGE};
 use crate::surface::{
     splot, ContourOptions, GnuplotFrame, GnuplotView, IsoLines, SplotOptions, SurfaceGrid,
     SurfacePlot,
@@ -468,10 +468,12 @@ impl Session {
         // Data first: its x extent is the sampling range of functions when x is autoscaled.
         let mut data: Vec<Option<Vec<Vec<Point2>>>> = Vec::new();
         let mut data_x: Option<(f64, f64)> = None;
-        // Error bars of the items that have them: one segment a point.
-        let mut bars: Vec<Option<Vec<Vec<Point2>>>> = Vec::new();
+        // Error bars and vectors of the items that have them: a run a point, drawn in the
+        // style given.
+        let mut bars: Vec<Option<(Vec<Vec<Point2>>, CurveStyle)>> = Vec::new();
         for item in &items {
             let bar_style = matches!(item.style, Some(Style::YErrorBars | Style::XErrorBars));
+            let vector_style = item.style == Some(Style::Vectors);
             match &item.source {
                 Source::Data {
                     file,
@@ -480,7 +482,13 @@ impl Session {
                     every,
                     ..
                 } => {
-                    let wanted = if bar_style { 3 } else { 2 };
+                    let wanted = if vector_style {
+                        4
+                    } else if bar_style {
+                        3
+                    } else {
+                        2
+                    };
                     let mut cols = using
                         .clone()
                         .unwrap_or_else(|| default_columns(file, wanted));
@@ -504,7 +512,13 @@ impl Session {
                                 .into());
                         }
                         let vertical = item.style == Some(Style::YErrorBars);
-                        bars.push(Some(error_bars(&blocks, vertical)));
+                        let style = CurveStyle::ErrorBars { vertical };
+                        bars.push(Some((error_bars(&blocks, vertical), style)));
+                    } else if vector_style {
+                        if cols.len() < 4 {
+                            return Err(c.error_at(item.at, "vectors need using X:Y:DX:DY").into());
+                        }
+                        bars.push(Some((vectors(&blocks), CurveStyle::Vectors)));
                     } else {
                         bars.push(None);
                     }
@@ -514,7 +528,8 @@ impl Session {
                         }
                         _ => runs_2d(&blocks),
                     };
-                    for p in runs.iter().flatten() {
+                    let extent = bars.last().and_then(|b| b.as_ref()).map(|b| &b.0);
+                    for p in extent.unwrap_or(&runs).iter().flatten() {
                         data_x = Some(match data_x {
                             None => (p.x, p.x),
                             Some((a, b)) => (a.min(p.x), b.max(p.x)),
@@ -523,8 +538,10 @@ impl Session {
                     data.push(Some(runs));
                 }
                 Source::Functions(_) => {
-                    if bar_style {
-                        return Err(c.error_at(item.at, "error bars are for data files").into());
+                    if bar_style || vector_style {
+                        return Err(c
+                            .error_at(item.at, "error bars and vectors are for data files")
+                            .into());
                     }
                     data.push(None);
                     bars.push(None);
@@ -573,13 +590,8 @@ impl Session {
                 Some(t) => t.clone(),
                 None => default_title(item),
             };
-            if let (Some(bar), Some(points)) = (bar, &points) {
-                // The bars carry the key entry; the marks go with them, untitled.
-                plot = plot
-                    .with_data(title, bar)
-                    .with_curve_style(crate::plot::CurveStyle::Lines)
-                    .with_data("", points.clone())
-                    .with_curve_style(crate::plot::CurveStyle::Points);
+            if let Some((runs, style)) = bar {
+                plot = plot.with_data(title, runs).with_curve_style(style);
                 continue;
             }
             let default_style = if points.is_some() {
@@ -595,8 +607,8 @@ impl Session {
                         .error_at(item.at, "this style is for splot only in trazo")
                         .into())
                 }
-                Style::YErrorBars | Style::XErrorBars => {
-                    unreachable!("error-bar items were drawn above")
+                Style::YErrorBars | Style::XErrorBars | Style::Vectors => {
+                    unreachable!("error-bar and vector items were drawn above")
                 }
                 _ => None,
             };

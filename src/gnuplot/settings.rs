@@ -63,8 +63,11 @@ pub enum Style {
     YErrorBars,
     /// `xerrorbars`: x:y:dx or x:y:xlow:xhigh.
     XErrorBars,
-    /// `labels` (contour labels in `splot`): not drawn, with a note.
+    /// `labels`: the text of the last `using` column at each point (contour labels of a
+    /// `splot` function: not drawn, with a note).
     Labels,
+    /// `vectors`: x:y:dx:dy (splot: x:y:z:dx:dy:dz), an arrow from each point.
+    Vectors,
     /// `pm3d`: drawn as the surface's iso lines, with a note.
     Pm3d,
 }
@@ -97,6 +100,8 @@ pub fn style_from_word(word: &str) -> Option<Style> {
         Some(Style::YErrorBars)
     } else if ab(word, "xerrorb$ars") {
         Some(Style::XErrorBars)
+    } else if ab(word, "vec$tors") {
+        Some(Style::Vectors)
     } else if ab(word, "lab$els") {
         Some(Style::Labels)
     } else if word == "pm3d" {

@@ -227,7 +227,8 @@ pub(super) fn shaped(style: Style, runs: &[Vec<Point2>]) -> Vec<Vec<Point2>> {
             | Style::Labels
             | Style::Pm3d
             | Style::YErrorBars
-            | Style::XErrorBars => out.push(run.clone()),
+            | Style::XErrorBars
+            | Style::Vectors => out.push(run.clone()),
         }
     }
     out
@@ -282,7 +283,8 @@ pub(super) fn default_columns(file: &DataFile, wanted: usize) -> Vec<Column> {
     }
 }
 
-/// One bar a point: columns x, y, d (y ± d) or x, y, low, high; along y when `vertical`.
+/// One bar a point, as `[point, low end, high end]`: columns x, y, d (y ± d) or x, y, low,
+/// high; along y when `vertical`.
 pub(super) fn error_bars(blocks: &[Vec<Values>], vertical: bool) -> Vec<Vec<Point2>> {
     blocks
         .iter()
@@ -298,11 +300,26 @@ pub(super) fn error_bars(blocks: &[Vec<Values>], vertical: bool) -> Vec<Vec<Poin
             } else {
                 (x - v[2], x + v[2])
             };
+            let point = Point2::new(x, y);
             if vertical {
-                vec![Point2::new(x, lo), Point2::new(x, hi)]
+                vec![point, Point2::new(x, lo), Point2::new(x, hi)]
             } else {
-                vec![Point2::new(lo, y), Point2::new(hi, y)]
+                vec![point, Point2::new(lo, y), Point2::new(hi, y)]
             }
+        })
+        .collect()
+}
+
+/// One arrow a point, as `[tail, tip]`: columns x, y, dx, dy (gnuplot's `with vectors`).
+pub(super) fn vectors(blocks: &[Vec<Values>]) -> Vec<Vec<Point2>> {
+    blocks
+        .iter()
+        .flatten()
+        .flatten()
+        .filter(|v| v.len() >= 4)
+        .map(|v| {
+            let tail = Point2::new(v[0], v[1]);
+            vec![tail, tail + Point2::new(v[2], v[3])]
         })
         .collect()
 }
@@ -383,10 +400,13 @@ mod tests {
             Some(vec![3.0, 4.0, 3.5, 5.0]),
         ]];
         let y = error_bars(&blocks, true);
-        assert_eq!(y[0], vec![Point2::new(1.0, 1.5), Point2::new(1.0, 2.5)]);
-        assert_eq!(y[1], vec![Point2::new(3.0, 3.5), Point2::new(3.0, 5.0)]);
+        let p = Point2::new;
+        assert_eq!(y[0], vec![p(1.0, 2.0), p(1.0, 1.5), p(1.0, 2.5)]);
+        assert_eq!(y[1], vec![p(3.0, 4.0), p(3.0, 3.5), p(3.0, 5.0)]);
         let x = error_bars(&blocks, false);
-        assert_eq!(x[0], vec![Point2::new(0.5, 2.0), Point2::new(1.5, 2.0)]);
+        assert_eq!(x[0], vec![p(1.0, 2.0), p(0.5, 2.0), p(1.5, 2.0)]);
+        let v = vectors(&[vec![Some(vec![1.0, 2.0, 0.5, -1.0]), None]]);
+        assert_eq!(v, vec![vec![p(1.0, 2.0), p(1.5, 1.0)]]);
     }
 
     #[test]

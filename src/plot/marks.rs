@@ -1,5 +1,6 @@
-//! Curve styles of a 2D plot (gnuplot's `with lines|points|linespoints|impulses|dots`) and the
-//! point marks, drawn with strokes so that a pen plotter draws them too.
+//! Curve styles of a 2D plot (gnuplot's `with lines|points|linespoints|impulses|dots`,
+//! `yerrorbars|xerrorbars`, `vectors`), the point marks, error-bar caps and arrow heads, drawn
+//! with strokes so that a pen plotter draws them too.
 
 use crate::geom::Point2;
 
@@ -17,6 +18,15 @@ pub enum CurveStyle {
     Impulses,
     /// A tiny cross at every point.
     Dots,
+    /// Error bars: every run is `[point, low end, high end]`; a bar from end to end with
+    /// gnuplot's caps (a tic long, across the bar) and the point's mark. `vertical`: bars
+    /// along y (`yerrorbars`), otherwise along x.
+    ErrorBars {
+        /// Along y.
+        vertical: bool,
+    },
+    /// Arrows: every run is `[tail, tip]`, a line with gnuplot's default open arrow head.
+    Vectors,
 }
 
 impl CurveStyle {
@@ -32,6 +42,37 @@ impl CurveStyle {
             CurveStyle::Points | CurveStyle::LinesPoints | CurveStyle::Dots
         )
     }
+}
+
+/// The caps of an error bar from `low` to `high` (page points): a stroke across each end,
+/// `width` long (gnuplot's `set errorbars` size 1: a tic, `h_tic`).
+pub fn error_bar_caps(low: Point2, high: Point2, width: f64) -> Vec<Vec<Point2>> {
+    let d = high - low;
+    let len = d.length();
+    if len <= 0.0 {
+        return Vec::new();
+    }
+    let across = Point2::new(-d.y, d.x) * (0.5 * width / len);
+    vec![
+        vec![low - across, low + across],
+        vec![high - across, high + across],
+    ]
+}
+
+/// gnuplot's default arrow head at `tip` of an arrow from `tail` (page points): two limbs at
+/// 15° to the shaft, 0.3 of its length but at least 0.3 and at most 2 tics (`tic` long; term.c's
+/// `HEAD_COEFF`, `HEAD_SHORT_LIMIT`, `HEAD_LONG_LIMIT`), open as `set style arrow` draws by
+/// default (`nofilled`). One stroke; none for an arrow of no length.
+pub fn arrow_head(tail: Point2, tip: Point2, tic: f64) -> Option<Vec<Point2>> {
+    let back = tail - tip;
+    let len = back.length();
+    if len <= f64::EPSILON {
+        return None;
+    }
+    let coeff = (0.3f64).min(2.0 * tic / len).max(0.3 * tic / len);
+    let (sin, cos) = 15f64.to_radians().sin_cos();
+    let turn = |s: f64| Point2::new(cos * back.x - s * back.y, s * back.x + cos * back.y) * coeff;
+    Some(vec![tip + turn(sin), tip, tip + turn(-sin)])
 }
 
 /// The strokes of point type `kind` (gnuplot's numbering, from 1: `+`, `×`, `*`, square,
@@ -110,5 +151,31 @@ mod tests {
             }
         }
         assert_eq!(mark(1, Point2::ZERO, 2.0), mark(9, Point2::ZERO, 2.0));
+    }
+
+    #[test]
+    fn caps_cross_the_bar_ends() {
+        let caps = error_bar_caps(Point2::new(1.0, 0.0), Point2::new(1.0, 4.0), 2.0);
+        assert_eq!(caps[0], vec![Point2::new(2.0, 0.0), Point2::new(0.0, 0.0)]);
+        assert_eq!(caps[1], vec![Point2::new(2.0, 4.0), Point2::new(0.0, 4.0)]);
+        assert!(error_bar_caps(Point2::ZERO, Point2::ZERO, 2.0).is_empty());
+    }
+
+    #[test]
+    fn arrow_heads_as_gnuplots_default() {
+        // A long arrow: the limbs are 2 tics long (the upper limit), at 15° to the shaft.
+        let head = arrow_head(Point2::new(0.0, 0.0), Point2::new(100.0, 0.0), 2.0).unwrap();
+        assert_eq!(head[1], Point2::new(100.0, 0.0));
+        for limb in [head[0], head[2]] {
+            let d = limb - head[1];
+            assert!((d.length() - 4.0).abs() < 1e-12);
+            assert!((d.y.abs().atan2(-d.x).to_degrees() - 15.0).abs() < 1e-9);
+        }
+        // A middling one: 0.3 of its length; a short one: 0.3 tics.
+        let mid = arrow_head(Point2::ZERO, Point2::new(10.0, 0.0), 2.0).unwrap();
+        assert!(((mid[0] - mid[1]).length() - 3.0).abs() < 1e-12);
+        let short = arrow_head(Point2::ZERO, Point2::new(1.0, 0.0), 2.0).unwrap();
+        assert!(((short[0] - short[1]).length() - 0.6).abs() < 1e-12);
+        assert!(arrow_head(Point2::ZERO, Point2::ZERO, 2.0).is_none());
     }
 }

@@ -47,7 +47,7 @@ pub use axis::{tick_count, tick_label, Axis};
 pub use frame::{Frame, FrameStyle, KeyPlace};
 pub(crate) use gnuplot_tics::{gnuplot_autoscale, widened, TicStep};
 pub use gnuplot_tics::{AxisTics, TicSeries};
-pub use marks::{mark, CurveStyle};
+pub use marks::{arrow_head, error_bar_caps, mark, CurveStyle};
 pub use plot2d::{Aspect, Plot2d, PlotDrawing, DEFAULT_T_RANGE, DEFAULT_X_RANGE};
 pub use sampler::{Sampler, MAX_REFINE_EVALS, MAX_SAMPLES};
 pub use tic_format::TicFormat;

@@ -3,7 +3,7 @@
 use super::axis::{tick_count, Axis};
 use super::frame::{margins, Frame, FrameStyle, KeyPlace, Labels};
 use super::gnuplot_tics::AxisTics;
-use super::marks::{mark, CurveStyle};
+use super::marks::{arrow_head, error_bar_caps, mark, CurveStyle};
 use super::sampler::Sampler;
 use crate::drawing::{Color, Drawing, PageSetup, Pen, Polyline};
 use crate::error::{Error, Result};
@@ -547,6 +547,12 @@ impl Plot2d {
                             .extend(mark(i + 1, p, mark_size).into_iter().map(Polyline::open));
                     }
                 }
+                if let CurveStyle::ErrorBars { .. } = s.style {
+                    self.draw_error_bar(run, i + 1, mark_size, &frame.rect, &mut layer.polylines);
+                }
+                if let (CurveStyle::Vectors, [tail, tip]) = (s.style, run.as_slice()) {
+                    self.draw_arrow(*tail, *tip, &frame.rect, &mut layer.polylines);
+                }
                 if s.style == CurveStyle::Impulses {
                     let base = frame.to_page(Point2::new(0.0, 0.0)).y;
                     for &p in run {
@@ -568,6 +574,27 @@ impl Plot2d {
                 if s.style.has_lines() || s.style == CurveStyle::Impulses {
                     layer.polylines.push(Polyline::open(line.clone()));
                 }
+                let (left, right) = (line[0], line[line.len() - 1]);
+                if let CurveStyle::ErrorBars { .. } = s.style {
+                    // gnuplot's sample: a line with a tic across each end, and the mark.
+                    let tic = Point2::new(0.0, 0.5 * self.style.tic_length);
+                    layer.polylines.extend(
+                        [left, right]
+                            .map(|p| Polyline::open(vec![p - tic, p + tic]))
+                            .into_iter()
+                            .chain(std::iter::once(Polyline::open(line.clone()))),
+                    );
+                    let mid = (left + right) * 0.5;
+                    layer
+                        .polylines
+                        .extend(mark(i + 1, mid, mark_size).into_iter().map(Polyline::open));
+                }
+                if s.style == CurveStyle::Vectors {
+                    layer.polylines.push(Polyline::open(line.clone()));
+                    layer
+                        .polylines
+                        .extend(arrow_head(left, right, self.style.tic_length).map(Polyline::open));
+                }
                 if s.style.has_marks() {
                     let mid = (line[0] + line[line.len() - 1]) * 0.5;
                     layer
@@ -581,6 +608,45 @@ impl Plot2d {
         layer.polylines.extend(text.into_iter().map(Polyline::open));
         drawing.layers.retain(|l| !l.is_empty());
         Ok(PlotDrawing { drawing, frame })
+    }
+
+    /// One error bar (`run`: the point, the low and the high end, on the page): the bar and
+    /// its caps clipped to the frame, the point's mark (type `kind`) when inside it.
+    fn draw_error_bar(
+        &self,
+        run: &[Point2],
+        kind: usize,
+        mark_size: f64,
+        rect: &Rect,
+        out: &mut Vec<Polyline>,
+    ) {
+        let [point, low, high] = run else {
+            return;
+        };
+        let caps = error_bar_caps(*low, *high, self.style.tic_length);
+        for seg in std::iter::once(vec![*low, *high]).chain(caps) {
+            if let Some((a, b)) = crate::geom::clip::clip_segment(seg[0], seg[1], rect) {
+                out.push(Polyline::open(vec![a, b]));
+            }
+        }
+        if rect.contains(*point) {
+            out.extend(
+                mark(kind, *point, mark_size)
+                    .into_iter()
+                    .map(Polyline::open),
+            );
+        }
+    }
+
+    /// An arrow from `tail` to `tip` (page points): the shaft clipped to the frame, gnuplot's
+    /// default head when the tip is inside it.
+    fn draw_arrow(&self, tail: Point2, tip: Point2, rect: &Rect, out: &mut Vec<Polyline>) {
+        if let Some((a, b)) = crate::geom::clip::clip_segment(tail, tip, rect) {
+            out.push(Polyline::open(vec![a, b]));
+        }
+        if rect.contains(tip) {
+            out.extend(arrow_head(tail, tip, self.style.tic_length).map(Polyline::open));
+        }
     }
 
     /// The curve at exactly the sample grid (`samples` points from `t0` to `t1`, as gnuplot

@@ -6,6 +6,7 @@
 #![allow(dead_code)]
 
 pub mod oracle;
+pub mod pictures;
 pub mod raw_scene;
 
 use std::path::{Path, PathBuf};
