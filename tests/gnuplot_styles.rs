@@ -83,3 +83,40 @@ fn error_bar_caps_and_vector_heads_as_gnuplots() {
     let control = covered(&caps_and_heads, &frame_mask(&trazo_svg(&dir, "p", points)));
     assert!(control < 0.3, "control {control:.3}");
 }
+
+const LABEL_DATA: &str = "1 2 Alpha\n2 3 Beta\n3 2.5 \"Gamma\"\n4 4 d\n5 3.2 E5\n";
+
+/// `with labels`: the text of a column (as written, or through `stringcolumn`) centred at each
+/// point, as gnuplot places it; the same labels half a unit higher fail the measure.
+#[test]
+fn labels_at_points_as_gnuplots() {
+    if !gnuplot_and_rsvg() {
+        return;
+    }
+    let dir = common::scratch("gp-labels");
+    std::fs::write(dir.join("lab.dat"), LABEL_DATA).unwrap();
+    let plot = |shift: &str| {
+        format!(
+            "unset key\nset xrange [0:6]\nset yrange [0:5]\nplot 'lab.dat' using 1:($2{shift}):3 \
+             with labels, 'lab.dat' using 1:($2-1):(stringcolumn(3)) with labels\n"
+        )
+    };
+    let coarse = |svg: &Path| inside(&png_mask(svg), 120).unwrap();
+    let theirs = coarse(&gnuplot_svg(&dir, "g", &plot("")));
+    let ours = coarse(&trazo_svg(&dir, "t", &plot("")));
+    let moved = coarse(&trazo_svg(&dir, "m", &plot("+0.5")));
+    let agree = |a: &Mask| {
+        (
+            common::ink_agreement(a, &theirs),
+            common::ink_agreement(&theirs, a),
+        )
+    };
+    let (a, b) = agree(&ours);
+    let (ma, mb) = agree(&moved);
+    eprintln!("labels: {a:.3} / {b:.3}; moved: {ma:.3} / {mb:.3}");
+    assert!(a > 0.85 && b > 0.85, "{a:.3} / {b:.3} ({})", dir.display());
+    assert!(
+        ma < 0.7 && mb < 0.7,
+        "the control passes: {ma:.3} / {mb:.3}"
+    );
+}

@@ -113,17 +113,13 @@ impl Default for Every {
 /// A value read for one point: `None` where the data is missing (the line breaks there).
 pub type Values = Option<Vec<f64>>;
 
-/// The values of `columns` for every selected row, block by block.
-///
-/// # Errors
-/// [`Error::Parse`] naming the file and line for a column the line does not have, or a field
-/// that is not a number.
-pub fn read_columns(
-    file: &DataFile,
+/// The rows `index` and `every` select, block by block, each with its point number in its
+/// block.
+fn selected_rows<'a>(
+    file: &'a DataFile,
     index: Option<(usize, usize, usize)>,
     every: &Every,
-    columns: &[Column],
-) -> Result<Vec<Vec<Values>>> {
+) -> Vec<Vec<(usize, &'a Row)>> {
     let mut out = Vec::new();
     let (i0, i1, istep) = index.unwrap_or((0, usize::MAX, 1));
     for (k, blocks) in file.indexes.iter().enumerate() {
@@ -137,17 +133,79 @@ pub fn read_columns(
             {
                 continue;
             }
-            let mut block = Vec::new();
-            for (p, row) in rows.iter().enumerate() {
-                if p < every.first_point
-                    || p > every.last_point
-                    || (p - every.first_point) % every.point_step.max(1) != 0
-                {
-                    continue;
-                }
-                block.push(row_values(file, row, (p, out.len()), columns)?);
-            }
+            let block = rows
+                .iter()
+                .enumerate()
+                .filter(|(p, _)| {
+                    *p >= every.first_point
+                        && *p <= every.last_point
+                        && (p - every.first_point) % every.point_step.max(1) == 0
+                })
+                .collect();
             out.push(block);
+        }
+    }
+    out
+}
+
+/// The values of `columns` for every selected row, block by block.
+///
+/// # Errors
+/// [`Error::Parse`] naming the file and line for a column the line does not have, or a field
+/// that is not a number.
+pub fn read_columns(
+    file: &DataFile,
+    index: Option<(usize, usize, usize)>,
+    every: &Every,
+    columns: &[Column],
+) -> Result<Vec<Vec<Values>>> {
+    selected_rows(file, index, every)
+        .into_iter()
+        .enumerate()
+        .map(|(b, rows)| {
+            rows.into_iter()
+                .map(|(p, row)| row_values(file, row, (p, b), columns))
+                .collect()
+        })
+        .collect()
+}
+
+/// `with labels`: for every selected row with all of `columns` defined, their values and the
+/// label text — field `text_field`'s text as written (`using 1:2:3`, `stringcolumn(3)`), or,
+/// for `None`, the last column's value printed with `%g`.
+///
+/// # Errors
+/// As [`read_columns`], and for a label field the line does not have.
+pub fn read_labels(
+    file: &DataFile,
+    index: Option<(usize, usize, usize)>,
+    every: &Every,
+    columns: &[Column],
+    text_field: Option<usize>,
+) -> Result<Vec<(Vec<f64>, String)>> {
+    let mut out = Vec::new();
+    for (b, rows) in selected_rows(file, index, every).into_iter().enumerate() {
+        for (p, row) in rows {
+            let Some(mut values) = row_values(file, row, (p, b), columns)? else {
+                continue;
+            };
+            let text = match text_field {
+                Some(0) => p.to_string(),
+                Some(n) => match row.fields.get(n - 1) {
+                    Some(t) => t.trim_matches('"').to_string(),
+                    None => {
+                        return Err(Error::parse(
+                            Location::new(&file.source, row.line),
+                            format!("label column {n}, but this line has {}", row.fields.len()),
+                        ))
+                    }
+                },
+                None => match values.pop() {
+                    Some(v) => crate::expr::format_g(v, 6),
+                    None => continue,
+                },
+            };
+            out.push((values, text));
         }
     }
     Ok(out)

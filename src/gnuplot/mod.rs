@@ -27,6 +27,7 @@
 
 mod annotations;
 mod data;
+mod labels;
 mod output;
 mod plotting;
 mod script;

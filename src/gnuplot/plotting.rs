@@ -22,7 +22,7 @@ use crate::surface::{
 use std::rc::Rc;
 
 /// What an item draws.
-enum Source {
+pub(super) enum Source {
     /// One expression (`plot`, `splot`), two (parametric `plot`) or three (parametric `splot`):
     /// their text and byte offset.
     Functions(Vec<(String, usize)>),
@@ -39,8 +39,8 @@ enum Source {
 }
 
 /// One comma-separated item of a plot command.
-struct Item {
-    source: Source,
+pub(super) struct Item {
+    pub(super) source: Source,
     /// `None`: the default title; `Some("")`: `notitle`.
     title: Option<String>,
     style: Option<Style>,
@@ -49,7 +49,7 @@ struct Item {
     /// `smooth …` of a data item.
     smooth: Option<Smooth>,
     /// Where the item starts, for messages.
-    at: usize,
+    pub(super) at: usize,
     /// The item's text as typed (the default title).
     text: String,
 }
@@ -397,6 +397,13 @@ impl Session {
             if c.is_op("(") {
                 let (a, b) = c.expression(true)?;
                 let text = c.script.text[a..b].to_string();
+                if let Some(n) = super::shapes::string_column(&text) {
+                    columns.push(Column::Field(n));
+                    if !c.eat_op(":") {
+                        break;
+                    }
+                    continue;
+                }
                 let (expr, used) = columns_to_params(&text);
                 let max = used.iter().copied().max().unwrap_or(0);
                 let params: Vec<String> = (0..=max).map(|n| format!("_{n}")).collect();
@@ -471,9 +478,27 @@ impl Session {
         // Error bars and vectors of the items that have them: a run a point, drawn in the
         // style given.
         let mut bars: Vec<Option<(Vec<Vec<Point2>>, CurveStyle)>> = Vec::new();
+        // `with labels`: the points and their texts.
+        let mut labels: Vec<Option<Vec<(Point2, String)>>> = Vec::new();
         for item in &items {
             let bar_style = matches!(item.style, Some(Style::YErrorBars | Style::XErrorBars));
             let vector_style = item.style == Some(Style::Vectors);
+            if item.style == Some(Style::Labels) {
+                let (points, texts) = self.label_points(c, item, 2)?;
+                for p in &points {
+                    data_x = Some(match data_x {
+                        None => (p.x, p.x),
+                        Some((a, b)) => (a.min(p.x), b.max(p.x)),
+                    });
+                }
+                labels.push(Some(
+                    points.iter().map(|p| p.truncate()).zip(texts).collect(),
+                ));
+                data.push(Some(Vec::new()));
+                bars.push(None);
+                continue;
+            }
+            labels.push(None);
             match &item.source {
                 Source::Data {
                     file,
@@ -585,11 +610,15 @@ impl Session {
         } else if yr.min.is_some() || yr.max.is_some() {
             self.note("a half-open y range is autoscaled at both ends");
         }
-        for ((item, points), bar) in items.iter().zip(data).zip(bars) {
+        for (((item, points), bar), labelled) in items.iter().zip(data).zip(bars).zip(labels) {
             let title = match &item.title {
                 Some(t) => t.clone(),
                 None => default_title(item),
             };
+            if let Some(labelled) = labelled {
+                plot = plot.with_labels(title, labelled);
+                continue;
+            }
             if let Some((runs, style)) = bar {
                 plot = plot.with_data(title, runs).with_curve_style(style);
                 continue;

@@ -138,6 +138,18 @@ pub(super) fn columns_to_params(text: &str) -> (String, Vec<usize>) {
     (out, used)
 }
 
+/// `N` of a `using` entry `(stringcolumn(N))` or `(strcol(N))`: the text of field N (a label's).
+pub(super) fn string_column(text: &str) -> Option<usize> {
+    let inner = text.trim().strip_prefix('(')?.strip_suffix(')')?.trim();
+    let args = ["stringcolumn", "strcol"]
+        .iter()
+        .find_map(|f| inner.strip_prefix(f))?
+        .trim_start()
+        .strip_prefix('(')?
+        .strip_suffix(')')?;
+    args.trim().parse().ok()
+}
+
 pub(super) fn is_name_byte(b: u8) -> bool {
     b.is_ascii_alphanumeric() || b == b'_'
 }
@@ -480,6 +492,9 @@ mod tests {
             columns_to_params("$1*2+sqrt($12)"),
             ("_1*2+sqrt(_12)".to_string(), vec![1, 12])
         );
+        assert_eq!(string_column("(stringcolumn(3))"), Some(3));
+        assert_eq!(string_column("( strcol( 12 ) )"), Some(12));
+        assert_eq!(string_column("(column(3))"), None);
         assert_eq!(
             columns_to_params("column(3)/mycolumn(2)"),
             ("_3/mycolumn(2)".to_string(), vec![3])

@@ -47,6 +47,8 @@ enum Curve {
     Parametric(Function, Function),
     /// Data points in runs (a run is drawn as one line; the runs are separate).
     Data(Vec<Vec<Point2>>),
+    /// Text centred at points (gnuplot's `with labels`), in the text's colour.
+    Labels(Vec<(Point2, String)>),
 }
 
 struct Series {
@@ -60,7 +62,7 @@ impl Series {
         match &self.curve {
             Curve::Function(f) => Point2::new(t, f(t)),
             Curve::Parametric(fx, fy) => Point2::new(fx(t), fy(t)),
-            Curve::Data(_) => Point2::new(f64::NAN, f64::NAN),
+            Curve::Data(_) | Curve::Labels(_) => Point2::new(f64::NAN, f64::NAN),
         }
     }
 }
@@ -226,6 +228,19 @@ impl Plot2d {
         self
     }
 
+    /// Adds labels, named `title` in the key (without a sample): each text centred at its
+    /// point, in the text's pen (gnuplot's `with labels`). Non-finite points are left out.
+    #[must_use]
+    pub fn with_labels(mut self, title: impl Into<String>, labels: Vec<(Point2, String)>) -> Self {
+        let labels = labels.into_iter().filter(|l| l.0.is_finite()).collect();
+        self.series.push(Series {
+            title: title.into(),
+            curve: Curve::Labels(labels),
+            style: CurveStyle::Points,
+        });
+        self
+    }
+
     /// Draws the curve added last in `style` (functions default to lines, data to points).
     #[must_use]
     pub fn with_curve_style(mut self, style: CurveStyle) -> Self {
@@ -360,7 +375,7 @@ impl Plot2d {
         match s.curve {
             Curve::Function(_) => self.x_range.unwrap_or(DEFAULT_X_RANGE),
             Curve::Parametric(..) => self.t_range,
-            Curve::Data(_) => (0.0, 1.0),
+            Curve::Data(_) | Curve::Labels(_) => (0.0, 1.0),
         }
     }
 
@@ -370,6 +385,15 @@ impl Plot2d {
         for s in &self.series {
             let (t0, t1) = self.parameter_range(s);
             let b = match &s.curve {
+                Curve::Labels(labels) => {
+                    labels
+                        .iter()
+                        .map(|l| l.0)
+                        .fold(None, |acc: Option<(Point2, Point2)>, p| match acc {
+                            None => Some((p, p)),
+                            Some((lo, hi)) => Some((lo.min(p), hi.max(p))),
+                        })
+                }
                 Curve::Data(runs) => runs.iter().flatten().fold(
                     None,
                     |acc: Option<(Point2, Point2)>, &p| match acc {
@@ -516,6 +540,18 @@ impl Plot2d {
                     .iter()
                     .map(|r| r.iter().map(|&p| to_page(p)).collect())
                     .collect(),
+                Curve::Labels(labels) => {
+                    let font = crate::text::StrokeFont::roman_simplex();
+                    for (at, label) in labels {
+                        let at = to_page(*at);
+                        if frame.rect.contains(at) {
+                            let anchor = crate::text::Anchor::CENTRE;
+                            let size = self.style.font_size;
+                            text.extend(font.layout(label, size, at, anchor, 0.0)?);
+                        }
+                    }
+                    Vec::new()
+                }
                 _ if s.style == CurveStyle::Lines => {
                     self.sampler
                         .trace(&|t| s.point(t), t0, t1, &to_page, &frame.rect)?
@@ -570,6 +606,14 @@ impl Plot2d {
                 key_slot += 1;
                 key.get(key_slot - 1)
             };
+            let entry = entry.filter(|(label, _)| {
+                // A labels plot's key entry is its title alone.
+                let labels = matches!(s.curve, Curve::Labels(_));
+                if labels {
+                    text.extend(label.iter().cloned());
+                }
+                !labels
+            });
             if let Some((label, line)) = entry {
                 if s.style.has_lines() || s.style == CurveStyle::Impulses {
                     layer.polylines.push(Polyline::open(line.clone()));
