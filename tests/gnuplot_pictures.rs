@@ -196,6 +196,8 @@ const MATCHING_3D: &[(&str, usize)] = &[
     ("surface1", 6),
     ("surface1", 7),
     ("surface1", 8),
+    ("surface1", 9),
+    ("surface1", 10),
     ("contours", 1),
     ("contours", 4),
     ("contours", 5),
@@ -213,7 +215,7 @@ fn three_d_demo_pages_overlay_gnuplots_own() {
     // (demo, pages): trazo's page n is gnuplot's page n for these demos.
     let demos: &[(&str, &[usize])] = &[
         ("hidden", &[1, 2, 3, 4, 5, 6, 7]),
-        ("surface1", &[2, 3, 4, 5, 6, 7, 8, 9]),
+        ("surface1", &[2, 3, 4, 5, 6, 7, 8, 9, 10]),
         ("contours", &[1, 2, 3, 4, 5, 6]),
     ];
     let mut compared = 0;
@@ -269,7 +271,7 @@ fn three_d_demo_pages_overlay_gnuplots_own() {
     eprintln!("{}", report.join("\n"));
     write_report("3d", &report);
     assert!(failures.is_empty(), "{}", failures.join("\n"));
-    assert_eq!(compared, 21);
+    assert_eq!(compared, 22);
 }
 
 /// A script drawn by gnuplot (svg, 600 × 480) and by trazo, both rendered by rsvg-convert: the

@@ -120,3 +120,48 @@ fn labels_at_points_as_gnuplots() {
         "the control passes: {ma:.3} / {mb:.3}"
     );
 }
+
+/// `splot … with impulses|linespoints|points`: whole 3D pages (placed as gnuplot places them)
+/// overlay gnuplot's; each page drawn `with lines` instead does not cover the impulses' or
+/// marks' ink of gnuplot's page.
+#[test]
+fn splot_styles_as_gnuplots() {
+    if !gnuplot_and_rsvg() {
+        return;
+    }
+    let dir = common::scratch("gp-splot-styles");
+    for (name, style) in [
+        ("impulses", "impulses"),
+        ("linespoints", "linespoints"),
+        ("points", "points"),
+    ] {
+        let script = |with: &str| {
+            format!(
+                "set samples 7\nset isosamples 7\nsplot [-3:3] [-3:3] x*y with {with}, \
+                 x**2+y**2-9 with {with}\n"
+            )
+        };
+        let theirs = png_mask(&gnuplot_svg(&dir, &format!("g-{name}"), &script(style)));
+        let ours = png_mask(&trazo_svg(&dir, &format!("t-{name}"), &script(style)));
+        let lines = png_mask(&trazo_svg(&dir, &format!("l-{name}"), &script("lines")));
+        let g_lines = png_mask(&gnuplot_svg(&dir, &format!("gl-{name}"), &script("lines")));
+        let (a, b) = (
+            common::ink_agreement(&ours, &theirs),
+            common::ink_agreement(&theirs, &ours),
+        );
+        // The ink the style adds to gnuplot's lines page: ours has it, our lines page not.
+        let added = only_in(&theirs, &g_lines);
+        let (found, control) = (covered(&added, &ours), covered(&added, &lines));
+        eprintln!("{name}: {a:.3} / {b:.3}; the style's ink {found:.3}, on lines {control:.3}");
+        assert!(
+            a > 0.85 && b > 0.85,
+            "{name}: {a:.3} / {b:.3} ({})",
+            dir.display()
+        );
+        assert!(added.len() > 200, "{name}: {}", added.len());
+        assert!(
+            found > 0.8 && control < 0.5,
+            "{name}: {found:.3} / {control:.3}"
+        );
+    }
+}

@@ -835,8 +835,7 @@ impl Session {
         let mut surfaces = Vec::new();
         let mut any_function = false;
         let mut table_blocks = Vec::new();
-        let mut key = Vec::new();
-        for item in &items {
+        for (number, item) in items.iter().enumerate() {
             let bad = |e: Error| Error::from(c.error_at(item.at, e.to_string()));
             let sampler: Box<dyn Fn(usize, usize) -> Result<SurfaceGrid>> = match &item.source {
                 Source::Functions(exprs) if exprs.len() == 1 => {
@@ -920,9 +919,12 @@ impl Session {
                 Some(t) if t.is_empty() => None,
                 Some(t) => Some(t.clone()),
             };
-            if s.key && s.surface && !item.nosurface {
-                key.extend(titled);
-            }
+            let titled = titled.filter(|_| s.key);
+            let style = match item.style {
+                Some(Style::Curve(cs)) => cs,
+                _ => CurveStyle::Lines,
+            };
+            let first = surfaces.len();
             if !s.surface || item.nosurface {
                 if contours {
                     surfaces.push(
@@ -932,23 +934,30 @@ impl Session {
                     );
                 }
             } else if s.hidden3d || is_data {
-                surfaces.push(SurfacePlot::new(sampler(iu, iv).map_err(bad)?));
+                surfaces.push(SurfacePlot::new(sampler(iu, iv).map_err(bad)?).with_style(style));
             } else {
                 surfaces.push(
                     SurfacePlot::new(sampler(su, iv).map_err(bad)?)
                         .with_lines(IsoLines::AlongU)
-                        .with_contours(false),
+                        .with_contours(false)
+                        .with_style(style),
                 );
                 surfaces.push(
                     SurfacePlot::new(sampler(iu, sv).map_err(bad)?)
                         .with_lines(IsoLines::AlongV)
-                        .with_contours(false),
+                        .with_contours(false)
+                        .with_style(style),
                 );
                 if contours {
                     surfaces.push(
                         SurfacePlot::new(sampler(iu, iv).map_err(bad)?).with_lines(IsoLines::None),
                     );
                 }
+            }
+            // The item's number (its point type) on each of its surfaces, its title on the first.
+            for (k, surface) in surfaces.iter_mut().enumerate().skip(first) {
+                surface.item = number + 1;
+                surface.title = if k == first { titled.clone() } else { None };
             }
         }
         if !table_blocks.is_empty() {
@@ -995,7 +1004,6 @@ impl Session {
             axes: true,
             page: self.sink.page_setup(),
             frame: Some(GnuplotFrame::svg(usize::from(s.title.is_some()))),
-            key,
             ..SplotOptions::default()
         };
         let plot = splot(&surfaces, &options)

@@ -23,6 +23,7 @@ use crate::error::{Error, Result};
 mod border;
 mod frame;
 mod page;
+mod styles;
 
 pub use frame::GnuplotFrame;
 use page::{add_axes, add_axis_labels, add_gnuplot_key, add_key, page_drawing, AxisLabelPlacement};
@@ -30,7 +31,7 @@ use page::{add_axes, add_axis_labels, add_gnuplot_key, add_key, page_drawing, Ax
 use crate::geom::clip::{clip_segment, ClipBox};
 use crate::geom::{Point2, Point3, Transform2, Vector3};
 use crate::hidden::{ScreenEdge, ScreenTriangle, NO_FACE};
-use crate::plot::{AxisTics, TicStep};
+use crate::plot::{AxisTics, CurveStyle, TicStep};
 use crate::render::screen::{project_segment, push_view_triangle};
 use crate::render::{all_visible, split_screen, RenderStats, ScreenScene};
 use crate::view::View;
@@ -61,6 +62,15 @@ pub struct SurfacePlot {
     pub hides: bool,
     /// Whether contours are traced on it (when the options ask for contours).
     pub contours: bool,
+    /// How its nodes are drawn (gnuplot's `with lines|points|linespoints|dots|impulses`):
+    /// iso lines for lines and linespoints, marks at the nodes for points, linespoints and
+    /// dots, a vertical from z = 0 to each node for impulses.
+    pub style: CurveStyle,
+    /// The number of the plot item it draws, from 1: its point type.
+    pub item: usize,
+    /// Its key entry (with gnuplot's placement), if any: drawn with the style's sample, or
+    /// alone when the surface draws nothing (`unset surface`: contours only).
+    pub title: Option<String>,
 }
 
 impl SurfacePlot {
@@ -71,7 +81,25 @@ impl SurfacePlot {
             lines: IsoLines::Both,
             hides: true,
             contours: true,
+            style: CurveStyle::Lines,
+            item: 1,
+            title: None,
         }
+    }
+
+    /// Drawn in another style (see [`SurfacePlot::style`]).
+    #[must_use]
+    pub fn with_style(mut self, style: CurveStyle) -> Self {
+        self.style = style;
+        self
+    }
+
+    /// As the `item`-th item of the plot (from 1), titled `title` in the key.
+    #[must_use]
+    pub fn with_item(mut self, item: usize, title: Option<String>) -> Self {
+        self.item = item;
+        self.title = title;
+        self
     }
 
     /// With another iso-line choice.
@@ -181,8 +209,9 @@ pub struct SplotOptions {
     /// gnuplot places it on a terminal of the page's size (the z range and the ticslevel gap
     /// together the box height, the picture taking the page's shape; [`GnuplotFrame`]).
     pub frame: Option<GnuplotFrame>,
-    /// Key entries (a title and a line sample each) at the top right, above the contour
-    /// levels; drawn with gnuplot's placement ([`SplotOptions::frame`]) only.
+    /// Key entries (a title and a line sample each) at the top right, after the surfaces'
+    /// titles ([`SurfacePlot::title`]) and above the contour levels; drawn with gnuplot's
+    /// placement ([`SplotOptions::frame`]) only.
     pub key: Vec<String>,
     /// `set view equal xy|xyz` (with gnuplot's placement the plot area is also made square).
     pub equal: ViewEqual,
@@ -413,6 +442,25 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
     });
     let (page_w, page_h) = options.page.dimensions();
     let to_page = frame.map(|f| f.screen_to_page(page_w, page_h, options.view.scale));
+    let tic = frame.map_or(0.0, |f| f.tic);
+    for s in surfaces {
+        match s.style {
+            CurveStyle::Points | CurveStyle::LinesPoints | CurveStyle::Dots => {
+                styles::add_marks(
+                    &mut screen,
+                    s,
+                    s.item,
+                    &map,
+                    clip,
+                    to_page,
+                    tic,
+                    front_style,
+                );
+            }
+            CurveStyle::Impulses => styles::add_impulses(&mut screen, s, &map, clip, front_style),
+            _ => {}
+        }
+    }
     if options.axes {
         let gnuplot_tics = tic_steps.map(|steps| (steps, &options.tics));
         add_axes(&mut screen, &map, &options.pen, to_page, gnuplot_tics)?;
@@ -444,11 +492,23 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
         _ => &[],
     };
     match options.frame.zip(to_page) {
-        Some((frame, m)) if !(key_levels.is_empty() && options.key.is_empty()) => {
-            let titles: Vec<(&str, u32)> = options
-                .key
+        Some((frame, m))
+            if !(key_levels.is_empty()
+                && options.key.is_empty()
+                && surfaces.iter().all(|s| s.title.is_none())) =>
+        {
+            let titles: Vec<(&str, u32, styles::KeySample)> = surfaces
                 .iter()
-                .map(|t| (t.as_str(), front_style))
+                .filter_map(|s| {
+                    let sample = styles::KeySample::of(s, s.item, frame.tic);
+                    s.title.as_deref().map(|t| (t, front_style, sample))
+                })
+                .chain(
+                    options
+                        .key
+                        .iter()
+                        .map(|t| (t.as_str(), front_style, styles::KeySample::Line)),
+                )
                 .collect();
             let (w, h) = options.page.dimensions();
             // A map (seen from straight above) has its key in the frame's corner, as a 2D plot.
@@ -554,8 +614,9 @@ fn surface_primitives(
             .collect();
         screen.triangles.extend(rows.into_iter().flatten());
     }
-    let along_u = matches!(s.lines, IsoLines::Both | IsoLines::AlongU);
-    let along_v = matches!(s.lines, IsoLines::Both | IsoLines::AlongV);
+    let iso = s.style.has_lines();
+    let along_u = iso && matches!(s.lines, IsoLines::Both | IsoLines::AlongU);
+    let along_v = iso && matches!(s.lines, IsoLines::Both | IsoLines::AlongV);
     // One iso segment: its faces and its layer (back only if every cell beside it faces away).
     let seg = |a: (usize, usize), b: (usize, usize), cells: [(usize, usize, bool); 2]| {
         let (pa, pb) = (g.point(a.0, a.1)?, g.point(b.0, b.1)?);
@@ -603,7 +664,7 @@ fn surface_primitives(
     for (e, style) in rows.into_iter().flatten() {
         screen.push_edge(e, style, false);
     }
-    if bentover && s.lines != IsoLines::None {
+    if bentover && iso && s.lines != IsoLines::None {
         for (a, b, faces) in folds(g, map, &view, face) {
             let Some((pa, pb)) = (match &clip {
                 Some(slab) => clip_segment(a, b, slab),

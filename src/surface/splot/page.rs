@@ -205,7 +205,7 @@ fn level_style(screen: &ScreenScene, level: f64) -> u32 {
 /// levels.
 pub(super) fn add_gnuplot_key(
     screen: &mut ScreenScene,
-    titles: &[(&str, u32)],
+    titles: &[(&str, u32, super::styles::KeySample)],
     levels: &[f64],
     (frame, to_page): (GnuplotFrame, Transform2),
     corner: Point2,
@@ -213,25 +213,26 @@ pub(super) fn add_gnuplot_key(
     let font = StrokeFont::roman_simplex();
     let label_style = screen.style(LABELS, &Pen::default());
     let sample = 4.0 * frame.char_width + frame.tic;
+    let line_sample = super::styles::KeySample::Line;
     let entries = titles
         .iter()
-        .map(|&(t, style)| (t.to_string(), style))
-        .chain(
-            levels
-                .iter()
-                .rev()
-                .map(|&l| (crate::expr::format_g(l, 6), level_style(screen, l))),
-        )
+        .map(|&(t, style, kind)| (t.to_string(), style, kind))
+        .chain(levels.iter().rev().map(|&l| {
+            let text = crate::expr::format_g(l, 6);
+            (text, level_style(screen, l), line_sample)
+        }))
         .collect::<Vec<_>>();
-    for (row, (text, style)) in entries.into_iter().enumerate() {
+    for (row, (text, style, kind)) in entries.into_iter().enumerate() {
         let y = corner.y - (row as f64 + 0.5) * frame.char_height;
         let x1 = corner.x - frame.char_width;
-        let line = vec![Point2::new(x1 - sample, y), Point2::new(x1, y)];
+        let line = kind.strokes(Point2::new(x1 - sample, y), Point2::new(x1, y));
         let at = Point2::new(x1 - sample - frame.char_width, y);
         let strokes = font.layout(&text, LABEL_MM, at, Anchor::RIGHT_MIDDLE, 0.0)?;
-        screen
-            .texts
-            .push((style, page_text_to_screen(vec![line], &to_page)));
+        if !line.is_empty() {
+            screen
+                .texts
+                .push((style, page_text_to_screen(line, &to_page)));
+        }
         screen
             .texts
             .push((label_style, page_text_to_screen(strokes, &to_page)));
