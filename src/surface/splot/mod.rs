@@ -446,16 +446,7 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
     for s in surfaces {
         match s.style {
             CurveStyle::Points | CurveStyle::LinesPoints | CurveStyle::Dots => {
-                styles::add_marks(
-                    &mut screen,
-                    s,
-                    s.item,
-                    &map,
-                    clip,
-                    to_page,
-                    tic,
-                    front_style,
-                );
+                styles::add_marks(&mut screen, s, &map, clip, to_page, tic, front_style);
             }
             CurveStyle::Impulses => styles::add_impulses(&mut screen, s, &map, clip, front_style),
             _ => {}
