@@ -165,3 +165,142 @@ fn splot_styles_as_gnuplots() {
         );
     }
 }
+
+/// The stroke colours (`#rrggbb`) of gnuplot's SVG, by plot group (`gnuplot_plot_N`, from 1;
+/// group 0 is what comes before the first), in order of first use.
+fn gnuplot_colors(svg: &str) -> Vec<Vec<String>> {
+    let mut groups = vec![Vec::new()];
+    for piece in svg.split("<g id=\"gnuplot_plot_").enumerate() {
+        let (k, text) = piece;
+        if k > 0 {
+            groups.push(Vec::new());
+        }
+        for rgb in text.split("stroke='rgb(").skip(1) {
+            let inner = rgb.split(')').next().unwrap();
+            let v: Vec<u8> = inner
+                .split(',')
+                .map(|c| c.trim().parse().unwrap())
+                .collect();
+            let hex = format!("#{:02x}{:02x}{:02x}", v[0], v[1], v[2]);
+            let group = groups.last_mut().unwrap();
+            if !group.contains(&hex) {
+                group.push(hex);
+            }
+        }
+    }
+    groups
+}
+
+/// The stroke colour of each layer of a trazo SVG: (label, `#rrggbb`).
+fn trazo_layers(svg: &str) -> Vec<(String, String)> {
+    svg.split("inkscape:label=\"")
+        .skip(1)
+        .map(|rest| {
+            let label = rest.split('"').next().unwrap().to_string();
+            let stroke = rest.split("stroke=\"").nth(1).unwrap();
+            (label, stroke.split('"').next().unwrap().to_string())
+        })
+        .collect()
+}
+
+/// Each curve and surface its own pen, coloured as gnuplot colours it (numbers read from
+/// gnuplot's own SVG): gnuplot 5's linetype colours in order, `lt N`, `lc N`, `lc rgb "name"`
+/// and `"#rrggbb"`; with hidden3d each surface's underside in the next linetype's colour and
+/// the next surface two linetypes on. One pen number a colour.
+#[test]
+fn curves_and_surfaces_coloured_as_gnuplots() {
+    if !common::tool("gnuplot") {
+        return;
+    }
+    let dir = common::scratch("gp-colours");
+    let two_d = "plot [-3:3] sin(x), cos(x) lt 7, x/5 lc rgb 'red', -x/5 lc rgb '#00ff80', \
+                 0.5 lc 4, -0.5\n";
+    let theirs = gnuplot_colors(&std::fs::read_to_string(gnuplot_svg(&dir, "g2", two_d)).unwrap());
+    let ours = trazo_layers(&std::fs::read_to_string(trazo_svg(&dir, "t2", two_d)).unwrap());
+    for n in 1..=6 {
+        let layer = ours
+            .iter()
+            .find(|(l, _)| l.starts_with(&format!("curve {n}:")))
+            .unwrap_or_else(|| panic!("no curve {n} in {ours:?}"));
+        assert_eq!(
+            theirs[n].first(),
+            Some(&layer.1),
+            "curve {n}: {theirs:?} / {ours:?}"
+        );
+    }
+    let three_d = "set hidden3d\nset isosamples 8\nsplot x*y, x**2+y**2-100, x-y\n";
+    let theirs =
+        gnuplot_colors(&std::fs::read_to_string(gnuplot_svg(&dir, "g3", three_d)).unwrap());
+    let ours = trazo_layers(&std::fs::read_to_string(trazo_svg(&dir, "t3", three_d)).unwrap());
+    // gnuplot draws every hidden3d line in one group, then each key sample in its own.
+    assert_eq!(theirs.len(), 5, "{theirs:?}");
+    for n in 1..=3 {
+        let front = &ours
+            .iter()
+            .find(|(l, _)| *l == format!("surface {n}"))
+            .unwrap_or_else(|| panic!("no surface {n} in {ours:?}"))
+            .1;
+        let key = theirs[n + 1].first();
+        assert_eq!(key, Some(front), "surface {n}: {theirs:?} / {ours:?}");
+    }
+    let mut gnuplots: Vec<&String> = theirs.iter().flatten().collect();
+    let mut trazos: Vec<&String> = ours
+        .iter()
+        .filter(|(l, _)| l.starts_with("surface"))
+        .map(|(_, c)| c)
+        .collect();
+    for v in [&mut gnuplots, &mut trazos] {
+        v.sort();
+        v.dedup();
+    }
+    assert_eq!(gnuplots, trazos, "fronts and undersides");
+    // One pen number a colour in the HP-GL of the same page.
+    let hpgl = dir.join("t3.hpgl");
+    let out = Command::new(env!("CARGO_BIN_EXE_trazo"))
+        .current_dir(&dir)
+        .args(["gnuplot", "t3.gp", "-o"])
+        .arg(&hpgl)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&hpgl).unwrap();
+    let pens: std::collections::BTreeSet<&str> = text
+        .split(';')
+        .filter_map(|c| c.trim().strip_prefix("SP"))
+        .filter(|n| *n != "0")
+        .collect();
+    assert_eq!(
+        pens.len(),
+        trazos.len() + 1,
+        "pens {pens:?} for {trazos:?} and black"
+    );
+}
+
+/// `unset surface`: the key keeps the surface's title, without a sample, above the contour
+/// levels (the ink the title adds to gnuplot's page, against `notitle`, is on trazo's page,
+/// and trazo's page with `notitle` lacks it).
+#[test]
+fn key_keeps_the_title_of_a_surface_not_drawn() {
+    if !gnuplot_and_rsvg() {
+        return;
+    }
+    let dir = common::scratch("gp-nosurface-key");
+    let script = |title: &str| format!("unset surface\nset contour base\nsplot x*y {title}\n");
+    let theirs = png_mask(&gnuplot_svg(&dir, "g", &script("")));
+    let untitled = png_mask(&gnuplot_svg(&dir, "g0", &script("notitle")));
+    let ours = png_mask(&trazo_svg(&dir, "t", &script("")));
+    let ours_untitled = png_mask(&trazo_svg(&dir, "t0", &script("notitle")));
+    let title = only_in(&theirs, &untitled);
+    let (found, control) = (covered(&title, &ours), covered(&title, &ours_untitled));
+    eprintln!("the title's ink: {found:.3} on ours, {control:.3} on ours without it");
+    assert!(title.len() > 30, "{}", title.len());
+    assert!(
+        found > 0.85 && control < 0.6,
+        "{found:.3} / {control:.3} ({})",
+        dir.display()
+    );
+}

@@ -26,8 +26,10 @@
 //! the command and the column of the offending word; pages written before it stay written.
 
 mod annotations;
+mod color_names;
 mod data;
 mod labels;
+mod line_props;
 mod output;
 mod plotting;
 mod script;

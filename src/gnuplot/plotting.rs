@@ -3,6 +3,7 @@
 //! [`Plot2d`] or [`splot`], or printed as a table.
 
 use super::data::{read_columns, Column, DataFile, Every};
+use super::line_props::LineProps;
 use super::script::Script;
 use super::session::Session;
 use super::settings::{Range, Style};
@@ -14,7 +15,7 @@ use super::words::{Cursor, Kind};
 use crate::error::{Error, Result};
 use crate::expr::{sample, table, Compiled};
 use crate::geom::{Point2, Point3};
-use crate::plot::{CurveStyle, Plot2d, Sampler, DEFAULT_X_RANGE};
+use crate::plot::{linetype_color, CurveStyle, Plot2d, Sampler, DEFAULT_X_RANGE};
 use crate::surface::{
     splot, ContourOptions, GnuplotFrame, GnuplotView, IsoLines, SplotOptions, SurfaceGrid,
     SurfacePlot,
@@ -48,6 +49,8 @@ pub(super) struct Item {
     nosurface: bool,
     /// `smooth …` of a data item.
     smooth: Option<Smooth>,
+    /// `lt`, `lc`, `pt`.
+    props: LineProps,
     /// Where the item starts, for messages.
     pub(super) at: usize,
     /// The item's text as typed (the default title).
@@ -182,6 +185,7 @@ impl Session {
             style: None,
             nosurface: false,
             smooth: None,
+            props: LineProps::default(),
             at,
             text: String::new(),
         };
@@ -259,34 +263,8 @@ impl Session {
                             .into())
                     }
                 });
-            } else if ["lt", "lw", "lc", "pt", "ps", "dt", "ls", "fs", "axes", "ax"]
-                .contains(&word.as_str())
-                || is("linet$ype")
-                || is("linew$idth")
-                || is("linec$olor")
-                || is("pointt$ype")
-                || is("points$ize")
-                || is("dasht$ype")
-                || is("lines$tyle")
-                || is("fill$style")
-            {
-                // Line and point properties: trazo gives each curve its own pen.
-                if c.eat("rgb$color") || c.eat("palette") {
-                    if self.string_value(c).is_none() {
-                        if c.eat("z") || c.eat("cb") || c.eat("frac") {
-                            if !c.at_end() && !c.is_op(",") && c.ident().is_none() {
-                                self.number(c, false)?;
-                            }
-                        } else if !c.at_end() && !c.is_op(",") {
-                            self.number(c, false)?;
-                        }
-                    }
-                } else if c.string().is_some() {
-                } else if c.ident().is_some() {
-                    c.pos += 1;
-                } else {
-                    self.number(c, false)?;
-                }
+            } else if super::line_props::is_property(&word) {
+                self.line_property(c, &word, &mut item.props)?;
             } else {
                 return Err(c
                     .error_at(
@@ -610,17 +588,30 @@ impl Session {
         } else if yr.min.is_some() || yr.max.is_some() {
             self.note("a half-open y range is autoscaled at both ends");
         }
-        for (((item, points), bar), labelled) in items.iter().zip(data).zip(bars).zip(labels) {
+        let rows = items.iter().zip(data).zip(bars).zip(labels).enumerate();
+        for (number, (((item, points), bar), labelled)) in rows {
             let title = match &item.title {
                 Some(t) => t.clone(),
                 None => default_title(item),
+            };
+            // The item's own colour and point type, on the series it adds.
+            let props = item.props;
+            let look = move |plot: Plot2d| {
+                let plot = match (props.color, props.linetype) {
+                    (None, None) => plot,
+                    _ => plot.with_curve_color(props.color_of(number + 1)),
+                };
+                match props.point_type {
+                    Some(kind) => plot.with_point_type(kind),
+                    None => plot,
+                }
             };
             if let Some(labelled) = labelled {
                 plot = plot.with_labels(title, labelled);
                 continue;
             }
             if let Some((runs, style)) = bar {
-                plot = plot.with_data(title, runs).with_curve_style(style);
+                plot = look(plot.with_data(title, runs).with_curve_style(style));
                 continue;
             }
             let default_style = if points.is_some() {
@@ -654,15 +645,16 @@ impl Session {
                         split_runs(&pts)
                     }
                 };
-                plot = plot
-                    .with_data(title, shaped(style, &points))
-                    .with_curve_style(crate::plot::CurveStyle::Lines);
+                plot = look(
+                    plot.with_data(title, shaped(style, &points))
+                        .with_curve_style(crate::plot::CurveStyle::Lines),
+                );
                 continue;
             }
             let curve_style = curve_style.unwrap_or_default();
             match (&item.source, points) {
                 (_, Some(runs)) => {
-                    plot = plot.with_data(title, runs).with_curve_style(curve_style);
+                    plot = look(plot.with_data(title, runs).with_curve_style(curve_style));
                 }
                 (Source::Functions(exprs), None) => {
                     let names = [dummy[0].as_str()];
@@ -689,6 +681,7 @@ impl Session {
                         _ => unreachable!("one or two expressions per 2D item"),
                     }
                     .with_curve_style(curve_style);
+                    plot = look(plot);
                 }
                 (Source::Data { .. }, None) => unreachable!("data items were read above"),
             }
@@ -835,6 +828,8 @@ impl Session {
         let mut surfaces = Vec::new();
         let mut any_function = false;
         let mut table_blocks = Vec::new();
+        let mut pens = crate::plot::PenBook::default();
+        let (mut line_number, mut contour_linetype) = (1, None);
         for (number, item) in items.iter().enumerate() {
             let bad = |e: Error| Error::from(c.error_at(item.at, e.to_string()));
             let sampler: Box<dyn Fn(usize, usize) -> Result<SurfaceGrid>> = match &item.source {
@@ -954,10 +949,31 @@ impl Session {
                     );
                 }
             }
-            // The item's number (its point type) on each of its surfaces, its title on the first.
+            // The item's number, pens and point type on each of its surfaces (gnuplot's
+            // linetype colours; with hidden3d the underside in the next linetype's, as
+            // `set hidden3d offset 1`), its title on the first.
+            let own_line = line_number;
+            let linetype = item.props.linetype_of(own_line);
+            let front = pens.pen(item.props.color_of(line_number), 0.25);
+            let back = if s.hidden3d {
+                pens.pen(linetype_color(linetype + 1), 0.25)
+            } else {
+                front.clone()
+            };
+            if contours
+                && contour_linetype.is_none()
+                && surfaces[first..].iter().any(|s| s.contours)
+            {
+                contour_linetype = Some(linetype + 1);
+            }
+            // plot3d.c: the next item's linetype is one on, one more with contours, one more
+            // with hidden3d (its underside's).
+            line_number += 1 + usize::from(contours) + usize::from(s.hidden3d);
             for (k, surface) in surfaces.iter_mut().enumerate().skip(first) {
                 surface.item = number + 1;
                 surface.title = if k == first { titled.clone() } else { None };
+                surface.pens = Some((front.clone(), back.clone()));
+                surface.point_type = Some(item.props.point_type.unwrap_or(own_line));
             }
         }
         if !table_blocks.is_empty() {
@@ -1004,6 +1020,7 @@ impl Session {
             axes: true,
             page: self.sink.page_setup(),
             frame: Some(GnuplotFrame::svg(usize::from(s.title.is_some()))),
+            contour_linetype,
             ..SplotOptions::default()
         };
         let plot = splot(&surfaces, &options)

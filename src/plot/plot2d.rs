@@ -4,6 +4,7 @@ use super::axis::{tick_count, Axis};
 use super::frame::{margins, Frame, FrameStyle, KeyPlace, Labels};
 use super::gnuplot_tics::AxisTics;
 use super::marks::{arrow_head, error_bar_caps, mark, CurveStyle};
+use super::pens::{linetype_color, PenBook};
 use super::sampler::Sampler;
 use crate::drawing::{Color, Drawing, PageSetup, Pen, Polyline};
 use crate::error::{Error, Result};
@@ -15,16 +16,6 @@ use crate::geom::Point2;
 pub const DEFAULT_X_RANGE: (f64, f64) = (-10.0, 10.0);
 /// gnuplot's default `trange` for parametric plots.
 pub const DEFAULT_T_RANGE: (f64, f64) = (-5.0, 5.0);
-
-/// Curve colours in order (pens 2, 3, …): gnuplot's default line colours.
-const PALETTE: [Color; 6] = [
-    Color::rgb(148, 0, 211),
-    Color::rgb(0, 158, 115),
-    Color::rgb(86, 180, 233),
-    Color::rgb(230, 159, 0),
-    Color::rgb(0, 114, 178),
-    Color::rgb(229, 30, 16),
-];
 
 /// How the data window is shaped on the page.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -55,6 +46,10 @@ struct Series {
     title: String,
     curve: Curve,
     style: CurveStyle,
+    /// Its colour (default: gnuplot's linetype of its number).
+    color: Option<Color>,
+    /// Its point type (default: its number).
+    point_type: Option<usize>,
 }
 
 impl Series {
@@ -191,6 +186,8 @@ impl Plot2d {
             title: title.into(),
             curve: Curve::Function(Box::new(f)),
             style: CurveStyle::Lines,
+            color: None,
+            point_type: None,
         });
         self
     }
@@ -207,6 +204,8 @@ impl Plot2d {
             title: title.into(),
             curve: Curve::Parametric(Box::new(fx), Box::new(fy)),
             style: CurveStyle::Lines,
+            color: None,
+            point_type: None,
         });
         self
     }
@@ -224,6 +223,8 @@ impl Plot2d {
             title: title.into(),
             curve: Curve::Data(runs),
             style: CurveStyle::Points,
+            color: None,
+            point_type: None,
         });
         self
     }
@@ -237,7 +238,29 @@ impl Plot2d {
             title: title.into(),
             curve: Curve::Labels(labels),
             style: CurveStyle::Points,
+            color: None,
+            point_type: None,
         });
+        self
+    }
+
+    /// Draws the curve added last in `color` (default: gnuplot's linetype colour of its
+    /// number, [`linetype_color`]). Pens are numbered by colour ([`PenBook`]).
+    #[must_use]
+    pub fn with_curve_color(mut self, color: Color) -> Self {
+        if let Some(s) = self.series.last_mut() {
+            s.color = Some(color);
+        }
+        self
+    }
+
+    /// Marks the points of the curve added last with point type `kind` (default: its number;
+    /// [`mark`]).
+    #[must_use]
+    pub fn with_point_type(mut self, kind: usize) -> Self {
+        if let Some(s) = self.series.last_mut() {
+            s.point_type = Some(kind);
+        }
         self
     }
 
@@ -533,6 +556,7 @@ impl Plot2d {
                 .push(Polyline::open(b));
         }
         let to_page = |d: Point2| frame.to_page(d);
+        let mut pens = PenBook::default();
         for (i, s) in self.series.iter().enumerate() {
             let (t0, t1) = self.parameter_range(s);
             let runs = match &s.curve {
@@ -558,11 +582,9 @@ impl Plot2d {
                 }
                 _ => self.grid_runs(s, t0, t1, &to_page)?,
             };
-            let pen = Pen {
-                number: i as u32 + 2,
-                color: PALETTE[i % PALETTE.len()],
-                width: 0.35,
-            };
+            let color = s.color.unwrap_or_else(|| linetype_color(i + 1));
+            let pen = pens.pen(color, 0.35);
+            let kind = s.point_type.unwrap_or(i + 1);
             let layer = drawing.layer_mut(&format!("curve {}: {}", i + 1, s.title), pen);
             let mark_size = if s.style == CurveStyle::Dots {
                 0.3
@@ -580,11 +602,11 @@ impl Plot2d {
                     for &p in run.iter().filter(|p| frame.rect.contains(**p)) {
                         layer
                             .polylines
-                            .extend(mark(i + 1, p, mark_size).into_iter().map(Polyline::open));
+                            .extend(mark(kind, p, mark_size).into_iter().map(Polyline::open));
                     }
                 }
                 if let CurveStyle::ErrorBars { .. } = s.style {
-                    self.draw_error_bar(run, i + 1, mark_size, &frame.rect, &mut layer.polylines);
+                    self.draw_error_bar(run, kind, mark_size, &frame.rect, &mut layer.polylines);
                 }
                 if let (CurveStyle::Vectors, [tail, tip]) = (s.style, run.as_slice()) {
                     self.draw_arrow(*tail, *tip, &frame.rect, &mut layer.polylines);
@@ -631,7 +653,7 @@ impl Plot2d {
                     let mid = (left + right) * 0.5;
                     layer
                         .polylines
-                        .extend(mark(i + 1, mid, mark_size).into_iter().map(Polyline::open));
+                        .extend(mark(kind, mid, mark_size).into_iter().map(Polyline::open));
                 }
                 if s.style == CurveStyle::Vectors {
                     layer.polylines.push(Polyline::open(line.clone()));
@@ -643,7 +665,7 @@ impl Plot2d {
                     let mid = (line[0] + line[line.len() - 1]) * 0.5;
                     layer
                         .polylines
-                        .extend(mark(i + 1, mid, mark_size).into_iter().map(Polyline::open));
+                        .extend(mark(kind, mid, mark_size).into_iter().map(Polyline::open));
                 }
                 text.extend(label.iter().cloned());
             }

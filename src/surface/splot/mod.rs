@@ -71,6 +71,11 @@ pub struct SurfacePlot {
     /// Its key entry (with gnuplot's placement), if any: drawn with the style's sample, or
     /// alone when the surface draws nothing (`unset surface`: contours only).
     pub title: Option<String>,
+    /// Its own pens, front and back (layers `surface N` and `surface N back`, N its item);
+    /// `None`: the options' pens ([`SplotOptions::pen`], [`SplotOptions::back_pen`]).
+    pub pens: Option<(Pen, Pen)>,
+    /// Its point type (default: its item's number).
+    pub point_type: Option<usize>,
 }
 
 impl SurfacePlot {
@@ -84,6 +89,8 @@ impl SurfacePlot {
             style: CurveStyle::Lines,
             item: 1,
             title: None,
+            pens: None,
+            point_type: None,
         }
     }
 
@@ -91,6 +98,14 @@ impl SurfacePlot {
     #[must_use]
     pub fn with_style(mut self, style: CurveStyle) -> Self {
         self.style = style;
+        self
+    }
+
+    /// Drawn with its own pens: `front`, and `back` on the cells that face away (with
+    /// hidden3d).
+    #[must_use]
+    pub fn with_pens(mut self, front: Pen, back: Pen) -> Self {
+        self.pens = Some((front, back));
         self
     }
 
@@ -223,6 +238,10 @@ pub struct SplotOptions {
     pub axis_labels: [Option<(String, (f64, f64))>; 3],
     /// gnuplot's `set border N` (default 31), applied with gnuplot's placement.
     pub border: u32,
+    /// Contour levels in gnuplot's linetype colours, from this linetype up, the highest level
+    /// first (gnuplot: the contoured surface's linetype + 1); `None` (default): trazo's
+    /// palette, lowest level first.
+    pub contour_linetype: Option<usize>,
 }
 
 impl Default for SplotOptions {
@@ -248,6 +267,7 @@ impl Default for SplotOptions {
             tics: Default::default(),
             axis_labels: Default::default(),
             border: border::DEFAULT_BORDER,
+            contour_linetype: None,
         }
     }
 }
@@ -415,8 +435,25 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
         .as_ref()
         .map(|p| screen.style(BACK, p))
         .unwrap_or(front_style);
+    // Each surface's front and back styles: its own pens, or the options'.
+    let surface_styles: Vec<[u32; 2]> = surfaces
+        .iter()
+        .map(|s| match &s.pens {
+            Some((front, back)) => {
+                let layer = format!("{SURFACE} {}", s.item);
+                let f = screen.style(&layer, front);
+                let b = if back == front {
+                    f
+                } else {
+                    screen.style(&format!("{layer} back"), back)
+                };
+                [f, b]
+            }
+            None => [front_style, back_style],
+        })
+        .collect();
     let mut face_base = 0u32;
-    for s in surfaces {
+    for (s, styles) in surfaces.iter().zip(&surface_styles) {
         surface_primitives(
             &mut screen,
             s,
@@ -425,13 +462,19 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
             options.hidden3d,
             options.hidden3d && options.bentover,
             face_base,
-            [front_style, back_style],
+            *styles,
         );
         let (nu, nv) = s.grid.size();
         face_base += ((nu - 1) * (nv - 1)) as u32;
     }
     let levels = match &options.contour {
-        Some(c) => add_contours(&mut screen, surfaces, &map, c, options.frame.is_some())?,
+        Some(c) => add_contours(
+            &mut screen,
+            surfaces,
+            &map,
+            c,
+            (options.frame.is_some(), options.contour_linetype),
+        )?,
         None => Vec::new(),
     };
     // With gnuplot's placement the page map is known before the text is laid out, so text is
@@ -443,12 +486,12 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
     let (page_w, page_h) = options.page.dimensions();
     let to_page = frame.map(|f| f.screen_to_page(page_w, page_h, options.view.scale));
     let tic = frame.map_or(0.0, |f| f.tic);
-    for s in surfaces {
+    for (s, [front, _]) in surfaces.iter().zip(&surface_styles) {
         match s.style {
             CurveStyle::Points | CurveStyle::LinesPoints | CurveStyle::Dots => {
-                styles::add_marks(&mut screen, s, &map, clip, to_page, tic, front_style);
+                styles::add_marks(&mut screen, s, &map, clip, to_page, tic, *front);
             }
-            CurveStyle::Impulses => styles::add_impulses(&mut screen, s, &map, clip, front_style),
+            CurveStyle::Impulses => styles::add_impulses(&mut screen, s, &map, clip, *front),
             _ => {}
         }
     }
@@ -490,9 +533,11 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
         {
             let titles: Vec<(&str, u32, styles::KeySample)> = surfaces
                 .iter()
-                .filter_map(|s| {
-                    let sample = styles::KeySample::of(s, s.item, frame.tic);
-                    s.title.as_deref().map(|t| (t, front_style, sample))
+                .zip(&surface_styles)
+                .filter_map(|(s, [front, _])| {
+                    let kind = s.point_type.unwrap_or(s.item);
+                    let sample = styles::KeySample::of(s, kind, frame.tic);
+                    s.title.as_deref().map(|t| (t, *front, sample))
                 })
                 .chain(
                     options
@@ -784,7 +829,7 @@ fn add_contours(
     surfaces: &[SurfacePlot],
     map: &BoxMap,
     c: &ContourOptions,
-    gnuplot_levels: bool,
+    (gnuplot_levels, first_linetype): (bool, Option<usize>),
 ) -> Result<Vec<f64>> {
     // Automatic levels come from the data's z extent (within the z range), not from the box,
     // which is widened to tick values.
@@ -811,8 +856,15 @@ fn add_contours(
         .filter(|l| (map.lo.z..=map.hi.z).contains(l))
         .collect();
     let base_z = map.apply(Point3::new(0.0, 0.0, map.base_z())).z;
-    let layer = |k: usize| -> (String, Pen) {
-        if c.per_level {
+    let mut pens = crate::plot::PenBook::default();
+    let mut layer = |k: usize| -> (String, Pen) {
+        if let (true, Some(lt)) = (c.per_level, first_linetype) {
+            let color = crate::plot::linetype_color(lt + levels.len() - 1 - k);
+            (
+                format!("contour {}", crate::expr::format_g(levels[k], 6)),
+                pens.pen(color, 0.25),
+            )
+        } else if c.per_level {
             (
                 format!("contour {}", crate::expr::format_g(levels[k], 6)),
                 Pen {

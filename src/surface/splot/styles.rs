@@ -77,7 +77,7 @@ pub(super) fn add_marks(
     style: u32,
 ) {
     let view = screen.view;
-    let kind = s.item;
+    let kind = s.point_type.unwrap_or(s.item);
     let (nu, nv) = s.grid.size();
     let z_in = |p: &Point3| match &clip {
         Some(slab) => slab.contains(*p),

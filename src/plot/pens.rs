@@ -1,0 +1,80 @@
+//! gnuplot 5's default linetype colours and the pens they are drawn with: one pen number a
+//! colour on a page, so that a plotter changes pens exactly when the colour changes.
+
+use crate::drawing::{Color, Pen};
+
+/// gnuplot 5's default linetypes 1 to 8 (`show linetype`): purple, green, light blue,
+/// orange, yellow, dark blue, red, black; linetype 9 is 1 again.
+pub const LINETYPE_COLORS: [Color; 8] = [
+    Color::rgb(148, 0, 211),
+    Color::rgb(0, 158, 115),
+    Color::rgb(86, 180, 233),
+    Color::rgb(230, 159, 0),
+    Color::rgb(240, 228, 66),
+    Color::rgb(0, 114, 178),
+    Color::rgb(229, 30, 16),
+    Color::rgb(0, 0, 0),
+];
+
+/// The colour of gnuplot's linetype `lt` (from 1; cycling after 8; 0 and below as 1).
+pub fn linetype_color(lt: usize) -> Color {
+    LINETYPE_COLORS[(lt.max(1) - 1) % LINETYPE_COLORS.len()]
+}
+
+/// Pen numbers by colour: black is pen 1 (the frame's), the other linetype colours pens 2–8
+/// in linetype order, and any other colour (`lc rgb "…"`) the next number from 9 in order of
+/// first use.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct PenBook {
+    custom: Vec<Color>,
+}
+
+impl PenBook {
+    /// The pen number of `color`.
+    pub fn number(&mut self, color: Color) -> u32 {
+        if color == Color::BLACK {
+            return 1;
+        }
+        if let Some(k) = LINETYPE_COLORS.iter().position(|c| *c == color) {
+            return k as u32 + 2;
+        }
+        let k = match self.custom.iter().position(|c| *c == color) {
+            Some(k) => k,
+            None => {
+                self.custom.push(color);
+                self.custom.len() - 1
+            }
+        };
+        k as u32 + 9
+    }
+
+    /// A pen of `color` and `width` with its number.
+    pub fn pen(&mut self, color: Color, width: f64) -> Pen {
+        Pen {
+            number: self.number(color),
+            color,
+            width,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn one_pen_number_a_colour() {
+        let mut book = PenBook::default();
+        assert_eq!(linetype_color(1), Color::rgb(148, 0, 211));
+        assert_eq!(linetype_color(9), linetype_color(1));
+        assert_eq!(book.number(linetype_color(1)), 2);
+        assert_eq!(book.number(linetype_color(7)), 8);
+        assert_eq!(book.number(linetype_color(8)), 1);
+        let red = Color::rgb(255, 0, 0);
+        let blue = Color::rgb(0, 0, 255);
+        assert_eq!(book.number(red), 9);
+        assert_eq!(book.number(blue), 10);
+        assert_eq!(book.number(red), 9);
+        assert_eq!(book.pen(blue, 0.3).number, 10);
+    }
+}
