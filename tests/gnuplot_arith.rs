@@ -41,6 +41,30 @@ const GNUPLOT: &[(&str, &str)] = &[
     ("floor(-2.5)", "-3"),
     ("ceil({2.2,1})", "3"),
     ("int(1e30)", "NaN"),
+    ("int(-1e30)+1", "NaN"),
+    ("floor(1e30)*2", "NaN"),
+    ("int(1e30) > 0 ? 1 : 2", "2"),
+    ("NaN != NaN", "1"),
+    (
+        "0.5 ? 1 : 2",
+        "error: non-integer passed to boolean operator",
+    ),
+    (
+        "1.0 ? 2 : 3",
+        "error: non-integer passed to boolean operator",
+    ),
+    ("!0.5", "error: non-integer passed to boolean operator"),
+    ("!1.0", "error: non-integer passed to boolean operator"),
+    ("0.5 && 1", "error: non-integer passed to boolean operator"),
+    ("1 && 0.5", "error: non-integer passed to boolean operator"),
+    ("0 || 0.5", "error: non-integer passed to boolean operator"),
+    (
+        "{1,0} ? 1 : 2",
+        "error: non-integer passed to boolean operator",
+    ),
+    ("1 || 0.5", "1"),
+    ("0 && 0.5", "0"),
+    ("1 ? 0.5 : 2", "0.5"),
     ("5!", "120"),
     ("20!", "2432902008176640000"),
     ("21!", "5.10909421717094e+19"),
@@ -142,11 +166,7 @@ const GNUPLOT: &[(&str, &str)] = &[
 ];
 
 /// Where trazo answers differently on purpose: (expression, trazo's answer, why).
-const DIFFERENT: &[(&str, &str)] = &[
-    // gnuplot prints the NaN its integer conversion made; trazo says the value is undefined,
-    // as for every other undefined value.
-    ("int(1e30)", "error: undefined value"),
-];
+const DIFFERENT: &[(&str, &str)] = &[];
 
 fn trazo(dir: &Path, args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_trazo"))
@@ -171,6 +191,9 @@ fn parse_value(s: &str) -> Option<(f64, f64, bool)> {
 
 /// Whether trazo's printed answer `ours` is gnuplot's `theirs` to 6 significant digits.
 fn agrees(theirs: &str, ours: &str) -> bool {
+    if theirs == "NaN" {
+        return ours == "NaN";
+    }
     if let Some(message) = theirs.strip_prefix("error: ") {
         return ours.starts_with("error: ") && ours.contains(message);
     }
@@ -563,4 +586,64 @@ fn nesting_is_limited_not_chain_length() {
     assert_eq!(quoted.matches('x').count(), 1, "{err}");
     assert!(quoted.chars().count() < 90, "cut around the column: {err}");
     assert_eq!(err.matches('^').count(), 1, "{err}");
+}
+
+/// An evaluation error inside a plot stops the command where gnuplot 5.4's stops (a type
+/// error: a real in `?:`, `&&`, `||`, `!`, a complex Bessel argument), while an undefined value
+/// (`int(x*1e30)`, a short-circuited real) only leaves undefined points; checked against
+/// gnuplot itself when it is installed.
+#[test]
+fn evaluation_errors_stop_a_plot_where_gnuplots_does() {
+    let dir = common::scratch("arith-plot-errors");
+    for (plot, error) in [
+        (
+            "plot [0:1] x ? 1 : 2",
+            Some("non-integer passed to boolean operator"),
+        ),
+        (
+            "plot [0:1] (x > 0.2) && x",
+            Some("non-integer passed to boolean operator"),
+        ),
+        (
+            "plot [0:1] !x",
+            Some("non-integer passed to boolean operator"),
+        ),
+        (
+            "plot [0:1] besj0({1,1}*x)",
+            Some("can only do bessel functions of reals"),
+        ),
+        (
+            "splot [0:1] [0:1] x ? y : 1",
+            Some("non-integer passed to boolean operator"),
+        ),
+        ("plot [0:1] x < 2 || x", None),
+        ("plot [0:1] int(x*1e30)", None),
+        ("plot [0:1] int(x*1e30) > 0 ? 1 : 2", None),
+    ] {
+        let script = format!("set samples 3; set table; {plot}");
+        let out = trazo(&dir, &["gnuplot", "-e", &script]);
+        let err = text(&out.stderr);
+        match error {
+            Some(e) => {
+                assert!(!out.status.success(), "{plot}: succeeded");
+                assert!(err.contains(e), "{plot}: {err}");
+            }
+            None => assert!(out.status.success(), "{plot}: {err}"),
+        }
+        if common::tool("gnuplot") {
+            let theirs = Command::new("gnuplot")
+                .arg("-e")
+                .arg(&script)
+                .output()
+                .unwrap();
+            let their_err = text(&theirs.stderr);
+            match error {
+                Some(e) => assert!(their_err.contains(e), "gnuplot {plot}: {their_err}"),
+                None => assert!(
+                    !their_err.contains("line 0:"),
+                    "gnuplot {plot}: {their_err}"
+                ),
+            }
+        }
+    }
 }

@@ -87,13 +87,24 @@ pub(crate) fn builtin(name: &str) -> Option<Builtin> {
     })
 }
 
-/// An integer-valued result of `floor`, `ceil` or `int`: NaN when it is not an integer
-/// gnuplot can hold (`int(1e30)` prints `NaN` in gnuplot 5.4).
+/// gnuplot's `NaN`: a value, not the undefined value (`print int(1e30)` prints `NaN` where
+/// `print 1/0` is the error "undefined value"). A NaN with its own payload, which arithmetic
+/// carries along (`int(1e30)+1` is `NaN` too); plots draw it, like any NaN, as an undefined
+/// point.
+pub(crate) const NAN_VALUE: f64 = f64::from_bits(0x7ff8_0000_004e_614e);
+
+/// Whether `x` is gnuplot's `NaN` value ([`NAN_VALUE`], either sign).
+pub(crate) fn is_nan_value(x: f64) -> bool {
+    x.to_bits() & !(1 << 63) == NAN_VALUE.to_bits()
+}
+
+/// An integer-valued result of `floor`, `ceil` or `int`: gnuplot's `NaN` value when it is not
+/// an integer gnuplot can hold (`int(1e30)` prints `NaN` in gnuplot 5.4).
 fn integer_or_nan(v: f64) -> f64 {
     if is_exact_integer(v) {
         v
     } else {
-        f64::NAN
+        NAN_VALUE
     }
 }
 
@@ -327,11 +338,13 @@ pub(crate) fn unary(op: UnOp, a: f64) -> f64 {
 
 /// A binary operator applied to `a` and `b`.
 ///
-/// Comparisons give 1 or 0, and NaN when either side is NaN (an undefined point stays undefined).
+/// Comparisons give 1 or 0, and NaN when either side is undefined (an undefined point stays
+/// undefined; gnuplot's `NaN` value compares as C's NaN: `NaN > 0` is 0, `NaN != NaN` 1).
 /// `/` is always real division (`1/2 = 0.5`); `%` is C's `fmod` (sign of the dividend).
 pub(crate) fn binary(op: BinOp, a: f64, b: f64) -> f64 {
+    let undefined = |x: f64| x.is_nan() && !is_nan_value(x);
     let cmp = |r: bool| {
-        if a.is_nan() || b.is_nan() {
+        if undefined(a) || undefined(b) {
             f64::NAN
         } else {
             truth(r)

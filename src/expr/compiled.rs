@@ -245,6 +245,9 @@ pub struct Compiled {
     max_stack: usize,
     uses_rand: bool,
     integer: bool,
+    /// The first evaluation error a plot evaluation met (shared by clones), for the caller to
+    /// report: gnuplot stops the plot command there.
+    first_error: Arc<std::sync::OnceLock<EvalError>>,
 }
 
 struct Emitter {
@@ -384,6 +387,7 @@ impl Compiled {
             uses_rand: e.uses_rand || program.uses_rand(),
             integer: node.is_some_and(Node::is_integer),
             program: Arc::new(program),
+            first_error: Arc::default(),
         }
     }
 
@@ -403,6 +407,14 @@ impl Compiled {
         }
         let values: Vec<Value> = args.iter().map(|&x| Value::Real(x)).collect();
         self.program.run(&values, rng)
+    }
+
+    /// The first evaluation error (gnuplot's run-time errors: `non-integer passed to boolean
+    /// operator`, `recursion depth limit exceeded`, …) that [`eval`](Self::eval) or
+    /// [`eval_with`](Self::eval_with) turned into an undefined point, on this expression or a
+    /// clone of it. gnuplot stops the plot command at such an error; the caller can too.
+    pub fn evaluation_error(&self) -> Option<&str> {
+        self.first_error.get().map(String::as_str)
     }
 
     /// The parameter names, in the order [`eval`](Self::eval) takes their values.
@@ -444,7 +456,8 @@ impl Compiled {
     ///
     /// The real a plot draws: gnuplot's value when it is real, its real part when the imaginary
     /// part is at most [`DEFAULT_ZERO`](super::DEFAULT_ZERO) (gnuplot's `set zero` rule), NaN
-    /// (an undefined point) for other complex values and for evaluation errors.
+    /// (an undefined point) for other complex values and for evaluation errors (the first is
+    /// kept: [`evaluation_error`](Self::evaluation_error)).
     pub fn eval_with(&self, args: &[f64], rng: &mut Rng) -> f64 {
         if args.len() != self.params.len() {
             return f64::NAN;
@@ -467,7 +480,10 @@ impl Compiled {
     fn eval_values(&self, args: &[f64], rng: &mut Rng) -> f64 {
         match self.eval_value(args, rng) {
             Ok(v) => v.to_plot(super::DEFAULT_ZERO),
-            Err(_) => f64::NAN,
+            Err(e) => {
+                let _ = self.first_error.set(e);
+                f64::NAN
+            }
         }
     }
 

@@ -100,6 +100,7 @@ impl Context {
     pub fn with_options(options: Options) -> Self {
         let mut vars = BTreeMap::new();
         vars.insert("pi".to_string(), Value::Real(std::f64::consts::PI));
+        vars.insert("NaN".to_string(), Value::Real(builtins::NAN_VALUE));
         Context {
             vars,
             funcs: BTreeMap::new(),
@@ -616,6 +617,10 @@ impl Expander<'_> {
             }
             ExprKind::Unary(op, a) => {
                 let a = self.expand(a, scope, src, d)?;
+                if *op == UnOp::Not && !a.is_integer() {
+                    // gnuplot's "non-integer passed to boolean operator", where it is reached.
+                    return Err(self.need_values());
+                }
                 if *op == UnOp::Fact && a.mixed_type() {
                     return Err(self.need_values());
                 }
@@ -640,14 +645,25 @@ impl Expander<'_> {
             }
             ExprKind::And(a, b) => {
                 let a = self.expand(a, scope, src, d)?;
-                Node::and(a, self.expand(b, scope, src, d)?)
+                let b = self.expand(b, scope, src, d)?;
+                if !(a.is_integer() && b.is_integer()) {
+                    return Err(self.need_values());
+                }
+                Node::and(a, b)
             }
             ExprKind::Or(a, b) => {
                 let a = self.expand(a, scope, src, d)?;
-                Node::or(a, self.expand(b, scope, src, d)?)
+                let b = self.expand(b, scope, src, d)?;
+                if !(a.is_integer() && b.is_integer()) {
+                    return Err(self.need_values());
+                }
+                Node::or(a, b)
             }
             ExprKind::Cond(c, a, b) => {
                 let c = self.expand(c, scope, src, d)?;
+                if !c.is_integer() {
+                    return Err(self.need_values());
+                }
                 let a = self.expand(a, scope, src, d)?;
                 let b = self.expand(b, scope, src, d)?;
                 Node::cond(c, a, b)

@@ -152,7 +152,7 @@ fn short_circuit_does_not_evaluate_the_other_side() {
     one.rand(0.0);
     assert_eq!(rng, one);
     // Ternaries pick one branch only.
-    let g = ctx.compile("x ? rand(0) : 5", &["x"]).unwrap();
+    let g = ctx.compile("x != 0 ? rand(0) : 5", &["x"]).unwrap();
     let mut rng = Rng::default();
     assert_eq!(g.eval_with(&[0.0], &mut rng), 5.0);
     assert_eq!(rng, Rng::default());
@@ -423,19 +423,20 @@ fn arb_expr() -> impl Strategy<Value = String> {
             "+", "-", "*", "/", "%", "**", "<", "<=", ">", ">=", "==", "!=", "&&", "||",
         ];
         prop_oneof![
-            // `%` takes integers only (an error otherwise, tested elsewhere).
+            // `%` and the boolean operators take integers only (an error otherwise, tested
+            // elsewhere).
             (inner.clone(), 0..ops.len(), inner.clone()).prop_map(move |(a, o, b)| match ops[o] {
-                "%" => format!("floor({a}) % floor({b})"),
+                op @ ("%" | "&&" | "||") => format!("(floor({a}) {op} floor({b}))"),
                 op => format!("{a} {op} {b}"),
             }),
             inner.clone().prop_map(|a| format!("-{a}")),
-            inner.clone().prop_map(|a| format!("!{a}")),
+            inner.clone().prop_map(|a| format!("(!floor({a}))")),
             inner.clone().prop_map(|a| format!("(floor({a}))!")),
             inner.clone().prop_map(|a| format!("({a})")),
             (inner.clone(), inner.clone(), inner.clone())
                 // Both branches real: the compiler types `?:` statically (an integer only when
                 // both branches are), the tree walker by the branch taken.
-                .prop_map(|(c, a, b)| format!("({c}) ? ({a})*1.0 : ({b})*1.0")),
+                .prop_map(|(c, a, b)| format!("(floor({c}) ? ({a})*1.0 : ({b})*1.0)")),
             (0..6usize, inner.clone()).prop_map(|(k, a)| {
                 let f = ["sin", "sqrt", "log", "floor", "sq", "rand"][k];
                 format!("{f}({a})")

@@ -79,6 +79,12 @@ impl Value {
         self.re().is_nan() || self.im().is_nan()
     }
 
+    /// Whether the value is gnuplot's `NaN` value (`int(1e30)`, the variable `NaN`), which
+    /// `print` prints as `NaN`, rather than the undefined value (`1/0`), which it refuses.
+    pub fn is_nan_value(self) -> bool {
+        matches!(self, Value::Real(x) if builtins::is_nan_value(x))
+    }
+
     /// The real a plot draws: the real part when `|imag| <= zero` (gnuplot's `set zero` rule,
     /// 1e-8 by default), else NaN (an undefined point).
     pub fn to_plot(self, zero: f64) -> f64 {
@@ -197,7 +203,7 @@ fn int_or_real(v: Option<i64>, real: f64) -> Value {
 }
 
 fn nan_cmp(a: Value, b: Value) -> bool {
-    a.is_undefined() || b.is_undefined()
+    (a.is_undefined() && !a.is_nan_value()) || (b.is_undefined() && !b.is_nan_value())
 }
 
 /// A binary operator on two values (gnuplot 5.4's rules, see the module docs).
@@ -294,16 +300,18 @@ fn factorial(n: i64) -> Value {
     Value::Int(p)
 }
 
-/// The truth of a condition (`?:`, `&&`, `||`, `!`): `None` when undefined. Reals count as true
-/// when non-zero (gnuplot wants integers; trazo accepts reals, as before); a complex value is
-/// gnuplot's error "non-integer passed to boolean operator".
+/// The truth of a condition (`?:`, `&&`, `||`, `!`): integers only, as in gnuplot 5.4; a real
+/// or complex value (`0.5 ? 1 : 2`, `!1.0`, `x && 1` with a real `x`) is gnuplot's error
+/// "non-integer passed to boolean operator".
 pub(crate) fn truth(v: Value) -> Result<Option<bool>, EvalError> {
     match v {
         Value::Int(n) => Ok(Some(n != 0)),
-        Value::Real(x) => Ok(builtins::is_true(x)),
-        Value::Complex(..) => Err("non-integer passed to boolean operator".to_string()),
+        Value::Real(_) | Value::Complex(..) => Err(NON_INTEGER_BOOLEAN.to_string()),
     }
 }
+
+/// gnuplot's message for a real or complex operand of `?:`, `&&`, `||` or `!`.
+pub(crate) const NON_INTEGER_BOOLEAN: &str = "non-integer passed to boolean operator";
 
 // ----- built-in functions on values -----
 
@@ -501,7 +509,7 @@ fn to_int(x: f64) -> Value {
     if builtins::is_exact_integer(x) {
         Value::Int(x as i64)
     } else {
-        Value::Real(f64::NAN)
+        Value::Real(builtins::NAN_VALUE)
     }
 }
 

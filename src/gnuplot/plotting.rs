@@ -63,6 +63,7 @@ type Ranges = Vec<(Option<String>, Range)>;
 impl Session {
     /// `plot …` / `splot …` (the command word already taken).
     pub(super) fn plot_command(&mut self, c: &mut Cursor<'_>, splot_3d: bool) -> Result<()> {
+        self.plot_expressions.borrow_mut().clear();
         let mut ranges: Ranges = Vec::new();
         while c.is_op("[") {
             ranges.push(self.range_named(c)?);
@@ -390,6 +391,7 @@ impl Session {
                     .ctx
                     .compile(&expr, &names)
                     .map_err(|e| self.locate(c, a, &text, e))?;
+                self.plot_expressions.borrow_mut().push(f.clone());
                 columns.push(Column::Expression(f, used));
             } else if matches!(c.peek().map(|w| &w.kind), Some(Kind::Number)) {
                 let n = self.count(c)?;
@@ -432,9 +434,23 @@ impl Session {
     }
 
     fn compile(&self, c: &Cursor<'_>, text: &str, at: usize, params: &[&str]) -> Result<Compiled> {
-        self.ctx
+        let f = self
+            .ctx
             .compile(text, params)
-            .map_err(|e| self.locate(c, at, text, e))
+            .map_err(|e| self.locate(c, at, text, e))?;
+        self.plot_expressions.borrow_mut().push(f.clone());
+        Ok(f)
+    }
+
+    /// gnuplot stops a plot command at an evaluation error (`non-integer passed to boolean
+    /// operator`, …; an undefined value is only an undefined point): the first such error
+    /// of the expressions the command compiled, before a page or table is written.
+    fn evaluation_errors(&self, c: &Cursor<'_>) -> Result<()> {
+        let compiled = std::mem::take(&mut *self.plot_expressions.borrow_mut());
+        match compiled.iter().find_map(|f| f.evaluation_error()) {
+            Some(e) => Err(c.error_at(c.start, e.to_string()).into()),
+            None => Ok(()),
+        }
     }
 
     fn draw_plot(
@@ -695,9 +711,9 @@ impl Session {
         if let Some(t) = &s.ylabel {
             plot = plot.with_y_label(t);
         }
-        let built = plot
-            .build()
-            .map_err(|e| Error::from(c.error_at(c.start, e.to_string())))?;
+        let built = plot.build();
+        self.evaluation_errors(c)?;
+        let built = built.map_err(|e| Error::from(c.error_at(c.start, e.to_string())))?;
         let mut drawing = built.drawing;
         self.annotate(&mut drawing, &built.frame)
             .map_err(|e| Error::from(c.error_at(c.start, e.to_string())))?;
@@ -730,6 +746,7 @@ impl Session {
             };
             blocks.push(table(k, &pts, s.zero));
         }
+        self.evaluation_errors(c)?;
         let text = blocks.join("\n");
         self.write_table(&text)
     }
@@ -976,6 +993,7 @@ impl Session {
                 surface.point_type = Some(item.props.point_type.unwrap_or(own_line));
             }
         }
+        self.evaluation_errors(c)?;
         if !table_blocks.is_empty() {
             return self.write_table(&table_blocks.join("\n"));
         }

@@ -59,6 +59,8 @@ pub struct Session {
     capture: bool,
     /// The generator `rand` draws from in 2D plots: one sequence for the session, as gnuplot.
     pub(super) rng: Rc<std::cell::RefCell<crate::expr::Rng>>,
+    /// The expressions the running plot command compiled, whose evaluation errors stop it.
+    pub(super) plot_expressions: std::cell::RefCell<Vec<crate::expr::Compiled>>,
     /// The file and line of the command running (for notes).
     here: Option<(String, usize)>,
     stdout: String,
@@ -91,6 +93,7 @@ impl Session {
             capture: options.capture,
             here: None,
             rng: Rc::default(),
+            plot_expressions: Default::default(),
             stdout: String::new(),
             stderr: String::new(),
             depth: 0,
@@ -468,6 +471,7 @@ impl Session {
                     // complex values as `{re, im}` (see `expr::format_value`).
                     let at = c.offset();
                     match self.value(c)? {
+                        v if v.is_nan_value() => parts.push("NaN".to_string()),
                         v if v.is_undefined() => {
                             return Err(c.error_at(at, "undefined value".to_string()).into())
                         }
