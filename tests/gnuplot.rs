@@ -443,7 +443,8 @@ fn expressions_agree_with_gnuplot() {
     }
 }
 
-/// `smooth csplines` and `smooth unique` tables against gnuplot's.
+/// `smooth csplines|unique|frequency|cumulative|acsplines|bezier|sbezier` tables against
+/// gnuplot's (bezier one curve a block, the others over the sorted points).
 #[test]
 fn smoothing_agrees_with_gnuplot() {
     if !common::tool("gnuplot") {
@@ -451,8 +452,33 @@ fn smoothing_agrees_with_gnuplot() {
     }
     let dir = common::scratch("gp-smooth");
     std::fs::write(dir.join("sp.dat"), "0 0\n1 2\n2.5 -1\n4 3\n1 4\n").unwrap();
-    for smooth in ["csplines", "unique", "frequency", "cumulative"] {
-        let cmd = format!("set samples 9; set table; plot 'sp.dat' smooth {smooth}");
+    // A third column (acsplines' weights, read without `using` too) and a second block:
+    // gnuplot smooths each block as a curve of its own.
+    std::fs::write(
+        dir.join("w.dat"),
+        "0 0 1\n1 2 2\n2.5 -1 1\n4 3 0.5\n1 4 1\n5 1 3\n\n6 2 1\n7 0 1\n",
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("w4.dat"),
+        "0 0 1\n1 2 2\n2.5 -1 1\n4 3 0.5\n1 4 1\n5 1 3\n\n6 2 1\n7 0 1\n8 1 2\n9 3 1\n",
+    )
+    .unwrap();
+    for (file, smooth) in [
+        ("sp.dat", "csplines"),
+        ("sp.dat", "unique"),
+        ("sp.dat", "frequency"),
+        ("sp.dat", "cumulative"),
+        ("sp.dat", "acsplines"),
+        ("w.dat", "unique"),
+        ("w.dat", "frequency"),
+        ("w.dat", "cumulative"),
+        ("w.dat", "bezier"),
+        ("w.dat", "sbezier"),
+        ("w4.dat", "acsplines"),
+        ("w4.dat", "csplines"),
+    ] {
+        let cmd = format!("set samples 9; set table; plot '{file}' smooth {smooth}");
         let theirs = Command::new("gnuplot")
             .current_dir(&dir)
             .args(["-e", &cmd])
@@ -487,6 +513,24 @@ fn smoothing_agrees_with_gnuplot() {
                 "{smooth}: {a:?} {b:?}"
             );
         }
+    }
+    // A block too short to smooth stops the command with gnuplot's message.
+    for (smooth, message) in [
+        ("acsplines", "need at least 4 points"),
+        ("csplines", "need at least 3 points"),
+    ] {
+        let cmd = format!("set samples 9; set table; plot 'w.dat' smooth {smooth}");
+        let theirs = Command::new("gnuplot")
+            .current_dir(&dir)
+            .args(["-e", &cmd])
+            .output()
+            .unwrap();
+        assert!(text(&theirs.stderr).contains(message), "gnuplot {smooth}");
+        let ours = trazo(&dir, &["-e", &cmd]);
+        assert!(
+            !ours.status.success() && text(&ours.stderr).contains(message),
+            "{smooth}"
+        );
     }
 }
 

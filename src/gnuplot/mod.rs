@@ -37,6 +37,7 @@ mod session;
 mod settings;
 mod shapes;
 mod show;
+mod splines;
 mod tics;
 mod words;
 

@@ -8,8 +8,8 @@ use super::script::Script;
 use super::session::Session;
 use super::settings::{Range, Style};
 use super::shapes::{
-    columns_to_params, default_columns, error_bars, grid_from_blocks, matrix_grid, runs_2d, shaped,
-    smoothed, split_runs, surface_table, vectors, Smooth,
+    approximated, columns_to_params, default_columns, error_bars, grid_from_blocks, matrix_grid,
+    runs_2d, shaped, smoothed, split_runs, surface_table, vectors, Smooth,
 };
 use super::words::{Cursor, Kind};
 use crate::error::{Error, Result};
@@ -249,7 +249,10 @@ impl Session {
                     "frequency" => Smooth::Frequency,
                     "cumulative" => Smooth::Cumulative,
                     "csplines" => Smooth::CSplines,
-                    "acsplines" | "bezier" | "sbezier" | "mcsplines" | "kdensity" | "path" => {
+                    "acsplines" => Smooth::ACSplines,
+                    "bezier" => Smooth::Bezier,
+                    "sbezier" => Smooth::SBezier,
+                    "mcsplines" | "kdensity" | "path" => {
                         self.note(&format!(
                             "smooth {kind}: not applied; the points are drawn as they are"
                         ));
@@ -501,9 +504,17 @@ impl Session {
                     every,
                     ..
                 } => {
+                    // acsplines reads its weights from a third column when the file has one.
+                    let weighted = item.smooth == Some(Smooth::ACSplines)
+                        && file
+                            .indexes
+                            .first()
+                            .and_then(|i| i.first())
+                            .and_then(|b| b.first())
+                            .is_some_and(|r| r.fields.len() >= 3);
                     let wanted = if vector_style {
                         4
-                    } else if bar_style {
+                    } else if bar_style || weighted {
                         3
                     } else {
                         2
@@ -542,8 +553,13 @@ impl Session {
                         bars.push(None);
                     }
                     let runs = match item.smooth {
+                        Some(Smooth::ACSplines) => approximated(&blocks, self.settings.samples.0)
+                            .map_err(|e| {
+                            Error::from(c.error_at(item.at, format!("smooth acsplines: {e}")))
+                        })?,
                         Some(kind) if kind != Smooth::None => {
                             smoothed(kind, &runs_2d(&blocks), self.settings.samples.0)
+                                .map_err(|e| Error::from(c.error_at(item.at, e)))?
                         }
                         _ => runs_2d(&blocks),
                     };

@@ -9,7 +9,8 @@ use crate::error::{Error, Result};
 use crate::geom::{Point2, Point3};
 use crate::surface::SurfaceGrid;
 
-/// `smooth unique|frequency|cumulative|csplines` (or one trazo does not apply).
+/// `smooth unique|frequency|cumulative|csplines|acsplines|bezier|sbezier` (or one trazo does
+/// not apply).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(super) enum Smooth {
     None,
@@ -17,13 +18,38 @@ pub(super) enum Smooth {
     Frequency,
     Cumulative,
     CSplines,
+    /// The approximation spline, weighted by the third column (`splines::approximation_spline`).
+    ACSplines,
+    /// The Bézier curve of each run's points as they come.
+    Bezier,
+    /// The Bézier curve of the points sorted by x, equal x merged (as `unique`).
+    SBezier,
 }
 
-/// The points of all runs sorted by x, equal x merged (`unique`: mean y; `frequency`: sum;
-/// `cumulative`: running sum), or a natural cubic spline through the merged points at
-/// `samples` points (`csplines`). One run.
-pub(super) fn smoothed(kind: Smooth, runs: &[Vec<Point2>], samples: usize) -> Vec<Vec<Point2>> {
-    let mut pts: Vec<Point2> = runs.iter().flatten().copied().collect();
+/// Each run smoothed as gnuplot smooths each curve (a block of the data): its points sorted by
+/// x, equal x merged (`unique`: mean y; `frequency`: sum; `cumulative`: running sum), or a
+/// natural cubic spline through the merged points at `samples` points (`csplines`), or the
+/// Bézier curve of the merged points (`sbezier`) or of the points as they come (`bezier`).
+///
+/// # Errors
+/// gnuplot's message for a `csplines` run of fewer than 3 points.
+pub(super) fn smoothed(
+    kind: Smooth,
+    runs: &[Vec<Point2>],
+    samples: usize,
+) -> std::result::Result<Vec<Vec<Point2>>, String> {
+    runs.iter().map(|r| smooth_run(kind, r, samples)).collect()
+}
+
+fn smooth_run(
+    kind: Smooth,
+    run: &[Point2],
+    samples: usize,
+) -> std::result::Result<Vec<Point2>, String> {
+    if kind == Smooth::Bezier {
+        return Ok(super::splines::bezier(run, samples.max(2)));
+    }
+    let mut pts = run.to_vec();
     pts.sort_by(|a, b| a.x.total_cmp(&b.x));
     let mut merged: Vec<(f64, f64, usize)> = Vec::new();
     for p in pts {
@@ -35,7 +61,7 @@ pub(super) fn smoothed(kind: Smooth, runs: &[Vec<Point2>], samples: usize) -> Ve
             _ => merged.push((p.x, p.y, 1)),
         }
     }
-    let mut out: Vec<Point2> = match kind {
+    let out: Vec<Point2> = match kind {
         Smooth::Frequency => merged.iter().map(|m| Point2::new(m.0, m.1)).collect(),
         Smooth::Cumulative => {
             let mut sum = 0.0;
@@ -52,10 +78,58 @@ pub(super) fn smoothed(kind: Smooth, runs: &[Vec<Point2>], samples: usize) -> Ve
             .map(|m| Point2::new(m.0, m.1 / m.2 as f64))
             .collect(),
     };
-    if kind == Smooth::CSplines && out.len() >= 3 {
-        out = natural_spline(&out, samples.max(2));
+    Ok(match kind {
+        Smooth::CSplines if out.len() < 3 => {
+            return Err("Can't calculate splines, need at least 3 points".into())
+        }
+        Smooth::CSplines => natural_spline(&out, samples.max(2)),
+        Smooth::SBezier => super::splines::bezier(&out, samples.max(2)),
+        _ => out,
+    })
+}
+
+/// `smooth acsplines`: each block's points (x, y and the weight, 1 without a third column)
+/// sorted by x, equal x merged (mean y, mean weight, as gnuplot), as the approximation spline
+/// at `samples` points.
+///
+/// # Errors
+/// gnuplot's messages for a block of fewer than 4 points or a weight not above 0.
+pub(super) fn approximated(
+    blocks: &[Vec<Values>],
+    samples: usize,
+) -> std::result::Result<Vec<Vec<Point2>>, String> {
+    let mut out = Vec::new();
+    for block in blocks {
+        let mut pts: Vec<(f64, f64, f64)> = block
+            .iter()
+            .flatten()
+            .map(|v| (v[0], v[1], v.get(2).copied().unwrap_or(1.0)))
+            .collect();
+        if pts.is_empty() {
+            continue;
+        }
+        pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut merged: Vec<(f64, f64, f64, usize)> = Vec::new();
+        for (x, y, w) in pts {
+            match merged.last_mut() {
+                Some(m) if m.0 == x => {
+                    m.1 += y;
+                    m.2 += w;
+                    m.3 += 1;
+                }
+                _ => merged.push((x, y, w, 1)),
+            }
+        }
+        let points: Vec<(Point2, f64)> = merged
+            .iter()
+            .map(|m| (Point2::new(m.0, m.1 / m.3 as f64), m.2 / m.3 as f64))
+            .collect();
+        out.push(super::splines::approximation_spline(
+            &points,
+            samples.max(2),
+        )?);
     }
-    vec![out]
+    Ok(out)
 }
 
 /// The natural cubic spline through `p` (x increasing), at `n` evenly spaced x.
@@ -79,23 +153,9 @@ pub(super) fn natural_spline(p: &[Point2], n: usize) -> Vec<Point2> {
         let next = if i + 1 < k - 1 { h[i] * m[i + 1] } else { 0.0 };
         m[i] = (rhs[i] - next) / diag[i];
     }
-    let (x0, x1) = (p[0].x, p[k - 1].x);
-    let mut seg = 0;
-    (0..n)
-        .map(|j| {
-            let x = x0 + (x1 - x0) * j as f64 / (n - 1) as f64;
-            while seg + 2 < k && x > p[seg + 1].x {
-                seg += 1;
-            }
-            let (a, b, hs) = (p[seg], p[seg + 1], h[seg]);
-            let (t, u) = (b.x - x, x - a.x);
-            let y = m[seg] * t.powi(3) / (6.0 * hs)
-                + m[seg + 1] * u.powi(3) / (6.0 * hs)
-                + (a.y / hs - m[seg] * hs / 6.0) * t
-                + (b.y / hs - m[seg + 1] * hs / 6.0) * u;
-            Point2::new(x, y)
-        })
-        .collect()
+    let xs: Vec<f64> = p.iter().map(|q| q.x).collect();
+    let ys: Vec<f64> = p.iter().map(|q| q.y).collect();
+    super::splines::spline_at(&xs, &ys, &m, n)
 }
 
 /// `$3` and `column(3)` as the parameters `_3`; the columns used.
@@ -429,7 +489,7 @@ mod tests {
             Point2::new(2.0, 6.0),
             Point2::new(3.0, 9.0),
         ]];
-        let u = smoothed(Smooth::Unique, &runs, 10);
+        let u = smoothed(Smooth::Unique, &runs, 10).unwrap();
         assert_eq!(
             u[0],
             vec![
@@ -438,9 +498,9 @@ mod tests {
                 Point2::new(3.0, 9.0)
             ]
         );
-        let f = smoothed(Smooth::Frequency, &runs, 10);
+        let f = smoothed(Smooth::Frequency, &runs, 10).unwrap();
         assert_eq!(f[0][1], Point2::new(2.0, 10.0));
-        let c = smoothed(Smooth::Cumulative, &runs, 10);
+        let c = smoothed(Smooth::Cumulative, &runs, 10).unwrap();
         assert_eq!(c[0][2], Point2::new(3.0, 20.0));
         // A spline through points of a line is the line; it passes through every point.
         let line: Vec<Point2> = (0..5)
