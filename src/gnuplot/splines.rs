@@ -78,7 +78,7 @@ pub(super) fn approximation_spline(
     if k < 4 {
         return Err("Can't calculate approximation splines, need at least 4 points".into());
     }
-    if points.iter().any(|(_, w)| !(*w > 0.0)) {
+    if points.iter().any(|(_, w)| w.is_nan() || *w <= 0.0) {
         return Err("Can't calculate approximation splines, all weights have to be > 0".into());
     }
     let x: Vec<f64> = points.iter().map(|(p, _)| p.x).collect();
@@ -145,7 +145,7 @@ fn solve_five_band(band: &[Vec<f64>; 3], rhs: &[f64]) -> Option<Vec<f64>> {
         if j >= 2 {
             d -= l2[j - 2] * l2[j - 2];
         }
-        if !(d > 0.0) {
+        if d.is_nan() || d <= 0.0 {
             return None;
         }
         l0[j] = d.sqrt();
