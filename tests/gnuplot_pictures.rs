@@ -57,9 +57,13 @@ const MATCHING: &[(&str, usize)] = &[
     ("simple", 2),
     ("simple", 6),
     ("simple", 7),
+    ("simple", 8),
     ("using", 1),
     ("using", 2),
+    ("param", 3),
+    ("param", 4),
     ("param", 5),
+    ("param", 6),
 ];
 
 #[test]

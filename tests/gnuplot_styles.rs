@@ -304,3 +304,36 @@ fn key_keeps_the_title_of_a_surface_not_drawn() {
         dir.display()
     );
 }
+
+/// Keys outside the frame (`set key below`, `bmargin horizontal`, `outside`): the frame
+/// shrinks to make room as gnuplot's does, so the curves inside it overlay gnuplot's and no key
+/// ink is left inside; the same plot with its key inside the frame does not overlay as well.
+#[test]
+fn keys_outside_the_frame_as_gnuplots() {
+    if !gnuplot_and_rsvg() {
+        return;
+    }
+    let dir = common::scratch("gp-keys-outside");
+    let plot = "plot [-3:3] sin(x), cos(x) title 'a longer title', x/3, -x/4 title 'four'\n";
+    for (name, key) in [
+        ("below", "set key below box"),
+        ("bmargin", "set key bmargin center horizontal"),
+        ("outside", "set key outside"),
+    ] {
+        let script = format!("{key}\n{plot}");
+        let inside_key = format!("set key inside\n{plot}");
+        let theirs = frame_mask(&gnuplot_svg(&dir, &format!("g-{name}"), &script));
+        let ours = frame_mask(&trazo_svg(&dir, &format!("t-{name}"), &script));
+        let control = frame_mask(&trazo_svg(&dir, &format!("c-{name}"), &inside_key));
+        let a = common::ink_agreement(&ours, &theirs);
+        let b = common::ink_agreement(&theirs, &ours);
+        let c = common::ink_agreement(&control, &theirs);
+        eprintln!("key {name}: {a:.3} / {b:.3}; the key inside: {c:.3}");
+        assert!(
+            a > 0.9 && b > 0.9,
+            "{name}: {a:.3} / {b:.3} ({})",
+            dir.display()
+        );
+        assert!(c < a - 0.05, "{name}: the control {c:.3} against {a:.3}");
+    }
+}

@@ -28,6 +28,7 @@
 mod annotations;
 mod color_names;
 mod data;
+mod key_place;
 mod labels;
 mod line_props;
 mod output;

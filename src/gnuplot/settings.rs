@@ -144,6 +144,8 @@ pub struct Settings {
     pub key: bool,
     /// `set key left|right top|bottom box|nobox`.
     pub key_place: KeyPlace,
+    /// `set key below|bmargin|under [horizontal]` or `outside|rmargin` (2D plots).
+    pub key_outside: Option<crate::plot::KeyOutside>,
     /// `set zeroaxis` (both zero axes of a 2D plot).
     pub zero_axes: bool,
     /// `set size ratio -1`: one unit as long on x as on y.
@@ -207,6 +209,7 @@ impl Default for Settings {
             zlabel: None,
             key: true,
             key_place: KeyPlace::default(),
+            key_outside: None,
             zero_axes: false,
             equal_axes: false,
             parametric: false,
@@ -413,14 +416,21 @@ impl Session {
                     "bottom" => place.bottom = true,
                     "box" => place.boxed = true,
                     "nobox" => place.boxed = false,
-                    "default" => *place = KeyPlace::default(),
-                    "inside" | "vertical" | "Right" | "noreverse" | "noinvert" | "noopaque" => {}
-                    "below" | "above" | "over" | "under" | "outside" | "lmargin" | "rmargin"
-                    | "tmargin" | "bmargin" | "at" => {
-                        // Outside the frame: not drawn there yet; the key goes back to the
-                        // top right corner inside.
+                    "default" => {
+                        *place = KeyPlace::default();
+                        self.settings.key_outside = None;
+                    }
+                    "inside" => self.settings.key_outside = None,
+                    "vertical" | "Right" | "noreverse" | "noinvert" | "noopaque" => {}
+                    "below" | "under" | "bmargin" | "outside" | "rmargin" | "horizontal" => {
+                        super::key_place::outside_word(&mut self.settings.key_outside, &w);
+                    }
+                    "above" | "over" | "tmargin" | "lmargin" | "at" => {
+                        // Above, left or at a position: not drawn there yet; the key goes
+                        // back to the top right corner inside.
                         place.left = false;
                         place.bottom = false;
+                        self.settings.key_outside = None;
                         ignored.push(w);
                     }
                     _ => ignored.push(w),
@@ -431,10 +441,7 @@ impl Session {
                 }
             }
             if !ignored.is_empty() {
-                self.note(&format!(
-                    "set key {}: not applied; the key stays inside the frame",
-                    ignored.join(" ")
-                ));
+                self.note(&format!("set key {}: not applied", ignored.join(" ")));
             }
         } else if is("zeroa$xis") || is("xzeroa$xis") || is("yzeroa$xis") {
             s.zero_axes = true;

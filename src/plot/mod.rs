@@ -38,6 +38,7 @@
 mod axis;
 mod frame;
 mod gnuplot_tics;
+mod key_outside;
 mod marks;
 mod pens;
 mod plot2d;
@@ -48,6 +49,7 @@ pub use axis::{tick_count, tick_label, Axis};
 pub use frame::{Frame, FrameStyle, KeyPlace};
 pub(crate) use gnuplot_tics::{gnuplot_autoscale, widened, TicStep};
 pub use gnuplot_tics::{AxisTics, TicSeries};
+pub use key_outside::KeyOutside;
 pub use marks::{arrow_head, error_bar_caps, mark, CurveStyle};
 pub use pens::{linetype_color, PenBook, LINETYPE_COLORS};
 pub use plot2d::{Aspect, Plot2d, PlotDrawing, DEFAULT_T_RANGE, DEFAULT_X_RANGE};

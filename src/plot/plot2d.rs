@@ -3,6 +3,7 @@
 use super::axis::{tick_count, Axis};
 use super::frame::{margins, Frame, FrameStyle, KeyPlace, Labels};
 use super::gnuplot_tics::AxisTics;
+use super::key_outside::{self, KeyOutside};
 use super::marks::{arrow_head, error_bar_caps, mark, CurveStyle};
 use super::pens::{linetype_color, PenBook};
 use super::sampler::Sampler;
@@ -94,6 +95,7 @@ pub struct Plot2d {
     y_label: Option<String>,
     key: bool,
     key_place: KeyPlace,
+    key_outside: Option<KeyOutside>,
     zero_axes: bool,
     page: PageSetup,
     aspect: Aspect,
@@ -148,6 +150,7 @@ impl Plot2d {
             y_label: None,
             key: true,
             key_place: KeyPlace::default(),
+            key_outside: None,
             zero_axes: true,
             page: PageSetup::default(),
             aspect: Aspect::Fill,
@@ -365,6 +368,23 @@ impl Plot2d {
         self
     }
 
+    /// With the key outside the frame (gnuplot's `set key below|outside`), the frame shrunk
+    /// to make room; `None` (default): inside, at [`Plot2d::with_key_place`].
+    #[must_use]
+    pub fn with_key_outside(mut self, place: Option<KeyOutside>) -> Self {
+        self.key_outside = place;
+        self
+    }
+
+    /// The key's titles (curves with an empty title have no entry).
+    fn key_titles(&self) -> Vec<&str> {
+        self.series
+            .iter()
+            .map(|s| s.title.as_str())
+            .filter(|t| !t.is_empty())
+            .collect()
+    }
+
     /// With or without the zero axes (default with).
     #[must_use]
     pub fn with_zero_axes(mut self, zero_axes: bool) -> Self {
@@ -461,7 +481,14 @@ impl Plot2d {
         let st = &self.style;
         let (w, h) = self.page.dimensions();
         let m = self.page.margin;
-        let (area_lo, area_hi) = (Point2::new(m, m), Point2::new(w - m, h - m));
+        let (mut area_lo, mut area_hi) = (Point2::new(m, m), Point2::new(w - m, h - m));
+        // A key outside the frame takes its room from the plot area first.
+        if let (true, Some(place)) = (self.key, self.key_outside) {
+            let titles = self.key_titles();
+            let (bottom, right) = key_outside::room(place, st, &titles, area_hi.x - area_lo.x);
+            area_lo.y += bottom;
+            area_hi.x -= right;
+        }
         let probe = Axis::new("x range", x_fixed, (x0, x1), 2)?;
         let (_, bottom, _, top) = margins(st, labels, &probe, &probe);
         let height = (area_hi.y - area_lo.y - bottom - top).max(1.0);
@@ -544,7 +571,20 @@ impl Plot2d {
             .filter(|t| !t.is_empty())
             .collect();
         let mut key_slot = 0;
-        let (key, key_box) = if self.key {
+        let (key, key_box) = if let (true, Some(place)) = (self.key, self.key_outside) {
+            let (w, _) = self.page.dimensions();
+            let m = self.page.margin;
+            let (_, right) = key_outside::room(place, &self.style, &titles, w - 2.0 * m);
+            let r = &frame.rect;
+            key_outside::layout(
+                place,
+                &self.style,
+                &titles,
+                (r.min.x, r.max.x, r.max.y, w - 2.0 * m),
+                (m, w - m - right + self.style.gap()),
+                self.key_place.boxed,
+            )?
+        } else if self.key {
             frame.key_at(&self.style, &titles, self.key_place)?
         } else {
             (Vec::new(), None)
