@@ -98,7 +98,7 @@ fn labels_at_points_as_gnuplots() {
     let plot = |shift: &str| {
         format!(
             "unset key\nset xrange [0:6]\nset yrange [0:5]\nplot 'lab.dat' using 1:($2{shift}):3 \
-             with labels, 'lab.dat' using 1:($2-1):(stringcolumn(3)) with labels\n"
+             with labels, '' using 1:($2-1):(stringcolumn(3)) with labels\n"
         )
     };
     let coarse = |svg: &Path| inside(&png_mask(svg), 120).unwrap();

@@ -34,6 +34,17 @@ impl LineProps {
     }
 }
 
+/// The head words of `with vectors`.
+const HEAD_WORDS: [&str; 11] = [
+    "head", "heads", "nohead", "backhead", "filled", "empty", "nofilled", "noborder", "front",
+    "back", "fixed",
+];
+
+/// Whether `word` is an option of `with vectors` (a head word, `size`, `arrowstyle`, `as`).
+pub(super) fn is_vector_option(word: &str) -> bool {
+    HEAD_WORDS.contains(&word) || word == "size" || word == "as" || abbreviates(word, "arrows$tyle")
+}
+
 /// Whether `word` names a line or point property.
 pub(super) fn is_property(word: &str) -> bool {
     let is = |spec: &str| abbreviates(word, spec);
@@ -66,6 +77,42 @@ fn parse_color(text: &str) -> Option<Color> {
 }
 
 impl Session {
+    /// `with vectors` head options (`head`, `heads`, `nohead`, `backhead`, `filled`,
+    /// `empty`, `nofilled`, `noborder`, `front`, `back`, `fixed`, `size L,A[,B]`) and
+    /// `arrowstyle N` / `as N`: read, noted, not applied (gnuplot's default head is drawn).
+    pub(super) fn vector_options(&mut self, c: &mut Cursor<'_>) -> Result<()> {
+        let mut seen = Vec::new();
+        loop {
+            let Some(w) = c.ident().map(str::to_string) else {
+                break;
+            };
+            if HEAD_WORDS.contains(&w.as_str()) {
+                c.pos += 1;
+            } else if w == "size" {
+                c.pos += 1;
+                self.number(c, false)?;
+                while c.eat_op(",") {
+                    self.number(c, false)?;
+                }
+            } else if w == "as" || abbreviates(&w, "arrows$tyle") {
+                c.pos += 1;
+                if !c.eat("var$iable") {
+                    self.number(c, false)?;
+                }
+            } else {
+                break;
+            }
+            seen.push(w);
+        }
+        if !seen.is_empty() {
+            self.note(&format!(
+                "with vectors {}: not applied; gnuplot's default head is drawn",
+                seen.join(" ")
+            ));
+        }
+        Ok(())
+    }
+
     /// The property `word` (already taken) and its value, into `props`.
     pub(super) fn line_property(
         &mut self,

@@ -228,6 +228,14 @@ impl Session {
                 c.string();
             } else if is("w$ith") {
                 item.style = Some(self.style_word(c)?);
+                if item.style == Some(Style::Vectors) {
+                    self.vector_options(c)?;
+                }
+            } else if item.style == Some(Style::Vectors)
+                && super::line_props::is_vector_option(&word)
+            {
+                c.pos -= 1;
+                self.vector_options(c)?;
             } else if is("mat$rix") {
                 match &mut item.source {
                     Source::Data { matrix, .. } => *matrix = true,
@@ -291,7 +299,15 @@ impl Session {
             };
             return Ok(DataFile::parse(&name, lines.iter().cloned()));
         }
-        let name = self.string_arg(c, "a file name")?;
+        let mut name = self.string_arg(c, "a file name")?;
+        if name.is_empty() {
+            // gnuplot's `''`: the data file read last.
+            name = self
+                .last_data_file
+                .clone()
+                .ok_or_else(|| c.error_at(at, "'' names the previous data file; there is none"))?;
+        }
+        self.last_data_file = Some(name.clone());
         if let Some(lines) = self.datablocks.get(&name) {
             return Ok(DataFile::parse(&name, lines.iter().cloned()));
         }

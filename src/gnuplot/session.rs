@@ -59,6 +59,8 @@ pub struct Session {
     capture: bool,
     /// The generator `rand` draws from in 2D plots: one sequence for the session, as gnuplot.
     pub(super) rng: Rc<std::cell::RefCell<crate::expr::Rng>>,
+    /// The data file a plot item read last: what `''` names.
+    pub(super) last_data_file: Option<String>,
     /// The expressions the running plot command compiled, whose evaluation errors stop it.
     pub(super) plot_expressions: std::cell::RefCell<Vec<crate::expr::Compiled>>,
     /// The file and line of the command running (for notes).
@@ -94,6 +96,7 @@ impl Session {
             here: None,
             rng: Rc::default(),
             plot_expressions: Default::default(),
+            last_data_file: None,
             stdout: String::new(),
             stderr: String::new(),
             depth: 0,
