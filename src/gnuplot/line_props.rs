@@ -82,10 +82,7 @@ impl Session {
     /// `arrowstyle N` / `as N`: read, noted, not applied (gnuplot's default head is drawn).
     pub(super) fn vector_options(&mut self, c: &mut Cursor<'_>) -> Result<()> {
         let mut seen = Vec::new();
-        loop {
-            let Some(w) = c.ident().map(str::to_string) else {
-                break;
-            };
+        while let Some(w) = c.ident().map(str::to_string) {
             if HEAD_WORDS.contains(&w.as_str()) {
                 c.pos += 1;
             } else if w == "size" {
