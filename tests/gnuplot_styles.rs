@@ -337,3 +337,40 @@ fn keys_outside_the_frame_as_gnuplots() {
         assert!(c < a - 0.05, "{name}: the control {c:.3} against {a:.3}");
     }
 }
+
+/// `splot 'file' using x:y:z:text with labels`: the texts where gnuplot puts them on the 3D
+/// page (whole pages overlay gnuplot's; the labels one unit higher do not).
+#[test]
+fn splot_labels_as_gnuplots() {
+    if !gnuplot_and_rsvg() {
+        return;
+    }
+    let dir = common::scratch("gp-splot-labels");
+    std::fs::write(
+        dir.join("l3.dat"),
+        "1 1 1 Alpha\n2 3 2 Beta\n3 2 4 Gamma\n4 4 3 Delta\n0 0 0 O\n",
+    )
+    .unwrap();
+    let script = |z: &str| {
+        format!(
+            "unset key\nset xrange [0:5]\nset yrange [0:5]\nset zrange [0:5]\n\
+             splot 'l3.dat' using 1:2:({z}):4 with labels, x*y/5\n"
+        )
+    };
+    let theirs = png_mask(&gnuplot_svg(&dir, "g", &script("$3")));
+    let ours = png_mask(&trazo_svg(&dir, "t", &script("$3")));
+    let moved = png_mask(&trazo_svg(&dir, "m", &script("$3+1")));
+    let labels = only_in(
+        &theirs,
+        &png_mask(&gnuplot_svg(&dir, "g0", &script("$3+99"))),
+    );
+    let (found, control) = (covered(&labels, &ours), covered(&labels, &moved));
+    let a = common::ink_agreement(&ours, &theirs);
+    let b = common::ink_agreement(&theirs, &ours);
+    eprintln!("splot labels: {a:.3} / {b:.3}; the labels' ink {found:.3}, moved {control:.3}");
+    assert!(a > 0.85 && b > 0.85, "{a:.3} / {b:.3} ({})", dir.display());
+    assert!(
+        labels.len() > 100 && found > 0.8 && control < 0.5,
+        "{found:.3} / {control:.3}"
+    );
+}

@@ -880,8 +880,25 @@ impl Session {
         let mut table_blocks = Vec::new();
         let mut pens = crate::plot::PenBook::default();
         let (mut line_number, mut contour_linetype) = (1, None);
+        let mut labels_3d: Vec<(Point3, String)> = Vec::new();
         for (number, item) in items.iter().enumerate() {
             let bad = |e: Error| Error::from(c.error_at(item.at, e.to_string()));
+            if item.style == Some(Style::Labels) && matches!(item.source, Source::Data { .. }) {
+                // Text at data points: the points join the box's autoscaling as a surface
+                // that draws nothing; the texts are drawn on the page afterwards.
+                let (points, texts) = self.label_points(c, item, 3)?;
+                if let Some(holder) = super::labels::label_holder(&points).map_err(bad)? {
+                    let title = match &item.title {
+                        None => Some(default_title(item)),
+                        Some(t) if t.is_empty() => None,
+                        Some(t) => Some(t.clone()),
+                    };
+                    surfaces.push(holder.with_item(number + 1, title.filter(|_| s.key)));
+                }
+                labels_3d.extend(points.into_iter().zip(texts));
+                line_number += 1;
+                continue;
+            }
             let sampler: Box<dyn Fn(usize, usize) -> Result<SurfaceGrid>> = match &item.source {
                 Source::Functions(exprs) if exprs.len() == 1 => {
                     any_function = true;
@@ -1078,6 +1095,8 @@ impl Session {
             .map_err(|e| Error::from(c.error_at(c.start, e.to_string())))?;
         let mut drawing = plot.drawing.clone();
         self.annotate_3d(&mut drawing, &plot)
+            .map_err(|e| Error::from(c.error_at(c.start, e.to_string())))?;
+        super::labels::draw_labels_3d(&mut drawing, &plot, &labels_3d)
             .map_err(|e| Error::from(c.error_at(c.start, e.to_string())))?;
         if let (Some(title), Some(frame)) = (&s.title, options.frame) {
             let (w, h) = options.page.dimensions();
