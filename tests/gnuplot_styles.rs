@@ -82,6 +82,30 @@ fn error_bar_caps_and_vector_heads_as_gnuplots() {
                   'd.dat' using 1:($2+1) w p, 'd.dat' using 1:($2-1) w p\n";
     let control = covered(&caps_and_heads, &frame_mask(&trazo_svg(&dir, "p", points)));
     assert!(control < 0.3, "control {control:.3}");
+    // `set errorbars 0` takes the caps away, `set errorbars 3` makes them three tics long,
+    // as in gnuplot.
+    let capless = frame_mask(&gnuplot_svg(&dir, "g-caps0", &plot("set errorbars 0", "")));
+    let caps = only_in(&theirs, &capless);
+    let ours_capless = frame_mask(&trazo_svg(&dir, "t-caps0", &plot("set errorbars 0", "")));
+    let gone = covered(&caps, &ours_capless);
+    assert!(
+        caps.len() > 50 && gone < 0.3,
+        "caps left with errorbars 0: {gone:.3}"
+    );
+    let big = plot("set errorbars 3", "");
+    let (g3, t3) = (
+        frame_mask(&gnuplot_svg(&dir, "g-caps3", &big)),
+        frame_mask(&trazo_svg(&dir, "t-caps3", &big)),
+    );
+    let big_caps = only_in(&g3, &theirs);
+    let found3 = covered(&big_caps, &t3);
+    eprintln!(
+        "errorbars 0: {gone:.3} of the caps left; errorbars 3: {found3:.3} of the longer caps"
+    );
+    assert!(
+        big_caps.len() > 50 && found3 > 0.85,
+        "errorbars 3: {found3:.3}"
+    );
 }
 
 const LABEL_DATA: &str = "1 2 Alpha\n2 3 Beta\n3 2.5 \"Gamma\"\n4 4 d\n5 3.2 E5\n";

@@ -77,6 +77,43 @@ fn parse_color(text: &str) -> Option<Color> {
 }
 
 impl Session {
+    /// `set errorbars [small|large|fullwidth|SIZE] [front|back] [line properties]` (and its
+    /// old name `set bars`): the caps' length in tics (`small` 0, `large` and the default 1;
+    /// `fullwidth` is noted and kept at 1; line properties are read and not applied).
+    pub(super) fn set_errorbars(&mut self, c: &mut Cursor<'_>) -> Result<()> {
+        let mut size = 1.0;
+        while !c.at_end() {
+            if c.eat("s$mall") {
+                size = 0.0;
+            } else if c.eat("l$arge") {
+                size = 1.0;
+            } else if c.eat("full$width") {
+                self.note("set errorbars fullwidth: caps a tic long");
+            } else if c.eat("front") || c.eat("back") {
+            } else if let Some(w) = c.ident().map(str::to_string) {
+                if !is_property(&w) {
+                    return Err(c
+                        .error(format!(
+                            "unknown errorbars option `{w}` (small, large, fullwidth or a size)"
+                        ))
+                        .into());
+                }
+                c.pos += 1;
+                let mut ignored = LineProps::default();
+                self.line_property(c, &w, &mut ignored)?;
+            } else {
+                let at = c.offset();
+                let v = self.number(c, false)?;
+                if !(v.is_finite() && v >= 0.0) {
+                    return Err(c.error_at(at, "expected a size of 0 or more").into());
+                }
+                size = v;
+            }
+        }
+        self.settings.errorbar_size = size;
+        Ok(())
+    }
+
     /// `with vectors` head options (`head`, `heads`, `nohead`, `backhead`, `filled`,
     /// `empty`, `nofilled`, `noborder`, `front`, `back`, `fixed`, `size L,A[,B]`) and
     /// `arrowstyle N` / `as N`: read, noted, not applied (gnuplot's default head is drawn).

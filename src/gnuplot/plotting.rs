@@ -619,6 +619,7 @@ impl Session {
             .with_key(s.key)
             .with_key_place(s.key_place)
             .with_key_outside(s.key_outside)
+            .with_error_bar_size(s.errorbar_size)
             .with_border(s.border)
             .with_tics(0, s.tics[0].clone())
             .with_tics(1, s.tics[1].clone())

@@ -146,6 +146,8 @@ pub struct Settings {
     pub key_place: KeyPlace,
     /// `set key below|bmargin|under [horizontal]` or `outside|rmargin` (2D plots).
     pub key_outside: Option<crate::plot::KeyOutside>,
+    /// `set errorbars SIZE|small|large`: the caps' length in tics (default 1, `small` 0).
+    pub errorbar_size: f64,
     /// `set zeroaxis` (both zero axes of a 2D plot).
     pub zero_axes: bool,
     /// `set size ratio -1`: one unit as long on x as on y.
@@ -210,6 +212,7 @@ impl Default for Settings {
             key: true,
             key_place: KeyPlace::default(),
             key_outside: None,
+            errorbar_size: 1.0,
             zero_axes: false,
             equal_axes: false,
             parametric: false,
@@ -401,6 +404,8 @@ impl Session {
                 &mut s.zlabel
             };
             *slot = text.filter(|t| !t.is_empty());
+        } else if is("errorb$ars") || is("bar$s") {
+            self.set_errorbars(c)?;
         } else if is("k$ey") {
             s.key = true;
             let mut ignored = Vec::new();
@@ -897,6 +902,8 @@ impl Session {
         let is = |spec: &str| super::words::abbreviates(&word, spec);
         if is("lab$el") || is("ar$row") {
             return self.unset_annotation(c, is("ar$row"));
+        } else if is("errorb$ars") || is("bar$s") {
+            s.errorbar_size = 0.0;
         } else if is("k$ey") {
             s.key = false;
         } else if is("bor$der") {

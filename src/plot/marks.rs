@@ -49,7 +49,7 @@ impl CurveStyle {
 pub fn error_bar_caps(low: Point2, high: Point2, width: f64) -> Vec<Vec<Point2>> {
     let d = high - low;
     let len = d.length();
-    if len <= 0.0 {
+    if len <= 0.0 || width <= 0.0 {
         return Vec::new();
     }
     let across = Point2::new(-d.y, d.x) * (0.5 * width / len);

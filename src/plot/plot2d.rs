@@ -96,6 +96,7 @@ pub struct Plot2d {
     key: bool,
     key_place: KeyPlace,
     key_outside: Option<KeyOutside>,
+    error_bar_size: f64,
     zero_axes: bool,
     page: PageSetup,
     aspect: Aspect,
@@ -151,6 +152,7 @@ impl Plot2d {
             key: true,
             key_place: KeyPlace::default(),
             key_outside: None,
+            error_bar_size: 1.0,
             zero_axes: true,
             page: PageSetup::default(),
             aspect: Aspect::Fill,
@@ -373,6 +375,14 @@ impl Plot2d {
     #[must_use]
     pub fn with_key_outside(mut self, place: Option<KeyOutside>) -> Self {
         self.key_outside = place;
+        self
+    }
+
+    /// With error-bar caps `size` tics long (gnuplot's `set errorbars SIZE`; default 1, 0 for
+    /// none).
+    #[must_use]
+    pub fn with_error_bar_size(mut self, size: f64) -> Self {
+        self.error_bar_size = size;
         self
     }
 
@@ -729,7 +739,7 @@ impl Plot2d {
         let [point, low, high] = run else {
             return;
         };
-        let caps = error_bar_caps(*low, *high, self.style.tic_length);
+        let caps = error_bar_caps(*low, *high, self.error_bar_size * self.style.tic_length);
         for seg in std::iter::once(vec![*low, *high]).chain(caps) {
             if let Some((a, b)) = crate::geom::clip::clip_segment(seg[0], seg[1], rect) {
                 out.push(Polyline::open(vec![a, b]));
