@@ -398,3 +398,58 @@ fn splot_labels_as_gnuplots() {
         "{found:.3} / {control:.3}"
     );
 }
+
+/// Bad input to the styles, colours and smoothing: one error naming the command line, a caret,
+/// a non-zero exit and no page.
+#[test]
+fn bad_style_input_is_one_clear_error() {
+    let dir = common::scratch("gp-bad-styles");
+    std::fs::write(dir.join("d.dat"), BAR_DATA).unwrap();
+    std::fs::write(dir.join("lab.dat"), LABEL_DATA).unwrap();
+    for (cmd, want) in [
+        (
+            "plot 'd.dat' using 1:2:3 with vectors",
+            "vectors need using X:Y:DX:DY",
+        ),
+        (
+            "plot 'd.dat' with labels",
+            "with labels needs using X:Y:TEXT",
+        ),
+        ("plot sin(x) with labels", "with labels is for data files"),
+        (
+            "splot 'd.dat' using 1:2:3 with labels",
+            "with labels needs using X:Y:Z:TEXT",
+        ),
+        (
+            "plot 'lab.dat' using 1:2:9 with labels",
+            "lab.dat:1: label column 9",
+        ),
+        ("plot sin(x) lc rgb 'nosuch'", "unknown colour `nosuch`"),
+        ("plot sin(x) lc rgb '#12345'", "unknown colour `#12345`"),
+        ("plot sin(x) lc rgb", "expected a colour in quotes"),
+        (
+            "plot 'd.dat' using 1:2:(-1) smooth acsplines",
+            "all weights have to be > 0",
+        ),
+        ("set errorbars -1", "expected a size of 0 or more"),
+        ("set errorbars foo", "unknown errorbars option `foo`"),
+        (
+            "plot '' using 1:2",
+            "'' names the previous data file; there is none",
+        ),
+    ] {
+        let out = Command::new(env!("CARGO_BIN_EXE_trazo"))
+            .current_dir(&dir)
+            .args(["gnuplot", "-e", cmd, "-o", "bad.svg"])
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success(), "{cmd}: succeeded");
+        assert!(
+            err.starts_with("trazo: -e:1: ") && err.contains(want),
+            "{cmd}: {err}"
+        );
+        assert_eq!(err.matches('^').count(), 1, "{cmd}: {err}");
+        assert!(!dir.join("bad.svg").exists(), "{cmd}: a page was written");
+    }
+}

@@ -193,6 +193,9 @@ impl Session {
         let whole = (v >= 0.0 && v.fract() == 0.0 && v <= 1e6).then_some(v as usize);
         if colour_word {
             props.color = whole.map(|n| linetype_color(n.max(1)));
+        } else if type_word && v == -1.0 {
+            // gnuplot's `lt -1`: black.
+            props.color = Some(Color::BLACK);
         } else if type_word {
             props.linetype = whole.filter(|n| *n >= 1);
         } else if word == "pt" || is("pointt$ype") {
