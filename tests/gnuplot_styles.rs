@@ -453,3 +453,41 @@ fn bad_style_input_is_one_clear_error() {
         assert!(!dir.join("bad.svg").exists(), "{cmd}: a page was written");
     }
 }
+
+/// `splot` of a data file of one block (scattered points): the one line through them, or its
+/// marks or impulses, as gnuplot draws them. The ink the data adds to gnuplot's page (against
+/// the same page drawn in white) is on trazo's page, not on trazo's white one. (Whole pages
+/// differ more: gnuplot also puts tics on the back edges of the base, much of so sparse a
+/// page.)
+#[test]
+fn splot_of_one_block_as_gnuplots() {
+    if !gnuplot_and_rsvg() {
+        return;
+    }
+    let dir = common::scratch("gp-one-block");
+    std::fs::write(dir.join("sc.dat"), "1 1 1\n2 3 2\n3 2 4\n4 4 3\n0 0 0\n").unwrap();
+    for style in ["lines", "points", "impulses"] {
+        let script = |colour: &str| format!("splot 'sc.dat' with {style} {colour}\n");
+        let theirs = png_mask(&gnuplot_svg(&dir, &format!("g-{style}"), &script("")));
+        let blank = png_mask(&gnuplot_svg(
+            &dir,
+            &format!("w-{style}"),
+            &script("lc rgb 'white'"),
+        ));
+        let ours = png_mask(&trazo_svg(&dir, &format!("t-{style}"), &script("")));
+        let ours_blank = png_mask(&trazo_svg(
+            &dir,
+            &format!("b-{style}"),
+            &script("lc rgb 'white'"),
+        ));
+        let data = only_in(&theirs, &blank);
+        let (found, control) = (covered(&data, &ours), covered(&data, &ours_blank));
+        eprintln!("one block with {style}: {found:.3} of the data's ink, {control:.3} in white");
+        assert!(data.len() > 50, "{style}: {}", data.len());
+        assert!(
+            found > 0.85 && control < 0.3,
+            "{style}: {found:.3} / {control:.3} ({})",
+            dir.display()
+        );
+    }
+}

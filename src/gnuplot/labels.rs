@@ -16,8 +16,8 @@ use crate::text::{Anchor, StrokeFont};
 /// Cap height of labels on a 3D page, mm (gnuplot's 12 pt svg font).
 const LABEL_MM: f64 = 2.3;
 
-/// A surface that draws nothing and holds `points` for the box's autoscaling: a 2 × n grid of
-/// each point twice (at least two rows). `None` without points.
+/// A surface that draws nothing and holds `points` for the box's autoscaling: a grid of one
+/// row of the points and one undefined row (at least two columns). `None` without points.
 ///
 /// # Errors
 /// A point that is not finite.
@@ -25,13 +25,10 @@ pub(super) fn label_holder(points: &[Point3]) -> Result<Option<SurfacePlot>> {
     if points.is_empty() {
         return Ok(None);
     }
-    let rows: Vec<Point3> = if points.len() == 1 {
-        vec![points[0]; 2]
-    } else {
-        points.to_vec()
-    };
-    let nodes = rows.iter().flat_map(|p| [Some(*p), Some(*p)]).collect();
-    let grid = SurfaceGrid::new(2, rows.len(), nodes)?;
+    let nu = points.len().max(2);
+    let mut nodes: Vec<Option<Point3>> = points.iter().map(|p| Some(*p)).collect();
+    nodes.resize(2 * nu, None);
+    let grid = SurfaceGrid::new(nu, 2, nodes)?;
     Ok(Some(
         SurfacePlot::new(grid)
             .with_lines(IsoLines::None)

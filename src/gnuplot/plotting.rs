@@ -884,7 +884,9 @@ impl Session {
         let mut labels_3d: Vec<(Point3, String)> = Vec::new();
         for (number, item) in items.iter().enumerate() {
             let bad = |e: Error| Error::from(c.error_at(item.at, e.to_string()));
-            if item.style == Some(Style::Labels) && matches!(item.source, Source::Data { .. }) {
+            let point_labels =
+                matches!(&item.source, Source::Data { using: Some(u), .. } if u.len() >= 4);
+            if item.style == Some(Style::Labels) && point_labels {
                 // Text at data points: the points join the box's autoscaling as a surface
                 // that draws nothing; the texts are drawn on the page afterwards.
                 let (points, texts) = self.label_points(c, item, 3)?;

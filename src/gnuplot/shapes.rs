@@ -431,12 +431,26 @@ pub(super) fn grid_from_blocks(blocks: &[Vec<Values>]) -> Result<SurfaceGrid> {
             ),
         ));
     }
-    let points = blocks
+    let mut points: Vec<Option<Point3>> = blocks
         .iter()
         .flat_map(|b| b.iter())
         .map(|v| v.as_ref().map(|v| Point3::new(v[0], v[1], v[2])))
         .collect();
+    if blocks.len() == 1 {
+        // One block (scattered points, one curve): a grid of that row and an undefined one,
+        // drawn as the one line through the points (or its marks), as gnuplot draws it.
+        points.extend(std::iter::repeat_n(None, nu));
+        return SurfaceGrid::new(nu.max(2), 2, pad_row(points, nu));
+    }
     SurfaceGrid::new(nu, blocks.len(), points)
+}
+
+/// A two-row grid's nodes padded to at least two columns (a lone point and undefined ones).
+fn pad_row(points: Vec<Option<Point3>>, nu: usize) -> Vec<Option<Point3>> {
+    if nu >= 2 {
+        return points;
+    }
+    vec![points.first().copied().flatten(), None, None, None]
 }
 
 /// A surface as table text: one `Curve N, M points` block an iso line, `x y z` points.
