@@ -417,8 +417,8 @@ fn bad_style_input_is_one_clear_error() {
         ),
         ("plot sin(x) with labels", "with labels is for data files"),
         (
-            "splot 'd.dat' using 1:2:3 with labels",
-            "with labels needs using X:Y:Z:TEXT",
+            "splot 'lab.dat' using 1:2:1:9 with labels",
+            "lab.dat:1: label column 9",
         ),
         (
             "plot 'lab.dat' using 1:2:9 with labels",
