@@ -312,6 +312,9 @@ impl PageSink {
             }
             return Ok(Vec::new());
         }
+        // One pen a colour, the lowest numbers first (a plotter with few pens holds them all).
+        let mut drawing = drawing;
+        crate::plot::compact_pens(&mut drawing);
         self.pages += 1;
         let n = self.pages;
         let mut notes = Vec::new();

@@ -51,7 +51,7 @@ pub(crate) use gnuplot_tics::{gnuplot_autoscale, widened, TicStep};
 pub use gnuplot_tics::{AxisTics, TicSeries};
 pub use key_outside::KeyOutside;
 pub use marks::{arrow_head, error_bar_caps, mark, CurveStyle};
-pub use pens::{linetype_color, PenBook, LINETYPE_COLORS};
+pub use pens::{compact_pens, linetype_color, PenBook, LINETYPE_COLORS};
 pub use plot2d::{Aspect, Plot2d, PlotDrawing, DEFAULT_T_RANGE, DEFAULT_X_RANGE};
 pub use sampler::{Sampler, MAX_REFINE_EVALS, MAX_SAMPLES};
 pub use tic_format::TicFormat;

@@ -1,7 +1,7 @@
 //! gnuplot 5's default linetype colours and the pens they are drawn with: one pen number a
 //! colour on a page, so that a plotter changes pens exactly when the colour changes.
 
-use crate::drawing::{Color, Pen};
+use crate::drawing::{Color, Drawing, Pen};
 
 /// gnuplot 5's default linetypes 1 to 8 (`show linetype`): purple, green, light blue,
 /// orange, yellow, dark blue, red, black; linetype 9 is 1 again.
@@ -58,9 +58,43 @@ impl PenBook {
     }
 }
 
+/// Renumbers the pens of a finished page so that its colours take the pens 1, 2, 3, … in
+/// order of first use (black first), one number a colour: a plotter with few pens then holds
+/// every colour of the page before numbers fold onto each other. Widths are kept.
+pub fn compact_pens(drawing: &mut Drawing) {
+    let mut colours = vec![Color::BLACK];
+    for layer in &drawing.layers {
+        if !colours.contains(&layer.pen.color) {
+            colours.push(layer.pen.color);
+        }
+    }
+    for layer in &mut drawing.layers {
+        let k = colours
+            .iter()
+            .position(|c| *c == layer.pen.color)
+            .unwrap_or(0);
+        layer.pen.number = k as u32 + 1;
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn pages_use_the_lowest_pen_numbers() {
+        let mut d = Drawing::new(100.0, 100.0);
+        let mut book = PenBook::default();
+        let red = Color::rgb(255, 0, 0);
+        d.layer_mut("a", book.pen(red, 0.3));
+        d.layer_mut("b", book.pen(linetype_color(7), 0.3));
+        d.layer_mut("frame", book.pen(Color::BLACK, 0.25));
+        d.layer_mut("c", book.pen(red, 0.5));
+        compact_pens(&mut d);
+        let numbers: Vec<u32> = d.layers.iter().map(|l| l.pen.number).collect();
+        assert_eq!(numbers, vec![2, 3, 1, 2]);
+        assert_eq!(d.layers[3].pen.width, 0.5);
+    }
 
     #[test]
     fn one_pen_number_a_colour() {
