@@ -230,7 +230,7 @@ fn trazo_layers(svg: &str) -> Vec<(String, String)> {
 /// Each curve and surface its own pen, coloured as gnuplot colours it (numbers read from
 /// gnuplot's own SVG): gnuplot 5's linetype colours in order, `lt N`, `lc N`, `lc rgb "name"`
 /// and `"#rrggbb"`; with hidden3d each surface's underside in the next linetype's colour and
-/// the next surface two linetypes on. One pen number a colour.
+/// the next surface two linetypes on. One pen number a colour, the lowest first.
 #[test]
 fn curves_and_surfaces_coloured_as_gnuplots() {
     if !common::tool("gnuplot") {
@@ -292,16 +292,15 @@ fn curves_and_surfaces_coloured_as_gnuplots() {
         String::from_utf8_lossy(&out.stderr)
     );
     let text = std::fs::read_to_string(&hpgl).unwrap();
-    let pens: std::collections::BTreeSet<&str> = text
+    let pens: std::collections::BTreeSet<u32> = text
         .split(';')
         .filter_map(|c| c.trim().strip_prefix("SP"))
-        .filter(|n| *n != "0")
+        .map(|n| n.parse().unwrap())
+        .filter(|n| *n != 0)
         .collect();
-    assert_eq!(
-        pens.len(),
-        trazos.len() + 1,
-        "pens {pens:?} for {trazos:?} and black"
-    );
+    // The lowest numbers, black first: 1 to the number of colours.
+    let want: std::collections::BTreeSet<u32> = (1..=trazos.len() as u32 + 1).collect();
+    assert_eq!(pens, want, "pens {pens:?} for {trazos:?} and black");
 }
 
 /// `unset surface`: the key keeps the surface's title, without a sample, above the contour
