@@ -10,58 +10,7 @@ mod common;
 use std::path::Path;
 use std::process::Command;
 
-type Mask = (usize, usize, Vec<bool>);
-
-/// The frame of a plot: the outermost rows and columns that are mostly ink.
-fn frame(mask: &Mask) -> Option<(usize, usize, usize, usize)> {
-    let (w, h, ink) = mask;
-    let row_ink = |y: usize| (0..*w).filter(|&x| ink[y * w + x]).count();
-    let col_ink = |x: usize| (0..*h).filter(|&y| ink[y * w + x]).count();
-    let cols: Vec<usize> = (0..*w).filter(|&x| col_ink(x) * 2 > *h).collect();
-    let (left, right) = (*cols.first()?, *cols.last()?);
-    // A border row reaches both side columns (a key box below the frame does not).
-    let reaches =
-        |y: usize, x: usize| (x.saturating_sub(1)..=(x + 1).min(w - 1)).any(|x| ink[y * w + x]);
-    let rows: Vec<usize> = (0..*h)
-        .filter(|&y| row_ink(y) * 2 > *w && reaches(y, left) && reaches(y, right))
-        .collect();
-    let (top, bottom) = (*rows.first()?, *rows.last()?);
-    (bottom > top + 20 && right > left + 20).then_some((left, top, right, bottom))
-}
-
-/// The ink strictly inside the frame (its lines and tics left out), on a grid of `cells` ×
-/// `0.8 cells` (the frame's data window, whatever its size on the page).
-fn inside(mask: &Mask, cells: usize) -> Option<Mask> {
-    let (l, t, r, b) = frame(mask)?;
-    let (w, _, ink) = mask;
-    let inset = 6;
-    let (x0, x1, y0, y1) = (l + inset, r - inset, t + inset, b - inset);
-    // Both frames map the same data window: the same grid for both, whatever their shapes.
-    let rows = cells * 4 / 5;
-    let mut out = vec![false; cells * rows];
-    for y in y0..y1 {
-        for x in x0..x1 {
-            if ink[y * w + x] {
-                let cx = (x - x0) * cells / (x1 - x0);
-                let cy = (y - y0) * rows / (y1 - y0);
-                out[cy.min(rows - 1) * cells + cx.min(cells - 1)] = true;
-            }
-        }
-    }
-    Some((cells, rows, out))
-}
-
-fn png_mask(svg: &Path) -> Mask {
-    let png = svg.with_extension("png");
-    let out = Command::new("rsvg-convert")
-        .args(["-b", "white", "-w", "600", "-h", "480", "-o"])
-        .arg(&png)
-        .arg(svg)
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "rsvg-convert {}", svg.display());
-    common::ink_mask(&std::fs::read(&png).unwrap())
-}
+use common::pictures::{covered, inside, only_in, png_mask, Mask};
 
 /// Whether `word` is gnuplot's `plot`, `splot` or `replot` or an abbreviation gnuplot takes
 /// (`p`, `sp`, `rep`).
@@ -108,9 +57,13 @@ const MATCHING: &[(&str, usize)] = &[
     ("simple", 2),
     ("simple", 6),
     ("simple", 7),
+    ("simple", 8),
     ("using", 1),
     ("using", 2),
+    ("param", 3),
+    ("param", 4),
     ("param", 5),
+    ("param", 6),
 ];
 
 #[test]
@@ -207,13 +160,8 @@ fn run_both(dir: &Path, demo: &str) -> std::path::PathBuf {
         .args(["gnuplot", &format!("{demo}.dem"), "-o", "t-%02d.svg"])
         .output()
         .unwrap();
-    // surface1.dem stops at line 228 (`{1,0}`: complex values, docs/gnuplot.md "Not done
-    // yet"), after the pages compared here.
     let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(
-        out.status.success() || (demo == "surface1" && stderr.contains("surface1.dem:228:")),
-        "trazo {demo}: {stderr}"
-    );
+    assert!(out.status.success(), "trazo {demo}: {stderr}");
     sub
 }
 
@@ -252,6 +200,8 @@ const MATCHING_3D: &[(&str, usize)] = &[
     ("surface1", 6),
     ("surface1", 7),
     ("surface1", 8),
+    ("surface1", 9),
+    ("surface1", 10),
     ("contours", 1),
     ("contours", 4),
     ("contours", 5),
@@ -269,7 +219,7 @@ fn three_d_demo_pages_overlay_gnuplots_own() {
     // (demo, pages): trazo's page n is gnuplot's page n for these demos.
     let demos: &[(&str, &[usize])] = &[
         ("hidden", &[1, 2, 3, 4, 5, 6, 7]),
-        ("surface1", &[2, 3, 4, 5, 6, 7, 8, 9]),
+        ("surface1", &[2, 3, 4, 5, 6, 7, 8, 9, 10]),
         ("contours", &[1, 2, 3, 4, 5, 6]),
     ];
     let mut compared = 0;
@@ -325,7 +275,7 @@ fn three_d_demo_pages_overlay_gnuplots_own() {
     eprintln!("{}", report.join("\n"));
     write_report("3d", &report);
     assert!(failures.is_empty(), "{}", failures.join("\n"));
-    assert_eq!(compared, 21);
+    assert_eq!(compared, 22);
 }
 
 /// A script drawn by gnuplot (svg, 600 × 480) and by trazo, both rendered by rsvg-convert: the
@@ -454,25 +404,6 @@ fn view_equal_and_map_overlay_gnuplots_pages() {
         common::ink_agreement(&xy, &xyz),
     );
     assert!(a.min(b) < 0.7, "xyz against xy: {a:.3} / {b:.3}");
-}
-
-/// The share of the pixels of `only` that `t` has ink within a pixel of.
-fn covered(only: &[(usize, usize)], t: &Mask) -> f64 {
-    let (w, h, ink) = t;
-    let near = |x: usize, y: usize| {
-        (y.saturating_sub(1)..=(y + 1).min(h - 1))
-            .any(|y| (x.saturating_sub(1)..=(x + 1).min(w - 1)).any(|x| ink[y * w + x]))
-    };
-    only.iter().filter(|&&(x, y)| near(x, y)).count() as f64 / only.len().max(1) as f64
-}
-
-/// The ink of `a` farther than a pixel from any ink of `b`.
-fn only_in(a: &Mask, b: &Mask) -> Vec<(usize, usize)> {
-    let (w, h, ink) = a;
-    (0..w * h)
-        .map(|i| (i % w, i / w))
-        .filter(|&(x, y)| ink[y * w + x] && covered(&[(x, y)], b) == 0.0)
-        .collect()
 }
 
 /// `set ztics start,incr,end`, a labelled `set xtics` list and `unset ytics` on a 3D page:

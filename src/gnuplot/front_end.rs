@@ -55,6 +55,10 @@ pub struct Layout {
     pub back_pen: Option<Pen>,
     /// 3D: a true drawing scale (every axis the same unit) instead of filling the page.
     pub scale: Option<(ScaleChoice, Units)>,
+    /// 3D: every surface drawn with the page's pens on the layers `surface` and
+    /// `surface back` (`trazo splot`), instead of one layer per item in gnuplot's
+    /// linetype colours.
+    pub page_pens: bool,
 }
 
 impl Layout {
@@ -416,6 +420,7 @@ mod tests {
         let bare = session(Layout {
             fit_to_page: true,
             no_axes: true,
+            page_pens: true,
             ..Layout::default()
         })
         .splot_items(&items)
@@ -434,6 +439,7 @@ mod tests {
             std::fs::write(&path, text).unwrap();
             let mut s = session(Layout {
                 fit_to_page: true,
+                page_pens: true,
                 ..Layout::default()
             });
             s.splot_items(&[FrontItem::Data(path)])
@@ -457,8 +463,11 @@ mod tests {
             e.ends_with("two.dat:1: using column 3, but this line has 2 columns"),
             "{e}"
         );
-        let e = splot("one.dat", "0 0 1\n1 0 2\n").unwrap_err();
-        assert!(e.contains("one.dat: "), "the file is named: {e}");
+        // One block is one iso line: drawn as a curve, as gnuplot's splot draws it.
+        let one = splot("one.dat", "0 0 1\n1 0 2\n").unwrap();
+        let lines = &one.layer("surface").expect("the surface layer").polylines;
+        assert_eq!(lines.len(), 1);
+        assert_eq!(lines[0].points.len(), 2);
         let e = splot("missing.dat", "").unwrap_err();
         assert!(e.contains("missing.dat"), "{e}");
         std::fs::remove_dir_all(&dir).ok();

@@ -26,8 +26,12 @@
 //! the command and the column of the offending word; pages written before it stay written.
 
 mod annotations;
+mod color_names;
 mod data;
 mod front_end;
+mod key_place;
+mod labels;
+mod line_props;
 mod output;
 mod plotting;
 mod script;
@@ -35,6 +39,7 @@ mod session;
 mod settings;
 mod shapes;
 mod show;
+mod splines;
 mod tics;
 mod words;
 

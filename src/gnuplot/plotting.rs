@@ -3,18 +3,19 @@
 //! [`Plot2d`] or [`splot`], or printed as a table.
 
 use super::data::{read_columns, Column, DataFile, Every};
+use super::line_props::LineProps;
 use super::script::Script;
 use super::session::Session;
 use super::settings::{Range, Style};
 use super::shapes::{
-    columns_to_params, default_columns, error_bars, grid_from_blocks, matrix_grid, runs_2d, shaped,
-    smoothed, split_runs, surface_table, Smooth,
+    approximated, columns_to_params, default_columns, error_bars, grid_from_blocks, matrix_grid,
+    runs_2d, shaped, smoothed, split_runs, surface_table, vectors, Smooth,
 };
 use super::words::{Cursor, Kind};
 use crate::error::{Error, Result};
 use crate::expr::{sample, table, Compiled};
 use crate::geom::{Point2, Point3};
-use crate::plot::{Plot2d, Sampler, DEFAULT_X_RANGE};
+use crate::plot::{linetype_color, CurveStyle, Plot2d, Sampler, DEFAULT_X_RANGE};
 use crate::surface::{
     splot, ContourOptions, GnuplotFrame, GnuplotView, IsoLines, SplotOptions, SurfaceGrid,
     SurfacePlot,
@@ -40,7 +41,7 @@ pub(super) enum Source {
 
 /// One comma-separated item of a plot command.
 pub(super) struct Item {
-    source: Source,
+    pub(super) source: Source,
     /// `None`: the default title; `Some("")`: `notitle`.
     title: Option<String>,
     style: Option<Style>,
@@ -48,8 +49,10 @@ pub(super) struct Item {
     nosurface: bool,
     /// `smooth …` of a data item.
     smooth: Option<Smooth>,
+    /// `lt`, `lc`, `pt`.
+    props: LineProps,
     /// Where the item starts, for messages.
-    at: usize,
+    pub(super) at: usize,
     /// The item's text as typed (the default title).
     text: String,
     /// The item's own dummy variables (the subcommands mix curves of x and of t in one plot).
@@ -62,6 +65,7 @@ pub(super) type Ranges = Vec<(Option<String>, Range)>;
 impl Session {
     /// `plot …` / `splot …` (the command word already taken).
     pub(super) fn plot_command(&mut self, c: &mut Cursor<'_>, splot_3d: bool) -> Result<()> {
+        self.plot_expressions.borrow_mut().clear();
         let mut ranges: Ranges = Vec::new();
         while c.is_op("[") {
             ranges.push(self.range_named(c)?);
@@ -176,6 +180,7 @@ impl Session {
             style: None,
             nosurface: false,
             smooth: None,
+            props: LineProps::default(),
             at,
             text: String::new(),
             dummy: None,
@@ -218,6 +223,14 @@ impl Session {
                 c.string();
             } else if is("w$ith") {
                 item.style = Some(self.style_word(c)?);
+                if item.style == Some(Style::Vectors) {
+                    self.vector_options(c)?;
+                }
+            } else if item.style == Some(Style::Vectors)
+                && super::line_props::is_vector_option(&word)
+            {
+                c.pos -= 1;
+                self.vector_options(c)?;
             } else if is("mat$rix") {
                 match &mut item.source {
                     Source::Data { matrix, .. } => *matrix = true,
@@ -239,7 +252,10 @@ impl Session {
                     "frequency" => Smooth::Frequency,
                     "cumulative" => Smooth::Cumulative,
                     "csplines" => Smooth::CSplines,
-                    "acsplines" | "bezier" | "sbezier" | "mcsplines" | "kdensity" | "path" => {
+                    "acsplines" => Smooth::ACSplines,
+                    "bezier" => Smooth::Bezier,
+                    "sbezier" => Smooth::SBezier,
+                    "mcsplines" | "kdensity" | "path" => {
                         self.note(&format!(
                             "smooth {kind}: not applied; the points are drawn as they are"
                         ));
@@ -254,34 +270,8 @@ impl Session {
                             .into())
                     }
                 });
-            } else if ["lt", "lw", "lc", "pt", "ps", "dt", "ls", "fs", "axes", "ax"]
-                .contains(&word.as_str())
-                || is("linet$ype")
-                || is("linew$idth")
-                || is("linec$olor")
-                || is("pointt$ype")
-                || is("points$ize")
-                || is("dasht$ype")
-                || is("lines$tyle")
-                || is("fill$style")
-            {
-                // Line and point properties: trazo gives each curve its own pen.
-                if c.eat("rgb$color") || c.eat("palette") {
-                    if self.string_value(c).is_none() {
-                        if c.eat("z") || c.eat("cb") || c.eat("frac") {
-                            if !c.at_end() && !c.is_op(",") && c.ident().is_none() {
-                                self.number(c, false)?;
-                            }
-                        } else if !c.at_end() && !c.is_op(",") {
-                            self.number(c, false)?;
-                        }
-                    }
-                } else if c.string().is_some() {
-                } else if c.ident().is_some() {
-                    c.pos += 1;
-                } else {
-                    self.number(c, false)?;
-                }
+            } else if super::line_props::is_property(&word) {
+                self.line_property(c, &word, &mut item.props)?;
             } else {
                 return Err(c
                     .error_at(
@@ -304,7 +294,15 @@ impl Session {
             };
             return Ok(DataFile::parse(&name, lines.iter().cloned()));
         }
-        let name = self.string_arg(c, "a file name")?;
+        let mut name = self.string_arg(c, "a file name")?;
+        if name.is_empty() {
+            // gnuplot's `''`: the data file read last.
+            name = self
+                .last_data_file
+                .clone()
+                .ok_or_else(|| c.error_at(at, "'' names the previous data file; there is none"))?;
+        }
+        self.last_data_file = Some(name.clone());
         if let Some(lines) = self.datablocks.get(&name) {
             return Ok(DataFile::parse(&name, lines.iter().cloned()));
         }
@@ -393,6 +391,13 @@ impl Session {
             if c.is_op("(") {
                 let (a, b) = c.expression(true)?;
                 let text = c.script.text[a..b].to_string();
+                if let Some(n) = super::shapes::string_column(&text) {
+                    columns.push(Column::Field(n));
+                    if !c.eat_op(":") {
+                        break;
+                    }
+                    continue;
+                }
                 let (expr, used) = columns_to_params(&text);
                 let max = used.iter().copied().max().unwrap_or(0);
                 let params: Vec<String> = (0..=max).map(|n| format!("_{n}")).collect();
@@ -401,6 +406,7 @@ impl Session {
                     .ctx
                     .compile(&expr, &names)
                     .map_err(|e| self.locate(c, a, &text, e))?;
+                self.plot_expressions.borrow_mut().push(f.clone());
                 columns.push(Column::Expression(f, used));
             } else if matches!(c.peek().map(|w| &w.kind), Some(Kind::Number)) {
                 let n = self.count(c)?;
@@ -443,9 +449,23 @@ impl Session {
     }
 
     fn compile(&self, c: &Cursor<'_>, text: &str, at: usize, params: &[&str]) -> Result<Compiled> {
-        self.ctx
+        let f = self
+            .ctx
             .compile(text, params)
-            .map_err(|e| self.locate(c, at, text, e))
+            .map_err(|e| self.locate(c, at, text, e))?;
+        self.plot_expressions.borrow_mut().push(f.clone());
+        Ok(f)
+    }
+
+    /// gnuplot stops a plot command at an evaluation error (`non-integer passed to boolean
+    /// operator`, …; an undefined value is only an undefined point): the first such error
+    /// of the expressions the command compiled, before a page or table is written.
+    fn evaluation_errors(&self, c: &Cursor<'_>) -> Result<()> {
+        let compiled = std::mem::take(&mut *self.plot_expressions.borrow_mut());
+        match compiled.iter().find_map(|f| f.evaluation_error()) {
+            Some(e) => Err(c.error_at(c.start, e.to_string()).into()),
+            None => Ok(()),
+        }
     }
 
     pub(super) fn draw_plot(
@@ -464,10 +484,30 @@ impl Session {
         // Data first: its x extent is the sampling range of functions when x is autoscaled.
         let mut data: Vec<Option<Vec<Vec<Point2>>>> = Vec::new();
         let mut data_x: Option<(f64, f64)> = None;
-        // Error bars of the items that have them: one segment a point.
-        let mut bars: Vec<Option<Vec<Vec<Point2>>>> = Vec::new();
+        // Error bars and vectors of the items that have them: a run a point, drawn in the
+        // style given.
+        let mut bars: Vec<Option<(Vec<Vec<Point2>>, CurveStyle)>> = Vec::new();
+        // `with labels`: the points and their texts.
+        let mut labels: Vec<Option<Vec<(Point2, String)>>> = Vec::new();
         for item in &items {
             let bar_style = matches!(item.style, Some(Style::YErrorBars | Style::XErrorBars));
+            let vector_style = item.style == Some(Style::Vectors);
+            if item.style == Some(Style::Labels) {
+                let (points, texts) = self.label_points(c, item, 2)?;
+                for p in &points {
+                    data_x = Some(match data_x {
+                        None => (p.x, p.x),
+                        Some((a, b)) => (a.min(p.x), b.max(p.x)),
+                    });
+                }
+                labels.push(Some(
+                    points.iter().map(|p| p.truncate()).zip(texts).collect(),
+                ));
+                data.push(Some(Vec::new()));
+                bars.push(None);
+                continue;
+            }
+            labels.push(None);
             match &item.source {
                 Source::Data {
                     file,
@@ -476,7 +516,21 @@ impl Session {
                     every,
                     ..
                 } => {
-                    let wanted = if bar_style { 3 } else { 2 };
+                    // acsplines reads its weights from a third column when the file has one.
+                    let weighted = item.smooth == Some(Smooth::ACSplines)
+                        && file
+                            .indexes
+                            .first()
+                            .and_then(|i| i.first())
+                            .and_then(|b| b.first())
+                            .is_some_and(|r| r.fields.len() >= 3);
+                    let wanted = if vector_style {
+                        4
+                    } else if bar_style || weighted {
+                        3
+                    } else {
+                        2
+                    };
                     let mut cols = using
                         .clone()
                         .unwrap_or_else(|| default_columns(file, wanted));
@@ -500,17 +554,29 @@ impl Session {
                                 .into());
                         }
                         let vertical = item.style == Some(Style::YErrorBars);
-                        bars.push(Some(error_bars(&blocks, vertical)));
+                        let style = CurveStyle::ErrorBars { vertical };
+                        bars.push(Some((error_bars(&blocks, vertical), style)));
+                    } else if vector_style {
+                        if cols.len() < 4 {
+                            return Err(c.error_at(item.at, "vectors need using X:Y:DX:DY").into());
+                        }
+                        bars.push(Some((vectors(&blocks), CurveStyle::Vectors)));
                     } else {
                         bars.push(None);
                     }
                     let runs = match item.smooth {
+                        Some(Smooth::ACSplines) => approximated(&blocks, self.settings.samples.0)
+                            .map_err(|e| {
+                            Error::from(c.error_at(item.at, format!("smooth acsplines: {e}")))
+                        })?,
                         Some(kind) if kind != Smooth::None => {
                             smoothed(kind, &runs_2d(&blocks), self.settings.samples.0)
+                                .map_err(|e| Error::from(c.error_at(item.at, e)))?
                         }
                         _ => runs_2d(&blocks),
                     };
-                    for p in runs.iter().flatten() {
+                    let extent = bars.last().and_then(|b| b.as_ref()).map(|b| &b.0);
+                    for p in extent.unwrap_or(&runs).iter().flatten() {
                         data_x = Some(match data_x {
                             None => (p.x, p.x),
                             Some((a, b)) => (a.min(p.x), b.max(p.x)),
@@ -519,8 +585,10 @@ impl Session {
                     data.push(Some(runs));
                 }
                 Source::Functions(_) => {
-                    if bar_style {
-                        return Err(c.error_at(item.at, "error bars are for data files").into());
+                    if bar_style || vector_style {
+                        return Err(c
+                            .error_at(item.at, "error bars and vectors are for data files")
+                            .into());
                     }
                     data.push(None);
                     bars.push(None);
@@ -547,6 +615,8 @@ impl Session {
             .with_sampler(sampler)
             .with_key(s.key)
             .with_key_place(s.key_place)
+            .with_key_outside(s.key_outside)
+            .with_error_bar_size(s.errorbar_size)
             .with_border(s.border)
             .with_tics(0, s.tics[0].clone())
             .with_tics(1, s.tics[1].clone())
@@ -565,19 +635,31 @@ impl Session {
         } else if yr.min.is_some() || yr.max.is_some() {
             self.note("a half-open y range is autoscaled at both ends");
         }
-        for ((item, points), bar) in items.iter().zip(data).zip(bars) {
+        let rows = items.iter().zip(data).zip(bars).zip(labels).enumerate();
+        for (number, (((item, points), bar), labelled)) in rows {
             let dummy = item.dummy.as_ref().unwrap_or(dummy);
             let title = match &item.title {
                 Some(t) => t.clone(),
                 None => default_title(item),
             };
-            if let (Some(bar), Some(points)) = (bar, &points) {
-                // The bars carry the key entry; the marks go with them, untitled.
-                plot = plot
-                    .with_data(title, bar)
-                    .with_curve_style(crate::plot::CurveStyle::Lines)
-                    .with_data("", points.clone())
-                    .with_curve_style(crate::plot::CurveStyle::Points);
+            // The item's own colour and point type, on the series it adds.
+            let props = item.props;
+            let look = move |plot: Plot2d| {
+                let plot = match (props.color, props.linetype) {
+                    (None, None) => plot,
+                    _ => plot.with_curve_color(props.color_of(number + 1)),
+                };
+                match props.point_type {
+                    Some(kind) => plot.with_point_type(kind),
+                    None => plot,
+                }
+            };
+            if let Some(labelled) = labelled {
+                plot = plot.with_labels(title, labelled);
+                continue;
+            }
+            if let Some((runs, style)) = bar {
+                plot = look(plot.with_data(title, runs).with_curve_style(style));
                 continue;
             }
             let default_style = if points.is_some() {
@@ -593,8 +675,8 @@ impl Session {
                         .error_at(item.at, "this style is for splot only in trazo")
                         .into())
                 }
-                Style::YErrorBars | Style::XErrorBars => {
-                    unreachable!("error-bar items were drawn above")
+                Style::YErrorBars | Style::XErrorBars | Style::Vectors => {
+                    unreachable!("error-bar and vector items were drawn above")
                 }
                 _ => None,
             };
@@ -611,15 +693,16 @@ impl Session {
                         split_runs(&pts)
                     }
                 };
-                plot = plot
-                    .with_data(title, shaped(style, &points))
-                    .with_curve_style(crate::plot::CurveStyle::Lines);
+                plot = look(
+                    plot.with_data(title, shaped(style, &points))
+                        .with_curve_style(crate::plot::CurveStyle::Lines),
+                );
                 continue;
             }
             let curve_style = curve_style.unwrap_or_default();
             match (&item.source, points) {
                 (_, Some(runs)) => {
-                    plot = plot.with_data(title, runs).with_curve_style(curve_style);
+                    plot = look(plot.with_data(title, runs).with_curve_style(curve_style));
                 }
                 (Source::Functions(exprs), None) => {
                     let names = [dummy[0].as_str()];
@@ -646,6 +729,7 @@ impl Session {
                         _ => unreachable!("one or two expressions per 2D item"),
                     }
                     .with_curve_style(curve_style);
+                    plot = look(plot);
                 }
                 (Source::Data { .. }, None) => unreachable!("data items were read above"),
             }
@@ -659,7 +743,9 @@ impl Session {
         if let Some(t) = &s.ylabel {
             plot = plot.with_y_label(t);
         }
-        let built = plot.build().map_err(|e| c.placed(c.start, e))?;
+        let built = plot.build();
+        self.evaluation_errors(c)?;
+        let built = built.map_err(|e| c.placed(c.start, e))?;
         let mut drawing = built.drawing;
         self.annotate(&mut drawing, &built.frame)
             .map_err(|e| c.placed(c.start, e))?;
@@ -693,6 +779,7 @@ impl Session {
             };
             blocks.push(table(k, &pts, s.zero));
         }
+        self.evaluation_errors(c)?;
         let text = blocks.join("\n");
         self.write_table(&text)
     }
@@ -791,9 +878,29 @@ impl Session {
         let mut surfaces = Vec::new();
         let mut any_function = false;
         let mut table_blocks = Vec::new();
-        let mut key = Vec::new();
-        for item in &items {
+        let mut pens = crate::plot::PenBook::default();
+        let (mut line_number, mut contour_linetype) = (1, None);
+        let mut labels_3d: Vec<(Point3, String)> = Vec::new();
+        for (number, item) in items.iter().enumerate() {
             let bad = |e: Error| c.placed(item.at, e);
+            let point_labels =
+                matches!(&item.source, Source::Data { using: Some(u), .. } if u.len() >= 4);
+            if item.style == Some(Style::Labels) && point_labels {
+                // Text at data points: the points join the box's autoscaling as a surface
+                // that draws nothing; the texts are drawn on the page afterwards.
+                let (points, texts) = self.label_points(c, item, 3)?;
+                if let Some(holder) = super::labels::label_holder(&points).map_err(bad)? {
+                    let title = match &item.title {
+                        None => Some(default_title(item)),
+                        Some(t) if t.is_empty() => None,
+                        Some(t) => Some(t.clone()),
+                    };
+                    surfaces.push(holder.with_item(number + 1, title.filter(|_| s.key)));
+                }
+                labels_3d.extend(points.into_iter().zip(texts));
+                line_number += 1;
+                continue;
+            }
             let sampler: Box<dyn Fn(usize, usize) -> Result<SurfaceGrid>> = match &item.source {
                 Source::Functions(exprs) if exprs.len() == 1 => {
                     any_function = true;
@@ -876,9 +983,12 @@ impl Session {
                 Some(t) if t.is_empty() => None,
                 Some(t) => Some(t.clone()),
             };
-            if s.key && s.surface && !item.nosurface {
-                key.extend(titled);
-            }
+            let titled = titled.filter(|_| s.key);
+            let style = match item.style {
+                Some(Style::Curve(cs)) => cs,
+                _ => CurveStyle::Lines,
+            };
+            let first = surfaces.len();
             if !s.surface || item.nosurface {
                 if contours {
                     surfaces.push(
@@ -888,17 +998,19 @@ impl Session {
                     );
                 }
             } else if s.hidden3d || is_data {
-                surfaces.push(SurfacePlot::new(sampler(iu, iv).map_err(bad)?));
+                surfaces.push(SurfacePlot::new(sampler(iu, iv).map_err(bad)?).with_style(style));
             } else {
                 surfaces.push(
                     SurfacePlot::new(sampler(su, iv).map_err(bad)?)
                         .with_lines(IsoLines::AlongU)
-                        .with_contours(false),
+                        .with_contours(false)
+                        .with_style(style),
                 );
                 surfaces.push(
                     SurfacePlot::new(sampler(iu, sv).map_err(bad)?)
                         .with_lines(IsoLines::AlongV)
-                        .with_contours(false),
+                        .with_contours(false)
+                        .with_style(style),
                 );
                 if contours {
                     surfaces.push(
@@ -906,7 +1018,34 @@ impl Session {
                     );
                 }
             }
+            // The item's number, pens and point type on each of its surfaces (gnuplot's
+            // linetype colours; with hidden3d the underside in the next linetype's, as
+            // `set hidden3d offset 1`), its title on the first.
+            let own_line = line_number;
+            let linetype = item.props.linetype_of(own_line);
+            let front = pens.pen(item.props.color_of(line_number), 0.25);
+            let back = if s.hidden3d {
+                pens.pen(linetype_color(linetype + 1), 0.25)
+            } else {
+                front.clone()
+            };
+            if contours
+                && contour_linetype.is_none()
+                && surfaces[first..].iter().any(|s| s.contours)
+            {
+                contour_linetype = Some(linetype + 1);
+            }
+            // plot3d.c: the next item's linetype is one on, one more with contours, one more
+            // with hidden3d (its underside's).
+            line_number += 1 + usize::from(contours) + usize::from(s.hidden3d);
+            for (k, surface) in surfaces.iter_mut().enumerate().skip(first) {
+                surface.item = number + 1;
+                surface.title = if k == first { titled.clone() } else { None };
+                surface.pens = (!self.layout.page_pens).then(|| (front.clone(), back.clone()));
+                surface.point_type = Some(item.props.point_type.unwrap_or(own_line));
+            }
         }
+        self.evaluation_errors(c)?;
         if !table_blocks.is_empty() {
             return self.write_table(&table_blocks.join("\n"));
         }
@@ -951,13 +1090,15 @@ impl Session {
             axes: true,
             page: self.sink.page_setup(),
             frame: Some(GnuplotFrame::svg(usize::from(s.title.is_some()))),
-            key,
+            contour_linetype,
             ..SplotOptions::default()
         };
         let options = self.layout.splot_options(options);
         let plot = splot(&surfaces, &options).map_err(|e| c.placed(c.start, e))?;
         let mut drawing = plot.drawing.clone();
         self.annotate_3d(&mut drawing, &plot)
+            .map_err(|e| c.placed(c.start, e))?;
+        super::labels::draw_labels_3d(&mut drawing, &plot, &labels_3d)
             .map_err(|e| c.placed(c.start, e))?;
         if let (Some(title), Some(frame)) = (&s.title, options.frame) {
             let (w, h) = options.page.dimensions();
@@ -1033,6 +1174,7 @@ impl Item {
             style: None,
             nosurface: false,
             smooth: None,
+            props: LineProps::default(),
             at: 0,
             text: text.to_string(),
             dummy,

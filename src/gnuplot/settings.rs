@@ -63,8 +63,11 @@ pub enum Style {
     YErrorBars,
     /// `xerrorbars`: x:y:dx or x:y:xlow:xhigh.
     XErrorBars,
-    /// `labels` (contour labels in `splot`): not drawn, with a note.
+    /// `labels`: the text of the last `using` column at each point (contour labels of a
+    /// `splot` function: not drawn, with a note).
     Labels,
+    /// `vectors`: x:y:dx:dy (splot: x:y:z:dx:dy:dz), an arrow from each point.
+    Vectors,
     /// `pm3d`: drawn as the surface's iso lines, with a note.
     Pm3d,
 }
@@ -97,6 +100,8 @@ pub fn style_from_word(word: &str) -> Option<Style> {
         Some(Style::YErrorBars)
     } else if ab(word, "xerrorb$ars") {
         Some(Style::XErrorBars)
+    } else if ab(word, "vec$tors") {
+        Some(Style::Vectors)
     } else if ab(word, "lab$els") {
         Some(Style::Labels)
     } else if word == "pm3d" {
@@ -139,6 +144,10 @@ pub struct Settings {
     pub key: bool,
     /// `set key left|right top|bottom box|nobox`.
     pub key_place: KeyPlace,
+    /// `set key below|bmargin|under [horizontal]` or `outside|rmargin` (2D plots).
+    pub key_outside: Option<crate::plot::KeyOutside>,
+    /// `set errorbars SIZE|small|large`: the caps' length in tics (default 1, `small` 0).
+    pub errorbar_size: f64,
     /// `set zeroaxis` (both zero axes of a 2D plot).
     pub zero_axes: bool,
     /// `set size ratio -1`: one unit as long on x as on y.
@@ -202,6 +211,8 @@ impl Default for Settings {
             zlabel: None,
             key: true,
             key_place: KeyPlace::default(),
+            key_outside: None,
+            errorbar_size: 1.0,
             zero_axes: false,
             equal_axes: false,
             parametric: false,
@@ -393,6 +404,8 @@ impl Session {
                 &mut s.zlabel
             };
             *slot = text.filter(|t| !t.is_empty());
+        } else if is("errorb$ars") || is("bar$s") {
+            self.set_errorbars(c)?;
         } else if is("k$ey") {
             s.key = true;
             let mut ignored = Vec::new();
@@ -408,14 +421,21 @@ impl Session {
                     "bottom" => place.bottom = true,
                     "box" => place.boxed = true,
                     "nobox" => place.boxed = false,
-                    "default" => *place = KeyPlace::default(),
-                    "inside" | "vertical" | "Right" | "noreverse" | "noinvert" | "noopaque" => {}
-                    "below" | "above" | "over" | "under" | "outside" | "lmargin" | "rmargin"
-                    | "tmargin" | "bmargin" | "at" => {
-                        // Outside the frame: not drawn there yet; the key goes back to the
-                        // top right corner inside.
+                    "default" => {
+                        *place = KeyPlace::default();
+                        self.settings.key_outside = None;
+                    }
+                    "inside" => self.settings.key_outside = None,
+                    "vertical" | "Right" | "noreverse" | "noinvert" | "noopaque" => {}
+                    "below" | "under" | "bmargin" | "outside" | "rmargin" | "horizontal" => {
+                        super::key_place::outside_word(&mut self.settings.key_outside, &w);
+                    }
+                    "above" | "over" | "tmargin" | "lmargin" | "at" => {
+                        // Above, left or at a position: not drawn there yet; the key goes
+                        // back to the top right corner inside.
                         place.left = false;
                         place.bottom = false;
+                        self.settings.key_outside = None;
                         ignored.push(w);
                     }
                     _ => ignored.push(w),
@@ -426,10 +446,7 @@ impl Session {
                 }
             }
             if !ignored.is_empty() {
-                self.note(&format!(
-                    "set key {}: not applied; the key stays inside the frame",
-                    ignored.join(" ")
-                ));
+                self.note(&format!("set key {}: not applied", ignored.join(" ")));
             }
         } else if is("zeroa$xis") || is("xzeroa$xis") || is("yzeroa$xis") {
             s.zero_axes = true;
@@ -885,6 +902,8 @@ impl Session {
         let is = |spec: &str| super::words::abbreviates(&word, spec);
         if is("lab$el") || is("ar$row") {
             return self.unset_annotation(c, is("ar$row"));
+        } else if is("errorb$ars") || is("bar$s") {
+            s.errorbar_size = 0.0;
         } else if is("k$ey") {
             s.key = false;
         } else if is("bor$der") {

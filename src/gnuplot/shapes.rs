@@ -9,7 +9,8 @@ use crate::error::{Error, Result};
 use crate::geom::{Point2, Point3};
 use crate::surface::SurfaceGrid;
 
-/// `smooth unique|frequency|cumulative|csplines` (or one trazo does not apply).
+/// `smooth unique|frequency|cumulative|csplines|acsplines|bezier|sbezier` (or one trazo does
+/// not apply).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(super) enum Smooth {
     None,
@@ -17,13 +18,38 @@ pub(super) enum Smooth {
     Frequency,
     Cumulative,
     CSplines,
+    /// The approximation spline, weighted by the third column (`splines::approximation_spline`).
+    ACSplines,
+    /// The Bézier curve of each run's points as they come.
+    Bezier,
+    /// The Bézier curve of the points sorted by x, equal x merged (as `unique`).
+    SBezier,
 }
 
-/// The points of all runs sorted by x, equal x merged (`unique`: mean y; `frequency`: sum;
-/// `cumulative`: running sum), or a natural cubic spline through the merged points at
-/// `samples` points (`csplines`). One run.
-pub(super) fn smoothed(kind: Smooth, runs: &[Vec<Point2>], samples: usize) -> Vec<Vec<Point2>> {
-    let mut pts: Vec<Point2> = runs.iter().flatten().copied().collect();
+/// Each run smoothed as gnuplot smooths each curve (a block of the data): its points sorted by
+/// x, equal x merged (`unique`: mean y; `frequency`: sum; `cumulative`: running sum), or a
+/// natural cubic spline through the merged points at `samples` points (`csplines`), or the
+/// Bézier curve of the merged points (`sbezier`) or of the points as they come (`bezier`).
+///
+/// # Errors
+/// gnuplot's message for a `csplines` run of fewer than 3 points.
+pub(super) fn smoothed(
+    kind: Smooth,
+    runs: &[Vec<Point2>],
+    samples: usize,
+) -> std::result::Result<Vec<Vec<Point2>>, String> {
+    runs.iter().map(|r| smooth_run(kind, r, samples)).collect()
+}
+
+fn smooth_run(
+    kind: Smooth,
+    run: &[Point2],
+    samples: usize,
+) -> std::result::Result<Vec<Point2>, String> {
+    if kind == Smooth::Bezier {
+        return Ok(super::splines::bezier(run, samples.max(2)));
+    }
+    let mut pts = run.to_vec();
     pts.sort_by(|a, b| a.x.total_cmp(&b.x));
     let mut merged: Vec<(f64, f64, usize)> = Vec::new();
     for p in pts {
@@ -35,7 +61,7 @@ pub(super) fn smoothed(kind: Smooth, runs: &[Vec<Point2>], samples: usize) -> Ve
             _ => merged.push((p.x, p.y, 1)),
         }
     }
-    let mut out: Vec<Point2> = match kind {
+    let out: Vec<Point2> = match kind {
         Smooth::Frequency => merged.iter().map(|m| Point2::new(m.0, m.1)).collect(),
         Smooth::Cumulative => {
             let mut sum = 0.0;
@@ -52,10 +78,58 @@ pub(super) fn smoothed(kind: Smooth, runs: &[Vec<Point2>], samples: usize) -> Ve
             .map(|m| Point2::new(m.0, m.1 / m.2 as f64))
             .collect(),
     };
-    if kind == Smooth::CSplines && out.len() >= 3 {
-        out = natural_spline(&out, samples.max(2));
+    Ok(match kind {
+        Smooth::CSplines if out.len() < 3 => {
+            return Err("Can't calculate splines, need at least 3 points".into())
+        }
+        Smooth::CSplines => natural_spline(&out, samples.max(2)),
+        Smooth::SBezier => super::splines::bezier(&out, samples.max(2)),
+        _ => out,
+    })
+}
+
+/// `smooth acsplines`: each block's points (x, y and the weight, 1 without a third column)
+/// sorted by x, equal x merged (mean y, mean weight, as gnuplot), as the approximation spline
+/// at `samples` points.
+///
+/// # Errors
+/// gnuplot's messages for a block of fewer than 4 points or a weight not above 0.
+pub(super) fn approximated(
+    blocks: &[Vec<Values>],
+    samples: usize,
+) -> std::result::Result<Vec<Vec<Point2>>, String> {
+    let mut out = Vec::new();
+    for block in blocks {
+        let mut pts: Vec<(f64, f64, f64)> = block
+            .iter()
+            .flatten()
+            .map(|v| (v[0], v[1], v.get(2).copied().unwrap_or(1.0)))
+            .collect();
+        if pts.is_empty() {
+            continue;
+        }
+        pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut merged: Vec<(f64, f64, f64, usize)> = Vec::new();
+        for (x, y, w) in pts {
+            match merged.last_mut() {
+                Some(m) if m.0 == x => {
+                    m.1 += y;
+                    m.2 += w;
+                    m.3 += 1;
+                }
+                _ => merged.push((x, y, w, 1)),
+            }
+        }
+        let points: Vec<(Point2, f64)> = merged
+            .iter()
+            .map(|m| (Point2::new(m.0, m.1 / m.3 as f64), m.2 / m.3 as f64))
+            .collect();
+        out.push(super::splines::approximation_spline(
+            &points,
+            samples.max(2),
+        )?);
     }
-    vec![out]
+    Ok(out)
 }
 
 /// The natural cubic spline through `p` (x increasing), at `n` evenly spaced x.
@@ -79,23 +153,9 @@ pub(super) fn natural_spline(p: &[Point2], n: usize) -> Vec<Point2> {
         let next = if i + 1 < k - 1 { h[i] * m[i + 1] } else { 0.0 };
         m[i] = (rhs[i] - next) / diag[i];
     }
-    let (x0, x1) = (p[0].x, p[k - 1].x);
-    let mut seg = 0;
-    (0..n)
-        .map(|j| {
-            let x = x0 + (x1 - x0) * j as f64 / (n - 1) as f64;
-            while seg + 2 < k && x > p[seg + 1].x {
-                seg += 1;
-            }
-            let (a, b, hs) = (p[seg], p[seg + 1], h[seg]);
-            let (t, u) = (b.x - x, x - a.x);
-            let y = m[seg] * t.powi(3) / (6.0 * hs)
-                + m[seg + 1] * u.powi(3) / (6.0 * hs)
-                + (a.y / hs - m[seg] * hs / 6.0) * t
-                + (b.y / hs - m[seg + 1] * hs / 6.0) * u;
-            Point2::new(x, y)
-        })
-        .collect()
+    let xs: Vec<f64> = p.iter().map(|q| q.x).collect();
+    let ys: Vec<f64> = p.iter().map(|q| q.y).collect();
+    super::splines::spline_at(&xs, &ys, &m, n)
 }
 
 /// `$3` and `column(3)` as the parameters `_3`; the columns used.
@@ -136,6 +196,18 @@ pub(super) fn columns_to_params(text: &str) -> (String, Vec<usize>) {
         }
     }
     (out, used)
+}
+
+/// `N` of a `using` entry `(stringcolumn(N))` or `(strcol(N))`: the text of field N (a label's).
+pub(super) fn string_column(text: &str) -> Option<usize> {
+    let inner = text.trim().strip_prefix('(')?.strip_suffix(')')?.trim();
+    let args = ["stringcolumn", "strcol"]
+        .iter()
+        .find_map(|f| inner.strip_prefix(f))?
+        .trim_start()
+        .strip_prefix('(')?
+        .strip_suffix(')')?;
+    args.trim().parse().ok()
 }
 
 pub(super) fn is_name_byte(b: u8) -> bool {
@@ -227,7 +299,8 @@ pub(super) fn shaped(style: Style, runs: &[Vec<Point2>]) -> Vec<Vec<Point2>> {
             | Style::Labels
             | Style::Pm3d
             | Style::YErrorBars
-            | Style::XErrorBars => out.push(run.clone()),
+            | Style::XErrorBars
+            | Style::Vectors => out.push(run.clone()),
         }
     }
     out
@@ -282,7 +355,8 @@ pub(super) fn default_columns(file: &DataFile, wanted: usize) -> Vec<Column> {
     }
 }
 
-/// One bar a point: columns x, y, d (y ± d) or x, y, low, high; along y when `vertical`.
+/// One bar a point, as `[point, low end, high end]`: columns x, y, d (y ± d) or x, y, low,
+/// high; along y when `vertical`.
 pub(super) fn error_bars(blocks: &[Vec<Values>], vertical: bool) -> Vec<Vec<Point2>> {
     blocks
         .iter()
@@ -298,11 +372,26 @@ pub(super) fn error_bars(blocks: &[Vec<Values>], vertical: bool) -> Vec<Vec<Poin
             } else {
                 (x - v[2], x + v[2])
             };
+            let point = Point2::new(x, y);
             if vertical {
-                vec![Point2::new(x, lo), Point2::new(x, hi)]
+                vec![point, Point2::new(x, lo), Point2::new(x, hi)]
             } else {
-                vec![Point2::new(lo, y), Point2::new(hi, y)]
+                vec![point, Point2::new(lo, y), Point2::new(hi, y)]
             }
+        })
+        .collect()
+}
+
+/// One arrow a point, as `[tail, tip]`: columns x, y, dx, dy (gnuplot's `with vectors`).
+pub(super) fn vectors(blocks: &[Vec<Values>]) -> Vec<Vec<Point2>> {
+    blocks
+        .iter()
+        .flatten()
+        .flatten()
+        .filter(|v| v.len() >= 4)
+        .map(|v| {
+            let tail = Point2::new(v[0], v[1]);
+            vec![tail, tail + Point2::new(v[2], v[3])]
         })
         .collect()
 }
@@ -342,12 +431,26 @@ pub(super) fn grid_from_blocks(blocks: &[Vec<Values>]) -> Result<SurfaceGrid> {
             ),
         ));
     }
-    let points = blocks
+    let mut points: Vec<Option<Point3>> = blocks
         .iter()
         .flat_map(|b| b.iter())
         .map(|v| v.as_ref().map(|v| Point3::new(v[0], v[1], v[2])))
         .collect();
+    if blocks.len() == 1 {
+        // One block (scattered points, one curve): a grid of that row and an undefined one,
+        // drawn as the one line through the points (or its marks), as gnuplot draws it.
+        points.extend(std::iter::repeat_n(None, nu));
+        return SurfaceGrid::new(nu.max(2), 2, pad_row(points, nu));
+    }
     SurfaceGrid::new(nu, blocks.len(), points)
+}
+
+/// A two-row grid's nodes padded to at least two columns (a lone point and undefined ones).
+fn pad_row(points: Vec<Option<Point3>>, nu: usize) -> Vec<Option<Point3>> {
+    if nu >= 2 {
+        return points;
+    }
+    vec![points.first().copied().flatten(), None, None, None]
 }
 
 /// A surface as table text: one `Curve N, M points` block an iso line, `x y z` points.
@@ -383,10 +486,13 @@ mod tests {
             Some(vec![3.0, 4.0, 3.5, 5.0]),
         ]];
         let y = error_bars(&blocks, true);
-        assert_eq!(y[0], vec![Point2::new(1.0, 1.5), Point2::new(1.0, 2.5)]);
-        assert_eq!(y[1], vec![Point2::new(3.0, 3.5), Point2::new(3.0, 5.0)]);
+        let p = Point2::new;
+        assert_eq!(y[0], vec![p(1.0, 2.0), p(1.0, 1.5), p(1.0, 2.5)]);
+        assert_eq!(y[1], vec![p(3.0, 4.0), p(3.0, 3.5), p(3.0, 5.0)]);
         let x = error_bars(&blocks, false);
-        assert_eq!(x[0], vec![Point2::new(0.5, 2.0), Point2::new(1.5, 2.0)]);
+        assert_eq!(x[0], vec![p(1.0, 2.0), p(0.5, 2.0), p(1.5, 2.0)]);
+        let v = vectors(&[vec![Some(vec![1.0, 2.0, 0.5, -1.0]), None]]);
+        assert_eq!(v, vec![vec![p(1.0, 2.0), p(1.5, 1.0)]]);
     }
 
     #[test]
@@ -397,7 +503,7 @@ mod tests {
             Point2::new(2.0, 6.0),
             Point2::new(3.0, 9.0),
         ]];
-        let u = smoothed(Smooth::Unique, &runs, 10);
+        let u = smoothed(Smooth::Unique, &runs, 10).unwrap();
         assert_eq!(
             u[0],
             vec![
@@ -406,9 +512,9 @@ mod tests {
                 Point2::new(3.0, 9.0)
             ]
         );
-        let f = smoothed(Smooth::Frequency, &runs, 10);
+        let f = smoothed(Smooth::Frequency, &runs, 10).unwrap();
         assert_eq!(f[0][1], Point2::new(2.0, 10.0));
-        let c = smoothed(Smooth::Cumulative, &runs, 10);
+        let c = smoothed(Smooth::Cumulative, &runs, 10).unwrap();
         assert_eq!(c[0][2], Point2::new(3.0, 20.0));
         // A spline through points of a line is the line; it passes through every point.
         let line: Vec<Point2> = (0..5)
@@ -460,6 +566,9 @@ mod tests {
             columns_to_params("$1*2+sqrt($12)"),
             ("_1*2+sqrt(_12)".to_string(), vec![1, 12])
         );
+        assert_eq!(string_column("(stringcolumn(3))"), Some(3));
+        assert_eq!(string_column("( strcol( 12 ) )"), Some(12));
+        assert_eq!(string_column("(column(3))"), None);
         assert_eq!(
             columns_to_params("column(3)/mycolumn(2)"),
             ("_3/mycolumn(2)".to_string(), vec![3])

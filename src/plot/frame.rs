@@ -235,16 +235,21 @@ impl Frame {
             let g = 0.5 * style.gap();
             let (x0, x1) = (right - block - g, right + g);
             let (y1, y0) = (top + g, top - 1.6 * size * rows + 0.6 * size - g);
-            vec![
-                Point2::new(x0, y0),
-                Point2::new(x1, y0),
-                Point2::new(x1, y1),
-                Point2::new(x0, y1),
-                Point2::new(x0, y0),
-            ]
+            key_box(x0, y0, x1, y1)
         });
         Ok((out, frame))
     }
+}
+
+/// The box around a key: the closed outline of the rectangle from `(x0, y0)` to `(x1, y1)`.
+pub(super) fn key_box(x0: f64, y0: f64, x1: f64, y1: f64) -> Vec<Point2> {
+    vec![
+        Point2::new(x0, y0),
+        Point2::new(x1, y0),
+        Point2::new(x1, y1),
+        Point2::new(x0, y1),
+        Point2::new(x0, y0),
+    ]
 }
 
 /// Where the key sits inside the frame (gnuplot's `set key left|right top|bottom box`).

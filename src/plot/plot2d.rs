@@ -3,7 +3,9 @@
 use super::axis::{tick_count, Axis};
 use super::frame::{margins, Frame, FrameStyle, KeyPlace, Labels};
 use super::gnuplot_tics::AxisTics;
-use super::marks::{mark, CurveStyle};
+use super::key_outside::{self, KeyOutside};
+use super::marks::{arrow_head, error_bar_caps, mark, CurveStyle};
+use super::pens::{linetype_color, PenBook};
 use super::sampler::Sampler;
 use crate::drawing::{Color, Drawing, PageSetup, Pen, Polyline};
 use crate::error::{Error, Result};
@@ -15,16 +17,6 @@ use crate::geom::Point2;
 pub const DEFAULT_X_RANGE: (f64, f64) = (-10.0, 10.0);
 /// gnuplot's default `trange` for parametric plots.
 pub const DEFAULT_T_RANGE: (f64, f64) = (-5.0, 5.0);
-
-/// Curve colours in order (pens 2, 3, …): gnuplot's default line colours.
-const PALETTE: [Color; 6] = [
-    Color::rgb(148, 0, 211),
-    Color::rgb(0, 158, 115),
-    Color::rgb(86, 180, 233),
-    Color::rgb(230, 159, 0),
-    Color::rgb(0, 114, 178),
-    Color::rgb(229, 30, 16),
-];
 
 /// How the data window is shaped on the page.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -47,12 +39,18 @@ enum Curve {
     Parametric(Function, Function),
     /// Data points in runs (a run is drawn as one line; the runs are separate).
     Data(Vec<Vec<Point2>>),
+    /// Text centred at points (gnuplot's `with labels`), in the text's colour.
+    Labels(Vec<(Point2, String)>),
 }
 
 struct Series {
     title: String,
     curve: Curve,
     style: CurveStyle,
+    /// Its colour (default: gnuplot's linetype of its number).
+    color: Option<Color>,
+    /// Its point type (default: its number).
+    point_type: Option<usize>,
 }
 
 impl Series {
@@ -60,7 +58,7 @@ impl Series {
         match &self.curve {
             Curve::Function(f) => Point2::new(t, f(t)),
             Curve::Parametric(fx, fy) => Point2::new(fx(t), fy(t)),
-            Curve::Data(_) => Point2::new(f64::NAN, f64::NAN),
+            Curve::Data(_) | Curve::Labels(_) => Point2::new(f64::NAN, f64::NAN),
         }
     }
 }
@@ -97,6 +95,8 @@ pub struct Plot2d {
     y_label: Option<String>,
     key: bool,
     key_place: KeyPlace,
+    key_outside: Option<KeyOutside>,
+    error_bar_size: f64,
     zero_axes: bool,
     page: PageSetup,
     aspect: Aspect,
@@ -151,6 +151,8 @@ impl Plot2d {
             y_label: None,
             key: true,
             key_place: KeyPlace::default(),
+            key_outside: None,
+            error_bar_size: 1.0,
             zero_axes: true,
             page: PageSetup::default(),
             aspect: Aspect::Fill,
@@ -189,6 +191,8 @@ impl Plot2d {
             title: title.into(),
             curve: Curve::Function(Box::new(f)),
             style: CurveStyle::Lines,
+            color: None,
+            point_type: None,
         });
         self
     }
@@ -205,6 +209,8 @@ impl Plot2d {
             title: title.into(),
             curve: Curve::Parametric(Box::new(fx), Box::new(fy)),
             style: CurveStyle::Lines,
+            color: None,
+            point_type: None,
         });
         self
     }
@@ -222,7 +228,44 @@ impl Plot2d {
             title: title.into(),
             curve: Curve::Data(runs),
             style: CurveStyle::Points,
+            color: None,
+            point_type: None,
         });
+        self
+    }
+
+    /// Adds labels, named `title` in the key (without a sample): each text centred at its
+    /// point, in the text's pen (gnuplot's `with labels`). Non-finite points are left out.
+    #[must_use]
+    pub fn with_labels(mut self, title: impl Into<String>, labels: Vec<(Point2, String)>) -> Self {
+        let labels = labels.into_iter().filter(|l| l.0.is_finite()).collect();
+        self.series.push(Series {
+            title: title.into(),
+            curve: Curve::Labels(labels),
+            style: CurveStyle::Points,
+            color: None,
+            point_type: None,
+        });
+        self
+    }
+
+    /// Draws the curve added last in `color` (default: gnuplot's linetype colour of its
+    /// number, [`linetype_color`]). Pens are numbered by colour ([`PenBook`]).
+    #[must_use]
+    pub fn with_curve_color(mut self, color: Color) -> Self {
+        if let Some(s) = self.series.last_mut() {
+            s.color = Some(color);
+        }
+        self
+    }
+
+    /// Marks the points of the curve added last with point type `kind` (default: its number;
+    /// [`mark`]).
+    #[must_use]
+    pub fn with_point_type(mut self, kind: usize) -> Self {
+        if let Some(s) = self.series.last_mut() {
+            s.point_type = Some(kind);
+        }
         self
     }
 
@@ -327,6 +370,31 @@ impl Plot2d {
         self
     }
 
+    /// With the key outside the frame (gnuplot's `set key below|outside`), the frame shrunk
+    /// to make room; `None` (default): inside, at [`Plot2d::with_key_place`].
+    #[must_use]
+    pub fn with_key_outside(mut self, place: Option<KeyOutside>) -> Self {
+        self.key_outside = place;
+        self
+    }
+
+    /// With error-bar caps `size` tics long (gnuplot's `set errorbars SIZE`; default 1, 0 for
+    /// none).
+    #[must_use]
+    pub fn with_error_bar_size(mut self, size: f64) -> Self {
+        self.error_bar_size = size;
+        self
+    }
+
+    /// The key's titles (curves with an empty title have no entry).
+    fn key_titles(&self) -> Vec<&str> {
+        self.series
+            .iter()
+            .map(|s| s.title.as_str())
+            .filter(|t| !t.is_empty())
+            .collect()
+    }
+
     /// With or without the zero axes (default with).
     #[must_use]
     pub fn with_zero_axes(mut self, zero_axes: bool) -> Self {
@@ -360,7 +428,7 @@ impl Plot2d {
         match s.curve {
             Curve::Function(_) => self.x_range.unwrap_or(DEFAULT_X_RANGE),
             Curve::Parametric(..) => self.t_range,
-            Curve::Data(_) => (0.0, 1.0),
+            Curve::Data(_) | Curve::Labels(_) => (0.0, 1.0),
         }
     }
 
@@ -370,6 +438,15 @@ impl Plot2d {
         for s in &self.series {
             let (t0, t1) = self.parameter_range(s);
             let b = match &s.curve {
+                Curve::Labels(labels) => {
+                    labels
+                        .iter()
+                        .map(|l| l.0)
+                        .fold(None, |acc: Option<(Point2, Point2)>, p| match acc {
+                            None => Some((p, p)),
+                            Some((lo, hi)) => Some((lo.min(p), hi.max(p))),
+                        })
+                }
                 Curve::Data(runs) => runs.iter().flatten().fold(
                     None,
                     |acc: Option<(Point2, Point2)>, &p| match acc {
@@ -414,7 +491,14 @@ impl Plot2d {
         let st = &self.style;
         let (w, h) = self.page.dimensions();
         let m = self.page.margin;
-        let (area_lo, area_hi) = (Point2::new(m, m), Point2::new(w - m, h - m));
+        let (mut area_lo, mut area_hi) = (Point2::new(m, m), Point2::new(w - m, h - m));
+        // A key outside the frame takes its room from the plot area first.
+        if let (true, Some(place)) = (self.key, self.key_outside) {
+            let titles = self.key_titles();
+            let (bottom, right) = key_outside::room(place, st, &titles, area_hi.x - area_lo.x);
+            area_lo.y += bottom;
+            area_hi.x -= right;
+        }
         let probe = Axis::new("x range", x_fixed, (x0, x1), 2)?;
         let (_, bottom, _, top) = margins(st, labels, &probe, &probe);
         let height = (area_hi.y - area_lo.y - bottom - top).max(1.0);
@@ -497,7 +581,20 @@ impl Plot2d {
             .filter(|t| !t.is_empty())
             .collect();
         let mut key_slot = 0;
-        let (key, key_box) = if self.key {
+        let (key, key_box) = if let (true, Some(place)) = (self.key, self.key_outside) {
+            let (w, _) = self.page.dimensions();
+            let m = self.page.margin;
+            let (_, right) = key_outside::room(place, &self.style, &titles, w - 2.0 * m);
+            let r = &frame.rect;
+            key_outside::layout(
+                place,
+                &self.style,
+                &titles,
+                (r.min.x, r.max.x, r.max.y, w - 2.0 * m),
+                (m, w - m - right + self.style.gap()),
+                self.key_place.boxed,
+            )?
+        } else if self.key {
             frame.key_at(&self.style, &titles, self.key_place)?
         } else {
             (Vec::new(), None)
@@ -509,6 +606,7 @@ impl Plot2d {
                 .push(Polyline::open(b));
         }
         let to_page = |d: Point2| frame.to_page(d);
+        let mut pens = PenBook::default();
         for (i, s) in self.series.iter().enumerate() {
             let (t0, t1) = self.parameter_range(s);
             let runs = match &s.curve {
@@ -516,17 +614,27 @@ impl Plot2d {
                     .iter()
                     .map(|r| r.iter().map(|&p| to_page(p)).collect())
                     .collect(),
+                Curve::Labels(labels) => {
+                    let font = crate::text::StrokeFont::roman_simplex();
+                    for (at, label) in labels {
+                        let at = to_page(*at);
+                        if frame.rect.contains(at) {
+                            let anchor = crate::text::Anchor::CENTRE;
+                            let size = self.style.font_size;
+                            text.extend(font.layout(label, size, at, anchor, 0.0)?);
+                        }
+                    }
+                    Vec::new()
+                }
                 _ if s.style == CurveStyle::Lines => {
                     self.sampler
                         .trace(&|t| s.point(t), t0, t1, &to_page, &frame.rect)?
                 }
                 _ => self.grid_runs(s, t0, t1, &to_page)?,
             };
-            let pen = Pen {
-                number: i as u32 + 2,
-                color: PALETTE[i % PALETTE.len()],
-                width: 0.35,
-            };
+            let color = s.color.unwrap_or_else(|| linetype_color(i + 1));
+            let pen = pens.pen(color, 0.35);
+            let kind = s.point_type.unwrap_or(i + 1);
             let layer = drawing.layer_mut(&format!("curve {}: {}", i + 1, s.title), pen);
             let mark_size = if s.style == CurveStyle::Dots {
                 0.3
@@ -544,8 +652,14 @@ impl Plot2d {
                     for &p in run.iter().filter(|p| frame.rect.contains(**p)) {
                         layer
                             .polylines
-                            .extend(mark(i + 1, p, mark_size).into_iter().map(Polyline::open));
+                            .extend(mark(kind, p, mark_size).into_iter().map(Polyline::open));
                     }
+                }
+                if let CurveStyle::ErrorBars { .. } = s.style {
+                    self.draw_error_bar(run, kind, mark_size, &frame.rect, &mut layer.polylines);
+                }
+                if let (CurveStyle::Vectors, [tail, tip]) = (s.style, run.as_slice()) {
+                    self.draw_arrow(*tail, *tip, &frame.rect, &mut layer.polylines);
                 }
                 if s.style == CurveStyle::Impulses {
                     let base = frame.to_page(Point2::new(0.0, 0.0)).y;
@@ -564,15 +678,44 @@ impl Plot2d {
                 key_slot += 1;
                 key.get(key_slot - 1)
             };
+            let entry = entry.filter(|(label, _)| {
+                // A labels plot's key entry is its title alone.
+                let labels = matches!(s.curve, Curve::Labels(_));
+                if labels {
+                    text.extend(label.iter().cloned());
+                }
+                !labels
+            });
             if let Some((label, line)) = entry {
                 if s.style.has_lines() || s.style == CurveStyle::Impulses {
                     layer.polylines.push(Polyline::open(line.clone()));
+                }
+                let (left, right) = (line[0], line[line.len() - 1]);
+                if let CurveStyle::ErrorBars { .. } = s.style {
+                    // gnuplot's sample: a line with a tic across each end, and the mark.
+                    let tic = Point2::new(0.0, 0.5 * self.style.tic_length);
+                    layer.polylines.extend(
+                        [left, right]
+                            .map(|p| Polyline::open(vec![p - tic, p + tic]))
+                            .into_iter()
+                            .chain(std::iter::once(Polyline::open(line.clone()))),
+                    );
+                    let mid = (left + right) * 0.5;
+                    layer
+                        .polylines
+                        .extend(mark(kind, mid, mark_size).into_iter().map(Polyline::open));
+                }
+                if s.style == CurveStyle::Vectors {
+                    layer.polylines.push(Polyline::open(line.clone()));
+                    layer
+                        .polylines
+                        .extend(arrow_head(left, right, self.style.tic_length).map(Polyline::open));
                 }
                 if s.style.has_marks() {
                     let mid = (line[0] + line[line.len() - 1]) * 0.5;
                     layer
                         .polylines
-                        .extend(mark(i + 1, mid, mark_size).into_iter().map(Polyline::open));
+                        .extend(mark(kind, mid, mark_size).into_iter().map(Polyline::open));
                 }
                 text.extend(label.iter().cloned());
             }
@@ -581,6 +724,45 @@ impl Plot2d {
         layer.polylines.extend(text.into_iter().map(Polyline::open));
         drawing.layers.retain(|l| !l.is_empty());
         Ok(PlotDrawing { drawing, frame })
+    }
+
+    /// One error bar (`run`: the point, the low and the high end, on the page): the bar and
+    /// its caps clipped to the frame, the point's mark (type `kind`) when inside it.
+    fn draw_error_bar(
+        &self,
+        run: &[Point2],
+        kind: usize,
+        mark_size: f64,
+        rect: &Rect,
+        out: &mut Vec<Polyline>,
+    ) {
+        let [point, low, high] = run else {
+            return;
+        };
+        let caps = error_bar_caps(*low, *high, self.error_bar_size * self.style.tic_length);
+        for seg in std::iter::once(vec![*low, *high]).chain(caps) {
+            if let Some((a, b)) = crate::geom::clip::clip_segment(seg[0], seg[1], rect) {
+                out.push(Polyline::open(vec![a, b]));
+            }
+        }
+        if rect.contains(*point) {
+            out.extend(
+                mark(kind, *point, mark_size)
+                    .into_iter()
+                    .map(Polyline::open),
+            );
+        }
+    }
+
+    /// An arrow from `tail` to `tip` (page points): the shaft clipped to the frame, gnuplot's
+    /// default head when the tip is inside it.
+    fn draw_arrow(&self, tail: Point2, tip: Point2, rect: &Rect, out: &mut Vec<Polyline>) {
+        if let Some((a, b)) = crate::geom::clip::clip_segment(tail, tip, rect) {
+            out.push(Polyline::open(vec![a, b]));
+        }
+        if rect.contains(tip) {
+            out.extend(arrow_head(tail, tip, self.style.tic_length).map(Polyline::open));
+        }
     }
 
     /// The curve at exactly the sample grid (`samples` points from `t0` to `t1`, as gnuplot

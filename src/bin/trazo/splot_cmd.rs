@@ -183,6 +183,7 @@ fn layout(args: &SplotArgs) -> Result<Layout> {
             width: 0.25,
         }),
         scale,
+        page_pens: true,
         ..Layout::default()
     })
 }

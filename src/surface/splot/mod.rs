@@ -23,6 +23,7 @@ use crate::error::{Error, Result};
 mod border;
 mod frame;
 mod page;
+mod styles;
 
 pub use frame::GnuplotFrame;
 use page::{add_axes, add_axis_labels, add_gnuplot_key, add_key, page_drawing, AxisLabelPlacement};
@@ -30,7 +31,7 @@ use page::{add_axes, add_axis_labels, add_gnuplot_key, add_key, page_drawing, Ax
 use crate::geom::clip::{clip_segment, ClipBox};
 use crate::geom::{Point2, Point3, Transform2, Vector3};
 use crate::hidden::{ScreenEdge, ScreenTriangle, NO_FACE};
-use crate::plot::{AxisTics, TicStep};
+use crate::plot::{AxisTics, CurveStyle, TicStep};
 use crate::render::screen::{project_segment, push_view_triangle};
 use crate::render::{split_screen, RenderStats, ScreenScene, Visibility};
 use crate::view::View;
@@ -61,6 +62,20 @@ pub struct SurfacePlot {
     pub hides: bool,
     /// Whether contours are traced on it (when the options ask for contours).
     pub contours: bool,
+    /// How its nodes are drawn (gnuplot's `with lines|points|linespoints|dots|impulses`):
+    /// iso lines for lines and linespoints, marks at the nodes for points, linespoints and
+    /// dots, a vertical from z = 0 to each node for impulses.
+    pub style: CurveStyle,
+    /// The number of the plot item it draws, from 1: its point type.
+    pub item: usize,
+    /// Its key entry (with gnuplot's placement), if any: drawn with the style's sample, or
+    /// alone when the surface draws nothing (`unset surface`: contours only).
+    pub title: Option<String>,
+    /// Its own pens, front and back (layers `surface N` and `surface N back`, N its item);
+    /// `None`: the options' pens ([`SplotOptions::pen`], [`SplotOptions::back_pen`]).
+    pub pens: Option<(Pen, Pen)>,
+    /// Its point type (default: its item's number).
+    pub point_type: Option<usize>,
 }
 
 impl SurfacePlot {
@@ -71,7 +86,35 @@ impl SurfacePlot {
             lines: IsoLines::Both,
             hides: true,
             contours: true,
+            style: CurveStyle::Lines,
+            item: 1,
+            title: None,
+            pens: None,
+            point_type: None,
         }
+    }
+
+    /// Drawn in another style (see [`SurfacePlot::style`]).
+    #[must_use]
+    pub fn with_style(mut self, style: CurveStyle) -> Self {
+        self.style = style;
+        self
+    }
+
+    /// Drawn with its own pens: `front`, and `back` on the cells that face away (with
+    /// hidden3d).
+    #[must_use]
+    pub fn with_pens(mut self, front: Pen, back: Pen) -> Self {
+        self.pens = Some((front, back));
+        self
+    }
+
+    /// As the `item`-th item of the plot (from 1), titled `title` in the key.
+    #[must_use]
+    pub fn with_item(mut self, item: usize, title: Option<String>) -> Self {
+        self.item = item;
+        self.title = title;
+        self
     }
 
     /// With another iso-line choice.
@@ -181,8 +224,9 @@ pub struct SplotOptions {
     /// gnuplot places it on a terminal of the page's size (the z range and the ticslevel gap
     /// together the box height, the picture taking the page's shape; [`GnuplotFrame`]).
     pub frame: Option<GnuplotFrame>,
-    /// Key entries (a title and a line sample each) at the top right, above the contour
-    /// levels; drawn with gnuplot's placement ([`SplotOptions::frame`]) only.
+    /// Key entries (a title and a line sample each) at the top right, after the surfaces'
+    /// titles ([`SurfacePlot::title`]) and above the contour levels; drawn with gnuplot's
+    /// placement ([`SplotOptions::frame`]) only.
     pub key: Vec<String>,
     /// `set view equal xy|xyz` (with gnuplot's placement the plot area is also made square).
     pub equal: ViewEqual,
@@ -194,6 +238,10 @@ pub struct SplotOptions {
     pub axis_labels: [Option<(String, (f64, f64))>; 3],
     /// gnuplot's `set border N` (default 31), applied with gnuplot's placement.
     pub border: u32,
+    /// Contour levels in gnuplot's linetype colours, from this linetype up, the highest level
+    /// first (gnuplot: the contoured surface's linetype + 1); `None` (default): trazo's
+    /// palette, lowest level first.
+    pub contour_linetype: Option<usize>,
 }
 
 impl Default for SplotOptions {
@@ -219,6 +267,7 @@ impl Default for SplotOptions {
             tics: Default::default(),
             axis_labels: Default::default(),
             border: border::DEFAULT_BORDER,
+            contour_linetype: None,
         }
     }
 }
@@ -386,8 +435,25 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
         .as_ref()
         .map(|p| screen.style(BACK, p))
         .unwrap_or(front_style);
+    // Each surface's front and back styles: its own pens, or the options'.
+    let surface_styles: Vec<[u32; 2]> = surfaces
+        .iter()
+        .map(|s| match &s.pens {
+            Some((front, back)) => {
+                let layer = format!("{SURFACE} {}", s.item);
+                let f = screen.style(&layer, front);
+                let b = if back == front {
+                    f
+                } else {
+                    screen.style(&format!("{layer} back"), back)
+                };
+                [f, b]
+            }
+            None => [front_style, back_style],
+        })
+        .collect();
     let mut face_base = 0u32;
-    for s in surfaces {
+    for (s, styles) in surfaces.iter().zip(&surface_styles) {
         surface_primitives(
             &mut screen,
             s,
@@ -396,13 +462,19 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
             options.hidden3d,
             options.hidden3d && options.bentover,
             face_base,
-            [front_style, back_style],
+            *styles,
         );
         let (nu, nv) = s.grid.size();
         face_base += ((nu - 1) * (nv - 1)) as u32;
     }
     let levels = match &options.contour {
-        Some(c) => add_contours(&mut screen, surfaces, &map, c, options.frame.is_some())?,
+        Some(c) => add_contours(
+            &mut screen,
+            surfaces,
+            &map,
+            c,
+            (options.frame.is_some(), options.contour_linetype),
+        )?,
         None => Vec::new(),
     };
     // With gnuplot's placement the page map is known before the text is laid out, so text is
@@ -413,6 +485,16 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
     });
     let (page_w, page_h) = options.page.dimensions();
     let to_page = frame.map(|f| f.screen_to_page(page_w, page_h, options.view.scale));
+    let tic = frame.map_or(0.0, |f| f.tic);
+    for (s, [front, _]) in surfaces.iter().zip(&surface_styles) {
+        match s.style {
+            CurveStyle::Points | CurveStyle::LinesPoints | CurveStyle::Dots => {
+                styles::add_marks(&mut screen, s, &map, clip, to_page, tic, *front);
+            }
+            CurveStyle::Impulses => styles::add_impulses(&mut screen, s, &map, clip, *front),
+            _ => {}
+        }
+    }
     if options.axes {
         let gnuplot_tics = tic_steps.map(|steps| (steps, &options.tics));
         add_axes(&mut screen, &map, &options.pen, to_page, gnuplot_tics)?;
@@ -444,11 +526,25 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
         _ => &[],
     };
     match options.frame.zip(to_page) {
-        Some((frame, m)) if !(key_levels.is_empty() && options.key.is_empty()) => {
-            let titles: Vec<(&str, u32)> = options
-                .key
+        Some((frame, m))
+            if !(key_levels.is_empty()
+                && options.key.is_empty()
+                && surfaces.iter().all(|s| s.title.is_none())) =>
+        {
+            let titles: Vec<(&str, u32, styles::KeySample)> = surfaces
                 .iter()
-                .map(|t| (t.as_str(), front_style))
+                .zip(&surface_styles)
+                .filter_map(|(s, [front, _])| {
+                    let kind = s.point_type.unwrap_or(s.item);
+                    let sample = styles::KeySample::of(s, kind, frame.tic);
+                    s.title.as_deref().map(|t| (t, *front, sample))
+                })
+                .chain(
+                    options
+                        .key
+                        .iter()
+                        .map(|t| (t.as_str(), front_style, styles::KeySample::Line)),
+                )
                 .collect();
             let (w, h) = options.page.dimensions();
             // A map (seen from straight above) has its key in the frame's corner, as a 2D plot.
@@ -554,8 +650,9 @@ fn surface_primitives(
             .collect();
         screen.triangles.extend(rows.into_iter().flatten());
     }
-    let along_u = matches!(s.lines, IsoLines::Both | IsoLines::AlongU);
-    let along_v = matches!(s.lines, IsoLines::Both | IsoLines::AlongV);
+    let iso = s.style.has_lines();
+    let along_u = iso && matches!(s.lines, IsoLines::Both | IsoLines::AlongU);
+    let along_v = iso && matches!(s.lines, IsoLines::Both | IsoLines::AlongV);
     // One iso segment: its faces and its layer (back only if every cell beside it faces away).
     let seg = |a: (usize, usize), b: (usize, usize), cells: [(usize, usize, bool); 2]| {
         let (pa, pb) = (g.point(a.0, a.1)?, g.point(b.0, b.1)?);
@@ -603,7 +700,7 @@ fn surface_primitives(
     for (e, style) in rows.into_iter().flatten() {
         screen.push_edge(e, style, false);
     }
-    if bentover && s.lines != IsoLines::None {
+    if bentover && iso && s.lines != IsoLines::None {
         for (a, b, faces) in folds(g, map, &view, face) {
             let Some((pa, pb)) = (match &clip {
                 Some(slab) => clip_segment(a, b, slab),
@@ -732,7 +829,7 @@ fn add_contours(
     surfaces: &[SurfacePlot],
     map: &BoxMap,
     c: &ContourOptions,
-    gnuplot_levels: bool,
+    (gnuplot_levels, first_linetype): (bool, Option<usize>),
 ) -> Result<Vec<f64>> {
     // Automatic levels come from the data's z extent (within the z range), not from the box,
     // which is widened to tick values.
@@ -759,8 +856,15 @@ fn add_contours(
         .filter(|l| (map.lo.z..=map.hi.z).contains(l))
         .collect();
     let base_z = map.apply(Point3::new(0.0, 0.0, map.base_z())).z;
-    let layer = |k: usize| -> (String, Pen) {
-        if c.per_level {
+    let mut pens = crate::plot::PenBook::default();
+    let mut layer = |k: usize| -> (String, Pen) {
+        if let (true, Some(lt)) = (c.per_level, first_linetype) {
+            let color = crate::plot::linetype_color(lt + levels.len() - 1 - k);
+            (
+                format!("contour {}", crate::expr::format_g(levels[k], 6)),
+                pens.pen(color, 0.25),
+            )
+        } else if c.per_level {
             (
                 format!("contour {}", crate::expr::format_g(levels[k], 6)),
                 Pen {
