@@ -26,6 +26,7 @@
 //! the command and the column of the offending word; pages written before it stay written.
 
 mod annotations;
+mod axes_settings;
 mod data;
 mod output;
 mod plotting;

@@ -182,6 +182,8 @@ pub struct Settings {
     pub data_style: Style,
     /// `set table ["file"]`: `Some(None)` prints to standard output.
     pub table: Option<Option<String>>,
+    /// `set grid`, `set logscale` (`axes_settings.rs`).
+    pub axes: super::axes_settings::AxesSettings,
 }
 
 impl Default for Settings {
@@ -223,6 +225,7 @@ impl Default for Settings {
             function_style: Style::Curve(CurveStyle::Lines),
             data_style: Style::Curve(CurveStyle::Points),
             table: None,
+            axes: Default::default(),
         }
     }
 }
@@ -334,6 +337,9 @@ impl Session {
         c.pos += 1;
         if let Some(axes) = super::tics::tics_axes(&word) {
             return self.set_tics(c, axes);
+        }
+        if self.set_axes_option(&word, c)? {
+            return Ok(());
         }
         if super::words::abbreviates(&word, "form$at") {
             return self.set_format(c);
@@ -878,6 +884,9 @@ impl Session {
         if let Some(axes) = super::tics::tics_axes(&word) {
             c.expect_end()?;
             self.unset_tics(axes);
+            return Ok(());
+        }
+        if self.unset_axes_option(&word, c)? {
             return Ok(());
         }
         let d = Settings::default();

@@ -226,9 +226,11 @@ impl Session {
     pub(super) fn unset_tics(&mut self, axes: &[usize]) {
         for &k in axes {
             let format = self.settings.tics[k].format.take();
+            let minor = self.settings.tics[k].minor;
             self.settings.tics[k] = AxisTics {
                 on: false,
                 format,
+                minor,
                 ..AxisTics::default()
             };
         }

@@ -1,4 +1,5 @@
-//! One plot axis: its range (fixed, or autoscaled out to nice tick values) and its ticks.
+//! One plot axis: its range (fixed, or autoscaled out to nice tick values), its ticks, minor
+//! ticks and their look, linear or logarithmic (gnuplot's `set logscale`).
 
 use crate::curve::{nice_range, nice_ticks};
 use crate::error::{Error, Result};
@@ -17,6 +18,12 @@ pub struct Axis {
     pub texts: Option<Vec<String>>,
     /// Tic marks repeated on the opposite side of the frame.
     pub mirror: bool,
+    /// Minor tick values inside the range (gnuplot's `set mxtics`, on log axes by default).
+    pub minor: Vec<f64>,
+    /// The base of a logarithmic axis (`set logscale x 10`); `None`: linear.
+    pub log_base: Option<f64>,
+    /// How the ticks are drawn.
+    pub look: crate::plot::TicLook,
 }
 
 /// Most ticks an axis of `length` mm gets when ticks are at least `spacing` mm apart.
@@ -51,6 +58,25 @@ impl Axis {
         data: (f64, f64),
         max_ticks: usize,
     ) -> Result<Axis> {
+        Self::new_scaled(what, fixed, data, max_ticks, None)
+    }
+
+    /// [`Axis::new`] on a logarithmic axis of base `log` when given: the range autoscaled out
+    /// to powers of the base, ticks at powers (gnuplot's `set logscale`).
+    ///
+    /// # Errors
+    /// As [`Axis::new`], and `logscaled axis must have positive range` (gnuplot's words) for a
+    /// log range with an end that is not positive.
+    pub fn new_scaled(
+        what: &'static str,
+        fixed: Option<(f64, f64)>,
+        data: (f64, f64),
+        max_ticks: usize,
+        log: Option<f64>,
+    ) -> Result<Axis> {
+        if let Some(base) = log {
+            return Self::new_log(what, fixed, data, base);
+        }
         let (min, max) = match fixed {
             Some((a, b)) => {
                 if !(a.is_finite() && b.is_finite()) || a == b {
@@ -75,21 +101,95 @@ impl Axis {
             ticks: Vec::new(),
             texts: None,
             mirror: true,
+            minor: Vec::new(),
+            log_base: None,
+            look: crate::plot::TicLook::default(),
         };
         axis.retick(max_ticks);
         Ok(axis)
     }
 
+    fn new_log(
+        what: &'static str,
+        fixed: Option<(f64, f64)>,
+        data: (f64, f64),
+        base: f64,
+    ) -> Result<Axis> {
+        let positive = |a: f64, b: f64| a > 0.0 && b > 0.0 && a.is_finite() && b.is_finite();
+        let (min, max) = match fixed {
+            Some((a, b)) if !positive(a, b) || a == b => {
+                return Err(Error::invalid(
+                    what,
+                    format!("[{a}:{b}]: logscaled axis must have positive range"),
+                ));
+            }
+            Some(r) => r,
+            None => crate::plot::log_autoscale(data.0, data.1, base).ok_or_else(|| {
+                Error::invalid(
+                    what,
+                    "all points undefined on the logscaled axis (no positive value)",
+                )
+            })?,
+        };
+        let mut axis = Axis {
+            min,
+            max,
+            ticks: Vec::new(),
+            texts: None,
+            mirror: true,
+            minor: Vec::new(),
+            log_base: Some(base),
+            look: crate::plot::TicLook::default(),
+        };
+        axis.retick(0);
+        Ok(axis)
+    }
+
     /// Recomputes the ticks for at most `max_ticks` of them, keeping the range.
+    /// Log axes keep their powers of the base.
     pub fn retick(&mut self, max_ticks: usize) {
-        self.ticks = nice_ticks(self.min, self.max, max_ticks);
+        self.ticks = match self.log_base {
+            Some(b) => crate::plot::log_major_tics(self.min, self.max, b),
+            None => nice_ticks(self.min, self.max, max_ticks),
+        };
         self.texts = None;
+        self.minor = crate::plot::minor_tics(
+            crate::plot::MinorTics::Default,
+            &self.ticks,
+            self.min,
+            self.max,
+            self.log_base,
+        );
     }
 
     /// The tics and labels of gnuplot's tic settings instead of the automatic ones (automatic
     /// tics, when the settings keep them, are today's); the mirror setting.
     pub fn apply_tics(&mut self, tics: &crate::plot::AxisTics) {
         self.mirror = tics.mirror;
+        self.look = tics.look;
+        self.apply_major_tics(tics);
+        let (lo, hi) = (self.min.min(self.max), self.min.max(self.max));
+        // Minor tics go with computed or series tics, not with a list of its own.
+        let listed = !tics.list.is_empty() && !tics.add;
+        self.minor = if tics.on && !listed {
+            let majors = match (tics.series, self.log_base) {
+                (Some(_), _) => self.ticks.clone(),
+                // Automatic tics: the whole series, whatever labels are left out.
+                (None, Some(b)) => crate::plot::log_major_tics(lo, hi, b),
+                (None, None) => self.ticks.clone(),
+            };
+            crate::plot::minor_tics(tics.minor, &majors, lo, hi, self.log_base)
+        } else {
+            Vec::new()
+        };
+        if tics.on {
+            self.minor
+                .extend(tics.minor_list.iter().filter(|v| **v >= lo && **v <= hi));
+            self.minor.sort_by(f64::total_cmp);
+        }
+    }
+
+    fn apply_major_tics(&mut self, tics: &crate::plot::AxisTics) {
         if tics.on && !tics.is_given() {
             return;
         }
@@ -101,7 +201,21 @@ impl Axis {
                 .filter(|v| *v >= lo && *v <= hi)
                 .collect()
         };
-        let given = tics.tics(self.min, self.max, &auto, &|v| tick_label(v));
+        let mut given = tics.tics(self.min, self.max, &auto, &|v| tick_label(v));
+        if let (Some(base), Some(series)) = (self.log_base, tics.series) {
+            // On a log axis a series steps by a factor (gnuplot's `set logscale; set xtics
+            // 1, 10`); a factor at most 1 draws none, as gnuplot ignores it.
+            given = log_series(series, self.min, self.max, base)
+                .into_iter()
+                .map(|v| (v, tics.format.as_ref().map_or_else(|| tick_label(v), |f| f.apply(v))))
+                .chain(tics.list.iter().filter_map(|(v, t)| {
+                    let label = t.clone().unwrap_or_else(|| tick_label(*v));
+                    (tics.add && *v >= self.min.min(self.max) && *v <= self.min.max(self.max))
+                        .then_some((*v, label))
+                }))
+                .collect();
+            given.sort_by(|a, b| a.0.total_cmp(&b.0));
+        }
         self.ticks = given.iter().map(|(v, _)| *v).collect();
         self.texts = Some(given.into_iter().map(|(_, t)| t).collect());
     }
@@ -133,9 +247,22 @@ impl Axis {
         self.ticks.iter().map(|v| tick_label(*v)).collect()
     }
 
-    /// Where `value` falls, as a fraction of the axis: 0 at `min`, 1 at `max`.
+    /// Where `value` falls, as a fraction of the axis: 0 at `min`, 1 at `max` (in the
+    /// logarithm on a log axis; NaN for a value that is not positive there).
     pub fn fraction(&self, value: f64) -> f64 {
-        (value - self.min) / (self.max - self.min)
+        match self.log_base {
+            Some(_) if value.is_nan() || value <= 0.0 => f64::NAN,
+            Some(_) => (value / self.min).ln() / (self.max / self.min).ln(),
+            None => (value - self.min) / (self.max - self.min),
+        }
+    }
+
+    /// The value at fraction `f` of the axis (the inverse of [`fraction`](Self::fraction)).
+    pub fn value_at(&self, f: f64) -> f64 {
+        match self.log_base {
+            Some(_) => self.min * (self.max / self.min).powf(f),
+            None => self.min + f * (self.max - self.min),
+        }
     }
 
     /// Whether `value` lies strictly inside the range (not on either end).
@@ -143,6 +270,34 @@ impl Axis {
         let (lo, hi) = (self.min.min(self.max), self.min.max(self.max));
         value > lo && value < hi
     }
+}
+
+/// The tics `start · incr^k` of a series on a log axis inside `min..=max`.
+fn log_series(series: crate::plot::TicSeries, min: f64, max: f64, base: f64) -> Vec<f64> {
+    let (lo, hi) = (min.min(max), min.max(max));
+    let factor = series.incr;
+    if !(factor > 1.0 && factor.is_finite()) {
+        return Vec::new();
+    }
+    let start = series.start.filter(|s| *s > 0.0).unwrap_or_else(|| {
+        // No positive start: the power of the factor at or below the range's start.
+        crate::plot::power(factor, (lo.ln() / factor.ln()).floor())
+    });
+    let end = series.end.map_or(hi, |e| e.min(hi));
+    let mut out = Vec::new();
+    let mut k = 0.0;
+    while out.len() < 1000 {
+        let v = start * factor.powf(k);
+        if v > end * (1.0 + 1e-9) {
+            break;
+        }
+        if v >= lo * (1.0 - 1e-9) {
+            let snapped = crate::plot::power(base, (v.ln() / base.ln()).round());
+            out.push(if ((snapped - v) / v).abs() < 1e-12 { snapped } else { v });
+        }
+        k += 1.0;
+    }
+    out
 }
 
 #[cfg(test)]

@@ -90,10 +90,7 @@ impl Frame {
         let (lo, hi) = (self.rect.min, self.rect.max);
         let u = (p.x - lo.x) / (hi.x - lo.x);
         let v = (p.y - lo.y) / (hi.y - lo.y);
-        Point2::new(
-            self.x.min + u * (self.x.max - self.x.min),
-            self.y.min + v * (self.y.max - self.y.min),
-        )
+        Point2::new(self.x.value_at(u), self.y.value_at(v))
     }
 
     /// Border, tics, zero axes (when `zero_axes` and 0 is strictly inside a range), tick labels
@@ -131,31 +128,8 @@ impl Frame {
             }
         }
         let tic = style.tic_length.min(0.25 * (hi - lo).min_element());
+        self.draw_tics(style, tic, &font, &mut d)?;
         let gap = style.gap();
-        for (v, text) in self.x.ticks.iter().zip(self.x.labels()) {
-            let x = self.to_page(Point2::new(*v, self.y.min)).x;
-            d.border
-                .push(vec![Point2::new(x, lo.y), Point2::new(x, lo.y + tic)]);
-            if self.x.mirror {
-                d.border
-                    .push(vec![Point2::new(x, hi.y), Point2::new(x, hi.y - tic)]);
-            }
-            let at = Point2::new(x, lo.y - gap);
-            d.text
-                .extend(font.layout(&text, style.font_size, at, Anchor::CENTRE_TOP, 0.0)?);
-        }
-        for (v, text) in self.y.ticks.iter().zip(self.y.labels()) {
-            let y = self.to_page(Point2::new(self.x.min, *v)).y;
-            d.border
-                .push(vec![Point2::new(lo.x, y), Point2::new(lo.x + tic, y)]);
-            if self.y.mirror {
-                d.border
-                    .push(vec![Point2::new(hi.x, y), Point2::new(hi.x - tic, y)]);
-            }
-            let at = Point2::new(lo.x - gap, y);
-            d.text
-                .extend(font.layout(&text, style.font_size, at, Anchor::RIGHT_MIDDLE, 0.0)?);
-        }
         if zero_axes && self.y.strictly_contains(0.0) {
             let y = self.to_page(Point2::ZERO).y;
             d.axes

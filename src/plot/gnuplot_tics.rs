@@ -62,8 +62,7 @@ impl TicStep {
     }
 
     /// The step's value.
-    #[cfg(test)]
-    fn value(self) -> f64 {
+    pub(crate) fn value(self) -> f64 {
         scale10(self.mantissa, self.exponent)
     }
 
@@ -190,6 +189,40 @@ pub struct AxisTics {
     pub add: bool,
     /// `set format`: how the values are printed (`None`: `%g`-like, 6 digits).
     pub format: Option<super::TicFormat>,
+    /// `set mxtics`: the minor tics.
+    pub minor: super::MinorTics,
+    /// The level-1 entries of tic lists: minor tics at these values.
+    pub minor_list: Vec<f64>,
+    /// How the tics look: in or out, their lengths, the labels' turn and offset, on the axis.
+    pub look: TicLook,
+}
+
+/// How an axis's tics are drawn (`set xtics in|out scale … rotate … offset … axis|border`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TicLook {
+    /// `in` (gnuplot's default): marks drawn from the border into the frame; `out`: away
+    /// from it (the labels move out by the mark's length).
+    pub inward: bool,
+    /// `scale major, minor`: the marks' lengths as factors of the default tic (1 and 0.5).
+    pub scale: (f64, f64),
+    /// `rotate [by A]`: the labels turned by `A` degrees counter-clockwise (`rotate`: 90).
+    pub rotate: f64,
+    /// `offset x, y`: the labels moved by `x`, `y` characters.
+    pub offset: (f64, f64),
+    /// `axis`: the tics on the zero axis instead of the border (2D plots).
+    pub on_axis: bool,
+}
+
+impl Default for TicLook {
+    fn default() -> Self {
+        Self {
+            inward: true,
+            scale: (1.0, 0.5),
+            rotate: 0.0,
+            offset: (0.0, 0.0),
+            on_axis: false,
+        }
+    }
 }
 
 impl Default for AxisTics {
@@ -201,6 +234,9 @@ impl Default for AxisTics {
             list: Vec::new(),
             add: false,
             format: None,
+            minor: super::MinorTics::Default,
+            minor_list: Vec::new(),
+            look: TicLook::default(),
         }
     }
 }

@@ -37,7 +37,10 @@
 
 mod axis;
 mod frame;
+mod frame_tics;
 mod gnuplot_tics;
+mod grid;
+mod log_minor;
 mod marks;
 mod plot2d;
 mod sampler;
@@ -46,7 +49,10 @@ mod tic_format;
 pub use axis::{tick_count, tick_label, Axis};
 pub use frame::{Frame, FrameStyle, KeyPlace};
 pub(crate) use gnuplot_tics::{gnuplot_autoscale, widened, TicStep};
-pub use gnuplot_tics::{AxisTics, TicSeries};
+pub use gnuplot_tics::{AxisTics, TicLook, TicSeries};
+pub use grid::Grid;
+pub use log_minor::MinorTics;
+pub(crate) use log_minor::{log_autoscale, log_major_tics, minor_tics, power};
 pub use marks::{mark, CurveStyle};
 pub use plot2d::{Aspect, Plot2d, PlotDrawing, DEFAULT_T_RANGE, DEFAULT_X_RANGE};
 pub use sampler::{Sampler, MAX_REFINE_EVALS, MAX_SAMPLES};

@@ -3,6 +3,7 @@
 use super::axis::{tick_count, Axis};
 use super::frame::{margins, Frame, FrameStyle, KeyPlace, Labels};
 use super::gnuplot_tics::AxisTics;
+use super::grid::Grid;
 use super::marks::{mark, CurveStyle};
 use super::sampler::Sampler;
 use crate::drawing::{Color, Drawing, PageSetup, Pen, Polyline};
@@ -103,6 +104,8 @@ pub struct Plot2d {
     style: FrameStyle,
     tics: [AxisTics; 2],
     border: u32,
+    grid: Grid,
+    log: [Option<f64>; 2],
 }
 
 impl Default for Plot2d {
@@ -157,6 +160,47 @@ impl Plot2d {
             style: FrameStyle::default(),
             tics: Default::default(),
             border: 15,
+            grid: Grid::default(),
+            log: [None; 2],
+        }
+    }
+
+    /// With gnuplot's `set grid`: dashed grey lines at the tics it names, behind the curves or
+    /// in front of them, in the layer `grid`.
+    #[must_use]
+    pub fn with_grid(mut self, grid: Grid) -> Self {
+        self.grid = grid;
+        self
+    }
+
+    /// With a logarithmic x (`axis` 0) or y (1) axis of `base` (gnuplot's `set logscale`):
+    /// ticks at powers of the base with minor ticks between, functions of a log x sampled
+    /// evenly in its logarithm, values that are not positive undefined on a log axis.
+    #[must_use]
+    pub fn with_log(mut self, axis: usize, base: Option<f64>) -> Self {
+        if let Some(slot) = self.log.get_mut(axis) {
+            *slot = base.filter(|b| *b > 1.0 && b.is_finite());
+        }
+        self
+    }
+
+    /// The point of series `s` at parameter `t` (the logarithm of x for a function on a log
+    /// x axis), undefined where a log axis has no place for it.
+    fn at(&self, s: &Series, t: f64) -> Point2 {
+        let t = match (&s.curve, self.log[0]) {
+            (Curve::Function(_), Some(b)) => b.powf(t),
+            _ => t,
+        };
+        self.on_axes(s.point(t))
+    }
+
+    /// `p`, or the undefined point when a coordinate on a log axis is not positive.
+    fn on_axes(&self, p: Point2) -> Point2 {
+        let bad = |v: f64, log: Option<f64>| log.is_some() && (v.is_nan() || v <= 0.0);
+        if bad(p.x, self.log[0]) || bad(p.y, self.log[1]) {
+            Point2::new(f64::NAN, f64::NAN)
+        } else {
+            p
         }
     }
 
@@ -358,7 +402,14 @@ impl Plot2d {
     /// The parameter range of a series: x for functions, t for parametric curves.
     fn parameter_range(&self, s: &Series) -> (f64, f64) {
         match s.curve {
-            Curve::Function(_) => self.x_range.unwrap_or(DEFAULT_X_RANGE),
+            Curve::Function(_) => {
+                let (a, b) = self.x_range.unwrap_or(DEFAULT_X_RANGE);
+                match self.log[0] {
+                    // Checked positive by `check_log_ranges`.
+                    Some(base) => (a.ln() / base.ln(), b.ln() / base.ln()),
+                    None => (a, b),
+                }
+            }
             Curve::Parametric(..) => self.t_range,
             Curve::Data(_) => (0.0, 1.0),
         }
@@ -366,18 +417,19 @@ impl Plot2d {
 
     /// The data extent to autoscale from: `(x, y)` ranges.
     fn data_extent(&self) -> Result<((f64, f64), (f64, f64))> {
+        self.check_log_ranges()?;
         let mut bounds: Option<(Point2, Point2)> = None;
         for s in &self.series {
             let (t0, t1) = self.parameter_range(s);
             let b = match &s.curve {
-                Curve::Data(runs) => runs.iter().flatten().fold(
+                Curve::Data(runs) => runs.iter().flatten().map(|p| self.on_axes(*p)).filter(|p| p.is_finite()).fold(
                     None,
-                    |acc: Option<(Point2, Point2)>, &p| match acc {
+                    |acc: Option<(Point2, Point2)>, p| match acc {
                         None => Some((p, p)),
                         Some((lo, hi)) => Some((lo.min(p), hi.max(p))),
                     },
                 ),
-                _ => self.sampler.data_bounds(&|t| s.point(t), t0, t1)?,
+                _ => self.sampler.data_bounds(&|t| self.at(s, t), t0, t1)?,
             };
             if let Some((lo, hi)) = b {
                 bounds = Some(match bounds {
@@ -395,6 +447,30 @@ impl Plot2d {
             )),
             None => Ok(((-1.0, 1.0), (-1.0, 1.0))),
         }
+    }
+
+    /// gnuplot's `logscaled axis must have positive range` for a fixed range on a log axis
+    /// with an end that is not positive.
+    fn check_log_ranges(&self) -> Result<()> {
+        let functions = self
+            .series
+            .iter()
+            .any(|s| matches!(s.curve, Curve::Function(_)));
+        let x_range = self
+            .x_range
+            .or(functions.then_some(DEFAULT_X_RANGE));
+        for (k, range) in [x_range, self.y_range].into_iter().enumerate() {
+            if let (Some(_), Some((a, b))) = (self.log[k], range) {
+                if !(a > 0.0 && b > 0.0) {
+                    let what = ["x range", "y range"][k];
+                    return Err(Error::invalid(
+                        what,
+                        format!("[{a}:{b}]: logscaled axis must have positive range"),
+                    ));
+                }
+            }
+        }
+        Ok(())
     }
 
     /// Lays out the frame: axes from the data, space for the labels, the aspect rule.
@@ -415,30 +491,33 @@ impl Plot2d {
         let (w, h) = self.page.dimensions();
         let m = self.page.margin;
         let (area_lo, area_hi) = (Point2::new(m, m), Point2::new(w - m, h - m));
-        let probe = Axis::new("x range", x_fixed, (x0, x1), 2)?;
+        let probe = Axis::new_scaled("x range", x_fixed, (x0, x1), 2, self.log[0])?;
         let (_, bottom, _, top) = margins(st, labels, &probe, &probe);
         let height = (area_hi.y - area_lo.y - bottom - top).max(1.0);
-        let y = Axis::new(
+        let y = Axis::new_scaled(
             "y range",
             self.y_range,
             y_data,
             tick_count(height, st.y_tic_spacing),
+            self.log[1],
         )?;
         let (left, ..) = margins(st, labels, &probe, &y);
         let first_width = (area_hi.x - area_lo.x - left - 0.5 * st.font_size).max(1.0);
-        let x = Axis::new(
+        let x = Axis::new_scaled(
             "x range",
             x_fixed,
             (x0, x1),
             tick_count(first_width, st.x_tic_spacing),
+            self.log[0],
         )?;
         let (_, _, right, _) = margins(st, labels, &x, &y);
         let width = (area_hi.x - area_lo.x - left - right).max(1.0);
-        let mut x = Axis::new(
+        let mut x = Axis::new_scaled(
             "x range",
             x_fixed,
             (x0, x1),
             tick_count(width, st.x_tic_spacing),
+            self.log[0],
         )?;
         let mut y = y;
         let mut lo = Point2::new(area_lo.x + left, area_lo.y + bottom);
@@ -481,6 +560,12 @@ impl Plot2d {
             color: Color::BLACK,
             width,
         };
+        let mut grid = self.grid.layer();
+        grid.polylines
+            .extend(frame.grid_lines(&self.grid).into_iter().map(Polyline::open));
+        if !self.grid.front {
+            drawing.layers.push(grid.clone());
+        }
         let border = drawing.layer_mut("frame", thin(0.25));
         border
             .polylines
@@ -514,11 +599,17 @@ impl Plot2d {
             let runs = match &s.curve {
                 Curve::Data(runs) => runs
                     .iter()
-                    .map(|r| r.iter().map(|&p| to_page(p)).collect())
+                    .flat_map(|r| {
+                        // A point a log axis cannot show breaks the run, as gnuplot's
+                        // undefined points do.
+                        r.split(|p| !self.on_axes(*p).is_finite())
+                            .filter(|piece| !piece.is_empty())
+                            .map(|piece| piece.iter().map(|&p| to_page(p)).collect())
+                    })
                     .collect(),
                 _ if s.style == CurveStyle::Lines => {
                     self.sampler
-                        .trace(&|t| s.point(t), t0, t1, &to_page, &frame.rect)?
+                        .trace(&|t| self.at(s, t), t0, t1, &to_page, &frame.rect)?
                 }
                 _ => self.grid_runs(s, t0, t1, &to_page)?,
             };
@@ -577,6 +668,9 @@ impl Plot2d {
                 text.extend(label.iter().cloned());
             }
         }
+        if self.grid.front {
+            drawing.layers.push(grid);
+        }
         let layer = drawing.layer_mut("text", thin(0.25));
         layer.polylines.extend(text.into_iter().map(Polyline::open));
         drawing.layers.retain(|l| !l.is_empty());
@@ -597,7 +691,7 @@ impl Plot2d {
         let step = (t1 - t0) / (n - 1) as f64;
         let mut runs = vec![Vec::new()];
         for k in 0..n {
-            let p = s.point(t0 + k as f64 * step);
+            let p = self.at(s, t0 + k as f64 * step);
             if p.is_finite() {
                 if let Some(run) = runs.last_mut() {
                     run.push(to_page(p));
