@@ -107,8 +107,9 @@ impl Session {
             } else {
                 let at = c.offset();
                 let w = c.ident().unwrap_or_default().to_string();
-                let (axes, _) = log_axes(&w)
-                    .ok_or_else(|| crate::Error::from(c.error_at(at, "expected axes: x, y, z, xy, …")))?;
+                let (axes, _) = log_axes(&w).ok_or_else(|| {
+                    crate::Error::from(c.error_at(at, "expected axes: x, y, z, xy, …"))
+                })?;
                 c.pos += 1;
                 axes
             };
@@ -186,8 +187,10 @@ impl Session {
                 } else {
                     grid.minor[k - 3] = on;
                 }
-            } else if ["x2tics", "y2tics", "mx2tics", "my2tics", "cbtics", "mcbtics", "rtics", "mrtics"]
-                .contains(&name)
+            } else if [
+                "x2tics", "y2tics", "mx2tics", "my2tics", "cbtics", "mcbtics", "rtics", "mrtics",
+            ]
+            .contains(&name)
             {
                 c.pos += 1;
                 unapplied.push("x2/y2/cb/r grid");
@@ -233,7 +236,12 @@ impl Session {
                         crate::plot::Grid::default().dash
                     };
                 }
-            } else if c.eat("lc") || c.eat("linec$olor") || c.eat("tc") || c.eat("ls") || c.eat("lines$tyle") {
+            } else if c.eat("lc")
+                || c.eat("linec$olor")
+                || c.eat("tc")
+                || c.eat("ls")
+                || c.eat("lines$tyle")
+            {
                 // Colours and styles: the value's words up to the next option or comma.
                 while !c.at_end() && !c.is_op(",") && !is_grid_option(c) {
                     c.pos += 1;
@@ -251,7 +259,10 @@ impl Session {
         self.settings.axes.grid = grid;
         if !unapplied.is_empty() {
             unapplied.dedup();
-            self.note(&format!("set grid {}: not applied by trazo", unapplied.join(", ")));
+            self.note(&format!(
+                "set grid {}: not applied by trazo",
+                unapplied.join(", ")
+            ));
         }
         Ok(())
     }
@@ -259,9 +270,19 @@ impl Session {
 
 /// Whether the next word starts another grid option (ending a colour's words).
 fn is_grid_option(c: &Cursor<'_>) -> bool {
-    ["lt", "lw", "dt", "lc", "front", "back", "linewidth", "linetype", "dashtype"]
-        .iter()
-        .any(|o| c.is(o))
+    [
+        "lt",
+        "lw",
+        "dt",
+        "lc",
+        "front",
+        "back",
+        "linewidth",
+        "linetype",
+        "dashtype",
+    ]
+    .iter()
+    .any(|o| c.is(o))
 }
 
 #[cfg(test)]

@@ -26,6 +26,9 @@ pub(super) fn tics_axes(word: &str) -> Option<&'static [usize]> {
     }
 }
 
+/// A tic list's major entries (position, label) and minor positions.
+type TicList = (Vec<(f64, Option<String>)>, Vec<f64>);
+
 impl Session {
     /// `set xtics …` for `axes` (the option word already taken).
     pub(super) fn set_tics(&mut self, c: &mut Cursor<'_>, axes: &[usize]) -> Result<()> {
@@ -43,26 +46,51 @@ impl Session {
             } else if c.eat("autof$req") {
                 given = Some((None, Vec::new()));
             } else if c.eat("ax$is") {
-                // Tics on the zero axis instead of the border: trazo keeps them on the border.
-                unapplied.push("axis");
+                t.look.on_axis = true;
             } else if c.eat("bo$rder") {
-            } else if c.eat("in") || c.eat("out") {
-                unapplied.push("in/out");
+                t.look.on_axis = false;
+            } else if c.eat("in") {
+                t.look.inward = true;
+            } else if c.eat("out") {
+                t.look.inward = false;
             } else if c.eat("sc$ale") {
-                self.skip_numbers(c)?;
-                unapplied.push("scale");
-            } else if c.eat("rot$ate") {
-                if c.eat("by") {
-                    self.number(c, false)?;
+                if c.eat("def$ault") {
+                    t.look.scale = crate::plot::TicLook::default().scale;
+                } else {
+                    let at = c.offset();
+                    let major = self.number(c, false)?;
+                    // gnuplot: minor tics keep half the major length unless given.
+                    let minor = if c.eat_op(",") {
+                        self.number(c, false)?
+                    } else {
+                        0.5 * major
+                    };
+                    if !(major.is_finite() && minor.is_finite()) {
+                        return Err(c.error_at(at, "tic scales must be finite numbers").into());
+                    }
+                    t.look.scale = (major, minor);
                 }
-                unapplied.push("rotate");
-            } else if c.eat("norot$ate") || c.eat("enh$anced") || c.eat("noenh$anced") {
+            } else if c.eat("rot$ate") {
+                t.look.rotate = if c.eat("by") {
+                    let at = c.offset();
+                    let a = self.number(c, false)?;
+                    if !a.is_finite() {
+                        return Err(c.error_at(at, "a rotation must be a finite angle").into());
+                    }
+                    a
+                } else {
+                    90.0
+                };
+            } else if c.eat("norot$ate") {
+                t.look.rotate = 0.0;
+            } else if c.eat("enh$anced") || c.eat("noenh$anced") {
             } else if c.eat("left") || c.eat("right") || c.eat("cen$tre") || c.eat("center") {
                 unapplied.push("justification");
             } else if c.eat("autoj$ustify") {
+            } else if c.eat("nooff$set") {
+                t.look.offset = (0.0, 0.0);
             } else if c.eat("off$set") {
-                self.skip_position(c)?;
-                unapplied.push("offset");
+                t.look.offset = self.character_offset(c)?;
             } else if c.eat("font") {
                 // Stroke text has one face.
                 self.string_arg(c, "a font name in quotes")?;
@@ -80,9 +108,14 @@ impl Session {
                 unapplied.push("logscale/rangelimited");
             } else if c.eat("numeric") || c.eat("timedate") || c.eat("geographic") {
             } else if c.is_op("(") {
-                let list = self.tic_list(c)?;
+                let (list, minor) = self.tic_list(c)?;
                 let series = given.and_then(|(s, _)| s);
                 given = Some((series, list));
+                if t.add {
+                    t.minor_list.extend(minor);
+                } else {
+                    t.minor_list = minor;
+                }
             } else {
                 let series = self.tic_series(c)?;
                 given = Some((Some(series), Vec::new()));
@@ -145,17 +178,19 @@ impl Session {
     }
 
     /// `("label" pos [level], pos, …)`.
-    fn tic_list(&mut self, c: &mut Cursor<'_>) -> Result<Vec<(f64, Option<String>)>> {
+    /// The major entries and, apart, the positions of the minor ones (level 1).
+    fn tic_list(&mut self, c: &mut Cursor<'_>) -> Result<TicList> {
         let open = c.offset();
         c.eat_op("(");
         let mut list = Vec::new();
+        let mut minor = Vec::new();
         loop {
             if c.at_end() {
                 return Err(c.error_at(open, "unbalanced `(` in the tic list").into());
             }
             let label = c.string();
             // The position: the words up to a `,` or `)` at this depth; a trailing number
-            // after a complete position is the tic level (minor tics are drawn as major).
+            // after a complete position is the tic level (0 major, 1 minor).
             let first = c.pos;
             let mut depth = 0usize;
             while let Some(w) = c.peek() {
@@ -168,11 +203,14 @@ impl Session {
                 c.pos += 1;
             }
             let mut last = c.pos;
+            let mut level = 0.0;
             if last - first >= 2
                 && matches!(c.words[last - 1].kind, Kind::Number)
                 && !matches!(c.words[last - 2].kind, Kind::Op(_))
             {
                 last -= 1;
+                let w = &c.words[last];
+                level = c.script.text[w.start..w.end].parse().unwrap_or(0.0);
             }
             if last == first {
                 return Err(c.error("expected a tic position").into());
@@ -188,7 +226,11 @@ impl Session {
                     .error_at(a, "a tic position must be a finite number")
                     .into());
             }
-            list.push((value, label));
+            if level == 0.0 {
+                list.push((value, label));
+            } else {
+                minor.push(value);
+            }
             if c.eat_op(")") {
                 break;
             }
@@ -196,30 +238,29 @@ impl Session {
                 return Err(c.error("expected `,` or `)` in the tic list").into());
             }
         }
-        Ok(list)
+        Ok((list, minor))
     }
 
-    /// Numbers separated by commas (`scale 1, 0.5`).
-    fn skip_numbers(&mut self, c: &mut Cursor<'_>) -> Result<()> {
-        if c.eat("def$ault") {
-            return Ok(());
-        }
-        self.number(c, false)?;
-        while c.eat_op(",") {
-            self.number(c, false)?;
-        }
-        Ok(())
-    }
-
-    /// A position `[first|graph|screen|character] x, y[, z]`.
-    fn skip_position(&mut self, c: &mut Cursor<'_>) -> Result<()> {
+    /// An offset `[character] x, y[, z]` in characters (other coordinate systems are taken
+    /// as characters, with a note).
+    fn character_offset(&mut self, c: &mut Cursor<'_>) -> Result<(f64, f64)> {
+        let mut values = Vec::new();
         loop {
-            while c.eat("fi$rst") || c.eat("gr$aph") || c.eat("sc$reen") || c.eat("ch$aracter") {}
-            self.number(c, false)?;
+            while c.eat("ch$aracter") {}
+            if c.eat("fi$rst") || c.eat("gr$aph") || c.eat("sc$reen") {
+                self.note("set tics offset: first/graph/screen taken as characters");
+            }
+            let at = c.offset();
+            let v = self.number(c, false)?;
+            if !v.is_finite() {
+                return Err(c.error_at(at, "an offset must be a finite number").into());
+            }
+            values.push(v);
             if !c.eat_op(",") {
-                return Ok(());
+                break;
             }
         }
+        Ok((values[0], values.get(1).copied().unwrap_or(0.0)))
     }
 
     /// `unset xtics` (no tics, no labels on that axis; its format stays).

@@ -207,7 +207,14 @@ impl Axis {
             // 1, 10`); a factor at most 1 draws none, as gnuplot ignores it.
             given = log_series(series, self.min, self.max, base)
                 .into_iter()
-                .map(|v| (v, tics.format.as_ref().map_or_else(|| tick_label(v), |f| f.apply(v))))
+                .map(|v| {
+                    (
+                        v,
+                        tics.format
+                            .as_ref()
+                            .map_or_else(|| tick_label(v), |f| f.apply(v)),
+                    )
+                })
                 .chain(tics.list.iter().filter_map(|(v, t)| {
                     let label = t.clone().unwrap_or_else(|| tick_label(*v));
                     (tics.add && *v >= self.min.min(self.max) && *v <= self.min.max(self.max))
@@ -293,7 +300,11 @@ fn log_series(series: crate::plot::TicSeries, min: f64, max: f64, base: f64) -> 
         }
         if v >= lo * (1.0 - 1e-9) {
             let snapped = crate::plot::power(base, (v.ln() / base.ln()).round());
-            out.push(if ((snapped - v) / v).abs() < 1e-12 { snapped } else { v });
+            out.push(if ((snapped - v) / v).abs() < 1e-12 {
+                snapped
+            } else {
+                v
+            });
         }
         k += 1.0;
     }

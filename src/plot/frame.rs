@@ -128,7 +128,7 @@ impl Frame {
             }
         }
         let tic = style.tic_length.min(0.25 * (hi - lo).min_element());
-        self.draw_tics(style, tic, &font, &mut d)?;
+        self.draw_tics(style, tic, font, &mut d)?;
         let gap = style.gap();
         if zero_axes && self.y.strictly_contains(0.0) {
             let y = self.to_page(Point2::ZERO).y;

@@ -199,7 +199,7 @@ mod tests {
         f.draw_tics(
             &FrameStyle::default(),
             2.0,
-            &StrokeFont::roman_simplex(),
+            StrokeFont::roman_simplex(),
             &mut d,
         )
         .unwrap();

@@ -174,8 +174,18 @@ mod tests {
         assert_eq!(log_of(0.0, 10.0), None);
         let minor = minor_tics(MinorTics::Default, &[1.0, 10.0], 1.0, 10.0, Some(10.0));
         assert_eq!(minor, [2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0]);
-        let minor = minor_tics(MinorTics::Intervals(10.0), &[1.0, 10.0], 1.0, 10.0, Some(10.0));
-        assert_eq!(minor.len(), 8, "mxtics 10 on base 10 is gnuplot's 9 intervals");
+        let minor = minor_tics(
+            MinorTics::Intervals(10.0),
+            &[1.0, 10.0],
+            1.0,
+            10.0,
+            Some(10.0),
+        );
+        assert_eq!(
+            minor.len(),
+            8,
+            "mxtics 10 on base 10 is gnuplot's 9 intervals"
+        );
         assert!(minor_tics(MinorTics::Default, &[0.0, 5.0], 0.0, 5.0, None).is_empty());
         let linear = minor_tics(MinorTics::Auto, &[-10.0, -5.0, 0.0], -12.0, 0.0, None);
         assert_eq!(

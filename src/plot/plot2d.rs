@@ -422,13 +422,15 @@ impl Plot2d {
         for s in &self.series {
             let (t0, t1) = self.parameter_range(s);
             let b = match &s.curve {
-                Curve::Data(runs) => runs.iter().flatten().map(|p| self.on_axes(*p)).filter(|p| p.is_finite()).fold(
-                    None,
-                    |acc: Option<(Point2, Point2)>, p| match acc {
+                Curve::Data(runs) => runs
+                    .iter()
+                    .flatten()
+                    .map(|p| self.on_axes(*p))
+                    .filter(|p| p.is_finite())
+                    .fold(None, |acc: Option<(Point2, Point2)>, p| match acc {
                         None => Some((p, p)),
                         Some((lo, hi)) => Some((lo.min(p), hi.max(p))),
-                    },
-                ),
+                    }),
                 _ => self.sampler.data_bounds(&|t| self.at(s, t), t0, t1)?,
             };
             if let Some((lo, hi)) = b {
@@ -456,9 +458,7 @@ impl Plot2d {
             .series
             .iter()
             .any(|s| matches!(s.curve, Curve::Function(_)));
-        let x_range = self
-            .x_range
-            .or(functions.then_some(DEFAULT_X_RANGE));
+        let x_range = self.x_range.or(functions.then_some(DEFAULT_X_RANGE));
         for (k, range) in [x_range, self.y_range].into_iter().enumerate() {
             if let (Some(_), Some((a, b))) = (self.log[k], range) {
                 if !(a > 0.0 && b > 0.0) {

@@ -1,0 +1,390 @@
+//! gnuplot's axes against gnuplot 5.4 itself: `set grid`, `set logscale`, `set mxtics` and
+//! tic looks. Each script is drawn by gnuplot (svg terminal) and by `trazo gnuplot`; the grid
+//! lines and curves are read back from both SVG files as paths, placed in their plot frames
+//! (the extent of the grid lines, which run from border to border), and compared as fractions
+//! of the frame: every grid line of one must have a line of the other at the same place, and
+//! every point of trazo's curve must lie on gnuplot's. The pictures are also rendered with
+//! rsvg-convert, validated and left in the scratch directory to look at.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// One polyline of an SVG file: its points in SVG units.
+type Line = Vec<(f64, f64)>;
+
+/// The polylines of the `d` attribute `d` (absolute `M` and `L` commands, numbers separated by
+/// spaces or commas, a command letter glued to its first number).
+fn parse_d(d: &str) -> Vec<Line> {
+    let mut lines: Vec<Line> = Vec::new();
+    let spaced: String = d
+        .chars()
+        .flat_map(|c| match c {
+            'M' | 'L' => vec![' ', c, ' '],
+            ',' => vec![' '],
+            c => vec![c],
+        })
+        .collect();
+    let mut numbers = Vec::new();
+    let flush = |numbers: &mut Vec<f64>, lines: &mut Vec<Line>| {
+        if let Some(line) = lines.last_mut() {
+            line.extend(
+                numbers
+                    .chunks(2)
+                    .filter(|p| p.len() == 2)
+                    .map(|p| (p[0], p[1])),
+            );
+        }
+        numbers.clear();
+    };
+    for word in spaced.split_whitespace() {
+        match word {
+            "M" => {
+                flush(&mut numbers, &mut lines);
+                lines.push(Vec::new());
+            }
+            "L" => flush(&mut numbers, &mut lines),
+            w => numbers.push(w.parse::<f64>().expect("a number in path data")),
+        }
+    }
+    flush(&mut numbers, &mut lines);
+    lines.retain(|l| l.len() >= 2);
+    lines
+}
+
+/// The polylines of the `<path>` elements of `svg` whose tag, or the tag of the `<g>` group
+/// around them, contains `mark`.
+fn paths(svg: &str, mark: &str) -> Vec<Line> {
+    let mut out = Vec::new();
+    let mut group = "";
+    let mut rest = svg;
+    while let Some(open) = rest.find('<') {
+        rest = &rest[open..];
+        let end = rest.find('>').map_or(rest.len(), |e| e + 1);
+        let tag = &rest[..end];
+        if tag.starts_with("<g") {
+            group = tag;
+        } else if tag.starts_with("</g") {
+            group = "";
+        } else if tag.starts_with("<path") && (tag.contains(mark) || group.contains(mark)) {
+            for quote in ["d='", "d=\""] {
+                if let Some(at) = tag.find(quote) {
+                    let body = &tag[at + 3..];
+                    let close = body.find(['\'', '"']).unwrap_or(body.len());
+                    out.extend(parse_d(&body[..close]));
+                }
+            }
+        }
+        rest = &rest[end..];
+    }
+    out
+}
+
+/// The plot frame of a page: the box the grid lines span (left, top, right, bottom).
+fn grid_frame(grid: &[Line]) -> (f64, f64, f64, f64) {
+    let xs = grid.iter().flatten().map(|p| p.0);
+    let ys = grid.iter().flatten().map(|p| p.1);
+    let (l, r) = xs.fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(x), b.max(x)));
+    let (t, b) = ys.fold((f64::MAX, f64::MIN), |(a, b), y| (a.min(y), b.max(y)));
+    (l, t, r, b)
+}
+
+/// The grid of a page as frame fractions: vertical lines' x and horizontal lines' y (up from
+/// the bottom), those well inside the frame, sorted.
+fn grid_fractions(grid: &[Line]) -> (Vec<f64>, Vec<f64>) {
+    let (l, t, r, b) = grid_frame(grid);
+    let (mut xs, mut ys) = (Vec::new(), Vec::new());
+    for line in grid {
+        let (p, q) = (line[0], line[line.len() - 1]);
+        if (p.0 - q.0).abs() < 1e-6 {
+            xs.push((p.0 - l) / (r - l));
+        } else if (p.1 - q.1).abs() < 1e-6 {
+            ys.push((b - p.1) / (b - t));
+        }
+    }
+    let inner = |v: &mut Vec<f64>| {
+        v.retain(|f| *f > 0.005 && *f < 0.995);
+        v.sort_by(f64::total_cmp);
+        v.dedup_by(|a, b| (*a - *b).abs() < 1e-4);
+    };
+    inner(&mut xs);
+    inner(&mut ys);
+    (xs, ys)
+}
+
+/// Whether two sorted sets of fractions hold the same values to `tol`.
+fn same_places(a: &[f64], b: &[f64], tol: f64) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() <= tol)
+}
+
+/// The distance from `p` to the polyline `line`.
+fn distance(p: (f64, f64), line: &Line) -> f64 {
+    line.windows(2)
+        .map(|w| {
+            let (a, b) = (w[0], w[1]);
+            let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+            let len2 = dx * dx + dy * dy;
+            let t = if len2 == 0.0 {
+                0.0
+            } else {
+                (((p.0 - a.0) * dx + (p.1 - a.1) * dy) / len2).clamp(0.0, 1.0)
+            };
+            let (x, y) = (a.0 + t * dx - p.0, a.1 + t * dy - p.1);
+            (x * x + y * y).sqrt()
+        })
+        .fold(f64::MAX, f64::min)
+}
+
+/// Both pages of `script`, drawn by gnuplot (`g.svg`) and trazo (`t.svg`) in a scratch
+/// directory named `name`; `None` without gnuplot.
+fn both(name: &str, script: &str) -> Option<(String, String, PathBuf)> {
+    if !common::tool("gnuplot") {
+        return None;
+    }
+    let dir = common::scratch(name);
+    let g = format!("set terminal svg size 600,480\nset output \"g.svg\"\n{script}\n");
+    std::fs::write(dir.join("g.gp"), g).unwrap();
+    let out = Command::new("gnuplot")
+        .current_dir(&dir)
+        .arg("g.gp")
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "gnuplot {name}");
+    std::fs::write(dir.join("t.gp"), format!("{script}\n")).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_trazo"))
+        .current_dir(&dir)
+        .args(["gnuplot", "t.gp", "-o", "t.svg"])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "trazo {name}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let read = |f: &str| std::fs::read_to_string(dir.join(f)).unwrap();
+    for page in ["g.svg", "t.svg"] {
+        common::check_svg(&dir.join(page));
+    }
+    Some((read("g.svg"), read("t.svg"), dir))
+}
+
+/// The grid lines of gnuplot's page and of trazo's.
+fn grids(g: &str, t: &str) -> (Vec<Line>, Vec<Line>) {
+    (paths(g, "class=\"gridline\""), paths(t, "label=\"grid\""))
+}
+
+/// `script`'s grid on both pages at the same frame fractions (`0.002` of the frame: about a
+/// pixel); returns the counts of inner x and y lines.
+fn grid_agrees(name: &str, script: &str) -> Option<(usize, usize)> {
+    let (g, t, dir) = both(name, script)?;
+    let (gg, tg) = grids(&g, &t);
+    assert!(
+        !gg.is_empty() && !tg.is_empty(),
+        "{name}: a grid on both pages"
+    );
+    let (gx, gy) = grid_fractions(&gg);
+    let (tx, ty) = grid_fractions(&tg);
+    assert!(
+        same_places(&gx, &tx, 0.002) && same_places(&gy, &ty, 0.002),
+        "{name} ({}):\n gnuplot x {gx:.4?}\n trazo   x {tx:.4?}\n gnuplot y {gy:.4?}\n trazo   y {ty:.4?}",
+        dir.display()
+    );
+    Some((gx.len(), gy.len()))
+}
+
+/// Every point of trazo's first curve (in its frame) within `tol` of the frame of gnuplot's
+/// first curve; the key samples (two-point lines) left out on both sides.
+fn curve_agrees(name: &str, script: &str, tol: f64) {
+    let Some((g, t, dir)) = both(name, script) else {
+        return;
+    };
+    let (gg, tg) = grids(&g, &t);
+    let to_frame = |lines: Vec<Line>, grid: &[Line]| -> Vec<Line> {
+        let (l, top, r, b) = grid_frame(grid);
+        lines
+            .into_iter()
+            .filter(|line| line.len() > 2)
+            .map(|line| {
+                line.iter()
+                    .map(|p| ((p.0 - l) / (r - l), (b - p.1) / (b - top)))
+                    .collect()
+            })
+            .collect()
+    };
+    let theirs = to_frame(paths(&g, "stroke='rgb(148,   0, 211)'"), &gg);
+    let ours = to_frame(paths(&t, "label=\"curve 1"), &tg);
+    assert!(!theirs.is_empty() && !ours.is_empty(), "{name}: curves");
+    let worst = ours
+        .iter()
+        .flatten()
+        .map(|p| {
+            theirs
+                .iter()
+                .map(|line| distance(*p, line))
+                .fold(f64::MAX, f64::min)
+        })
+        .fold(0.0, f64::max);
+    eprintln!("{name}: trazo's curve at most {worst:.4} of the frame off gnuplot's");
+    assert!(worst < tol, "{name} ({}): {worst:.4}", dir.display());
+}
+
+#[test]
+fn the_grid_stands_at_gnuplots_major_tics() {
+    let counts = grid_agrees(
+        "axes-grid",
+        "set grid\nset xtics 2\nset ytics 0.5\nplot sin(x)",
+    );
+    if let Some((x, y)) = counts {
+        assert_eq!((x, y), (9, 3), "inner lines of -10…10 by 2 and -1…1 by 0.5");
+    }
+    // Only the y grid, in front.
+    grid_agrees(
+        "axes-grid-y",
+        "set grid ytics front\nset ytics 0.25\nplot [0:5] exp(-x)",
+    );
+    // `set grid` then `set grid noxtics`: the y lines alone.
+    let counts = grid_agrees(
+        "axes-grid-noxtics",
+        "set grid\nset grid noxtics\nset ytics 0.5\nplot sin(x)",
+    );
+    if let Some((x, _)) = counts {
+        assert_eq!(x, 0);
+    }
+}
+
+#[test]
+fn minor_tics_and_their_grid_as_gnuplots() {
+    let counts = grid_agrees(
+        "axes-mxtics",
+        "set grid xtics mxtics ytics\nset xtics 5\nset mxtics 4\nset ytics 0.5\nplot sin(x)",
+    );
+    if let Some((x, _)) = counts {
+        assert_eq!(
+            x,
+            3 + 4 * 3,
+            "majors -5, 0, 5 and three minors in each of 4 intervals"
+        );
+    }
+    // `set mxtics` alone: step 5 splits in 5.
+    grid_agrees(
+        "axes-mxtics-auto",
+        "set grid mxtics xtics\nset xtics 5\nset mxtics\nset ytics 0.5\nplot sin(x)",
+    );
+}
+
+#[test]
+fn logscale_tics_grid_and_curves_as_gnuplots() {
+    // Log y: major grid at the powers of ten, minor grid at 2…9 of each.
+    let counts = grid_agrees(
+        "axes-log-y",
+        "set logscale y\nset grid ytics mytics\nset xtics 20\nplot [1:100] x**2",
+    );
+    if let Some((_, y)) = counts {
+        assert_eq!(
+            y,
+            3 + 4 * 8,
+            "10 … 1000 and 2…9 of the four decades 1 … 10000"
+        );
+    }
+    curve_agrees(
+        "axes-log-y-curve",
+        "set logscale y\nset grid\nset xtics 20\nplot [1:100] x**2",
+        0.004,
+    );
+    // Log x: sampled evenly in log x (100 samples from 1 to 1000 follow the curve closely).
+    grid_agrees(
+        "axes-log-x",
+        "set logscale x\nset grid xtics mxtics ytics\nset ytics 0.5\nplot [1:1000] sin(log(x))",
+    );
+    curve_agrees(
+        "axes-log-x-curve",
+        "set logscale x\nset grid\nset ytics 0.5\nplot [1:1000] sin(log(x))",
+        0.004,
+    );
+    // Base 2 on both axes: every power of 2, no minor tics.
+    grid_agrees(
+        "axes-log-2",
+        "set logscale xy 2\nset grid\nplot [1:64] x**1.5",
+    );
+    curve_agrees(
+        "axes-log-2-curve",
+        "set logscale xy 2\nset grid\nplot [1:64] x**1.5",
+        0.004,
+    );
+}
+
+/// gnuplot's errors for a log axis: a range with an end that is not positive, a base at most
+/// 1; and a function with no positive value draws nothing rather than a wrong picture.
+#[test]
+fn log_axes_reject_what_gnuplot_rejects() {
+    let run = |script: &str| {
+        let dir = common::scratch("axes-log-errors");
+        let out = Command::new(env!("CARGO_BIN_EXE_trazo"))
+            .current_dir(&dir)
+            .args(["gnuplot", "-e", script, "-o", "t.svg"])
+            .output()
+            .unwrap();
+        let written = Path::new(&dir).join("t.svg").exists();
+        (
+            out.status.success(),
+            String::from_utf8_lossy(&out.stderr).to_string(),
+            written,
+        )
+    };
+    let (ok, err, written) = run("set logscale x; plot [-5:10] x");
+    assert!(!ok && !written, "{err}");
+    assert!(
+        err.contains("logscaled axis must have positive range"),
+        "{err}"
+    );
+    assert_eq!(
+        err.lines().count(),
+        3,
+        "one message, the line and a caret: {err}"
+    );
+    let (ok, err, _) = run("set logscale x 1");
+    assert!(!ok && err.contains("log base must be > 1.0"), "{err}");
+    let (ok, err, written) = run("set logscale y; plot [-5:-1] x");
+    assert!(!ok && !written && err.contains("undefined"), "{err}");
+    // Nonpositive values are left out, the rest is drawn.
+    let (ok, err, written) = run("set logscale y; plot [-5:5] x");
+    assert!(ok && written, "{err}");
+    let (ok, err, _) = run("set logscale q");
+    assert!(!ok, "{err}");
+    let (ok, _, _) = run("set logscale xy; unset logscale; plot [-5:5] x");
+    assert!(ok);
+}
+
+/// Tic looks on a 2D page: `out` marks below the bottom border, `scale` lengths, minor marks
+/// half as long, and the grid with it: trazo's marks read back from its SVG.
+#[test]
+fn tic_looks_change_the_marks() {
+    let dir = common::scratch("axes-looks");
+    let script = "set xtics out scale 2,1 nomirror\nset mxtics 2\nset ytics 0.5\nplot sin(x)";
+    let out = Command::new(env!("CARGO_BIN_EXE_trazo"))
+        .current_dir(&dir)
+        .args(["gnuplot", "-e", script, "-o", "t.svg"])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let svg = std::fs::read_to_string(dir.join("t.svg")).unwrap();
+    let frame = paths(&svg, "label=\"frame\"");
+    let border = frame.iter().find(|l| l.len() == 5).expect("the border");
+    let bottom = border.iter().map(|p| p.1).fold(f64::MIN, f64::max);
+    let top = border.iter().map(|p| p.1).fold(f64::MAX, f64::min);
+    let vertical: Vec<&Line> = frame
+        .iter()
+        .filter(|l| l.len() == 2 && (l[0].0 - l[1].0).abs() < 1e-9)
+        .collect();
+    // All x marks hang below the bottom border (out), none at the top (nomirror).
+    assert!(vertical
+        .iter()
+        .all(|l| l.iter().all(|p| p.1 >= bottom - 1e-6)));
+    assert!(vertical.iter().all(|l| l.iter().all(|p| p.1 > top + 1.0)));
+    let lengths: Vec<f64> = vertical.iter().map(|l| (l[0].1 - l[1].1).abs()).collect();
+    let majors = lengths.iter().filter(|v| (**v - 4.0).abs() < 1e-6).count();
+    let minors = lengths.iter().filter(|v| (**v - 2.0).abs() < 1e-6).count();
+    assert_eq!((majors, minors), (5, 4), "{lengths:?}");
+    common::check_svg(&dir.join("t.svg"));
+}
