@@ -174,25 +174,30 @@ impl Session {
                 }
                 return Err(c.error("expected a grid option").into());
             };
+            // gnuplot's `[no][m]x$tics` words (set.c's `grid_match`): `x`, `mxt`, `noy`, …
             let (on, name) = match w.strip_prefix("no") {
-                Some(rest) if rest.ends_with("tics") => (false, rest),
+                Some(rest) if !rest.is_empty() => (false, rest),
                 _ => (true, w.as_str()),
             };
-            let tics = ["xtics", "ytics", "ztics", "mxtics", "mytics", "mztics"];
-            if let Some(k) = tics.iter().position(|t| *t == name) {
+            let ab = |spec: &str| super::words::abbreviates(name, spec);
+            let specs = [
+                "x$tics", "y$tics", "z$tics", "mx$tics", "my$tics", "mz$tics",
+            ];
+            let others = [
+                "x2$tics", "y2$tics", "mx2$tics", "my2$tics", "cb$tics", "mcb$tics", "r$tics",
+                "mr$tics",
+            ];
+            if let Some(k) = specs.iter().position(|t| ab(t)) {
                 c.pos += 1;
-                named |= on;
+                named = true;
                 if k < 3 {
                     grid.major[k] = on;
                 } else {
                     grid.minor[k - 3] = on;
                 }
-            } else if [
-                "x2tics", "y2tics", "mx2tics", "my2tics", "cbtics", "mcbtics", "rtics", "mrtics",
-            ]
-            .contains(&name)
-            {
+            } else if others.iter().any(|t| ab(t)) {
                 c.pos += 1;
+                named = true;
                 unapplied.push("x2/y2/cb/r grid");
             } else if c.eat("front") {
                 grid.front = true;
