@@ -388,3 +388,29 @@ fn tic_looks_change_the_marks() {
     assert_eq!((majors, minors), (5, 4), "{lengths:?}");
     common::check_svg(&dir.join("t.svg"));
 }
+
+/// Turned, moved and outward tic labels stay on the page with the axis label below them.
+#[test]
+fn turned_tic_labels_and_the_axis_label_stay_on_the_page() {
+    let dir = common::scratch("axes-rotate");
+    let script = "set xtics rotate by 45 offset 0,-1 out\nset xlabel \"x axis\"\nplot sin(x)";
+    let out = Command::new(env!("CARGO_BIN_EXE_trazo"))
+        .current_dir(&dir)
+        .args(["gnuplot", "-e", script, "-o", "t.svg"])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let svg = std::fs::read_to_string(dir.join("t.svg")).unwrap();
+    let text = paths(&svg, "label=\"text\"");
+    let lowest = text.iter().flatten().map(|p| p.1).fold(0.0, f64::max);
+    // The page is 127 mm tall with a 2 mm margin.
+    assert!(lowest <= 125.0 + 1e-6, "text down to {lowest} mm");
+    let frame = paths(&svg, "label=\"frame\"");
+    let border = frame.iter().find(|l| l.len() == 5).expect("the border");
+    let bottom = border.iter().map(|p| p.1).fold(f64::MIN, f64::max);
+    assert!(
+        bottom < 110.0,
+        "room made for the turned labels: frame to {bottom}"
+    );
+    common::check_svg(&dir.join("t.svg"));
+}

@@ -128,6 +128,38 @@ impl Session {
         Ok(true)
     }
 
+    /// The note of a `splot` for the axis settings 3D pages do not apply yet: the grid, log
+    /// axes, minor tics and tic looks.
+    pub(super) fn note_unapplied_3d_axes(&mut self) {
+        let s = &self.settings;
+        let mut unapplied = Vec::new();
+        if s.axes.grid.is_on() {
+            unapplied.push("set grid");
+        }
+        if s.axes.log.iter().any(Option::is_some) {
+            unapplied.push("set logscale");
+        }
+        let minor_set = |t: &crate::plot::AxisTics| {
+            !matches!(t.minor, MinorTics::Default | MinorTics::Off) || !t.minor_list.is_empty()
+        };
+        if s.tics.iter().any(minor_set) {
+            unapplied.push("minor tics");
+        }
+        if s.tics
+            .iter()
+            .any(|t| t.look != crate::plot::TicLook::default())
+        {
+            unapplied.push("tic looks (in/out, scale, rotate, offset, axis)");
+        }
+        if !unapplied.is_empty() {
+            let text = format!(
+                "{}: not drawn on 3D pages by trazo yet",
+                unapplied.join(", ")
+            );
+            self.note(&text);
+        }
+    }
+
     fn set_logscale(&mut self, c: &mut Cursor<'_>) -> Result<()> {
         let (axes, others) = match c.ident().and_then(log_axes) {
             Some(found) => {

@@ -1,7 +1,6 @@
 //! [`Settings`]: what `set`, `unset` and `show` change and report, and those three commands.
 //!
-//! Options that only change decoration trazo does not draw yet (`set xtics`, `set grid`,
-//! `set border`, …) are accepted with a note on standard error, never silently; an option
+//! Options that only change decoration trazo does not draw yet (`set style`, margins, …) are accepted with a note on standard error, never silently; an option
 //! gnuplot does not have is an error at its word.
 
 use super::session::Session;
@@ -241,11 +240,7 @@ impl Settings {
 const NOT_DRAWN: &[&str] = &[
     "x2ti$cs",
     "y2ti$cs",
-    "mxt$ics",
-    "myt$ics",
-    "mzt$ics",
     "cbti$cs",
-    "g$rid",
     "st$yle",
     "orig$in",
     "ticsc$ale",
@@ -295,7 +290,6 @@ const NOT_DRAWN: &[&str] = &[
     "minus$sign",
     "overflow",
     "histogram",
-    "log$scale",
     "angles",
     "xda$ta",
     "yda$ta",
@@ -1036,6 +1030,11 @@ fn unset_knows(word: &str) -> bool {
         "ar$row",
         "bor$der",
         "form$at",
+        "g$rid",
+        "log$scale",
+        "mxt$ics",
+        "myt$ics",
+        "mzt$ics",
     ];
     range_name(word).is_some()
         || super::tics::tics_axes(word).is_some()

@@ -1,8 +1,9 @@
 //! `set xtics|ytics|ztics|tics …` and `unset …tics`: the tic settings of each axis
 //! ([`AxisTics`]): on or off, `mirror`/`nomirror`, a series `start, incr, end`, a list
-//! `("label" pos, …)`, `add`, `autofreq`, `format`; and `set format` ([`TicFormat`]). Options
-//! that change only the look of the tics (`in`/`out`, `scale`, `rotate`, `offset`, `font`,
-//! `textcolor`, justification) are accepted; those trazo does not apply are noted.
+//! `("label" pos [level], …)` (level 1: minor tics), `add`, `autofreq`, `format`, and the look
+//! ([`TicLook`](crate::plot::TicLook): `in`/`out`, `scale`, `rotate [by]`, `offset`,
+//! `axis`/`border`); and `set format` ([`TicFormat`]). `font` is ignored (stroke text);
+//! `textcolor` and justification are accepted with a note.
 
 use super::session::Session;
 use super::words::{Cursor, Kind};
@@ -10,7 +11,7 @@ use crate::error::Result;
 use crate::plot::{AxisTics, TicFormat, TicSeries};
 
 /// The axes a tics option names: `xtics` 0, `ytics` 1, `ztics` 2, `tics` all three. `None` for
-/// another word (`x2tics`, `cbtics` and the minor tics stay noted options).
+/// another word (`x2tics`, `cbtics` stay noted options; the minor tics are `axes_settings.rs`).
 pub(super) fn tics_axes(word: &str) -> Option<&'static [usize]> {
     let is = |spec: &str| super::words::abbreviates(word, spec);
     if is("xti$cs") {

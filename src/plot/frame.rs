@@ -148,7 +148,10 @@ impl Frame {
                 .extend(font.layout(title, style.title_size, at, anchor, 0.0)?);
         }
         if let Some(label) = labels.x_label {
-            let at = Point2::new(centre_x, lo.y - 3.0 * gap - style.font_size);
+            let at = Point2::new(
+                centre_x,
+                lo.y - 3.0 * gap - tic_label_reach(style, &self.x, true),
+            );
             d.text
                 .extend(font.layout(label, style.font_size, at, Anchor::CENTRE_TOP, 0.0)?);
         }
@@ -159,7 +162,8 @@ impl Frame {
                 .iter()
                 .map(|t| font.width(t, style.font_size))
                 .fold(0.0, f64::max);
-            let at = Point2::new(lo.x - 3.0 * gap - widest, 0.5 * (lo.y + hi.y));
+            let reach = widest + tic_label_reach(style, &self.y, false);
+            let at = Point2::new(lo.x - 3.0 * gap - reach, 0.5 * (lo.y + hi.y));
             // Turned a quarter turn counter-clockwise, its top faces left.
             let anchor = Anchor::new(HAlign::Centre, VAlign::Baseline);
             let angle = std::f64::consts::FRAC_PI_2;
@@ -232,6 +236,35 @@ pub struct KeyPlace {
     pub boxed: bool,
 }
 
+/// How far beyond their gap the tic labels of `axis` reach out from the frame, mm: the
+/// labels' height (x, taller when turned) or nothing (y, whose widths the caller adds), the
+/// mark's length when the marks point out, and an offset away from the frame.
+pub(crate) fn tic_label_reach(style: &FrameStyle, axis: &Axis, horizontal: bool) -> f64 {
+    let font = StrokeFont::roman_simplex();
+    let size = style.font_size;
+    let out = if axis.look.inward {
+        0.0
+    } else {
+        style.tic_length * axis.look.scale.0.max(0.0)
+    };
+    if horizontal {
+        let widest = axis
+            .labels()
+            .iter()
+            .map(|t| font.width(t, size))
+            .fold(0.0, f64::max);
+        let turn = axis.look.rotate.to_radians();
+        let height = if axis.look.rotate == 0.0 {
+            size
+        } else {
+            widest * turn.sin().abs() + size * turn.cos().abs()
+        };
+        height + out + (-axis.look.offset.1 * 1.6 * size).max(0.0)
+    } else {
+        out + (-axis.look.offset.0 * font.width("0", size)).max(0.0)
+    }
+}
+
 /// The space the decoration needs outside the frame, mm: `(left, bottom, right, top)`.
 pub(crate) fn margins(
     style: &FrameStyle,
@@ -248,11 +281,11 @@ pub(crate) fn margins(
             .map(|t| font.width(t, size))
             .fold(0.0, f64::max)
     };
-    let mut left = gap + widest(y);
+    let mut left = gap + widest(y) + tic_label_reach(style, y, false);
     if labels.y_label.is_some() {
         left += 2.0 * gap + size;
     }
-    let mut bottom = gap + size;
+    let mut bottom = gap + tic_label_reach(style, x, true);
     if labels.x_label.is_some() {
         bottom += 2.0 * gap + size;
     }

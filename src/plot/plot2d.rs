@@ -491,7 +491,9 @@ impl Plot2d {
         let (w, h) = self.page.dimensions();
         let m = self.page.margin;
         let (area_lo, area_hi) = (Point2::new(m, m), Point2::new(w - m, h - m));
-        let probe = Axis::new_scaled("x range", x_fixed, (x0, x1), 2, self.log[0])?;
+        let mut probe = Axis::new_scaled("x range", x_fixed, (x0, x1), 2, self.log[0])?;
+        // The looks take space (turned or outward labels): the margins see them.
+        probe.look = self.tics[0].look;
         let (_, bottom, _, top) = margins(st, labels, &probe, &probe);
         let height = (area_hi.y - area_lo.y - bottom - top).max(1.0);
         let y = Axis::new_scaled(
@@ -501,15 +503,18 @@ impl Plot2d {
             tick_count(height, st.y_tic_spacing),
             self.log[1],
         )?;
+        let mut y = y;
+        y.look = self.tics[1].look;
         let (left, ..) = margins(st, labels, &probe, &y);
         let first_width = (area_hi.x - area_lo.x - left - 0.5 * st.font_size).max(1.0);
-        let x = Axis::new_scaled(
+        let mut x = Axis::new_scaled(
             "x range",
             x_fixed,
             (x0, x1),
             tick_count(first_width, st.x_tic_spacing),
             self.log[0],
         )?;
+        x.look = self.tics[0].look;
         let (_, _, right, _) = margins(st, labels, &x, &y);
         let width = (area_hi.x - area_lo.x - left - right).max(1.0);
         let mut x = Axis::new_scaled(
@@ -519,7 +524,12 @@ impl Plot2d {
             tick_count(width, st.x_tic_spacing),
             self.log[0],
         )?;
-        let mut y = y;
+        x.look = self.tics[0].look;
+        let mut bottom = bottom;
+        if x.look.rotate != 0.0 {
+            // Turned labels are as tall as the widest is long: the final ones decide.
+            bottom = bottom.max(margins(st, labels, &x, &y).1);
+        }
         let mut lo = Point2::new(area_lo.x + left, area_lo.y + bottom);
         let mut hi = Point2::new(area_hi.x - right, area_hi.y - top);
         if self.aspect == Aspect::Equal {
