@@ -414,3 +414,75 @@ fn turned_tic_labels_and_the_axis_label_stay_on_the_page() {
     );
     common::check_svg(&dir.join("t.svg"));
 }
+
+/// The points every `step` along each polyline of `lines`.
+fn samples(lines: &[Line], step: f64) -> Vec<(f64, f64)> {
+    let mut out = Vec::new();
+    for line in lines {
+        for w in line.windows(2) {
+            let (a, b) = (w[0], w[1]);
+            let len = ((b.0 - a.0).powi(2) + (b.1 - a.1).powi(2)).sqrt();
+            let n = (len / step).ceil().max(1.0) as usize;
+            for i in 0..=n {
+                let t = i as f64 / n as f64;
+                out.push((a.0 + t * (b.0 - a.0), a.1 + t * (b.1 - a.1)));
+            }
+        }
+    }
+    out
+}
+
+/// The share of `points` within `tol` of a polyline of `lines`.
+fn share_near(points: &[(f64, f64)], lines: &[Line], tol: f64) -> f64 {
+    let near = points
+        .iter()
+        .filter(|p| lines.iter().any(|l| distance(**p, l) <= tol))
+        .count();
+    near as f64 / points.len().max(1) as f64
+}
+
+/// gnuplot's 3D grid: the base lines at the x and y tics and the back-wall lines at the z
+/// tics, on trazo's page where gnuplot's page has them (3D pages are placed as gnuplot's, so
+/// the pages are compared in page pixels, to 1.5 px).
+#[test]
+fn the_3d_grid_lies_where_gnuplots_does() {
+    for (name, grid) in [
+        ("axes-grid-3d", "set grid"),
+        ("axes-grid-3d-z", "set grid ztics xtics noytics"),
+    ] {
+        let script = format!("{grid}\nset xrange [-3:3]\nset yrange [-3:3]\nsplot sin(x)*cos(y)");
+        let Some((g, t, dir)) = both(name, &script) else {
+            return;
+        };
+        let theirs = paths(&g, "class=\"gridline\"");
+        // trazo's page is in mm on a 600 px wide view box.
+        let px = 96.0 / 25.4;
+        let ours: Vec<Line> = paths(&t, "label=\"grid\"")
+            .into_iter()
+            .map(|l| l.into_iter().map(|(x, y)| (x * px, y * px)).collect())
+            .collect();
+        assert!(!theirs.is_empty() && !ours.is_empty(), "{name}: grids");
+        let a = share_near(&samples(&ours, 2.0), &theirs, 1.5);
+        let b = share_near(&samples(&theirs, 2.0), &ours, 1.5);
+        eprintln!("{name}: {a:.3} of trazo's grid on gnuplot's, {b:.3} of gnuplot's on trazo's");
+        assert!(
+            a > 0.97 && b > 0.97,
+            "{name} ({}): {a:.3} / {b:.3}",
+            dir.display()
+        );
+    }
+    // The grid is dashed in its own layer.
+    let dir = common::scratch("axes-grid-3d-layer");
+    let out = Command::new(env!("CARGO_BIN_EXE_trazo"))
+        .current_dir(&dir)
+        .args(["gnuplot", "-e", "set grid; splot x*y", "-o", "t.svg"])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let svg = std::fs::read_to_string(dir.join("t.svg")).unwrap();
+    let group = svg
+        .split("<g ")
+        .find(|g| g.contains("label=\"grid\""))
+        .expect("a grid layer");
+    assert!(group.contains("stroke-dasharray"), "{group:.300}");
+}

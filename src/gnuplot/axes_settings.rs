@@ -133,9 +133,6 @@ impl Session {
     pub(super) fn note_unapplied_3d_axes(&mut self) {
         let s = &self.settings;
         let mut unapplied = Vec::new();
-        if s.axes.grid.is_on() {
-            unapplied.push("set grid");
-        }
         if s.axes.log.iter().any(Option::is_some) {
             unapplied.push("set logscale");
         }

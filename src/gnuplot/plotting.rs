@@ -949,6 +949,7 @@ impl Session {
             yrange: yr.both().or(any_function.then_some(y_fun)),
             zrange: zr.both(),
             ticslevel: s.ticslevel,
+            grid: s.axes.grid.clone(),
             contour: s.contour.map(|place| ContourOptions {
                 place,
                 levels: s.levels.clone(),

@@ -22,6 +22,7 @@ use crate::drawing::{Color, Drawing, PageSetup, Pen};
 use crate::error::{Error, Result};
 mod border;
 mod frame;
+mod grid3d;
 mod page;
 
 pub use frame::GnuplotFrame;
@@ -194,6 +195,9 @@ pub struct SplotOptions {
     pub axis_labels: [Option<(String, (f64, f64))>; 3],
     /// gnuplot's `set border N` (default 31), applied with gnuplot's placement.
     pub border: u32,
+    /// gnuplot's `set grid` (lines on the base plane and the back walls at the tics), with
+    /// gnuplot's placement; the layer `grid`, dashed.
+    pub grid: crate::plot::Grid,
 }
 
 impl Default for SplotOptions {
@@ -219,6 +223,7 @@ impl Default for SplotOptions {
             tics: Default::default(),
             axis_labels: Default::default(),
             border: border::DEFAULT_BORDER,
+            grid: crate::plot::Grid::default(),
         }
     }
 }
@@ -416,6 +421,9 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
     if options.axes {
         let gnuplot_tics = tic_steps.map(|steps| (steps, &options.tics));
         add_axes(&mut screen, &map, &options.pen, to_page, gnuplot_tics)?;
+        if let Some(steps) = tic_steps.filter(|_| options.grid.is_on()) {
+            add_grid(&mut screen, &map, &view, steps, options);
+        }
         if let (Some(f), Some(m)) = (frame, to_page) {
             let placement = AxisLabelPlacement {
                 scalers: f.scalers(page_w, page_h),
@@ -473,7 +481,7 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
     } else {
         all_visible(&screen)
     };
-    page_drawing(
+    let mut done = page_drawing(
         screen,
         &visible,
         map,
@@ -481,7 +489,50 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
         options,
         data_per_box_unit,
         to_page,
-    )
+    )?;
+    if let Some(layer) = done.drawing.layers.iter_mut().find(|l| l.name == GRID) {
+        layer.dash = options.grid.dash.clone();
+    }
+    Ok(done)
+}
+
+/// The layer of gnuplot's grid.
+const GRID: &str = "grid";
+
+/// gnuplot's grid (`set grid`) at the tics of the axes it names, in its own style.
+fn add_grid(
+    screen: &mut ScreenScene,
+    map: &BoxMap,
+    view: &View,
+    steps: [Option<TicStep>; 3],
+    options: &SplotOptions,
+) {
+    let ranges = [
+        (map.lo.x, map.hi.x),
+        (map.lo.y, map.hi.y),
+        (map.lo.z, map.hi.z),
+    ];
+    let mut majors: [Vec<f64>; 3] = Default::default();
+    let mut minors: [Vec<f64>; 3] = Default::default();
+    for k in 0..3 {
+        let (lo, hi) = ranges[k];
+        let auto = |a: f64, b: f64| steps[k].map_or_else(Vec::new, |s| s.tics(a, b));
+        let label = |v: f64| crate::plot::tick_label(v);
+        let t = &options.tics[k];
+        majors[k] = t
+            .tics(lo, hi, &auto, &label)
+            .into_iter()
+            .map(|(v, _)| v)
+            .collect();
+        if t.on {
+            minors[k] = crate::plot::minor_tics(t.minor, &majors[k], lo, hi, None);
+            minors[k].extend(t.minor_list.iter().filter(|v| **v >= lo && **v <= hi));
+        }
+    }
+    let style = screen.style(GRID, &options.grid.layer().pen);
+    for [p, q] in grid3d::grid_segments(map, view, &options.grid, &majors, &minors) {
+        screen.push_segment(p, q, [NO_FACE; 2], style);
+    }
 }
 
 #[allow(clippy::too_many_arguments)]
