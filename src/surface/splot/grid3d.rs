@@ -31,12 +31,15 @@ pub(super) fn grid_segments(
         [b.x, b.y, b.z][k]
     };
     let values = |k: usize| {
-        let major = grid.major[k].then_some(majors[k].as_slice()).unwrap_or(&[]);
-        let minor = grid.minor[k].then_some(minors[k].as_slice()).unwrap_or(&[]);
+        let pick = |on: bool, values: &'_ [f64]| if on { values.to_vec() } else { Vec::new() };
+        let (major, minor) = (
+            pick(grid.major[k], &majors[k]),
+            pick(grid.minor[k], &minors[k]),
+        );
         major
             .iter()
-            .chain(minor)
-            .map(move |v| to_box(k, *v))
+            .chain(&minor)
+            .map(|v| to_box(k, *v))
             .filter(|b| b.is_finite())
             .collect::<Vec<f64>>()
     };
