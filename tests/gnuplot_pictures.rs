@@ -593,3 +593,31 @@ fn tic_formats_print_as_gnuplots() {
         }
     }
 }
+
+/// `set xyplane at z` on a 3D page: the base plane at z = 0 cuts the box as gnuplot's does
+/// (the page overlays gnuplot's), and z = −2 below the range −1…1 is gnuplot's default
+/// ticslevel 0.5; the page of the default plane does not overlay gnuplot's z = 0 page.
+#[test]
+fn xyplane_at_overlays_gnuplots_pages() {
+    if !gnuplot_and_rsvg() {
+        return;
+    }
+    let surface = "set xrange [-3:3]\nset yrange [-3:3]\nsplot sin(x)*cos(y)\n";
+    let mut pages = Vec::new();
+    for at in ["0", "-2", "0.5"] {
+        let script = format!("set xyplane at {at}\n{surface}");
+        let (a, b, dir) = script_agreement(&format!("gp-xyplane-{at}"), &script);
+        eprintln!("xyplane at {at}: {a:.3} / {b:.3}");
+        assert!(a > 0.85 && b > 0.85, "xyplane at {at}: {a:.3} / {b:.3}");
+        pages.push(dir);
+    }
+    let (.., default) = script_agreement("gp-xyplane-default", surface);
+    let ours = coarse(&png_mask(&default.join("t.svg")), CELL);
+    let theirs = coarse(&png_mask(&pages[0].join("g.svg")), CELL);
+    let (a, b) = (
+        common::ink_agreement(&ours, &theirs),
+        common::ink_agreement(&theirs, &ours),
+    );
+    eprintln!("the default plane against gnuplot's z = 0 page: {a:.3} / {b:.3}");
+    assert!(a.min(b) < 0.75, "{a:.3} / {b:.3}");
+}

@@ -1,6 +1,7 @@
 //! The axis options of gnuplot's `set`/`unset` beyond the tics themselves ([`AxesSettings`]):
 //! `set grid [[no][m]xtics|ytics|ztics …] [front|back|layerdefault] [lt|lw|dt …]`,
-//! `set logscale [axes] [base]`, `set mxtics|mytics|mztics [N|default]` and their `unset`.
+//! `set logscale [axes] [base]`, `set mxtics|mytics|mztics [N|default]` and their `unset`;
+//! the ticslevel of `set ticslevel`/`set xyplane`, and `set xyplane at z`.
 
 use super::session::Session;
 use super::words::Cursor;
@@ -15,6 +16,8 @@ pub struct AxesSettings {
     pub grid: Grid,
     /// `set logscale`: the base of x, y and z when logarithmic.
     pub log: [Option<f64>; 3],
+    /// `set xyplane at z` (`None`: the plane follows `set ticslevel`).
+    pub xyplane_at: Option<f64>,
 }
 
 /// The axes a `set logscale` word names (`x`, `y`, `z`, `xy`, `xyz`, `x2`, `cb`, …): x, y, z
@@ -155,6 +158,17 @@ impl Session {
             );
             self.note(&text);
         }
+    }
+
+    /// A ticslevel (`set ticslevel t`, `set xyplane [relative] t`): −1 or more (−1 puts the
+    /// base plane at the top of the z range).
+    pub(super) fn ticslevel(&mut self, c: &mut Cursor<'_>) -> Result<f64> {
+        let at = c.offset();
+        let v = self.number(c, false)?;
+        if !(v.is_finite() && v >= -1.0) {
+            return Err(c.error_at(at, "expected a ticslevel of -1 or more").into());
+        }
+        Ok(v)
     }
 
     fn set_logscale(&mut self, c: &mut Cursor<'_>) -> Result<()> {

@@ -950,6 +950,7 @@ impl Session {
             zrange: zr.both(),
             ticslevel: s.ticslevel,
             grid: s.axes.grid.clone(),
+            xyplane_at: s.axes.xyplane_at,
             contour: s.contour.map(|place| ContourOptions {
                 place,
                 levels: s.levels.clone(),

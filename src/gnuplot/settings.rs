@@ -503,15 +503,23 @@ impl Session {
         } else if is("vi$ew") {
             self.view(c)?;
         } else if is("ticsl$evel") {
-            let v = self.number(c, false)?;
+            let v = self.ticslevel(c)?;
             self.settings.ticslevel = v;
+            self.settings.axes.xyplane_at = None;
         } else if is("xyp$lane") {
-            if c.eat("r$elative") {
-                let v = self.number(c, false)?;
-                self.settings.ticslevel = v;
+            // `at z` (a z value), or `[relative] t` (gnuplot's ticslevel).
+            if c.eat("at") {
+                let at = c.offset();
+                let z = self.number(c, false)?;
+                if !z.is_finite() {
+                    return Err(c.error_at(at, "expected a finite z").into());
+                }
+                self.settings.axes.xyplane_at = Some(z);
             } else {
-                c.rest();
-                self.note("set xyplane at: not supported; the base plane stays at ticslevel");
+                c.eat("r$elative");
+                let v = self.ticslevel(c)?;
+                self.settings.ticslevel = v;
+                self.settings.axes.xyplane_at = None;
             }
         } else if is("du$mmy") {
             let mut names = self.settings.dummy.clone();

@@ -58,9 +58,11 @@ impl BoxMap {
         self.lo.z - self.ticslevel * (self.hi.z - self.lo.z)
     }
 
-    /// Centre of the box from the base plane to the top, in box coordinates.
+    /// Centre of the box from the base plane (or the bottom of the z range, when the plane is
+    /// above it) to the top, in box coordinates.
     pub fn centre(&self) -> Point3 {
-        Point3::new(0.0, 0.0, -self.ticslevel * self.z_half())
+        // A base plane inside the z range (a negative ticslevel) adds nothing below it.
+        Point3::new(0.0, 0.0, -self.ticslevel.max(0.0) * self.z_half())
     }
 }
 
@@ -164,14 +166,16 @@ pub fn axes_with_tics(
             text,
         });
     }
-    // The z axis at the leftmost base corner, from the base plane to the top of the z range.
+    // The z axis at the leftmost base corner, from the base plane (or the bottom of the z range
+    // when the plane cuts the box) to the top of the z range.
     let left = corners
         .iter()
         .copied()
         .min_by(|a, b| screen_x(*a).total_cmp(&screen_x(*b)))
         .unwrap_or(corners[0]);
     let top = Point3::new(left.x, left.y, map.z_half());
-    out.segments.push([left, top]);
+    let floor = Point3::new(left.x, left.y, zb.min(-map.z_half()));
+    out.segments.push([floor, top]);
     let inward = Vector3::new(-left.x, -left.y, 0.0).normalize_or_zero();
     let z_seen = seen(left, top);
     for (v, text) in tics(2, map.lo.z, map.hi.z).into_iter().filter(|_| z_seen) {

@@ -45,6 +45,9 @@ pub fn border_segments(
 ) -> Vec<[Point3; 2]> {
     let [l, b, r, f] = named_corners(map, view);
     let (zb, zt) = (base_z(map), map.z_half());
+    // The verticals run from gnuplot's floor: the base, or the bottom of the z range when the
+    // base plane cuts the box (`set xyplane at` inside the range).
+    let floor = zb.min(-map.z_half());
     let at = |(x, y): (f64, f64), z: f64| Point3::new(x, y, z);
     let mut edges: Vec<(u32, [Point3; 2])> = vec![
         (1, [at(l, zb), at(f, zb)]),
@@ -54,10 +57,10 @@ pub fn border_segments(
     ];
     if surface_drawn {
         edges.extend([
-            (16, [at(l, zb), at(l, zt)]),
-            (32, [at(b, zb), at(b, zt)]),
-            (64, [at(r, zb), at(r, zt)]),
-            (128, [at(f, zb), at(f, zt)]),
+            (16, [at(l, floor), at(l, zt)]),
+            (32, [at(b, floor), at(b, zt)]),
+            (64, [at(r, floor), at(r, zt)]),
+            (128, [at(f, floor), at(f, zt)]),
             (256, [at(l, zt), at(b, zt)]),
             (512, [at(r, zt), at(b, zt)]),
             (1024, [at(l, zt), at(f, zt)]),

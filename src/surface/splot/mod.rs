@@ -163,6 +163,9 @@ pub struct SplotOptions {
     pub zrange: Option<(f64, f64)>,
     /// Base plane below the z range, in z ranges (gnuplot's default 0.5).
     pub ticslevel: f64,
+    /// gnuplot's `set xyplane at z`: the base plane at this z (instead of `ticslevel`); inside
+    /// the z range it cuts the box, as gnuplot draws it; above the range it is put at the top.
+    pub xyplane_at: Option<f64>,
     /// Contours, if any.
     pub contour: Option<ContourOptions>,
     /// Draw the base box, z axis, tics and labels.
@@ -211,6 +214,7 @@ impl Default for SplotOptions {
             yrange: None,
             zrange: None,
             ticslevel: 0.5,
+            xyplane_at: None,
             contour: None,
             axes: true,
             page: PageSetup::default(),
@@ -301,8 +305,14 @@ const PALETTE: [Color; 6] = [
 pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotted> {
     options.page.validate()?;
     options.view.validate()?;
-    if !(options.ticslevel.is_finite() && options.ticslevel >= 0.0) {
-        return Err(Error::invalid("ticslevel", "expected a number ≥ 0"));
+    if !(options.ticslevel.is_finite() && options.ticslevel >= -1.0) {
+        return Err(Error::invalid(
+            "ticslevel",
+            "expected a number ≥ -1 (-1: the base plane at the top of the z range)",
+        ));
+    }
+    if options.xyplane_at.is_some_and(|z| !z.is_finite()) {
+        return Err(Error::invalid("xyplane", "expected a finite z"));
     }
     let data = surfaces
         .iter()
@@ -326,16 +336,18 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
     let x = range_of(options.xrange, data.0.x, data.1.x, "x range", gnuplot)?;
     let y = range_of(options.yrange, data.0.y, data.1.y, "y range", gnuplot)?;
     let z = range_of(options.zrange, data.0.z, data.1.z, "z range", gnuplot)?;
-    // gnuplot fits the z range and the gap below it into the box height together.
+    let ticslevel = ticslevel_of(options, z);
+    // gnuplot fits the z range and the gap below it into the box height together (a plane
+    // inside the range adds no gap).
     let scale_z = match options.frame {
-        Some(_) => options.view.scale_z / (1.0 + options.ticslevel),
+        Some(_) => options.view.scale_z / (1.0 + ticslevel.max(0.0)),
         None => options.view.scale_z,
     };
     let map = BoxMap {
         lo: Point3::new(x.0, y.0, z.0),
         hi: Point3::new(x.1, y.1, z.1),
         scale_z,
-        ticslevel: options.ticslevel,
+        ticslevel,
         half: Vector3::ONE,
     };
     if options.scale.is_some() && options.frame.is_some() {
@@ -494,6 +506,15 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
         layer.dash = options.grid.dash.clone();
     }
     Ok(done)
+}
+
+/// The base plane's place in z ranges below the z range `z` (gnuplot's `ticslevel`): given,
+/// or from `set xyplane at` (graph3d.c's `base_z`), at most the top of the range.
+fn ticslevel_of(options: &SplotOptions, z: (f64, f64)) -> f64 {
+    match options.xyplane_at {
+        Some(at) if z.1 != z.0 => ((z.0 - at) / (z.1 - z.0)).max(-1.0),
+        _ => options.ticslevel,
+    }
 }
 
 /// The layer of gnuplot's grid.
