@@ -486,3 +486,48 @@ fn the_3d_grid_lies_where_gnuplots_does() {
         .expect("a grid layer");
     assert!(group.contains("stroke-dasharray"), "{group:.300}");
 }
+
+/// `set angles degrees`: the trigonometric functions print what gnuplot 5.4 prints, and a
+/// polar curve in degrees lies on gnuplot's.
+#[test]
+fn angles_in_degrees_as_gnuplots() {
+    if !common::tool("gnuplot") {
+        return;
+    }
+    let script = "set angles degrees\nprint sin(30), cos(120), tan(45), asin(0.5), acos(-1), \
+                  atan(1), atan2(1,-1), sin(pi)\nset angles radians\nprint sin(30)\n\
+                  set angles degrees\nreset\nprint sin(30)\n";
+    let dir = common::scratch("axes-angles");
+    std::fs::write(dir.join("a.gp"), script).unwrap();
+    let run = |program: &str, args: &[&str]| {
+        let out = Command::new(program)
+            .current_dir(&dir)
+            .args(args)
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{program}");
+        String::from_utf8_lossy(&out.stderr).to_string()
+    };
+    let theirs = run("gnuplot", &["a.gp"]);
+    let ours = run(env!("CARGO_BIN_EXE_trazo"), &["gnuplot", "a.gp"]);
+    let numbers = |text: &str| -> Vec<f64> {
+        text.split_whitespace()
+            .map(|w| w.parse::<f64>().expect("a number"))
+            .collect()
+    };
+    let (t, o) = (numbers(&theirs), numbers(&ours));
+    assert_eq!(t.len(), 10, "{theirs}");
+    assert_eq!(t.len(), o.len(), "gnuplot {theirs} trazo {ours}");
+    for (a, b) in t.iter().zip(&o) {
+        assert!(
+            (a - b).abs() <= 1e-6 * a.abs().max(1.0),
+            "gnuplot {theirs} trazo {ours}"
+        );
+    }
+    curve_agrees(
+        "axes-polar-degrees",
+        "set angles degrees\nset polar\nset grid\nset trange [0:360]\nset xrange [-1:2]\n\
+         set yrange [-1.5:1.5]\nplot 1+cos(t)",
+        0.004,
+    );
+}

@@ -621,3 +621,47 @@ fn xyplane_at_overlays_gnuplots_pages() {
     eprintln!("the default plane against gnuplot's z = 0 page: {a:.3} / {b:.3}");
     assert!(a.min(b) < 0.75, "{a:.3} / {b:.3}");
 }
+
+/// `set mapping spherical|cylindrical` (with `set angles degrees`): a sphere and a cylinder
+/// from two- and three-column data overlay gnuplot's pages; the same data read as Cartesian do
+/// not.
+#[test]
+fn mappings_overlay_gnuplots_pages() {
+    if !gnuplot_and_rsvg() {
+        return;
+    }
+    let mut sphere = String::from("$d << EOD\n");
+    for lat in (-60..=60).step_by(30) {
+        for lon in (0..=360).step_by(30) {
+            sphere.push_str(&format!("{lon} {lat}\n"));
+        }
+        sphere.push('\n');
+    }
+    sphere.push_str("EOD\n");
+    let mut cylinder = String::from("$d << EOD\n");
+    for z in 0..=4 {
+        for theta in (0..=360).step_by(30) {
+            cylinder.push_str(&format!("{theta} {z} 2\n"));
+        }
+        cylinder.push('\n');
+    }
+    cylinder.push_str("EOD\n");
+    let view = "set angles degrees\nset view equal xyz\nunset key\n";
+    for (name, data, mapping) in [
+        ("gp-mapping-spherical", &sphere, "spherical"),
+        ("gp-mapping-cylindrical", &cylinder, "cylindrical"),
+    ] {
+        let script = format!("{data}{view}set mapping {mapping}\nsplot $d with lines\n");
+        let (a, b, dir) = script_agreement(name, &script);
+        eprintln!("{mapping}: {a:.3} / {b:.3}");
+        assert!(a > 0.85 && b > 0.85, "{mapping}: {a:.3} / {b:.3}");
+        if mapping == "cylindrical" {
+            let plain = format!("{data}{view}splot $d with lines\n");
+            let (.., flat) = script_agreement("gp-mapping-cartesian", &plain);
+            let ours = coarse(&png_mask(&flat.join("t.svg")), CELL);
+            let theirs = coarse(&png_mask(&dir.join("g.svg")), CELL);
+            let a = common::ink_agreement(&ours, &theirs);
+            assert!(a < 0.7, "Cartesian data on gnuplot's cylinder: {a:.3}");
+        }
+    }
+}

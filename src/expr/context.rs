@@ -25,6 +25,9 @@ pub struct Options {
     /// Most nodes an expression may have after user functions are inlined (guards against
     /// definitions that double in size at each level). Default 1,000,000.
     pub max_nodes: usize,
+    /// gnuplot's `set angles degrees`: `sin`, `cos`, `tan` take degrees and `asin`, `acos`,
+    /// `atan`, `atan2`, `arg` give them (real arguments). Default radians.
+    pub degrees: bool,
 }
 
 impl Default for Options {
@@ -32,6 +35,7 @@ impl Default for Options {
         Options {
             max_depth: 64,
             max_nodes: 1_000_000,
+            degrees: false,
         }
     }
 }
@@ -91,6 +95,16 @@ fn is_ident(s: &str) -> bool {
 }
 
 impl Context {
+    /// Whether angles are in degrees (gnuplot's `set angles degrees`).
+    pub fn angles_degrees(&self) -> bool {
+        self.options.degrees
+    }
+
+    /// Angles in degrees (`true`) or radians for the expressions compiled from now on.
+    pub fn set_angles_degrees(&mut self, degrees: bool) {
+        self.options.degrees = degrees;
+    }
+
     /// A context with the constant `pi` and default [`Options`].
     pub fn new() -> Self {
         Self::with_options(Options::default())
@@ -483,7 +497,7 @@ impl Context {
                     vals.push(self.walk(a, env, rng, calls, depth + 1)?);
                 }
                 let all_int = vals.iter().all(|v| v.1);
-                if let Some(b) = builtins::builtin(name) {
+                if let Some(b) = super::angles::builtin_in(name, self.options.degrees) {
                     if b.arity() != vals.len() {
                         return Err(err(arity_message(name, b.arity(), vals.len())));
                     }
@@ -671,80 +685,82 @@ impl Expander<'_> {
         for a in args {
             vals.push(self.expand(a, scope, src, d)?);
         }
-        Ok(if let Some(b) = builtins::builtin(name) {
-            if b.arity() != vals.len() {
+        Ok(
+            if let Some(b) = super::angles::builtin_in(name, self.ctx.options.degrees) {
+                if b.arity() != vals.len() {
+                    return Err(Error::expression(
+                        src,
+                        e.column,
+                        arity_message(name, b.arity(), vals.len()),
+                    ));
+                }
+                let vals_int = vals.iter().all(Node::is_integer);
+                let mut v = vals.into_iter();
+                let mut next = || v.next().unwrap_or(Node::Num(f64::NAN));
+                match b {
+                    Builtin::F1(f) if matches!(name, "abs" | "sgn") && vals_int => {
+                        Node::f1_int(f, next())
+                    }
+                    Builtin::F1(f) => Node::f1(f, next()),
+                    Builtin::F1Int(f) => Node::f1_int(f, next()),
+                    Builtin::F2(f) => Node::f2(f, next(), next()),
+                    Builtin::F3(f) => Node::f3(f, next(), next(), next()),
+                    Builtin::Rand => Node::Rand(Box::new(next())),
+                }
+            } else if let Some(f) = self.ctx.funcs.get(name) {
+                if f.params.len() != vals.len() {
+                    return Err(Error::expression(
+                        src,
+                        e.column,
+                        arity_message(name, f.params.len(), vals.len()),
+                    ));
+                }
+                if self.calling.iter().any(|c| c == name) {
+                    // Recursion: the value program calls instead of inlining.
+                    return Err(self.need_values());
+                }
+                // Arguments are evaluated once (call by value): simple ones are substituted,
+                // the others stored in fresh slots.
+                if vals.iter().any(Node::mixed_type) {
+                    return Err(self.need_values());
+                }
+                let mut inner = Vec::with_capacity(vals.len());
+                let mut lets = Vec::new();
+                for (p, v) in f.params.iter().zip(vals) {
+                    match v {
+                        Node::Num(_) | Node::Int(_) | Node::Slot(_) | Node::IntSlot(_) => {
+                            inner.push((p.clone(), v))
+                        }
+                        _ => {
+                            let s = self.next_slot;
+                            self.next_slot += 1;
+                            let slot = if v.is_integer() {
+                                Node::IntSlot(s)
+                            } else {
+                                Node::Slot(s)
+                            };
+                            inner.push((p.clone(), slot));
+                            lets.push((s, v));
+                        }
+                    }
+                }
+                self.calling.push(name.to_string());
+                let mut body = self.expand(&f.body, &inner, &f.source, d + lets.len())?;
+                self.calling.pop();
+                for (s, v) in lets.into_iter().rev() {
+                    if matches!(body, Node::Num(_) | Node::Int(_)) && !has_rand(&v) {
+                        continue;
+                    }
+                    body = Node::Let(s, Box::new(v), Box::new(body));
+                }
+                body
+            } else {
                 return Err(Error::expression(
                     src,
                     e.column,
-                    arity_message(name, b.arity(), vals.len()),
+                    format!("unknown function `{name}`"),
                 ));
-            }
-            let vals_int = vals.iter().all(Node::is_integer);
-            let mut v = vals.into_iter();
-            let mut next = || v.next().unwrap_or(Node::Num(f64::NAN));
-            match b {
-                Builtin::F1(f) if matches!(name, "abs" | "sgn") && vals_int => {
-                    Node::f1_int(f, next())
-                }
-                Builtin::F1(f) => Node::f1(f, next()),
-                Builtin::F1Int(f) => Node::f1_int(f, next()),
-                Builtin::F2(f) => Node::f2(f, next(), next()),
-                Builtin::F3(f) => Node::f3(f, next(), next(), next()),
-                Builtin::Rand => Node::Rand(Box::new(next())),
-            }
-        } else if let Some(f) = self.ctx.funcs.get(name) {
-            if f.params.len() != vals.len() {
-                return Err(Error::expression(
-                    src,
-                    e.column,
-                    arity_message(name, f.params.len(), vals.len()),
-                ));
-            }
-            if self.calling.iter().any(|c| c == name) {
-                // Recursion: the value program calls instead of inlining.
-                return Err(self.need_values());
-            }
-            // Arguments are evaluated once (call by value): simple ones are substituted,
-            // the others stored in fresh slots.
-            if vals.iter().any(Node::mixed_type) {
-                return Err(self.need_values());
-            }
-            let mut inner = Vec::with_capacity(vals.len());
-            let mut lets = Vec::new();
-            for (p, v) in f.params.iter().zip(vals) {
-                match v {
-                    Node::Num(_) | Node::Int(_) | Node::Slot(_) | Node::IntSlot(_) => {
-                        inner.push((p.clone(), v))
-                    }
-                    _ => {
-                        let s = self.next_slot;
-                        self.next_slot += 1;
-                        let slot = if v.is_integer() {
-                            Node::IntSlot(s)
-                        } else {
-                            Node::Slot(s)
-                        };
-                        inner.push((p.clone(), slot));
-                        lets.push((s, v));
-                    }
-                }
-            }
-            self.calling.push(name.to_string());
-            let mut body = self.expand(&f.body, &inner, &f.source, d + lets.len())?;
-            self.calling.pop();
-            for (s, v) in lets.into_iter().rev() {
-                if matches!(body, Node::Num(_) | Node::Int(_)) && !has_rand(&v) {
-                    continue;
-                }
-                body = Node::Let(s, Box::new(v), Box::new(body));
-            }
-            body
-        } else {
-            return Err(Error::expression(
-                src,
-                e.column,
-                format!("unknown function `{name}`"),
-            ));
-        })
+            },
+        )
     }
 }

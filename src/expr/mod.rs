@@ -47,6 +47,7 @@
 //! [`Compiled::eval`] starts from the standard seeds at each call, so it is a pure function and
 //! results never depend on the thread count. See [`Rng`] for gnuplot's seeding semantics.
 
+mod angles;
 mod builtins;
 mod compiled;
 mod context;

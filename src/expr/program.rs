@@ -226,11 +226,18 @@ impl Builder<'_> {
                 for a in args {
                     self.emit(a, params, src, caller)?;
                 }
-                if let Some(b) = super::builtins::builtin(name) {
+                let degrees = self.ctx.angles_degrees();
+                if let Some(b) = super::angles::builtin_in(name, degrees) {
                     if b.arity() != args.len() {
                         return Err(err(arity_message(name, b.arity(), args.len())));
                     }
-                    let f = value::value_fn(name, b);
+                    // In degrees the real version stands for the complex one.
+                    let as_value = if degrees && super::angles::takes_angles(name) {
+                        ""
+                    } else {
+                        name
+                    };
+                    let f = value::value_fn(as_value, b);
                     self.uses_rand |= matches!(f, ValueFn::Rand);
                     self.push(VOp::Fn(ValueFnOp(f)));
                 } else if let Some(arity) = self.ctx.function_arity(name) {

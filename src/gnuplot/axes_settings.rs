@@ -1,7 +1,9 @@
 //! The axis options of gnuplot's `set`/`unset` beyond the tics themselves ([`AxesSettings`]):
 //! `set grid [[no][m]xtics|ytics|ztics …] [front|back|layerdefault] [lt|lw|dt …]`,
 //! `set logscale [axes] [base]`, `set mxtics|mytics|mztics [N|default]` and their `unset`;
-//! the ticslevel of `set ticslevel`/`set xyplane`, and `set xyplane at z`.
+//! the ticslevel of `set ticslevel`/`set xyplane`, and `set xyplane at z`; `set angles
+//! degrees|radians` (the expression context's flag, polar plots, mappings) and `set mapping
+//! cartesian|spherical|cylindrical` (`splot` data).
 
 use super::session::Session;
 use super::words::Cursor;
@@ -18,6 +20,70 @@ pub struct AxesSettings {
     pub log: [Option<f64>; 3],
     /// `set xyplane at z` (`None`: the plane follows `set ticslevel`).
     pub xyplane_at: Option<f64>,
+    /// `set angles degrees` (`false`: radians).
+    pub degrees: bool,
+    /// `set mapping`: how `splot` reads the three columns of data.
+    pub mapping: Mapping,
+}
+
+/// gnuplot's `set mapping`: data columns of `splot` as coordinates.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Mapping {
+    /// x, y, z.
+    #[default]
+    Cartesian,
+    /// θ (longitude), φ (latitude), r: `x = r cos θ cos φ`, `y = r sin θ cos φ`, `z = r sin φ`
+    /// (two columns: r = 1).
+    Spherical,
+    /// θ, z, r: `x = r cos θ`, `y = r sin θ`, `z = z`.
+    Cylindrical,
+}
+
+impl AxesSettings {
+    /// An angle in the current units (`set angles`) in radians.
+    pub fn radians(&self, angle: f64) -> f64 {
+        if self.degrees {
+            angle.to_radians()
+        } else {
+            angle
+        }
+    }
+
+    /// The point of `splot` data columns `v` (two or more values) under `set mapping`; `None`
+    /// for a Cartesian point with fewer than three.
+    pub fn mapped(&self, v: &[f64]) -> Option<[f64; 3]> {
+        match (self.mapping, v) {
+            (Mapping::Cartesian, [x, y, z, ..]) => Some([*x, *y, *z]),
+            (Mapping::Spherical, [theta, phi, rest @ ..]) => {
+                let r = rest.first().copied().unwrap_or(1.0);
+                let (t, p) = (self.radians(*theta), self.radians(*phi));
+                Some([r * t.cos() * p.cos(), r * t.sin() * p.cos(), r * p.sin()])
+            }
+            (Mapping::Cylindrical, [theta, z, r, ..]) => {
+                let t = self.radians(*theta);
+                Some([r * t.cos(), r * t.sin(), *z])
+            }
+            _ => None,
+        }
+    }
+
+    /// `splot` data blocks as x, y, z points under `set mapping` (Cartesian ones as read).
+    pub(super) fn mapped_blocks(
+        &self,
+        blocks: Vec<Vec<super::data::Values>>,
+    ) -> Vec<Vec<super::data::Values>> {
+        if self.mapping == Mapping::Cartesian {
+            return blocks;
+        }
+        blocks
+            .into_iter()
+            .map(|b| {
+                b.into_iter()
+                    .map(|v| v.and_then(|v| self.mapped(&v)).map(|p| p.to_vec()))
+                    .collect()
+            })
+            .collect()
+    }
 }
 
 /// The axes a `set logscale` word names (`x`, `y`, `z`, `xy`, `xyz`, `x2`, `cb`, …): x, y, z
@@ -73,6 +139,31 @@ impl Session {
             self.set_grid(c)?;
         } else if is("log$scale") {
             self.set_logscale(c)?;
+        } else if is("an$gles") {
+            let degrees = if c.eat("d$egrees") {
+                true
+            } else if c.eat("r$adians") || c.at_end() {
+                false
+            } else {
+                return Err(c.error("expected degrees or radians").into());
+            };
+            c.expect_end()?;
+            self.settings.axes.degrees = degrees;
+            self.ctx.set_angles_degrees(degrees);
+        } else if is("map$ping") {
+            let mapping = if c.eat("ca$rtesian") || c.at_end() {
+                Mapping::Cartesian
+            } else if c.eat("s$pherical") {
+                Mapping::Spherical
+            } else if c.eat("cy$lindrical") {
+                Mapping::Cylindrical
+            } else {
+                return Err(c
+                    .error("expected cartesian, spherical or cylindrical")
+                    .into());
+            };
+            c.expect_end()?;
+            self.settings.axes.mapping = mapping;
         } else if let Some(k) = minor_axis(word) {
             let minor = if c.at_end() {
                 MinorTics::Auto
@@ -122,6 +213,13 @@ impl Session {
                     self.settings.axes.log[k] = None;
                 }
             }
+        } else if is("an$gles") {
+            c.expect_end()?;
+            self.settings.axes.degrees = false;
+            self.ctx.set_angles_degrees(false);
+        } else if is("map$ping") {
+            c.expect_end()?;
+            self.settings.axes.mapping = Mapping::Cartesian;
         } else if let Some(k) = minor_axis(word) {
             c.expect_end()?;
             self.settings.tics[k].minor = MinorTics::Off;
@@ -336,6 +434,29 @@ fn is_grid_option(c: &Cursor<'_>) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn mappings_as_gnuplots_formulas() {
+        let mut a = AxesSettings {
+            mapping: Mapping::Spherical,
+            degrees: true,
+            ..AxesSettings::default()
+        };
+        let close = |p: [f64; 3], q: [f64; 3]| p.iter().zip(q).all(|(a, b)| (a - b).abs() < 1e-12);
+        // Longitude 90°, latitude 0°, r 2: on the y axis; latitude 90°: the north pole.
+        assert!(close(a.mapped(&[90.0, 0.0, 2.0]).unwrap(), [0.0, 2.0, 0.0]));
+        assert!(close(a.mapped(&[0.0, 90.0]).unwrap(), [0.0, 0.0, 1.0]));
+        a.mapping = Mapping::Cylindrical;
+        a.degrees = false;
+        let half_turn = std::f64::consts::PI;
+        assert!(close(
+            a.mapped(&[half_turn, 5.0, 2.0]).unwrap(),
+            [-2.0, 0.0, 5.0]
+        ));
+        assert!(a.mapped(&[1.0, 2.0]).is_none());
+        a.mapping = Mapping::Cartesian;
+        assert_eq!(a.mapped(&[1.0, 2.0, 3.0, 4.0]), Some([1.0, 2.0, 3.0]));
+    }
 
     #[test]
     fn logscale_axis_words() {

@@ -640,10 +640,12 @@ impl Session {
                     plot = match (s.polar, compiled.as_slice()) {
                         (true, [r]) => {
                             let (r1, r2) = (eval(r), eval(r));
+                            // The angle t in the units of `set angles`.
+                            let k = s.axes.radians(1.0);
                             plot.with_parametric(
                                 title,
-                                move |t| r1(t) * t.cos(),
-                                move |t| r2(t) * t.sin(),
+                                move |t| r1(t) * (k * t).cos(),
+                                move |t| r2(t) * (k * t).sin(),
                             )
                         }
                         (_, [f]) => plot.with_function(title, eval(f)),
@@ -727,7 +729,8 @@ impl Session {
                 .into_iter()
                 .map(|(t, _)| {
                     let rv = r.eval_with(&[t], &mut rng);
-                    (rv * t.cos(), rv * t.sin())
+                    let a = s.axes.radians(t);
+                    (rv * a.cos(), rv * a.sin())
                 })
                 .collect(),
             [f] => sample(
@@ -840,16 +843,25 @@ impl Session {
                     every,
                     ..
                 } => {
-                    let mut cols = using.clone().unwrap_or_else(|| default_columns(file, 3));
+                    let spherical = s.axes.mapping == super::axes_settings::Mapping::Spherical;
+                    let wanted = if spherical && first_row_width(file) == Some(2) {
+                        2
+                    } else {
+                        3
+                    };
+                    let mut cols = using
+                        .clone()
+                        .unwrap_or_else(|| default_columns(file, wanted));
                     if cols.len() == 1 {
                         cols.splice(0..0, [Column::Field(0), Column::Block]);
                     }
-                    if cols.len() < 3 {
+                    if cols.len() < 3 && !(spherical && cols.len() == 2) {
                         return Err(c
                             .error_at(item.at, "splot of data needs three columns: using X:Y:Z")
                             .into());
                     }
                     let blocks = read_columns(file, *index, every, &cols).map_err(bad)?;
+                    let blocks = s.axes.mapped_blocks(blocks);
                     let grid = grid_from_blocks(&blocks).map_err(bad)?;
                     Box::new(move |_, _| Ok(grid.clone()))
                 }
@@ -985,6 +997,12 @@ impl Session {
 const TITLE_SIZE: f64 = 2.3;
 
 /// Writes `title` centred on `at` (gnuplot's title position), in stroke text.
+/// The number of fields on the first data line of `file`.
+fn first_row_width(file: &super::data::DataFile) -> Option<usize> {
+    let row = file.indexes.first()?.first()?.first()?;
+    Some(row.fields.len())
+}
+
 fn add_title(drawing: &mut crate::drawing::Drawing, title: &str, at: Point2) -> Result<()> {
     use crate::text::{Anchor, StrokeFont};
     let strokes = StrokeFont::roman_simplex().layout(title, TITLE_SIZE, at, Anchor::CENTRE, 0.0)?;

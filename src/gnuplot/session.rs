@@ -279,6 +279,7 @@ impl Session {
             c.eat("s$ession");
             c.expect_end()?;
             self.settings.reset();
+            self.ctx.set_angles_degrees(false);
             self.labels.clear();
             self.arrows.clear();
         } else if is("pa$use") {

@@ -277,7 +277,6 @@ const NOT_DRAWN: &[&str] = &[
     "ttics",
     "theta",
     "ra$xis",
-    "mapping",
     "offs$ets",
     "locale",
     "mouse",
@@ -290,7 +289,6 @@ const NOT_DRAWN: &[&str] = &[
     "minus$sign",
     "overflow",
     "histogram",
-    "angles",
     "xda$ta",
     "yda$ta",
     "timef$mt",
@@ -1043,6 +1041,8 @@ fn unset_knows(word: &str) -> bool {
         "mxt$ics",
         "myt$ics",
         "mzt$ics",
+        "an$gles",
+        "map$ping",
     ];
     range_name(word).is_some()
         || super::tics::tics_axes(word).is_some()
