@@ -665,3 +665,28 @@ fn mappings_overlay_gnuplots_pages() {
         }
     }
 }
+
+/// `set logscale` on 3D pages: a log z (tics at the powers of ten) and log x and y (sampled
+/// evenly in their logarithms) overlay gnuplot's pages; the same surface on linear axes does
+/// not overlay gnuplot's log z page.
+#[test]
+fn log_axes_on_3d_pages_overlay_gnuplots() {
+    if !gnuplot_and_rsvg() {
+        return;
+    }
+    let log_z = "set logscale z\nsplot [-3:3] [-3:3] x**2*y**2 + 2\n";
+    let (a, b, dir) = script_agreement("gp-log-3d-z", log_z);
+    eprintln!("log z: {a:.3} / {b:.3}");
+    assert!(a > 0.85 && b > 0.85, "log z: {a:.3} / {b:.3}");
+    let (a, b, _) = script_agreement(
+        "gp-log-3d-xy",
+        "set logscale xy\nset zrange [0:10000]\nsplot [1:100] [1:100] x*y\n",
+    );
+    eprintln!("log x y: {a:.3} / {b:.3}");
+    assert!(a > 0.85 && b > 0.85, "log x y: {a:.3} / {b:.3}");
+    let (.., linear) = script_agreement("gp-log-3d-linear", "splot [-3:3] [-3:3] x**2*y**2 + 2\n");
+    let ours = coarse(&png_mask(&linear.join("t.svg")), CELL);
+    let theirs = coarse(&png_mask(&dir.join("g.svg")), CELL);
+    let a = common::ink_agreement(&ours, &theirs);
+    assert!(a < 0.75, "a linear z on gnuplot's log z page: {a:.3}");
+}

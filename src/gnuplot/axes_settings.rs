@@ -234,9 +234,6 @@ impl Session {
     pub(super) fn note_unapplied_3d_axes(&mut self) {
         let s = &self.settings;
         let mut unapplied = Vec::new();
-        if s.axes.log.iter().any(Option::is_some) {
-            unapplied.push("set logscale");
-        }
         let minor_set = |t: &crate::plot::AxisTics| {
             !matches!(t.minor, MinorTics::Default | MinorTics::Off) || !t.minor_list.is_empty()
         };

@@ -28,6 +28,7 @@
 mod annotations;
 mod axes_settings;
 mod data;
+mod log3d;
 mod output;
 mod plotting;
 mod script;

@@ -810,8 +810,14 @@ impl Session {
                     let names = [dummy[0].as_str(), dummy[1].as_str()];
                     let (text, at) = &exprs[0];
                     let f = self.compile(c, text, *at, &names)?;
+                    let log = [s.axes.log[0], s.axes.log[1]];
                     Box::new(move |nx, ny| {
-                        SurfaceGrid::function(|a, b| f.eval(&[a, b]), x_fun, y_fun, nx, ny)
+                        let z = |a: f64, b: f64| f.eval(&[a, b]);
+                        if log.iter().any(Option::is_some) {
+                            // gnuplot samples a log axis evenly in its logarithm.
+                            return super::log3d::log_sampled(&z, x_fun, y_fun, log, (nx, ny));
+                        }
+                        SurfaceGrid::function(z, x_fun, y_fun, nx, ny)
                     })
                 }
                 Source::Functions(exprs) => {
@@ -942,7 +948,7 @@ impl Session {
         } else {
             s.view
         };
-        let options = SplotOptions {
+        let mut options = SplotOptions {
             view,
             equal: s.view_equal,
             tics: s.tics.clone(),
@@ -975,6 +981,33 @@ impl Session {
             key,
             ..SplotOptions::default()
         };
+        let log = s.axes.log;
+        if log.iter().any(Option::is_some) {
+            let located = |e: Error| Error::from(c.error_at(c.start, e.to_string()));
+            surfaces = super::log3d::log_surfaces(&surfaces, log).map_err(located)?;
+            let names = ["x range", "y range", "z range"];
+            for (k, base) in log.iter().enumerate() {
+                let Some(base) = *base else { continue };
+                let fixed = [
+                    &mut options.xrange,
+                    &mut options.yrange,
+                    &mut options.zrange,
+                ];
+                let data =
+                    super::log3d::extent(&surfaces, k).map(|(a, b)| (base.powf(a), base.powf(b)));
+                let range =
+                    super::log3d::log_range(names[k], *fixed[k], data, base).map_err(located)?;
+                *[
+                    &mut options.xrange,
+                    &mut options.yrange,
+                    &mut options.zrange,
+                ][k] = Some(range);
+                options.tics[k] = super::log3d::log_tics(&s.tics[k], range.0, range.1, base);
+            }
+            if log[2].is_some() && s.contour.is_some() {
+                self.note("contours on a log z axis: levels are chosen in log z");
+            }
+        }
         let plot = splot(&surfaces, &options)
             .map_err(|e| Error::from(c.error_at(c.start, e.to_string())))?;
         let mut drawing = plot.drawing.clone();

@@ -52,7 +52,7 @@ pub(crate) use gnuplot_tics::{gnuplot_autoscale, widened, TicStep};
 pub use gnuplot_tics::{AxisTics, TicLook, TicSeries};
 pub use grid::Grid;
 pub use log_minor::MinorTics;
-pub(crate) use log_minor::{log_autoscale, log_major_tics, minor_tics, power};
+pub(crate) use log_minor::{log_autoscale, log_major_tics, log_of, minor_tics, power};
 pub use marks::{mark, CurveStyle};
 pub use plot2d::{Aspect, Plot2d, PlotDrawing, DEFAULT_T_RANGE, DEFAULT_X_RANGE};
 pub use sampler::{Sampler, MAX_REFINE_EVALS, MAX_SAMPLES};
