@@ -15,7 +15,7 @@ use std::process::Command;
 type Line = Vec<(f64, f64)>;
 
 /// The polylines of the `d` attribute `d` (absolute `M` and `L` commands, numbers separated by
-/// spaces or commas, a command letter glued to its first number).
+/// spaces or commas, a command letter glued to its first number; other commands end a line).
 fn parse_d(d: &str) -> Vec<Line> {
     let mut lines: Vec<Line> = Vec::new();
     let spaced: String = d
@@ -45,7 +45,11 @@ fn parse_d(d: &str) -> Vec<Line> {
                 lines.push(Vec::new());
             }
             "L" => flush(&mut numbers, &mut lines),
-            w => numbers.push(w.parse::<f64>().expect("a number in path data")),
+            // A close (`z`) or another command ends the numbers of this polyline.
+            w => match w.parse::<f64>() {
+                Ok(v) => numbers.push(v),
+                Err(_) => flush(&mut numbers, &mut lines),
+            },
         }
     }
     flush(&mut numbers, &mut lines);
@@ -68,9 +72,9 @@ fn paths(svg: &str, mark: &str) -> Vec<Line> {
         } else if tag.starts_with("</g") {
             group = "";
         } else if tag.starts_with("<path") && (tag.contains(mark) || group.contains(mark)) {
-            for quote in ["d='", "d=\""] {
+            for quote in [" d='", " d=\""] {
                 if let Some(at) = tag.find(quote) {
-                    let body = &tag[at + 3..];
+                    let body = &tag[at + 4..];
                     let close = body.find(['\'', '"']).unwrap_or(body.len());
                     out.extend(parse_d(&body[..close]));
                 }
@@ -530,4 +534,158 @@ fn angles_in_degrees_as_gnuplots() {
          set yrange [-1.5:1.5]\nplot 1+cos(t)",
         0.004,
     );
+}
+
+/// The length of a polyline.
+fn length(line: &Line) -> f64 {
+    line.windows(2)
+        .map(|w| ((w[1].0 - w[0].0).powi(2) + (w[1].1 - w[0].1).powi(2)).sqrt())
+        .sum()
+}
+
+/// 3D tic marks as gnuplot draws them (graph3d.c's tic callbacks): lengths from its tic and
+/// scalers, mirrored on the far edges of the base, on a map too, out and scaled, minor ones:
+/// gnuplot's short black paths (its tic marks) lie on trazo's axes layer and trazo's axes
+/// layer on gnuplot's black ink, in page pixels to 1.5 px.
+#[test]
+fn three_d_tic_marks_lie_where_gnuplots_do() {
+    let surface = "set xrange [-3:3]\nset yrange [-3:3]\nsplot sin(x)*cos(y)";
+    for (name, settings) in [
+        ("axes-3d-tics", ""),
+        ("axes-3d-map", "set view map\n"),
+        ("axes-3d-out", "set xtics out scale 2\nset ytics nomirror\n"),
+        ("axes-3d-minor", "set mxtics 4\nset mztics 2\n"),
+        ("axes-3d-logz", "set logscale z\nset zrange [0.01:10]\n"),
+    ] {
+        let Some((g, t, dir)) = both(name, &format!("{settings}{surface}")) else {
+            return;
+        };
+        let black = paths(&g, "stroke='black'");
+        let marks: Vec<Line> = black
+            .iter()
+            .filter(|l| l.len() == 2 && length(l) < 25.0)
+            .cloned()
+            .collect();
+        let px = 96.0 / 25.4;
+        let ours: Vec<Line> = paths(&t, "label=\"axes\"")
+            .into_iter()
+            .map(|l| l.into_iter().map(|(x, y)| (x * px, y * px)).collect())
+            .collect();
+        assert!(
+            marks.len() > 10 && !ours.is_empty(),
+            "{name}: {} marks",
+            marks.len()
+        );
+        let a = share_near(&samples(&marks, 1.0), &ours, 1.5);
+        let b = share_near(&samples(&ours, 2.0), &black, 1.5);
+        eprintln!(
+            "{name}: {:.3} of gnuplot's {} marks on trazo's axes, {b:.3} of trazo's axes on gnuplot's",
+            a,
+            marks.len()
+        );
+        assert!(
+            a > 0.95 && b > 0.95,
+            "{name} ({}): {a:.3} / {b:.3}",
+            dir.display()
+        );
+    }
+}
+
+/// gnuplot's text anchors on its svg page: `(x, y, anchor, text)` for every `<text>` whose
+/// group is translated to `x, y` with `text-anchor` start, middle or end (y the baseline).
+fn gnuplot_texts(svg: &str) -> Vec<(f64, f64, String, String)> {
+    let mut out = Vec::new();
+    for part in svg.split("<g transform=\"translate(").skip(1) {
+        let Some((xy, rest)) = part.split_once(')') else {
+            continue;
+        };
+        let Some((x, y)) = xy.split_once(',') else {
+            continue;
+        };
+        let anchor = rest
+            .split("text-anchor=\"")
+            .nth(1)
+            .and_then(|r| r.split('"').next())
+            .unwrap_or("start");
+        let text = rest
+            .split("<tspan")
+            .nth(1)
+            .and_then(|r| r.split_once('>'))
+            .and_then(|(_, r)| r.split('<').next())
+            .unwrap_or("");
+        if let (Ok(x), Ok(y)) = (x.parse(), y.parse()) {
+            out.push((x, y, anchor.to_string(), text.to_string()));
+        }
+    }
+    out
+}
+
+/// 3D tic labels where gnuplot writes them: for each of gnuplot's numeric tic labels, trazo's
+/// stroke text in a window at gnuplot's anchor has its centre, left or right edge (as the
+/// anchor is middle, start or end) within 3 px of it (5 px past the font's side bearing) and
+/// its baseline within 3 px.
+#[test]
+fn three_d_tic_labels_stand_where_gnuplots_do() {
+    let surface = "set xrange [-3:3]\nset yrange [-3:3]\nsplot sin(x)*cos(y)";
+    for (name, settings) in [
+        ("axes-3d-labels", ""),
+        ("axes-3d-labels-map", "set view map\n"),
+        ("axes-3d-labels-view", "set view 70, 140\n"),
+        (
+            "axes-3d-labels-out",
+            "set xtics out\nset ztics offset -1,0\n",
+        ),
+    ] {
+        let Some((g, t, dir)) = both(name, &format!("{settings}{surface}\n")) else {
+            return;
+        };
+        let px = 96.0 / 25.4;
+        let ink: Vec<(f64, f64)> = paths(&t, "label=\"labels\"")
+            .into_iter()
+            .flatten()
+            .map(|(x, y)| (x * px, y * px))
+            .collect();
+        let mut checked = 0;
+        for (x, y, anchor, text) in gnuplot_texts(&g) {
+            if text.trim().parse::<f64>().is_err() {
+                continue;
+            }
+            // The label's ink: a window round the anchor as wide as the text.
+            let width = 7.0 * text.trim().len() as f64 + 4.0;
+            let (x0, x1) = match anchor.as_str() {
+                "middle" => (x - width / 2.0, x + width / 2.0),
+                "end" => (x - width, x + 4.0),
+                _ => (x - 4.0, x + width),
+            };
+            let inside: Vec<&(f64, f64)> = ink
+                .iter()
+                .filter(|p| p.0 >= x0 && p.0 <= x1 && p.1 >= y - 11.0 && p.1 <= y + 4.0)
+                .collect();
+            assert!(
+                !inside.is_empty(),
+                "{name} ({}): no label `{text}` at {x}, {y}",
+                dir.display()
+            );
+            let (l, r) = inside
+                .iter()
+                .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.0), b.max(p.0)));
+            let bottom = inside.iter().map(|p| p.1).fold(f64::MIN, f64::max);
+            let reference = match anchor.as_str() {
+                "middle" => 0.5 * (l + r),
+                "end" => r,
+                _ => l,
+            };
+            // The stroke font's side bearings (about 1 mm at this size) sit between a left or
+            // right anchor and the ink.
+            let slack = if anchor == "middle" { 3.0 } else { 5.0 };
+            assert!(
+                (reference - x).abs() < slack && (bottom - y).abs() < 3.0,
+                "{name} ({}): `{text}` at {reference:.1}, {bottom:.1}; gnuplot's at {x}, {y} ({anchor})",
+                dir.display()
+            );
+            checked += 1;
+        }
+        eprintln!("{name}: {checked} tic labels where gnuplot's are");
+        assert!(checked >= 10, "{name}: {checked}");
+    }
 }

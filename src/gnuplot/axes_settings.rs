@@ -229,29 +229,16 @@ impl Session {
         Ok(true)
     }
 
-    /// The note of a `splot` for the axis settings 3D pages do not apply yet: the grid, log
-    /// axes, minor tics and tic looks.
+    /// The note of a `splot` for the tic looks 3D pages do not apply: turned labels and tics
+    /// on the zero axis.
     pub(super) fn note_unapplied_3d_axes(&mut self) {
-        let s = &self.settings;
-        let mut unapplied = Vec::new();
-        let minor_set = |t: &crate::plot::AxisTics| {
-            !matches!(t.minor, MinorTics::Default | MinorTics::Off) || !t.minor_list.is_empty()
-        };
-        if s.tics.iter().any(minor_set) {
-            unapplied.push("minor tics");
-        }
-        if s.tics
+        let unapplied = self
+            .settings
+            .tics
             .iter()
-            .any(|t| t.look != crate::plot::TicLook::default())
-        {
-            unapplied.push("tic looks (in/out, scale, rotate, offset, axis)");
-        }
-        if !unapplied.is_empty() {
-            let text = format!(
-                "{}: not drawn on 3D pages by trazo yet",
-                unapplied.join(", ")
-            );
-            self.note(&text);
+            .any(|t| t.on && (t.look.rotate != 0.0 || t.look.on_axis));
+        if unapplied {
+            self.note("set tics rotate/axis: not drawn on 3D pages by trazo yet");
         }
     }
 

@@ -115,14 +115,19 @@ pub(super) fn log_tics(tics: &AxisTics, lo: f64, hi: f64, base: f64) -> AxisTics
             list.push((l, Some(text.clone().unwrap_or_else(|| label(*v)))));
         }
     }
+    // gnuplot's minor tics of the log axis (2…9 × 10^k by default), at their logarithms.
+    let majors = log_major_tics(vlo, vhi, base);
+    let minor = crate::plot::minor_tics(tics.minor, &majors, vlo, vhi, Some(base));
     AxisTics {
         series: None,
         list,
         add: false,
         format: None,
+        minor: crate::plot::MinorTics::Off,
         minor_list: tics
             .minor_list
             .iter()
+            .chain(&minor)
             .filter_map(|v| log_of(*v, base))
             .collect(),
         ..tics.clone()

@@ -73,6 +73,9 @@ pub struct TicLabel {
     pub at: Point3,
     /// Box-space direction (from the tic) the label is pushed along, once projected.
     pub outward: Vector3,
+    /// The box-space vector across the base from the tic's edge to the far one (gnuplot places
+    /// x and y labels by it); zero for z tics.
+    pub across: Vector3,
     /// The text.
     pub text: String,
 }
@@ -103,12 +106,53 @@ pub fn axes(map: &BoxMap, view: &View) -> Axes {
     })
 }
 
+/// How the tic marks of a 3D page are drawn: trazo's own short marks ([`TicGeometry::default`])
+/// or gnuplot's ([`TicGeometry::gnuplot`], graph3d.c's tic callbacks).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct TicGeometry {
+    /// An x or y mark's length as a fraction of the box's width across (`None`: trazo's fixed
+    /// length in box units): gnuplot's `v_tic / xyscaler`.
+    pub across: Option<f64>,
+    /// Length of a z mark in box units along the screen's x (`None`: trazo's, toward the box).
+    pub z_right: Option<f64>,
+    /// In or out and the major/minor scales of x, y and z.
+    pub looks: [crate::plot::TicLook; 3],
+    /// Marks repeated on the far edge of the base for x and y (`mirror`, gnuplot's default).
+    pub mirror: [bool; 2],
+    /// Minor tic values of x, y and z.
+    pub minor: [Vec<f64>; 3],
+}
+
+impl TicGeometry {
+    /// gnuplot's marks for tics `v_tic` long (mm) on a page whose `xscaler`, `yscaler` (mm)
+    /// and view scale are given: x and y marks `v_tic / xyscaler` of the width across the
+    /// base, z marks `h_tic` along the screen's x.
+    pub fn gnuplot(tic: f64, scalers: (f64, f64), scale: f64) -> Self {
+        let xyscaler = (scalers.0 * scalers.1).sqrt();
+        Self {
+            across: Some(tic / xyscaler),
+            z_right: Some(tic / (scalers.0 * 0.5 * scale)),
+            ..Self::default()
+        }
+    }
+}
+
 /// [`axes`] with the tics of each range, values and labels, given by `tics(axis, min, max)`
 /// (axis 0, 1, 2 for x, y, z).
 pub fn axes_with_tics(
     map: &BoxMap,
     view: &View,
     tics: &dyn Fn(usize, f64, f64) -> Vec<(f64, String)>,
+) -> Axes {
+    axes_with_geometry(map, view, tics, &TicGeometry::default())
+}
+
+/// [`axes_with_tics`] with marks drawn as `geometry` says.
+pub fn axes_with_geometry(
+    map: &BoxMap,
+    view: &View,
+    tics: &dyn Fn(usize, f64, f64) -> Vec<(f64, String)>,
+    geometry: &TicGeometry,
 ) -> Axes {
     let zb = -(1.0 + 2.0 * map.ticslevel) * map.z_half();
     let (hx, hy) = (map.half.x, map.half.y);
@@ -139,32 +183,57 @@ pub fn axes_with_tics(
     };
     let x_seen = seen(Point3::new(-hx, 0.0, zb), Point3::new(hx, 0.0, zb));
     let y_seen = seen(Point3::new(0.0, -hy, zb), Point3::new(0.0, hy, zb));
+    // The mark of axis `k` at `at` reaching across the base by `across` (the vector to the far
+    // edge), minor or major; and its mirror on the far edge.
+    let marks = |k: usize, at: Point3, across: Vector3, minor: bool, out: &mut Axes| {
+        let look = geometry.looks[k];
+        let scale = if minor { look.scale.1 } else { look.scale.0 };
+        let sign = if look.inward { 1.0 } else { -1.0 };
+        let mark = match geometry.across {
+            Some(f) => across * (f * scale * sign),
+            None => across.normalize_or_zero() * (TIC * scale * sign),
+        };
+        if mark != Vector3::ZERO {
+            out.segments.push([at, at + mark]);
+            if geometry.mirror[k] {
+                out.segments.push([at + across, at + across - mark]);
+            }
+        }
+    };
     // x tics: along the edge y = ±half.y nearer the viewer.
     let y_edge = nearer(Point3::new(0.0, -hy, zb), Point3::new(0.0, hy, zb)).y;
     let y_side = y_edge.signum();
+    let x_across = Vector3::new(0.0, -2.0 * y_edge, 0.0);
+    let x_at = |v: f64| Point3::new(map.apply(Point3::new(v, map.lo.y, map.lo.z)).x, y_edge, zb);
     for (v, text) in tics(0, map.lo.x, map.hi.x).into_iter().filter(|_| x_seen) {
-        let x = map.apply(Point3::new(v, map.lo.y, map.lo.z)).x;
-        let at = Point3::new(x, y_edge, zb);
-        out.segments
-            .push([at, at - Vector3::new(0.0, y_side * TIC, 0.0)]);
+        let at = x_at(v);
+        marks(0, at, x_across, false, &mut out);
         out.labels.push(TicLabel {
             at,
             outward: Vector3::new(0.0, y_side, 0.0),
+            across: x_across,
             text,
         });
     }
+    for v in geometry.minor[0].iter().filter(|_| x_seen) {
+        marks(0, x_at(*v), x_across, true, &mut out);
+    }
     let x_edge = nearer(Point3::new(-hx, 0.0, zb), Point3::new(hx, 0.0, zb)).x;
     let x_side = x_edge.signum();
+    let y_across = Vector3::new(-2.0 * x_edge, 0.0, 0.0);
+    let y_at = |v: f64| Point3::new(x_edge, map.apply(Point3::new(map.lo.x, v, map.lo.z)).y, zb);
     for (v, text) in tics(1, map.lo.y, map.hi.y).into_iter().filter(|_| y_seen) {
-        let y = map.apply(Point3::new(map.lo.x, v, map.lo.z)).y;
-        let at = Point3::new(x_edge, y, zb);
-        out.segments
-            .push([at, at - Vector3::new(x_side * TIC, 0.0, 0.0)]);
+        let at = y_at(v);
+        marks(1, at, y_across, false, &mut out);
         out.labels.push(TicLabel {
             at,
             outward: Vector3::new(x_side, 0.0, 0.0),
+            across: y_across,
             text,
         });
+    }
+    for v in geometry.minor[1].iter().filter(|_| y_seen) {
+        marks(1, y_at(*v), y_across, true, &mut out);
     }
     // The z axis at the leftmost base corner, from the base plane (or the bottom of the z range
     // when the plane cuts the box) to the top of the z range.
@@ -177,18 +246,58 @@ pub fn axes_with_tics(
     let floor = Point3::new(left.x, left.y, zb.min(-map.z_half()));
     out.segments.push([floor, top]);
     let inward = Vector3::new(-left.x, -left.y, 0.0).normalize_or_zero();
+    // gnuplot's z marks run along the screen's x, into the box.
+    let z_mark = match geometry.z_right {
+        Some(length) => screen_right(view, length),
+        None => inward * TIC,
+    };
     let z_seen = seen(left, top);
+    let z_at = |v: f64| {
+        Point3::new(
+            left.x,
+            left.y,
+            map.apply(Point3::new(map.lo.x, map.lo.y, v)).z,
+        )
+    };
+    let z_mark_at = |at: Point3, minor: bool, out: &mut Axes| {
+        let look = geometry.looks[2];
+        let scale = if minor { look.scale.1 } else { look.scale.0 };
+        let sign = if look.inward { 1.0 } else { -1.0 };
+        if scale != 0.0 {
+            out.segments.push([at, at + z_mark * (scale * sign)]);
+        }
+    };
     for (v, text) in tics(2, map.lo.z, map.hi.z).into_iter().filter(|_| z_seen) {
-        let z = map.apply(Point3::new(map.lo.x, map.lo.y, v)).z;
-        let at = Point3::new(left.x, left.y, z);
-        out.segments.push([at, at + inward * TIC]);
+        let at = z_at(v);
+        z_mark_at(at, false, &mut out);
         out.labels.push(TicLabel {
             at,
             outward: -inward,
+            across: Vector3::ZERO,
             text,
         });
     }
+    for v in geometry.minor[2].iter().filter(|_| z_seen) {
+        z_mark_at(z_at(*v), true, &mut out);
+    }
     out
+}
+
+/// A horizontal box-space vector (in the base plane) that projects onto the screen's +x,
+/// `length` screen units long (zero when the base is seen edge-on).
+fn screen_right(view: &View, length: f64) -> Vector3 {
+    let p = |d: Vector3| match (view.project(Point3::ZERO), view.project(Point3::ZERO + d)) {
+        (Some(a), Some(b)) => (b - a).truncate(),
+        _ => Point2::ZERO,
+    };
+    let (ex, ey) = (p(Vector3::X), p(Vector3::Y));
+    // a·ex + b·ey with no screen y: (a, b) = (ey.y, −ex.y).
+    let d = Vector3::new(ey.y, -ex.y, 0.0);
+    let on_screen = ex * d.x + ey * d.y;
+    if on_screen.x.abs() < 1e-12 {
+        return Vector3::ZERO;
+    }
+    d * (length / on_screen.x)
 }
 
 /// The page-space direction (unit) of box-space direction `d` at box point `at`.

@@ -432,20 +432,26 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
     let to_page = frame.map(|f| f.screen_to_page(page_w, page_h, options.view.scale));
     if options.axes {
         let gnuplot_tics = tic_steps.map(|steps| (steps, &options.tics));
-        add_axes(&mut screen, &map, &options.pen, to_page, gnuplot_tics)?;
+        let placement = frame.zip(to_page).map(|(f, m)| AxisLabelPlacement {
+            scalers: f.scalers(page_w, page_h),
+            tic: f.tic,
+            char: (f.char_width, f.char_height),
+            scale: options.view.scale,
+            to_page: m,
+            page: (page_w, page_h),
+        });
+        add_axes(
+            &mut screen,
+            &map,
+            &options.pen,
+            placement.as_ref(),
+            gnuplot_tics,
+        )?;
         if let Some(steps) = tic_steps.filter(|_| options.grid.is_on()) {
             add_grid(&mut screen, &map, &view, steps, options);
         }
-        if let (Some(f), Some(m)) = (frame, to_page) {
-            let placement = AxisLabelPlacement {
-                scalers: f.scalers(page_w, page_h),
-                tic: f.tic,
-                char: (f.char_width, f.char_height),
-                scale: options.view.scale,
-                to_page: m,
-                page: (page_w, page_h),
-            };
-            add_axis_labels(&mut screen, &map, &options.axis_labels, &placement)?;
+        if let Some(placement) = &placement {
+            add_axis_labels(&mut screen, &map, &options.axis_labels, placement)?;
         }
         if options.frame.is_some() {
             let style = screen.style(AXES, &options.pen);

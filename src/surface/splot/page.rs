@@ -8,7 +8,7 @@ use crate::geom::{Point2, Point3, Transform2, Vector3};
 use crate::hidden::NO_FACE;
 use crate::plot::{AxisTics, TicStep};
 use crate::render::{assemble, page_map_for_extent, Assembly, RenderOptions, ScreenScene};
-use crate::surface::axes::{axes, axes_with_tics, screen_direction, BoxMap};
+use crate::surface::axes::{axes, axes_with_geometry, screen_direction, BoxMap, TicGeometry};
 use crate::text::{Anchor, HAlign, StrokeFont, VAlign};
 
 const LABEL_HEIGHT: f64 = 0.06;
@@ -52,16 +52,21 @@ pub(super) fn add_axes(
     screen: &mut ScreenScene,
     map: &BoxMap,
     pen: &Pen,
-    to_page: Option<Transform2>,
+    placement: Option<&AxisLabelPlacement>,
     gnuplot_tics: Option<([Option<TicStep>; 3], &[AxisTics; 3])>,
 ) -> Result<()> {
     let view = screen.view;
+    let to_page = placement.map(|p| p.to_page);
     let a = match gnuplot_tics {
-        Some((steps, settings)) => axes_with_tics(map, &view, &|k, lo, hi| {
-            let auto = |lo: f64, hi: f64| steps[k].map_or_else(Vec::new, |s| s.tics(lo, hi));
-            let label = |v: f64| crate::plot::tick_label(v);
-            settings[k].tics(lo, hi, &auto, &label)
-        }),
+        Some((steps, settings)) => {
+            let tics = |k: usize, lo: f64, hi: f64| {
+                let auto = |lo: f64, hi: f64| steps[k].map_or_else(Vec::new, |s| s.tics(lo, hi));
+                let label = |v: f64| crate::plot::tick_label(v);
+                settings[k].tics(lo, hi, &auto, &label)
+            };
+            let geometry = gnuplot_geometry(map, placement, settings, &tics);
+            axes_with_geometry(map, &view, &tics, &geometry)
+        }
         None => axes(map, &view),
     };
     let style = screen.style(AXES, pen);
@@ -88,15 +93,104 @@ pub(super) fn add_axes(
                 font.layout(&l.text, LABEL_HEIGHT, origin, anchor_for(d), 0.0)?
             }
             Some(m) => {
-                let d = m.apply_vector(d).normalize_or_zero();
-                let origin = m.apply(at.truncate()) + d * (1.5 * LABEL_MM);
-                let strokes = font.layout(&l.text, LABEL_MM, origin, anchor_for(d), 0.0)?;
+                let (origin, anchor) = match (placement, gnuplot_tics) {
+                    (Some(p), Some((_, settings))) => {
+                        gnuplot_label_place(&view, l, at.truncate(), p, settings)
+                    }
+                    _ => {
+                        let d = m.apply_vector(d).normalize_or_zero();
+                        (m.apply(at.truncate()) + d * (1.5 * LABEL_MM), anchor_for(d))
+                    }
+                };
+                let strokes = font.layout(&l.text, LABEL_MM, origin, anchor, 0.0)?;
                 page_text_to_screen(strokes, m)
             }
         };
         screen.texts.push((label_style, strokes));
     }
     Ok(())
+}
+
+/// gnuplot's tic marks for a page placed as gnuplot's: lengths from its tic and scalers, the
+/// looks of the settings, x and y mirrored unless `nomirror`, minor tics (on log axes by
+/// default, or `set mxtics`) at the minor values of each axis's major `tics`.
+fn gnuplot_geometry(
+    map: &BoxMap,
+    placement: Option<&AxisLabelPlacement>,
+    settings: &[AxisTics; 3],
+    tics: &dyn Fn(usize, f64, f64) -> Vec<(f64, String)>,
+) -> TicGeometry {
+    let mut g = match placement {
+        Some(p) => TicGeometry::gnuplot(p.tic, p.scalers, p.scale),
+        None => TicGeometry::default(),
+    };
+    let ranges = [
+        (map.lo.x, map.hi.x),
+        (map.lo.y, map.hi.y),
+        (map.lo.z, map.hi.z),
+    ];
+    for (k, t) in settings.iter().enumerate() {
+        g.looks[k] = t.look;
+        if !t.on {
+            continue;
+        }
+        let (lo, hi) = ranges[k];
+        let majors: Vec<f64> = tics(k, lo, hi).into_iter().map(|(v, _)| v).collect();
+        let listed = !t.list.is_empty() && !t.add;
+        if !listed {
+            g.minor[k] = crate::plot::minor_tics(t.minor, &majors, lo, hi, None);
+        }
+        g.minor[k].extend(t.minor_list.iter().filter(|v| **v >= lo && **v <= hi));
+    }
+    g.mirror = [settings[0].mirror, settings[1].mirror];
+    g
+}
+
+/// Where gnuplot writes a tic label on a 3D page (graph3d.c's tic callbacks), page mm: an x or
+/// y label back from its tic by a character across the base (`across` mapped to the page,
+/// over `xyscaler`, times the character width and height), left, centred or right as that
+/// direction points, further out by the mark when the marks point out; a z label two tics
+/// left of the axis, right-justified; each moved by its `offset` in characters.
+fn gnuplot_label_place(
+    view: &crate::view::View,
+    l: &crate::surface::axes::TicLabel,
+    at: Point2,
+    p: &AxisLabelPlacement,
+    settings: &[AxisTics; 3],
+) -> (Point2, Anchor) {
+    let k = if l.across == Vector3::ZERO {
+        2
+    } else if l.across.x == 0.0 {
+        0
+    } else {
+        1
+    };
+    let look = settings[k].look;
+    let tic_at = p.to_page.apply(at);
+    let out = if look.inward { 0.0 } else { look.scale.0 };
+    let offset = Point2::new(look.offset.0 * p.char.0, look.offset.1 * p.char.1);
+    if k == 2 {
+        let origin = tic_at - Point2::new((2.0 + out) * p.tic, 0.0) + offset;
+        return (origin, Anchor::RIGHT_MIDDLE);
+    }
+    let across = match (
+        view.project(Point3::ZERO),
+        view.project(Point3::ZERO + l.across),
+    ) {
+        (Some(a), Some(b)) => p.to_page.apply_vector((b - a).truncate()),
+        _ => Point2::ZERO,
+    };
+    let xyscaler = (p.scalers.0 * p.scalers.1).sqrt();
+    let unit = across / xyscaler;
+    let back = Point2::new(unit.x * p.char.0, unit.y * p.char.1) + unit * (out * p.tic);
+    let h = if unit.x < -0.9 {
+        HAlign::Left
+    } else if unit.x < 0.9 {
+        HAlign::Centre
+    } else {
+        HAlign::Right
+    };
+    (tic_at - back + offset, Anchor::new(h, VAlign::Middle))
 }
 
 /// What gnuplot's axis labels are placed by: its `xscaler`/`yscaler` (mm), tic and character
