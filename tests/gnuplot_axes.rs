@@ -689,3 +689,50 @@ fn three_d_tic_labels_stand_where_gnuplots_do() {
         assert!(checked >= 10, "{name}: {checked}");
     }
 }
+
+/// Contours traced as gnuplot traces them (contour.c): on the grid of `samples` along x by
+/// `isosamples` lines of y without hidden3d, the cells split along gnuplot's diagonal, so that
+/// the zero level of the saddle x² − y² closes left and right as gnuplot's does (the page is a
+/// map placed as gnuplot's: compared in page pixels, to 1.5 px, key samples left out).
+#[test]
+fn saddle_contours_close_the_way_gnuplots_do() {
+    for (name, settings) in [
+        ("axes-saddle", "unset surface\n"),
+        ("axes-saddle-surface", ""),
+        ("axes-saddle-hidden", "set hidden3d\nunset surface\n"),
+    ] {
+        let script = format!(
+            "{settings}set contour base\nset cntrparam levels discrete 0, 30\nset view map\nsplot x**2-y**2"
+        );
+        let Some((g, t, dir)) = both(name, &script) else {
+            return;
+        };
+        let px = 96.0 / 25.4;
+        let long =
+            |lines: Vec<Line>| -> Vec<Line> { lines.into_iter().filter(|l| l.len() > 2).collect() };
+        // gnuplot colours its levels from the highest down.
+        for (ours, theirs) in [
+            ("contour 30\"", "rgb(  0, 158, 115)"),
+            ("contour 0\"", "rgb( 86, 180, 233)"),
+        ] {
+            let theirs = long(paths(&g, &format!("stroke='{theirs}'")));
+            let ours: Vec<Line> = long(paths(&t, &format!("label=\"{ours}")))
+                .into_iter()
+                .map(|l| l.into_iter().map(|(x, y)| (x * px, y * px)).collect())
+                .collect();
+            assert!(!theirs.is_empty() && !ours.is_empty(), "{name}: contours");
+            let a = share_near(&samples(&ours, 1.0), &theirs, 1.5);
+            let b = share_near(&samples(&theirs, 1.0), &ours, 1.5);
+            eprintln!("{name}: {a:.3} / {b:.3}");
+            // On the 10 × 10 grid of hidden3d the zero level passes through nodes on the
+            // level; gnuplot's line runs on into the box's corner node, trazo's stops a cell
+            // short there (5 % of gnuplot's line).
+            let need = if name.ends_with("hidden") { 0.93 } else { 0.98 };
+            assert!(
+                a > need && b > need,
+                "{name} ({}): {a:.3} / {b:.3}",
+                dir.display()
+            );
+        }
+    }
+}

@@ -906,8 +906,10 @@ impl Session {
             }
             if !s.surface || item.nosurface {
                 if contours {
+                    // The grid gnuplot contours: `samples` along x without hidden3d.
+                    let nx = if s.hidden3d { iu } else { su };
                     surfaces.push(
-                        SurfacePlot::new(sampler(iu, iv).map_err(bad)?)
+                        SurfacePlot::new(sampler(nx, iv).map_err(bad)?)
                             .with_lines(IsoLines::None)
                             .with_hides(false),
                     );
@@ -926,8 +928,10 @@ impl Session {
                         .with_contours(false),
                 );
                 if contours {
+                    // gnuplot traces the contours of a function on its first iso-line family:
+                    // `samples` points along x on each of the `isosamples` lines of y.
                     surfaces.push(
-                        SurfacePlot::new(sampler(iu, iv).map_err(bad)?).with_lines(IsoLines::None),
+                        SurfacePlot::new(sampler(su, iv).map_err(bad)?).with_lines(IsoLines::None),
                     );
                 }
             }

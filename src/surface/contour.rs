@@ -144,14 +144,49 @@ enum Key {
 /// The contour lines of `grid` at each level, level by level (in the order given), each level's
 /// lines in the order their first segment appears scanning the cells row by row.
 pub fn contour_lines(grid: &SurfaceGrid, levels: &[f64]) -> Vec<ContourLine> {
+    contour_lines_split(grid, levels, Diagonal::Main)
+}
+
+/// Which diagonal splits each grid cell into the two triangles contours are traced on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Diagonal {
+    /// `(i, j)–(i+1, j+1)`: [`SurfaceGrid::cell_triangles`], the split of the hidden-line
+    /// occluders (contours on the surface lie exactly on them).
+    #[default]
+    Main,
+    /// `(i+1, j)–(i, j+1)`: gnuplot's (contour.c's `gen_triangle`), so that a saddle's level
+    /// closes the way gnuplot's does; for contours that no surface hides (on the base, or
+    /// without hidden3d).
+    Anti,
+}
+
+impl Diagonal {
+    /// The two triangles of cell `(i, j)`, counter-clockwise in `(u, v)`.
+    fn triangles(self, i: usize, j: usize) -> [[(usize, usize); 3]; 2] {
+        match self {
+            Diagonal::Main => SurfaceGrid::cell_triangles(i, j),
+            Diagonal::Anti => [
+                [(i, j), (i + 1, j), (i, j + 1)],
+                [(i + 1, j), (i + 1, j + 1), (i, j + 1)],
+            ],
+        }
+    }
+}
+
+/// [`contour_lines`] on cells split along `diagonal`.
+pub fn contour_lines_split(
+    grid: &SurfaceGrid,
+    levels: &[f64],
+    diagonal: Diagonal,
+) -> Vec<ContourLine> {
     levels
         .iter()
         .filter(|l| l.is_finite())
-        .flat_map(|&level| level_lines(grid, level))
+        .flat_map(|&level| level_lines(grid, level, diagonal))
         .collect()
 }
 
-fn level_lines(grid: &SurfaceGrid, level: f64) -> Vec<ContourLine> {
+fn level_lines(grid: &SurfaceGrid, level: f64, diagonal: Diagonal) -> Vec<ContourLine> {
     let (nu, nv) = grid.size();
     let mut points: HashMap<Key, Point3> = HashMap::new();
     let mut segments: Vec<(Key, Key)> = Vec::new();
@@ -186,7 +221,7 @@ fn level_lines(grid: &SurfaceGrid, level: f64) -> Vec<ContourLine> {
             if !grid.cell_defined(i, j) {
                 continue;
             }
-            for tri in SurfaceGrid::cell_triangles(i, j) {
+            for tri in diagonal.triangles(i, j) {
                 let z = tri.map(|(a, b)| grid.point(a, b).map_or(0.0, |p| p.z));
                 let above = z.map(|v| v >= level);
                 // The vertex alone on its side, if any: the segment joins its two sides.
@@ -269,6 +304,33 @@ fn chain(segments: &[(Key, Key)], points: &HashMap<Key, Point3>, level: f64) -> 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A saddle cell (z = 1 at two opposite corners, −1 at the others): the split decides
+    /// which two corners the level 0 keeps together, the main diagonal joining (0,0)–(1,1),
+    /// gnuplot's the other pair.
+    #[test]
+    fn the_diagonal_decides_how_a_saddle_closes() {
+        let z = [1.0, -1.0, -1.0, 1.0];
+        let points = (0..4)
+            .map(|k| Some(Point3::new((k % 2) as f64, (k / 2) as f64, z[k])))
+            .collect();
+        let grid = SurfaceGrid::new(2, 2, points).unwrap();
+        let ends = |d: Diagonal| {
+            let lines = contour_lines_split(&grid, &[0.0], d);
+            let mut ends: Vec<(f64, f64)> = lines
+                .iter()
+                .map(|l| {
+                    let (a, b) = (l.points[0], l.points[l.points.len() - 1]);
+                    (a.x + a.y, b.x + b.y)
+                })
+                .collect();
+            ends.sort_by(|a, b| a.partial_cmp(b).unwrap());
+            (lines.len(), ends)
+        };
+        let (main, anti) = (ends(Diagonal::Main), ends(Diagonal::Anti));
+        assert_eq!((main.0, anti.0), (2, 2));
+        assert_ne!(main.1, anti.1, "the two splits join the crossings differently");
+    }
 
     #[test]
     fn circles_of_x2_plus_y2_are_closed_loops_at_the_level() {

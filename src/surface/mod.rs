@@ -30,7 +30,7 @@ mod splot;
 mod surface_grid;
 
 pub use axes::{axes, Axes, BoxMap, TicLabel};
-pub use contour::{contour_lines, ContourLine, Levels};
+pub use contour::{contour_lines, contour_lines_split, ContourLine, Diagonal, Levels};
 pub use gnuplot_view::GnuplotView;
 pub use splot::{
     splot, ContourOptions, ContourPlace, GnuplotFrame, IsoLines, SplotOptions, Splotted,

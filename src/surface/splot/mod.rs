@@ -14,7 +14,7 @@
 //! all face away from the viewer go to the `surface back` layer.
 
 use super::axes::BoxMap;
-use super::contour::{contour_lines, Levels};
+use super::contour::{contour_lines_split, Diagonal, Levels};
 use super::{GnuplotView, SurfaceGrid};
 use crate::curve::{bspline, bspline_closed, nice_range};
 use crate::drawing::scale::{ScaleChoice, Units};
@@ -419,7 +419,24 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
         face_base += ((nu - 1) * (nv - 1)) as u32;
     }
     let levels = match &options.contour {
-        Some(c) => add_contours(&mut screen, surfaces, &map, c, options.frame.is_some())?,
+        Some(c) => {
+            // gnuplot's split of the cells where no surface hides the lines (placed as
+            // gnuplot's); the occluders' own where hidden3d hides contours on the surface.
+            let on_hidden_surface = options.hidden3d && c.place != ContourPlace::Base;
+            let diagonal = if options.frame.is_some() && !on_hidden_surface {
+                Diagonal::Anti
+            } else {
+                Diagonal::Main
+            };
+            add_contours(
+                &mut screen,
+                surfaces,
+                &map,
+                c,
+                options.frame.is_some(),
+                diagonal,
+            )?
+        }
         None => Vec::new(),
     };
     // With gnuplot's placement the page map is known before the text is laid out, so text is
@@ -811,6 +828,7 @@ fn add_contours(
     map: &BoxMap,
     c: &ContourOptions,
     gnuplot_levels: bool,
+    diagonal: Diagonal,
 ) -> Result<Vec<f64>> {
     // Automatic levels come from the data's z extent (within the z range), not from the box,
     // which is widened to tick values.
@@ -865,7 +883,7 @@ fn add_contours(
         })
         .collect();
     for s in surfaces.iter().filter(|s| s.contours) {
-        for line in contour_lines(&s.grid, &levels) {
+        for line in contour_lines_split(&s.grid, &levels, diagonal) {
             let k = levels.iter().position(|l| *l == line.level).unwrap_or(0);
             let style = styles[k];
             let pts: Vec<Point3> = line.points.iter().map(|p| map.apply(*p)).collect();
