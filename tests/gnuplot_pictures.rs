@@ -253,6 +253,7 @@ const MATCHING_3D: &[(&str, usize)] = &[
     ("surface1", 7),
     ("surface1", 8),
     ("contours", 1),
+    ("contours", 2),
     ("contours", 4),
     ("contours", 5),
     ("contours", 6),
