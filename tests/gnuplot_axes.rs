@@ -736,3 +736,73 @@ fn saddle_contours_close_the_way_gnuplots_do() {
         }
     }
 }
+
+/// `set xtics rotate by 90` on a map: gnuplot turns the labels there (only there, of 3D
+/// pages); trazo's stroke labels stand upright-turned where gnuplot's are (the glyphs' centre,
+/// half a cap height left of gnuplot's rotated anchor, within 2.5 px), the two-glyph ones
+/// taller than wide.
+#[test]
+fn turned_tic_labels_on_a_map_as_gnuplots() {
+    let script = "set view map\nset xtics rotate by 90\nset xrange [-3:3]\nset yrange [-3:3]\n\
+                  splot sin(x)*cos(y)\n";
+    let Some((g, t, dir)) = both("axes-map-rotate", script) else {
+        return;
+    };
+    let px = 96.0 / 25.4;
+    let ink: Vec<(f64, f64)> = paths(&t, "label=\"labels\"")
+        .into_iter()
+        .flatten()
+        .map(|(x, y)| (x * px, y * px))
+        .collect();
+    let mut checked = 0;
+    for part in g.split("<g transform=\"translate(").skip(1) {
+        let Some((xy, rest)) = part.split_once(") rotate(-90)") else {
+            continue;
+        };
+        let Some((x, y)) = xy.split_once(',') else {
+            continue;
+        };
+        let (x, y): (f64, f64) = (x.parse().unwrap(), y.parse().unwrap());
+        assert!(rest.contains("text-anchor=\"middle\""));
+        let cap = 8.6;
+        let (cx, cy) = (x - cap / 2.0, y);
+        let inside: Vec<&(f64, f64)> = ink
+            .iter()
+            .filter(|p| (p.0 - cx).abs() < 9.0 && (p.1 - cy).abs() < 16.0)
+            .collect();
+        assert!(
+            !inside.is_empty(),
+            "no label at {cx}, {cy} ({})",
+            dir.display()
+        );
+        let (l, r) = inside
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.0), b.max(p.0)));
+        let (top, bottom) = inside
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.1), b.max(p.1)));
+        let centre = (0.5 * (l + r), 0.5 * (top + bottom));
+        assert!(
+            (centre.0 - cx).abs() < 2.5 && (centre.1 - cy).abs() < 2.5,
+            "label centred at {centre:?}, gnuplot's at {cx}, {cy} ({})",
+            dir.display()
+        );
+        let text = rest
+            .split("<tspan")
+            .nth(1)
+            .and_then(|r| r.split_once('>'))
+            .and_then(|(_, r)| r.split('<').next())
+            .unwrap_or("");
+        if text.trim().len() >= 2 {
+            // "-3" turned a quarter: its two glyphs stacked up.
+            assert!(
+                bottom - top > 1.3 * (r - l),
+                "`{text}` turned: {} tall, {} wide",
+                bottom - top,
+                r - l
+            );
+        }
+        checked += 1;
+    }
+    assert_eq!(checked, 7, "the x labels -3 … 3");
+}

@@ -229,16 +229,11 @@ impl Session {
         Ok(true)
     }
 
-    /// The note of a `splot` for the tic looks 3D pages do not apply: turned labels and tics
-    /// on the zero axis.
+    /// The note of a `splot` for the tic look 3D pages do not apply: tics on the zero axis
+    /// (`rotate` turns labels on maps only, as gnuplot's).
     pub(super) fn note_unapplied_3d_axes(&mut self) {
-        let unapplied = self
-            .settings
-            .tics
-            .iter()
-            .any(|t| t.on && (t.look.rotate != 0.0 || t.look.on_axis));
-        if unapplied {
-            self.note("set tics rotate/axis: not drawn on 3D pages by trazo yet");
+        if self.settings.tics.iter().any(|t| t.on && t.look.on_axis) {
+            self.note("set tics axis: not drawn on 3D pages by trazo yet (tics on the border)");
         }
     }
 

@@ -329,7 +329,10 @@ mod tests {
         };
         let (main, anti) = (ends(Diagonal::Main), ends(Diagonal::Anti));
         assert_eq!((main.0, anti.0), (2, 2));
-        assert_ne!(main.1, anti.1, "the two splits join the crossings differently");
+        assert_ne!(
+            main.1, anti.1,
+            "the two splits join the crossings differently"
+        );
     }
 
     #[test]

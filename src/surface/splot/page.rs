@@ -93,16 +93,17 @@ pub(super) fn add_axes(
                 font.layout(&l.text, LABEL_HEIGHT, origin, anchor_for(d), 0.0)?
             }
             Some(m) => {
-                let (origin, anchor) = match (placement, gnuplot_tics) {
+                let (origin, anchor, angle) = match (placement, gnuplot_tics) {
                     (Some(p), Some((_, settings))) => {
                         gnuplot_label_place(&view, l, at.truncate(), p, settings)
                     }
                     _ => {
                         let d = m.apply_vector(d).normalize_or_zero();
-                        (m.apply(at.truncate()) + d * (1.5 * LABEL_MM), anchor_for(d))
+                        let origin = m.apply(at.truncate()) + d * (1.5 * LABEL_MM);
+                        (origin, anchor_for(d), 0.0)
                     }
                 };
-                let strokes = font.layout(&l.text, LABEL_MM, origin, anchor, 0.0)?;
+                let strokes = font.layout(&l.text, LABEL_MM, origin, anchor, angle)?;
                 page_text_to_screen(strokes, m)
             }
         };
@@ -150,14 +151,16 @@ fn gnuplot_geometry(
 /// y label back from its tic by a character across the base (`across` mapped to the page,
 /// over `xyscaler`, times the character width and height), left, centred or right as that
 /// direction points, further out by the mark when the marks point out; a z label two tics
-/// left of the axis, right-justified; each moved by its `offset` in characters.
+/// left of the axis, right-justified; each moved by its `offset` in characters. On a map (seen
+/// straight from above) x and y labels turn by their `rotate` angle (radians out), as
+/// gnuplot turns them there only.
 fn gnuplot_label_place(
     view: &crate::view::View,
     l: &crate::surface::axes::TicLabel,
     at: Point2,
     p: &AxisLabelPlacement,
     settings: &[AxisTics; 3],
-) -> (Point2, Anchor) {
+) -> (Point2, Anchor, f64) {
     let k = if l.across == Vector3::ZERO {
         2
     } else if l.across.x == 0.0 {
@@ -171,7 +174,7 @@ fn gnuplot_label_place(
     let offset = Point2::new(look.offset.0 * p.char.0, look.offset.1 * p.char.1);
     if k == 2 {
         let origin = tic_at - Point2::new((2.0 + out) * p.tic, 0.0) + offset;
-        return (origin, Anchor::RIGHT_MIDDLE);
+        return (origin, Anchor::RIGHT_MIDDLE, 0.0);
     }
     let across = match (
         view.project(Point3::ZERO),
@@ -190,7 +193,13 @@ fn gnuplot_label_place(
     } else {
         HAlign::Right
     };
-    (tic_at - back + offset, Anchor::new(h, VAlign::Middle))
+    let map = view.toward_viewer(Point3::ZERO).z.abs() > 1.0 - 1e-9;
+    let angle = if map { look.rotate.to_radians() } else { 0.0 };
+    (
+        tic_at - back + offset,
+        Anchor::new(h, VAlign::Middle),
+        angle,
+    )
 }
 
 /// What gnuplot's axis labels are placed by: its `xscaler`/`yscaler` (mm), tic and character
