@@ -806,3 +806,32 @@ fn turned_tic_labels_on_a_map_as_gnuplots() {
     }
     assert_eq!(checked, 7, "the x labels -3 … 3");
 }
+
+/// `set view map` keeps the view it replaces and the next `set view a, b` gives it back, the
+/// numbers given replacing its own (gnuplot's `splot_map_deactivate`): `show view` as
+/// gnuplot 5.4 shows it.
+#[test]
+fn leaving_a_map_gives_the_view_back_as_gnuplot() {
+    if !common::tool("gnuplot") {
+        return;
+    }
+    for script in [
+        "set view 60,30,2,1.5; set view map; set view 50,20; show view",
+        "set view 60,30,2,1.5; set view map scale 3; set view 50; show view",
+        "set view map scale 2; set view 50,20; show view",
+    ] {
+        let first_line = |program: &str, args: &[&str]| {
+            let out = Command::new(program).args(args).output().unwrap();
+            assert!(out.status.success(), "{program}: {script}");
+            String::from_utf8_lossy(&out.stderr)
+                .lines()
+                .map(str::trim)
+                .find(|l| !l.is_empty())
+                .unwrap_or_default()
+                .to_string()
+        };
+        let theirs = first_line("gnuplot", &["-e", script]);
+        let ours = first_line(env!("CARGO_BIN_EXE_trazo"), &["gnuplot", "-e", script]);
+        assert_eq!(ours, theirs, "{script}");
+    }
+}

@@ -24,6 +24,9 @@ pub struct AxesSettings {
     pub degrees: bool,
     /// `set mapping`: how `splot` reads the three columns of data.
     pub mapping: Mapping,
+    /// The view `set view map` replaced, given back by the next `set view a, b` (gnuplot's
+    /// `splot_map_deactivate`).
+    pub view_before_map: Option<crate::surface::GnuplotView>,
 }
 
 /// gnuplot's `set mapping`: data columns of `splot` as coordinates.

@@ -825,6 +825,10 @@ impl Session {
                     return Err(c.error_at(at, "expected a positive scale").into());
                 }
             }
+            // gnuplot keeps the view a map replaces and gives it back at the next `set view`.
+            if !self.settings.view_map {
+                self.settings.axes.view_before_map = Some(self.settings.view);
+            }
             self.settings.view.rot_x = 0.0;
             self.settings.view.rot_z = 0.0;
             self.settings.view.scale = scale;
@@ -852,8 +856,11 @@ impl Session {
             self.note("set view azimuth: not applied");
             return Ok(());
         }
+        let mut v = match self.settings.axes.view_before_map.take() {
+            Some(before) if self.settings.view_map => before,
+            _ => self.settings.view,
+        };
         self.settings.view_map = false;
-        let mut v = self.settings.view;
         let at = c.offset();
         for slot in 0..4 {
             if !(c.at_end() || c.is_op(",")) {
