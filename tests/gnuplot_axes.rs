@@ -835,3 +835,55 @@ fn leaving_a_map_gives_the_view_back_as_gnuplot() {
         assert_eq!(ours, theirs, "{script}");
     }
 }
+
+/// `set table` on a log x: the samples spread evenly in log x, as gnuplot's table has them
+/// (its x values and trazo's, to 6 digits).
+#[test]
+fn tables_sample_a_log_x_as_gnuplot() {
+    if !common::tool("gnuplot") {
+        return;
+    }
+    let script = "set logscale x; set samples 7; set table; plot [0.5:2000] sqrt(x)";
+    let out = Command::new("gnuplot")
+        .args(["-e", script])
+        .output()
+        .unwrap();
+    let theirs: Vec<(f64, f64)> = String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+        .map(|l| {
+            let v: Vec<f64> = l
+                .split_whitespace()
+                .take(2)
+                .map(|w| w.parse().unwrap())
+                .collect();
+            (v[0], v[1])
+        })
+        .collect();
+    let out = Command::new(env!("CARGO_BIN_EXE_trazo"))
+        .args(["gnuplot", "-e", script])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let field = |l: &str, name: &str| -> f64 {
+        l.split_whitespace()
+            .find_map(|w| w.strip_prefix(name))
+            .unwrap()
+            .parse()
+            .unwrap()
+    };
+    let ours: Vec<(f64, f64)> = String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .filter(|l| l.starts_with("i "))
+        .map(|l| (field(l, "x="), field(l, "y=")))
+        .collect();
+    assert_eq!(theirs.len(), 7);
+    assert_eq!(ours.len(), theirs.len());
+    for (a, b) in ours.iter().zip(&theirs) {
+        let close = |p: f64, q: f64| (p - q).abs() <= 1e-5 * q.abs();
+        assert!(
+            close(a.0, b.0) && close(a.1, b.1),
+            "trazo {a:?}, gnuplot {b:?}"
+        );
+    }
+}

@@ -733,13 +733,33 @@ impl Session {
                     (rv * a.cos(), rv * a.sin())
                 })
                 .collect(),
-            [f] => sample(
-                |x| f.eval_with(&[x], &mut rng),
-                x_range.0,
-                x_range.1,
-                samples,
-            )
-            .map_err(bad)?,
+            [f] => match s.axes.log[0] {
+                // A log x is sampled evenly in its logarithm, as gnuplot samples it.
+                Some(b) => {
+                    let to_log = |x: f64| crate::plot::log_of(x, b);
+                    let (Some(u0), Some(u1)) = (to_log(x_range.0), to_log(x_range.1)) else {
+                        return Err(bad(Error::invalid(
+                            "x range",
+                            "logscaled axis must have positive range",
+                        )));
+                    };
+                    sample(|u| u, u0, u1, samples)
+                        .map_err(bad)?
+                        .into_iter()
+                        .map(|(u, _)| {
+                            let x = crate::plot::power(b, u);
+                            (x, f.eval_with(&[x], &mut rng))
+                        })
+                        .collect()
+                }
+                None => sample(
+                    |x| f.eval_with(&[x], &mut rng),
+                    x_range.0,
+                    x_range.1,
+                    samples,
+                )
+                .map_err(bad)?,
+            },
             [fx, fy] => sample(|t| t, t_range.0, t_range.1, samples)
                 .map_err(bad)?
                 .into_iter()
