@@ -232,11 +232,12 @@ impl Session {
         Ok(true)
     }
 
-    /// The note of a `splot` for the tic look 3D pages do not apply: tics on the zero axis
+    /// The note of a `splot` for the tic look 3D pages do not apply: z tics on the axis
     /// (`rotate` turns labels on maps only, as gnuplot's).
     pub(super) fn note_unapplied_3d_axes(&mut self) {
-        if self.settings.tics.iter().any(|t| t.on && t.look.on_axis) {
-            self.note("set tics axis: not drawn on 3D pages by trazo yet (tics on the border)");
+        let z = &self.settings.tics[2];
+        if z.on && z.look.on_axis {
+            self.note("set ztics axis: not drawn on 3D pages by trazo yet (tics at the corner)");
         }
     }
 

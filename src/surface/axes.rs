@@ -183,31 +183,48 @@ pub fn axes_with_geometry(
     };
     let x_seen = seen(Point3::new(-hx, 0.0, zb), Point3::new(hx, 0.0, zb));
     let y_seen = seen(Point3::new(0.0, -hy, zb), Point3::new(0.0, hy, zb));
-    // The mark of axis `k` at `at` reaching across the base by `across` (the vector to the far
-    // edge), minor or major; and its mirror on the far edge.
-    let marks = |k: usize, at: Point3, across: Vector3, minor: bool, out: &mut Axes| {
-        let look = geometry.looks[k];
-        let scale = if minor { look.scale.1 } else { look.scale.0 };
-        let sign = if look.inward { 1.0 } else { -1.0 };
-        let mark = match geometry.across {
-            Some(f) => across * (f * scale * sign),
-            None => across.normalize_or_zero() * (TIC * scale * sign),
-        };
-        if mark != Vector3::ZERO {
-            out.segments.push([at, at + mark]);
-            if geometry.mirror[k] {
-                out.segments.push([at + across, at + across - mark]);
+    // The mark of axis `k` at `at` reaching across the base by `across` (the vector from the
+    // tic's edge to the far one, at `edge` on the near one), minor or major; and its mirror on
+    // the far edge.
+    let marks =
+        |k: usize, at: Point3, edge: Point3, across: Vector3, minor: bool, out: &mut Axes| {
+            let look = geometry.looks[k];
+            let scale = if minor { look.scale.1 } else { look.scale.0 };
+            let sign = if look.inward { 1.0 } else { -1.0 };
+            let mark = match geometry.across {
+                Some(f) => across * (f * scale * sign),
+                None => across.normalize_or_zero() * (TIC * scale * sign),
+            };
+            if mark != Vector3::ZERO {
+                out.segments.push([at, at + mark]);
+                if geometry.mirror[k] {
+                    out.segments.push([edge + across, edge + across - mark]);
+                }
             }
-        }
-    };
+        };
     // x tics: along the edge y = ±half.y nearer the viewer.
     let y_edge = nearer(Point3::new(0.0, -hy, zb), Point3::new(0.0, hy, zb)).y;
     let y_side = y_edge.signum();
     let x_across = Vector3::new(0.0, -2.0 * y_edge, 0.0);
-    let x_at = |v: f64| Point3::new(map.apply(Point3::new(v, map.lo.y, map.lo.z)).x, y_edge, zb);
+    // `set xtics axis`: the marks on the line y = 0 (when inside the y range) instead.
+    let zero = map.apply(Point3::new(0.0, 0.0, 0.0));
+    let inside = |lo: f64, hi: f64| lo.min(hi) < 0.0 && 0.0 < lo.max(hi);
+    let x_line = if geometry.looks[0].on_axis && inside(map.lo.y, map.hi.y) {
+        zero.y
+    } else {
+        y_edge
+    };
+    let x_at = |v: f64| Point3::new(map.apply(Point3::new(v, map.lo.y, map.lo.z)).x, x_line, zb);
     for (v, text) in tics(0, map.lo.x, map.hi.x).into_iter().filter(|_| x_seen) {
         let at = x_at(v);
-        marks(0, at, x_across, false, &mut out);
+        marks(
+            0,
+            at,
+            Point3::new(at.x, y_edge, zb),
+            x_across,
+            false,
+            &mut out,
+        );
         out.labels.push(TicLabel {
             at,
             outward: Vector3::new(0.0, y_side, 0.0),
@@ -216,15 +233,35 @@ pub fn axes_with_geometry(
         });
     }
     for v in geometry.minor[0].iter().filter(|_| x_seen) {
-        marks(0, x_at(*v), x_across, true, &mut out);
+        let at = x_at(*v);
+        marks(
+            0,
+            at,
+            Point3::new(at.x, y_edge, zb),
+            x_across,
+            true,
+            &mut out,
+        );
     }
     let x_edge = nearer(Point3::new(-hx, 0.0, zb), Point3::new(hx, 0.0, zb)).x;
     let x_side = x_edge.signum();
     let y_across = Vector3::new(-2.0 * x_edge, 0.0, 0.0);
-    let y_at = |v: f64| Point3::new(x_edge, map.apply(Point3::new(map.lo.x, v, map.lo.z)).y, zb);
+    let y_line = if geometry.looks[1].on_axis && inside(map.lo.x, map.hi.x) {
+        zero.x
+    } else {
+        x_edge
+    };
+    let y_at = |v: f64| Point3::new(y_line, map.apply(Point3::new(map.lo.x, v, map.lo.z)).y, zb);
     for (v, text) in tics(1, map.lo.y, map.hi.y).into_iter().filter(|_| y_seen) {
         let at = y_at(v);
-        marks(1, at, y_across, false, &mut out);
+        marks(
+            1,
+            at,
+            Point3::new(x_edge, at.y, zb),
+            y_across,
+            false,
+            &mut out,
+        );
         out.labels.push(TicLabel {
             at,
             outward: Vector3::new(x_side, 0.0, 0.0),
@@ -233,7 +270,15 @@ pub fn axes_with_geometry(
         });
     }
     for v in geometry.minor[1].iter().filter(|_| y_seen) {
-        marks(1, y_at(*v), y_across, true, &mut out);
+        let at = y_at(*v);
+        marks(
+            1,
+            at,
+            Point3::new(x_edge, at.y, zb),
+            y_across,
+            true,
+            &mut out,
+        );
     }
     // The z axis at the leftmost base corner, from the base plane (or the bottom of the z range
     // when the plane cuts the box) to the top of the z range.
