@@ -889,3 +889,26 @@ fn tables_sample_a_log_x_as_gnuplot() {
         );
     }
 }
+
+/// Base contours under hidden3d: gnuplot traces a function's on its samples-by-isosamples
+/// grid, so the zero level of x·y runs straight along the axes (on the iso grid it zig-zags);
+/// trazo's page against gnuplot's, in page pixels to 1.5 px (gnuplot hides a little more of
+/// the line under the surface).
+#[test]
+fn hidden3d_base_contours_run_as_gnuplots() {
+    let script = "set hidden3d\nset contour base\nset cntrparam levels discrete 0\nsplot x*y";
+    let Some((g, t, dir)) = both("axes-hidden-contour", script) else {
+        return;
+    };
+    let px = 96.0 / 25.4;
+    let theirs = paths(&g, "stroke='rgb(  0, 158, 115)'");
+    let ours: Vec<Line> = paths(&t, "label=\"contour 0\"")
+        .into_iter()
+        .map(|l| l.into_iter().map(|(x, y)| (x * px, y * px)).collect())
+        .collect();
+    assert!(!theirs.is_empty() && !ours.is_empty());
+    let a = share_near(&samples(&ours, 1.0), &theirs, 1.5);
+    let b = share_near(&samples(&theirs, 1.0), &ours, 1.5);
+    eprintln!("x*y zero level under hidden3d: {a:.3} / {b:.3}");
+    assert!(a > 0.85 && b > 0.95, "({}): {a:.3} / {b:.3}", dir.display());
+}

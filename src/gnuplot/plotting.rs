@@ -934,6 +934,18 @@ impl Session {
                             .with_hides(false),
                     );
                 }
+            } else if s.hidden3d
+                && !is_data
+                && s.contour == Some(crate::surface::ContourPlace::Base)
+            {
+                // gnuplot traces a function's base contours on its samples-by-isosamples
+                // grid under hidden3d too; contours on the surface stay on its own cells.
+                surfaces.push(SurfacePlot::new(sampler(iu, iv).map_err(bad)?).with_contours(false));
+                surfaces.push(
+                    SurfacePlot::new(sampler(su, iv).map_err(bad)?)
+                        .with_lines(IsoLines::None)
+                        .with_hides(false),
+                );
             } else if s.hidden3d || is_data {
                 surfaces.push(SurfacePlot::new(sampler(iu, iv).map_err(bad)?));
             } else {
