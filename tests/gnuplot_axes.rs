@@ -557,6 +557,7 @@ fn three_d_tic_marks_lie_where_gnuplots_do() {
         ("axes-3d-minor", "set mxtics 4\nset mztics 2\n"),
         ("axes-3d-logz", "set logscale z\nset zrange [0.01:10]\n"),
         ("axes-3d-axis", "set xtics axis\nset ytics axis nomirror\n"),
+        ("axes-3d-ztics-axis", "set ztics axis\n"),
     ] {
         let Some((g, t, dir)) = both(name, &format!("{settings}{surface}")) else {
             return;
@@ -636,7 +637,10 @@ fn three_d_tic_labels_stand_where_gnuplots_do() {
             "axes-3d-labels-out",
             "set xtics out\nset ztics offset -1,0\n",
         ),
-        ("axes-3d-labels-axis", "set xtics axis\nset ytics axis\n"),
+        (
+            "axes-3d-labels-axis",
+            "set xtics axis\nset ytics axis\nset ztics axis\n",
+        ),
     ] {
         let Some((g, t, dir)) = both(name, &format!("{settings}{surface}\n")) else {
             return;

@@ -232,15 +232,6 @@ impl Session {
         Ok(true)
     }
 
-    /// The note of a `splot` for the tic look 3D pages do not apply: z tics on the axis
-    /// (`rotate` turns labels on maps only, as gnuplot's).
-    pub(super) fn note_unapplied_3d_axes(&mut self) {
-        let z = &self.settings.tics[2];
-        if z.on && z.look.on_axis {
-            self.note("set ztics axis: not drawn on 3D pages by trazo yet (tics at the corner)");
-        }
-    }
-
     /// A ticslevel (`set ticslevel t`, `set xyplane [relative] t`): −1 or more (−1 puts the
     /// base plane at the top of the z range).
     pub(super) fn ticslevel(&mut self, c: &mut Cursor<'_>) -> Result<f64> {

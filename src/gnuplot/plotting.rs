@@ -800,7 +800,6 @@ impl Session {
         items: Vec<Item>,
     ) -> Result<()> {
         let s = self.settings.clone();
-        self.note_unapplied_3d_axes();
         let offset = if s.parametric { 2 } else { 0 };
         let xr = Self::effective(ranges, offset, &s.xrange);
         let yr = Self::effective(ranges, offset + 1, &s.yrange);

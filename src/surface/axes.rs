@@ -297,10 +297,17 @@ pub fn axes_with_geometry(
         None => inward * TIC,
     };
     let z_seen = seen(left, top);
+    // `set ztics axis`: the z tics on the line x = y = 0 when both ranges hold 0.
+    let z_column =
+        if geometry.looks[2].on_axis && inside(map.lo.x, map.hi.x) && inside(map.lo.y, map.hi.y) {
+            (zero.x, zero.y)
+        } else {
+            (left.x, left.y)
+        };
     let z_at = |v: f64| {
         Point3::new(
-            left.x,
-            left.y,
+            z_column.0,
+            z_column.1,
             map.apply(Point3::new(map.lo.x, map.lo.y, v)).z,
         )
     };
