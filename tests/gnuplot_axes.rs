@@ -558,6 +558,10 @@ fn three_d_tic_marks_lie_where_gnuplots_do() {
         ("axes-3d-logz", "set logscale z\nset zrange [0.01:10]\n"),
         ("axes-3d-axis", "set xtics axis\nset ytics axis nomirror\n"),
         ("axes-3d-ztics-axis", "set ztics axis\n"),
+        (
+            "axes-3d-logz-series",
+            "set logscale z\nset zrange [0.01:100]\nset ztics 0.01, 100\n",
+        ),
     ] {
         let Some((g, t, dir)) = both(name, &format!("{settings}{surface}")) else {
             return;

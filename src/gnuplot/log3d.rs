@@ -102,8 +102,13 @@ pub(super) fn log_tics(tics: &AxisTics, lo: f64, hi: f64, base: f64) -> AxisTics
     };
     let (vlo, vhi) = (base.powf(lo.min(hi)), base.powf(lo.max(hi)));
     let mut list: Vec<(f64, Option<String>)> = Vec::new();
+    // A series on a log axis steps by a factor (`set xtics 1, 10`), as on 2D pages.
+    let majors = match tics.series {
+        Some(series) => crate::plot::log_series(series, vlo, vhi, base),
+        None => log_major_tics(vlo, vhi, base),
+    };
     if tics.list.is_empty() || tics.add {
-        for v in log_major_tics(vlo, vhi, base) {
+        for v in majors.iter().copied() {
             if let Some(l) = log_of(v, base) {
                 list.push((l, Some(label(v))));
             }
@@ -116,7 +121,6 @@ pub(super) fn log_tics(tics: &AxisTics, lo: f64, hi: f64, base: f64) -> AxisTics
         }
     }
     // gnuplot's minor tics of the log axis (2…9 × 10^k by default), at their logarithms.
-    let majors = log_major_tics(vlo, vhi, base);
     let minor = crate::plot::minor_tics(tics.minor, &majors, vlo, vhi, Some(base));
     AxisTics {
         series: None,
@@ -203,6 +207,17 @@ mod tests {
             listed,
             [(0.0, "1".into()), (1.0, "10".into()), (2.0, "100".into())]
         );
+        let by_hundreds = AxisTics {
+            series: Some(crate::plot::TicSeries {
+                start: Some(1.0),
+                incr: 100.0,
+                end: None,
+            }),
+            ..AxisTics::default()
+        };
+        let t = log_tics(&by_hundreds, 0.0, 4.0, 10.0);
+        let at: Vec<f64> = t.list.iter().map(|(v, _)| *v).collect();
+        assert_eq!(at, [0.0, 2.0, 4.0], "1, 100, 10000");
         let sampled = log_sampled(
             &|x, _| x,
             (1.0, 100.0),

@@ -280,7 +280,12 @@ impl Axis {
 }
 
 /// The tics `start · incr^k` of a series on a log axis inside `min..=max`.
-fn log_series(series: crate::plot::TicSeries, min: f64, max: f64, base: f64) -> Vec<f64> {
+pub(crate) fn log_series(
+    series: crate::plot::TicSeries,
+    min: f64,
+    max: f64,
+    base: f64,
+) -> Vec<f64> {
     let (lo, hi) = (min.min(max), min.max(max));
     let factor = series.incr;
     if !(factor > 1.0 && factor.is_finite()) {

@@ -46,6 +46,7 @@ mod plot2d;
 mod sampler;
 mod tic_format;
 
+pub(crate) use axis::log_series;
 pub use axis::{tick_count, tick_label, Axis};
 pub use frame::{Frame, FrameStyle, KeyPlace};
 pub(crate) use gnuplot_tics::{gnuplot_autoscale, widened, TicStep};
