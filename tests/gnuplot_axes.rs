@@ -242,6 +242,15 @@ fn the_grid_stands_at_gnuplots_major_tics() {
     if let Some((x, y)) = counts {
         assert_eq!((x, y), (9, 3), "inner lines of -10…10 by 2 and -1…1 by 0.5");
     }
+    // gnuplot's own automatic tics (20-tic steps, autoscaled to them): the same grid.
+    let counts = grid_agrees("axes-grid-auto", "set grid\nplot sin(x)");
+    if let Some((x, y)) = counts {
+        assert_eq!((x, y), (3, 9), "-5, 0, 5 and -0.8 … 0.8 by 0.2");
+    }
+    grid_agrees(
+        "axes-grid-auto-data",
+        "set grid\nplot [0:7] exp(x/3)*sin(x)",
+    );
     // Only the y grid, in front.
     grid_agrees(
         "axes-grid-y",

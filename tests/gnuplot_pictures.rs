@@ -106,6 +106,7 @@ fn numbered_for_gnuplot(demo: &str) -> (String, usize) {
 const MATCHING: &[(&str, usize)] = &[
     ("simple", 1),
     ("simple", 2),
+    ("simple", 5),
     ("simple", 6),
     ("simple", 7),
     ("using", 1),
@@ -143,13 +144,13 @@ fn two_d_demo_pages_match_gnuplots_own() {
             report.push(format!(
                 "{demo} page {n}: {ours_in_theirs:.3} of ours on gnuplot's ink, {theirs_in_ours:.3} of gnuplot's on ours"
             ));
-            // Pages that draw the same must agree closely; the others (key placement, tic
-            // steps and autoscale padding not yet as gnuplot's: docs/gnuplot.md) must still
-            // put ink where gnuplot does for a good part of the picture.
+            // Pages that draw the same must agree closely; the others (key placement, point
+            // marks, sampling: docs/gnuplot.md) must still put ink where gnuplot does for
+            // half the picture (gnuplot's tic steps and autoscaling are trazo's too).
             let floor = if MATCHING.contains(&(*demo, n)) {
                 0.85
             } else {
-                0.15
+                0.5
             };
             if !(ours_in_theirs > floor && theirs_in_ours > floor) {
                 failures.push(format!(

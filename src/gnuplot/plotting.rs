@@ -553,6 +553,7 @@ impl Session {
             .with_border(s.border)
             .with_tics(0, s.tics[0].clone())
             .with_tics(1, s.tics[1].clone())
+            .with_gnuplot_tics(true)
             .with_grid(s.axes.grid.clone())
             .with_log(0, s.axes.log[0])
             .with_log(1, s.axes.log[1])

@@ -22,6 +22,9 @@ pub struct Axis {
     pub minor: Vec<f64>,
     /// The base of a logarithmic axis (`set logscale x 10`); `None`: linear.
     pub log_base: Option<f64>,
+    /// gnuplot's tic step when the ticks are gnuplot's ([`Axis::gnuplot`]); `None`: 1–2–5
+    /// ticks for the axis's length.
+    pub step: Option<crate::plot::TicStep>,
     /// How the ticks are drawn.
     pub look: crate::plot::TicLook,
 }
@@ -103,9 +106,59 @@ impl Axis {
             mirror: true,
             minor: Vec::new(),
             log_base: None,
+            step: None,
             look: crate::plot::TicLook::default(),
         };
         axis.retick(max_ticks);
+        Ok(axis)
+    }
+
+    /// A linear axis with gnuplot 5.4's automatic tics (axis.c: the step of
+    /// `quantize_normal_tics` for 20 tics, from the fixed range or the data's extent, and an
+    /// autoscaled range widened out to multiples of it), whatever the axis's length.
+    ///
+    /// # Errors
+    /// As [`Axis::new`].
+    pub fn gnuplot(
+        what: &'static str,
+        fixed: Option<(f64, f64)>,
+        data: (f64, f64),
+    ) -> Result<Axis> {
+        let (min, max, step) = match fixed {
+            Some((a, b)) => {
+                if !(a.is_finite() && b.is_finite()) || a == b {
+                    return Err(Error::invalid(
+                        what,
+                        format!("[{a}:{b}]: expected two different finite bounds"),
+                    ));
+                }
+                (a, b, crate::plot::TicStep::for_span(b - a))
+            }
+            None => {
+                let (lo, hi) = crate::plot::widened(data.0, data.1);
+                let step = crate::plot::TicStep::for_span(hi - lo);
+                let (a, b) = step.map_or((lo, hi), |s| s.round_outward(lo, hi));
+                (a, b, step)
+            }
+        };
+        if !(min.is_finite() && max.is_finite()) || min == max {
+            return Err(Error::invalid(
+                what,
+                format!("autoscaled to [{min}:{max}]; give the range explicitly"),
+            ));
+        }
+        let mut axis = Axis {
+            min,
+            max,
+            ticks: Vec::new(),
+            texts: None,
+            mirror: true,
+            minor: Vec::new(),
+            log_base: None,
+            step,
+            look: crate::plot::TicLook::default(),
+        };
+        axis.retick(0);
         Ok(axis)
     }
 
@@ -139,6 +192,7 @@ impl Axis {
             mirror: true,
             minor: Vec::new(),
             log_base: Some(base),
+            step: None,
             look: crate::plot::TicLook::default(),
         };
         axis.retick(0);
@@ -146,11 +200,12 @@ impl Axis {
     }
 
     /// Recomputes the ticks for at most `max_ticks` of them, keeping the range.
-    /// Log axes keep their powers of the base.
+    /// Log axes keep their powers of the base, gnuplot's axes their step.
     pub fn retick(&mut self, max_ticks: usize) {
-        self.ticks = match self.log_base {
-            Some(b) => crate::plot::log_major_tics(self.min, self.max, b),
-            None => nice_ticks(self.min, self.max, max_ticks),
+        self.ticks = match (self.log_base, self.step) {
+            (Some(b), _) => crate::plot::log_major_tics(self.min, self.max, b),
+            (None, Some(step)) => step.tics(self.min, self.max),
+            (None, None) => nice_ticks(self.min, self.max, max_ticks),
         };
         self.texts = None;
         self.minor = crate::plot::minor_tics(
@@ -383,6 +438,20 @@ mod tests {
         assert_eq!(r.ticks, [-10.0, -5.0, 0.0, 5.0, 10.0]);
         assert!(Axis::new("x", Some((1.0, 1.0)), (0.0, 1.0), 5).is_err());
         assert!(Axis::new("x", Some((f64::NAN, 1.0)), (0.0, 1.0), 5).is_err());
+    }
+
+    /// gnuplot 5.4's own 2D tics: `plot sin(x)` has x tics -10…10 by 5 and y tics -1…1 by
+    /// 0.2 (its samples reach ±0.9996, a span just under 2), autoscaled out to the step.
+    #[test]
+    fn gnuplot_axes_take_its_steps_and_autoscaling() {
+        let x = Axis::gnuplot("x", Some((-10.0, 10.0)), (0.0, 0.0)).unwrap();
+        assert_eq!(x.ticks, [-10.0, -5.0, 0.0, 5.0, 10.0]);
+        let y = Axis::gnuplot("y", None, (-0.9996, 0.9996)).unwrap();
+        assert_eq!((y.min, y.max, y.ticks.len()), (-1.0, 1.0, 11));
+        let mut y2 = y.clone();
+        y2.retick(3);
+        assert_eq!(y2.ticks, y.ticks, "retick keeps gnuplot's step");
+        assert!(Axis::gnuplot("x", Some((1.0, 1.0)), (0.0, 0.0)).is_err());
     }
 
     #[test]

@@ -106,6 +106,7 @@ pub struct Plot2d {
     border: u32,
     grid: Grid,
     log: [Option<f64>; 2],
+    gnuplot_tics: bool,
 }
 
 impl Default for Plot2d {
@@ -162,6 +163,31 @@ impl Plot2d {
             border: 15,
             grid: Grid::default(),
             log: [None; 2],
+            gnuplot_tics: false,
+        }
+    }
+
+    /// With gnuplot 5.4's automatic tics and autoscaling on linear axes ([`Axis::gnuplot`])
+    /// instead of 1–2–5 ticks for the frame's size (default off).
+    #[must_use]
+    pub fn with_gnuplot_tics(mut self, on: bool) -> Self {
+        self.gnuplot_tics = on;
+        self
+    }
+
+    /// The axis `k` (0 x, 1 y) of `fixed` or `data`: gnuplot's when asked, else `max_ticks`
+    /// 1–2–5 ticks; log axes as their base says.
+    fn axis(
+        &self,
+        k: usize,
+        fixed: Option<(f64, f64)>,
+        data: (f64, f64),
+        max_ticks: usize,
+    ) -> Result<Axis> {
+        let what = ["x range", "y range"][k];
+        match self.log[k] {
+            None if self.gnuplot_tics => Axis::gnuplot(what, fixed, data),
+            log => Axis::new_scaled(what, fixed, data, max_ticks, log),
         }
     }
 
@@ -491,39 +517,31 @@ impl Plot2d {
         let (w, h) = self.page.dimensions();
         let m = self.page.margin;
         let (area_lo, area_hi) = (Point2::new(m, m), Point2::new(w - m, h - m));
-        let mut probe = Axis::new_scaled("x range", x_fixed, (x0, x1), 2, self.log[0])?;
+        let mut probe = self.axis(0, x_fixed, (x0, x1), 2)?;
         // The looks take space (turned or outward labels): the margins see them.
         probe.look = self.tics[0].look;
         let (_, bottom, _, top) = margins(st, labels, &probe, &probe);
         let height = (area_hi.y - area_lo.y - bottom - top).max(1.0);
-        let y = Axis::new_scaled(
-            "y range",
+        let y = self.axis(
+            1,
             self.y_range,
             y_data,
             tick_count(height, st.y_tic_spacing),
-            self.log[1],
         )?;
         let mut y = y;
         y.look = self.tics[1].look;
         let (left, ..) = margins(st, labels, &probe, &y);
         let first_width = (area_hi.x - area_lo.x - left - 0.5 * st.font_size).max(1.0);
-        let mut x = Axis::new_scaled(
-            "x range",
+        let mut x = self.axis(
+            0,
             x_fixed,
             (x0, x1),
             tick_count(first_width, st.x_tic_spacing),
-            self.log[0],
         )?;
         x.look = self.tics[0].look;
         let (_, _, right, _) = margins(st, labels, &x, &y);
         let width = (area_hi.x - area_lo.x - left - right).max(1.0);
-        let mut x = Axis::new_scaled(
-            "x range",
-            x_fixed,
-            (x0, x1),
-            tick_count(width, st.x_tic_spacing),
-            self.log[0],
-        )?;
+        let mut x = self.axis(0, x_fixed, (x0, x1), tick_count(width, st.x_tic_spacing))?;
         x.look = self.tics[0].look;
         let mut bottom = bottom;
         if x.look.rotate != 0.0 {
