@@ -55,15 +55,19 @@ fn numbered_for_gnuplot(demo: &str) -> (String, usize) {
 const MATCHING: &[(&str, usize)] = &[
     ("simple", 1),
     ("simple", 2),
+    ("simple", 5),
     ("simple", 6),
     ("simple", 7),
     ("simple", 8),
     ("using", 1),
     ("using", 2),
+    ("param", 1),
+    ("param", 2),
     ("param", 3),
     ("param", 4),
     ("param", 5),
     ("param", 6),
+    ("param", 7),
 ];
 
 #[test]
@@ -96,13 +100,13 @@ fn two_d_demo_pages_match_gnuplots_own() {
             report.push(format!(
                 "{demo} page {n}: {ours_in_theirs:.3} of ours on gnuplot's ink, {theirs_in_ours:.3} of gnuplot's on ours"
             ));
-            // Pages that draw the same must agree closely; the others (key placement, tic
-            // steps and autoscale padding not yet as gnuplot's: docs/gnuplot.md) must still
-            // put ink where gnuplot does for a good part of the picture.
+            // Pages that draw the same must agree closely; the others (key placement, point
+            // marks, sampling: docs/gnuplot.md) must still put ink where gnuplot does for
+            // half the picture (gnuplot's tic steps and autoscaling are trazo's too).
             let floor = if MATCHING.contains(&(*demo, n)) {
                 0.85
             } else {
-                0.15
+                0.5
             };
             if !(ours_in_theirs > floor && theirs_in_ours > floor) {
                 failures.push(format!(
@@ -203,6 +207,7 @@ const MATCHING_3D: &[(&str, usize)] = &[
     ("surface1", 9),
     ("surface1", 10),
     ("contours", 1),
+    ("contours", 2),
     ("contours", 4),
     ("contours", 5),
     ("contours", 6),
@@ -523,4 +528,101 @@ fn tic_formats_print_as_gnuplots() {
             assert!(same, "{format} of {v}: trazo {ours:?}, gnuplot {t:?}");
         }
     }
+}
+
+/// `set xyplane at z` on a 3D page: the base plane at z = 0 cuts the box as gnuplot's does
+/// (the page overlays gnuplot's), and z = −2 below the range −1…1 is gnuplot's default
+/// ticslevel 0.5; the page of the default plane does not overlay gnuplot's z = 0 page.
+#[test]
+fn xyplane_at_overlays_gnuplots_pages() {
+    if !gnuplot_and_rsvg() {
+        return;
+    }
+    let surface = "set xrange [-3:3]\nset yrange [-3:3]\nsplot sin(x)*cos(y)\n";
+    let mut pages = Vec::new();
+    for at in ["0", "-2", "0.5"] {
+        let script = format!("set xyplane at {at}\n{surface}");
+        let (a, b, dir) = script_agreement(&format!("gp-xyplane-{at}"), &script);
+        eprintln!("xyplane at {at}: {a:.3} / {b:.3}");
+        assert!(a > 0.85 && b > 0.85, "xyplane at {at}: {a:.3} / {b:.3}");
+        pages.push(dir);
+    }
+    let (.., default) = script_agreement("gp-xyplane-default", surface);
+    let ours = coarse(&png_mask(&default.join("t.svg")), CELL);
+    let theirs = coarse(&png_mask(&pages[0].join("g.svg")), CELL);
+    let (a, b) = (
+        common::ink_agreement(&ours, &theirs),
+        common::ink_agreement(&theirs, &ours),
+    );
+    eprintln!("the default plane against gnuplot's z = 0 page: {a:.3} / {b:.3}");
+    assert!(a.min(b) < 0.75, "{a:.3} / {b:.3}");
+}
+
+/// `set mapping spherical|cylindrical` (with `set angles degrees`): a sphere and a cylinder
+/// from two- and three-column data overlay gnuplot's pages; the same data read as Cartesian do
+/// not.
+#[test]
+fn mappings_overlay_gnuplots_pages() {
+    if !gnuplot_and_rsvg() {
+        return;
+    }
+    let mut sphere = String::from("$d << EOD\n");
+    for lat in (-60..=60).step_by(30) {
+        for lon in (0..=360).step_by(30) {
+            sphere.push_str(&format!("{lon} {lat}\n"));
+        }
+        sphere.push('\n');
+    }
+    sphere.push_str("EOD\n");
+    let mut cylinder = String::from("$d << EOD\n");
+    for z in 0..=4 {
+        for theta in (0..=360).step_by(30) {
+            cylinder.push_str(&format!("{theta} {z} 2\n"));
+        }
+        cylinder.push('\n');
+    }
+    cylinder.push_str("EOD\n");
+    let view = "set angles degrees\nset view equal xyz\nunset key\n";
+    for (name, data, mapping) in [
+        ("gp-mapping-spherical", &sphere, "spherical"),
+        ("gp-mapping-cylindrical", &cylinder, "cylindrical"),
+    ] {
+        let script = format!("{data}{view}set mapping {mapping}\nsplot $d with lines\n");
+        let (a, b, dir) = script_agreement(name, &script);
+        eprintln!("{mapping}: {a:.3} / {b:.3}");
+        assert!(a > 0.85 && b > 0.85, "{mapping}: {a:.3} / {b:.3}");
+        if mapping == "cylindrical" {
+            let plain = format!("{data}{view}splot $d with lines\n");
+            let (.., flat) = script_agreement("gp-mapping-cartesian", &plain);
+            let ours = coarse(&png_mask(&flat.join("t.svg")), CELL);
+            let theirs = coarse(&png_mask(&dir.join("g.svg")), CELL);
+            let a = common::ink_agreement(&ours, &theirs);
+            assert!(a < 0.7, "Cartesian data on gnuplot's cylinder: {a:.3}");
+        }
+    }
+}
+
+/// `set logscale` on 3D pages: a log z (tics at the powers of ten) and log x and y (sampled
+/// evenly in their logarithms) overlay gnuplot's pages; the same surface on linear axes does
+/// not overlay gnuplot's log z page.
+#[test]
+fn log_axes_on_3d_pages_overlay_gnuplots() {
+    if !gnuplot_and_rsvg() {
+        return;
+    }
+    let log_z = "set logscale z\nsplot [-3:3] [-3:3] x**2*y**2 + 2\n";
+    let (a, b, dir) = script_agreement("gp-log-3d-z", log_z);
+    eprintln!("log z: {a:.3} / {b:.3}");
+    assert!(a > 0.85 && b > 0.85, "log z: {a:.3} / {b:.3}");
+    let (a, b, _) = script_agreement(
+        "gp-log-3d-xy",
+        "set logscale xy\nset zrange [0:10000]\nsplot [1:100] [1:100] x*y\n",
+    );
+    eprintln!("log x y: {a:.3} / {b:.3}");
+    assert!(a > 0.85 && b > 0.85, "log x y: {a:.3} / {b:.3}");
+    let (.., linear) = script_agreement("gp-log-3d-linear", "splot [-3:3] [-3:3] x**2*y**2 + 2\n");
+    let ours = coarse(&png_mask(&linear.join("t.svg")), CELL);
+    let theirs = coarse(&png_mask(&dir.join("g.svg")), CELL);
+    let a = common::ink_agreement(&ours, &theirs);
+    assert!(a < 0.75, "a linear z on gnuplot's log z page: {a:.3}");
 }

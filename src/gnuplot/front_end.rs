@@ -42,6 +42,8 @@ use std::rc::Rc;
 pub struct Layout {
     /// 2D curves: the refinement tolerance on the page, mm (the sampler's own when `None`).
     pub tolerance: Option<f64>,
+    /// 2D: trazo's 1-2-5 tic steps and autoscaling (`trazo plot`) instead of gnuplot's.
+    pub nice_tics: bool,
     /// 3D: the box fitted to the page (`trazo splot`), instead of gnuplot's plot area
     /// inside its terminal margins, with the title and key.
     pub fit_to_page: bool,

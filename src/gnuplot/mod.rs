@@ -26,12 +26,14 @@
 //! the command and the column of the offending word; pages written before it stay written.
 
 mod annotations;
+mod axes_settings;
 mod color_names;
 mod data;
 mod front_end;
 mod key_place;
 mod labels;
 mod line_props;
+mod log3d;
 mod output;
 mod plotting;
 mod script;

@@ -620,6 +620,10 @@ impl Session {
             .with_border(s.border)
             .with_tics(0, s.tics[0].clone())
             .with_tics(1, s.tics[1].clone())
+            .with_gnuplot_tics(!self.layout.nice_tics)
+            .with_grid(s.axes.grid.clone())
+            .with_log(0, s.axes.log[0])
+            .with_log(1, s.axes.log[1])
             .with_zero_axes(s.zero_axes)
             .with_aspect(if s.equal_axes {
                 crate::plot::Aspect::Equal
@@ -718,10 +722,12 @@ impl Session {
                     plot = match (s.polar, compiled.as_slice()) {
                         (true, [r]) => {
                             let (r1, r2) = (eval(r), eval(r));
+                            // The angle t in the units of `set angles`.
+                            let k = s.axes.radians(1.0);
                             plot.with_parametric(
                                 title,
-                                move |t| r1(t) * t.cos(),
-                                move |t| r2(t) * t.sin(),
+                                move |t| r1(t) * (k * t).cos(),
+                                move |t| r2(t) * (k * t).sin(),
                             )
                         }
                         (_, [f]) => plot.with_function(title, eval(f)),
@@ -808,16 +814,37 @@ impl Session {
                 .into_iter()
                 .map(|(t, _)| {
                     let rv = r.eval_with(&[t], &mut rng);
-                    (rv * t.cos(), rv * t.sin())
+                    let a = s.axes.radians(t);
+                    (rv * a.cos(), rv * a.sin())
                 })
                 .collect(),
-            [f] => sample(
-                |x| f.eval_with(&[x], &mut rng),
-                x_range.0,
-                x_range.1,
-                samples,
-            )
-            .map_err(bad)?,
+            [f] => match s.axes.log[0] {
+                // A log x is sampled evenly in its logarithm, as gnuplot samples it.
+                Some(b) => {
+                    let to_log = |x: f64| crate::plot::log_of(x, b);
+                    let (Some(u0), Some(u1)) = (to_log(x_range.0), to_log(x_range.1)) else {
+                        return Err(bad(Error::invalid(
+                            "x range",
+                            "logscaled axis must have positive range",
+                        )));
+                    };
+                    sample(|u| u, u0, u1, samples)
+                        .map_err(bad)?
+                        .into_iter()
+                        .map(|(u, _)| {
+                            let x = crate::plot::power(b, u);
+                            (x, f.eval_with(&[x], &mut rng))
+                        })
+                        .collect()
+                }
+                None => sample(
+                    |x| f.eval_with(&[x], &mut rng),
+                    x_range.0,
+                    x_range.1,
+                    samples,
+                )
+                .map_err(bad)?,
+            },
             [fx, fy] => sample(|t| t, t_range.0, t_range.1, samples)
                 .map_err(bad)?
                 .into_iter()
@@ -907,8 +934,14 @@ impl Session {
                     let names = [dummy[0].as_str(), dummy[1].as_str()];
                     let (text, at) = &exprs[0];
                     let f = self.compile(c, text, *at, &names)?;
+                    let log = [s.axes.log[0], s.axes.log[1]];
                     Box::new(move |nx, ny| {
-                        SurfaceGrid::function(|a, b| f.eval(&[a, b]), x_fun, y_fun, nx, ny)
+                        let z = |a: f64, b: f64| f.eval(&[a, b]);
+                        if log.iter().any(Option::is_some) {
+                            // gnuplot samples a log axis evenly in its logarithm.
+                            return super::log3d::log_sampled(&z, x_fun, y_fun, log, (nx, ny));
+                        }
+                        SurfaceGrid::function(z, x_fun, y_fun, nx, ny)
                     })
                 }
                 Source::Functions(exprs) => {
@@ -940,16 +973,25 @@ impl Session {
                     every,
                     ..
                 } => {
-                    let mut cols = using.clone().unwrap_or_else(|| default_columns(file, 3));
+                    let spherical = s.axes.mapping == super::axes_settings::Mapping::Spherical;
+                    let wanted = if spherical && first_row_width(file) == Some(2) {
+                        2
+                    } else {
+                        3
+                    };
+                    let mut cols = using
+                        .clone()
+                        .unwrap_or_else(|| default_columns(file, wanted));
                     if cols.len() == 1 {
                         cols.splice(0..0, [Column::Field(0), Column::Block]);
                     }
-                    if cols.len() < 3 {
+                    if cols.len() < 3 && !(spherical && cols.len() == 2) {
                         return Err(c
                             .error_at(item.at, "splot of data needs three columns: using X:Y:Z")
                             .into());
                     }
                     let blocks = read_columns(file, *index, every, &cols).map_err(bad)?;
+                    let blocks = s.axes.mapped_blocks(blocks);
                     let grid = grid_from_blocks(&blocks).map_err(bad)?;
                     Box::new(move |_, _| Ok(grid.clone()))
                 }
@@ -991,12 +1033,26 @@ impl Session {
             let first = surfaces.len();
             if !s.surface || item.nosurface {
                 if contours {
+                    // The grid gnuplot contours: `samples` along x without hidden3d.
+                    let nx = if s.hidden3d { iu } else { su };
                     surfaces.push(
-                        SurfacePlot::new(sampler(iu, iv).map_err(bad)?)
+                        SurfacePlot::new(sampler(nx, iv).map_err(bad)?)
                             .with_lines(IsoLines::None)
                             .with_hides(false),
                     );
                 }
+            } else if s.hidden3d
+                && !is_data
+                && s.contour == Some(crate::surface::ContourPlace::Base)
+            {
+                // gnuplot traces a function's base contours on its samples-by-isosamples
+                // grid under hidden3d too; contours on the surface stay on its own cells.
+                surfaces.push(SurfacePlot::new(sampler(iu, iv).map_err(bad)?).with_contours(false));
+                surfaces.push(
+                    SurfacePlot::new(sampler(su, iv).map_err(bad)?)
+                        .with_lines(IsoLines::None)
+                        .with_hides(false),
+                );
             } else if s.hidden3d || is_data {
                 surfaces.push(SurfacePlot::new(sampler(iu, iv).map_err(bad)?).with_style(style));
             } else {
@@ -1013,8 +1069,10 @@ impl Session {
                         .with_style(style),
                 );
                 if contours {
+                    // gnuplot traces the contours of a function on its first iso-line family:
+                    // `samples` points along x on each of the `isosamples` lines of y.
                     surfaces.push(
-                        SurfacePlot::new(sampler(iu, iv).map_err(bad)?).with_lines(IsoLines::None),
+                        SurfacePlot::new(sampler(su, iv).map_err(bad)?).with_lines(IsoLines::None),
                     );
                 }
             }
@@ -1081,6 +1139,8 @@ impl Session {
             yrange: yr.both().or(any_function.then_some(y_fun)),
             zrange: zr.both(),
             ticslevel: s.ticslevel,
+            grid: s.axes.grid.clone(),
+            xyplane_at: s.axes.xyplane_at,
             contour: s.contour.map(|place| ContourOptions {
                 place,
                 levels: s.levels.clone(),
@@ -1093,7 +1153,34 @@ impl Session {
             contour_linetype,
             ..SplotOptions::default()
         };
-        let options = self.layout.splot_options(options);
+        let mut options = self.layout.splot_options(options);
+        let log = s.axes.log;
+        if log.iter().any(Option::is_some) {
+            let located = |e: Error| c.placed(c.start, e);
+            surfaces = super::log3d::log_surfaces(&surfaces, log).map_err(located)?;
+            let names = ["x range", "y range", "z range"];
+            for (k, base) in log.iter().enumerate() {
+                let Some(base) = *base else { continue };
+                let fixed = [
+                    &mut options.xrange,
+                    &mut options.yrange,
+                    &mut options.zrange,
+                ];
+                let data =
+                    super::log3d::extent(&surfaces, k).map(|(a, b)| (base.powf(a), base.powf(b)));
+                let range =
+                    super::log3d::log_range(names[k], *fixed[k], data, base).map_err(located)?;
+                *[
+                    &mut options.xrange,
+                    &mut options.yrange,
+                    &mut options.zrange,
+                ][k] = Some(range);
+                options.tics[k] = super::log3d::log_tics(&s.tics[k], range.0, range.1, base);
+            }
+            if log[2].is_some() && s.contour.is_some() {
+                self.note("contours on a log z axis: levels are chosen in log z");
+            }
+        }
         let plot = splot(&surfaces, &options).map_err(|e| c.placed(c.start, e))?;
         let mut drawing = plot.drawing.clone();
         self.annotate_3d(&mut drawing, &plot)
@@ -1117,6 +1204,12 @@ impl Session {
 const TITLE_SIZE: f64 = 2.3;
 
 /// Writes `title` centred on `at` (gnuplot's title position), in stroke text.
+/// The number of fields on the first data line of `file`.
+fn first_row_width(file: &super::data::DataFile) -> Option<usize> {
+    let row = file.indexes.first()?.first()?.first()?;
+    Some(row.fields.len())
+}
+
 fn add_title(drawing: &mut crate::drawing::Drawing, title: &str, at: Point2) -> Result<()> {
     use crate::text::{Anchor, StrokeFont};
     let strokes = StrokeFont::roman_simplex().layout(title, TITLE_SIZE, at, Anchor::CENTRE, 0.0)?;

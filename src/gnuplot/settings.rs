@@ -1,7 +1,6 @@
 //! [`Settings`]: what `set`, `unset` and `show` change and report, and those three commands.
 //!
-//! Options that only change decoration trazo does not draw yet (`set xtics`, `set grid`,
-//! `set border`, …) are accepted with a note on standard error, never silently; an option
+//! Options that only change decoration trazo does not draw yet (`set style`, margins, …) are accepted with a note on standard error, never silently; an option
 //! gnuplot does not have is an error at its word.
 
 use super::session::Session;
@@ -191,6 +190,8 @@ pub struct Settings {
     pub data_style: Style,
     /// `set table ["file"]`: `Some(None)` prints to standard output.
     pub table: Option<Option<String>>,
+    /// `set grid`, `set logscale` (`axes_settings.rs`).
+    pub axes: super::axes_settings::AxesSettings,
 }
 
 impl Default for Settings {
@@ -234,6 +235,7 @@ impl Default for Settings {
             function_style: Style::Curve(CurveStyle::Lines),
             data_style: Style::Curve(CurveStyle::Points),
             table: None,
+            axes: Default::default(),
         }
     }
 }
@@ -249,11 +251,7 @@ impl Settings {
 const NOT_DRAWN: &[&str] = &[
     "x2ti$cs",
     "y2ti$cs",
-    "mxt$ics",
-    "myt$ics",
-    "mzt$ics",
     "cbti$cs",
-    "g$rid",
     "st$yle",
     "orig$in",
     "ticsc$ale",
@@ -290,7 +288,6 @@ const NOT_DRAWN: &[&str] = &[
     "ttics",
     "theta",
     "ra$xis",
-    "mapping",
     "offs$ets",
     "locale",
     "mouse",
@@ -303,8 +300,6 @@ const NOT_DRAWN: &[&str] = &[
     "minus$sign",
     "overflow",
     "histogram",
-    "log$scale",
-    "angles",
     "xda$ta",
     "yda$ta",
     "timef$mt",
@@ -345,6 +340,9 @@ impl Session {
         c.pos += 1;
         if let Some(axes) = super::tics::tics_axes(&word) {
             return self.set_tics(c, axes);
+        }
+        if self.set_axes_option(&word, c)? {
+            return Ok(());
         }
         if super::words::abbreviates(&word, "form$at") {
             return self.set_format(c);
@@ -520,15 +518,23 @@ impl Session {
         } else if is("vi$ew") {
             self.view(c)?;
         } else if is("ticsl$evel") {
-            let v = self.number(c, false)?;
+            let v = self.ticslevel(c)?;
             self.settings.ticslevel = v;
+            self.settings.axes.xyplane_at = None;
         } else if is("xyp$lane") {
-            if c.eat("r$elative") {
-                let v = self.number(c, false)?;
-                self.settings.ticslevel = v;
+            // `at z` (a z value), or `[relative] t` (gnuplot's ticslevel).
+            if c.eat("at") {
+                let at = c.offset();
+                let z = self.number(c, false)?;
+                if !z.is_finite() {
+                    return Err(c.error_at(at, "expected a finite z").into());
+                }
+                self.settings.axes.xyplane_at = Some(z);
             } else {
-                c.rest();
-                self.note("set xyplane at: not supported; the base plane stays at ticslevel");
+                c.eat("r$elative");
+                let v = self.ticslevel(c)?;
+                self.settings.ticslevel = v;
+                self.settings.axes.xyplane_at = None;
             }
         } else if is("du$mmy") {
             let mut names = self.settings.dummy.clone();
@@ -836,6 +842,10 @@ impl Session {
                     return Err(c.error_at(at, "expected a positive scale").into());
                 }
             }
+            // gnuplot keeps the view a map replaces and gives it back at the next `set view`.
+            if !self.settings.view_map {
+                self.settings.axes.view_before_map = Some(self.settings.view);
+            }
             self.settings.view.rot_x = 0.0;
             self.settings.view.rot_z = 0.0;
             self.settings.view.scale = scale;
@@ -863,8 +873,11 @@ impl Session {
             self.note("set view azimuth: not applied");
             return Ok(());
         }
+        let mut v = match self.settings.axes.view_before_map.take() {
+            Some(before) if self.settings.view_map => before,
+            _ => self.settings.view,
+        };
         self.settings.view_map = false;
-        let mut v = self.settings.view;
         let at = c.offset();
         for slot in 0..4 {
             if !(c.at_end() || c.is_op(",")) {
@@ -895,6 +908,9 @@ impl Session {
         if let Some(axes) = super::tics::tics_axes(&word) {
             c.expect_end()?;
             self.unset_tics(axes);
+            return Ok(());
+        }
+        if self.unset_axes_option(&word, c)? {
             return Ok(());
         }
         let d = Settings::default();
@@ -1046,6 +1062,13 @@ fn unset_knows(word: &str) -> bool {
         "ar$row",
         "bor$der",
         "form$at",
+        "g$rid",
+        "log$scale",
+        "mxt$ics",
+        "myt$ics",
+        "mzt$ics",
+        "an$gles",
+        "map$ping",
     ];
     range_name(word).is_some()
         || super::tics::tics_axes(word).is_some()

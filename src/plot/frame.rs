@@ -90,10 +90,7 @@ impl Frame {
         let (lo, hi) = (self.rect.min, self.rect.max);
         let u = (p.x - lo.x) / (hi.x - lo.x);
         let v = (p.y - lo.y) / (hi.y - lo.y);
-        Point2::new(
-            self.x.min + u * (self.x.max - self.x.min),
-            self.y.min + v * (self.y.max - self.y.min),
-        )
+        Point2::new(self.x.value_at(u), self.y.value_at(v))
     }
 
     /// Border, tics, zero axes (when `zero_axes` and 0 is strictly inside a range), tick labels
@@ -131,31 +128,8 @@ impl Frame {
             }
         }
         let tic = style.tic_length.min(0.25 * (hi - lo).min_element());
+        self.draw_tics(style, tic, font, &mut d)?;
         let gap = style.gap();
-        for (v, text) in self.x.ticks.iter().zip(self.x.labels()) {
-            let x = self.to_page(Point2::new(*v, self.y.min)).x;
-            d.border
-                .push(vec![Point2::new(x, lo.y), Point2::new(x, lo.y + tic)]);
-            if self.x.mirror {
-                d.border
-                    .push(vec![Point2::new(x, hi.y), Point2::new(x, hi.y - tic)]);
-            }
-            let at = Point2::new(x, lo.y - gap);
-            d.text
-                .extend(font.layout(&text, style.font_size, at, Anchor::CENTRE_TOP, 0.0)?);
-        }
-        for (v, text) in self.y.ticks.iter().zip(self.y.labels()) {
-            let y = self.to_page(Point2::new(self.x.min, *v)).y;
-            d.border
-                .push(vec![Point2::new(lo.x, y), Point2::new(lo.x + tic, y)]);
-            if self.y.mirror {
-                d.border
-                    .push(vec![Point2::new(hi.x, y), Point2::new(hi.x - tic, y)]);
-            }
-            let at = Point2::new(lo.x - gap, y);
-            d.text
-                .extend(font.layout(&text, style.font_size, at, Anchor::RIGHT_MIDDLE, 0.0)?);
-        }
         if zero_axes && self.y.strictly_contains(0.0) {
             let y = self.to_page(Point2::ZERO).y;
             d.axes
@@ -174,7 +148,10 @@ impl Frame {
                 .extend(font.layout(title, style.title_size, at, anchor, 0.0)?);
         }
         if let Some(label) = labels.x_label {
-            let at = Point2::new(centre_x, lo.y - 3.0 * gap - style.font_size);
+            let at = Point2::new(
+                centre_x,
+                lo.y - 3.0 * gap - tic_label_reach(style, &self.x, true),
+            );
             d.text
                 .extend(font.layout(label, style.font_size, at, Anchor::CENTRE_TOP, 0.0)?);
         }
@@ -185,7 +162,8 @@ impl Frame {
                 .iter()
                 .map(|t| font.width(t, style.font_size))
                 .fold(0.0, f64::max);
-            let at = Point2::new(lo.x - 3.0 * gap - widest, 0.5 * (lo.y + hi.y));
+            let reach = widest + tic_label_reach(style, &self.y, false);
+            let at = Point2::new(lo.x - 3.0 * gap - reach, 0.5 * (lo.y + hi.y));
             // Turned a quarter turn counter-clockwise, its top faces left.
             let anchor = Anchor::new(HAlign::Centre, VAlign::Baseline);
             let angle = std::f64::consts::FRAC_PI_2;
@@ -263,6 +241,35 @@ pub struct KeyPlace {
     pub boxed: bool,
 }
 
+/// How far beyond their gap the tic labels of `axis` reach out from the frame, mm: the
+/// labels' height (x, taller when turned) or nothing (y, whose widths the caller adds), the
+/// mark's length when the marks point out, and an offset away from the frame.
+pub(crate) fn tic_label_reach(style: &FrameStyle, axis: &Axis, horizontal: bool) -> f64 {
+    let font = StrokeFont::roman_simplex();
+    let size = style.font_size;
+    let out = if axis.look.inward {
+        0.0
+    } else {
+        style.tic_length * axis.look.scale.0.max(0.0)
+    };
+    if horizontal {
+        let widest = axis
+            .labels()
+            .iter()
+            .map(|t| font.width(t, size))
+            .fold(0.0, f64::max);
+        let turn = axis.look.rotate.to_radians();
+        let height = if axis.look.rotate == 0.0 {
+            size
+        } else {
+            widest * turn.sin().abs() + size * turn.cos().abs()
+        };
+        height + out + (-axis.look.offset.1 * 1.6 * size).max(0.0)
+    } else {
+        out + (-axis.look.offset.0 * font.width("0", size)).max(0.0)
+    }
+}
+
 /// The space the decoration needs outside the frame, mm: `(left, bottom, right, top)`.
 pub(crate) fn margins(
     style: &FrameStyle,
@@ -279,11 +286,11 @@ pub(crate) fn margins(
             .map(|t| font.width(t, size))
             .fold(0.0, f64::max)
     };
-    let mut left = gap + widest(y);
+    let mut left = gap + widest(y) + tic_label_reach(style, y, false);
     if labels.y_label.is_some() {
         left += 2.0 * gap + size;
     }
-    let mut bottom = gap + size;
+    let mut bottom = gap + tic_label_reach(style, x, true);
     if labels.x_label.is_some() {
         bottom += 2.0 * gap + size;
     }

@@ -37,19 +37,26 @@
 
 mod axis;
 mod frame;
+mod frame_tics;
 mod gnuplot_tics;
+mod grid;
 mod key_outside;
+mod log_minor;
 mod marks;
 mod pens;
 mod plot2d;
 mod sampler;
 mod tic_format;
 
+pub(crate) use axis::log_series;
 pub use axis::{tick_count, tick_label, Axis};
 pub use frame::{Frame, FrameStyle, KeyPlace};
 pub(crate) use gnuplot_tics::{gnuplot_autoscale, widened, TicStep};
-pub use gnuplot_tics::{AxisTics, TicSeries};
+pub use gnuplot_tics::{AxisTics, TicLook, TicSeries};
+pub use grid::Grid;
 pub use key_outside::KeyOutside;
+pub use log_minor::MinorTics;
+pub(crate) use log_minor::{log_autoscale, log_major_tics, log_of, minor_tics, power};
 pub use marks::{arrow_head, error_bar_caps, mark, CurveStyle};
 pub use pens::{compact_pens, linetype_color, PenBook, LINETYPE_COLORS};
 pub use plot2d::{Aspect, Plot2d, PlotDrawing, DEFAULT_T_RANGE, DEFAULT_X_RANGE};

@@ -119,6 +119,7 @@ pub fn run(args: PlotArgs) -> Result<()> {
     let page = args.out.page_setup()?;
     let layout = Layout {
         tolerance: Some(args.tolerance),
+        nice_tics: true,
         ..Layout::default()
     };
     let mut session = c.session(page, layout)?;

@@ -14,7 +14,7 @@
 //! all face away from the viewer go to the `surface back` layer.
 
 use super::axes::BoxMap;
-use super::contour::{contour_lines, Levels};
+use super::contour::{contour_lines_split, Diagonal, Levels};
 use super::{GnuplotView, SurfaceGrid};
 use crate::curve::{bspline, bspline_closed, nice_range};
 use crate::drawing::scale::{ScaleChoice, Units};
@@ -22,6 +22,7 @@ use crate::drawing::{Color, Drawing, PageSetup, Pen};
 use crate::error::{Error, Result};
 mod border;
 mod frame;
+mod grid3d;
 mod page;
 mod styles;
 
@@ -205,6 +206,9 @@ pub struct SplotOptions {
     pub zrange: Option<(f64, f64)>,
     /// Base plane below the z range, in z ranges (gnuplot's default 0.5).
     pub ticslevel: f64,
+    /// gnuplot's `set xyplane at z`: the base plane at this z (instead of `ticslevel`); inside
+    /// the z range it cuts the box, as gnuplot draws it; above the range it is put at the top.
+    pub xyplane_at: Option<f64>,
     /// Contours, if any.
     pub contour: Option<ContourOptions>,
     /// Draw the base box, z axis, tics and labels.
@@ -242,6 +246,9 @@ pub struct SplotOptions {
     /// first (gnuplot: the contoured surface's linetype + 1); `None` (default): trazo's
     /// palette, lowest level first.
     pub contour_linetype: Option<usize>,
+    /// gnuplot's `set grid` (lines on the base plane and the back walls at the tics), with
+    /// gnuplot's placement; the layer `grid`, dashed.
+    pub grid: crate::plot::Grid,
 }
 
 impl Default for SplotOptions {
@@ -255,6 +262,7 @@ impl Default for SplotOptions {
             yrange: None,
             zrange: None,
             ticslevel: 0.5,
+            xyplane_at: None,
             contour: None,
             axes: true,
             page: PageSetup::default(),
@@ -268,6 +276,7 @@ impl Default for SplotOptions {
             axis_labels: Default::default(),
             border: border::DEFAULT_BORDER,
             contour_linetype: None,
+            grid: crate::plot::Grid::default(),
         }
     }
 }
@@ -345,8 +354,14 @@ const PALETTE: [Color; 6] = [
 pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotted> {
     options.page.validate()?;
     options.view.validate()?;
-    if !(options.ticslevel.is_finite() && options.ticslevel >= 0.0) {
-        return Err(Error::invalid("ticslevel", "expected a number ≥ 0"));
+    if !(options.ticslevel.is_finite() && options.ticslevel >= -1.0) {
+        return Err(Error::invalid(
+            "ticslevel",
+            "expected a number ≥ -1 (-1: the base plane at the top of the z range)",
+        ));
+    }
+    if options.xyplane_at.is_some_and(|z| !z.is_finite()) {
+        return Err(Error::invalid("xyplane", "expected a finite z"));
     }
     let data = surfaces
         .iter()
@@ -370,16 +385,18 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
     let x = range_of(options.xrange, data.0.x, data.1.x, "x range", gnuplot)?;
     let y = range_of(options.yrange, data.0.y, data.1.y, "y range", gnuplot)?;
     let z = range_of(options.zrange, data.0.z, data.1.z, "z range", gnuplot)?;
-    // gnuplot fits the z range and the gap below it into the box height together.
+    let ticslevel = ticslevel_of(options, z);
+    // gnuplot fits the z range and the gap below it into the box height together (a plane
+    // inside the range adds no gap).
     let scale_z = match options.frame {
-        Some(_) => options.view.scale_z / (1.0 + options.ticslevel),
+        Some(_) => options.view.scale_z / (1.0 + ticslevel.max(0.0)),
         None => options.view.scale_z,
     };
     let map = BoxMap {
         lo: Point3::new(x.0, y.0, z.0),
         hi: Point3::new(x.1, y.1, z.1),
         scale_z,
-        ticslevel: options.ticslevel,
+        ticslevel,
         half: Vector3::ONE,
     };
     if options.scale.is_some() && options.frame.is_some() {
@@ -468,13 +485,24 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
         face_base += ((nu - 1) * (nv - 1)) as u32;
     }
     let levels = match &options.contour {
-        Some(c) => add_contours(
-            &mut screen,
-            surfaces,
-            &map,
-            c,
-            (options.frame.is_some(), options.contour_linetype),
-        )?,
+        Some(c) => {
+            // gnuplot's split of the cells where no surface hides the lines (placed as
+            // gnuplot's); the occluders' own where hidden3d hides contours on the surface.
+            let on_hidden_surface = options.hidden3d && c.place != ContourPlace::Base;
+            let diagonal = if options.frame.is_some() && !on_hidden_surface {
+                Diagonal::Anti
+            } else {
+                Diagonal::Main
+            };
+            add_contours(
+                &mut screen,
+                surfaces,
+                &map,
+                c,
+                (options.frame.is_some(), options.contour_linetype),
+                diagonal,
+            )?
+        }
         None => Vec::new(),
     };
     // With gnuplot's placement the page map is known before the text is laid out, so text is
@@ -497,17 +525,26 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
     }
     if options.axes {
         let gnuplot_tics = tic_steps.map(|steps| (steps, &options.tics));
-        add_axes(&mut screen, &map, &options.pen, to_page, gnuplot_tics)?;
-        if let (Some(f), Some(m)) = (frame, to_page) {
-            let placement = AxisLabelPlacement {
-                scalers: f.scalers(page_w, page_h),
-                tic: f.tic,
-                char: (f.char_width, f.char_height),
-                scale: options.view.scale,
-                to_page: m,
-                page: (page_w, page_h),
-            };
-            add_axis_labels(&mut screen, &map, &options.axis_labels, &placement)?;
+        let placement = frame.zip(to_page).map(|(f, m)| AxisLabelPlacement {
+            scalers: f.scalers(page_w, page_h),
+            tic: f.tic,
+            char: (f.char_width, f.char_height),
+            scale: options.view.scale,
+            to_page: m,
+            page: (page_w, page_h),
+        });
+        add_axes(
+            &mut screen,
+            &map,
+            &options.pen,
+            placement.as_ref(),
+            gnuplot_tics,
+        )?;
+        if let Some(steps) = tic_steps.filter(|_| options.grid.is_on()) {
+            add_grid(&mut screen, &map, &view, steps, options);
+        }
+        if let Some(placement) = &placement {
+            add_axis_labels(&mut screen, &map, &options.axis_labels, placement)?;
         }
         if options.frame.is_some() {
             let style = screen.style(AXES, &options.pen);
@@ -569,7 +606,7 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
     } else {
         Visibility::Whole
     };
-    page_drawing(
+    let mut done = page_drawing(
         screen,
         &visible,
         map,
@@ -577,7 +614,59 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
         options,
         data_per_box_unit,
         to_page,
-    )
+    )?;
+    if let Some(layer) = done.drawing.layers.iter_mut().find(|l| l.name == GRID) {
+        layer.dash = options.grid.dash.clone();
+    }
+    Ok(done)
+}
+
+/// The base plane's place in z ranges below the z range `z` (gnuplot's `ticslevel`): given,
+/// or from `set xyplane at` (graph3d.c's `base_z`), at most the top of the range.
+fn ticslevel_of(options: &SplotOptions, z: (f64, f64)) -> f64 {
+    match options.xyplane_at {
+        Some(at) if z.1 != z.0 => ((z.0 - at) / (z.1 - z.0)).max(-1.0),
+        _ => options.ticslevel,
+    }
+}
+
+/// The layer of gnuplot's grid.
+const GRID: &str = "grid";
+
+/// gnuplot's grid (`set grid`) at the tics of the axes it names, in its own style.
+fn add_grid(
+    screen: &mut ScreenScene,
+    map: &BoxMap,
+    view: &View,
+    steps: [Option<TicStep>; 3],
+    options: &SplotOptions,
+) {
+    let ranges = [
+        (map.lo.x, map.hi.x),
+        (map.lo.y, map.hi.y),
+        (map.lo.z, map.hi.z),
+    ];
+    let mut majors: [Vec<f64>; 3] = Default::default();
+    let mut minors: [Vec<f64>; 3] = Default::default();
+    for k in 0..3 {
+        let (lo, hi) = ranges[k];
+        let auto = |a: f64, b: f64| steps[k].map_or_else(Vec::new, |s| s.tics(a, b));
+        let label = |v: f64| crate::plot::tick_label(v);
+        let t = &options.tics[k];
+        majors[k] = t
+            .tics(lo, hi, &auto, &label)
+            .into_iter()
+            .map(|(v, _)| v)
+            .collect();
+        if t.on {
+            minors[k] = crate::plot::minor_tics(t.minor, &majors[k], lo, hi, None);
+            minors[k].extend(t.minor_list.iter().filter(|v| **v >= lo && **v <= hi));
+        }
+    }
+    let style = screen.style(GRID, &options.grid.layer().pen);
+    for [p, q] in grid3d::grid_segments(map, view, &options.grid, &majors, &minors) {
+        screen.push_segment(p, q, [NO_FACE; 2], style);
+    }
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -830,6 +919,7 @@ fn add_contours(
     map: &BoxMap,
     c: &ContourOptions,
     (gnuplot_levels, first_linetype): (bool, Option<usize>),
+    diagonal: Diagonal,
 ) -> Result<Vec<f64>> {
     // Automatic levels come from the data's z extent (within the z range), not from the box,
     // which is widened to tick values.
@@ -891,7 +981,7 @@ fn add_contours(
         })
         .collect();
     for s in surfaces.iter().filter(|s| s.contours) {
-        for line in contour_lines(&s.grid, &levels) {
+        for line in contour_lines_split(&s.grid, &levels, diagonal) {
             let k = levels.iter().position(|l| *l == line.level).unwrap_or(0);
             let style = styles[k];
             let pts: Vec<Point3> = line.points.iter().map(|p| map.apply(*p)).collect();
