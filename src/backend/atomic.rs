@@ -103,12 +103,14 @@ pub fn write_file_atomic(
     write: impl FnOnce(&mut dyn Write) -> Result<()>,
 ) -> Result<()> {
     let tmp = temp_path(path)?;
-    let mut bytes = Vec::new();
+    let mut bytes = Chunks::default();
     write(&mut bytes)?;
     register(&PENDING, &tmp);
     let result = (|| {
         let mut file = fs::File::create(&tmp)?;
-        file.write_all(&bytes)?;
+        for chunk in &bytes.0 {
+            file.write_all(chunk)?;
+        }
         drop(file);
         fs::rename(&tmp, path)
     })();
@@ -119,9 +121,48 @@ pub fn write_file_atomic(
     result.map_err(|e| Error::io(path, e))
 }
 
+/// Bytes in memory as a list of blocks of at least [`CHUNK`] bytes: a large file is copied
+/// once, where one growing vector would copy it again at every doubling.
+#[derive(Default)]
+struct Chunks(Vec<Vec<u8>>);
+
+/// The size of a block of [`Chunks`].
+const CHUNK: usize = 1 << 20;
+
+impl Write for Chunks {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        match self.0.last_mut() {
+            Some(last) if last.capacity() - last.len() >= buf.len() => last.extend_from_slice(buf),
+            _ => {
+                let mut block = Vec::with_capacity(CHUNK.max(buf.len()));
+                block.extend_from_slice(buf);
+                self.0.push(block);
+            }
+        }
+        Ok(buf.len())
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        Ok(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn chunks_keep_every_byte_in_order() {
+        let mut chunks = Chunks::default();
+        let mut plain = Vec::new();
+        for n in [0usize, 1, 7, CHUNK - 3, 5, CHUNK, 2 * CHUNK + 1, 3, 0, 4096] {
+            let piece: Vec<u8> = (0..n).map(|k| (k * 31 + n) as u8).collect();
+            chunks.write_all(&piece).unwrap();
+            plain.extend_from_slice(&piece);
+        }
+        assert_eq!(chunks.0.concat(), plain);
+        assert!(chunks.0.iter().all(|c| c.capacity() >= CHUNK));
+    }
 
     #[test]
     fn errors_name_the_target_and_leave_nothing() {

@@ -269,14 +269,20 @@ impl Drawing {
 
     /// The layer named `name`, created with `pen` at the end if it does not exist yet.
     pub fn layer_mut(&mut self, name: &str, pen: Pen) -> &mut Layer {
-        let index = match self.layers.iter().position(|l| l.name == name) {
+        let index = self.layer_index(name, &pen);
+        &mut self.layers[index]
+    }
+
+    /// The index of the layer named `name`, created with `pen` at the end if it does not
+    /// exist yet.
+    pub fn layer_index(&mut self, name: &str, pen: &Pen) -> usize {
+        match self.layers.iter().position(|l| l.name == name) {
             Some(i) => i,
             None => {
-                self.layers.push(Layer::new(name, pen));
+                self.layers.push(Layer::new(name, pen.clone()));
                 self.layers.len() - 1
             }
-        };
-        &mut self.layers[index]
+        }
     }
 
     /// The layer named `name`, if any.

@@ -106,16 +106,28 @@ pub fn assemble(
     if let Some(layer) = &how.hidden_layer {
         drawing.layers.push(layer.clone());
     }
-    for (layer, pen) in screen.styles.iter() {
-        drawing.layer_mut(layer, pen.clone());
+    // Each style's layer, found once (styles of one name share a layer).
+    let layer_of: Vec<usize> = screen
+        .styles
+        .iter()
+        .map(|(layer, pen)| drawing.layer_index(layer, pen))
+        .collect();
+    if !how.join_runs {
+        // Every visible piece is a polyline: room for all of them at once.
+        let mut pieces = vec![0usize; drawing.layers.len()];
+        for (i, &style) in screen.edge_style.iter().enumerate() {
+            pieces[layer_of[style as usize]] += visible.of(i).len();
+        }
+        for (layer, n) in drawing.layers.iter_mut().zip(pieces) {
+            layer.polylines.reserve(n);
+        }
     }
     let mut last_end: Vec<Option<Point2>> = vec![None; screen.styles.len()];
     for (i, e) in screen.edges.iter().enumerate() {
         let style = screen.edge_style[i];
-        let (layer, pen) = screen.styles.get(style);
         let (a, b) = (e.a.truncate(), e.b.truncate());
         let at = |s: f64| fit.apply(a + (b - a) * s);
-        let target = drawing.layer_mut(layer, pen.clone());
+        let target = &mut drawing.layers[layer_of[style as usize]];
         for &(s, t) in visible.of(i) {
             let (p, q) = (at(s), at(t));
             stats.visible_pieces += 1;

@@ -56,7 +56,8 @@ pub fn mesh_edges(mesh: &Mesh) -> Vec<MeshEdge> {
         *slot += 1;
     }
     let mut edge_of_side = vec![0u32; sides.len()];
-    let mut edges: Vec<MeshEdge> = Vec::new();
+    // A closed surface has half as many edges as sides (a guess, not a bound).
+    let mut edges: Vec<MeshEdge> = Vec::with_capacity(sides.len() / 2 + 1);
     for v in 0..mesh.vertices().len() {
         let group = &mut bucket[start[v] as usize..start[v + 1] as usize];
         group.sort_unstable();

@@ -61,7 +61,9 @@ pub fn project_scene(scene: &Scene, options: &RenderOptions) -> Result<ScreenSce
                 .collect();
             out.triangles.extend(chunks.into_iter().flatten());
         }
-        for e in world.drawn_edges(all_edges) {
+        let drawn = world.drawn_edges(all_edges);
+        out.reserve_edges(drawn.len());
+        for e in drawn {
             let own = &e.faces[..e.face_count.min(2) as usize];
             let back = e.face_count <= 2 && own.iter().all(|&f| culled(f));
             if back && cull {

@@ -3,6 +3,7 @@
 pub(crate) mod choices;
 pub(crate) mod gnuplot_cmd;
 pub(crate) mod gnuplot_prompt;
+pub(crate) mod heap;
 pub(crate) mod output;
 pub(crate) mod plot_cmd;
 pub(crate) mod plotter_cmd;
@@ -76,6 +77,7 @@ fn main() -> ExitCode {
         }
     };
     signals::install();
+    heap::tune();
     let result = stdout::thread_pool().and_then(|()| match cli.command {
         Command::Render(args) => render_cmd::run(*args),
         Command::Sheet(args) => sheet_cmd::run(*args),
