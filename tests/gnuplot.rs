@@ -212,6 +212,19 @@ fn errors_name_file_line_and_command_and_keep_earlier_pages() {
         ),
         ("set samples 0", "sampling rate must be from 2"),
         ("set samples 1e12", "sampling rate must be from 2"),
+        // Grids are checked before they are sampled: an error, not gigabytes.
+        (
+            "set isosamples 100000; splot x*y",
+            "invalid samples and isosamples: a 100 × 100000 grid: the limit is 1000000 points",
+        ),
+        (
+            "set hidden3d; set isosamples 10000; splot x*y",
+            "a 10000 × 10000 grid",
+        ),
+        (
+            "set parametric; set hidden3d; set isosamples 2000; splot u,v,u*v",
+            "a 2000 × 2000 grid",
+        ),
         (
             "f(n) = f(n+1); print f(1)",
             "recursion depth limit exceeded",

@@ -62,6 +62,9 @@ pub(super) struct Item {
 /// Ranges typed before the items: their dummy-variable names and ends.
 pub(super) type Ranges = Vec<(Option<String>, Range)>;
 
+/// What a splot grid over the limit is named in the error: the settings that size it.
+const GRID: &str = "samples and isosamples";
+
 impl Session {
     /// `plot …` / `splot …` (the command word already taken).
     pub(super) fn plot_command(&mut self, c: &mut Cursor<'_>, splot_3d: bool) -> Result<()> {
@@ -936,6 +939,7 @@ impl Session {
                     let f = self.compile(c, text, *at, &names)?;
                     let log = [s.axes.log[0], s.axes.log[1]];
                     Box::new(move |nx, ny| {
+                        crate::limits::check_grid(GRID, nx, ny)?;
                         let z = |a: f64, b: f64| f.eval(&[a, b]);
                         if log.iter().any(Option::is_some) {
                             // gnuplot samples a log axis evenly in its logarithm.
@@ -953,6 +957,7 @@ impl Session {
                     let u = ur.both().unwrap_or((-5.0, 5.0));
                     let v = vr.both().unwrap_or((-5.0, 5.0));
                     Box::new(move |nu, nv| {
+                        crate::limits::check_grid(GRID, nu, nv)?;
                         let xyz = |a: f64, b: f64| {
                             let args = [a, b];
                             Point3::new(f[0].eval(&args), f[1].eval(&args), f[2].eval(&args))
