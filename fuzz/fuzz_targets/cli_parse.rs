@@ -14,7 +14,7 @@ mod trazo_cli;
 // under `trazo_cli`, so the crate root re-exports them.
 #[allow(unused_imports)]
 use trazo_cli::{
-    gnuplot_cmd, gnuplot_prompt, output, plot_cmd, plotter_cmd, progress, render_cmd, sheet_cmd, signals,
+    choices, gnuplot_cmd, gnuplot_prompt, output, plot_cmd, plotter_cmd, progress, render_cmd, sheet_cmd, signals,
     splot_cmd, stats_cmd, stdout, table_cmd, warnings,
 };
 
