@@ -213,7 +213,9 @@ fn degenerate_polygon(face: &[u32], p: &[Point3]) -> Option<&'static str> {
 pub fn is_closed<'a>(faces: impl IntoIterator<Item = &'a [u32]>) -> bool {
     // The directed sides, bucketed by their start vertex (a counting sort: linear time); the
     // surface is closed when no directed side repeats and every side's reverse is present.
-    let mut sides: Vec<(u32, u32)> = Vec::new();
+    let faces = faces.into_iter();
+    // Room for triangles (more sides grow the vector).
+    let mut sides: Vec<(u32, u32)> = Vec::with_capacity(3 * faces.size_hint().0);
     let mut top = 0u32;
     for f in faces {
         for k in 0..f.len() {
