@@ -8,82 +8,9 @@
 
 mod common;
 
-use std::path::{Path, PathBuf};
+use common::svg_paths::{self, distance, paths, samples, share_near, Line};
+use std::path::Path;
 use std::process::Command;
-
-/// One polyline of an SVG file: its points in SVG units.
-type Line = Vec<(f64, f64)>;
-
-/// The polylines of the `d` attribute `d` (absolute `M` and `L` commands, numbers separated by
-/// spaces or commas, a command letter glued to its first number; other commands end a line).
-fn parse_d(d: &str) -> Vec<Line> {
-    let mut lines: Vec<Line> = Vec::new();
-    let spaced: String = d
-        .chars()
-        .flat_map(|c| match c {
-            'M' | 'L' => vec![' ', c, ' '],
-            ',' => vec![' '],
-            c => vec![c],
-        })
-        .collect();
-    let mut numbers = Vec::new();
-    let flush = |numbers: &mut Vec<f64>, lines: &mut Vec<Line>| {
-        if let Some(line) = lines.last_mut() {
-            line.extend(
-                numbers
-                    .chunks(2)
-                    .filter(|p| p.len() == 2)
-                    .map(|p| (p[0], p[1])),
-            );
-        }
-        numbers.clear();
-    };
-    for word in spaced.split_whitespace() {
-        match word {
-            "M" => {
-                flush(&mut numbers, &mut lines);
-                lines.push(Vec::new());
-            }
-            "L" => flush(&mut numbers, &mut lines),
-            // A close (`z`) or another command ends the numbers of this polyline.
-            w => match w.parse::<f64>() {
-                Ok(v) => numbers.push(v),
-                Err(_) => flush(&mut numbers, &mut lines),
-            },
-        }
-    }
-    flush(&mut numbers, &mut lines);
-    lines.retain(|l| l.len() >= 2);
-    lines
-}
-
-/// The polylines of the `<path>` elements of `svg` whose tag, or the tag of the `<g>` group
-/// around them, contains `mark`.
-fn paths(svg: &str, mark: &str) -> Vec<Line> {
-    let mut out = Vec::new();
-    let mut group = "";
-    let mut rest = svg;
-    while let Some(open) = rest.find('<') {
-        rest = &rest[open..];
-        let end = rest.find('>').map_or(rest.len(), |e| e + 1);
-        let tag = &rest[..end];
-        if tag.starts_with("<g") {
-            group = tag;
-        } else if tag.starts_with("</g") {
-            group = "";
-        } else if tag.starts_with("<path") && (tag.contains(mark) || group.contains(mark)) {
-            for quote in [" d='", " d=\""] {
-                if let Some(at) = tag.find(quote) {
-                    let body = &tag[at + 4..];
-                    let close = body.find(['\'', '"']).unwrap_or(body.len());
-                    out.extend(parse_d(&body[..close]));
-                }
-            }
-        }
-        rest = &rest[end..];
-    }
-    out
-}
 
 /// The plot frame of a page: the box the grid lines span (left, top, right, bottom).
 fn grid_frame(grid: &[Line]) -> (f64, f64, f64, f64) {
@@ -122,55 +49,9 @@ fn same_places(a: &[f64], b: &[f64], tol: f64) -> bool {
     a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() <= tol)
 }
 
-/// The distance from `p` to the polyline `line`.
-fn distance(p: (f64, f64), line: &Line) -> f64 {
-    line.windows(2)
-        .map(|w| {
-            let (a, b) = (w[0], w[1]);
-            let (dx, dy) = (b.0 - a.0, b.1 - a.1);
-            let len2 = dx * dx + dy * dy;
-            let t = if len2 == 0.0 {
-                0.0
-            } else {
-                (((p.0 - a.0) * dx + (p.1 - a.1) * dy) / len2).clamp(0.0, 1.0)
-            };
-            let (x, y) = (a.0 + t * dx - p.0, a.1 + t * dy - p.1);
-            (x * x + y * y).sqrt()
-        })
-        .fold(f64::MAX, f64::min)
-}
-
-/// Both pages of `script`, drawn by gnuplot (`g.svg`) and trazo (`t.svg`) in a scratch
-/// directory named `name`; `None` without gnuplot.
-fn both(name: &str, script: &str) -> Option<(String, String, PathBuf)> {
-    if !common::tool("gnuplot") {
-        return None;
-    }
-    let dir = common::scratch(name);
-    let g = format!("set terminal svg size 600,480\nset output \"g.svg\"\n{script}\n");
-    std::fs::write(dir.join("g.gp"), g).unwrap();
-    let out = Command::new("gnuplot")
-        .current_dir(&dir)
-        .arg("g.gp")
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "gnuplot {name}");
-    std::fs::write(dir.join("t.gp"), format!("{script}\n")).unwrap();
-    let out = Command::new(env!("CARGO_BIN_EXE_trazo"))
-        .current_dir(&dir)
-        .args(["gnuplot", "t.gp", "-o", "t.svg"])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "trazo {name}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let read = |f: &str| std::fs::read_to_string(dir.join(f)).unwrap();
-    for page in ["g.svg", "t.svg"] {
-        common::check_svg(&dir.join(page));
-    }
-    Some((read("g.svg"), read("t.svg"), dir))
+/// Both pages of `script` (gnuplot's and trazo's SVG text) and their scratch directory.
+fn both(name: &str, script: &str) -> Option<(String, String, std::path::PathBuf)> {
+    svg_paths::both(env!("CARGO_BIN_EXE_trazo"), name, script)
 }
 
 /// The grid lines of gnuplot's page and of trazo's.
@@ -426,32 +307,6 @@ fn turned_tic_labels_and_the_axis_label_stay_on_the_page() {
         "room made for the turned labels: frame to {bottom}"
     );
     common::check_svg(&dir.join("t.svg"));
-}
-
-/// The points every `step` along each polyline of `lines`.
-fn samples(lines: &[Line], step: f64) -> Vec<(f64, f64)> {
-    let mut out = Vec::new();
-    for line in lines {
-        for w in line.windows(2) {
-            let (a, b) = (w[0], w[1]);
-            let len = ((b.0 - a.0).powi(2) + (b.1 - a.1).powi(2)).sqrt();
-            let n = (len / step).ceil().max(1.0) as usize;
-            for i in 0..=n {
-                let t = i as f64 / n as f64;
-                out.push((a.0 + t * (b.0 - a.0), a.1 + t * (b.1 - a.1)));
-            }
-        }
-    }
-    out
-}
-
-/// The share of `points` within `tol` of a polyline of `lines`.
-fn share_near(points: &[(f64, f64)], lines: &[Line], tol: f64) -> f64 {
-    let near = points
-        .iter()
-        .filter(|p| lines.iter().any(|l| distance(**p, l) <= tol))
-        .count();
-    near as f64 / points.len().max(1) as f64
 }
 
 /// gnuplot's 3D grid: the base lines at the x and y tics and the back-wall lines at the z
@@ -744,11 +599,9 @@ fn saddle_contours_close_the_way_gnuplots_do() {
             let b = share_near(&samples(&theirs, 1.0), &ours, 1.5);
             eprintln!("{name}: {a:.3} / {b:.3}");
             // On the 10 × 10 grid of hidden3d the zero level passes through nodes on the
-            // level; gnuplot's line runs on into the box's corner node, trazo's stops a cell
-            // short there (5 % of gnuplot's line).
-            let need = if name.ends_with("hidden") { 0.93 } else { 0.98 };
+            // level, and runs on into the box's corner nodes as gnuplot's does.
             assert!(
-                a > need && b > need,
+                a > 0.98 && b > 0.98,
                 "{name} ({}): {a:.3} / {b:.3}",
                 dir.display()
             );

@@ -1,19 +1,20 @@
 //! Contour lines (gnuplot's `set contour`, `set cntrparam levels`): marching triangles over the
 //! grid's cell triangles with exact linear interpolation, joined into continuous polylines.
 //!
-//! Each cell is split into the two triangles of [`SurfaceGrid::cell_triangles`]; on each, the
-//! level set of the linear interpolant of z is a straight segment between two triangle sides.
-//! A crossing point is computed once per grid edge (always from its lower-numbered node), so the
-//! two triangles sharing an edge meet at the identical point, and segments are chained through
-//! those shared points. A node exactly at the level counts as above it. The points lie on the
-//! surface's triangles (z = level exactly), so contours drawn on the surface are hidden exactly
-//! where the surface hides them.
+//! Each cell is split into two triangles ([`Diagonal`]); on each, the level set of the linear
+//! interpolant of z is a straight segment between two triangle sides. A crossing point is
+//! computed once per grid edge (always from its lower-numbered node), so the two triangles
+//! sharing an edge meet at the identical point, and segments are chained through those shared
+//! edges, as gnuplot's contour.c traces them. A node exactly at the level counts as above it.
+//! On [`Diagonal::Main`] the points lie on the surface's triangles (z = level exactly), so
+//! contours drawn on the surface are hidden exactly where the surface hides them;
+//! [`Diagonal::Anti`] is gnuplot's split and gnuplot's points.
 
 use super::SurfaceGrid;
 use crate::curve::nice_ticks;
 use crate::error::{Error, Result};
 use crate::geom::Point3;
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 use std::str::FromStr;
 
 /// Which z values get a contour (gnuplot's `set cntrparam levels ...`).
@@ -128,18 +129,18 @@ impl FromStr for Levels {
 pub struct ContourLine {
     /// The level (z of every point).
     pub level: f64,
-    /// The points, on the surface's triangles; a closed line does not repeat its first point.
+    /// The points, on grid edges (one point alone where the level only touches a node); a
+    /// closed line does not repeat its first point.
     pub points: Vec<Point3>,
     /// Whether the line closes on itself.
     pub closed: bool,
 }
 
-/// Where a crossing lies: on a grid node or inside a grid edge (nodes by index, lower first).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-enum Key {
-    Node(usize),
-    Edge(usize, usize),
-}
+/// A grid edge a crossing lies on, by its two node indices (lower first). Each edge belongs
+/// to at most two triangles and each triangle holds at most one segment, so chaining through
+/// edges (as gnuplot's `trace_contour` does) never meets a fork, even where the level passes
+/// through a node and several edges cross it at the same point.
+type Key = (usize, usize);
 
 /// The contour lines of `grid` at each level, level by level (in the order given), each level's
 /// lines in the order their first segment appears scanning the cells row by row.
@@ -151,12 +152,15 @@ pub fn contour_lines(grid: &SurfaceGrid, levels: &[f64]) -> Vec<ContourLine> {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Diagonal {
     /// `(i, j)–(i+1, j+1)`: [`SurfaceGrid::cell_triangles`], the split of the hidden-line
-    /// occluders (contours on the surface lie exactly on them).
+    /// occluders. Every crossing is kept, the diagonals' too, so contours on the surface lie
+    /// exactly on the occluding triangles.
     #[default]
     Main,
     /// `(i+1, j)–(i, j+1)`: gnuplot's (contour.c's `gen_triangle`), so that a saddle's level
-    /// closes the way gnuplot's does; for contours that no surface hides (on the base, or
-    /// without hidden3d).
+    /// closes the way gnuplot's does; and as gnuplot (`trace_contour`: "do not allocate
+    /// contour points on diagonal edges") the crossings of the diagonals are passed through
+    /// but not kept, so a line runs straight from one cell side to the next. For contours
+    /// that no surface hides (on the base, or without hidden3d).
     Anti,
 }
 
@@ -174,44 +178,52 @@ impl Diagonal {
 }
 
 /// [`contour_lines`] on cells split along `diagonal`.
+///
+/// As gnuplot's contour.c: an edge crosses the level when exactly one of its ends is at or
+/// above it (a node on the level counts as above); the crossing is interpolated linearly and
+/// clamped to the edge; consecutive points closer than 10⁻⁵ of the grid's x and y extents are
+/// one. A level that only touches the grid at a node gives a line of one point (gnuplot keeps
+/// such a level in its key); a level no edge crosses gives no line.
 pub fn contour_lines_split(
     grid: &SurfaceGrid,
     levels: &[f64],
     diagonal: Diagonal,
 ) -> Vec<ContourLine> {
+    let unit = grid.bounds().map_or((1.0, 1.0), |(lo, hi)| {
+        let positive = |d: f64| if d > 0.0 { d } else { 1.0 };
+        (positive(hi.x - lo.x), positive(hi.y - lo.y))
+    });
     levels
         .iter()
         .filter(|l| l.is_finite())
-        .flat_map(|&level| level_lines(grid, level, diagonal))
+        .flat_map(|&level| level_lines(grid, level, diagonal, unit))
         .collect()
 }
 
-fn level_lines(grid: &SurfaceGrid, level: f64, diagonal: Diagonal) -> Vec<ContourLine> {
+fn level_lines(
+    grid: &SurfaceGrid,
+    level: f64,
+    diagonal: Diagonal,
+    unit: (f64, f64),
+) -> Vec<ContourLine> {
     let (nu, nv) = grid.size();
     let mut points: HashMap<Key, Point3> = HashMap::new();
+    let mut skipped: HashSet<Key> = HashSet::new();
     let mut segments: Vec<(Key, Key)> = Vec::new();
     let mut crossing = |a: (usize, usize), b: (usize, usize)| -> Key {
         let (ia, ib) = (grid.node_index(a.0, a.1), grid.node_index(b.0, b.1));
-        let (lo, hi, pl, ph) = if ia < ib {
-            (ia, ib, grid.point(a.0, a.1), grid.point(b.0, b.1))
+        let (key, pl, ph) = if ia < ib {
+            ((ia, ib), grid.point(a.0, a.1), grid.point(b.0, b.1))
         } else {
-            (ib, ia, grid.point(b.0, b.1), grid.point(a.0, a.1))
+            ((ib, ia), grid.point(b.0, b.1), grid.point(a.0, a.1))
         };
-        let (pl, ph) = (pl.unwrap_or_default(), ph.unwrap_or_default());
-        let t = (level - pl.z) / (ph.z - pl.z);
-        let key = if t <= 0.0 {
-            Key::Node(lo)
-        } else if t >= 1.0 {
-            Key::Node(hi)
-        } else {
-            Key::Edge(lo, hi)
-        };
+        if diagonal == Diagonal::Anti && a.0 != b.0 && a.1 != b.1 {
+            skipped.insert(key);
+        }
         points.entry(key).or_insert_with(|| {
-            let p = match key {
-                Key::Node(_) if t <= 0.0 => pl,
-                Key::Node(_) => ph,
-                Key::Edge(..) => pl + (ph - pl) * t,
-            };
+            let (pl, ph) = (pl.unwrap_or_default(), ph.unwrap_or_default());
+            let t = ((level - pl.z) / (ph.z - pl.z)).clamp(0.0, 1.0);
+            let p = pl + (ph - pl) * t;
             Point3::new(p.x, p.y, level)
         });
         key
@@ -234,18 +246,22 @@ fn level_lines(grid: &SurfaceGrid, level: f64, diagonal: Diagonal) -> Vec<Contou
                 let (p, q, r) = (tri[lone], tri[(lone + 1) % 3], tri[(lone + 2) % 3]);
                 let (k1, k2) = (crossing(p, q), crossing(r, p));
                 // Oriented so that the higher ground is on the left.
-                let seg = if above[lone] { (k1, k2) } else { (k2, k1) };
-                if seg.0 != seg.1 {
-                    segments.push(seg);
-                }
+                segments.push(if above[lone] { (k1, k2) } else { (k2, k1) });
             }
         }
     }
-    chain(&segments, &points, level)
+    chain(&segments, &points, &skipped, level, unit)
 }
 
-/// Joins segments sharing end keys into polylines (each segment used once).
-fn chain(segments: &[(Key, Key)], points: &HashMap<Key, Point3>, level: f64) -> Vec<ContourLine> {
+/// Joins segments sharing end keys into polylines (each segment used once), leaving out the
+/// points of `skipped` edges and points that repeat the one before (to 10⁻⁵ of `unit`).
+fn chain(
+    segments: &[(Key, Key)],
+    points: &HashMap<Key, Point3>,
+    skipped: &HashSet<Key>,
+    level: f64,
+    unit: (f64, f64),
+) -> Vec<ContourLine> {
     let mut at: HashMap<Key, Vec<usize>> = HashMap::new();
     for (s, &(a, b)) in segments.iter().enumerate() {
         at.entry(a).or_default().push(s);
@@ -257,6 +273,9 @@ fn chain(segments: &[(Key, Key)], points: &HashMap<Key, Point3>, level: f64) -> 
         used[s] = true;
         let (a, b) = segments[s];
         Some(if a == key { b } else { a })
+    };
+    let near = |p: &Point3, q: &Point3| {
+        ((p.x - q.x) / unit.0).abs() < 1e-5 && ((p.y - q.y) / unit.1).abs() < 1e-5
     };
     let mut lines = Vec::new();
     for s in 0..segments.len() {
@@ -285,16 +304,21 @@ fn chain(segments: &[(Key, Key)], points: &HashMap<Key, Point3>, level: f64) -> 
             backward.extend(forward);
             forward = backward;
         }
-        let mut pts: Vec<Point3> = forward.iter().map(|k| points[k]).collect();
-        pts.dedup();
-        if closed && pts.len() > 1 && pts.first() == pts.last() {
+        let mut pts: Vec<Point3> = Vec::with_capacity(forward.len());
+        for k in forward.iter().filter(|k| !skipped.contains(k)) {
+            let p = points[k];
+            if pts.last().is_none_or(|q| !near(q, &p)) {
+                pts.push(p);
+            }
+        }
+        if closed && pts.len() > 1 && near(&pts[0], &pts[pts.len() - 1]) {
             pts.pop();
         }
-        if pts.len() >= 2 {
+        if !pts.is_empty() {
             lines.push(ContourLine {
                 level,
+                closed: closed && pts.len() >= 3,
                 points: pts,
-                closed: closed && forward.len() >= 3,
             });
         }
     }

@@ -9,6 +9,7 @@ pub mod oracle;
 pub mod pictures;
 pub mod pty;
 pub mod raw_scene;
+pub mod svg_paths;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;

@@ -14,7 +14,7 @@
 //! all face away from the viewer go to the `surface back` layer.
 
 use super::axes::BoxMap;
-use super::contour::{contour_lines_split, Diagonal, Levels};
+use super::contour::{contour_lines_split, ContourLine, Diagonal, Levels};
 use super::{GnuplotView, SurfaceGrid};
 use crate::curve::{bspline, bspline_closed, nice_range};
 use crate::drawing::scale::{ScaleChoice, Units};
@@ -941,9 +941,19 @@ fn add_contours(
         (Levels::Auto(n), true) => gnuplot_auto_levels(*n, zmin, zmax),
         (levels, _) => levels.values(zmin, zmax)?,
     };
-    let levels: Vec<f64> = values
+    let values: Vec<f64> = values
         .into_iter()
         .filter(|l| (map.lo.z..=map.hi.z).contains(l))
+        .collect();
+    let lines: Vec<ContourLine> = surfaces
+        .iter()
+        .filter(|s| s.contours)
+        .flat_map(|s| contour_lines_split(&s.grid, &values, diagonal))
+        .collect();
+    // As gnuplot's: a level no line is drawn at has no pen and no key entry.
+    let levels: Vec<f64> = values
+        .into_iter()
+        .filter(|l| lines.iter().any(|line| line.level == *l))
         .collect();
     let base_z = map.apply(Point3::new(0.0, 0.0, map.base_z())).z;
     let mut pens = crate::plot::PenBook::default();
@@ -980,34 +990,32 @@ fn add_contours(
             screen.style(&name, &pen)
         })
         .collect();
-    for s in surfaces.iter().filter(|s| s.contours) {
-        for line in contour_lines_split(&s.grid, &levels, diagonal) {
-            let k = levels.iter().position(|l| *l == line.level).unwrap_or(0);
-            let style = styles[k];
-            let pts: Vec<Point3> = line.points.iter().map(|p| map.apply(*p)).collect();
-            let mut draw = |pts: &[Point3], closed: bool| {
-                for w in pts.windows(2) {
-                    screen.push_segment(w[0], w[1], [NO_FACE; 2], style);
-                }
-                if closed && pts.len() > 2 {
-                    screen.push_segment(pts[pts.len() - 1], pts[0], [NO_FACE; 2], style);
-                }
-            };
-            if matches!(c.place, ContourPlace::Surface | ContourPlace::Both) {
-                draw(&pts, line.closed);
+    for line in lines {
+        let k = levels.iter().position(|l| *l == line.level).unwrap_or(0);
+        let style = styles[k];
+        let pts: Vec<Point3> = line.points.iter().map(|p| map.apply(*p)).collect();
+        let mut draw = |pts: &[Point3], closed: bool| {
+            for w in pts.windows(2) {
+                screen.push_segment(w[0], w[1], [NO_FACE; 2], style);
             }
-            if matches!(c.place, ContourPlace::Base | ContourPlace::Both) {
-                let flat: Vec<Point3> = pts.iter().map(|p| Point3::new(p.x, p.y, base_z)).collect();
-                if c.smooth && flat.len() >= 4 {
-                    let smooth = if line.closed {
-                        bspline_closed(&flat, 1e-3)?
-                    } else {
-                        bspline(&flat, 1e-3)?
-                    };
-                    draw(&smooth, false);
+            if closed && pts.len() > 2 {
+                screen.push_segment(pts[pts.len() - 1], pts[0], [NO_FACE; 2], style);
+            }
+        };
+        if matches!(c.place, ContourPlace::Surface | ContourPlace::Both) {
+            draw(&pts, line.closed);
+        }
+        if matches!(c.place, ContourPlace::Base | ContourPlace::Both) {
+            let flat: Vec<Point3> = pts.iter().map(|p| Point3::new(p.x, p.y, base_z)).collect();
+            if c.smooth && flat.len() >= 4 {
+                let smooth = if line.closed {
+                    bspline_closed(&flat, 1e-3)?
                 } else {
-                    draw(&flat, line.closed);
-                }
+                    bspline(&flat, 1e-3)?
+                };
+                draw(&smooth, false);
+            } else {
+                draw(&flat, line.closed);
             }
         }
     }
