@@ -431,6 +431,18 @@ fn bad_style_input_is_one_clear_error() {
             "all weights have to be > 0",
         ),
         ("set errorbars -1", "expected a size of 0 or more"),
+        ("plot sin(x) lw -1", "lw: expected a size of 0 or more"),
+        ("plot sin(x) ps -2", "ps: expected a size of 0 or more"),
+        ("plot sin(x) dt 1.5", "expected a dash type 0 or more"),
+        ("plot sin(x) dt (5,", "expected"),
+        ("plot sin(x) ls 0.5", "expected a line style number from 1"),
+        ("plot sin(x) ls 0", "expected a line style number from 1"),
+        ("set style line -1", "expected a line style number from 1"),
+        (
+            "set style line 2 lw 2 ls 1",
+            "unknown line style option `ls`",
+        ),
+        ("set style line 2 foo", "unknown line style option `foo`"),
         ("set errorbars foo", "unknown errorbars option `foo`"),
         (
             "plot '' using 1:2",

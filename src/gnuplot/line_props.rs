@@ -1,8 +1,11 @@
 //! A plot item's line and point properties: `lt N`, `lc rgb "name|#rrggbb"`, `lc N`,
-//! `lt rgb …`, `pt N` (applied: each item its pen and mark), and `lw`, `ps`, `dt`, `ls`, `fs`,
-//! `axes` (read and not applied: one pen width, one mark size).
+//! `lt rgb …`, `pt N`, `lw N`, `ps N`, `dt N|"-."|(a,b,…)|solid` and `ls N` (the line style
+//! of `set style line N …`, or linetype N where there is none), each applied: an item's pen
+//! colour and width, its dash pattern and its marks' type and size; `fs` and `axes` are read
+//! and not applied.
 
 use super::color_names::COLOR_NAMES;
+use super::dash::DashType;
 use super::session::Session;
 use super::words::{abbreviates, Cursor, Kind};
 use crate::drawing::Color;
@@ -11,7 +14,7 @@ use crate::plot::linetype_color;
 
 /// What an item's properties say about its pen and marks (`None`: gnuplot's default, from
 /// the item's number).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub(super) struct LineProps {
     /// `lt N`: the colour of linetype N (and the base of hidden3d's underside colour).
     pub linetype: Option<usize>,
@@ -19,6 +22,12 @@ pub(super) struct LineProps {
     pub color: Option<Color>,
     /// `pt N`.
     pub point_type: Option<usize>,
+    /// `lw N`: the pen's width as a multiple of the default line's (gnuplot's `lw 1`).
+    pub width: Option<f64>,
+    /// `dt …`.
+    pub dash: Option<DashType>,
+    /// `ps N`: the marks' size as a multiple of the default.
+    pub point_size: Option<f64>,
 }
 
 impl LineProps {
@@ -32,7 +41,53 @@ impl LineProps {
     pub fn linetype_of(&self, number: usize) -> usize {
         self.linetype.unwrap_or(number)
     }
+
+    /// The width as a multiple of the default line's.
+    pub fn width_factor(&self) -> f64 {
+        self.width.unwrap_or(1.0)
+    }
+
+    /// The dash pattern in page mm (empty: solid), scaled by the width as gnuplot's.
+    pub fn dash_mm(&self) -> Vec<f64> {
+        self.dash
+            .map_or_else(Vec::new, |d| d.mm(self.width_factor()))
+    }
+
+    /// `other`'s properties where it has them, these elsewhere.
+    fn overlaid(self, other: LineProps) -> LineProps {
+        // A linetype given without a colour gives its own colour.
+        let color = match other.linetype {
+            Some(_) => other.color,
+            None => other.color.or(self.color),
+        };
+        LineProps {
+            linetype: other.linetype.or(self.linetype),
+            color,
+            point_type: other.point_type.or(self.point_type),
+            width: other.width.or(self.width),
+            dash: other.dash.or(self.dash),
+            point_size: other.point_size.or(self.point_size),
+        }
+    }
 }
+
+/// gnuplot 5.4's svg terminal's own line colours (`red`, `green`, `blue`, `cyan` as SVG
+/// names them, then its 9 hex colours), which a new line style takes.
+const SVG_NATIVE_COLORS: [Color; 13] = [
+    Color::rgb(255, 0, 0),
+    Color::rgb(0, 128, 0),
+    Color::rgb(0, 0, 255),
+    Color::rgb(0, 255, 255),
+    Color::rgb(0x15, 0x75, 0x45),
+    Color::rgb(0x00, 0x00, 0x94),
+    Color::rgb(0xff, 0x99, 0x00),
+    Color::rgb(0x00, 0x99, 0xa1),
+    Color::rgb(0xd6, 0xd6, 0x45),
+    Color::rgb(0xa3, 0x91, 0xff),
+    Color::rgb(0xff, 0xcc, 0x00),
+    Color::rgb(0xd6, 0x00, 0x78),
+    Color::rgb(0xab, 0xd6, 0x00),
+];
 
 /// The head words of `with vectors`.
 const HEAD_WORDS: [&str; 11] = [
@@ -181,6 +236,46 @@ impl Session {
             }
             return Ok(());
         }
+        if word == "dt" || is("dasht$ype") {
+            return self.dash_type(c, props);
+        }
+        if word == "ls" || is("lines$tyle") {
+            let n = self.whole_number(c, 1.0, "a line style number from 1")?;
+            *props = match self.settings.line_styles.get(&n) {
+                Some(style) => props.overlaid(*style),
+                // gnuplot: a style not set is the linetype of that number.
+                None => props.overlaid(LineProps {
+                    linetype: Some(n),
+                    point_type: Some(n),
+                    ..LineProps::default()
+                }),
+            };
+            return Ok(());
+        }
+        let sized = |w: &str| ["lw", "ps"].contains(&w) || is("linew$idth") || is("points$ize");
+        if sized(word) && c.eat("var$iable") {
+            self.note(&format!(
+                "{word} variable: not applied; the default size is drawn"
+            ));
+            return Ok(());
+        }
+        if sized(word) && c.eat("def$ault") {
+            return Ok(());
+        }
+        if sized(word) {
+            let v = self.number(c, false)?;
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(c
+                    .error_at(at, format!("{word}: expected a size of 0 or more"))
+                    .into());
+            }
+            if word == "ps" || is("points$ize") {
+                props.point_size = Some(v);
+            } else {
+                props.width = Some(v);
+            }
+            return Ok(());
+        }
         if c.string().is_some() {
             return Ok(());
         }
@@ -201,6 +296,81 @@ impl Session {
         } else if word == "pt" || is("pointt$ype") {
             props.point_type = whole.filter(|n| *n >= 1);
         }
+        Ok(())
+    }
+}
+
+impl Session {
+    /// A whole number of `least` or more (after `ls`, `dt`).
+    fn whole_number(&mut self, c: &mut Cursor<'_>, least: f64, what: &str) -> Result<usize> {
+        let at = c.offset();
+        let v = self.number(c, false)?;
+        if v >= least && v.fract() == 0.0 && v <= 1e6 {
+            Ok(v as usize)
+        } else {
+            Err(c.error_at(at, format!("expected {what}")).into())
+        }
+    }
+
+    /// `dt N`, `dt solid`, `dt "-."` or `dt (a, b, …)`; a pattern gnuplot cannot use draws
+    /// the line solid, as gnuplot's, with a note.
+    fn dash_type(&mut self, c: &mut Cursor<'_>, props: &mut LineProps) -> Result<()> {
+        let dash = if c.eat("solid") {
+            Some(DashType::solid())
+        } else if c.eat_op("(") {
+            let mut lengths = vec![self.number(c, false)?];
+            while c.eat_op(",") {
+                lengths.push(self.number(c, false)?);
+            }
+            c.expect_op(")")?;
+            DashType::from_lengths(&lengths)
+        } else if matches!(c.peek().map(|w| &w.kind), Some(Kind::Str(_))) {
+            let text = self.string_value(c).unwrap_or_default();
+            DashType::from_string(&text)
+        } else {
+            Some(DashType::numbered(self.whole_number(
+                c,
+                0.0,
+                "a dash type 0 or more",
+            )?))
+        };
+        if dash.is_none() {
+            self.note("dt: not a dash pattern gnuplot draws (it draws the line solid)");
+        }
+        props.dash = Some(dash.unwrap_or_default());
+        Ok(())
+    }
+
+    /// `set style line N [default] [properties]`: a line style for `ls N` (one already set
+    /// keeps what the new properties do not change; `default` starts it afresh). A new style
+    /// without `lt` or `lc` is drawn, as gnuplot 5.4 draws it, in the svg terminal's own
+    /// colour N (red, green, blue, cyan, … in 13), with point type N.
+    pub(super) fn set_style_line(&mut self, c: &mut Cursor<'_>) -> Result<()> {
+        let n = self.whole_number(c, 1.0, "a line style number from 1")?;
+        let fresh = LineProps {
+            linetype: Some(n),
+            color: Some(SVG_NATIVE_COLORS[(n.max(1) - 1) % SVG_NATIVE_COLORS.len()]),
+            point_type: Some(n),
+            ..LineProps::default()
+        };
+        let mut props = match c.eat("def$ault") {
+            true => fresh,
+            false => self.settings.line_styles.get(&n).copied().unwrap_or(fresh),
+        };
+        while let Some(word) = c.ident().map(str::to_string) {
+            if !is_property(&word) || word == "ls" || abbreviates(&word, "lines$tyle") {
+                return Err(c
+                    .error(format!(
+                        "unknown line style option `{word}` (lt, lc, lw, dt, pt, ps)"
+                    ))
+                    .into());
+            }
+            c.pos += 1;
+            let mut own = LineProps::default();
+            self.line_property(c, &word, &mut own)?;
+            props = props.overlaid(own);
+        }
+        self.settings.line_styles.insert(n, props);
         Ok(())
     }
 }

@@ -28,6 +28,7 @@
 mod annotations;
 mod axes_settings;
 mod color_names;
+mod dash;
 mod data;
 mod front_end;
 mod key_place;

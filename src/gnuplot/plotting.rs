@@ -49,7 +49,7 @@ pub(super) struct Item {
     nosurface: bool,
     /// `smooth …` of a data item.
     smooth: Option<Smooth>,
-    /// `lt`, `lc`, `pt`.
+    /// `lt`, `lc`, `pt`, `lw`, `dt`, `ps`, `ls`.
     props: LineProps,
     /// Where the item starts, for messages.
     pub(super) at: usize,
@@ -653,10 +653,13 @@ impl Session {
                     (None, None) => plot,
                     _ => plot.with_curve_color(props.color_of(number + 1)),
                 };
-                match props.point_type {
+                let plot = match props.point_type {
                     Some(kind) => plot.with_point_type(kind),
                     None => plot,
-                }
+                };
+                plot.with_line_width(props.width_factor())
+                    .with_dash(props.dash_mm())
+                    .with_point_size(props.point_size.unwrap_or(1.0))
             };
             if let Some(labelled) = labelled {
                 plot = plot.with_labels(title, labelled);
@@ -1081,9 +1084,10 @@ impl Session {
             // `set hidden3d offset 1`), its title on the first.
             let own_line = line_number;
             let linetype = item.props.linetype_of(own_line);
-            let front = pens.pen(item.props.color_of(line_number), 0.25);
+            let width = 0.25 * item.props.width_factor();
+            let front = pens.pen(item.props.color_of(line_number), width);
             let back = if s.hidden3d {
-                pens.pen(linetype_color(linetype + 1), 0.25)
+                pens.pen(linetype_color(linetype + 1), width)
             } else {
                 front.clone()
             };
@@ -1101,6 +1105,8 @@ impl Session {
                 surface.title = if k == first { titled.clone() } else { None };
                 surface.pens = (!self.layout.page_pens).then(|| (front.clone(), back.clone()));
                 surface.point_type = Some(item.props.point_type.unwrap_or(own_line));
+                surface.dash = item.props.dash_mm();
+                surface.point_size = item.props.point_size.unwrap_or(1.0);
             }
         }
         self.evaluation_errors(c)?;

@@ -192,6 +192,8 @@ pub struct Settings {
     pub table: Option<Option<String>>,
     /// `set grid`, `set logscale` (`axes_settings.rs`).
     pub axes: super::axes_settings::AxesSettings,
+    /// `set style line N …` (`line_props.rs`).
+    pub(super) line_styles: std::collections::BTreeMap<usize, super::line_props::LineProps>,
 }
 
 impl Default for Settings {
@@ -236,6 +238,7 @@ impl Default for Settings {
             data_style: Style::Curve(CurveStyle::Points),
             table: None,
             axes: Default::default(),
+            line_styles: Default::default(),
         }
     }
 }
@@ -625,6 +628,8 @@ impl Session {
             self.sink
                 .begin_multiplot(layout)
                 .map_err(|m| crate::Error::from(c.error_at(at, m)))?;
+        } else if is("st$yle") && c.eat("l$ine") {
+            self.set_style_line(c)?;
         } else if is("st$yle") && (c.is("f$unction") || c.is("d$ata")) {
             let data = c.is("d$ata");
             c.pos += 1;

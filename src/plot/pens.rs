@@ -58,21 +58,28 @@ impl PenBook {
     }
 }
 
-/// Renumbers the pens of a finished page so that its colours take the pens 1, 2, 3, … in
-/// order of first use (black first), one number a colour: a plotter with few pens then holds
-/// every colour of the page before numbers fold onto each other. Widths are kept.
+/// Renumbers the pens of a finished page so that its pens take the numbers 1, 2, 3, … in
+/// order of first use (black first), one number for each colour, width and dash pattern: a
+/// plotter with few pens then holds every pen of the page before numbers fold onto each
+/// other, and a line drawn wider (`lw`) or dashed (`dt`) keeps a pen of its own.
 pub fn compact_pens(drawing: &mut Drawing) {
-    let mut colours = vec![Color::BLACK];
-    for layer in &drawing.layers {
-        if !colours.contains(&layer.pen.color) {
-            colours.push(layer.pen.color);
+    let key = |l: &crate::drawing::Layer| (l.pen.color, l.pen.width, l.dash.clone());
+    let mut pens = Vec::new();
+    let blacks = drawing
+        .layers
+        .iter()
+        .filter(|l| l.pen.color == Color::BLACK);
+    let others = drawing
+        .layers
+        .iter()
+        .filter(|l| l.pen.color != Color::BLACK);
+    for layer in blacks.chain(others) {
+        if !pens.contains(&key(layer)) {
+            pens.push(key(layer));
         }
     }
     for layer in &mut drawing.layers {
-        let k = colours
-            .iter()
-            .position(|c| *c == layer.pen.color)
-            .unwrap_or(0);
+        let k = pens.iter().position(|p| *p == key(layer)).unwrap_or(0);
         layer.pen.number = k as u32 + 1;
     }
 }
@@ -89,11 +96,27 @@ mod tests {
         d.layer_mut("a", book.pen(red, 0.3));
         d.layer_mut("b", book.pen(linetype_color(7), 0.3));
         d.layer_mut("frame", book.pen(Color::BLACK, 0.25));
-        d.layer_mut("c", book.pen(red, 0.5));
+        d.layer_mut("c", book.pen(red, 0.3));
         compact_pens(&mut d);
         let numbers: Vec<u32> = d.layers.iter().map(|l| l.pen.number).collect();
         assert_eq!(numbers, vec![2, 3, 1, 2]);
-        assert_eq!(d.layers[3].pen.width, 0.5);
+    }
+
+    /// A wider or a dashed line of a colour already on the page keeps a pen of its own.
+    #[test]
+    fn widths_and_dashes_keep_their_own_pens() {
+        let mut d = Drawing::new(100.0, 100.0);
+        let mut book = PenBook::default();
+        let red = Color::rgb(255, 0, 0);
+        d.layer_mut("a", book.pen(red, 0.35));
+        d.layer_mut("wide", book.pen(red, 0.7));
+        d.layer_mut("dashed", book.pen(red, 0.35)).dash = vec![1.0, 2.0];
+        d.layer_mut("again", book.pen(red, 0.35));
+        d.layer_mut("frame", book.pen(Color::BLACK, 0.25));
+        compact_pens(&mut d);
+        let numbers: Vec<u32> = d.layers.iter().map(|l| l.pen.number).collect();
+        assert_eq!(numbers, vec![2, 3, 4, 2, 1]);
+        assert_eq!(d.layers[1].pen.width, 0.7);
     }
 
     #[test]

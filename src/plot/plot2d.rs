@@ -52,9 +52,28 @@ struct Series {
     color: Option<Color>,
     /// Its point type (default: its number).
     point_type: Option<usize>,
+    /// Its pen width as a multiple of the default line's (gnuplot's `lw`).
+    width: f64,
+    /// Its dash pattern in mm (empty: solid).
+    dash: Vec<f64>,
+    /// Its marks' size as a multiple of the default (gnuplot's `ps`).
+    point_size: f64,
 }
 
 impl Series {
+    fn new(title: impl Into<String>, curve: Curve, style: CurveStyle) -> Self {
+        Self {
+            title: title.into(),
+            curve,
+            style,
+            color: None,
+            point_type: None,
+            width: 1.0,
+            dash: Vec::new(),
+            point_size: 1.0,
+        }
+    }
+
     fn point(&self, t: f64) -> Point2 {
         match &self.curve {
             Curve::Function(f) => Point2::new(t, f(t)),
@@ -257,13 +276,11 @@ impl Plot2d {
         title: impl Into<String>,
         f: impl Fn(f64) -> f64 + 'static,
     ) -> Self {
-        self.series.push(Series {
-            title: title.into(),
-            curve: Curve::Function(Box::new(f)),
-            style: CurveStyle::Lines,
-            color: None,
-            point_type: None,
-        });
+        self.series.push(Series::new(
+            title,
+            Curve::Function(Box::new(f)),
+            CurveStyle::Lines,
+        ));
         self
     }
 
@@ -275,13 +292,11 @@ impl Plot2d {
         fx: impl Fn(f64) -> f64 + 'static,
         fy: impl Fn(f64) -> f64 + 'static,
     ) -> Self {
-        self.series.push(Series {
-            title: title.into(),
-            curve: Curve::Parametric(Box::new(fx), Box::new(fy)),
-            style: CurveStyle::Lines,
-            color: None,
-            point_type: None,
-        });
+        self.series.push(Series::new(
+            title,
+            Curve::Parametric(Box::new(fx), Box::new(fy)),
+            CurveStyle::Lines,
+        ));
         self
     }
 
@@ -294,13 +309,8 @@ impl Plot2d {
             .map(|r| r.into_iter().filter(|p| p.is_finite()).collect::<Vec<_>>())
             .filter(|r| !r.is_empty())
             .collect();
-        self.series.push(Series {
-            title: title.into(),
-            curve: Curve::Data(runs),
-            style: CurveStyle::Points,
-            color: None,
-            point_type: None,
-        });
+        self.series
+            .push(Series::new(title, Curve::Data(runs), CurveStyle::Points));
         self
     }
 
@@ -309,13 +319,11 @@ impl Plot2d {
     #[must_use]
     pub fn with_labels(mut self, title: impl Into<String>, labels: Vec<(Point2, String)>) -> Self {
         let labels = labels.into_iter().filter(|l| l.0.is_finite()).collect();
-        self.series.push(Series {
-            title: title.into(),
-            curve: Curve::Labels(labels),
-            style: CurveStyle::Points,
-            color: None,
-            point_type: None,
-        });
+        self.series.push(Series::new(
+            title,
+            Curve::Labels(labels),
+            CurveStyle::Points,
+        ));
         self
     }
 
@@ -335,6 +343,36 @@ impl Plot2d {
     pub fn with_point_type(mut self, kind: usize) -> Self {
         if let Some(s) = self.series.last_mut() {
             s.point_type = Some(kind);
+        }
+        self
+    }
+
+    /// Draws the curve added last with a pen `factor` times as wide as the default line
+    /// (0.35 mm; gnuplot's `lw`).
+    #[must_use]
+    pub fn with_line_width(mut self, factor: f64) -> Self {
+        if let Some(s) = self.series.last_mut() {
+            s.width = factor;
+        }
+        self
+    }
+
+    /// Draws the lines of the curve added last dashed: `pattern` in mm (dash, gap, …; empty:
+    /// solid). Its marks stay solid (a layer of their own).
+    #[must_use]
+    pub fn with_dash(mut self, pattern: Vec<f64>) -> Self {
+        if let Some(s) = self.series.last_mut() {
+            s.dash = pattern;
+        }
+        self
+    }
+
+    /// Draws the marks of the curve added last `factor` times the default size (gnuplot's
+    /// `ps`).
+    #[must_use]
+    pub fn with_point_size(mut self, factor: f64) -> Self {
+        if let Some(s) = self.series.last_mut() {
+            s.point_size = factor;
         }
         self
     }
@@ -748,14 +786,19 @@ impl Plot2d {
                 _ => self.grid_runs(s, t0, t1, &to_page)?,
             };
             let color = s.color.unwrap_or_else(|| linetype_color(i + 1));
-            let pen = pens.pen(color, 0.35);
+            let pen = pens.pen(color, 0.35 * s.width);
             let kind = s.point_type.unwrap_or(i + 1);
-            let layer = drawing.layer_mut(&format!("curve {}: {}", i + 1, s.title), pen);
+            let name = format!("curve {}: {}", i + 1, s.title);
+            let layer = drawing.layer_mut(&name, pen.clone());
+            layer.dash.clone_from(&s.dash);
             let mark_size = if s.style == CurveStyle::Dots {
                 0.3
             } else {
-                0.45 * self.style.font_size
+                0.45 * self.style.font_size * s.point_size
             };
+            // Marks are drawn solid: on the curve's layer, or on one of their own beside a
+            // dashed curve's.
+            let mut marks: Vec<Polyline> = Vec::new();
             for run in &runs {
                 if s.style.has_lines() {
                     let pieces = clip_polyline(run, &frame.rect);
@@ -765,9 +808,7 @@ impl Plot2d {
                 }
                 if s.style.has_marks() {
                     for &p in run.iter().filter(|p| frame.rect.contains(**p)) {
-                        layer
-                            .polylines
-                            .extend(mark(kind, p, mark_size).into_iter().map(Polyline::open));
+                        marks.extend(mark(kind, p, mark_size).into_iter().map(Polyline::open));
                     }
                 }
                 if let CurveStyle::ErrorBars { .. } = s.style {
@@ -828,11 +869,17 @@ impl Plot2d {
                 }
                 if s.style.has_marks() {
                     let mid = (line[0] + line[line.len() - 1]) * 0.5;
-                    layer
-                        .polylines
-                        .extend(mark(kind, mid, mark_size).into_iter().map(Polyline::open));
+                    marks.extend(mark(kind, mid, mark_size).into_iter().map(Polyline::open));
                 }
                 text.extend(label.iter().cloned());
+            }
+            if s.dash.is_empty() {
+                layer.polylines.extend(marks);
+            } else if !marks.is_empty() {
+                drawing
+                    .layer_mut(&format!("{name} points"), pen)
+                    .polylines
+                    .extend(marks);
             }
         }
         if self.grid.front {

@@ -77,6 +77,10 @@ pub struct SurfacePlot {
     pub pens: Option<(Pen, Pen)>,
     /// Its point type (default: its item's number).
     pub point_type: Option<usize>,
+    /// The dash pattern of its own pens' layers, in mm (empty: solid; gnuplot's `dt`).
+    pub dash: Vec<f64>,
+    /// Its marks' size as a multiple of the default (gnuplot's `ps`).
+    pub point_size: f64,
 }
 
 impl SurfacePlot {
@@ -92,6 +96,8 @@ impl SurfacePlot {
             title: None,
             pens: None,
             point_type: None,
+            dash: Vec::new(),
+            point_size: 1.0,
         }
     }
 
@@ -617,6 +623,18 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
     )?;
     if let Some(layer) = done.drawing.layers.iter_mut().find(|l| l.name == GRID) {
         layer.dash = options.grid.dash.clone();
+    }
+    for s in surfaces
+        .iter()
+        .filter(|s| s.pens.is_some() && !s.dash.is_empty())
+    {
+        let own = format!("{SURFACE} {}", s.item);
+        let back = format!("{own} back");
+        for layer in done.drawing.layers.iter_mut() {
+            if layer.name == own || layer.name == back {
+                layer.dash.clone_from(&s.dash);
+            }
+        }
     }
     Ok(done)
 }

@@ -9,13 +9,14 @@ use crate::plot::{mark, CurveStyle};
 use crate::render::ScreenScene;
 use crate::surface::axes::BoxMap;
 
-/// A mark's size on a page placed as gnuplot's: its `h_tic` across (the svg terminal draws
-/// point type 1 `pointsize × h_tic / 2` out from the point), and a dot's.
-pub(super) fn mark_size(style: CurveStyle, tic: f64) -> f64 {
-    if style == CurveStyle::Dots {
+/// A mark's size on a page placed as gnuplot's: its `h_tic` across times the surface's
+/// point size (the svg terminal draws point type 1 `pointsize × h_tic / 2` out from the
+/// point), and a dot's.
+pub(super) fn mark_size(s: &SurfacePlot, tic: f64) -> f64 {
+    if s.style == CurveStyle::Dots {
         0.1
     } else {
-        tic
+        tic * s.point_size
     }
 }
 
@@ -42,7 +43,7 @@ impl KeySample {
             _ if !drawn => KeySample::None,
             CurveStyle::Points | CurveStyle::Dots | CurveStyle::LinesPoints => KeySample::Mark {
                 kind: number,
-                size: mark_size(s.style, tic),
+                size: mark_size(s, tic),
                 line: s.style == CurveStyle::LinesPoints,
             },
             _ => KeySample::Line,
@@ -96,7 +97,7 @@ pub(super) fn add_marks(
             match &to_page {
                 Some(m) => {
                     let back = m.inverse().unwrap_or(Transform2::IDENTITY);
-                    let size = mark_size(s.style, tic);
+                    let size = mark_size(s, tic);
                     strokes.extend(
                         mark(kind, m.apply(at), size)
                             .into_iter()
