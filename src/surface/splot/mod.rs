@@ -520,10 +520,21 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
     let (page_w, page_h) = options.page.dimensions();
     let to_page = frame.map(|f| f.screen_to_page(page_w, page_h, options.view.scale));
     let tic = frame.map_or(0.0, |f| f.tic);
+    let mut hidden_marks = Vec::new();
     for (s, [front, _]) in surfaces.iter().zip(&surface_styles) {
         match s.style {
             CurveStyle::Points | CurveStyle::LinesPoints | CurveStyle::Dots => {
-                styles::add_marks(&mut screen, s, &map, clip, to_page, tic, *front);
+                let hidden = options.hidden3d;
+                hidden_marks.extend(styles::add_marks(
+                    &mut screen,
+                    s,
+                    &map,
+                    clip,
+                    to_page,
+                    tic,
+                    *front,
+                    hidden,
+                ));
             }
             CurveStyle::Impulses => styles::add_impulses(&mut screen, s, &map, clip, *front),
             _ => {}
@@ -607,11 +618,12 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
         None if !key_levels.is_empty() => add_key(&mut screen, key_levels)?,
         _ => {}
     }
-    let visible = if options.hidden3d {
+    let mut visible = if options.hidden3d {
         split_screen(&screen, &|_, _| {}).into()
     } else {
         Visibility::Whole
     };
+    styles::place_hidden_marks(&mut screen, hidden_marks, &mut visible);
     let mut done = page_drawing(
         screen,
         &visible,
@@ -722,7 +734,9 @@ fn surface_primitives(
             .then(|| facing[j * (nu - 1) + i])
             .flatten()
     };
-    if hidden3d && s.hides {
+    // As gnuplot's hidden3d, only surfaces drawn with lines hide (points, dots and impulses
+    // are hidden, never hiding).
+    if hidden3d && s.hides && s.style.has_lines() {
         let rows: Vec<Vec<ScreenTriangle>> = (0..nv - 1)
             .into_par_iter()
             .map(|j| {

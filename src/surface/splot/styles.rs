@@ -5,8 +5,9 @@
 use super::{SurfacePlot, NO_FACE};
 use crate::geom::clip::{clip_segment, ClipBox};
 use crate::geom::{Point2, Point3, Transform2};
+use crate::hidden::ScreenEdge;
 use crate::plot::{mark, CurveStyle};
-use crate::render::ScreenScene;
+use crate::render::{ScreenScene, Visibility};
 use crate::surface::axes::BoxMap;
 
 /// A mark's size on a page placed as gnuplot's: its `h_tic` across times the surface's
@@ -66,8 +67,20 @@ impl KeySample {
     }
 }
 
+/// A mark waiting for the hidden-line pass (hidden3d): drawn whole when its probe (edge
+/// `probe`, a speck at its node) comes out visible, left out whole when it is hidden, as
+/// gnuplot's hidden3d draws a point or not by its vertex alone.
+pub(super) struct HiddenMark {
+    pub probe: usize,
+    pub style: u32,
+    pub strokes: Vec<Vec<Point2>>,
+}
+
 /// The marks (the surface's point type) at the defined nodes of `s` inside the z range `clip`, on the
-/// screen: laid out in page millimetres through `to_page` when it is known.
+/// screen: laid out in page millimetres through `to_page` when it is known. With `hidden`
+/// (hidden3d) each mark is returned with a probe edge at its node instead, to be drawn when
+/// the probe is visible.
+#[allow(clippy::too_many_arguments)]
 pub(super) fn add_marks(
     screen: &mut ScreenScene,
     s: &SurfacePlot,
@@ -76,7 +89,8 @@ pub(super) fn add_marks(
     to_page: Option<Transform2>,
     tic: f64,
     style: u32,
-) {
+    hidden: bool,
+) -> Vec<HiddenMark> {
     let view = screen.view;
     let kind = s.point_type.unwrap_or(s.item);
     let (nu, nv) = s.grid.size();
@@ -85,6 +99,7 @@ pub(super) fn add_marks(
         None => true,
     };
     let mut strokes = Vec::new();
+    let mut pending = Vec::new();
     for j in 0..nv {
         for i in 0..nu {
             let Some(p) = s.grid.point(i, j).filter(z_in) else {
@@ -94,22 +109,69 @@ pub(super) fn add_marks(
                 continue;
             };
             let at = at.truncate();
-            match &to_page {
+            let one: Vec<Vec<Point2>> = match &to_page {
                 Some(m) => {
                     let back = m.inverse().unwrap_or(Transform2::IDENTITY);
                     let size = mark_size(s, tic);
-                    strokes.extend(
-                        mark(kind, m.apply(at), size)
-                            .into_iter()
-                            .map(|stroke| stroke.into_iter().map(|q| back.apply(q)).collect()),
-                    );
+                    mark(kind, m.apply(at), size)
+                        .into_iter()
+                        .map(|stroke| stroke.into_iter().map(|q| back.apply(q)).collect())
+                        .collect()
                 }
-                None => strokes.extend(mark(kind, at, SCREEN_MARK)),
+                None => mark(kind, at, SCREEN_MARK),
+            };
+            if !hidden {
+                strokes.extend(one);
+                continue;
             }
+            // The probe: a speck of the screen at the node, lifted toward the viewer off the
+            // cells the node is a corner of (gnuplot tests a vertex against the polygons it
+            // is not a vertex of).
+            let a = view.view_to_screen(view.to_view(map.apply(p))) - Point3::new(0.0, 0.0, LIFT);
+            let probe = screen.edges.len();
+            let edge = ScreenEdge {
+                a,
+                b: a + Point3::new(PROBE, 0.0, 0.0),
+                faces: [NO_FACE; 2],
+            };
+            screen.push_edge(edge, style, false);
+            pending.push(HiddenMark {
+                probe,
+                style,
+                strokes: one,
+            });
         }
     }
     if !strokes.is_empty() {
         screen.texts.push((style, strokes));
+    }
+    pending
+}
+
+/// The length of a mark's probe in screen units (the box is about 2 across).
+const PROBE: f64 = 1e-5;
+
+/// How far a probe is lifted toward the viewer, in screen depth (the box is about 2 deep).
+const LIFT: f64 = 1e-3;
+
+/// The marks of `pending` whose probes `visible` keeps, onto the screen's strokes; the probes
+/// themselves are then left out of the drawing.
+pub(super) fn place_hidden_marks(
+    screen: &mut ScreenScene,
+    pending: Vec<HiddenMark>,
+    visible: &mut Visibility,
+) {
+    let Visibility::Split(intervals) = visible else {
+        return;
+    };
+    for m in pending {
+        let seen = intervals[m.probe]
+            .iter()
+            .any(|(a, b)| *a <= 0.5 && 0.5 <= *b);
+        intervals[m.probe].clear();
+        if seen {
+            screen.texts.push((m.style, m.strokes));
+        }
     }
 }
 
