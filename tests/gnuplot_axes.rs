@@ -8,7 +8,7 @@
 
 mod common;
 
-use common::svg_paths::{self, distance, paths, samples, share_near, Line};
+use common::svg_paths::{self, distance, gnuplot_texts, paths, samples, share_near, Line};
 use std::path::Path;
 use std::process::Command;
 
@@ -459,35 +459,6 @@ fn three_d_tic_marks_lie_where_gnuplots_do() {
             dir.display()
         );
     }
-}
-
-/// gnuplot's text anchors on its svg page: `(x, y, anchor, text)` for every `<text>` whose
-/// group is translated to `x, y` with `text-anchor` start, middle or end (y the baseline).
-fn gnuplot_texts(svg: &str) -> Vec<(f64, f64, String, String)> {
-    let mut out = Vec::new();
-    for part in svg.split("<g transform=\"translate(").skip(1) {
-        let Some((xy, rest)) = part.split_once(')') else {
-            continue;
-        };
-        let Some((x, y)) = xy.split_once(',') else {
-            continue;
-        };
-        let anchor = rest
-            .split("text-anchor=\"")
-            .nth(1)
-            .and_then(|r| r.split('"').next())
-            .unwrap_or("start");
-        let text = rest
-            .split("<tspan")
-            .nth(1)
-            .and_then(|r| r.split_once('>'))
-            .and_then(|(_, r)| r.split('<').next())
-            .unwrap_or("");
-        if let (Ok(x), Ok(y)) = (x.parse(), y.parse()) {
-            out.push((x, y, anchor.to_string(), text.to_string()));
-        }
-    }
-    out
 }
 
 /// 3D tic labels where gnuplot writes them: for each of gnuplot's numeric tic labels, trazo's

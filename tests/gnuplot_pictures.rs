@@ -188,7 +188,7 @@ fn coarse(mask: &Mask, cell: usize) -> Mask {
 }
 
 /// The 3D pages whose ink agrees with gnuplot's to 85 % both ways (whole pages, text included;
-/// the others to 70 %).
+/// a page not listed to 70 %: none since the key stands `at screen` where gnuplot's does).
 const MATCHING_3D: &[(&str, usize)] = &[
     ("hidden", 1),
     ("hidden", 2),
@@ -208,6 +208,7 @@ const MATCHING_3D: &[(&str, usize)] = &[
     ("surface1", 10),
     ("contours", 1),
     ("contours", 2),
+    ("contours", 3),
     ("contours", 4),
     ("contours", 5),
     ("contours", 6),

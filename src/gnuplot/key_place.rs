@@ -1,7 +1,132 @@
-//! `set key below|under|bmargin|outside|rmargin|horizontal`: where a 2D plot's key goes
-//! outside the frame (`plot::KeyOutside`).
+//! `set key …`: on or off, the corner inside the frame (`left|right|top|bottom`, `box`), and
+//! `below|under|bmargin|outside|rmargin|horizontal`, where a 2D plot's key goes outside the
+//! frame (`plot::KeyOutside`); and gnuplot's key layout of 3D pages (`surface::KeyLayout`):
+//! `at screen X,Y`, `title`, `samplen`, `spacing`, `width`, `reverse`, `Left|Right`.
 
-use crate::plot::KeyOutside;
+use super::session::Session;
+use super::words::{abbreviates, Cursor};
+use crate::error::Result;
+use crate::plot::{KeyOutside, KeyPlace};
+
+impl Session {
+    /// `set key [options]`: what trazo applies, and a note naming what it does not.
+    pub(super) fn set_key(&mut self, c: &mut Cursor<'_>) -> Result<()> {
+        self.settings.key = true;
+        let mut ignored = Vec::new();
+        while let Some(w) = c.ident().map(str::to_string) {
+            c.pos += 1;
+            let place = &mut self.settings.key_place;
+            let layout = &mut self.settings.key_layout;
+            match w.as_str() {
+                "off" | "nokey" => self.settings.key = false,
+                "on" => self.settings.key = true,
+                "left" => place.left = true,
+                "right" => place.left = false,
+                "top" => place.bottom = false,
+                "bottom" => place.bottom = true,
+                "box" => place.boxed = true,
+                "nobox" => place.boxed = false,
+                "default" => {
+                    *place = KeyPlace::default();
+                    *layout = Default::default();
+                    self.settings.key_outside = None;
+                }
+                "inside" => {
+                    self.settings.key_outside = None;
+                    layout.at = None;
+                }
+                "reverse" => layout.reverse = true,
+                "noreverse" => layout.reverse = false,
+                "Left" => layout.left_justified = true,
+                "Right" => layout.left_justified = false,
+                "vertical" | "noinvert" | "noopaque" | "noautotitle" | "autotitle" => {}
+                "below" | "under" | "bmargin" | "outside" | "rmargin" | "horizontal" => {
+                    outside_word(&mut self.settings.key_outside, &w);
+                    layout.at = None;
+                }
+                "at" => {
+                    let at = self.key_position(c)?;
+                    self.settings.key_layout.at = at;
+                    if at.is_none() {
+                        ignored.push(w);
+                    }
+                }
+                w if abbreviates(w, "tit$le") => {
+                    let text = self.string_value(c);
+                    self.settings.key_layout.title = text.filter(|t| !t.is_empty());
+                }
+                "notitle" => layout.title = None,
+                w if abbreviates(w, "samp$len") => {
+                    let v = self.key_number(c, "samplen")?;
+                    self.settings.key_layout.sample_length = v;
+                }
+                w if abbreviates(w, "spac$ing") => {
+                    let v = self.key_number(c, "spacing")?;
+                    self.settings.key_layout.spacing = v;
+                }
+                "width" => {
+                    let at = c.offset();
+                    let v = self.number(c, false)?;
+                    if !v.is_finite() {
+                        return Err(c.error_at(at, "width: expected a number").into());
+                    }
+                    self.settings.key_layout.width = v;
+                }
+                "above" | "over" | "tmargin" | "lmargin" => {
+                    // Above or left of the plot: not drawn there yet; the key goes back to
+                    // the top right corner inside.
+                    place.left = false;
+                    place.bottom = false;
+                    self.settings.key_outside = None;
+                    ignored.push(w);
+                }
+                _ => ignored.push(w),
+            }
+            // Values of the ignored options (`maxrows 3`, `font ",8"`).
+            while !c.at_end() && c.ident().is_none() {
+                c.pos += 1;
+            }
+        }
+        if !ignored.is_empty() {
+            self.note(&format!("set key {}: not applied", ignored.join(" ")));
+        }
+        Ok(())
+    }
+
+    /// `samplen N` or `spacing N`: a number of 0 or more.
+    fn key_number(&mut self, c: &mut Cursor<'_>, word: &str) -> Result<f64> {
+        let at = c.offset();
+        let v = self.number(c, false)?;
+        if !(v.is_finite() && v >= 0.0) {
+            return Err(c
+                .error_at(at, format!("{word}: expected a number of 0 or more"))
+                .into());
+        }
+        Ok(v)
+    }
+
+    /// `at [screen|graph|first|character] X, [system] Y`: the position as page fractions when
+    /// both coordinates are `screen` ones (what trazo applies, on 3D pages), else `None`.
+    fn key_position(&mut self, c: &mut Cursor<'_>) -> Result<Option<(f64, f64)>> {
+        let mut system = "first".to_string();
+        let mut coordinate = |s: &mut Session, c: &mut Cursor<'_>| -> Result<(f64, bool)> {
+            for name in ["first", "second", "graph", "screen", "character"] {
+                if c.eat(name) {
+                    system = name.to_string();
+                }
+            }
+            let v = s.number(c, false)?;
+            Ok((v, system == "screen"))
+        };
+        let (x, sx) = coordinate(self, c)?;
+        c.expect_op(",")?;
+        let (y, sy) = coordinate(self, c)?;
+        if c.eat_op(",") {
+            coordinate(self, c)?;
+        }
+        Ok((sx && sy && x.is_finite() && y.is_finite()).then_some((x, y)))
+    }
+}
 
 /// Applies one placement word of `set key` to the outside placement.
 pub(super) fn outside_word(place: &mut Option<KeyOutside>, word: &str) {

@@ -607,6 +607,11 @@ impl Session {
         if self.sink.is_table() || s.table.is_some() {
             return self.plot_table(c, &items, &data, dummy, x_range, t_range);
         }
+        if s.key && s.key_layout != crate::surface::KeyLayout::default() {
+            self.note(
+                "set key at/title/samplen/spacing/width/reverse/Left: applied on 3D pages only",
+            );
+        }
         let page = self.sink.page_setup();
         let sampler = Sampler::default().with_samples(s.samples.0);
         let sampler = self.layout.sampler(sampler);
@@ -1157,6 +1162,11 @@ impl Session {
             page: self.sink.page_setup(),
             frame: Some(GnuplotFrame::svg(usize::from(s.title.is_some()))),
             contour_linetype,
+            key_layout: crate::surface::KeyLayout {
+                left: s.key_place.left,
+                bottom: s.key_place.bottom,
+                ..s.key_layout.clone()
+            },
             ..SplotOptions::default()
         };
         let mut options = self.layout.splot_options(options);

@@ -145,6 +145,8 @@ pub struct Settings {
     pub key_place: KeyPlace,
     /// `set key below|bmargin|under [horizontal]` or `outside|rmargin` (2D plots).
     pub key_outside: Option<crate::plot::KeyOutside>,
+    /// `set key at|title|samplen|spacing|width|reverse|Left` (3D pages, `key_place.rs`).
+    pub key_layout: crate::surface::KeyLayout,
     /// `set errorbars SIZE|small|large`: the caps' length in tics (default 1, `small` 0).
     pub errorbar_size: f64,
     /// `set zeroaxis` (both zero axes of a 2D plot).
@@ -215,6 +217,7 @@ impl Default for Settings {
             key: true,
             key_place: KeyPlace::default(),
             key_outside: None,
+            key_layout: Default::default(),
             errorbar_size: 1.0,
             zero_axes: false,
             equal_axes: false,
@@ -408,47 +411,7 @@ impl Session {
         } else if is("errorb$ars") || is("bar$s") {
             self.set_errorbars(c)?;
         } else if is("k$ey") {
-            s.key = true;
-            let mut ignored = Vec::new();
-            while let Some(w) = c.ident().map(str::to_string) {
-                c.pos += 1;
-                let place = &mut self.settings.key_place;
-                match w.as_str() {
-                    "off" | "nokey" => self.settings.key = false,
-                    "on" => self.settings.key = true,
-                    "left" => place.left = true,
-                    "right" => place.left = false,
-                    "top" => place.bottom = false,
-                    "bottom" => place.bottom = true,
-                    "box" => place.boxed = true,
-                    "nobox" => place.boxed = false,
-                    "default" => {
-                        *place = KeyPlace::default();
-                        self.settings.key_outside = None;
-                    }
-                    "inside" => self.settings.key_outside = None,
-                    "vertical" | "Right" | "noreverse" | "noinvert" | "noopaque" => {}
-                    "below" | "under" | "bmargin" | "outside" | "rmargin" | "horizontal" => {
-                        super::key_place::outside_word(&mut self.settings.key_outside, &w);
-                    }
-                    "above" | "over" | "tmargin" | "lmargin" | "at" => {
-                        // Above, left or at a position: not drawn there yet; the key goes
-                        // back to the top right corner inside.
-                        place.left = false;
-                        place.bottom = false;
-                        self.settings.key_outside = None;
-                        ignored.push(w);
-                    }
-                    _ => ignored.push(w),
-                }
-                // Values of the ignored options (`samplen 0.7`, `at screen 1,0.9`, titles).
-                while !c.at_end() && c.ident().is_none() {
-                    c.pos += 1;
-                }
-            }
-            if !ignored.is_empty() {
-                self.note(&format!("set key {}: not applied", ignored.join(" ")));
-            }
+            self.set_key(c)?;
         } else if is("zeroa$xis") || is("xzeroa$xis") || is("yzeroa$xis") {
             s.zero_axes = true;
             c.rest();

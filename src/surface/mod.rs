@@ -33,7 +33,7 @@ pub use axes::{axes, Axes, BoxMap, TicLabel};
 pub use contour::{contour_lines, contour_lines_split, ContourLine, Diagonal, Levels};
 pub use gnuplot_view::GnuplotView;
 pub use splot::{
-    splot, ContourOptions, ContourPlace, GnuplotFrame, IsoLines, SplotOptions, Splotted,
+    splot, ContourOptions, ContourPlace, GnuplotFrame, IsoLines, KeyLayout, SplotOptions, Splotted,
     SurfacePlot, ViewEqual,
 };
 pub use surface_grid::SurfaceGrid;

@@ -156,3 +156,32 @@ pub fn share_near(points: &[(f64, f64)], lines: &[Line], tol: f64) -> f64 {
         .count();
     near as f64 / points.len().max(1) as f64
 }
+
+/// gnuplot's text anchors on its svg page: `(x, y, anchor, text)` for every `<text>` whose
+/// group is translated to `x, y` with `text-anchor` start, middle or end (y the baseline).
+pub fn gnuplot_texts(svg: &str) -> Vec<(f64, f64, String, String)> {
+    let mut out = Vec::new();
+    for part in svg.split("<g transform=\"translate(").skip(1) {
+        let Some((xy, rest)) = part.split_once(')') else {
+            continue;
+        };
+        let Some((x, y)) = xy.split_once(',') else {
+            continue;
+        };
+        let anchor = rest
+            .split("text-anchor=\"")
+            .nth(1)
+            .and_then(|r| r.split('"').next())
+            .unwrap_or("start");
+        let text = rest
+            .split("<tspan")
+            .nth(1)
+            .and_then(|r| r.split_once('>'))
+            .and_then(|(_, r)| r.split('<').next())
+            .unwrap_or("");
+        if let (Ok(x), Ok(y)) = (x.parse(), y.parse()) {
+            out.push((x, y, anchor.to_string(), text.to_string()));
+        }
+    }
+    out
+}

@@ -23,11 +23,13 @@ use crate::error::{Error, Result};
 mod border;
 mod frame;
 mod grid3d;
+mod key;
 mod page;
 mod styles;
 
 pub use frame::GnuplotFrame;
-use page::{add_axes, add_axis_labels, add_gnuplot_key, add_key, page_drawing, AxisLabelPlacement};
+pub use key::KeyLayout;
+use page::{add_axes, add_axis_labels, add_key, level_style, page_drawing, AxisLabelPlacement};
 
 use crate::geom::clip::{clip_segment, ClipBox};
 use crate::geom::{Point2, Point3, Transform2, Vector3};
@@ -238,6 +240,8 @@ pub struct SplotOptions {
     /// titles ([`SurfacePlot::title`]) and above the contour levels; drawn with gnuplot's
     /// placement ([`SplotOptions::frame`]) only.
     pub key: Vec<String>,
+    /// Where and how gnuplot's key is laid out (`set key at|title|samplen|…`).
+    pub key_layout: KeyLayout,
     /// `set view equal xy|xyz` (with gnuplot's placement the plot area is also made square).
     pub equal: ViewEqual,
     /// Tic settings of x, y and z (gnuplot's `set xtics` …), applied with gnuplot's placement:
@@ -277,6 +281,7 @@ impl Default for SplotOptions {
             scale: None,
             frame: None,
             key: Vec::new(),
+            key_layout: KeyLayout::default(),
             equal: ViewEqual::Off,
             tics: Default::default(),
             axis_labels: Default::default(),
@@ -602,18 +607,34 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
                 .collect();
             let (w, h) = options.page.dimensions();
             // A map (seen from straight above) has its key in the frame's corner, as a 2D plot.
-            let corner = if options.view.rot_x == 0.0 {
+            let bounds = if options.view.rot_x == 0.0 {
                 let (hx, hy) = (map.half.x, map.half.y);
-                let top = [(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)]
+                let corners: Vec<Point2> = [(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)]
                     .into_iter()
                     .filter_map(|(x, y)| view.project(Point3::new(x, y, map.z_half())))
                     .map(|p| m.apply(p.truncate()))
-                    .fold(Point2::splat(f64::NEG_INFINITY), Point2::max);
-                top - Point2::splat(frame.tic)
+                    .collect();
+                let lo = corners
+                    .iter()
+                    .fold(Point2::splat(f64::INFINITY), |a, p| a.min(*p));
+                let hi = corners
+                    .iter()
+                    .fold(Point2::splat(f64::NEG_INFINITY), |a, p| a.max(*p));
+                [lo.x, hi.x, lo.y, hi.y]
             } else {
-                frame.key_corner(w, h)
+                frame.plot_bounds(w, h)
             };
-            add_gnuplot_key(&mut screen, &titles, key_levels, (frame, m), corner)?;
+            let levels: Vec<(String, u32)> = key_levels
+                .iter()
+                .rev()
+                // gnuplot's contour labels: `%8.3g`.
+                .map(|&l| {
+                    let text = format!("{:>8}", crate::expr::format_g(l, 3));
+                    (text, level_style(&screen, l))
+                })
+                .collect();
+            let placing = (&options.key_layout, bounds, (w, h));
+            key::add_gnuplot_key(&mut screen, &titles, &levels, (frame, m), placing)?;
         }
         None if !key_levels.is_empty() => add_key(&mut screen, key_levels)?,
         _ => {}

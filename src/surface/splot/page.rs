@@ -1,7 +1,7 @@
 //! The page side of [`splot`](super::splot): tic labels and the contour key in stroke text,
 //! and the walk from visible intervals to a fitted page [`Drawing`].
 
-use super::{GnuplotFrame, SplotOptions, Splotted, AXES, LABELS};
+use super::{SplotOptions, Splotted, AXES, LABELS};
 use crate::drawing::{Drawing, Pen};
 use crate::error::Result;
 use crate::geom::{Point2, Point3, Transform2, Vector3};
@@ -16,7 +16,7 @@ use crate::text::{Anchor, HAlign, StrokeFont, VAlign};
 const LABEL_HEIGHT: f64 = 0.06;
 /// Cap height of tic labels and key entries on a page placed as gnuplot's, mm (the cap height
 /// of gnuplot's 12 pt svg font).
-const LABEL_MM: f64 = 2.3;
+pub(super) const LABEL_MM: f64 = 2.3;
 
 /// Alignment of a label pushed along direction `d` (unit) from its anchor point.
 fn anchor_for(d: Point2) -> Anchor {
@@ -38,7 +38,10 @@ fn anchor_for(d: Point2) -> Anchor {
 }
 
 /// Strokes laid out on the page (mm) carried back to screen units, for the page map to place.
-fn page_text_to_screen(strokes: Vec<Vec<Point2>>, to_page: &Transform2) -> Vec<Vec<Point2>> {
+pub(super) fn page_text_to_screen(
+    strokes: Vec<Vec<Point2>>,
+    to_page: &Transform2,
+) -> Vec<Vec<Point2>> {
     let back = to_page.inverse().unwrap_or(Transform2::IDENTITY);
     strokes
         .into_iter()
@@ -298,51 +301,11 @@ pub(super) fn add_axis_labels(
 }
 
 /// The style of the contour layer of `level`.
-fn level_style(screen: &ScreenScene, level: f64) -> u32 {
+pub(super) fn level_style(screen: &ScreenScene, level: f64) -> u32 {
     screen
         .styles
         .find_layer(&format!("contour {}", crate::expr::format_g(level, 6)))
         .unwrap_or(0)
-}
-
-/// gnuplot's key: from its top right `corner` (page mm) down, one entry a line, its text right-aligned
-/// before its line sample: the `titles` (each with its sample's style), then the contour
-/// levels.
-pub(super) fn add_gnuplot_key(
-    screen: &mut ScreenScene,
-    titles: &[(&str, u32, super::styles::KeySample)],
-    levels: &[f64],
-    (frame, to_page): (GnuplotFrame, Transform2),
-    corner: Point2,
-) -> Result<()> {
-    let font = StrokeFont::roman_simplex();
-    let label_style = screen.style(LABELS, &Pen::default());
-    let sample = 4.0 * frame.char_width + frame.tic;
-    let line_sample = super::styles::KeySample::Line;
-    let entries = titles
-        .iter()
-        .map(|&(t, style, kind)| (t.to_string(), style, kind))
-        .chain(levels.iter().rev().map(|&l| {
-            let text = crate::expr::format_g(l, 6);
-            (text, level_style(screen, l), line_sample)
-        }))
-        .collect::<Vec<_>>();
-    for (row, (text, style, kind)) in entries.into_iter().enumerate() {
-        let y = corner.y - (row as f64 + 0.5) * frame.char_height;
-        let x1 = corner.x - frame.char_width;
-        let line = kind.strokes(Point2::new(x1 - sample, y), Point2::new(x1, y));
-        let at = Point2::new(x1 - sample - frame.char_width, y);
-        let strokes = font.layout(&text, LABEL_MM, at, Anchor::RIGHT_MIDDLE, 0.0)?;
-        if !line.is_empty() {
-            screen
-                .texts
-                .push((style, page_text_to_screen(line, &to_page)));
-        }
-        screen
-            .texts
-            .push((label_style, page_text_to_screen(strokes, &to_page)));
-    }
-    Ok(())
 }
 
 /// A key: for each level a line sample on its layer and the level value, right of the plot.

@@ -1,0 +1,145 @@
+//! gnuplot's key on 3D pages against gnuplot 5.4 itself: `set key at screen X,Y`, `left`,
+//! `bottom`, `title`, `samplen`, `spacing`, `width`, `reverse` and `Left`, drawn by gnuplot
+//! (svg terminal) and by `trazo gnuplot` on pages placed alike. Every line sample of
+//! gnuplot's key has one of trazo's with both ends within 1 px, and every text of gnuplot's
+//! key (its anchor: start, middle or end, and its baseline) has trazo's stroke text there.
+
+mod common;
+
+use common::svg_paths::{self, gnuplot_texts, paths, Line};
+
+/// The horizontal two-point strokes of gnuplot's coloured paths (its key samples: a level's
+/// opens its path, a surface's closes it).
+fn gnuplot_samples(svg: &str) -> Vec<Line> {
+    svg.split("<path stroke='")
+        .skip(1)
+        .filter(|p| !p.starts_with("black") && !p.starts_with("currentColor"))
+        .flat_map(|p| {
+            let tag = format!("<path {}", p.split('>').next().unwrap());
+            paths(&tag, "d=")
+        })
+        .filter(|l| l.len() == 2 && (l[0].1 - l[1].1).abs() < 0.01)
+        .collect()
+}
+
+/// trazo's horizontal two-point strokes of `length` px (to 1 px), in px.
+fn trazo_samples(svg: &str, length: f64) -> Vec<Line> {
+    let px = 96.0 / 25.4;
+    paths(svg, "label=\"")
+        .into_iter()
+        .map(|l| {
+            l.into_iter()
+                .map(|(x, y)| (x * px, y * px))
+                .collect::<Line>()
+        })
+        .filter(|l| l.len() == 2 && (l[0].1 - l[1].1).abs() < 0.01)
+        .filter(|l| ((l[1].0 - l[0].0).abs() - length).abs() < 1.0)
+        .collect()
+}
+
+/// The key of `settings` + `splot x*y` with contours: gnuplot's samples and texts right of
+/// `key_left` px (the key's side of the page) on trazo's page.
+fn key_agrees(name: &str, settings: &str, key_left: f64) {
+    let script = format!(
+        "set samples 20\nset isosamples 21\nset view 60, 30, 0.85, 1.1\nset contour\n\
+         set cntrparam levels 5\n{settings}\nsplot x*y"
+    );
+    let Some((g, t, dir)) = svg_paths::both(env!("CARGO_BIN_EXE_trazo"), name, &script) else {
+        return;
+    };
+    let theirs: Vec<Line> = gnuplot_samples(&g)
+        .into_iter()
+        .filter(|l| l[0].0.min(l[1].0) > key_left)
+        .collect();
+    assert!(
+        theirs.len() >= 3,
+        "{name}: gnuplot's key samples {theirs:?}"
+    );
+    let length = (theirs[0][1].0 - theirs[0][0].0).abs();
+    let ours = trazo_samples(&t, length);
+    let near = |a: (f64, f64), b: (f64, f64)| (a.0 - b.0).hypot(a.1 - b.1) <= 1.0;
+    for s in &theirs {
+        let (lo, hi) = if s[0].0 < s[1].0 {
+            (s[0], s[1])
+        } else {
+            (s[1], s[0])
+        };
+        assert!(
+            ours.iter()
+                .any(|o| (near(o[0], lo) && near(o[1], hi)) || (near(o[1], lo) && near(o[0], hi))),
+            "{name} ({}): gnuplot's sample {s:?} not on trazo's page ({} of length {length:.1})",
+            dir.display(),
+            ours.len()
+        );
+    }
+    assert_eq!(ours.len(), theirs.len(), "{name}: trazo's key samples");
+    let px = 96.0 / 25.4;
+    let ink: Vec<(f64, f64)> = paths(&t, "label=\"labels\"")
+        .into_iter()
+        .flatten()
+        .map(|(x, y)| (x * px, y * px))
+        .collect();
+    let mut checked = 0;
+    for (x, y, anchor, text) in gnuplot_texts(&g) {
+        if x < key_left || text.trim().is_empty() || text.starts_with("gnuplot") {
+            continue;
+        }
+        // gnuplot's ink starts after the leading spaces of its `%8.3g` labels.
+        let spaces = text.len() - text.trim_start().len();
+        let x = if anchor == "start" {
+            x + spaces as f64 * 12.0 * 0.2778
+        } else {
+            x
+        };
+        let width = 7.0 * text.trim().len() as f64 + 4.0;
+        let (x0, x1) = match anchor.as_str() {
+            "middle" => (x - width / 2.0, x + width / 2.0),
+            "end" => (x - width, x + 4.0),
+            _ => (x - 4.0, x + width),
+        };
+        let inside: Vec<&(f64, f64)> = ink
+            .iter()
+            .filter(|p| p.0 >= x0 && p.0 <= x1 && p.1 >= y - 11.0 && p.1 <= y + 4.0)
+            .collect();
+        assert!(
+            !inside.is_empty(),
+            "{name} ({}): no text `{text}` at {x}, {y}",
+            dir.display()
+        );
+        let (l, r) = inside
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.0), b.max(p.0)));
+        let bottom = inside.iter().map(|p| p.1).fold(f64::MIN, f64::max);
+        let reference = match anchor.as_str() {
+            "middle" => 0.5 * (l + r),
+            "end" => r,
+            _ => l,
+        };
+        // The stroke font's side bearings sit between a left or right anchor and the ink.
+        let slack = if anchor == "middle" { 3.0 } else { 5.0 };
+        assert!(
+            (reference - x).abs() < slack && (bottom - y).abs() < 3.0,
+            "{name} ({}): `{text}` at {reference:.1}, {bottom:.1}; gnuplot's at {x}, {y} ({anchor})",
+            dir.display()
+        );
+        checked += 1;
+    }
+    assert!(checked >= 5, "{name}: {checked} key texts");
+}
+
+/// contours.dem's `set key at screen 1.0, 0.9`, and the key's own options.
+#[test]
+fn three_d_keys_stand_where_gnuplots_do() {
+    key_agrees("key-at-screen", "set key at screen 1.0, 0.9", 480.0);
+    key_agrees(
+        "key-reverse-left",
+        "set key at screen 0.95, 0.95 reverse Left samplen 2 spacing 1.5 title \"levels\"",
+        440.0,
+    );
+    key_agrees(
+        "key-title-width",
+        "set key title \"z levels\" width 2 samplen 6",
+        400.0,
+    );
+    key_agrees("key-left-bottom", "set key left bottom", 0.0);
+}
