@@ -8,7 +8,9 @@
 
 mod common;
 
-use common::svg_paths::{self, distance, gnuplot_texts, paths, samples, share_near, Line};
+use common::svg_paths::{
+    self, distance, gnuplot_texts, paths, samples, share_near, text_ink_at, text_slack, Line,
+};
 use std::path::Path;
 use std::process::Command;
 
@@ -495,36 +497,11 @@ fn three_d_tic_labels_stand_where_gnuplots_do() {
             if text.trim().parse::<f64>().is_err() {
                 continue;
             }
-            // The label's ink: a window round the anchor as wide as the text.
-            let width = 7.0 * text.trim().len() as f64 + 4.0;
-            let (x0, x1) = match anchor.as_str() {
-                "middle" => (x - width / 2.0, x + width / 2.0),
-                "end" => (x - width, x + 4.0),
-                _ => (x - 4.0, x + width),
+            let Some((reference, bottom)) = text_ink_at(&ink, (x, y), &anchor, &text) else {
+                panic!("{name} ({}): no label `{text}` at {x}, {y}", dir.display());
             };
-            let inside: Vec<&(f64, f64)> = ink
-                .iter()
-                .filter(|p| p.0 >= x0 && p.0 <= x1 && p.1 >= y - 11.0 && p.1 <= y + 4.0)
-                .collect();
             assert!(
-                !inside.is_empty(),
-                "{name} ({}): no label `{text}` at {x}, {y}",
-                dir.display()
-            );
-            let (l, r) = inside
-                .iter()
-                .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.0), b.max(p.0)));
-            let bottom = inside.iter().map(|p| p.1).fold(f64::MIN, f64::max);
-            let reference = match anchor.as_str() {
-                "middle" => 0.5 * (l + r),
-                "end" => r,
-                _ => l,
-            };
-            // The stroke font's side bearings (about 1 mm at this size) sit between a left or
-            // right anchor and the ink.
-            let slack = if anchor == "middle" { 3.0 } else { 5.0 };
-            assert!(
-                (reference - x).abs() < slack && (bottom - y).abs() < 3.0,
+                (reference - x).abs() < text_slack(&anchor) && (bottom - y).abs() < 3.0,
                 "{name} ({}): `{text}` at {reference:.1}, {bottom:.1}; gnuplot's at {x}, {y} ({anchor})",
                 dir.display()
             );

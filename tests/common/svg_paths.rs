@@ -185,3 +185,48 @@ pub fn gnuplot_texts(svg: &str) -> Vec<(f64, f64, String, String)> {
     }
     out
 }
+
+/// Where trazo's stroke text stands at a text gnuplot anchors at `(x, y)` (`anchor` start,
+/// middle or end; `y` the baseline), in `ink` (the points of trazo's text, px): the ink in a
+/// window round the anchor as wide as `text`, as its left edge, centre or right edge (as the
+/// anchor) and its bottom; `None` when there is no ink there.
+pub fn text_ink_at(
+    ink: &[(f64, f64)],
+    (x, y): (f64, f64),
+    anchor: &str,
+    text: &str,
+) -> Option<(f64, f64)> {
+    let width = 7.0 * text.trim().len() as f64 + 4.0;
+    let (x0, x1) = match anchor {
+        "middle" => (x - width / 2.0, x + width / 2.0),
+        "end" => (x - width, x + 4.0),
+        _ => (x - 4.0, x + width),
+    };
+    let inside: Vec<&(f64, f64)> = ink
+        .iter()
+        .filter(|p| p.0 >= x0 && p.0 <= x1 && p.1 >= y - 11.0 && p.1 <= y + 4.0)
+        .collect();
+    if inside.is_empty() {
+        return None;
+    }
+    let (l, r) = inside
+        .iter()
+        .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.0), b.max(p.0)));
+    let bottom = inside.iter().map(|p| p.1).fold(f64::MIN, f64::max);
+    let reference = match anchor {
+        "middle" => 0.5 * (l + r),
+        "end" => r,
+        _ => l,
+    };
+    Some((reference, bottom))
+}
+
+/// How far trazo's ink may stand from gnuplot's anchor `anchor`, px: the stroke font's side
+/// bearings (about 1 mm at this size) sit between a left or right anchor and the ink.
+pub fn text_slack(anchor: &str) -> f64 {
+    if anchor == "middle" {
+        3.0
+    } else {
+        5.0
+    }
+}
