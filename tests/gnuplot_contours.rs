@@ -12,10 +12,26 @@ fn both(name: &str, script: &str) -> Option<(String, String, std::path::PathBuf)
     svg_paths::both(env!("CARGO_BIN_EXE_trazo"), name, script)
 }
 
-/// gnuplot's contour levels as its key lists them, each with its lines (the key sample left
-/// out): the key's text, then the level's path.
+/// gnuplot's contour levels as its key lists them, each with its lines (the key samples
+/// left out): the key's text, then the level's path; when that holds the sample alone, the
+/// other paths of the level's colour (under hidden3d gnuplot draws a level's lines apart from
+/// its sample, one path a segment).
 fn gnuplot_levels(svg: &str) -> Vec<(String, Vec<Line>)> {
-    let mut out = Vec::new();
+    let colour = |tag: &str| {
+        tag.split("stroke='")
+            .nth(1)
+            .map(|r| r.split('\'').next().unwrap().to_string())
+    };
+    let coloured: Vec<(Option<String>, Vec<Line>)> = svg
+        .split("<path")
+        .skip(1)
+        .map(|p| {
+            let tag = format!("<path{}", p.split('>').next().unwrap());
+            (colour(&tag), paths(&tag, "d="))
+        })
+        .collect();
+    // Each level: its text, colour and path.
+    let mut levels = Vec::new();
     let plots = svg
         .split_once("id=\"gnuplot_plot_1\"")
         .map_or("", |(_, r)| r);
@@ -37,10 +53,22 @@ fn gnuplot_levels(svg: &str) -> Vec<(String, Vec<Line>)> {
         let lines = paths(&tag, "d=");
         // A level's path is coloured (tic marks are black) and starts with its key sample.
         if tag.contains("stroke='rgb(") && lines.first().is_some_and(key_sample) {
-            out.push((text.to_string(), without_key_sample(lines)));
+            levels.push((text.to_string(), colour(&tag), lines));
         }
     }
-    out
+    let samples: Vec<&Line> = levels.iter().map(|(_, _, l)| &l[0]).collect();
+    levels
+        .iter()
+        .map(|(text, c, lines)| {
+            let own = without_key_sample(lines.clone());
+            let apart = coloured
+                .iter()
+                .filter(|(k, l)| k == c && l.first().is_some_and(|f| !samples.contains(&f)))
+                .flat_map(|(_, l)| l.clone())
+                .collect();
+            (text.clone(), if own.is_empty() { apart } else { own })
+        })
+        .collect()
 }
 
 /// trazo's contour levels (its layers `contour Z`, in page order) with their lines in pixels.
@@ -140,6 +168,21 @@ fn hidden3d_contours_through_grid_nodes_as_gnuplots() {
         let script = format!(
             "set hidden3d\nunset surface\nset view map\nset contour base\n\
              set cntrparam levels discrete 0, 30\nsplot {f}"
+        );
+        levels_agree(name, &script, 1.0);
+    }
+}
+
+/// On a map gnuplot draws the base contours of a hidden3d surface over it (on its iso grid),
+/// where elsewhere the surface hides them.
+#[test]
+fn base_contours_on_a_hidden3d_map_as_gnuplots() {
+    for (name, f) in [
+        ("contours-map-hidden-xy", "x*y"),
+        ("contours-map-hidden-waves", "sin(x/2)*cos(y/3)*10"),
+    ] {
+        let script = format!(
+            "set view map\nset hidden3d\nset contour base\nset cntrparam levels 5\nsplot {f}"
         );
         levels_agree(name, &script, 1.0);
     }

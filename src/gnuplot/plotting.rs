@@ -1051,10 +1051,12 @@ impl Session {
                 }
             } else if s.hidden3d
                 && !is_data
+                && !s.view_map
                 && s.contour == Some(crate::surface::ContourPlace::Base)
             {
                 // gnuplot traces a function's base contours on its samples-by-isosamples
-                // grid under hidden3d too; contours on the surface stay on its own cells.
+                // grid under hidden3d too (but on a map on its iso grid); contours on the
+                // surface stay on its own cells.
                 surfaces.push(SurfacePlot::new(sampler(iu, iv).map_err(bad)?).with_contours(false));
                 surfaces.push(
                     SurfacePlot::new(sampler(su, iv).map_err(bad)?)

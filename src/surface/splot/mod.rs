@@ -511,7 +511,8 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
                 &map,
                 c,
                 (options.frame.is_some(), options.contour_linetype),
-                diagonal,
+                // On a map gnuplot draws the base contours over the surface.
+                (diagonal, options.view.rot_x == 0.0),
             )?
         }
         None => Vec::new(),
@@ -972,7 +973,7 @@ fn add_contours(
     map: &BoxMap,
     c: &ContourOptions,
     (gnuplot_levels, first_linetype): (bool, Option<usize>),
-    diagonal: Diagonal,
+    (diagonal, base_unhidden): (Diagonal, bool),
 ) -> Result<Vec<f64>> {
     // Automatic levels come from the data's z extent (within the z range), not from the box,
     // which is widened to tick values.
@@ -1047,7 +1048,23 @@ fn add_contours(
         let k = levels.iter().position(|l| *l == line.level).unwrap_or(0);
         let style = styles[k];
         let pts: Vec<Point3> = line.points.iter().map(|p| map.apply(*p)).collect();
-        let mut draw = |pts: &[Point3], closed: bool| {
+        // `unhidden`: drawn over everything (on the screen as they project), not through the
+        // hidden-line pass.
+        let mut draw = |pts: &[Point3], closed: bool, unhidden: bool| {
+            if unhidden {
+                let view = screen.view;
+                let mut line: Vec<Point2> = pts
+                    .iter()
+                    .filter_map(|p| view.project(*p).map(|q| q.truncate()))
+                    .collect();
+                if closed && line.len() > 2 {
+                    line.push(line[0]);
+                }
+                if line.len() >= 2 {
+                    screen.texts.push((style, vec![line]));
+                }
+                return;
+            }
             for w in pts.windows(2) {
                 screen.push_segment(w[0], w[1], [NO_FACE; 2], style);
             }
@@ -1056,7 +1073,7 @@ fn add_contours(
             }
         };
         if matches!(c.place, ContourPlace::Surface | ContourPlace::Both) {
-            draw(&pts, line.closed);
+            draw(&pts, line.closed, false);
         }
         if matches!(c.place, ContourPlace::Base | ContourPlace::Both) {
             let flat: Vec<Point3> = pts.iter().map(|p| Point3::new(p.x, p.y, base_z)).collect();
@@ -1066,9 +1083,9 @@ fn add_contours(
                 } else {
                     bspline(&flat, 1e-3)?
                 };
-                draw(&smooth, false);
+                draw(&smooth, false, base_unhidden);
             } else {
-                draw(&flat, line.closed);
+                draw(&flat, line.closed, base_unhidden);
             }
         }
     }
