@@ -120,3 +120,55 @@ fn three_d_keys_stand_where_gnuplots_do() {
     );
     key_agrees("key-left-bottom", "set key left bottom", 0.0);
 }
+
+/// The bounding box of a five-point closed outline right of `key_left` px, among `lines`.
+fn key_outline(lines: Vec<Line>, key_left: f64) -> Option<[f64; 4]> {
+    lines
+        .into_iter()
+        .filter(|l| l.len() == 5 && l[0] == l[4] && l.iter().all(|p| p.0 > key_left))
+        .map(|l| {
+            let xs = l.iter().map(|p| p.0);
+            let ys = l.iter().map(|p| p.1);
+            [
+                xs.clone().fold(f64::MAX, f64::min),
+                xs.fold(f64::MIN, f64::max),
+                ys.clone().fold(f64::MAX, f64::min),
+                ys.fold(f64::MIN, f64::max),
+            ]
+        })
+        .next()
+}
+
+/// `set key box`: the box round gnuplot's 3D key (its width from the entries' characters,
+/// its height a line a title and an entry) where gnuplot's is, to 1 px, with the line under
+/// its title.
+#[test]
+fn three_d_key_box_stands_where_gnuplots_does() {
+    let settings = "set key box title \"T\"";
+    key_agrees("key-box", settings, 440.0);
+    let script = format!("set contour\n{settings}\nsplot x*y");
+    let Some((g, t, dir)) =
+        svg_paths::both(env!("CARGO_BIN_EXE_trazo"), "key-box-outline", &script)
+    else {
+        return;
+    };
+    let px = 96.0 / 25.4;
+    let theirs = key_outline(paths(&g, "stroke='black'"), 440.0).expect("gnuplot's key box");
+    let ours: Vec<Line> = paths(&t, "label=\"axes\"")
+        .into_iter()
+        .map(|l| l.into_iter().map(|(x, y)| (x * px, y * px)).collect())
+        .collect();
+    let rule_y = theirs[2] + 18.0;
+    let rule = ours
+        .iter()
+        .any(|l| l.len() == 2 && (l[0].1 - rule_y).abs() < 1.0 && (l[1].1 - rule_y).abs() < 1.0);
+    let ours = key_outline(ours, 440.0).expect("trazo's key box");
+    for (a, b) in ours.iter().zip(&theirs) {
+        assert!(
+            (a - b).abs() < 1.0,
+            "({}): box {ours:?}, gnuplot's {theirs:?}",
+            dir.display()
+        );
+    }
+    assert!(rule, "({}): the line under the key's title", dir.display());
+}

@@ -1167,6 +1167,7 @@ impl Session {
             key_layout: crate::surface::KeyLayout {
                 left: s.key_place.left,
                 bottom: s.key_place.bottom,
+                boxed: s.key_place.boxed,
                 ..s.key_layout.clone()
             },
             ..SplotOptions::default()

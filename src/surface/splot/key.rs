@@ -1,11 +1,11 @@
 //! gnuplot's key on a 3D page placed as gnuplot's (graph3d.c's `do_3dkey_layout`): its
 //! entries, their line samples and texts, in gnuplot's character units (`h_char`, `v_char`,
 //! `h_tic` of [`GnuplotFrame`]), with `set key at screen X,Y`, `left|right`, `top|bottom`,
-//! `title`, `samplen`, `spacing`, `width`, `reverse` and `Left|Right`.
+//! `box`, `title`, `samplen`, `spacing`, `width`, `reverse` and `Left|Right`.
 
 use super::page::{page_text_to_screen, LABEL_MM};
 use super::styles::KeySample;
-use super::{GnuplotFrame, LABELS};
+use super::{GnuplotFrame, AXES, LABELS};
 use crate::drawing::Pen;
 use crate::error::Result;
 use crate::geom::{Point2, Transform2};
@@ -34,6 +34,8 @@ pub struct KeyLayout {
     pub reverse: bool,
     /// `Left`: texts left-justified (default `Right`).
     pub left_justified: bool,
+    /// `box`: a box around the key, and a line under its title.
+    pub boxed: bool,
 }
 
 impl Default for KeyLayout {
@@ -48,6 +50,7 @@ impl Default for KeyLayout {
             width: 0.0,
             reverse: false,
             left_justified: false,
+            boxed: false,
         }
     }
 }
@@ -67,6 +70,9 @@ struct Geometry {
     text: (f64, f64),
     /// The title's centre, if any.
     title: Option<Point2>,
+    /// The key's box: left, right, bottom, top; and the line under the title (its y).
+    outline: [f64; 4],
+    title_rule: Option<f64>,
 }
 
 /// graph3d.c's key layout for entries of at most `chars` characters, inside the plot `bounds`
@@ -126,6 +132,8 @@ fn geometry(
             .title
             .as_ref()
             .map(|_| Point2::new(xleft + 0.5 * width, ytop - 0.5 * title_h)),
+        outline: [xleft, xleft + width, ytop - height, ytop],
+        title_rule: layout.title.as_ref().map(|_| ytop - title_h),
     }
 }
 
@@ -142,6 +150,11 @@ pub(super) fn add_gnuplot_key(
 ) -> Result<()> {
     let font = StrokeFont::roman_simplex();
     let label_style = screen.style(LABELS, &Pen::default());
+    // The box in the border's pen (the axes layer's first style, as the frame draws it).
+    let border = match screen.styles.find_layer(AXES) {
+        Some(style) => style,
+        None => screen.style(AXES, &Pen::default()),
+    };
     let entries = titles
         .iter()
         .map(|&(t, style, kind)| (t.to_string(), style, kind))
@@ -170,6 +183,13 @@ pub(super) fn add_gnuplot_key(
             font.layout(title, LABEL_MM, at, Anchor::CENTRE, 0.0)?,
             label_style,
         );
+    }
+    if layout.boxed && !entries.is_empty() {
+        let [l, r, b, t] = g.outline;
+        let p = Point2::new;
+        let mut lines = vec![vec![p(l, b), p(l, t), p(r, t), p(r, b), p(l, b)]];
+        lines.extend(g.title_rule.map(|y| vec![p(l, y), p(r, y)]));
+        put(lines, border);
     }
     for (row, (text, style, kind)) in entries.into_iter().enumerate() {
         let y = g.y - row as f64 * g.row;
