@@ -172,3 +172,108 @@ fn three_d_key_box_stands_where_gnuplots_does() {
     }
     assert!(rule, "({}): the line under the key's title", dir.display());
 }
+
+/// The largest closed five-point outline among `lines`: left, right, top, bottom (px).
+fn largest_outline(lines: &[Line]) -> Option<[f64; 4]> {
+    lines
+        .iter()
+        .filter(|l| l.len() == 5 && l[0] == l[4])
+        .map(|l| {
+            let xs = l.iter().map(|p| p.0);
+            let ys = l.iter().map(|p| p.1);
+            [
+                xs.clone().fold(f64::MAX, f64::min),
+                xs.fold(f64::MIN, f64::max),
+                ys.clone().fold(f64::MAX, f64::min),
+                ys.fold(f64::MIN, f64::max),
+            ]
+        })
+        .max_by(|a, b| ((a[1] - a[0]) * (a[3] - a[2])).total_cmp(&((b[1] - b[0]) * (b[3] - b[2]))))
+}
+
+/// 2D keys laid out as gnuplot's: the line samples (and the box) measured from the frame's
+/// corner the key sits in (from the page's origin for `at screen`), each of gnuplot's within
+/// 1 px of one of trazo's (trazo's 2D frame is not placed as gnuplot's, so the frames are
+/// aligned at that corner; for `at graph` the frames are scaled alike around it).
+#[test]
+fn two_d_keys_stand_where_gnuplots_do() {
+    let plot = "plot sin(x), cos(x) title 'a longer one'";
+    for (name, settings, corner) in [
+        ("key2d-default", "", "right top"),
+        ("key2d-screen", "set key at screen 0.9,0.9", "page"),
+        (
+            "key2d-left-bottom",
+            "set key left bottom box reverse Left title 'T' samplen 2 spacing 1.5",
+            "left bottom",
+        ),
+        (
+            "key2d-graph",
+            "set key at graph 1, 0.5 width 1 noreverse",
+            "right middle",
+        ),
+    ] {
+        let script = format!("{settings}\n{plot}");
+        let Some((g, t, dir)) = svg_paths::both(env!("CARGO_BIN_EXE_trazo"), name, &script) else {
+            return;
+        };
+        let px = 96.0 / 25.4;
+        let ours_all: Vec<Line> = paths(&t, "label=\"")
+            .into_iter()
+            .map(|l| l.into_iter().map(|(x, y)| (x * px, y * px)).collect())
+            .collect();
+        let gf = largest_outline(&paths(&g, "stroke='black'")).expect("gnuplot's border");
+        let tf = largest_outline(&ours_all).expect("trazo's frame");
+        // Each page's reference point.
+        let origin = |f: [f64; 4]| match corner {
+            "right top" => (f[1], f[2]),
+            "left bottom" => (f[0], f[3]),
+            "right middle" => (f[1], 0.5 * (f[2] + f[3])),
+            _ => (0.0, 0.0),
+        };
+        let (go, to) = (origin(gf), origin(tf));
+        let theirs: Vec<Line> = gnuplot_samples(&g)
+            .into_iter()
+            .map(|l| l.into_iter().map(|p| (p.0 - go.0, p.1 - go.1)).collect())
+            .collect();
+        assert_eq!(theirs.len(), 2, "{name}: gnuplot's samples");
+        let length = (theirs[0][1].0 - theirs[0][0].0).abs();
+        let ours: Vec<Line> = trazo_samples(&t, length)
+            .into_iter()
+            .map(|l| l.into_iter().map(|p| (p.0 - to.0, p.1 - to.1)).collect())
+            .collect();
+        let near = |a: (f64, f64), b: (f64, f64)| (a.0 - b.0).hypot(a.1 - b.1) <= 1.0;
+        for s in &theirs {
+            assert!(
+                ours.iter().any(|o| near(o[0], s[0]) && near(o[1], s[1])),
+                "{name} ({}): gnuplot's sample {s:?} (from its corner) not among trazo's {ours:?}",
+                dir.display()
+            );
+        }
+        if settings.contains("box") {
+            let inner = |lines: &[Line], f: [f64; 4]| {
+                let smaller: Vec<Line> = lines
+                    .iter()
+                    .filter(|l| l.len() == 5 && l[0] == l[4])
+                    .filter(|l| {
+                        l.iter()
+                            .any(|p| (p.0 - f[0]).abs() > 2.0 && (p.0 - f[1]).abs() > 2.0)
+                    })
+                    .cloned()
+                    .collect();
+                largest_outline(&smaller)
+            };
+            let gb = inner(&paths(&g, "stroke='black'"), gf).expect("gnuplot's key box");
+            let tb = inner(&ours_all, tf).expect("trazo's key box");
+            let shift =
+                |b: [f64; 4], o: (f64, f64)| [b[0] - o.0, b[1] - o.0, b[2] - o.1, b[3] - o.1];
+            let (gb, tb) = (shift(gb, go), shift(tb, to));
+            for (a, b) in tb.iter().zip(&gb) {
+                assert!(
+                    (a - b).abs() < 1.0,
+                    "{name} ({}): box {tb:?}, gnuplot's {gb:?}",
+                    dir.display()
+                );
+            }
+        }
+    }
+}

@@ -1,12 +1,13 @@
 //! `set key …`: on or off, the corner inside the frame (`left|right|top|bottom`, `box`), and
 //! `below|under|bmargin|outside|rmargin|horizontal`, where a 2D plot's key goes outside the
-//! frame (`plot::KeyOutside`); and gnuplot's key layout of 3D pages (`surface::KeyLayout`):
-//! `at screen X,Y`, `title`, `samplen`, `spacing`, `width`, `reverse`, `Left|Right`.
+//! frame (`plot::KeyOutside`); and gnuplot's key layout (`plot::KeyLayout`): `at X,Y`
+//! (screen, graph or first coordinates), `title`, `samplen`, `spacing`, `width`, `reverse`,
+//! `Left|Right`.
 
 use super::session::Session;
 use super::words::{abbreviates, Cursor};
 use crate::error::Result;
-use crate::plot::{KeyOutside, KeyPlace};
+use crate::plot::{KeyAt, KeyOutside, KeyPlace};
 
 impl Session {
     /// `set key [options]`: what trazo applies, and a note naming what it does not.
@@ -105,18 +106,18 @@ impl Session {
         Ok(v)
     }
 
-    /// `at [screen|graph|first|character] X, [system] Y`: the position as page fractions when
-    /// both coordinates are `screen` ones (what trazo applies, on 3D pages), else `None`.
-    fn key_position(&mut self, c: &mut Cursor<'_>) -> Result<Option<(f64, f64)>> {
-        let mut system = "first".to_string();
-        let mut coordinate = |s: &mut Session, c: &mut Cursor<'_>| -> Result<(f64, bool)> {
+    /// `at [screen|graph|first|character] X, [system] Y [, Z]`: the position, when both
+    /// coordinates are in one of the systems trazo places a key in (`screen`, `graph`,
+    /// `first`), else `None` (noted by the caller).
+    fn key_position(&mut self, c: &mut Cursor<'_>) -> Result<Option<KeyAt>> {
+        let mut system = "first";
+        let mut coordinate = |s: &mut Session, c: &mut Cursor<'_>| -> Result<(f64, &str)> {
             for name in ["first", "second", "graph", "screen", "character"] {
                 if c.eat(name) {
-                    system = name.to_string();
+                    system = name;
                 }
             }
-            let v = s.number(c, false)?;
-            Ok((v, system == "screen"))
+            Ok((s.number(c, false)?, system))
         };
         let (x, sx) = coordinate(self, c)?;
         c.expect_op(",")?;
@@ -124,7 +125,15 @@ impl Session {
         if c.eat_op(",") {
             coordinate(self, c)?;
         }
-        Ok((sx && sy && x.is_finite() && y.is_finite()).then_some((x, y)))
+        if !(x.is_finite() && y.is_finite()) || sx != sy {
+            return Ok(None);
+        }
+        Ok(match sx {
+            "screen" => Some(KeyAt::Screen(x, y)),
+            "graph" => Some(KeyAt::Graph(x, y)),
+            "first" => Some(KeyAt::First(x, y)),
+            _ => None,
+        })
     }
 }
 

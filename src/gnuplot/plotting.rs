@@ -607,11 +607,6 @@ impl Session {
         if self.sink.is_table() || s.table.is_some() {
             return self.plot_table(c, &items, &data, dummy, x_range, t_range);
         }
-        if s.key && s.key_layout != crate::surface::KeyLayout::default() {
-            self.note(
-                "set key at/title/samplen/spacing/width/reverse/Left: applied on 3D pages only",
-            );
-        }
         let page = self.sink.page_setup();
         let sampler = Sampler::default().with_samples(s.samples.0);
         let sampler = self.layout.sampler(sampler);
@@ -621,6 +616,13 @@ impl Session {
             .with_key(s.key)
             .with_key_place(s.key_place)
             .with_key_outside(s.key_outside)
+            // gnuplot's key with gnuplot's tics (`trazo plot` keeps its own, as its tics).
+            .with_key_layout((!self.layout.nice_tics).then(|| crate::plot::KeyLayout {
+                left: s.key_place.left,
+                bottom: s.key_place.bottom,
+                boxed: s.key_place.boxed,
+                ..s.key_layout.clone()
+            }))
             .with_error_bar_size(s.errorbar_size)
             .with_border(s.border)
             .with_tics(0, s.tics[0].clone())
@@ -1172,6 +1174,12 @@ impl Session {
             },
             ..SplotOptions::default()
         };
+        if matches!(
+            s.key_layout.at,
+            Some(crate::plot::KeyAt::Graph(..) | crate::plot::KeyAt::First(..))
+        ) {
+            self.note("set key at graph|first: placed so on 2D pages; on 3D ones the key keeps its corner");
+        }
         let mut options = self.layout.splot_options(options);
         let log = s.axes.log;
         if log.iter().any(Option::is_some) {

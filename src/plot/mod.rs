@@ -38,6 +38,7 @@
 mod axis;
 mod frame;
 mod frame_tics;
+pub(crate) mod gnuplot_key;
 mod gnuplot_tics;
 mod grid;
 mod key_outside;
@@ -51,6 +52,7 @@ mod tic_format;
 pub(crate) use axis::log_series;
 pub use axis::{tick_count, tick_label, Axis};
 pub use frame::{Frame, FrameStyle, KeyPlace};
+pub use gnuplot_key::{KeyAt, KeyLayout};
 pub(crate) use gnuplot_tics::{gnuplot_autoscale, widened, TicStep};
 pub use gnuplot_tics::{AxisTics, TicLook, TicSeries};
 pub use grid::Grid;

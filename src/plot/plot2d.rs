@@ -116,6 +116,8 @@ pub struct Plot2d {
     key: bool,
     key_place: KeyPlace,
     key_outside: Option<KeyOutside>,
+    /// gnuplot's key layout for the key inside the frame (`None`: trazo's own).
+    key_layout: Option<super::KeyLayout>,
     error_bar_size: f64,
     zero_axes: bool,
     page: PageSetup,
@@ -175,6 +177,7 @@ impl Plot2d {
             key: true,
             key_place: KeyPlace::default(),
             key_outside: None,
+            key_layout: None,
             error_bar_size: 1.0,
             zero_axes: true,
             page: PageSetup::default(),
@@ -478,6 +481,15 @@ impl Plot2d {
         self
     }
 
+    /// With the key inside the frame laid out as gnuplot's (its character units, `at`,
+    /// `title`, `samplen`, `spacing`, `width`, `reverse`, `Left`, `box`); `None` (default):
+    /// trazo's own key at [`Plot2d::with_key_place`].
+    #[must_use]
+    pub fn with_key_layout(mut self, layout: Option<super::KeyLayout>) -> Self {
+        self.key_layout = layout;
+        self
+    }
+
     /// With the key outside the frame (gnuplot's `set key below|outside`), the frame shrunk
     /// to make room; `None` (default): inside, at [`Plot2d::with_key_place`].
     #[must_use]
@@ -741,6 +753,18 @@ impl Plot2d {
                 (m, w - m - right + self.style.gap()),
                 self.key_place.boxed,
             )?
+        } else if let (true, Some(layout)) = (self.key, &self.key_layout) {
+            let page = self.page.dimensions();
+            let (entries, lines, title) =
+                super::gnuplot_key::key_2d(&self.style, &frame, &titles, layout, page)?;
+            text.extend(title);
+            let mut lines = lines.into_iter();
+            let outline = lines.next();
+            drawing
+                .layer_mut("frame", thin(0.25))
+                .polylines
+                .extend(lines.map(Polyline::open));
+            (entries, outline)
         } else if self.key {
             frame.key_at(&self.style, &titles, self.key_place)?
         } else {

@@ -1,7 +1,7 @@
-//! gnuplot's key on a 3D page placed as gnuplot's (graph3d.c's `do_3dkey_layout`): its
-//! entries, their line samples and texts, in gnuplot's character units (`h_char`, `v_char`,
-//! `h_tic` of [`GnuplotFrame`]), with `set key at screen X,Y`, `left|right`, `top|bottom`,
-//! `box`, `title`, `samplen`, `spacing`, `width`, `reverse` and `Left|Right`.
+//! gnuplot's key on a 3D page placed as gnuplot's: the layout of
+//! [`crate::plot::gnuplot_key`] in the units of [`GnuplotFrame`] (`h_char`, `v_char`,
+//! `h_tic`), drawn in stroke text and line samples; `at screen` only (`graph` and `first`
+//! positions are 2D ones).
 
 use super::page::{page_text_to_screen, LABEL_MM};
 use super::styles::KeySample;
@@ -9,133 +9,9 @@ use super::{GnuplotFrame, AXES, LABELS};
 use crate::drawing::Pen;
 use crate::error::Result;
 use crate::geom::{Point2, Transform2};
+use crate::plot::gnuplot_key::{geometry, KeyAt, KeyLayout, SVG_SPACE_MM};
 use crate::render::ScreenScene;
 use crate::text::{Anchor, HAlign, StrokeFont, VAlign};
-
-/// How gnuplot's key is laid out (`set key …`); the default is gnuplot's.
-#[derive(Debug, Clone, PartialEq)]
-pub struct KeyLayout {
-    /// `at screen X,Y`: the key's corner at these fractions of the page (x right, y up); its
-    /// top there and its right side (left with [`KeyLayout::left`]).
-    pub at: Option<(f64, f64)>,
-    /// `left`: at the plot's left (or with its left side at [`KeyLayout::at`]).
-    pub left: bool,
-    /// `bottom`: at the plot's bottom (ignored with [`KeyLayout::at`], as gnuplot's).
-    pub bottom: bool,
-    /// `title "…"`: a line centred above the entries.
-    pub title: Option<String>,
-    /// `samplen N`: the line sample N characters long (plus a tic), default 4.
-    pub sample_length: f64,
-    /// `spacing N`: entries N lines apart, default 1.
-    pub spacing: f64,
-    /// `width N`: N more characters for the texts, default 0.
-    pub width: f64,
-    /// `reverse`: the sample left of the text.
-    pub reverse: bool,
-    /// `Left`: texts left-justified (default `Right`).
-    pub left_justified: bool,
-    /// `box`: a box around the key, and a line under its title.
-    pub boxed: bool,
-}
-
-impl Default for KeyLayout {
-    fn default() -> Self {
-        Self {
-            at: None,
-            left: false,
-            bottom: false,
-            title: None,
-            sample_length: 4.0,
-            spacing: 1.0,
-            width: 0.0,
-            reverse: false,
-            left_justified: false,
-            boxed: false,
-        }
-    }
-}
-
-/// The advance of a space in the svg terminal's 12 px Arial (0.278 em), mm.
-const SVG_SPACE_MM: f64 = 12.0 * 0.2778 * 25.4 / 96.0;
-
-/// Where gnuplot's key puts its entries, page mm (y up).
-struct Geometry {
-    /// The entries' reference x (graph3d.c's `xinkey`) and the first entry's centre y.
-    x: f64,
-    y: f64,
-    /// One entry's height.
-    row: f64,
-    /// The sample's ends and the texts' left and right anchors, from `x`.
-    sample: (f64, f64),
-    text: (f64, f64),
-    /// The title's centre, if any.
-    title: Option<Point2>,
-    /// The key's box: left, right, bottom, top; and the line under the title (its y).
-    outline: [f64; 4],
-    title_rule: Option<f64>,
-}
-
-/// graph3d.c's key layout for entries of at most `chars` characters, inside the plot `bounds`
-/// (left, right, bottom, top, mm) of a page `page` mm.
-fn geometry(
-    layout: &KeyLayout,
-    frame: &GnuplotFrame,
-    bounds: [f64; 4],
-    page: (f64, f64),
-    (chars, entries): (usize, usize),
-) -> Geometry {
-    let (hc, vc, tic) = (frame.char_width, frame.char_height, frame.tic);
-    let sample = layout.sample_length.max(0.0) * hc + tic;
-    let mut row = tic * 1.25 * layout.spacing;
-    if row < vc {
-        row = vc * layout.spacing;
-    }
-    let chars = chars as f64;
-    let (sample_at, text, size_left, size_right) = if layout.reverse {
-        let right = hc * (chars + 2.0 + layout.width);
-        ((-sample, 0.0), (hc, hc * (chars + 1.0)), hc + sample, right)
-    } else {
-        let left = hc * (chars + 2.0 + layout.width);
-        ((0.0, sample), (-hc * (chars + 1.0), -hc), left, hc + sample)
-    };
-    let title_chars = layout.title.as_ref().map_or(0, |t| t.chars().count()) as f64;
-    let title_h = if layout.title.is_some() { vc } else { 0.0 };
-    let width = (size_left + size_right).max(title_chars * hc);
-    let height = title_h + row * entries as f64;
-    let [l, r, b, t] = bounds;
-    let (xleft, ytop) = match layout.at {
-        Some((fx, fy)) => {
-            let (cx, cy) = (fx * page.0, fy * page.1);
-            (if layout.left { cx } else { cx - width }, cy)
-        }
-        None => {
-            let xleft = if layout.left {
-                l + tic
-            } else {
-                r - tic - width
-            };
-            let ytop = if layout.bottom {
-                b + tic + height
-            } else {
-                t - tic
-            };
-            (xleft, ytop)
-        }
-    };
-    Geometry {
-        x: xleft + size_left,
-        y: ytop - title_h - 0.5 * row,
-        row,
-        sample: sample_at,
-        text,
-        title: layout
-            .title
-            .as_ref()
-            .map(|_| Point2::new(xleft + 0.5 * width, ytop - 0.5 * title_h)),
-        outline: [xleft, xleft + width, ytop - height, ytop],
-        title_rule: layout.title.as_ref().map(|_| ytop - title_h),
-    }
-}
 
 /// gnuplot's key: one entry a line from the top down, its text before its line sample (after
 /// it with `reverse`): the `titles` (each with its sample's style), then the contour `levels`
@@ -170,7 +46,12 @@ pub(super) fn add_gnuplot_key(
         .map(|(t, ..)| t.trim_start().chars().count())
         .max()
         .unwrap_or(0);
-    let g = geometry(layout, &frame, bounds, page, (chars, entries.len()));
+    let at = match layout.at {
+        Some(KeyAt::Screen(x, y)) => Some(Point2::new(x * page.0, y * page.1)),
+        _ => None,
+    };
+    let units = (frame.char_width, frame.char_height, frame.tic, 2.0);
+    let g = geometry(layout, units, bounds, at, (chars, entries.len()));
     let mut put = |strokes: Vec<Vec<Point2>>, style: u32| {
         if !strokes.is_empty() {
             screen
@@ -212,29 +93,4 @@ pub(super) fn add_gnuplot_key(
         put(strokes, label_style);
     }
     Ok(())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// contours.dem's key (`set key at screen 1.0, 0.9`) on gnuplot's 600 × 480 svg page: the
-    /// samples from 549.04 to 591.60 px, the texts' right ends at 540.65 px, the first entry's
-    /// centre 57 px from the top (gnuplot's SVG).
-    #[test]
-    fn the_key_at_a_screen_position_as_gnuplots() {
-        let px = 25.4 / 96.0;
-        let frame = GnuplotFrame::svg(1);
-        let page = (600.0 * px, 480.0 * px);
-        let layout = KeyLayout {
-            at: Some((1.0, 0.9)),
-            ..KeyLayout::default()
-        };
-        let g = geometry(&layout, &frame, [0.0; 4], page, (8, 20));
-        let close = |mm: f64, want_px: f64| (mm / px - want_px).abs() < 0.05;
-        assert!(close(g.x + g.sample.0, 549.0) && close(g.x + g.sample.1, 591.6));
-        assert!(close(g.x + g.text.1, 540.6));
-        assert!(close(page.1 - g.y, 57.0));
-        assert!(close(g.row, 18.0));
-    }
 }

@@ -27,8 +27,8 @@ mod key;
 mod page;
 mod styles;
 
+pub use crate::plot::KeyLayout;
 pub use frame::GnuplotFrame;
-pub use key::KeyLayout;
 use page::{add_axes, add_axis_labels, add_key, level_style, page_drawing, AxisLabelPlacement};
 
 use crate::geom::clip::{clip_segment, ClipBox};
