@@ -607,6 +607,15 @@ impl Session {
         if self.sink.is_table() || s.table.is_some() {
             return self.plot_table(c, &items, &data, dummy, x_range, t_range);
         }
+        let inside_only = crate::plot::KeyLayout {
+            left: false,
+            bottom: false,
+            boxed: false,
+            ..s.key_layout.clone()
+        };
+        if s.key && s.key_outside.is_some() && inside_only != crate::plot::KeyLayout::default() {
+            self.note("set key title/samplen/spacing/width/reverse/Left: applied to a key inside the frame; this one outside keeps trazo's layout");
+        }
         let page = self.sink.page_setup();
         let sampler = Sampler::default().with_samples(s.samples.0);
         let sampler = self.layout.sampler(sampler);
