@@ -235,3 +235,62 @@ fn widths_and_dashes_keep_their_own_pens() {
     assert_eq!(pens, vec![1, 2, 3, 4, 2, 1, 0], "{text}");
     assert_eq!(text.matches("LT2,").count(), 1, "one dashed layer");
 }
+
+/// A surface's `lw` and `dt` on a 3D page as gnuplot's: its pen twice the surface's default
+/// width (gnuplot's `stroke-width` 2 against 1) and gnuplot's dash pattern at that width.
+#[test]
+fn surface_line_properties_as_gnuplots() {
+    if !common::tool("gnuplot") {
+        return;
+    }
+    let dir = common::scratch("gp-surface-props");
+    let script = "splot x*y with linespoints lw 2 dt 3 ps 2\n";
+    std::fs::write(dir.join("t.gp"), script).unwrap();
+    let g = format!("set terminal svg size 600,480\nset output \"g.svg\"\n{script}");
+    std::fs::write(dir.join("g.gp"), g).unwrap();
+    run(&dir, "gnuplot", &["g.gp"]);
+    run(
+        &dir,
+        env!("CARGO_BIN_EXE_trazo"),
+        &["gnuplot", "t.gp", "-o", "t.svg"],
+    );
+    let read = |f: &str| std::fs::read_to_string(dir.join(f)).unwrap();
+    let g = read("g.svg");
+    let theirs = numbers(
+        g.split("stroke-dasharray='")
+            .nth(1)
+            .and_then(|r| r.split('\'').next())
+            .expect("gnuplot's dashes"),
+    );
+    let t = read("t.svg");
+    let layer = t
+        .split("inkscape:label=\"surface 1\"")
+        .nth(1)
+        .and_then(|r| r.split('>').next())
+        .expect("trazo's surface layer");
+    let attr = |name: &str| {
+        layer
+            .split(&format!(" {name}=\""))
+            .nth(1)
+            .map(|r| r.split('"').next().unwrap().to_string())
+            .unwrap_or_else(|| panic!("{name} of the surface layer"))
+    };
+    let px = 96.0 / 25.4;
+    let ours: Vec<f64> = numbers(&attr("stroke-dasharray"))
+        .into_iter()
+        .map(|v| v * px)
+        .collect();
+    assert_eq!(ours.len(), theirs.len(), "{ours:?} / {theirs:?}");
+    for (a, b) in ours.iter().zip(&theirs) {
+        assert!(
+            (a - b).abs() <= 0.06,
+            "dashes {ours:?} / gnuplot's {theirs:?}"
+        );
+    }
+    assert!(g.contains("stroke-width=\"2.00\""), "gnuplot's lw 2");
+    let width: f64 = attr("stroke-width").parse().unwrap();
+    assert!(
+        (width / 0.25 - 2.0).abs() < 1e-9,
+        "the surface pen {width} mm"
+    );
+}
