@@ -49,7 +49,7 @@ pub(super) struct Item {
     nosurface: bool,
     /// `smooth …` of a data item.
     smooth: Option<Smooth>,
-    /// `lt`, `lc`, `pt`.
+    /// `lt`, `lc`, `pt`, `lw`, `dt`, `ps`, `ls`.
     props: LineProps,
     /// Where the item starts, for messages.
     pub(super) at: usize,
@@ -610,6 +610,15 @@ impl Session {
         if self.sink.is_table() || s.table.is_some() {
             return self.plot_table(c, &items, &data, dummy, x_range, t_range);
         }
+        let inside_only = crate::plot::KeyLayout {
+            left: false,
+            bottom: false,
+            boxed: false,
+            ..s.key_layout.clone()
+        };
+        if s.key && s.key_outside.is_some() && inside_only != crate::plot::KeyLayout::default() {
+            self.note("set key title/samplen/spacing/width/reverse/Left: applied to a key inside the frame; this one outside keeps trazo's layout");
+        }
         let page = self.sink.page_setup();
         let sampler = Sampler::default().with_samples(s.samples.0);
         let sampler = self.layout.sampler(sampler);
@@ -619,6 +628,13 @@ impl Session {
             .with_key(s.key)
             .with_key_place(s.key_place)
             .with_key_outside(s.key_outside)
+            // gnuplot's key with gnuplot's tics (`trazo plot` keeps its own, as its tics).
+            .with_key_layout((!self.layout.nice_tics).then(|| crate::plot::KeyLayout {
+                left: s.key_place.left,
+                bottom: s.key_place.bottom,
+                boxed: s.key_place.boxed,
+                ..s.key_layout.clone()
+            }))
             .with_error_bar_size(s.errorbar_size)
             .with_border(s.border)
             .with_tics(0, s.tics[0].clone())
@@ -656,10 +672,13 @@ impl Session {
                     (None, None) => plot,
                     _ => plot.with_curve_color(props.color_of(number + 1)),
                 };
-                match props.point_type {
+                let plot = match props.point_type {
                     Some(kind) => plot.with_point_type(kind),
                     None => plot,
-                }
+                };
+                plot.with_line_width(props.width_factor())
+                    .with_dash(props.dash_mm())
+                    .with_point_size(props.point_size.unwrap_or(1.0))
             };
             if let Some(labelled) = labelled {
                 plot = plot.with_labels(title, labelled);
@@ -1048,10 +1067,12 @@ impl Session {
                 }
             } else if s.hidden3d
                 && !is_data
+                && !s.view_map
                 && s.contour == Some(crate::surface::ContourPlace::Base)
             {
                 // gnuplot traces a function's base contours on its samples-by-isosamples
-                // grid under hidden3d too; contours on the surface stay on its own cells.
+                // grid under hidden3d too (but on a map on its iso grid); contours on the
+                // surface stay on its own cells.
                 surfaces.push(SurfacePlot::new(sampler(iu, iv).map_err(bad)?).with_contours(false));
                 surfaces.push(
                     SurfacePlot::new(sampler(su, iv).map_err(bad)?)
@@ -1086,9 +1107,10 @@ impl Session {
             // `set hidden3d offset 1`), its title on the first.
             let own_line = line_number;
             let linetype = item.props.linetype_of(own_line);
-            let front = pens.pen(item.props.color_of(line_number), 0.25);
+            let width = 0.25 * item.props.width_factor();
+            let front = pens.pen(item.props.color_of(line_number), width);
             let back = if s.hidden3d {
-                pens.pen(linetype_color(linetype + 1), 0.25)
+                pens.pen(linetype_color(linetype + 1), width)
             } else {
                 front.clone()
             };
@@ -1106,6 +1128,8 @@ impl Session {
                 surface.title = if k == first { titled.clone() } else { None };
                 surface.pens = (!self.layout.page_pens).then(|| (front.clone(), back.clone()));
                 surface.point_type = Some(item.props.point_type.unwrap_or(own_line));
+                surface.dash = item.props.dash_mm();
+                surface.point_size = item.props.point_size.unwrap_or(1.0);
             }
         }
         self.evaluation_errors(c)?;
@@ -1156,8 +1180,20 @@ impl Session {
             page: self.sink.page_setup(),
             frame: Some(GnuplotFrame::svg(usize::from(s.title.is_some()))),
             contour_linetype,
+            key_layout: crate::surface::KeyLayout {
+                left: s.key_place.left,
+                bottom: s.key_place.bottom,
+                boxed: s.key_place.boxed,
+                ..s.key_layout.clone()
+            },
             ..SplotOptions::default()
         };
+        if matches!(
+            s.key_layout.at,
+            Some(crate::plot::KeyAt::Graph(..) | crate::plot::KeyAt::First(..))
+        ) {
+            self.note("set key at graph|first: placed so on 2D pages; on 3D ones the key keeps its corner");
+        }
         let mut options = self.layout.splot_options(options);
         let log = s.axes.log;
         if log.iter().any(Option::is_some) {

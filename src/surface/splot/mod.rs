@@ -14,7 +14,7 @@
 //! all face away from the viewer go to the `surface back` layer.
 
 use super::axes::BoxMap;
-use super::contour::{contour_lines_split, Diagonal, Levels};
+use super::contour::{contour_lines_split, ContourLine, Diagonal, Levels};
 use super::{GnuplotView, SurfaceGrid};
 use crate::curve::{bspline, bspline_closed, nice_range};
 use crate::drawing::scale::{ScaleChoice, Units};
@@ -23,11 +23,13 @@ use crate::error::{Error, Result};
 mod border;
 mod frame;
 mod grid3d;
+mod key;
 mod page;
 mod styles;
 
+pub use crate::plot::KeyLayout;
 pub use frame::GnuplotFrame;
-use page::{add_axes, add_axis_labels, add_gnuplot_key, add_key, page_drawing, AxisLabelPlacement};
+use page::{add_axes, add_axis_labels, add_key, level_style, page_drawing, AxisLabelPlacement};
 
 use crate::geom::clip::{clip_segment, ClipBox};
 use crate::geom::{Point2, Point3, Transform2, Vector3};
@@ -77,6 +79,10 @@ pub struct SurfacePlot {
     pub pens: Option<(Pen, Pen)>,
     /// Its point type (default: its item's number).
     pub point_type: Option<usize>,
+    /// The dash pattern of its own pens' layers, in mm (empty: solid; gnuplot's `dt`).
+    pub dash: Vec<f64>,
+    /// Its marks' size as a multiple of the default (gnuplot's `ps`).
+    pub point_size: f64,
 }
 
 impl SurfacePlot {
@@ -92,6 +98,8 @@ impl SurfacePlot {
             title: None,
             pens: None,
             point_type: None,
+            dash: Vec::new(),
+            point_size: 1.0,
         }
     }
 
@@ -232,6 +240,8 @@ pub struct SplotOptions {
     /// titles ([`SurfacePlot::title`]) and above the contour levels; drawn with gnuplot's
     /// placement ([`SplotOptions::frame`]) only.
     pub key: Vec<String>,
+    /// Where and how gnuplot's key is laid out (`set key at|title|samplen|…`).
+    pub key_layout: KeyLayout,
     /// `set view equal xy|xyz` (with gnuplot's placement the plot area is also made square).
     pub equal: ViewEqual,
     /// Tic settings of x, y and z (gnuplot's `set xtics` …), applied with gnuplot's placement:
@@ -271,6 +281,7 @@ impl Default for SplotOptions {
             scale: None,
             frame: None,
             key: Vec::new(),
+            key_layout: KeyLayout::default(),
             equal: ViewEqual::Off,
             tics: Default::default(),
             axis_labels: Default::default(),
@@ -500,7 +511,8 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
                 &map,
                 c,
                 (options.frame.is_some(), options.contour_linetype),
-                diagonal,
+                // On a map gnuplot draws the base contours over the surface.
+                (diagonal, options.view.rot_x == 0.0),
             )?
         }
         None => Vec::new(),
@@ -514,10 +526,21 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
     let (page_w, page_h) = options.page.dimensions();
     let to_page = frame.map(|f| f.screen_to_page(page_w, page_h, options.view.scale));
     let tic = frame.map_or(0.0, |f| f.tic);
+    let mut hidden_marks = Vec::new();
     for (s, [front, _]) in surfaces.iter().zip(&surface_styles) {
         match s.style {
             CurveStyle::Points | CurveStyle::LinesPoints | CurveStyle::Dots => {
-                styles::add_marks(&mut screen, s, &map, clip, to_page, tic, *front);
+                let hidden = options.hidden3d;
+                hidden_marks.extend(styles::add_marks(
+                    &mut screen,
+                    s,
+                    &map,
+                    clip,
+                    to_page,
+                    tic,
+                    *front,
+                    hidden,
+                ));
             }
             CurveStyle::Impulses => styles::add_impulses(&mut screen, s, &map, clip, *front),
             _ => {}
@@ -585,27 +608,44 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
                 .collect();
             let (w, h) = options.page.dimensions();
             // A map (seen from straight above) has its key in the frame's corner, as a 2D plot.
-            let corner = if options.view.rot_x == 0.0 {
+            let bounds = if options.view.rot_x == 0.0 {
                 let (hx, hy) = (map.half.x, map.half.y);
-                let top = [(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)]
+                let corners: Vec<Point2> = [(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)]
                     .into_iter()
                     .filter_map(|(x, y)| view.project(Point3::new(x, y, map.z_half())))
                     .map(|p| m.apply(p.truncate()))
-                    .fold(Point2::splat(f64::NEG_INFINITY), Point2::max);
-                top - Point2::splat(frame.tic)
+                    .collect();
+                let lo = corners
+                    .iter()
+                    .fold(Point2::splat(f64::INFINITY), |a, p| a.min(*p));
+                let hi = corners
+                    .iter()
+                    .fold(Point2::splat(f64::NEG_INFINITY), |a, p| a.max(*p));
+                [lo.x, hi.x, lo.y, hi.y]
             } else {
-                frame.key_corner(w, h)
+                frame.plot_bounds(w, h)
             };
-            add_gnuplot_key(&mut screen, &titles, key_levels, (frame, m), corner)?;
+            let levels: Vec<(String, u32)> = key_levels
+                .iter()
+                .rev()
+                // gnuplot's contour labels: `%8.3g`.
+                .map(|&l| {
+                    let text = format!("{:>8}", crate::expr::format_g(l, 3));
+                    (text, level_style(&screen, l))
+                })
+                .collect();
+            let placing = (&options.key_layout, bounds, (w, h));
+            key::add_gnuplot_key(&mut screen, &titles, &levels, (frame, m), placing)?;
         }
         None if !key_levels.is_empty() => add_key(&mut screen, key_levels)?,
         _ => {}
     }
-    let visible = if options.hidden3d {
+    let mut visible = if options.hidden3d {
         split_screen(&screen, &|_, _| {}).into()
     } else {
         Visibility::Whole
     };
+    styles::place_hidden_marks(&mut screen, hidden_marks, &mut visible);
     let mut done = page_drawing(
         screen,
         &visible,
@@ -617,6 +657,18 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
     )?;
     if let Some(layer) = done.drawing.layers.iter_mut().find(|l| l.name == GRID) {
         layer.dash = options.grid.dash.clone();
+    }
+    for s in surfaces
+        .iter()
+        .filter(|s| s.pens.is_some() && !s.dash.is_empty())
+    {
+        let own = format!("{SURFACE} {}", s.item);
+        let back = format!("{own} back");
+        for layer in done.drawing.layers.iter_mut() {
+            if layer.name == own || layer.name == back {
+                layer.dash.clone_from(&s.dash);
+            }
+        }
     }
     Ok(done)
 }
@@ -704,7 +756,9 @@ fn surface_primitives(
             .then(|| facing[j * (nu - 1) + i])
             .flatten()
     };
-    if hidden3d && s.hides {
+    // As gnuplot's hidden3d, only surfaces drawn with lines hide (points, dots and impulses
+    // are hidden, never hiding).
+    if hidden3d && s.hides && s.style.has_lines() {
         let rows: Vec<Vec<ScreenTriangle>> = (0..nv - 1)
             .into_par_iter()
             .map(|j| {
@@ -919,7 +973,7 @@ fn add_contours(
     map: &BoxMap,
     c: &ContourOptions,
     (gnuplot_levels, first_linetype): (bool, Option<usize>),
-    diagonal: Diagonal,
+    (diagonal, base_unhidden): (Diagonal, bool),
 ) -> Result<Vec<f64>> {
     // Automatic levels come from the data's z extent (within the z range), not from the box,
     // which is widened to tick values.
@@ -941,9 +995,19 @@ fn add_contours(
         (Levels::Auto(n), true) => gnuplot_auto_levels(*n, zmin, zmax),
         (levels, _) => levels.values(zmin, zmax)?,
     };
-    let levels: Vec<f64> = values
+    let values: Vec<f64> = values
         .into_iter()
         .filter(|l| (map.lo.z..=map.hi.z).contains(l))
+        .collect();
+    let lines: Vec<ContourLine> = surfaces
+        .iter()
+        .filter(|s| s.contours)
+        .flat_map(|s| contour_lines_split(&s.grid, &values, diagonal))
+        .collect();
+    // As gnuplot's: a level no line is drawn at has no pen and no key entry.
+    let levels: Vec<f64> = values
+        .into_iter()
+        .filter(|l| lines.iter().any(|line| line.level == *l))
         .collect();
     let base_z = map.apply(Point3::new(0.0, 0.0, map.base_z())).z;
     let mut pens = crate::plot::PenBook::default();
@@ -980,34 +1044,48 @@ fn add_contours(
             screen.style(&name, &pen)
         })
         .collect();
-    for s in surfaces.iter().filter(|s| s.contours) {
-        for line in contour_lines_split(&s.grid, &levels, diagonal) {
-            let k = levels.iter().position(|l| *l == line.level).unwrap_or(0);
-            let style = styles[k];
-            let pts: Vec<Point3> = line.points.iter().map(|p| map.apply(*p)).collect();
-            let mut draw = |pts: &[Point3], closed: bool| {
-                for w in pts.windows(2) {
-                    screen.push_segment(w[0], w[1], [NO_FACE; 2], style);
+    for line in lines {
+        let k = levels.iter().position(|l| *l == line.level).unwrap_or(0);
+        let style = styles[k];
+        let pts: Vec<Point3> = line.points.iter().map(|p| map.apply(*p)).collect();
+        // `unhidden`: drawn over everything (on the screen as they project), not through the
+        // hidden-line pass.
+        let mut draw = |pts: &[Point3], closed: bool, unhidden: bool| {
+            if unhidden {
+                let view = screen.view;
+                let mut line: Vec<Point2> = pts
+                    .iter()
+                    .filter_map(|p| view.project(*p).map(|q| q.truncate()))
+                    .collect();
+                if closed && line.len() > 2 {
+                    line.push(line[0]);
                 }
-                if closed && pts.len() > 2 {
-                    screen.push_segment(pts[pts.len() - 1], pts[0], [NO_FACE; 2], style);
+                if line.len() >= 2 {
+                    screen.texts.push((style, vec![line]));
                 }
-            };
-            if matches!(c.place, ContourPlace::Surface | ContourPlace::Both) {
-                draw(&pts, line.closed);
+                return;
             }
-            if matches!(c.place, ContourPlace::Base | ContourPlace::Both) {
-                let flat: Vec<Point3> = pts.iter().map(|p| Point3::new(p.x, p.y, base_z)).collect();
-                if c.smooth && flat.len() >= 4 {
-                    let smooth = if line.closed {
-                        bspline_closed(&flat, 1e-3)?
-                    } else {
-                        bspline(&flat, 1e-3)?
-                    };
-                    draw(&smooth, false);
+            for w in pts.windows(2) {
+                screen.push_segment(w[0], w[1], [NO_FACE; 2], style);
+            }
+            if closed && pts.len() > 2 {
+                screen.push_segment(pts[pts.len() - 1], pts[0], [NO_FACE; 2], style);
+            }
+        };
+        if matches!(c.place, ContourPlace::Surface | ContourPlace::Both) {
+            draw(&pts, line.closed, false);
+        }
+        if matches!(c.place, ContourPlace::Base | ContourPlace::Both) {
+            let flat: Vec<Point3> = pts.iter().map(|p| Point3::new(p.x, p.y, base_z)).collect();
+            if c.smooth && flat.len() >= 4 {
+                let smooth = if line.closed {
+                    bspline_closed(&flat, 1e-3)?
                 } else {
-                    draw(&flat, line.closed);
-                }
+                    bspline(&flat, 1e-3)?
+                };
+                draw(&smooth, false, base_unhidden);
+            } else {
+                draw(&flat, line.closed, base_unhidden);
             }
         }
     }
