@@ -206,6 +206,14 @@ fn line_properties_as_gnuplots() {
     let (a, b) = (extent(6) / extent(8), extent(7) / extent(9));
     assert!((a - ps2).abs() < 0.02, "ps 2: {a}, gnuplot's {ps2}");
     assert!((b - ps3).abs() < 0.03, "ps 3: {b}, gnuplot's {ps3}");
+    // And as large as gnuplot's: its marks span two units of its point scale (±4.5 px at
+    // `ps 1`); trazo's `pt 1` (a plus) as wide, in the same pixels.
+    let plus_px = extent(8) * 96.0 / 25.4;
+    assert!(
+        (plus_px - 2.0 * scales[2]).abs() < 0.2,
+        "pt 1 at ps 1: {plus_px} px, gnuplot's {}",
+        2.0 * scales[2]
+    );
 }
 
 /// A wider or dashed line of a colour already on the page keeps a pen of its own on a plotter

@@ -62,6 +62,10 @@ pub(super) struct Item {
 /// Ranges typed before the items: their dummy-variable names and ends.
 pub(super) type Ranges = Vec<(Option<String>, Range)>;
 
+/// The width of gnuplot's point marks at `pointsize 1`: its svg terminal draws them ±4.5 px
+/// (CSS pixels of 25.4/96 mm) about the point, whatever the terminal's size.
+const GNUPLOT_MARK_MM: f64 = 9.0 * 25.4 / 96.0;
+
 /// What a splot grid over the limit is named in the error: the settings that size it.
 const GRID: &str = "samples and isosamples";
 
@@ -650,6 +654,10 @@ impl Session {
                 crate::plot::Aspect::Fill
             })
             .with_t_range(t_range.0, t_range.1);
+        if !self.layout.nice_tics {
+            // gnuplot's mark size (`trazo plot` keeps its own, tied to its font).
+            plot = plot.with_mark_size(GNUPLOT_MARK_MM);
+        }
         if !curve_param || xr.both().is_some() {
             plot = plot.with_x_range(x_range.0, x_range.1);
         }

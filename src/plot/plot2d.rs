@@ -128,6 +128,8 @@ pub struct Plot2d {
     grid: Grid,
     log: [Option<f64>; 2],
     gnuplot_tics: bool,
+    /// The width of a point mark at point size 1, mm (`None`: 0.45 of the font size).
+    mark_size: Option<f64>,
 }
 
 impl Default for Plot2d {
@@ -188,7 +190,15 @@ impl Plot2d {
             grid: Grid::default(),
             log: [None; 2],
             gnuplot_tics: false,
+            mark_size: None,
         }
+    }
+
+    /// Point marks `mm` wide at point size 1 (default 0.45 of the font size).
+    #[must_use]
+    pub fn with_mark_size(mut self, mm: f64) -> Self {
+        self.mark_size = Some(mm);
+        self
     }
 
     /// With gnuplot 5.4's automatic tics and autoscaling on linear axes ([`Axis::gnuplot`])
@@ -818,7 +828,7 @@ impl Plot2d {
             let mark_size = if s.style == CurveStyle::Dots {
                 0.3
             } else {
-                0.45 * self.style.font_size * s.point_size
+                self.mark_size.unwrap_or(0.45 * self.style.font_size) * s.point_size
             };
             // Marks are drawn solid: on the curve's layer, or on one of their own beside a
             // dashed curve's.
