@@ -102,14 +102,25 @@ pub fn write_file_atomic(
     path: &Path,
     write: impl FnOnce(&mut dyn Write) -> Result<()>,
 ) -> Result<()> {
-    let tmp = temp_path(path)?;
+    // A path that cannot take a temporary file beside it is refused before any work.
+    temp_path(path)?;
     let mut bytes = Chunks::default();
     write(&mut bytes)?;
+    write_parts_atomic(path, &bytes.0)
+}
+
+/// Writes a file atomically from bytes already made, in pieces (`parts` one after the other,
+/// not copied into one buffer first): as [`write_file_atomic`].
+///
+/// # Errors
+/// [`Error::Io`] (naming `path`) when the file cannot be written.
+pub fn write_parts_atomic(path: &Path, parts: &[impl AsRef<[u8]>]) -> Result<()> {
+    let tmp = temp_path(path)?;
     register(&PENDING, &tmp);
     let result = (|| {
         let mut file = fs::File::create(&tmp)?;
-        for chunk in &bytes.0 {
-            file.write_all(chunk)?;
+        for part in parts {
+            file.write_all(part.as_ref())?;
         }
         drop(file);
         fs::rename(&tmp, path)
@@ -150,6 +161,23 @@ impl Write for Chunks {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn parts_are_written_in_order_and_nothing_else_is_left() {
+        let dir = std::env::temp_dir().join(format!("trazo-atomic-parts-{}", std::process::id()));
+        fs::create_dir_all(&dir).unwrap();
+        let target = dir.join("out.svg");
+        write_parts_atomic(&target, &["<a>", "", "b", "</a>\n"]).unwrap();
+        assert_eq!(fs::read_to_string(&target).unwrap(), "<a>b</a>\n");
+        let names: Vec<_> = fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
+        assert_eq!(names, ["out.svg"]);
+        let e = write_parts_atomic(&dir.join("no/such/dir/out.svg"), &[b"x"]).unwrap_err();
+        assert!(e.to_string().contains("no/such/dir/out.svg"), "{e}");
+        fs::remove_dir_all(&dir).unwrap();
+    }
 
     #[test]
     fn chunks_keep_every_byte_in_order() {

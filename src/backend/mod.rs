@@ -21,7 +21,7 @@ use crate::error::{Error, Result};
 use std::io::Write;
 use std::path::Path;
 
-pub use atomic::{remove_pending_temp, write_file_atomic};
+pub use atomic::{remove_pending_temp, write_file_atomic, write_parts_atomic};
 pub use dxf::{write_dxf, DxfOptions};
 pub use gcode::{write_gcode, GcodeOptions};
 pub use hpgl::{write_hpgl, HpglOptions};
@@ -31,7 +31,7 @@ pub use number::MAX_PRECISION;
 pub use pdf::{pdf_bytes, pdf_pages_bytes, write_pdf, PdfOptions};
 pub use png::{rasterise, write_png, PngOptions};
 pub use raster::FrameBuffer;
-pub use svg::{svg_string, write_svg, SvgOptions};
+pub use svg::{svg_string, write_svg, write_svg_file, SvgOptions};
 
 /// Output formats, by file extension.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -14,6 +14,7 @@ use crate::error::Result;
 use crate::geom::Point2;
 use rayon::prelude::*;
 use std::io::Write;
+use std::path::Path;
 
 /// Polylines printed by one task of the parallel writer.
 const PATHS_PER_BLOCK: usize = 4096;
@@ -63,6 +64,17 @@ pub fn write_svg(drawing: &Drawing, options: &SvgOptions, mut out: impl Write) -
         out.write_all(part.as_bytes())?;
     }
     Ok(())
+}
+
+/// Writes the SVG document to the file `path` atomically (as
+/// [`write_file_atomic`](super::write_file_atomic)), its pieces printed in parallel and
+/// written as they are, without one buffer of the whole document.
+///
+/// # Errors
+/// As [`write_svg`], and [`Error::Io`](crate::Error::Io) naming `path`.
+pub fn write_svg_file(drawing: &Drawing, options: &SvgOptions, path: &Path) -> Result<()> {
+    drawing.validate()?;
+    super::atomic::write_parts_atomic(path, &svg_parts(drawing, options))
 }
 
 /// The SVG document as a string (see [`write_svg`]).

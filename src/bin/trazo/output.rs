@@ -238,6 +238,10 @@ impl OutputArgs {
             lock.write_all(&bytes)?;
             lock.flush()?;
             w
+        } else if format == Format::Svg {
+            // The writer notes nothing for SVG; its pieces go to the file as they are.
+            backend::write_svg_file(drawing, &options.svg, path)?;
+            Vec::new()
         } else {
             let mut written = Vec::new();
             write_file_atomic(path, |out| {
