@@ -298,6 +298,7 @@ fn turned_tic_labels_and_the_axis_label_stay_on_the_page() {
     assert!(out.status.success());
     let svg = std::fs::read_to_string(dir.join("t.svg")).unwrap();
     let text = paths(&svg, "label=\"text\"");
+    assert!(!text.is_empty(), "no tic labels or axis label drawn");
     let lowest = text.iter().flatten().map(|p| p.1).fold(0.0, f64::max);
     // The page is 127 mm tall with a 2 mm margin.
     assert!(lowest <= 125.0 + 1e-6, "text down to {lowest} mm");

@@ -288,26 +288,8 @@ fn three_d_demo_pages_overlay_gnuplots_own() {
 /// ink agreement of the whole pages, ours on gnuplot's and gnuplot's on ours. `name` names the
 /// scratch directory, returned (the pictures `g.svg` and `t.svg` stay there).
 fn script_agreement(name: &str, script: &str) -> (f64, f64, std::path::PathBuf) {
-    let dir = common::scratch(name);
-    std::fs::write(dir.join("t.gp"), script).unwrap();
-    let g = format!("set terminal svg size 600,480\nset output \"g.svg\"\n{script}");
-    std::fs::write(dir.join("g.gp"), g).unwrap();
-    let out = Command::new("gnuplot")
-        .current_dir(&dir)
-        .arg("g.gp")
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "gnuplot {name}");
-    let out = Command::new(env!("CARGO_BIN_EXE_trazo"))
-        .current_dir(&dir)
-        .args(["gnuplot", "t.gp", "-o", "t.svg"])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "trazo {name}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let (_, _, dir) = common::svg_paths::both(env!("CARGO_BIN_EXE_trazo"), name, script)
+        .expect("callers check for gnuplot first");
     let ours = coarse(&png_mask(&dir.join("t.svg")), CELL);
     let theirs = coarse(&png_mask(&dir.join("g.svg")), CELL);
     (
@@ -317,20 +299,13 @@ fn script_agreement(name: &str, script: &str) -> (f64, f64, std::path::PathBuf) 
     )
 }
 
-fn gnuplot_and_rsvg() -> bool {
-    if !common::tool("gnuplot") || !common::tool("rsvg-convert") {
-        return false;
-    }
-    true
-}
-
 /// hidden3d's folds: a coarse surface seen from low down has cells whose triangles show both
 /// sides; gnuplot draws their diagonals (`bentover`, the default) or not (`nobentover`). The
 /// folds are gnuplot's ink of the first page that its second lacks; trazo's `bentover` page
 /// must cover them, its `nobentover` page must not, and both pages overlay gnuplot's.
 #[test]
 fn hidden3d_draws_the_folds_of_cells_that_bend_over() {
-    if !gnuplot_and_rsvg() {
+    if !common::pictures::gnuplot_and_rsvg() {
         return;
     }
     let script = |option: &str| {
@@ -377,7 +352,7 @@ fn hidden3d_draws_the_folds_of_cells_that_bend_over() {
 /// levels `5, 0` for this saddle) overlay gnuplot's pages; each page fails against another's.
 #[test]
 fn view_equal_and_map_overlay_gnuplots_pages() {
-    if !gnuplot_and_rsvg() {
+    if !common::pictures::gnuplot_and_rsvg() {
         return;
     }
     let scripts = [
@@ -418,7 +393,7 @@ fn view_equal_and_map_overlay_gnuplots_pages() {
 /// in trazo's.
 #[test]
 fn tic_settings_on_a_3d_page_as_gnuplots() {
-    if !gnuplot_and_rsvg() {
+    if !common::pictures::gnuplot_and_rsvg() {
         return;
     }
     let surface = "set xrange [-3:3]\nset yrange [-3:3]\nsplot sin(x)*cos(y)\n";
@@ -457,7 +432,7 @@ fn tic_settings_on_a_3d_page_as_gnuplots() {
 /// trazo's full-box page and not on its base-only page.
 #[test]
 fn border_settings_on_a_3d_page_as_gnuplots() {
-    if !gnuplot_and_rsvg() {
+    if !common::pictures::gnuplot_and_rsvg() {
         return;
     }
     let surface = "set xrange [-3:3]\nset yrange [-3:3]\nsplot sin(x)*cos(y)\n";
@@ -536,7 +511,7 @@ fn tic_formats_print_as_gnuplots() {
 /// ticslevel 0.5; the page of the default plane does not overlay gnuplot's z = 0 page.
 #[test]
 fn xyplane_at_overlays_gnuplots_pages() {
-    if !gnuplot_and_rsvg() {
+    if !common::pictures::gnuplot_and_rsvg() {
         return;
     }
     let surface = "set xrange [-3:3]\nset yrange [-3:3]\nsplot sin(x)*cos(y)\n";
@@ -564,7 +539,7 @@ fn xyplane_at_overlays_gnuplots_pages() {
 /// not.
 #[test]
 fn mappings_overlay_gnuplots_pages() {
-    if !gnuplot_and_rsvg() {
+    if !common::pictures::gnuplot_and_rsvg() {
         return;
     }
     let mut sphere = String::from("$d << EOD\n");
@@ -608,7 +583,7 @@ fn mappings_overlay_gnuplots_pages() {
 /// not overlay gnuplot's log z page.
 #[test]
 fn log_axes_on_3d_pages_overlay_gnuplots() {
-    if !gnuplot_and_rsvg() {
+    if !common::pictures::gnuplot_and_rsvg() {
         return;
     }
     let log_z = "set logscale z\nsplot [-3:3] [-3:3] x**2*y**2 + 2\n";

@@ -30,10 +30,6 @@ fn trazo_svg(dir: &Path, name: &str, script: &str) -> std::path::PathBuf {
     dir.join(format!("{name}.svg"))
 }
 
-fn gnuplot_and_rsvg() -> bool {
-    common::tool("gnuplot") && common::tool("rsvg-convert")
-}
-
 /// The inside of the frame of an SVG page at full resolution (480 × 384 cells).
 fn frame_mask(svg: &Path) -> Mask {
     inside(&png_mask(svg), 480).unwrap_or_else(|| panic!("no frame in {}", svg.display()))
@@ -47,7 +43,7 @@ const BAR_DATA: &str = "1 2 0.5 0.3 0.4\n2 3 0.4 -0.5 0.6\n3 2.5 0.8 0.6 -0.2\n\
 /// `nohead`) are on trazo's page.
 #[test]
 fn error_bar_caps_and_vector_heads_as_gnuplots() {
-    if !gnuplot_and_rsvg() {
+    if !common::pictures::gnuplot_and_rsvg() {
         return;
     }
     let dir = common::scratch("gp-bars");
@@ -114,7 +110,7 @@ const LABEL_DATA: &str = "1 2 Alpha\n2 3 Beta\n3 2.5 \"Gamma\"\n4 4 d\n5 3.2 E5\
 /// point, as gnuplot places it; the same labels half a unit higher fail the measure.
 #[test]
 fn labels_at_points_as_gnuplots() {
-    if !gnuplot_and_rsvg() {
+    if !common::pictures::gnuplot_and_rsvg() {
         return;
     }
     let dir = common::scratch("gp-labels");
@@ -150,7 +146,7 @@ fn labels_at_points_as_gnuplots() {
 /// marks' ink of gnuplot's page.
 #[test]
 fn splot_styles_as_gnuplots() {
-    if !gnuplot_and_rsvg() {
+    if !common::pictures::gnuplot_and_rsvg() {
         return;
     }
     let dir = common::scratch("gp-splot-styles");
@@ -308,7 +304,7 @@ fn curves_and_surfaces_coloured_as_gnuplots() {
 /// and trazo's page with `notitle` lacks it).
 #[test]
 fn key_keeps_the_title_of_a_surface_not_drawn() {
-    if !gnuplot_and_rsvg() {
+    if !common::pictures::gnuplot_and_rsvg() {
         return;
     }
     let dir = common::scratch("gp-nosurface-key");
@@ -333,7 +329,7 @@ fn key_keeps_the_title_of_a_surface_not_drawn() {
 /// ink is left inside; the same plot with its key inside the frame does not overlay as well.
 #[test]
 fn keys_outside_the_frame_as_gnuplots() {
-    if !gnuplot_and_rsvg() {
+    if !common::pictures::gnuplot_and_rsvg() {
         return;
     }
     let dir = common::scratch("gp-keys-outside");
@@ -365,7 +361,7 @@ fn keys_outside_the_frame_as_gnuplots() {
 /// page (whole pages overlay gnuplot's; the labels one unit higher do not).
 #[test]
 fn splot_labels_as_gnuplots() {
-    if !gnuplot_and_rsvg() {
+    if !common::pictures::gnuplot_and_rsvg() {
         return;
     }
     let dir = common::scratch("gp-splot-labels");
@@ -472,7 +468,7 @@ fn bad_style_input_is_one_clear_error() {
 /// page.)
 #[test]
 fn splot_of_one_block_as_gnuplots() {
-    if !gnuplot_and_rsvg() {
+    if !common::pictures::gnuplot_and_rsvg() {
         return;
     }
     let dir = common::scratch("gp-one-block");

@@ -103,10 +103,10 @@ pub fn write_file_atomic(
     write: impl FnOnce(&mut dyn Write) -> Result<()>,
 ) -> Result<()> {
     // A path that cannot take a temporary file beside it is refused before any work.
-    temp_path(path)?;
+    let tmp = temp_path(path)?;
     let mut bytes = Chunks::default();
     write(&mut bytes)?;
-    write_parts_atomic(path, &bytes.0)
+    write_through(&tmp, path, &bytes.0)
 }
 
 /// Writes a file atomically from bytes already made, in pieces (`parts` one after the other,
@@ -115,18 +115,22 @@ pub fn write_file_atomic(
 /// # Errors
 /// [`Error::Io`] (naming `path`) when the file cannot be written.
 pub fn write_parts_atomic(path: &Path, parts: &[impl AsRef<[u8]>]) -> Result<()> {
-    let tmp = temp_path(path)?;
-    register(&PENDING, &tmp);
+    write_through(&temp_path(path)?, path, parts)
+}
+
+/// `parts` into the temporary file `tmp`, renamed to `path`; `tmp` removed on error.
+fn write_through(tmp: &Path, path: &Path, parts: &[impl AsRef<[u8]>]) -> Result<()> {
+    register(&PENDING, tmp);
     let result = (|| {
-        let mut file = fs::File::create(&tmp)?;
+        let mut file = fs::File::create(tmp)?;
         for part in parts {
             file.write_all(part.as_ref())?;
         }
         drop(file);
-        fs::rename(&tmp, path)
+        fs::rename(tmp, path)
     })();
     if result.is_err() {
-        let _ = fs::remove_file(&tmp);
+        let _ = fs::remove_file(tmp);
     }
     unregister(&PENDING);
     result.map_err(|e| Error::io(path, e))

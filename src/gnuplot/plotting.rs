@@ -181,19 +181,10 @@ impl Session {
             }
             Source::Functions(exprs)
         };
-        let mut item = Item {
-            source,
-            title: None,
-            style: None,
-            nosurface: false,
-            smooth: None,
-            props: LineProps::default(),
-            at,
-            text: String::new(),
-            dummy: None,
-        };
         let head_end = c.words[c.pos - 1].end;
-        item.text = c.script.text[c.words[first].start..head_end].to_string();
+        let mut item =
+            Item::from_flags(source, &c.script.text[c.words[first].start..head_end], None);
+        item.at = at;
         while let Some(word) = c.ident().map(str::to_string) {
             let is = |spec: &str| super::words::abbreviates(&word, spec);
             c.pos += 1;
@@ -525,12 +516,7 @@ impl Session {
                 } => {
                     // acsplines reads its weights from a third column when the file has one.
                     let weighted = item.smooth == Some(Smooth::ACSplines)
-                        && file
-                            .indexes
-                            .first()
-                            .and_then(|i| i.first())
-                            .and_then(|b| b.first())
-                            .is_some_and(|r| r.fields.len() >= 3);
+                        && first_row_width(file).is_some_and(|n| n >= 3);
                     let wanted = if vector_style {
                         4
                     } else if bar_style || weighted {
@@ -633,12 +619,7 @@ impl Session {
             .with_key_place(s.key_place)
             .with_key_outside(s.key_outside)
             // gnuplot's key with gnuplot's tics (`trazo plot` keeps its own, as its tics).
-            .with_key_layout((!self.layout.nice_tics).then(|| crate::plot::KeyLayout {
-                left: s.key_place.left,
-                bottom: s.key_place.bottom,
-                boxed: s.key_place.boxed,
-                ..s.key_layout.clone()
-            }))
+            .with_key_layout((!self.layout.nice_tics).then(|| s.key_layout()))
             .with_error_bar_size(s.errorbar_size)
             .with_border(s.border)
             .with_tics(0, s.tics[0].clone())
@@ -1188,12 +1169,7 @@ impl Session {
             page: self.sink.page_setup(),
             frame: Some(GnuplotFrame::svg(usize::from(s.title.is_some()))),
             contour_linetype,
-            key_layout: crate::surface::KeyLayout {
-                left: s.key_place.left,
-                bottom: s.key_place.bottom,
-                boxed: s.key_place.boxed,
-                ..s.key_layout.clone()
-            },
+            key_layout: s.key_layout(),
             ..SplotOptions::default()
         };
         if matches!(
@@ -1210,20 +1186,16 @@ impl Session {
             let names = ["x range", "y range", "z range"];
             for (k, base) in log.iter().enumerate() {
                 let Some(base) = *base else { continue };
-                let fixed = [
-                    &mut options.xrange,
-                    &mut options.yrange,
-                    &mut options.zrange,
-                ];
+                let slot = match k {
+                    0 => &mut options.xrange,
+                    1 => &mut options.yrange,
+                    _ => &mut options.zrange,
+                };
                 let data =
                     super::log3d::extent(&surfaces, k).map(|(a, b)| (base.powf(a), base.powf(b)));
                 let range =
-                    super::log3d::log_range(names[k], *fixed[k], data, base).map_err(located)?;
-                *[
-                    &mut options.xrange,
-                    &mut options.yrange,
-                    &mut options.zrange,
-                ][k] = Some(range);
+                    super::log3d::log_range(names[k], *slot, data, base).map_err(located)?;
+                *slot = Some(range);
                 options.tics[k] = super::log3d::log_tics(&s.tics[k], range.0, range.1, base);
             }
             if log[2].is_some() && s.contour.is_some() {
@@ -1307,8 +1279,9 @@ impl Source {
 }
 
 impl Item {
-    /// An item of a subcommand's flags: `source` with the default style, titled `text`, with
-    /// its own dummy variables (`None`: the command's).
+    /// An item with the default style and properties: `source` titled `text` (as typed), with
+    /// its own dummy variables (`None`: the command's). The subcommands' flags make these; the
+    /// plot parser adds what follows the item's head.
     pub(super) fn from_flags(source: Source, text: &str, dummy: Option<[String; 2]>) -> Item {
         Item {
             source,

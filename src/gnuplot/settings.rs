@@ -247,6 +247,16 @@ impl Default for Settings {
 }
 
 impl Settings {
+    /// The key's layout with its corner and box from `set key` (kept in `key_place`).
+    pub fn key_layout(&self) -> crate::plot::KeyLayout {
+        crate::plot::KeyLayout {
+            left: self.key_place.left,
+            bottom: self.key_place.bottom,
+            boxed: self.key_place.boxed,
+            ..self.key_layout.clone()
+        }
+    }
+
     /// gnuplot's `reset`.
     pub fn reset(&mut self) {
         *self = Settings::default();

@@ -290,7 +290,10 @@ impl<'a> Chunk<'a> {
         range: std::ops::Range<usize>,
     ) -> impl Iterator<Item = (usize, usize, &'a str)> + '_ {
         let first = self.first_content;
-        let mut lines = DataLines::new(self.text, self.first_line);
+        // A range wholly outside this piece reads none of its lines.
+        let outside = range.start >= first + self.content_lines || range.end <= first;
+        let text = if outside { "" } else { self.text };
+        let mut lines = DataLines::new(text, self.first_line);
         lines.skip_data(range.start.saturating_sub(first));
         let take = range.end.saturating_sub(first.max(range.start));
         lines

@@ -82,6 +82,17 @@ pub(crate) struct Geometry {
     pub title_rule: Option<f64>,
 }
 
+impl Geometry {
+    /// The lines of `set key box`: the outline, and the line under the title if any.
+    pub(crate) fn box_lines(&self) -> Vec<Vec<Point2>> {
+        let [l, r, b, t] = self.outline;
+        let p = Point2::new;
+        let mut lines = vec![vec![p(l, b), p(l, t), p(r, t), p(r, b), p(l, b)]];
+        lines.extend(self.title_rule.map(|y| vec![p(l, y), p(r, y)]));
+        lines
+    }
+}
+
 /// graph3d.c's (and boundary.c's) key layout for entries of at most `chars` characters, in
 /// gnuplot's character units `(h_char, v_char, h_tic)` (mm), inside the plot `bounds` (left,
 /// right, bottom, top, mm; y up) or at the page point `at`; the text side of the key is
@@ -196,13 +207,11 @@ pub(crate) fn key_2d(
         (Some(at), Some(t)) => font.layout(t, size, at, Anchor::CENTRE, 0.0)?,
         _ => Vec::new(),
     };
-    let mut lines = Vec::new();
-    if layout.boxed {
-        let [l, r, b, t] = g.outline;
-        let p = Point2::new;
-        lines.push(vec![p(l, b), p(l, t), p(r, t), p(r, b), p(l, b)]);
-        lines.extend(g.title_rule.map(|y| vec![p(l, y), p(r, y)]));
-    }
+    let lines = if layout.boxed {
+        g.box_lines()
+    } else {
+        Vec::new()
+    };
     Ok((entries, lines, title))
 }
 

@@ -96,3 +96,8 @@ pub fn gnuplot_svg(dir: &Path, name: &str, script: &str) -> std::path::PathBuf {
     );
     svg
 }
+
+/// Whether gnuplot and rsvg-convert are installed (the picture comparisons need both).
+pub fn gnuplot_and_rsvg() -> bool {
+    super::tool("gnuplot") && super::tool("rsvg-convert")
+}

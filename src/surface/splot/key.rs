@@ -66,11 +66,7 @@ pub(super) fn add_gnuplot_key(
         );
     }
     if layout.boxed && !entries.is_empty() {
-        let [l, r, b, t] = g.outline;
-        let p = Point2::new;
-        let mut lines = vec![vec![p(l, b), p(l, t), p(r, t), p(r, b), p(l, b)]];
-        lines.extend(g.title_rule.map(|y| vec![p(l, y), p(r, y)]));
-        put(lines, border);
+        put(g.box_lines(), border);
     }
     for (row, (text, style, kind)) in entries.into_iter().enumerate() {
         let y = g.y - row as f64 * g.row;

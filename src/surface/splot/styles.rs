@@ -98,6 +98,15 @@ pub(super) fn add_marks(
         Some(slab) => slab.contains(*p),
         None => true,
     };
+    // Marks are laid out in page millimetres and brought back to the screen: the map both
+    // ways and the size, once.
+    let to_page = to_page.map(|m| {
+        (
+            m,
+            m.inverse().unwrap_or(Transform2::IDENTITY),
+            mark_size(s, tic),
+        )
+    });
     let mut strokes = Vec::new();
     let mut pending = Vec::new();
     for j in 0..nv {
@@ -110,14 +119,10 @@ pub(super) fn add_marks(
             };
             let at = at.truncate();
             let one: Vec<Vec<Point2>> = match &to_page {
-                Some(m) => {
-                    let back = m.inverse().unwrap_or(Transform2::IDENTITY);
-                    let size = mark_size(s, tic);
-                    mark(kind, m.apply(at), size)
-                        .into_iter()
-                        .map(|stroke| stroke.into_iter().map(|q| back.apply(q)).collect())
-                        .collect()
-                }
+                Some((m, back, size)) => mark(kind, m.apply(at), *size)
+                    .into_iter()
+                    .map(|stroke| stroke.into_iter().map(|q| back.apply(q)).collect())
+                    .collect(),
                 None => mark(kind, at, SCREEN_MARK),
             };
             if !hidden {
