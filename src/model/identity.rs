@@ -2,7 +2,7 @@
 //! (its canonical vertices), the weld and the degeneracy test.
 
 use crate::geom::Point3;
-use std::collections::HashMap;
+use rayon::prelude::*;
 
 /// A position as a hashable key: the bits of its coordinates, `-0` taken as `0`.
 pub(crate) fn key(p: Point3) -> [u64; 3] {
@@ -10,13 +10,24 @@ pub(crate) fn key(p: Point3) -> [u64; 3] {
 }
 
 /// For each vertex, the index of the first vertex at exactly the same position.
+///
+/// By sorting (position, index) pairs: equal positions end up side by side, the first index
+/// first. Deterministic, and no hash table whose collisions a crafted file could provoke.
 pub(crate) fn exact_map(vertices: &[Point3]) -> Vec<u32> {
-    let mut first: HashMap<[u64; 3], u32> = HashMap::with_capacity(vertices.len());
-    vertices
-        .iter()
+    let mut keyed: Vec<([u64; 3], u32)> = vertices
+        .par_iter()
         .enumerate()
-        .map(|(i, v)| *first.entry(key(*v)).or_insert(i as u32))
-        .collect()
+        .map(|(i, v)| (key(*v), i as u32))
+        .collect();
+    keyed.par_sort_unstable();
+    let mut map = vec![0u32; vertices.len()];
+    for group in keyed.chunk_by(|a, b| a.0 == b.0) {
+        let first = group[0].1;
+        for &(_, i) in group {
+            map[i as usize] = first;
+        }
+    }
+    map
 }
 
 /// How many different values `items` holds: pairwise for a few (the triangles and quads of
