@@ -2,7 +2,7 @@
 //! occluding triangles from every face that hides, drawn edges (all, or feature edges), and the
 //! intersection lines of piercing faces when asked for.
 
-use super::screen::{project_segment, push_face_occluders, ScreenScene};
+use super::screen::{project_view_segment, push_view_face_occluders, ScreenScene};
 use super::world::world_models;
 use super::{HiddenMode, RenderOptions};
 use crate::drawing::Pen;
@@ -41,9 +41,16 @@ pub fn project_scene(scene: &Scene, options: &RenderOptions) -> Result<ScreenSce
         // A wire frame (`HiddenMode::None`) hides nothing: no occluders to build, unless the
         // intersection lines of piercing faces are asked for.
         let occluders_needed = options.hidden != HiddenMode::None || options.intersections;
+        // Every vertex in view space once (a vertex is shared by about six triangles).
+        let in_view: Vec<Point3> = mesh
+            .vertices()
+            .par_iter()
+            .map(|&p| view.to_view(p))
+            .collect();
         if model.hides && occluders_needed {
             // Chunks of faces in parallel, concatenated in face order: deterministic.
             let face_count = mesh.faces().len();
+            let face_indices = |f: usize| mesh.faces().get(f).unwrap_or_default();
             let chunks: Vec<Vec<ScreenTriangle>> = (0..face_count.div_ceil(CHUNK))
                 .into_par_iter()
                 .map_init(Vec::new, |pts, c| {
@@ -52,14 +59,18 @@ pub fn project_scene(scene: &Scene, options: &RenderOptions) -> Result<ScreenSce
                     for f in faces {
                         if !culled(f as u32) {
                             pts.clear();
-                            pts.extend(mesh.face_points(f));
-                            push_face_occluders(&view, pts, face_base + f as u32, &mut tris);
+                            pts.extend(face_indices(f).iter().map(|&i| in_view[i as usize]));
+                            push_view_face_occluders(&view, pts, face_base + f as u32, &mut tris);
                         }
                     }
                     tris
                 })
                 .collect();
-            out.triangles.extend(chunks.into_iter().flatten());
+            out.triangles
+                .reserve(chunks.iter().map(Vec::len).sum::<usize>());
+            for chunk in chunks {
+                out.triangles.extend_from_slice(&chunk);
+            }
         }
         let drawn = world.drawn_edges(all_edges);
         out.reserve_edges(drawn.len());
@@ -72,8 +83,8 @@ pub fn project_scene(scene: &Scene, options: &RenderOptions) -> Result<ScreenSce
             let faces = e
                 .faces
                 .map(|f| if f == NO_FACE { NO_FACE } else { face_base + f });
-            let (a, b) = (mesh.vertices()[e.a as usize], mesh.vertices()[e.b as usize]);
-            if let Some(edge) = project_segment(&view, a, b, faces) {
+            let (a, b) = (in_view[e.a as usize], in_view[e.b as usize]);
+            if let Some(edge) = project_view_segment(&view, a, b, faces) {
                 out.push_edge(edge, style, back);
             }
         }

@@ -111,7 +111,17 @@ pub(crate) fn bounds(points: impl Iterator<Item = Point2>) -> Option<(Point2, Po
 /// about 127° across — so that geometry running past the eye does not stretch the picture to
 /// infinity. `None` when nothing is left.
 pub fn project_segment(view: &View, a: Point3, b: Point3, faces: [u32; 2]) -> Option<ScreenEdge> {
-    let (va, vb) = view.clip_view_segment(view.to_view(a), view.to_view(b))?;
+    project_view_segment(view, view.to_view(a), view.to_view(b), faces)
+}
+
+/// [`project_segment`] for a segment already in view space.
+pub fn project_view_segment(
+    view: &View,
+    a: Point3,
+    b: Point3,
+    faces: [u32; 2],
+) -> Option<ScreenEdge> {
+    let (va, vb) = view.clip_view_segment(a, b)?;
     let (mut sa, mut sb) = (view.view_to_screen(va), view.view_to_screen(vb));
     if view.is_perspective() {
         let limit = 2.0 * view.camera.distance;
@@ -133,6 +143,14 @@ pub fn project_segment(view: &View, a: Point3, b: Point3, faces: [u32; 2]) -> Op
 /// Appends the screen triangles of a view-space triangle: clipped at the near plane (a fan of
 /// what is left), projected.
 pub fn push_view_triangle(view: &View, v: [Point3; 3], face: u32, out: &mut Vec<ScreenTriangle>) {
+    if v.iter().all(|p| view.in_front(*p)) {
+        // Nothing to clip (always so in parallel projections): no allocation.
+        out.push(ScreenTriangle {
+            v: v.map(|p| view.view_to_screen(p)),
+            face,
+        });
+        return;
+    }
     let c = view.clip_view_polygon(&v);
     for k in 1..c.len().saturating_sub(1) {
         out.push(ScreenTriangle {
@@ -142,16 +160,19 @@ pub fn push_view_triangle(view: &View, v: [Point3; 3], face: u32, out: &mut Vec<
     }
 }
 
-/// Appends the occluding triangles of a world polygon (a face): taken to view space,
-/// triangulated when it has more than three corners, near-clipped, projected.
-pub fn push_face_occluders(view: &View, face: &[Point3], id: u32, out: &mut Vec<ScreenTriangle>) {
+/// Appends the occluding triangles of a polygon (a face) given in view space: triangulated when
+/// it has more than three corners, near-clipped, projected.
+pub fn push_view_face_occluders(
+    view: &View,
+    face: &[Point3],
+    id: u32,
+    out: &mut Vec<ScreenTriangle>,
+) {
     if let [a, b, c] = *face {
-        // Most faces: no allocation.
-        push_view_triangle(view, [a, b, c].map(|p| view.to_view(p)), id, out);
+        push_view_triangle(view, [a, b, c], id, out);
         return;
     }
-    let pts: Vec<Point3> = face.iter().map(|p| view.to_view(*p)).collect();
-    for tri in triangulate(&pts) {
-        push_view_triangle(view, tri.map(|k| pts[k]), id, out);
+    for tri in triangulate(face) {
+        push_view_triangle(view, tri.map(|k| face[k]), id, out);
     }
 }
