@@ -88,7 +88,7 @@ fn split_profile(n: usize) -> trazo::Result<()> {
     let tol = hidden::scene_tolerance(&screen.edges, &screen.triangles);
     let visible = hidden::split_edges(&screen.edges, &screen.triangles, &tol);
     let t2 = Instant::now();
-    let pieces: usize = visible.iter().map(Vec::len).sum();
+    let pieces = visible.piece_count();
     println!(
         "       profile (render path, unnormalised z): project {:.0} ms, split_edges {:.0} ms, {} pieces",
         (t1 - t0).as_secs_f64() * 1e3,

@@ -45,7 +45,7 @@ use common::raw_scene::{oracle_tolerances, raw_screen};
 
 fn assert_agree(screen_edges: &[ScreenEdge], triangles: &[ScreenTriangle], what: &str) {
     let tol = scene_tolerance(screen_edges, triangles);
-    let fast = split_edges(screen_edges, triangles, &tol);
+    let fast = split_edges(screen_edges, triangles, &tol).to_vecs();
     let (depth_eps, inside_eps) = oracle_tolerances(screen_edges, triangles);
     let slow = oracle(screen_edges, triangles, depth_eps, inside_eps);
     let (lf, ls) = (
@@ -187,7 +187,7 @@ fn fast_path_agrees_with_the_oracle_on_every_fixture() {
 fn visible_layer_lengths(scene: &Scene, options: &RenderOptions) -> (usize, f64) {
     let s = screen_of(scene, options);
     let tol = scene_tolerance(&s.edges, &s.triangles);
-    let pieces = split_edges(&s.edges, &s.triangles, &tol);
+    let pieces = split_edges(&s.edges, &s.triangles, &tol).to_vecs();
     (
         pieces.iter().map(Vec::len).sum(),
         total_length(&s.edges, &pieces),
@@ -265,7 +265,7 @@ fn triangles_piercing_each_other_are_cut_at_the_piercing_point() {
         &RenderOptions::default().with_preset(ViewPreset::Isometric),
     );
     let tol = scene_tolerance(&s.edges, &s.triangles);
-    let pieces = split_edges(&s.edges, &s.triangles, &tol);
+    let pieces = split_edges(&s.edges, &s.triangles, &tol).to_vecs();
     let view = s.view;
     let (a, b) = (
         view.project(Point3::new(2.0, -2.0, 1.0)).unwrap(),
@@ -345,7 +345,7 @@ fn three_bars_in_cyclic_overlap() {
     let options = RenderOptions::default().with_preset(ViewPreset::Top);
     let s = screen_of(&scene, &options);
     let tol = scene_tolerance(&s.edges, &s.triangles);
-    let pieces = split_edges(&s.edges, &s.triangles, &tol);
+    let pieces = split_edges(&s.edges, &s.triangles, &tol).to_vecs();
     // Visible length per bar: equal by symmetry, and less than the unhidden length (each bar
     // loses a piece under its neighbour).
     let per_model = s.edges.len() / 3;
@@ -415,7 +415,7 @@ fn a_fine_dome_seen_from_above_loses_no_line() {
     let view = trazo::view::View::new(camera, trazo::view::Projection::Orthographic).unwrap();
     let s = screen_of(&scene, &RenderOptions::default().with_view(view));
     let tol = scene_tolerance(&s.edges, &s.triangles);
-    let pieces = split_edges(&s.edges, &s.triangles, &tol);
+    let pieces = split_edges(&s.edges, &s.triangles, &tol).to_vecs();
     let whole = pieces
         .iter()
         .filter(|p| p.as_slice() == [(0.0, 1.0)])
@@ -576,8 +576,8 @@ fn leaving_out_the_back_faces_of_solids_changes_nothing() {
                 a.triangles.len() < b.triangles.len(),
                 "{name} {view}: back faces left out"
             );
-            let pa = trazo::render::split_screen(&a, &|_, _| {});
-            let pb = trazo::render::split_screen(&b, &|_, _| {});
+            let pa = trazo::render::split_screen(&a, &|_, _| {}).to_vecs();
+            let pb = trazo::render::split_screen(&b, &|_, _| {}).to_vecs();
             assert_eq!(a.edges, b.edges);
             let (la, lb) = (total_length(&a.edges, &pa), total_length(&b.edges, &pb));
             assert!((la - lb).abs() < 1e-9 * lb, "{name} {view}: {la} vs {lb}");
@@ -743,7 +743,7 @@ fn the_whole_line_pipeline_agrees_with_the_oracle_on_raw_fixtures() {
                 .with_preset(view)
                 .with_rotation([10.0, -20.0, 35.0]);
             let screen = project_scene(&scene, &options).unwrap();
-            let fast = total_length(&screen.edges, &split_screen(&screen, &|_, _| {}));
+            let fast = total_length(&screen.edges, &split_screen(&screen, &|_, _| {}).to_vecs());
             let (rotation, v) = scene_view(&scene, &options).unwrap();
             let (edges, triangles) = raw_screen(&scene, rotation, &v);
             let (depth_eps, inside_eps) = oracle_tolerances(&edges, &triangles);

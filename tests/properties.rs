@@ -107,7 +107,7 @@ proptest! {
         let tol = scene_tolerance(&edges, &triangles);
         let visible = split_edges(&edges, &triangles, &tol);
         prop_assert_eq!(visible.len(), edges.len());
-        for pieces in &visible {
+        for pieces in visible.iter() {
             let mut last = 0.0f64;
             let mut total = 0.0;
             for &(s, t) in pieces {

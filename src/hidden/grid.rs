@@ -25,6 +25,9 @@ const MAX_SPAN: usize = 8;
 /// entries (at most `MAX_SPAN²` a triangle) always fit the `u32` offsets.
 const MAX_SPANNED_TRIANGLES: usize = u32::MAX as usize / (MAX_SPAN * MAX_SPAN);
 
+/// The level of an empty triangle ([`PreparedTriangle::EMPTY`]), which no cell holds.
+const NOT_PLACED: u8 = u8::MAX;
+
 /// Cells with more triangles than this are ordered nearest first (smaller ones are walked whole).
 pub const SORTED_FROM: usize = 32;
 
@@ -87,13 +90,14 @@ fn depth_key(t: &PreparedTriangle) -> f64 {
 }
 
 impl Grid {
-    /// Builds the grid over `triangles` (ids are their indices, so at most `u32::MAX` of them).
+    /// Builds the grid over `triangles` (ids are their indices, so at most `u32::MAX` of them);
+    /// empty ones ([`PreparedTriangle::is_empty`]) are left out.
     pub fn new(triangles: &[PreparedTriangle]) -> Self {
         let (mut lo, mut hi) = (
             Point2::splat(f64::INFINITY),
             Point2::splat(f64::NEG_INFINITY),
         );
-        for t in triangles {
+        for t in triangles.iter().filter(|t| !t.is_empty()) {
             let (a, b) = t.bounds();
             lo = lo.min(a);
             hi = hi.max(b);
@@ -148,11 +152,14 @@ impl Grid {
         let placed: Vec<(u8, [u16; 4])> = triangles
             .par_iter()
             .map(|t| {
+                if t.is_empty() {
+                    return (NOT_PLACED, [0; 4]);
+                }
                 let (level, (x0, y0, x1, y1)) = grid.place(t);
                 (level as u8, [x0, y0, x1, y1].map(|c| c as u16))
             })
             .collect();
-        for &(level, cells) in &placed {
+        for &(level, cells) in placed.iter().filter(|p| p.0 != NOT_PLACED) {
             let [x0, y0, x1, y1] = cells.map(usize::from);
             let level = usize::from(level);
             let nx = grid.levels[level].nx;
@@ -176,7 +183,7 @@ impl Grid {
             level.items = vec![0; acc as usize];
         }
         let mut fill = counts;
-        for (id, &(level, cells)) in placed.iter().enumerate() {
+        for (id, &(level, cells)) in placed.iter().enumerate().filter(|p| p.1 .0 != NOT_PLACED) {
             let [x0, y0, x1, y1] = cells.map(usize::from);
             let level = usize::from(level);
             let l = &mut grid.levels[level];

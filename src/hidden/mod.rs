@@ -10,14 +10,17 @@
 pub(crate) mod cull;
 pub(crate) mod grid;
 pub(crate) mod intersections;
+mod intervals;
 pub(crate) mod splitter;
 pub(crate) mod triangulate;
 
+pub use intervals::Intervals;
 pub use splitter::Tolerance;
-pub(crate) use splitter::{hidden_interval, visible_from_hidden, PreparedTriangle};
+pub(crate) use splitter::{hidden_interval, PreparedTriangle};
 
 use crate::geom::Point3;
 use rayon::prelude::*;
+use std::borrow::Cow;
 
 /// Marks "no face" in [`ScreenEdge::faces`].
 pub const NO_FACE: u32 = u32::MAX;
@@ -79,7 +82,7 @@ pub fn split_edges(
     edges: &[ScreenEdge],
     triangles: &[ScreenTriangle],
     tol: &Tolerance,
-) -> Vec<Vec<(f64, f64)>> {
+) -> Intervals {
     split_edges_with_progress(edges, triangles, tol, &|_, _| {})
 }
 
@@ -90,23 +93,57 @@ pub fn split_edges_with_progress(
     triangles: &[ScreenTriangle],
     tol: &Tolerance,
     progress: &(dyn Fn(usize, usize) + Sync),
-) -> Vec<Vec<(f64, f64)>> {
+) -> Intervals {
+    split_edges_except(edges, &[], Cow::Borrowed(triangles), tol, progress)
+}
+
+/// [`split_edges_with_progress`] for the edges not marked in `skip` (which may be shorter than
+/// `edges`: unmarked beyond its end); a marked edge gets no visible piece without a test.
+/// Triangles passed owned are freed once prepared, so the edges' pieces reuse their memory.
+pub(crate) fn split_edges_except(
+    edges: &[ScreenEdge],
+    skip: &[bool],
+    triangles: Cow<[ScreenTriangle]>,
+    tol: &Tolerance,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Intervals {
+    /// Edges between progress reports.
     const BLOCK: usize = 1 << 16;
+    /// Edges per parallel job (each job fills one buffer of pieces).
+    const GRAIN: usize = 1024;
+    // One entry per triangle, in order (an indexed collect writes in place); those seen edge-on
+    // are kept as empty entries, which the grid leaves out.
     let prepared: Vec<PreparedTriangle> = triangles
         .par_iter()
-        .filter_map(|t| PreparedTriangle::new(t.v, t.face, tol))
+        .map(|t| PreparedTriangle::new(t.v, t.face, tol).unwrap_or(PreparedTriangle::EMPTY))
         .collect();
+    drop(triangles);
     let grid = grid::Grid::new(&prepared);
-    let mut out = Vec::with_capacity(edges.len());
-    for block in edges.chunks(BLOCK) {
-        let pieces: Vec<Vec<(f64, f64)>> = block
-            .par_iter()
-            .map(|edge| {
-                SCRATCH
-                    .with_borrow_mut(|scratch| visible_pieces(edge, &prepared, &grid, scratch, tol))
+    let skipped = |i: usize| skip.get(i).copied().unwrap_or(false);
+    let mut out = Intervals::with_capacity(edges.len());
+    for (b, block) in edges.chunks(BLOCK).enumerate() {
+        let first = b * BLOCK;
+        let parts: Vec<Intervals> = block
+            .par_chunks(GRAIN)
+            .enumerate()
+            .map(|(c, chunk)| {
+                let mut part = Intervals::with_capacity(chunk.len());
+                SCRATCH.with_borrow_mut(|scratch| {
+                    for (k, edge) in chunk.iter().enumerate() {
+                        let tested = !skipped(first + c * GRAIN + k);
+                        part.push_with(|pieces| {
+                            if tested {
+                                visible_pieces(edge, &prepared, &grid, scratch, tol, pieces);
+                            }
+                        });
+                    }
+                });
+                part
             })
             .collect();
-        out.extend(pieces);
+        for part in &parts {
+            out.append(part);
+        }
         progress(out.len(), edges.len());
     }
     out
@@ -130,17 +167,19 @@ struct Scratch {
     looked_at: usize,
 }
 
+/// Appends the visible pieces of `edge` to `out`.
 fn visible_pieces(
     edge: &ScreenEdge,
     prepared: &[PreparedTriangle],
     grid: &grid::Grid,
     scratch: &mut Scratch,
     tol: &Tolerance,
-) -> Vec<(f64, f64)> {
+    out: &mut Vec<(f64, f64)>,
+) {
     let (a2, b2) = (edge.a.truncate(), edge.b.truncate());
     let len = (b2 - a2).length();
     if len.is_nan() || len <= tol.merge {
-        return Vec::new();
+        return;
     }
     let deepest = edge.a.z.max(edge.b.z) + tol.depth;
     let merge_t = tol.merge / len;
@@ -205,17 +244,17 @@ fn visible_pieces(
         false
     });
     if wholly_hidden {
-        return Vec::new();
+        return;
     }
     candidates.sort_unstable();
     for &id in candidates.iter() {
         if let Some(h) = hidden_interval(edge.a, edge.b, &prepared[id as usize], tol) {
             if covered(h, hidden) {
-                return Vec::new();
+                return;
             }
         }
     }
-    visible_from_hidden(std::mem::take(hidden), merge_t)
+    splitter::append_visible(hidden, merge_t, out);
 }
 
 /// Whether the hidden intervals (sorted here in place) cover all of `[0, 1]` with no gap longer
@@ -288,7 +327,9 @@ mod tests {
         let grid = grid::Grid::new(&prepared);
         let mut scratch = Scratch::default();
         // The farthest square's edge: every other square hides it; the nearest is met first.
-        assert!(visible_pieces(&edge(0), &prepared, &grid, &mut scratch, &tol).is_empty());
+        let mut pieces = Vec::new();
+        visible_pieces(&edge(0), &prepared, &grid, &mut scratch, &tol, &mut pieces);
+        assert!(pieces.is_empty());
         assert!(
             scratch.looked_at <= 4,
             "looked at {} of {} triangles",
@@ -298,10 +339,15 @@ mod tests {
         // The nearest square's edge is visible whole, after looking at what lies in front: its
         // own two triangles and nothing else.
         scratch.looked_at = 0;
-        assert_eq!(
-            visible_pieces(&edge(n - 1), &prepared, &grid, &mut scratch, &tol),
-            vec![(0.0, 1.0)]
+        visible_pieces(
+            &edge(n - 1),
+            &prepared,
+            &grid,
+            &mut scratch,
+            &tol,
+            &mut pieces,
         );
+        assert_eq!(pieces, vec![(0.0, 1.0)]);
         // Every triangle is read once (each is rejected as lying behind).
         assert!(scratch.looked_at <= prepared.len(), "{}", scratch.looked_at);
     }

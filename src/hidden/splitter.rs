@@ -73,6 +73,21 @@ pub struct PreparedTriangle {
 }
 
 impl PreparedTriangle {
+    /// A placeholder that hides nothing (no area), for a triangle seen edge-on; the grid leaves
+    /// it out.
+    pub const EMPTY: Self = Self {
+        p: [Point2::ZERO; 3],
+        depth: [0.0; 3],
+        area2: 0.0,
+        min_depth: f64::INFINITY,
+        face: u32::MAX,
+    };
+
+    /// Whether this is [`PreparedTriangle::EMPTY`] (a real one has a positive area).
+    pub fn is_empty(&self) -> bool {
+        self.area2 == 0.0
+    }
+
     /// Prepares a screen triangle; `None` when it is seen edge-on (no 2D area: it hides nothing).
     pub fn new(v: [Point3; 3], face: u32, tol: &Tolerance) -> Option<Self> {
         let mut p = [v[0].truncate(), v[1].truncate(), v[2].truncate()];
@@ -123,15 +138,14 @@ pub fn hidden_interval(
     // g_k(t) = g0[k] + t·gd[k]. Side k runs from p[k] to p[k+1] and is opposite vertex k+2.
     let mut g0 = [0.0; 3];
     let mut gd = [0.0; 3];
-    for k in 0..3 {
-        let (s, e) = (tri.p[k], tri.p[(k + 1) % 3]);
+    let mut clip_to_side = |k: usize, s: Point2, e: Point2| -> Option<()> {
         let side = e - s;
         g0[k] = side.perp_dot(a2 - s);
         gd[k] = side.perp_dot(d2);
         let need = tol.inside * side.length();
         let (ga, gb) = (g0[k], g0[k] + gd[k]);
         if ga >= -need && gb >= -need {
-            continue; // the whole edge is inside this side's half-plane, or on its line
+            return Some(()); // the whole edge is inside this side's half-plane, or on its line
         }
         if ga < -need && gb < -need {
             return None; // wholly outside
@@ -144,15 +158,22 @@ pub fn hidden_interval(
             hi = hi.min(t);
         }
         if lo >= hi {
-            return None;
+            None
+        } else {
+            Some(())
         }
-    }
+    };
+    // Unrolled by hand: the sides in turn, each able to end the test.
+    let [p0, p1, p2] = tri.p;
+    clip_to_side(0, p0, p1)?;
+    clip_to_side(1, p1, p2)?;
+    clip_to_side(2, p2, p0)?;
     // Depth difference at the interval's ends: edge depth minus the triangle's plane depth there.
     // Barycentric weight of vertex k+2 is g_k / area2.
+    let weight = |k: usize, t: f64| (g0[k] + t * gd[k]) / tri.area2;
     let f = |t: f64| {
-        let plane: f64 = (0..3)
-            .map(|k| (g0[k] + t * gd[k]) / tri.area2 * tri.depth[(k + 2) % 3])
-            .sum();
+        let [z0, z1, z2] = tri.depth;
+        let plane = weight(0, t) * z2 + weight(1, t) * z0 + weight(2, t) * z1;
         (a.z + t * (b.z - a.z)) - plane
     };
     let (f_lo, f_hi) = (f(lo), f(hi));
@@ -173,22 +194,40 @@ pub fn hidden_interval(
     }
 }
 
-/// The complement in `[0, 1]` of a set of hidden intervals: the visible pieces, maximal (pieces
-/// that touch are one piece). Hidden intervals closer than `merge_t` are joined first; what is
-/// left hidden but shorter than `merge_t` (a sliver where an edge grazes a neighbour's corner) is
-/// ignored; visible pieces shorter than `merge_t` are dropped.
+/// [`append_visible`] into a new vector.
+#[cfg(test)]
 pub fn visible_from_hidden(mut hidden: Vec<(f64, f64)>, merge_t: f64) -> Vec<(f64, f64)> {
-    hidden.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.total_cmp(&y.1)));
-    let mut joined: Vec<(f64, f64)> = Vec::with_capacity(hidden.len());
-    for (s, e) in hidden {
-        match joined.last_mut() {
-            Some(last) if s <= last.1 + merge_t => last.1 = last.1.max(e),
-            _ => joined.push((s, e)),
+    let mut visible = Vec::new();
+    append_visible(&mut hidden, merge_t, &mut visible);
+    visible
+}
+
+/// The complement in `[0, 1]` of a set of hidden intervals, appended to `visible`: the visible
+/// pieces, maximal (pieces that touch are one piece). Hidden intervals closer than `merge_t` are
+/// joined first (in place: `hidden` comes back sorted and joined); what is left hidden but
+/// shorter than `merge_t` (a sliver where an edge grazes a neighbour's corner) is ignored;
+/// visible pieces shorter than `merge_t` are dropped.
+pub(crate) fn append_visible(
+    hidden: &mut Vec<(f64, f64)>,
+    merge_t: f64,
+    visible: &mut Vec<(f64, f64)>,
+) {
+    hidden.sort_unstable_by(|x, y| x.0.total_cmp(&y.0).then(x.1.total_cmp(&y.1)));
+    // Join in place: `hidden[..joined]` holds the joined intervals so far.
+    let mut joined = 0;
+    for k in 0..hidden.len() {
+        let (s, e) = hidden[k];
+        if joined > 0 && s <= hidden[joined - 1].1 + merge_t {
+            let last = &mut hidden[joined - 1];
+            last.1 = last.1.max(e);
+        } else {
+            hidden[joined] = (s, e);
+            joined += 1;
         }
     }
-    let mut visible: Vec<(f64, f64)> = Vec::new();
+    hidden.truncate(joined);
     let mut cursor = 0.0f64;
-    for (s, e) in joined.into_iter().filter(|(s, e)| e - s >= merge_t) {
+    for &(s, e) in hidden.iter().filter(|(s, e)| e - s >= merge_t) {
         if s > cursor + merge_t {
             visible.push((cursor, s));
         }
@@ -197,7 +236,6 @@ pub fn visible_from_hidden(mut hidden: Vec<(f64, f64)>, merge_t: f64) -> Vec<(f6
     if cursor < 1.0 - merge_t {
         visible.push((cursor, 1.0));
     }
-    visible
 }
 
 #[cfg(test)]

@@ -5,35 +5,36 @@ use super::screen::ScreenScene;
 use super::RenderStats;
 use crate::drawing::{join, merge, Drawing, Layer, Polyline};
 use crate::geom::{Point2, Transform2};
-use crate::hidden::{self, ScreenEdge};
+use crate::hidden::{self, Intervals};
+use std::borrow::Cow;
 
 /// The visible pieces of every edge of a screen scene as parameter intervals (edges known to be
 /// hidden get none), in edge order.
-pub fn split_screen(
-    screen: &ScreenScene,
-    progress: &(dyn Fn(usize, usize) + Sync),
-) -> Vec<Vec<(f64, f64)>> {
+pub fn split_screen(screen: &ScreenScene, progress: &(dyn Fn(usize, usize) + Sync)) -> Intervals {
     let tol = hidden::scene_tolerance(&screen.edges, &screen.triangles);
-    let open: Vec<ScreenEdge> = screen
-        .edges
-        .iter()
-        .zip(&screen.known_hidden)
-        .filter(|(_, &k)| !k)
-        .map(|(e, _)| *e)
-        .collect();
-    let mut pieces =
-        hidden::split_edges_with_progress(&open, &screen.triangles, &tol, progress).into_iter();
-    screen
-        .known_hidden
-        .iter()
-        .map(|&k| {
-            if k {
-                Vec::new()
-            } else {
-                pieces.next().unwrap_or_default()
-            }
-        })
-        .collect()
+    hidden::split_edges_except(
+        &screen.edges,
+        &screen.known_hidden,
+        Cow::Borrowed(&screen.triangles),
+        &tol,
+        progress,
+    )
+}
+
+/// [`split_screen`] that frees the occluding triangles once the splitter has its own copy of
+/// them (`screen.triangles` is left empty): for a caller that needs only the edges afterwards.
+pub(crate) fn split_screen_freeing_triangles(
+    screen: &mut ScreenScene,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Intervals {
+    let tol = hidden::scene_tolerance(&screen.edges, &screen.triangles);
+    hidden::split_edges_except(
+        &screen.edges,
+        &screen.known_hidden,
+        Cow::Owned(std::mem::take(&mut screen.triangles)),
+        &tol,
+        progress,
+    )
 }
 
 /// Which parameter intervals of each edge of a screen scene are visible.
@@ -41,8 +42,8 @@ pub fn split_screen(
 pub enum Visibility {
     /// Every edge whole: a wire frame (nothing is allocated per edge).
     Whole,
-    /// Edge `i` is visible on `intervals[i]` (from [`split_screen`]).
-    Split(Vec<Vec<(f64, f64)>>),
+    /// Edge `i` is visible on `intervals.of(i)` (from [`split_screen`]).
+    Split(Intervals),
 }
 
 impl Visibility {
@@ -50,13 +51,13 @@ impl Visibility {
     pub fn of(&self, edge: usize) -> &[(f64, f64)] {
         match self {
             Visibility::Whole => &[(0.0, 1.0)],
-            Visibility::Split(intervals) => &intervals[edge],
+            Visibility::Split(intervals) => intervals.of(edge),
         }
     }
 }
 
-impl From<Vec<Vec<(f64, f64)>>> for Visibility {
-    fn from(intervals: Vec<Vec<(f64, f64)>>) -> Self {
+impl From<Intervals> for Visibility {
+    fn from(intervals: Intervals) -> Self {
         Visibility::Split(intervals)
     }
 }

@@ -208,13 +208,17 @@ pub fn render_with_progress(
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<Rendered> {
     options.page.validate()?;
-    let screen = project_scene(scene, options)?;
+    let mut screen = project_scene(scene, options)?;
     let map = page_map(&screen, options)?;
+    let triangles = screen.triangles.len();
     let visible = match options.hidden {
         HiddenMode::None => Visibility::Whole,
-        _ => split_screen(&screen, progress).into(),
+        // Only the edges are needed after the split: the triangles' memory goes to the pieces.
+        _ => assemble::split_screen_freeing_triangles(&mut screen, progress).into(),
     };
-    Ok(assemble_mapped(&screen, &visible, options, &map))
+    let mut rendered = assemble_mapped(&screen, &visible, options, &map);
+    rendered.stats.triangles = triangles;
+    Ok(rendered)
 }
 
 /// The map from screen to page: the fit to `options.page`, or the true scale of

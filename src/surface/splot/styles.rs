@@ -170,10 +170,11 @@ pub(super) fn place_hidden_marks(
         return;
     };
     for m in pending {
-        let seen = intervals[m.probe]
+        let seen = intervals
+            .of(m.probe)
             .iter()
             .any(|(a, b)| *a <= 0.5 && 0.5 <= *b);
-        intervals[m.probe].clear();
+        intervals.clear(m.probe);
         if seen {
             screen.texts.push((m.style, m.strokes));
         }
