@@ -11,14 +11,15 @@ use crate::model::Mesh;
 use crate::scene::{Model, Scene};
 use crate::view::View;
 use rayon::prelude::*;
+use std::borrow::Cow;
 
 /// A model placed in the world: its mesh after its own transform and the scene rotation, and
 /// which of its faces face the viewer.
 pub struct WorldModel<'a> {
     /// The model (style, flags).
     pub model: &'a Model,
-    /// Its mesh in world coordinates.
-    pub mesh: Mesh,
+    /// Its mesh in world coordinates (the model's own when nothing moves it).
+    pub mesh: Cow<'a, Mesh>,
     /// For each face, whether it faces the viewer.
     pub front: Vec<bool>,
 }
@@ -82,7 +83,12 @@ pub fn world_models<'a>(
         .models
         .iter()
         .map(|model| {
-            let mesh = model.mesh.transformed(&model.transform.then(rotation));
+            let to_world = model.transform.then(rotation);
+            let mesh = if to_world == Transform3::IDENTITY {
+                Cow::Borrowed(&model.mesh)
+            } else {
+                Cow::Owned(model.mesh.transformed(&to_world))
+            };
             let front = front_facing(&mesh, &view);
             WorldModel { model, mesh, front }
         })
