@@ -8,7 +8,7 @@ use super::{HiddenMode, RenderOptions};
 use crate::drawing::Pen;
 use crate::error::Result;
 use crate::geom::Point3;
-use crate::hidden::{self, ScreenTriangle, NO_FACE};
+use crate::hidden::{self, ScreenEdge, ScreenTriangle, NO_FACE};
 use crate::model::Mesh;
 use crate::scene::Scene;
 use crate::view::View;
@@ -16,6 +16,19 @@ use rayon::prelude::*;
 
 /// Faces per parallel chunk when building occluders.
 const CHUNK: usize = 4096;
+
+/// What became of a drawn edge: drawn, drawn but known hidden (between two back faces), or
+/// left out.
+const SHOWN: u8 = 0;
+const BACK: u8 = 1;
+const DROPPED: u8 = 2;
+
+/// The place of an edge left out, until it is removed.
+const LEFT_OUT: ScreenEdge = ScreenEdge {
+    a: Point3::ZERO,
+    b: Point3::ZERO,
+    faces: [NO_FACE; 2],
+};
 
 /// Projects a scene to screen primitives (rotation, view, culling, triangulation, near clip).
 ///
@@ -73,21 +86,31 @@ pub fn project_scene(scene: &Scene, options: &RenderOptions) -> Result<ScreenSce
             }
         }
         let drawn = world.drawn_edges(all_edges);
-        out.reserve_edges(drawn.len());
-        for e in drawn {
-            let own = &e.faces[..e.face_count.min(2) as usize];
-            let back = e.face_count <= 2 && own.iter().all(|&f| culled(f));
-            if back && cull {
-                continue;
-            }
-            let faces = e
-                .faces
-                .map(|f| if f == NO_FACE { NO_FACE } else { face_base + f });
-            let (a, b) = (in_view[e.a as usize], in_view[e.b as usize]);
-            if let Some(edge) = project_view_segment(&view, a, b, faces) {
-                out.push_edge(edge, style, back);
-            }
+        // In parallel and in order (each thread writes its own part of the list); an edge left
+        // out — culled, or clipped away whole — is marked, and removed after.
+        let (mut edges, mut kinds) = (Vec::new(), Vec::new());
+        drawn
+            .par_iter()
+            .map(|e| {
+                let own = &e.faces[..e.face_count.min(2) as usize];
+                let back = e.face_count <= 2 && own.iter().all(|&f| culled(f));
+                let faces = e
+                    .faces
+                    .map(|f| if f == NO_FACE { NO_FACE } else { face_base + f });
+                let (a, b) = (in_view[e.a as usize], in_view[e.b as usize]);
+                match project_view_segment(&view, a, b, faces) {
+                    Some(edge) if !(back && cull) => (edge, if back { BACK } else { SHOWN }),
+                    _ => (LEFT_OUT, DROPPED),
+                }
+            })
+            .unzip_into_vecs(&mut edges, &mut kinds);
+        drop(drawn);
+        if kinds.contains(&DROPPED) {
+            let mut kind = kinds.iter().copied();
+            edges.retain(|_| kind.next() != Some(DROPPED));
+            kinds.retain(|&k| k != DROPPED);
         }
+        out.append_edges(edges, style, kinds.iter().map(|&k| k == BACK));
         face_base += mesh.faces().len() as u32;
     }
     if options.intersections {

@@ -63,6 +63,23 @@ impl ScreenScene {
         self.known_hidden.push(known_hidden);
     }
 
+    /// Appends projected edges of one style, with whether each is known to be hidden.
+    pub fn append_edges(
+        &mut self,
+        edges: Vec<ScreenEdge>,
+        style: StyleId,
+        known_hidden: impl Iterator<Item = bool>,
+    ) {
+        let n = edges.len();
+        if self.edges.is_empty() {
+            self.edges = edges;
+        } else {
+            self.edges.extend(edges);
+        }
+        self.edge_style.extend(std::iter::repeat_n(style, n));
+        self.known_hidden.extend(known_hidden);
+    }
+
     /// Room for `additional` more edges.
     pub fn reserve_edges(&mut self, additional: usize) {
         self.edges.reserve(additional);
