@@ -4,6 +4,7 @@ use crate::geom::newell_normal;
 use crate::hidden::NO_FACE;
 use crate::model::Mesh;
 use crate::scene::EdgeSelection;
+use rayon::prelude::*;
 
 /// A polygon edge with the faces that share it (local face indices).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -21,50 +22,56 @@ pub struct MeshEdge {
 /// Every polygon edge once, with its faces, in order of first appearance. Vertices at the same
 /// position count as one (duplicated vertices neither double an edge nor break adjacency).
 ///
-/// Linear time: the faces' sides are bucketed by their lower vertex (a counting sort), each
-/// small bucket is sorted, and the edges are then listed in order of first appearance — no hash
-/// map, and nothing that depends on the thread count.
+/// Linear time but for small sorts, and no hash map: the faces' sides are bucketed by their
+/// lower vertex (a counting sort, reading the faces twice rather than keeping a list of sides),
+/// each small bucket is sorted into edges that remember their first side, and the edges are then
+/// put in order of that side. Nothing depends on the thread count.
 pub fn mesh_edges(mesh: &Mesh) -> Vec<MeshEdge> {
     let canonical = mesh.canonical_vertices();
-    let side_count: usize = mesh.faces().indices().len();
-    // Per side, in order: lower vertex, upper vertex, face.
-    let mut sides: Vec<(u32, u32, u32)> = Vec::with_capacity(side_count);
-    for (f, face) in mesh.faces().iter().enumerate() {
+    let vertex_count = mesh.vertices().len();
+    // Side `k` of `face` as (lower, upper) canonical vertex, or `None` when its ends coincide.
+    let side = |face: &[u32], k: usize| {
+        let (a, b) = (
+            canonical[face[k] as usize],
+            canonical[face[(k + 1) % face.len()] as usize],
+        );
+        (a != b).then(|| (a.min(b), a.max(b)))
+    };
+    let mut start = vec![0u32; vertex_count + 1];
+    for face in mesh.faces().iter() {
         for k in 0..face.len() {
-            let (a, b) = (
-                canonical[face[k] as usize],
-                canonical[face[(k + 1) % face.len()] as usize],
-            );
-            if a != b {
-                sides.push((a.min(b), a.max(b), f as u32));
+            if let Some((lo, _)) = side(face, k) {
+                start[lo as usize + 1] += 1;
             }
         }
     }
-    let mut start = vec![0u32; mesh.vertices().len() + 1];
-    for s in &sides {
-        start[s.0 as usize + 1] += 1;
-    }
-    for v in 0..mesh.vertices().len() {
+    for v in 0..vertex_count {
         start[v + 1] += start[v];
     }
-    // Bucket entries: (upper vertex, sequence number).
-    let mut bucket = vec![(0u32, 0u32); sides.len()];
-    let mut fill = start.clone();
-    for (seq, s) in sides.iter().enumerate() {
-        let slot = &mut fill[s.0 as usize];
-        bucket[*slot as usize] = (s.1, seq as u32);
-        *slot += 1;
+    // Bucket entries, in side order within a bucket: (upper vertex, side number, face).
+    let mut bucket = vec![(0u32, 0u32, 0u32); start[vertex_count] as usize];
+    let mut fill = start[..vertex_count].to_vec();
+    let mut seq = 0u32;
+    for (f, face) in mesh.faces().iter().enumerate() {
+        for k in 0..face.len() {
+            if let Some((lo, hi)) = side(face, k) {
+                let slot = &mut fill[lo as usize];
+                bucket[*slot as usize] = (hi, seq, f as u32);
+                *slot += 1;
+                seq += 1;
+            }
+        }
     }
-    let mut edge_of_side = vec![0u32; sides.len()];
-    // A closed surface has half as many edges as sides (a guess, not a bound).
-    let mut edges: Vec<MeshEdge> = Vec::with_capacity(sides.len() / 2 + 1);
-    for v in 0..mesh.vertices().len() {
+    drop((fill, canonical));
+    // Each edge with the number of its first side. A closed surface has half as many edges as
+    // sides (a guess, not a bound).
+    let mut edges: Vec<(u32, MeshEdge)> = Vec::with_capacity(bucket.len() / 2 + 1);
+    for v in 0..vertex_count {
         let group = &mut bucket[start[v] as usize..start[v + 1] as usize];
         group.sort_unstable();
-        for &(b, seq) in group.iter() {
-            let (_, _, face) = sides[seq as usize];
+        for &(b, seq, face) in group.iter() {
             match edges.last_mut() {
-                Some(e) if e.a == v as u32 && e.b == b => {
+                Some((_, e)) if e.a == v as u32 && e.b == b => {
                     if e.faces[e.face_count.min(2) as usize - 1] != face {
                         if e.face_count < 2 {
                             e.faces[1] = face;
@@ -72,25 +79,22 @@ pub fn mesh_edges(mesh: &Mesh) -> Vec<MeshEdge> {
                         e.face_count += 1;
                     }
                 }
-                _ => edges.push(MeshEdge {
-                    a: v as u32,
-                    b,
-                    faces: [face, NO_FACE],
-                    face_count: 1,
-                }),
+                _ => edges.push((
+                    seq,
+                    MeshEdge {
+                        a: v as u32,
+                        b,
+                        faces: [face, NO_FACE],
+                        face_count: 1,
+                    },
+                )),
             }
-            edge_of_side[seq as usize] = (edges.len() - 1) as u32;
         }
     }
-    // List the edges in order of their first side.
-    let mut placed = vec![false; edges.len()];
-    let mut ordered = Vec::with_capacity(edges.len());
-    for &e in &edge_of_side {
-        if !std::mem::replace(&mut placed[e as usize], true) {
-            ordered.push(edges[e as usize]);
-        }
-    }
-    ordered
+    drop((bucket, start));
+    // In order of their first side (every side belongs to one edge: the keys are distinct).
+    edges.par_sort_unstable_by_key(|(seq, _)| *seq);
+    edges.into_iter().map(|(_, e)| e).collect()
 }
 
 /// The edges to draw under `selection`. `front[f]` tells whether face `f` faces the viewer
