@@ -80,13 +80,6 @@ impl ScreenScene {
         self.known_hidden.extend(known_hidden);
     }
 
-    /// Room for `additional` more edges.
-    pub fn reserve_edges(&mut self, additional: usize) {
-        self.edges.reserve(additional);
-        self.edge_style.reserve(additional);
-        self.known_hidden.reserve(additional);
-    }
-
     /// Projects the world segment `a → b` (`project_segment`) and appends what is left of it.
     pub fn push_segment(&mut self, a: Point3, b: Point3, faces: [u32; 2], style: StyleId) {
         if let Some(e) = project_segment(&self.view, a, b, faces) {
