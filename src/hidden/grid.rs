@@ -32,7 +32,7 @@ const NOT_PLACED: u8 = u8::MAX;
 pub const SORTED_FROM: usize = 32;
 
 /// Triangles bucketed by cells, on levels of doubling cell size.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Grid {
     origin: Point2,
     /// Most cells a side a triangle's box spans on its level: [`MAX_SPAN`], or 1 for more than
@@ -43,7 +43,7 @@ pub struct Grid {
 
 /// One level: `nx × ny` square cells of side `cell`, stored compactly (prefix sums of the counts
 /// and one flat index array; 32-bit offsets, as compact as the flat grid's).
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 struct Level {
     cell: f64,
     nx: usize,
@@ -73,6 +73,85 @@ impl Level {
         let (x0, y0) = self.cell_of(origin, lo);
         let (x1, y1) = self.cell_of(origin, hi);
         (x0, y0, x1, y1)
+    }
+
+    /// Lists the triangles `placed` on this level (`level`) in its cells: a counting pass, then
+    /// the fill, each in bands of rows in parallel — a band reads every placed triangle in order
+    /// and writes only its own cells, so each cell lists its triangles in index order whatever
+    /// the thread count; crowded cells are then ordered nearest first (ties by index).
+    fn fill(&mut self, level: u8, placed: &[(u8, [u16; 4])], triangles: &[PreparedTriangle]) {
+        let nx = self.nx;
+        let band_rows = self.ny.div_ceil(rayon::current_num_threads()).max(1);
+        // The rows of band `band`, and the cells of a placed triangle within them.
+        let rows = |band: usize| band * band_rows..((band + 1) * band_rows).min(self.ny);
+        let cells_in = |rows: &std::ops::Range<usize>, cells: [u16; 4]| {
+            let [x0, y0, x1, y1] = cells.map(usize::from);
+            (x0, x1, y0.max(rows.start)..(y1 + 1).min(rows.end))
+        };
+        let on_this_level = || placed.iter().enumerate().filter(|p| p.1 .0 == level);
+        let mut counts = vec![0u32; nx * self.ny];
+        counts
+            .par_chunks_mut(band_rows * nx)
+            .enumerate()
+            .for_each(|(band, counts)| {
+                let rows = rows(band);
+                for (_, &(_, cells)) in on_this_level() {
+                    let (x0, x1, ys) = cells_in(&rows, cells);
+                    for y in ys {
+                        let row = (y - rows.start) * nx;
+                        counts[row + x0..=row + x1].iter_mut().for_each(|c| *c += 1);
+                    }
+                }
+            });
+        self.start = Vec::with_capacity(counts.len() + 1);
+        let mut acc = 0u32;
+        for &c in &counts {
+            self.start.push(acc);
+            acc += c;
+        }
+        self.start.push(acc);
+        drop(counts);
+        self.items = vec![0; acc as usize];
+        // The items split at band borders: each band owns its part.
+        let start = &self.start;
+        let mut parts = Vec::new();
+        let mut rest = &mut self.items[..];
+        for band in 0..self.ny.div_ceil(band_rows) {
+            let r = rows(band);
+            let len = (start[r.end * nx] - start[r.start * nx]) as usize;
+            let (part, tail) = rest.split_at_mut(len);
+            parts.push((band, part));
+            rest = tail;
+        }
+        parts.into_par_iter().for_each(|(band, items)| {
+            let rows = rows(band);
+            let base = start[rows.start * nx];
+            let mut cursor: Vec<u32> = start[rows.start * nx..rows.end * nx]
+                .iter()
+                .map(|s| s - base)
+                .collect();
+            for (id, &(_, cells)) in on_this_level() {
+                let (x0, x1, ys) = cells_in(&rows, cells);
+                for y in ys {
+                    let row = (y - rows.start) * nx;
+                    for slot in &mut cursor[row + x0..=row + x1] {
+                        items[*slot as usize] = id as u32;
+                        *slot += 1;
+                    }
+                }
+            }
+            for cell in rows.start * nx..rows.end * nx {
+                let cell_items =
+                    &mut items[(start[cell] - base) as usize..(start[cell + 1] - base) as usize];
+                if cell_items.len() > SORTED_FROM {
+                    cell_items.sort_unstable_by(|&a, &b| {
+                        depth_key(&triangles[a as usize])
+                            .total_cmp(&depth_key(&triangles[b as usize]))
+                            .then(a.cmp(&b))
+                    });
+                }
+            }
+        });
     }
 
     fn cell_items(&self, cell: usize) -> &[u32] {
@@ -143,12 +222,8 @@ impl Grid {
             span,
             levels,
         };
-        // Counting pass, then fill (two passes keep it compact; each triangle is placed once, its
-        // level and cells kept for the fill). At most `span²` entries a triangle and at most
-        // `u32::MAX` triangles, so the counts fit `u32`.
-        let mut counts: Vec<Vec<u32>> = grid.levels.iter().map(|l| vec![0; l.nx * l.ny]).collect();
-        // Where each triangle goes is found in parallel (in triangle order); the counts then
-        // run in order.
+        // Where each triangle goes is found in parallel (in triangle order). At most `span²`
+        // entries a triangle and at most `u32::MAX` triangles, so the counts fit `u32`.
         let placed: Vec<(u8, [u16; 4])> = triangles
             .par_iter()
             .map(|t| {
@@ -159,63 +234,16 @@ impl Grid {
                 (level as u8, [x0, y0, x1, y1].map(|c| c as u16))
             })
             .collect();
-        for &(level, cells) in placed.iter().filter(|p| p.0 != NOT_PLACED) {
-            let [x0, y0, x1, y1] = cells.map(usize::from);
-            let level = usize::from(level);
-            let nx = grid.levels[level].nx;
-            let counts = &mut counts[level];
-            for y in y0..=y1 {
-                for c in &mut counts[y * nx + x0..=y * nx + x1] {
-                    *c += 1;
-                }
-            }
+        let mut on_level = vec![0usize; grid.levels.len()];
+        for &(level, _) in placed.iter().filter(|p| p.0 != NOT_PLACED) {
+            on_level[usize::from(level)] += 1;
         }
-        for (level, counts) in grid.levels.iter_mut().zip(&mut counts) {
-            level.start = Vec::with_capacity(counts.len() + 1);
-            let mut acc = 0u32;
-            for c in counts.iter_mut() {
-                level.start.push(acc);
-                acc += *c;
-                // The count becomes the cell's fill cursor.
-                *c = acc - *c;
-            }
-            level.start.push(acc);
-            level.items = vec![0; acc as usize];
-        }
-        let mut fill = counts;
-        for (id, &(level, cells)) in placed.iter().enumerate().filter(|p| p.1 .0 != NOT_PLACED) {
-            let [x0, y0, x1, y1] = cells.map(usize::from);
-            let level = usize::from(level);
-            let l = &mut grid.levels[level];
-            let fill = &mut fill[level];
-            for y in y0..=y1 {
-                for slot in &mut fill[y * l.nx + x0..=y * l.nx + x1] {
-                    l.items[*slot as usize] = id as u32;
-                    *slot += 1;
-                }
+        for (index, level) in grid.levels.iter_mut().enumerate() {
+            if on_level[index] > 0 {
+                level.fill(index as u8, &placed, triangles);
             }
         }
         drop(placed);
-        // Nearest first within each crowded cell (ties by index); a cell of a few triangles is
-        // cheaper to walk whole than to sort. The keys sit in one flat array (sequential reads).
-        let crowded = grid.levels.iter().any(|l| {
-            (0..l.nx * l.ny).any(|c| (l.start[c + 1] - l.start[c]) as usize > SORTED_FROM)
-        });
-        if crowded {
-            let keys: Vec<f64> = triangles.iter().map(depth_key).collect();
-            for l in &mut grid.levels {
-                for cell in 0..l.nx * l.ny {
-                    let items = &mut l.items[l.start[cell] as usize..l.start[cell + 1] as usize];
-                    if items.len() > SORTED_FROM {
-                        items.sort_unstable_by(|&a, &b| {
-                            keys[a as usize]
-                                .total_cmp(&keys[b as usize])
-                                .then(a.cmp(&b))
-                        });
-                    }
-                }
-            }
-        }
         // Queries visit only the levels that hold triangles.
         grid.levels.retain(|l| !l.items.is_empty());
         grid
@@ -375,6 +403,29 @@ mod tests {
         once.dedup();
         assert_eq!(once.len(), boxed.len(), "each triangle once: {boxed:?}");
         assert!(boxed.contains(&0) && boxed.contains(&10_000), "{boxed:?}");
+    }
+
+    #[test]
+    fn the_grid_is_the_same_for_any_thread_count() {
+        // Small triangles over a square, some big ones, and a crowded stack (sorted cells).
+        let mut triangles: Vec<_> = (0..3000)
+            .map(|i| {
+                let (x, y) = ((i % 60) as f64 * 1.7, (i / 60) as f64 * 1.3);
+                triangle(x, y, 2.5, (i % 7) as f64, i)
+            })
+            .collect();
+        triangles.extend((0..50).map(|i| triangle(10.0, 10.0, 40.0, 60.0 - i as f64, 5000 + i)));
+        let with = |threads: usize| {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            pool.install(|| Grid::new(&triangles))
+        };
+        let one = with(1);
+        assert!(one.levels.len() > 1);
+        assert_eq!(with(2), one);
+        assert_eq!(with(5), one);
     }
 
     #[test]
