@@ -152,13 +152,15 @@ pub fn parse_geo(text: &str, source: &Path, limits: &GeoLimits) -> Result<Mesh> 
             Ok(faces)
         })
         .collect();
-    let mut faces = Faces::with_capacity(ne.min(content), 0);
-    let mut read = 0;
-    for part in parts {
-        let part = part?;
-        faces.extend(&part);
-        read += part.len();
+    let parts: Vec<Faces> = parts.into_iter().collect::<Result<_>>()?;
+    let mut faces = Faces::with_capacity(
+        parts.iter().map(Faces::len).sum(),
+        parts.iter().map(|p| p.indices().len()).sum(),
+    );
+    for part in &parts {
+        faces.extend(part);
     }
+    let read = faces.len();
     let faces_given = content.saturating_sub(np).min(ne);
     if faces_given < ne {
         return Err(Error::parse(

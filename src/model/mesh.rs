@@ -60,10 +60,16 @@ impl Faces {
     }
 
     /// Appends every face of `other`, in order.
+    ///
+    /// # Panics
+    /// When the total number of indices passes `u32::MAX`.
     pub fn extend(&mut self, other: &Faces) {
-        for face in other.iter() {
-            self.push(face);
-        }
+        let base = u32::try_from(self.indices.len()).expect("fewer than 2^32 face indices");
+        u32::try_from(self.indices.len() + other.indices.len())
+            .expect("fewer than 2^32 face indices");
+        self.indices.extend_from_slice(&other.indices);
+        self.starts
+            .extend(other.starts.iter().skip(1).map(|&end| base + end));
     }
 
     /// How many faces.
