@@ -7,6 +7,13 @@
 //! 15.5k page faults before, fewer after). The heap keeps what it got instead: big blocks
 //! come from the main heap, which is not trimmed. Memory use at the peak
 //! is unchanged; it is just not returned before the process ends.
+//!
+//! All threads share that one heap (one arena): memory that one thread frees — the projected
+//! triangles the main thread drops once the splitter has its own copy — serves what the worker
+//! threads allocate next, instead of each worker's own arena taking fresh pages. On the
+//! 100k-triangle render the peak falls from 51 MiB to 42–50 MiB (by which thread frees first)
+//! at the same speed; the locks a shared arena takes cost nothing measurable at two threads
+//! (the render and the plotter stage were timed both ways).
 
 /// Sets the thresholds (no effect outside glibc).
 pub fn tune() {
@@ -17,5 +24,6 @@ pub fn tune() {
         const GIB: libc::c_int = 1 << 30;
         libc::mallopt(libc::M_MMAP_THRESHOLD, GIB);
         libc::mallopt(libc::M_TRIM_THRESHOLD, GIB);
+        libc::mallopt(libc::M_ARENA_MAX, 1);
     }
 }
