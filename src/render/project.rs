@@ -60,10 +60,27 @@ pub fn project_scene(scene: &Scene, options: &RenderOptions) -> Result<ScreenSce
             .par_iter()
             .map(|&p| view.to_view(p))
             .collect();
-        if model.hides && occluders_needed {
+        let face_count = mesh.faces().len();
+        let face_indices = |f: usize| mesh.faces().get(f).unwrap_or_default();
+        // One triangle a face, none culled, none clipped (all triangles, nothing culled, every
+        // vertex in front of the near plane): written straight into the list, in parallel.
+        let one_each = || {
+            !skip_back
+                && mesh.faces().indices().len() == 3 * face_count
+                && in_view.par_iter().all(|&v| view.in_front(v))
+        };
+        if model.hides && occluders_needed && one_each() {
+            out.triangles
+                .par_extend((0..face_count).into_par_iter().map(|f| {
+                    let corner =
+                        |k: usize| view.view_to_screen(in_view[face_indices(f)[k] as usize]);
+                    ScreenTriangle {
+                        v: [corner(0), corner(1), corner(2)],
+                        face: face_base + f as u32,
+                    }
+                }));
+        } else if model.hides && occluders_needed {
             // Chunks of faces in parallel, concatenated in face order: deterministic.
-            let face_count = mesh.faces().len();
-            let face_indices = |f: usize| mesh.faces().get(f).unwrap_or_default();
             let chunks: Vec<Vec<ScreenTriangle>> = (0..face_count.div_ceil(CHUNK))
                 .into_par_iter()
                 .map_init(Vec::new, |pts, c| {
