@@ -210,7 +210,21 @@ fn degenerate_polygon(face: &[u32], p: &[Point3]) -> Option<&'static str> {
 
 /// Whether every edge is shared by exactly two faces that run through it in opposite
 /// directions: a closed, consistently oriented surface (back faces may then be culled).
-pub fn is_closed<'a>(faces: impl IntoIterator<Item = &'a [u32]>) -> bool {
+pub fn is_closed<'a>(faces: impl IntoIterator<Item = &'a [u32]> + Clone) -> bool {
+    // A closed surface's directed sides are their own reverses, as a set: a sum over the sides
+    // then equals the same sum over their reverses. Most open surfaces fail that at once, in one
+    // read of the faces; the exact test below decides the rest.
+    let (mut forward, mut reverse) = (0u64, 0u64);
+    for f in faces.clone() {
+        for k in 0..f.len() {
+            let (a, b) = (u64::from(f[k]), u64::from(f[(k + 1) % f.len()]));
+            forward = forward.wrapping_add(mix(a | b << 32));
+            reverse = reverse.wrapping_add(mix(b | a << 32));
+        }
+    }
+    if forward != reverse {
+        return false;
+    }
     // The directed sides, bucketed by their start vertex (a counting sort: linear time); the
     // surface is closed when no directed side repeats and every side's reverse is present.
     let faces = faces.into_iter();
@@ -251,6 +265,13 @@ pub fn is_closed<'a>(faces: impl IntoIterator<Item = &'a [u32]>) -> bool {
     sides
         .iter()
         .all(|&(a, b)| ends[bucket(b)].binary_search(&a).is_ok())
+}
+
+/// A 64-bit mix of `x` (the finaliser of SplitMix64): nearby keys give unrelated values.
+fn mix(x: u64) -> u64 {
+    let x = (x ^ (x >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    let x = (x ^ (x >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    x ^ (x >> 31)
 }
 
 #[cfg(test)]
@@ -398,5 +419,18 @@ mod tests {
         let mut flipped = tetra.clone();
         flipped[0].reverse();
         assert!(!is_closed(flipped.iter().map(Vec::as_slice)));
+        // Two copies of a closed surface: the sides are still their own reverses as a multiset
+        // (the quick sum agrees), but every side comes twice, so the exact test says no.
+        let twice: Vec<Vec<u32>> = tetra.iter().chain(&tetra).cloned().collect();
+        assert!(!is_closed(twice.iter().map(Vec::as_slice)));
+        // A face and its reverse close; a face twice does not.
+        assert!(
+            is_closed([&[0u32, 1, 2][..], &[0, 2, 1][..]]),
+            "a two-sided triangle"
+        );
+        assert!(
+            !is_closed([&[0u32, 1, 2][..], &[1, 2, 0][..]]),
+            "one triangle twice"
+        );
     }
 }
