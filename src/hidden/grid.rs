@@ -3,7 +3,7 @@
 //! Level 0 is sized from the data (about two cells per triangle over the triangles' screen
 //! bounding box, at most 4096 cells a side); every level above has cells twice as wide, up to a
 //! single cell covering everything. A triangle is stored once, at the finest level where its
-//! bounding box spans at most four cells each way, so it has at most sixteen entries whatever its
+//! bounding box spans at most eight cells each way, so it has at most 64 entries whatever its
 //! size and however many triangles overlap it: memory is linear in the number of triangles (a flat
 //! grid stores a big triangle in every cell its box covers — quadratic for stacked or identical
 //! triangles). Within a crowded cell the triangles are ordered nearest first (smallest depth, then
@@ -75,20 +75,24 @@ impl Level {
         (x0, y0, x1, y1)
     }
 
-    /// Lists the triangles `placed` on this level (`level`) in its cells: a counting pass, then
-    /// the fill, each in bands of rows in parallel — a band reads every placed triangle in order
-    /// and writes only its own cells, so each cell lists its triangles in index order whatever
-    /// the thread count; crowded cells are then ordered nearest first (ties by index).
-    fn fill(&mut self, level: u8, placed: &[(u8, [u16; 4])], triangles: &[PreparedTriangle]) {
+    /// Lists the triangles `ids` (in increasing order, the ones `placed` on this level) in its
+    /// cells: a counting pass, then the fill, each in bands of rows in parallel — a band reads
+    /// every one of the level's triangles in order and writes only its own cells, so each cell
+    /// lists its triangles in index order whatever the thread count; crowded cells are then
+    /// ordered nearest first (ties by index).
+    fn fill(&mut self, ids: &[u32], placed: &[(u8, [u16; 4])], triangles: &[PreparedTriangle]) {
+        /// Most bands of a level (each reads all of the level's triangles).
+        const MAX_BANDS: usize = 8;
         let nx = self.nx;
-        let band_rows = self.ny.div_ceil(rayon::current_num_threads()).max(1);
+        let bands = rayon::current_num_threads().clamp(1, MAX_BANDS);
+        let band_rows = self.ny.div_ceil(bands).max(1);
         // The rows of band `band`, and the cells of a placed triangle within them.
         let rows = |band: usize| band * band_rows..((band + 1) * band_rows).min(self.ny);
         let cells_in = |rows: &std::ops::Range<usize>, cells: [u16; 4]| {
             let [x0, y0, x1, y1] = cells.map(usize::from);
             (x0, x1, y0.max(rows.start)..(y1 + 1).min(rows.end))
         };
-        let on_this_level = || placed.iter().enumerate().filter(|p| p.1 .0 == level);
+        let on_this_level = || ids.iter().map(|&id| (id as usize, &placed[id as usize]));
         let mut counts = vec![0u32; nx * self.ny];
         counts
             .par_chunks_mut(band_rows * nx)
@@ -186,7 +190,10 @@ impl Grid {
             hi = Point2::ONE;
         }
         let size = (hi - lo).max(Point2::splat(1e-300));
-        let target = (2 * triangles.len()).max(1) as f64;
+        // Sized by the triangles that are placed (not the empty ones: the grid of a scene does
+        // not depend on how many of its triangles are seen edge-on).
+        let placeable = triangles.iter().filter(|t| !t.is_empty()).count();
+        let target = (2 * placeable).max(1) as f64;
         let mut cell = (size.x * size.y / target).sqrt();
         if cell.is_nan() || cell <= 0.0 || !cell.is_finite() {
             cell = size.x.max(size.y);
@@ -212,7 +219,7 @@ impl Grid {
             };
             levels.push(next);
         }
-        let span = if triangles.len() <= MAX_SPANNED_TRIANGLES {
+        let span = if placeable <= MAX_SPANNED_TRIANGLES {
             MAX_SPAN
         } else {
             1
@@ -234,13 +241,16 @@ impl Grid {
                 (level as u8, [x0, y0, x1, y1].map(|c| c as u16))
             })
             .collect();
-        let mut on_level = vec![0usize; grid.levels.len()];
-        for &(level, _) in placed.iter().filter(|p| p.0 != NOT_PLACED) {
-            on_level[usize::from(level)] += 1;
+        // Each level's triangles, in index order.
+        let mut on_level: Vec<Vec<u32>> = vec![Vec::new(); grid.levels.len()];
+        for (id, &(level, _)) in placed.iter().enumerate() {
+            if level != NOT_PLACED {
+                on_level[usize::from(level)].push(id as u32);
+            }
         }
-        for (index, level) in grid.levels.iter_mut().enumerate() {
-            if on_level[index] > 0 {
-                level.fill(index as u8, &placed, triangles);
+        for (level, ids) in grid.levels.iter_mut().zip(&on_level) {
+            if !ids.is_empty() {
+                level.fill(ids, &placed, triangles);
             }
         }
         drop(placed);
@@ -403,6 +413,31 @@ mod tests {
         once.dedup();
         assert_eq!(once.len(), boxed.len(), "each triangle once: {boxed:?}");
         assert!(boxed.contains(&0) && boxed.contains(&10_000), "{boxed:?}");
+    }
+
+    #[test]
+    fn triangles_seen_edge_on_do_not_change_the_grid() {
+        let real: Vec<_> = (0..2000)
+            .map(|i| triangle((i % 50) as f64 * 2.0, (i / 50) as f64 * 2.0, 3.0, 1.0, i))
+            .collect();
+        // The same triangles with as many empty placeholders between them.
+        let with_empties: Vec<_> = real
+            .iter()
+            .flat_map(|t| [*t, PreparedTriangle::EMPTY])
+            .collect();
+        let (a, b) = (Grid::new(&real), Grid::new(&with_empties));
+        let shape = |g: &Grid| {
+            g.levels
+                .iter()
+                .map(|l| (l.cell, l.nx, l.ny, l.start.clone()))
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(shape(&a), shape(&b));
+        // The ids are the placeholders' neighbours' (doubled), in the same cells.
+        for (la, lb) in a.levels.iter().zip(&b.levels) {
+            let doubled: Vec<u32> = la.items.iter().map(|&id| 2 * id).collect();
+            assert_eq!(doubled, lb.items);
+        }
     }
 
     #[test]

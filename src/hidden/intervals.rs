@@ -4,7 +4,7 @@
 //! allocation each and three words of header, more than the pieces themselves. Here every
 //! piece sits in one array and each edge keeps the range of its own.
 
-use std::ops::{Index, Range};
+use std::ops::Index;
 
 /// For each edge, its visible intervals `(t0, t1)` in `[0, 1]` (`t` from 0 at the edge's start
 /// to 1 at its end), in increasing order.
@@ -84,15 +84,6 @@ impl Intervals {
             .extend(other.spans.iter().map(|&(s, e)| (s + shift, e + shift)));
     }
 
-    /// The edges of `range` taken out, in order, as a new list.
-    pub fn slice(&self, range: Range<usize>) -> Intervals {
-        let mut out = Intervals::with_capacity(range.len());
-        for k in range {
-            out.push(self.of(k));
-        }
-        out
-    }
-
     /// One vector per edge.
     pub fn to_vecs(&self) -> Vec<Vec<(f64, f64)>> {
         self.iter().map(<[_]>::to_vec).collect()
@@ -152,6 +143,5 @@ mod tests {
             ]
         );
         assert_eq!(Intervals::from(v.to_vecs()).to_vecs(), v.to_vecs());
-        assert_eq!(v.slice(2..4).to_vecs(), vec![vec![], vec![(0.0, 1.0)]]);
     }
 }

@@ -2,8 +2,8 @@
 //!
 //! Occluders are the models' triangles; drawn lines are edges chosen separately (all polygon
 //! edges, or feature edges — see [`crate::render`]). [`split_edges`] cuts every drawn edge into
-//! the pieces no triangle hides, exactly (see `splitter` for the geometry). A uniform grid over
-//! the projected triangles (`grid`) keeps the work near-linear; edges are processed in parallel
+//! the pieces no triangle hides, exactly (see `splitter` for the geometry). A multi-level grid
+//! over the projected triangles (`grid`) keeps the work near-linear; edges are processed in parallel
 //! with rayon, and the result is collected in edge order, so the output is identical whatever the
 //! number of threads.
 

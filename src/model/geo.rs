@@ -153,12 +153,19 @@ pub fn parse_geo(text: &str, source: &Path, limits: &GeoLimits) -> Result<Mesh> 
         })
         .collect();
     let parts: Vec<Faces> = parts.into_iter().collect::<Result<_>>()?;
-    let mut faces = Faces::with_capacity(
-        parts.iter().map(Faces::len).sum(),
-        parts.iter().map(|p| p.indices().len()).sum(),
-    );
-    for part in &parts {
-        faces.extend(part);
+    let indices: usize = parts.iter().map(|p| p.indices().len()).sum();
+    if u32::try_from(indices).is_err() {
+        return Err(Error::parse(
+            at(last_line()),
+            format!(
+                "the faces have {indices} vertex indices in all; at most {} fit",
+                u32::MAX
+            ),
+        ));
+    }
+    let mut faces = Faces::with_capacity(parts.iter().map(Faces::len).sum(), indices);
+    for part in parts {
+        faces.extend(&part);
     }
     let read = faces.len();
     let faces_given = content.saturating_sub(np).min(ne);

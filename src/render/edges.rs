@@ -22,10 +22,10 @@ pub struct MeshEdge {
 /// Every polygon edge once, with its faces, in order of first appearance. Vertices at the same
 /// position count as one (duplicated vertices neither double an edge nor break adjacency).
 ///
-/// Linear time but for small sorts, and no hash map: the faces' sides are bucketed by their
-/// lower vertex (a counting sort, reading the faces twice rather than keeping a list of sides),
-/// each small bucket is sorted into edges that remember their first side, and the edges are then
-/// put in order of that side. Nothing depends on the thread count.
+/// No hash map: the faces' sides are bucketed by their lower vertex (a counting sort, reading the
+/// faces twice rather than keeping a list of sides), each small bucket is sorted into edges that
+/// remember their first side, and the edges are then put in order of that side by one parallel
+/// sort (`E log E` for `E` edges; the rest is linear). Nothing depends on the thread count.
 pub fn mesh_edges(mesh: &Mesh) -> Vec<MeshEdge> {
     let canonical = mesh.canonical_vertices();
     let vertex_count = mesh.vertices().len();

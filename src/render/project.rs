@@ -17,8 +17,8 @@ use rayon::prelude::*;
 /// Faces per parallel chunk when building occluders.
 const CHUNK: usize = 4096;
 
-/// What became of a drawn edge: drawn, drawn but known hidden (between two back faces), or
-/// left out.
+// What became of a drawn edge: drawn, drawn but known hidden (between two back faces), or left
+// out.
 const SHOWN: u8 = 0;
 const BACK: u8 = 1;
 const DROPPED: u8 = 2;

@@ -78,6 +78,7 @@ impl ScreenScene {
         }
         self.edge_style.extend(std::iter::repeat_n(style, n));
         self.known_hidden.extend(known_hidden);
+        debug_assert_eq!(self.known_hidden.len(), self.edges.len());
     }
 
     /// Projects the world segment `a → b` (`project_segment`) and appends what is left of it.

@@ -84,7 +84,16 @@ pub fn world_models<'a>(
         .iter()
         .map(|model| {
             let to_world = model.transform.then(rotation);
-            let mesh = if to_world == Transform3::IDENTITY {
+            // The identity leaves every coordinate as it is, but for a −0, which it turns into
+            // +0: the mesh is borrowed only when it has none, so the result is the same.
+            let negative_zero = |v: &Point3| {
+                v.to_array()
+                    .iter()
+                    .any(|c| *c == 0.0 && c.is_sign_negative())
+            };
+            let mesh = if to_world == Transform3::IDENTITY
+                && !model.mesh.vertices().iter().any(negative_zero)
+            {
                 Cow::Borrowed(&model.mesh)
             } else {
                 Cow::Owned(model.mesh.transformed(&to_world))

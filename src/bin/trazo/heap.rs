@@ -15,7 +15,7 @@
 //! at the same speed; the locks a shared arena takes cost nothing measurable at two threads
 //! (the render and the plotter stage were timed both ways).
 
-/// Sets the thresholds (no effect outside glibc).
+/// Sets the thresholds and the one arena (no effect outside glibc).
 pub fn tune() {
     #[cfg(all(target_os = "linux", target_env = "gnu"))]
     // SAFETY: mallopt only changes the allocator's parameters; it is called before any thread
