@@ -8,6 +8,29 @@ use std::ops::Index;
 
 /// For each edge, its visible intervals `(t0, t1)` in `[0, 1]` (`t` from 0 at the edge's start
 /// to 1 at its end), in increasing order.
+///
+/// ```
+/// use trazo::geom::Point3;
+/// use trazo::hidden::{scene_tolerance, split_edges, ScreenEdge, ScreenTriangle, NO_FACE};
+///
+/// // A square in front (depth 0) hides the middle of an edge behind it (depth 1).
+/// let p = |x: f64, y: f64| Point3::new(x, y, 0.0);
+/// let square = [
+///     ScreenTriangle { v: [p(1.0, -1.0), p(2.0, -1.0), p(2.0, 1.0)], face: 0 },
+///     ScreenTriangle { v: [p(1.0, -1.0), p(2.0, 1.0), p(1.0, 1.0)], face: 0 },
+/// ];
+/// let edge = ScreenEdge {
+///     a: Point3::new(0.0, 0.0, 1.0),
+///     b: Point3::new(3.0, 0.0, 1.0),
+///     faces: [NO_FACE; 2],
+/// };
+/// let tol = scene_tolerance(&[edge], &square);
+/// let visible = split_edges(&[edge], &square, &tol);
+/// assert_eq!(visible.len(), 1);
+/// let pieces = visible.of(0);
+/// assert_eq!(pieces.len(), 2);
+/// assert!((pieces[0].1 - 1.0 / 3.0).abs() < 1e-12 && (pieces[1].0 - 2.0 / 3.0).abs() < 1e-12);
+/// ```
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Intervals {
     /// Per edge, where its pieces lie in `pieces`.
