@@ -118,3 +118,33 @@ pub fn front_facing(mesh: &Mesh, view: &View) -> Vec<bool> {
         })
         .collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{unit_cube, Winding};
+
+    #[test]
+    fn the_mesh_is_borrowed_only_when_nothing_would_change() {
+        let options = RenderOptions::default();
+        let cube = Scene::new().with_model(Model::new("cube", unit_cube()));
+        let (_, _, models) = world_models(&cube, &options).unwrap();
+        assert!(
+            matches!(models[0].mesh, Cow::Borrowed(_)),
+            "identity: borrowed"
+        );
+        // A −0 coordinate: the transform makes it +0, as before the mesh was borrowed.
+        let v = vec![Point3::new(-0.0, 0.0, 0.0), Point3::X, Point3::Y];
+        let mesh = Mesh::new(v, vec![vec![0, 1, 2]], Winding::CounterClockwise).unwrap();
+        let scene = Scene::new().with_model(Model::new("t", mesh));
+        let (_, _, models) = world_models(&scene, &options).unwrap();
+        assert!(matches!(models[0].mesh, Cow::Owned(_)));
+        assert!(models[0].mesh.vertices()[0].x.is_sign_positive());
+        let turned = options.with_rotation([0.0, 0.0, 90.0]);
+        let (_, _, models) = world_models(&cube, &turned).unwrap();
+        assert!(
+            matches!(models[0].mesh, Cow::Owned(_)),
+            "a rotation: a copy"
+        );
+    }
+}
