@@ -2,6 +2,7 @@
 //! output (`-o` patterns, multi-page PDF, `set terminal`/`set output`), and bad input.
 
 mod common;
+use common::gnuplot_words::is_plot_word;
 
 use std::io::Write;
 use std::path::Path;
@@ -245,15 +246,6 @@ fn errors_name_file_line_and_command_and_keep_earlier_pages() {
     let out = trazo(&dir, &["self.gp"]);
     assert!(!out.status.success());
     assert!(text(&out.stderr).contains("self.gp:1: load/call nested more than"));
-}
-
-/// Whether `word` is gnuplot's `plot`, `splot` or `replot` or one of the abbreviations gnuplot
-/// accepts for them (`p`, `sp`, `rep`, …).
-fn is_plot_word(word: &str) -> bool {
-    let abbreviates = |full: &str, shortest: usize| {
-        word.len() >= shortest && word.len() <= full.len() && full.starts_with(word)
-    };
-    abbreviates("plot", 1) || abbreviates("splot", 2) || abbreviates("replot", 3)
 }
 
 /// The pages a demo should make: one a plot command (gnuplot's abbreviations included:

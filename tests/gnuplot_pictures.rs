@@ -10,16 +10,8 @@ mod common;
 use std::path::Path;
 use std::process::Command;
 
+use common::gnuplot_words::is_plot_word;
 use common::pictures::{covered, inside, only_in, png_mask, Mask};
-
-/// Whether `word` is gnuplot's `plot`, `splot` or `replot` or an abbreviation gnuplot takes
-/// (`p`, `sp`, `rep`).
-fn is_plot_word(word: &str) -> bool {
-    let abbreviates = |full: &str, shortest: usize| {
-        word.len() >= shortest && word.len() <= full.len() && full.starts_with(word)
-    };
-    abbreviates("plot", 1) || abbreviates("splot", 2) || abbreviates("replot", 3)
-}
 
 /// `demo` with `set output "g-NN.svg"` before each plot command, for gnuplot's svg terminal (a
 /// whole `set multiplot` … `unset multiplot` is one page, as in trazo).

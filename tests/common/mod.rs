@@ -5,6 +5,7 @@
 
 #![allow(dead_code)]
 
+pub mod gnuplot_words;
 pub mod oracle;
 pub mod pictures;
 pub mod pty;
