@@ -9,7 +9,8 @@
 mod common;
 
 use common::svg_paths::{
-    self, distance, gnuplot_texts, paths, samples, share_near, text_ink_at, text_slack, Line,
+    self, assert_text_where_gnuplots, distance, gnuplot_texts, label_ink_px, paths, samples,
+    share_near, tspan_text, Line,
 };
 use std::path::Path;
 use std::process::Command;
@@ -487,25 +488,14 @@ fn three_d_tic_labels_stand_where_gnuplots_do() {
         let Some((g, t, dir)) = both(name, &format!("{settings}{surface}\n")) else {
             return;
         };
-        let px = 96.0 / 25.4;
-        let ink: Vec<(f64, f64)> = paths(&t, "label=\"labels\"")
-            .into_iter()
-            .flatten()
-            .map(|(x, y)| (x * px, y * px))
-            .collect();
+        let ink = label_ink_px(&t);
         let mut checked = 0;
         for (x, y, anchor, text) in gnuplot_texts(&g) {
             if text.trim().parse::<f64>().is_err() {
                 continue;
             }
-            let Some((reference, bottom)) = text_ink_at(&ink, (x, y), &anchor, &text) else {
-                panic!("{name} ({}): no label `{text}` at {x}, {y}", dir.display());
-            };
-            assert!(
-                (reference - x).abs() < text_slack(&anchor) && (bottom - y).abs() < 3.0,
-                "{name} ({}): `{text}` at {reference:.1}, {bottom:.1}; gnuplot's at {x}, {y} ({anchor})",
-                dir.display()
-            );
+            let what = format!("{name} ({})", dir.display());
+            assert_text_where_gnuplots(&what, &ink, (x, y), &anchor, &text);
             checked += 1;
         }
         eprintln!("{name}: {checked} tic labels where gnuplot's are");
@@ -569,12 +559,7 @@ fn turned_tic_labels_on_a_map_as_gnuplots() {
     let Some((g, t, dir)) = both("axes-map-rotate", script) else {
         return;
     };
-    let px = 96.0 / 25.4;
-    let ink: Vec<(f64, f64)> = paths(&t, "label=\"labels\"")
-        .into_iter()
-        .flatten()
-        .map(|(x, y)| (x * px, y * px))
-        .collect();
+    let ink = label_ink_px(&t);
     let mut checked = 0;
     for part in g.split("<g transform=\"translate(").skip(1) {
         let Some((xy, rest)) = part.split_once(") rotate(-90)") else {
@@ -608,12 +593,7 @@ fn turned_tic_labels_on_a_map_as_gnuplots() {
             "label centred at {centre:?}, gnuplot's at {cx}, {cy} ({})",
             dir.display()
         );
-        let text = rest
-            .split("<tspan")
-            .nth(1)
-            .and_then(|r| r.split_once('>'))
-            .and_then(|(_, r)| r.split('<').next())
-            .unwrap_or("");
+        let text = tspan_text(rest);
         if text.trim().len() >= 2 {
             // "-3" turned a quarter: its two glyphs stacked up.
             assert!(

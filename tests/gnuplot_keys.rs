@@ -6,7 +6,9 @@
 
 mod common;
 
-use common::svg_paths::{self, gnuplot_texts, paths, text_ink_at, text_slack, Line};
+use common::svg_paths::{
+    self, assert_text_where_gnuplots, gnuplot_texts, label_ink_px, paths, Line,
+};
 
 /// The horizontal two-point strokes of gnuplot's coloured paths (its key samples: a level's
 /// opens its path, a surface's closes it).
@@ -73,12 +75,7 @@ fn key_agrees(name: &str, settings: &str, key_left: f64) {
         );
     }
     assert_eq!(ours.len(), theirs.len(), "{name}: trazo's key samples");
-    let px = 96.0 / 25.4;
-    let ink: Vec<(f64, f64)> = paths(&t, "label=\"labels\"")
-        .into_iter()
-        .flatten()
-        .map(|(x, y)| (x * px, y * px))
-        .collect();
+    let ink = label_ink_px(&t);
     let mut checked = 0;
     for (x, y, anchor, text) in gnuplot_texts(&g) {
         if x < key_left || text.trim().is_empty() || text.starts_with("gnuplot") {
@@ -91,14 +88,8 @@ fn key_agrees(name: &str, settings: &str, key_left: f64) {
         } else {
             x
         };
-        let Some((reference, bottom)) = text_ink_at(&ink, (x, y), &anchor, &text) else {
-            panic!("{name} ({}): no text `{text}` at {x}, {y}", dir.display());
-        };
-        assert!(
-            (reference - x).abs() < text_slack(&anchor) && (bottom - y).abs() < 3.0,
-            "{name} ({}): `{text}` at {reference:.1}, {bottom:.1}; gnuplot's at {x}, {y} ({anchor})",
-            dir.display()
-        );
+        let what = format!("{name} ({})", dir.display());
+        assert_text_where_gnuplots(&what, &ink, (x, y), &anchor, &text);
         checked += 1;
     }
     assert!(checked >= 5, "{name}: {checked} key texts");
@@ -121,22 +112,29 @@ fn three_d_keys_stand_where_gnuplots_do() {
     key_agrees("key-left-bottom", "set key left bottom", 0.0);
 }
 
+/// Whether `l` is a closed five-point outline (a box).
+fn is_box(l: &Line) -> bool {
+    l.len() == 5 && l[0] == l[4]
+}
+
+/// The bounding box of `l`: left, right, top, bottom (px).
+fn box_of(l: &Line) -> [f64; 4] {
+    let xs = l.iter().map(|p| p.0);
+    let ys = l.iter().map(|p| p.1);
+    [
+        xs.clone().fold(f64::MAX, f64::min),
+        xs.fold(f64::MIN, f64::max),
+        ys.clone().fold(f64::MAX, f64::min),
+        ys.fold(f64::MIN, f64::max),
+    ]
+}
+
 /// The bounding box of a five-point closed outline right of `key_left` px, among `lines`.
 fn key_outline(lines: Vec<Line>, key_left: f64) -> Option<[f64; 4]> {
     lines
-        .into_iter()
-        .filter(|l| l.len() == 5 && l[0] == l[4] && l.iter().all(|p| p.0 > key_left))
-        .map(|l| {
-            let xs = l.iter().map(|p| p.0);
-            let ys = l.iter().map(|p| p.1);
-            [
-                xs.clone().fold(f64::MAX, f64::min),
-                xs.fold(f64::MIN, f64::max),
-                ys.clone().fold(f64::MAX, f64::min),
-                ys.fold(f64::MIN, f64::max),
-            ]
-        })
-        .next()
+        .iter()
+        .find(|l| is_box(l) && l.iter().all(|p| p.0 > key_left))
+        .map(box_of)
 }
 
 /// `set key box`: the box round gnuplot's 3D key (its width from the entries' characters,
@@ -177,17 +175,8 @@ fn three_d_key_box_stands_where_gnuplots_does() {
 fn largest_outline(lines: &[Line]) -> Option<[f64; 4]> {
     lines
         .iter()
-        .filter(|l| l.len() == 5 && l[0] == l[4])
-        .map(|l| {
-            let xs = l.iter().map(|p| p.0);
-            let ys = l.iter().map(|p| p.1);
-            [
-                xs.clone().fold(f64::MAX, f64::min),
-                xs.fold(f64::MIN, f64::max),
-                ys.clone().fold(f64::MAX, f64::min),
-                ys.fold(f64::MIN, f64::max),
-            ]
-        })
+        .filter(|l| is_box(l))
+        .map(box_of)
         .max_by(|a, b| ((a[1] - a[0]) * (a[3] - a[2])).total_cmp(&((b[1] - b[0]) * (b[3] - b[2]))))
 }
 

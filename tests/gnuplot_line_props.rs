@@ -160,15 +160,7 @@ fn line_properties_as_gnuplots() {
         return;
     }
     let dir = common::scratch("gp-line-props");
-    std::fs::write(dir.join("t.gp"), SCRIPT).unwrap();
-    let g = format!("set terminal svg size 600,480\nset output \"g.svg\"\n{SCRIPT}");
-    std::fs::write(dir.join("g.gp"), g).unwrap();
-    run(&dir, "gnuplot", &["g.gp"]);
-    run(
-        &dir,
-        env!("CARGO_BIN_EXE_trazo"),
-        &["gnuplot", "t.gp", "-o", "t.svg"],
-    );
+    draw_both(&dir, SCRIPT);
     common::check_svg(&dir.join("t.svg"));
     let read = |f: &str| std::fs::read_to_string(dir.join(f)).unwrap();
     let (theirs, scales) = gnuplot_strokes(&read("g.svg"));
@@ -244,6 +236,20 @@ fn widths_and_dashes_keep_their_own_pens() {
     assert_eq!(text.matches("LT2,").count(), 1, "one dashed layer");
 }
 
+/// `script` drawn in `dir` by gnuplot's svg terminal (`g.svg`, 600 × 480) and by trazo
+/// (`t.svg`).
+fn draw_both(dir: &Path, script: &str) {
+    std::fs::write(dir.join("t.gp"), script).unwrap();
+    let g = format!("set terminal svg size 600,480\nset output \"g.svg\"\n{script}");
+    std::fs::write(dir.join("g.gp"), g).unwrap();
+    run(dir, "gnuplot", &["g.gp"]);
+    run(
+        dir,
+        env!("CARGO_BIN_EXE_trazo"),
+        &["gnuplot", "t.gp", "-o", "t.svg"],
+    );
+}
+
 /// A surface's `lw` and `dt` on a 3D page as gnuplot's: its pen twice the surface's default
 /// width (gnuplot's `stroke-width` 2 against 1) and gnuplot's dash pattern at that width.
 #[test]
@@ -252,16 +258,7 @@ fn surface_line_properties_as_gnuplots() {
         return;
     }
     let dir = common::scratch("gp-surface-props");
-    let script = "splot x*y with linespoints lw 2 dt 3 ps 2\n";
-    std::fs::write(dir.join("t.gp"), script).unwrap();
-    let g = format!("set terminal svg size 600,480\nset output \"g.svg\"\n{script}");
-    std::fs::write(dir.join("g.gp"), g).unwrap();
-    run(&dir, "gnuplot", &["g.gp"]);
-    run(
-        &dir,
-        env!("CARGO_BIN_EXE_trazo"),
-        &["gnuplot", "t.gp", "-o", "t.svg"],
-    );
+    draw_both(&dir, "splot x*y with linespoints lw 2 dt 3 ps 2\n");
     let read = |f: &str| std::fs::read_to_string(dir.join(f)).unwrap();
     let g = read("g.svg");
     let theirs = numbers(

@@ -173,17 +173,51 @@ pub fn gnuplot_texts(svg: &str) -> Vec<(f64, f64, String, String)> {
             .nth(1)
             .and_then(|r| r.split('"').next())
             .unwrap_or("start");
-        let text = rest
-            .split("<tspan")
-            .nth(1)
-            .and_then(|r| r.split_once('>'))
-            .and_then(|(_, r)| r.split('<').next())
-            .unwrap_or("");
+        let text = tspan_text(rest);
         if let (Ok(x), Ok(y)) = (x.parse(), y.parse()) {
             out.push((x, y, anchor.to_string(), text.to_string()));
         }
     }
     out
+}
+
+/// The text of the first `<tspan>` in `svg` (gnuplot's svg terminal puts a label's text there);
+/// empty when there is none.
+pub fn tspan_text(svg: &str) -> &str {
+    svg.split("<tspan")
+        .nth(1)
+        .and_then(|r| r.split_once('>'))
+        .and_then(|(_, r)| r.split('<').next())
+        .unwrap_or("")
+}
+
+/// The points of trazo's stroke text (its `labels` layer) in px of gnuplot's 96 dpi page.
+pub fn label_ink_px(svg: &str) -> Vec<(f64, f64)> {
+    let px = 96.0 / 25.4;
+    paths(svg, "label=\"labels\"")
+        .into_iter()
+        .flatten()
+        .map(|(x, y)| (x * px, y * px))
+        .collect()
+}
+
+/// Asserts that trazo's ink stands where gnuplot anchors `text` at `(x, y)`: the ink's edge or
+/// centre (as `anchor`) within [`text_slack`] and its bottom within 3 px of the baseline.
+/// `what` names the page in the messages.
+pub fn assert_text_where_gnuplots(
+    what: &str,
+    ink: &[(f64, f64)],
+    (x, y): (f64, f64),
+    anchor: &str,
+    text: &str,
+) {
+    let Some((reference, bottom)) = text_ink_at(ink, (x, y), anchor, text) else {
+        panic!("{what}: no text `{text}` at {x}, {y}");
+    };
+    assert!(
+        (reference - x).abs() < text_slack(anchor) && (bottom - y).abs() < 3.0,
+        "{what}: `{text}` at {reference:.1}, {bottom:.1}; gnuplot's at {x}, {y} ({anchor})"
+    );
 }
 
 /// Where trazo's stroke text stands at a text gnuplot anchors at `(x, y)` (`anchor` start,
