@@ -11,14 +11,7 @@ use std::borrow::Cow;
 /// The visible pieces of every edge of a screen scene as parameter intervals (edges known to be
 /// hidden get none), in edge order.
 pub fn split_screen(screen: &ScreenScene, progress: &(dyn Fn(usize, usize) + Sync)) -> Intervals {
-    let tol = hidden::scene_tolerance(&screen.edges, &screen.triangles);
-    hidden::split_edges_except(
-        &screen.edges,
-        &screen.known_hidden,
-        Cow::Borrowed(&screen.triangles),
-        &tol,
-        progress,
-    )
+    split(screen, Cow::Borrowed(&screen.triangles), progress)
 }
 
 /// [`split_screen`] that frees the occluding triangles once the splitter has its own copy of
@@ -27,11 +20,21 @@ pub(crate) fn split_screen_freeing_triangles(
     screen: &mut ScreenScene,
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Intervals {
-    let tol = hidden::scene_tolerance(&screen.edges, &screen.triangles);
+    let triangles = std::mem::take(&mut screen.triangles);
+    split(screen, Cow::Owned(triangles), progress)
+}
+
+/// The split of `screen`'s edges by `triangles` (its own, borrowed or taken).
+fn split(
+    screen: &ScreenScene,
+    triangles: Cow<[hidden::ScreenTriangle]>,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Intervals {
+    let tol = hidden::scene_tolerance(&screen.edges, &triangles);
     hidden::split_edges_except(
         &screen.edges,
         &screen.known_hidden,
-        Cow::Owned(std::mem::take(&mut screen.triangles)),
+        triangles,
         &tol,
         progress,
     )
