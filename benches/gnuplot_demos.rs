@@ -55,10 +55,11 @@ fn main() {
     );
     for demo in DEMOS {
         let start = Instant::now();
-        let mut session = Session::new(SessionOptions {
-            output: Some(format!("t-{demo}-%02d.svg").into()),
-            capture: true,
-        });
+        let mut session = Session::new(
+            SessionOptions::default()
+                .with_output(Some(format!("t-{demo}-%02d.svg").into()))
+                .with_capture(true),
+        );
         let result = session.run_file(Path::new(&format!("{demo}.dem")));
         let finished = session.finish();
         let t = start.elapsed().as_secs_f64();

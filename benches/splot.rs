@@ -30,17 +30,15 @@ fn main() -> trazo::Result<()> {
         let t1 = Instant::now();
         let grid = SurfaceGrid::function(|x, y| f.eval(&[x, y]), (-3.0, 3.0), (-3.0, 3.0), n, n)?;
         let t2 = Instant::now();
-        let options = SplotOptions {
-            view: GnuplotView {
+        let options = SplotOptions::default()
+            .with_view(GnuplotView {
                 rot_x: 70.0,
                 rot_z: 45.0,
                 ..Default::default()
-            },
-            hidden3d: true,
-            xrange: Some((-3.0, 3.0)),
-            yrange: Some((-3.0, 3.0)),
-            ..Default::default()
-        };
+            })
+            .with_hidden3d(true)
+            .with_xrange(Some((-3.0, 3.0)))
+            .with_yrange(Some((-3.0, 3.0)));
         let plot = splot(&[SurfacePlot::new(grid)], &options)?;
         let t3 = Instant::now();
         let mut svg = Vec::with_capacity(64 << 20);

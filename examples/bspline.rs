@@ -6,10 +6,11 @@
 //! cargo run --example bspline [out.svg]      # default target/bspline.svg
 //! ```
 
-use trazo::backend::{write_file_atomic, write_svg, SvgOptions};
+use trazo::backend::{write_svg, SvgOptions};
 use trazo::curve::{self, BSpline, InterpolatingCurve};
 use trazo::drawing::{Color, Drawing, PageSetup, Pen, Polyline};
 use trazo::geom::Point2;
+use trazo::output::write_file_atomic;
 
 /// Tolerance on the page, mm.
 const TOLERANCE_MM: f64 = 0.01;

@@ -6,9 +6,9 @@
 //! [`trazo::model::icosphere`], the one the hidden-line benchmark uses.
 
 use std::path::PathBuf;
-use trazo::backend::write_file_atomic;
 use trazo::model::icosphere;
 use trazo::model::{write_obj, write_stl_binary};
+use trazo::output::write_file_atomic;
 
 fn main() -> std::process::ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();

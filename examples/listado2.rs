@@ -11,9 +11,10 @@
 //! `with_max_depth(0)` to let the sampler refine where the curve bends.
 
 use std::f64::consts::PI;
-use trazo::backend::{write_file_atomic, write_svg, SvgOptions};
+use trazo::backend::{write_svg, SvgOptions};
 use trazo::drawing::PageSetup;
 use trazo::expr::Context;
+use trazo::output::write_file_atomic;
 use trazo::plot::{Aspect, Plot2d, Sampler};
 
 fn main() -> trazo::Result<()> {

@@ -11,9 +11,10 @@
 //! segments exactly.
 
 use std::f64::consts::PI;
-use trazo::backend::{write_file_atomic, write_svg, SvgOptions};
+use trazo::backend::{write_svg, SvgOptions};
 use trazo::drawing::PageSetup;
 use trazo::expr::Context;
+use trazo::output::write_file_atomic;
 use trazo::plot::{Aspect, Plot2d, Sampler};
 
 fn main() -> trazo::Result<()> {

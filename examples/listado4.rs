@@ -11,9 +11,10 @@
 //! ```
 
 use std::path::PathBuf;
-use trazo::backend::{write_file_atomic, write_svg, SvgOptions};
+use trazo::backend::{write_svg, SvgOptions};
 use trazo::geom::Transform3;
 use trazo::model::{read_geo, GeoLimits};
+use trazo::output::write_file_atomic;
 use trazo::render::{render, HiddenMode, RenderOptions};
 use trazo::scene::{Model, Scene};
 use trazo::view::ViewPreset;

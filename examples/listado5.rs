@@ -7,7 +7,8 @@
 //! cargo run --example listado5 [out.svg]   # default target/listado5.svg (+ -hidden.svg)
 //! ```
 
-use trazo::backend::{write_file_atomic, write_svg, SvgOptions};
+use trazo::backend::{write_svg, SvgOptions};
+use trazo::output::write_file_atomic;
 use trazo::render::{render, HiddenMode, RenderOptions};
 use trazo::scene::Scene;
 use trazo::surface::{listing_view, SurfaceGrid};

@@ -8,8 +8,9 @@
 //! ```
 
 use std::f64::consts::{FRAC_PI_2, PI};
-use trazo::backend::{write_file_atomic, write_svg, SvgOptions};
+use trazo::backend::{write_svg, SvgOptions};
 use trazo::geom::Point3;
+use trazo::output::write_file_atomic;
 use trazo::render::{render, HiddenMode, RenderOptions};
 use trazo::scene::Scene;
 use trazo::surface::{listing_view, SurfaceGrid};

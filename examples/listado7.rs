@@ -15,10 +15,11 @@
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
-use trazo::backend::{write_file_atomic, write_svg, SvgOptions};
+use trazo::backend::{write_svg, SvgOptions};
 use trazo::drawing::{Color, Drawing};
 use trazo::geom::Transform3;
 use trazo::model::{read_geo, GeoLimits};
+use trazo::output::write_file_atomic;
 use trazo::painter::{render_filled_ordered, PaintOrder};
 use trazo::render::{render, HiddenMode, RenderOptions};
 use trazo::scene::{Model, Scene};

@@ -17,11 +17,12 @@
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use trazo::backend::{write_file_atomic, write_hpgl, HpglOptions};
+use trazo::backend::{write_hpgl, HpglOptions};
 use trazo::device::resolve;
 use trazo::drawing::{Color, Drawing, PageSetup, PaperSize, Pen, Polyline};
 use trazo::geom::Point2;
 use trazo::optimize::{optimize, OptimizeOptions, OptimizeReport};
+use trazo::output::write_file_atomic;
 
 /// The user's geometry: the four edges of each tilted square of a 12 × 6 grid on an A4
 /// landscape page (mm), in a scrambled but reproducible order, each edge with a random

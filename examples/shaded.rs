@@ -9,11 +9,12 @@
 
 use std::path::PathBuf;
 use std::time::Instant;
-use trazo::backend::{write_file_atomic, write_svg, SvgOptions};
 use trazo::backend::{write_png, PngOptions};
+use trazo::backend::{write_svg, SvgOptions};
 use trazo::drawing::{Color, Pen};
 use trazo::geom::Point3;
 use trazo::model::{Mesh, Winding};
+use trazo::output::write_file_atomic;
 use trazo::painter::shade::{Light, Lighting, Material};
 use trazo::painter::{render_filled_ordered, PaintOrder};
 use trazo::render::RenderOptions;

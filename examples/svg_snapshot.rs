@@ -120,7 +120,7 @@ fn main() -> ExitCode {
         None => print!("{svg}"),
         Some(out) => {
             let out = PathBuf::from(out);
-            if let Err(e) = trazo::backend::write_file_atomic(&out, |w| {
+            if let Err(e) = trazo::output::write_file_atomic(&out, |w| {
                 w.write_all(svg.as_bytes()).map_err(trazo::Error::from)
             }) {
                 eprintln!("svg_snapshot: {e}");

@@ -14,9 +14,10 @@
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use trazo::backend::{write_file_atomic, write_pdf, write_svg, PdfOptions, SvgOptions};
+use trazo::backend::{write_pdf, write_svg, PdfOptions, SvgOptions};
 use trazo::drawing::scale::{Scale, ScaleChoice, Units};
 use trazo::model::LoadOptions;
+use trazo::output::write_file_atomic;
 use trazo::scene::load;
 use trazo::scene::Scene;
 use trazo::sheet::{make_sheet, Sheet, SheetOptions, TitleFields};
@@ -42,16 +43,14 @@ pub fn export(model: &Path, out_dir: &Path) -> trazo::Result<Exported> {
     for m in models {
         scene = scene.with_model(m);
     }
-    let options = SheetOptions {
-        scale: ScaleChoice::Fixed(Scale::new(1.0, 1.0)?),
-        units: Units::Centimetre,
-        fields: TitleFields {
+    let options = SheetOptions::default()
+        .with_scale(ScaleChoice::Fixed(Scale::new(1.0, 1.0)?))
+        .with_units(Units::Centimetre)
+        .with_fields(TitleFields {
             title: "Bracket".into(),
             date: "2026-12-16".into(),
             ..TitleFields::default()
-        },
-        ..SheetOptions::default()
-    };
+        });
     let sheet = make_sheet(&scene, &options)?;
     let stem = model
         .file_stem()

@@ -1,7 +1,30 @@
 //! Option enums named once: [`choices!`] turns one table of `value => "name": "help"` rows
-//! into the enum's `FromStr` (for scene files and library users), its list of names, and, with
-//! the `cli` feature, its `clap::ValueEnum` — so `--help` shows every value with its meaning
-//! and the command line refuses anything else with the list.
+//! into the enum's `FromStr` (for scene files and library users), `Display`, its list of names
+//! and the [`Choice`] trait, from which a command line builds its value parser — so `--help`
+//! shows every value with its meaning and refuses anything else with the list.
+
+/// An option with a fixed set of named values (a view preset, a hidden-line mode, units …).
+///
+/// A front end (the `trazo` command line) lists [`Choice::choices`] in its help and parses a
+/// name with `FromStr`; the library never depends on a particular argument parser.
+///
+/// # Examples
+///
+/// ```
+/// use trazo::{Choice, HiddenMode};
+///
+/// let names: Vec<&str> = HiddenMode::choices().iter().map(|(_, name, _)| *name).collect();
+/// assert_eq!(names, ["remove", "dashed", "none"]);
+/// assert_eq!("dashed".parse::<HiddenMode>()?, HiddenMode::Dashed);
+/// # Ok::<(), trazo::Error>(())
+/// ```
+pub trait Choice:
+    Copy + PartialEq + std::fmt::Display + std::str::FromStr<Err = crate::Error> + 'static
+{
+    /// Every value with its name and a line of help, in the order a help text lists them. A
+    /// value listed again under another name has an alias (the first name is the one written).
+    fn choices() -> &'static [(Self, &'static str, &'static str)];
+}
 
 /// Joins names as an English list: `a`, `a or b`, `a, b or c`.
 pub(crate) fn or_list(names: &[&str]) -> String {
@@ -12,8 +35,8 @@ pub(crate) fn or_list(names: &[&str]) -> String {
     }
 }
 
-/// Implements `FromStr`, `NAMES` and (with the `cli` feature) `clap::ValueEnum` for a `Copy`
-/// enum from one table. `what` names the option in errors (`invalid units: 'ft': expected mm,
+/// Implements `FromStr`, `NAMES` and [`Choice`] for a `Copy` enum from one table (`Display`
+/// is the enum's own, or [`choices!`]'s with `display` after the table). `what` names the option in errors (`invalid units: 'ft': expected mm,
 /// cm, m or in`).
 macro_rules! choices {
     ($ty:ty, $what:literal, [$($value:expr => $name:literal: $help:literal),+ $(,)?]) => {
@@ -49,17 +72,18 @@ macro_rules! choices {
             }
         }
 
-        #[cfg(feature = "cli")]
-        impl clap::ValueEnum for $ty {
-            fn value_variants<'a>() -> &'a [Self] {
-                &[$($value),+]
-            }
-
-            fn to_possible_value(&self) -> Option<clap::builder::PossibleValue> {
+        impl $crate::choice::Choice for $ty {
+            fn choices() -> &'static [(Self, &'static str, &'static str)] {
                 Self::NAMES
-                    .iter()
-                    .find(|(v, _, _)| v == self)
-                    .map(|(_, n, h)| clap::builder::PossibleValue::new(*n).help(*h))
+            }
+        }
+    };
+    ($ty:ty, $what:literal, [$($rows:tt)+], display) => {
+        $crate::choice::choices!($ty, $what, [$($rows)+]);
+
+        impl std::fmt::Display for $ty {
+            fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str(self.name())
             }
         }
     };

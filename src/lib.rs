@@ -49,6 +49,7 @@
 //! # Ok::<(), trazo::Error>(())
 //! ```
 #![warn(missing_docs)]
+#![forbid(unsafe_code)]
 
 pub mod backend;
 mod choice;
@@ -64,10 +65,13 @@ pub mod input;
 pub mod input_text;
 pub mod limits;
 pub mod model;
+mod number;
 pub mod optimize;
+pub mod output;
 pub mod painter;
 pub mod plot;
 pub mod prelude;
+pub mod preview;
 pub mod readback;
 pub mod render;
 pub mod scene;
@@ -78,4 +82,11 @@ pub mod surface;
 pub mod text;
 pub mod view;
 
+pub use choice::Choice;
+pub use drawing::{Color, Drawing, Layer, PageSetup, PaperSize, Pen, Polyline};
 pub use error::{Error, Location, Result};
+pub use geom::{Point2, Point3};
+pub use model::Mesh;
+pub use render::{render, HiddenMode, RenderOptions};
+pub use scene::{Model, Scene};
+pub use view::{View, ViewPreset};

@@ -4,10 +4,12 @@
 //! `--isosamples 100000,100000` would allocate gigabytes before the first point is computed. Every
 //! size the CLI and the library accept is checked here against a limit that the error message
 //! states; the limits are far above what a drawing needs (a 1000 × 1000 surface grid already has
-//! more lines than a pen plotter can draw in a day). Curves have theirs in
-//! [`crate::plot::MAX_SAMPLES`].
+//! more lines than a pen plotter can draw in a day), and a curve has at most [`MAX_SAMPLES`].
 
 use crate::error::{Error, Result};
+
+/// Most grid samples a curve may ask for.
+pub const MAX_SAMPLES: usize = 1_000_000;
 
 /// Most points of one sampled surface grid (`splot`: iso lines × samples, or the iso grid of
 /// `--hidden3d` and contours), e.g. 1000 × 1000.

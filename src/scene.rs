@@ -1,6 +1,5 @@
 //! The scene: models with their transforms, edge choice and style, plus free 3D polylines.
 
-pub mod file;
 mod load;
 
 pub use load::{load, load_bytes};

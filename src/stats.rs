@@ -25,6 +25,7 @@ pub const MAX_PEN_LIFT_S: f64 = 60.0;
 
 /// Speeds and units for [`stats_from_file_with`].
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct StatsOptions {
     /// Drawing speed, mm/s. Default 40 (a typical pen plotter with fibre-tip pens).
     pub pen_down_speed: f64,
@@ -41,6 +42,58 @@ pub struct StatsOptions {
     pub outline_fills: bool,
     /// G-code: the machine's pen lift for files without trazo's header. Default none.
     pub gcode_pen: Option<crate::device::gcode::PenLift>,
+}
+
+/// One builder a field, for the fields no other method sets.
+impl StatsOptions {
+    /// With [`StatsOptions::pen_down_speed`].
+    #[must_use]
+    pub fn with_pen_down_speed(mut self, pen_down_speed: f64) -> Self {
+        self.pen_down_speed = pen_down_speed;
+        self
+    }
+
+    /// With [`StatsOptions::pen_up_speed`].
+    #[must_use]
+    pub fn with_pen_up_speed(mut self, pen_up_speed: f64) -> Self {
+        self.pen_up_speed = pen_up_speed;
+        self
+    }
+
+    /// With [`StatsOptions::pen_lift_time`].
+    #[must_use]
+    pub fn with_pen_lift_time(mut self, pen_lift_time: f64) -> Self {
+        self.pen_lift_time = pen_lift_time;
+        self
+    }
+
+    /// With [`StatsOptions::hpgl_unit_mm`].
+    #[must_use]
+    pub fn with_hpgl_unit_mm(mut self, hpgl_unit_mm: f64) -> Self {
+        self.hpgl_unit_mm = hpgl_unit_mm;
+        self
+    }
+
+    /// With [`StatsOptions::tolerance`].
+    #[must_use]
+    pub fn with_tolerance(mut self, tolerance: f64) -> Self {
+        self.tolerance = tolerance;
+        self
+    }
+
+    /// With [`StatsOptions::outline_fills`].
+    #[must_use]
+    pub fn with_outline_fills(mut self, outline_fills: bool) -> Self {
+        self.outline_fills = outline_fills;
+        self
+    }
+
+    /// With [`StatsOptions::gcode_pen`].
+    #[must_use]
+    pub fn with_gcode_pen(mut self, gcode_pen: Option<crate::device::gcode::PenLift>) -> Self {
+        self.gcode_pen = gcode_pen;
+        self
+    }
 }
 
 impl Default for StatsOptions {
@@ -214,7 +267,7 @@ impl Stats {
 
 /// `v` at 0.001 mm, without `-0.000`.
 fn mm(v: f64) -> String {
-    crate::backend::number::fixed(v, 3)
+    crate::number::fixed(v, 3)
 }
 
 /// Statistics of `path` with the default [`StatsOptions`]; the format is chosen by extension

@@ -8,6 +8,8 @@ use trazo::scene::load;
 
 fn case(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .unwrap()
         .join("tests/bad_input")
         .join(name)
 }
@@ -21,7 +23,7 @@ fn model_err(name: &str) -> String {
 }
 
 fn scene_err(name: &str) -> String {
-    let e = trazo::scene::file::load_scene(&case(name))
+    let e = trazo::render::scene_file::load_scene(&case(name))
         .expect_err("bad scene must be refused")
         .to_string();
     strip(&e)
@@ -116,7 +118,10 @@ fn limits_are_options() {
     let e = load(&case("nan.obj"), &small).unwrap_err().to_string();
     assert!(strip(&e).starts_with("nan.obj:2: 'nan'"), "{e}");
     let e = load(
-        &Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/teapot.obj"),
+        &Path::new(env!("CARGO_MANIFEST_DIR"))
+            .parent()
+            .unwrap()
+            .join("fixtures/teapot.obj"),
         &small,
     )
     .unwrap_err()
@@ -228,7 +233,7 @@ fn enumerated_options_list_their_values() {
     }
     // Views stay case-insensitive, and the old alias still reads.
     let out = std::env::temp_dir().join(format!("trazo-view-case-{}.svg", std::process::id()));
-    let cube = concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures/cube.geo");
+    let cube = concat!(env!("CARGO_MANIFEST_DIR"), "/../fixtures/cube.geo");
     for view in ["ISOMETRIC", "perspective3"] {
         let run = trazo(&["render", cube, "--view", view, "-o", out.to_str().unwrap()]);
         assert!(

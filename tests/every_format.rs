@@ -289,6 +289,8 @@ fn golden_pdf_content_stream() {
     let plain = lopdf::content::Content::decode(
         &std::fs::read(
             Path::new(env!("CARGO_MANIFEST_DIR"))
+                .parent()
+                .unwrap()
                 .join("tests/golden/house-isometric-dashed.pdf-content"),
         )
         .unwrap(),

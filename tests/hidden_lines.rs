@@ -650,11 +650,7 @@ fn the_classic_splot_demo_agrees_with_the_oracle() {
         }
     };
     let grid = SurfaceGrid::function(f, (-3.0, 3.0), (-3.0, 3.0), 20, 20).unwrap();
-    let options = SplotOptions {
-        hidden3d: true,
-        axes: false,
-        ..Default::default()
-    };
+    let options = SplotOptions::default().with_hidden3d(true).with_axes(false);
     let plot = splot(&[SurfacePlot::new(grid.clone())], &options).unwrap();
     let drawn: f64 = plot
         .drawing

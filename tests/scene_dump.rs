@@ -11,6 +11,8 @@ use trazo::scene::{EdgeSelection, Scene};
 
 fn fixture(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .unwrap()
         .join("fixtures")
         .join(name)
 }

@@ -965,12 +965,10 @@ fn agree_with_oracle(scene: &trazo::scene::Scene, scale: &str) {
     use trazo::sheet::{make_sheet, SheetOptions, ViewName};
 
     let (lo, hi) = scene.models[0].mesh.bounds().unwrap();
-    let options = SheetOptions {
-        views: vec![ViewName::Front, ViewName::Top, ViewName::Left],
-        scale: ScaleChoice::Fixed(scale.parse().unwrap()),
-        units: Units::Millimetre,
-        ..SheetOptions::default()
-    };
+    let options = SheetOptions::default()
+        .with_views(vec![ViewName::Front, ViewName::Top, ViewName::Left])
+        .with_scale(ScaleChoice::Fixed(scale.parse().unwrap()))
+        .with_units(Units::Millimetre);
     let sheet = make_sheet(scene, &options).unwrap();
     let layer_segments = |name: &str| -> Vec<Seg> {
         sheet

@@ -187,17 +187,16 @@ fn definitions_take_the_same_short_flag_as_plot_and_table() {
 #[test]
 fn base_contours_of_a_paraboloid_are_closed_circles_at_the_levels() {
     let g = SurfaceGrid::function(|x, y| x * x + y * y, (-2.0, 2.0), (-2.0, 2.0), 81, 81).unwrap();
-    let options = SplotOptions {
-        view: top_view(),
-        axes: false,
-        contour: Some(ContourOptions {
-            place: ContourPlace::Base,
-            levels: Levels::Discrete(vec![1.0, 2.25]),
-            per_level: true,
-            smooth: false,
-        }),
-        ..Default::default()
-    };
+    let options = SplotOptions::default()
+        .with_view(top_view())
+        .with_axes(false)
+        .with_contour(Some(
+            ContourOptions::default()
+                .with_place(ContourPlace::Base)
+                .with_levels(Levels::Discrete(vec![1.0, 2.25]))
+                .with_per_level(true)
+                .with_smooth(false),
+        ));
     let plot = splot(&[SurfacePlot::new(g)], &options).unwrap();
     assert_eq!(plot.levels, vec![1.0, 2.25]);
     let centre = plot.to_page(Point3::new(0.0, 0.0, 0.0)).unwrap();
@@ -242,12 +241,10 @@ fn undefined_points_leave_holes() {
         61,
     )
     .unwrap();
-    let options = SplotOptions {
-        view: top_view(),
-        axes: false,
-        hidden3d: true,
-        ..Default::default()
-    };
+    let options = SplotOptions::default()
+        .with_view(top_view())
+        .with_axes(false)
+        .with_hidden3d(true);
     let plot = splot(&[SurfacePlot::new(g)], &options).unwrap();
     let centre = plot.to_page(Point3::new(0.0, 0.0, 0.5)).unwrap();
     let unit = (plot.to_page(Point3::new(1.0, 0.0, 0.5)).unwrap() - centre).length();

@@ -60,12 +60,10 @@ fn adwaita_icons_read_and_their_ink_agrees_with_svgelements() {
     }
     // The icons are 16 px (4.2 mm) wide: at the default 0.01 mm a circle of radius 0.4 mm loses
     // up to tol / (3 r) ≈ 0.8 % of its length to its chords, so the comparison flattens finer.
-    let options = SvgReadOptions {
-        tolerance: 0.0002,
-        fill: FillMode::Outline,
-        system_fonts: false,
-        ..SvgReadOptions::default()
-    };
+    let options = SvgReadOptions::default()
+        .with_tolerance(0.0002)
+        .with_fill(FillMode::Outline)
+        .with_system_fonts(false);
     let mut ours = Vec::with_capacity(files.len());
     for f in &files {
         let doc = read_svg_file(f, &options).unwrap_or_else(|e| panic!("{e}"));
@@ -75,7 +73,10 @@ fn adwaita_icons_read_and_their_ink_agrees_with_svgelements() {
     let Some(py) = python() else {
         return;
     };
-    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/corpus/stroke_length.py");
+    let script = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .unwrap()
+        .join("tests/corpus/stroke_length.py");
     let mut compared = 0;
     let mut over = 0;
     let mut worst = (0.0f64, String::new());

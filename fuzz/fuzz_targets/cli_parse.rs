@@ -6,7 +6,7 @@
 #![no_main]
 use libfuzzer_sys::fuzz_target;
 
-#[path = "../../src/bin/trazo/main.rs"]
+#[path = "../../cli/src/main.rs"]
 #[allow(dead_code, unused_imports)]
 mod trazo_cli;
 

@@ -5,6 +5,6 @@ use std::path::Path;
 
 fuzz_target!(|data: &[u8]| {
     if let Ok(text) = std::str::from_utf8(data) {
-        let _ = trazo::scene::file::parse_scene(text, Path::new("fuzz.json"), None);
+        let _ = trazo::render::scene_file::parse_scene(text, Path::new("fuzz.json"), None);
     }
 });

@@ -24,16 +24,27 @@
 //! Coordinates are the drawing's millimetres (origin bottom-left, y up, as in DXF), written
 //! with [`DxfOptions::precision`] decimals.
 
-use super::number::push_fixed;
 use crate::drawing::{Color, Drawing, Layer};
 use crate::error::Result;
+use crate::number::push_fixed;
 use std::io::Write;
 
 /// Options of the DXF writer.
 #[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
 pub struct DxfOptions {
     /// Decimals of coordinates (mm). Default 4 (0.1 µm).
     pub precision: u32,
+}
+
+/// One builder a field, for the fields no other method sets.
+impl DxfOptions {
+    /// With [`DxfOptions::precision`].
+    #[must_use]
+    pub fn with_precision(mut self, precision: u32) -> Self {
+        self.precision = precision;
+        self
+    }
 }
 
 impl Default for DxfOptions {

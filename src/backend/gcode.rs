@@ -31,10 +31,11 @@ use crate::geom::clip::{clip_segment, Rect};
 use crate::geom::Point2;
 use std::io::Write;
 
-use super::number::{fixed, push_fixed};
+use crate::number::{fixed, push_fixed};
 
 /// Options of the G-code writer.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct GcodeOptions {
     /// The machine. Default: the built-in `grbl-servo`.
     pub device: GcodeProfile,

@@ -24,6 +24,7 @@ use std::io::Write;
 
 /// Options of the HP-GL writer.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct HpglOptions {
     /// The plotter. Default: the built-in `hp7475a`.
     pub device: DeviceProfile,
@@ -41,6 +42,23 @@ pub struct HpglOptions {
     /// Where the pen is parked at the end, plotter units; `None` (default) is the paper's
     /// upper-right range corner.
     pub park: Option<(i64, i64)>,
+}
+
+/// One builder a field, for the fields no other method sets.
+impl HpglOptions {
+    /// With [`HpglOptions::velocities`].
+    #[must_use]
+    pub fn with_velocities(mut self, velocities: Vec<(u32, f64)>) -> Self {
+        self.velocities = velocities;
+        self
+    }
+
+    /// With [`HpglOptions::max_pairs_per_command`].
+    #[must_use]
+    pub fn with_max_pairs_per_command(mut self, max_pairs_per_command: Option<usize>) -> Self {
+        self.max_pairs_per_command = max_pairs_per_command;
+        self
+    }
 }
 
 impl Default for HpglOptions {
@@ -175,7 +193,7 @@ pub fn hpgl_string(drawing: &Drawing, options: &HpglOptions) -> Result<(String, 
         pen.cmd(&format!("SP{n}"));
         if let Some((_, v)) = options.velocities.iter().find(|(p, _)| *p == n) {
             let mut s = String::from("VS");
-            super::number::push_fixed(&mut s, *v, 2);
+            crate::number::push_fixed(&mut s, *v, 2);
             pen.cmd(&s);
         }
         // A dashed layer (hidden lines) plots dashed: line type 2, its pattern length given, as
@@ -189,7 +207,7 @@ pub fn hpgl_string(drawing: &Drawing, options: &HpglOptions) -> Result<(String, 
             );
             let diagonal = dx.hypot(dy) * dev.unit_mm;
             let mut s = String::from("LT2,");
-            super::number::push_fixed(&mut s, (100.0 * pattern / diagonal).clamp(0.01, 100.0), 2);
+            crate::number::push_fixed(&mut s, (100.0 * pattern / diagonal).clamp(0.01, 100.0), 2);
             pen.cmd(&s);
         }
         let mut clipped = Clipped::default();
@@ -206,7 +224,7 @@ pub fn hpgl_string(drawing: &Drawing, options: &HpglOptions) -> Result<(String, 
                 clipped.segments,
                 dev.name,
                 paper.name,
-                super::number::fixed(clipped.lost_units * dev.unit_mm, 3)
+                crate::number::fixed(clipped.lost_units * dev.unit_mm, 3)
             ));
         }
     }

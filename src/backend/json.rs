@@ -12,7 +12,7 @@ use std::path::Path;
 
 /// Rounds `v` to `precision` decimals (at most 9), mapping `-0` to `0`.
 fn round(v: f64, precision: u32) -> f64 {
-    let scale = 10f64.powi(precision.min(super::number::MAX_PRECISION) as i32);
+    let scale = 10f64.powi(precision.min(crate::number::MAX_PRECISION) as i32);
     let r = (v * scale).round() / scale;
     if r == 0.0 || !r.is_finite() {
         if v.is_finite() {

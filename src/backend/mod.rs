@@ -1,16 +1,14 @@
-//! Backends: each one a short walk over a finished [`Drawing`].
+//! Backends: pure writers, each one a short walk over a finished [`Drawing`] into any
+//! `impl Write` — SVG, PDF, HPGL, G-code, DXF, JSON, PNG. The bottom of the output path: they
+//! know nothing of files, devices' defaults or the plotter stage, which [`crate::output`]
+//! decides once for every front end.
 //!
-//! The output format is chosen from the file extension ([`Format::from_path`]). Files are written
-//! atomically ([`write_file_atomic`]): into a temporary file beside the target, renamed over it
-//! only when everything succeeded, so an error never leaves half a file behind.
+//! The output format is chosen from the file extension ([`Format::from_path`]).
 
-mod atomic;
 pub(crate) mod dxf;
 pub(crate) mod gcode;
 pub(crate) mod hpgl;
-pub(crate) mod html;
 pub(crate) mod json;
-pub(crate) mod number;
 pub(crate) mod pdf;
 pub(crate) mod png;
 pub(crate) mod raster;
@@ -21,17 +19,15 @@ use crate::error::{Error, Result};
 use std::io::Write;
 use std::path::Path;
 
-pub use atomic::{remove_pending_temp, write_file_atomic, write_parts_atomic};
+pub use crate::number::MAX_PRECISION;
 pub use dxf::{write_dxf, DxfOptions};
 pub use gcode::{write_gcode, GcodeOptions};
 pub use hpgl::{write_hpgl, HpglOptions};
-pub use html::{html_string, write_html, HtmlOptions};
 pub use json::{read_json, write_json};
-pub use number::MAX_PRECISION;
 pub use pdf::{pdf_bytes, pdf_pages_bytes, write_pdf, PdfOptions};
 pub use png::{rasterise, write_png, PngOptions};
 pub use raster::FrameBuffer;
-pub use svg::{svg_string, write_svg, write_svg_file, SvgOptions};
+pub use svg::{svg_document_parts, svg_string, write_svg, SvgOptions};
 
 /// Output formats, by file extension.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -51,11 +47,18 @@ pub enum Format {
     Dxf,
     /// `.gcode` or `.nc`: G-code for GRBL-style pen plotters.
     Gcode,
-    /// `.html`: a self-contained preview page of the plot ([`write_html`]).
+    /// `.html`: a self-contained preview page of the plot ([`crate::preview::write_html`],
+    /// written by [`crate::output`], not by [`write()`]).
     Html,
 }
 
 impl Format {
+    /// Whether this is a pen plotter's format (HPGL or G-code): the plotter stage runs by
+    /// default, and fills cannot be painted.
+    pub fn is_plotter(self) -> bool {
+        matches!(self, Format::Hpgl | Format::Gcode)
+    }
+
     /// All formats with the extensions that select them.
     pub const EXTENSIONS: &'static [(&'static str, Format)] = &[
         ("svg", Format::Svg),
@@ -115,23 +118,39 @@ impl Format {
 
 /// Options of every backend, for [`write()`].
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct Options {
-    /// SVG writer options.
+    /// SVG writer options. Default: `SvgOptions::default()`.
     pub svg: SvgOptions,
-    /// PDF writer options.
+    /// PDF writer options. Default: `PdfOptions::default()`.
     pub pdf: PdfOptions,
-    /// HP-GL writer options (device profile, paper, pens).
+    /// HP-GL writer options (device profile, paper, pens). Default: `HpglOptions::default()`.
     pub hpgl: HpglOptions,
     /// Decimals kept in JSON coordinates (mm). Default 3, like the SVG writer.
     pub json_precision: u32,
-    /// Raster preview options.
+    /// Raster preview options. Default: `PngOptions::default()`.
     pub png: PngOptions,
-    /// DXF writer options.
+    /// DXF writer options. Default: `DxfOptions::default()`.
     pub dxf: DxfOptions,
-    /// G-code writer options (machine profile).
+    /// G-code writer options (machine profile). Default: `GcodeOptions::default()`.
     pub gcode: GcodeOptions,
-    /// HTML preview options.
-    pub html: HtmlOptions,
+}
+
+/// One builder a field, for the fields no other method sets.
+impl Options {
+    /// With [`Options::json_precision`].
+    #[must_use]
+    pub fn with_json_precision(mut self, json_precision: u32) -> Self {
+        self.json_precision = json_precision;
+        self
+    }
+
+    /// With [`Options::dxf`].
+    #[must_use]
+    pub fn with_dxf(mut self, dxf: DxfOptions) -> Self {
+        self.dxf = dxf;
+        self
+    }
 }
 
 impl Default for Options {
@@ -145,7 +164,6 @@ impl Default for Options {
             png: PngOptions::default(),
             dxf: DxfOptions::default(),
             gcode: GcodeOptions::default(),
-            html: HtmlOptions::default(),
         }
     }
 }
@@ -191,7 +209,6 @@ impl Options {
     pub fn with_precision(mut self, precision: u32) -> Self {
         self.svg.precision = precision;
         self.json_precision = precision;
-        self.html.precision = precision;
         self
     }
 }
@@ -218,7 +235,11 @@ pub fn write(
         Format::Png => write_png(drawing, &options.png, out).map(|()| Vec::new()),
         Format::Dxf => write_dxf(drawing, &options.dxf, out).map(|()| Vec::new()),
         Format::Gcode => write_gcode(drawing, &options.gcode, out),
-        Format::Html => write_html(drawing, &options.html, out).map(|()| Vec::new()),
+        Format::Html => Err(Error::invalid(
+            "output",
+            "the HTML preview is a page about a plot, written by trazo::output or \
+             trazo::preview::write_html, not by a backend",
+        )),
     }
 }
 

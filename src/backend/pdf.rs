@@ -24,6 +24,7 @@ use std::io::Write;
 
 /// Options of the PDF writer.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct PdfOptions {
     /// Document title (the `/Title` entry). Default `trazo drawing`.
     pub title: String,

@@ -27,6 +27,7 @@ use std::io::Write;
 
 /// Options of the PNG preview.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct PngOptions {
     /// Resolution in dots per inch. Default 96. Ignored when `width_px` is set.
     pub dpi: f64,

@@ -8,19 +8,19 @@
 //! Output is deterministic: layers in drawing order, items in layer order, numbers through
 //! [`push_fixed`], y flipped so that page y-up becomes SVG y-down.
 
-use super::number::push_fixed;
 use crate::drawing::{Drawing, Layer, Polyline};
 use crate::error::Result;
 use crate::geom::Point2;
+use crate::number::push_fixed;
 use rayon::prelude::*;
 use std::io::Write;
-use std::path::Path;
 
 /// Polylines printed by one task of the parallel writer.
 const PATHS_PER_BLOCK: usize = 4096;
 
 /// Options of the SVG writer.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct SvgOptions {
     /// Decimals in coordinates (mm). Default 3 (1 µm).
     pub precision: u32,
@@ -66,15 +66,14 @@ pub fn write_svg(drawing: &Drawing, options: &SvgOptions, mut out: impl Write) -
     Ok(())
 }
 
-/// Writes the SVG document to the file `path` atomically (as
-/// [`write_file_atomic`](super::write_file_atomic)), its pieces printed in parallel and
-/// written as they are, without one buffer of the whole document.
+/// The SVG document in pieces, in order, printed in parallel (see [`svg_string`] for one
+/// string): a file can take them as they are, without one buffer of the whole document.
 ///
 /// # Errors
-/// As [`write_svg`], and [`Error::Io`](crate::Error::Io) naming `path`.
-pub fn write_svg_file(drawing: &Drawing, options: &SvgOptions, path: &Path) -> Result<()> {
+/// [`Error::Invalid`](crate::Error::Invalid) if the drawing holds a non-finite coordinate.
+pub fn svg_document_parts(drawing: &Drawing, options: &SvgOptions) -> Result<Vec<String>> {
     drawing.validate()?;
-    super::atomic::write_parts_atomic(path, &svg_parts(drawing, options))
+    Ok(svg_parts(drawing, options))
 }
 
 /// The SVG document as a string (see [`write_svg`]).

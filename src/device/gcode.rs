@@ -154,7 +154,7 @@ pub fn parse_profiles(text: &str, source: &Path) -> Result<Vec<GcodeProfile>> {
 impl GcodeProfile {
     /// The command that lifts the pen: `M3 S<up>` (servo) or `G0 Z<up>`.
     pub fn pen_up_command(&self) -> String {
-        let num = |v| crate::backend::number::fixed(v, self.decimals);
+        let num = |v| crate::number::fixed(v, self.decimals);
         match self.pen {
             PenLift::Servo { up, .. } => format!("M3 S{}", num(up)),
             PenLift::Z { up, .. } => format!("G0 Z{}", num(up)),
@@ -163,15 +163,11 @@ impl GcodeProfile {
 
     /// The command that lowers the pen: `M3 S<down>` (servo) or `G1 Z<down> F<feed>`.
     pub fn pen_down_command(&self) -> String {
-        let num = |v| crate::backend::number::fixed(v, self.decimals);
+        let num = |v| crate::number::fixed(v, self.decimals);
         match self.pen {
             PenLift::Servo { down, .. } => format!("M3 S{}", num(down)),
             PenLift::Z { down, feed, .. } => {
-                format!(
-                    "G1 Z{} F{}",
-                    num(down),
-                    crate::backend::number::fixed(feed, 1)
-                )
+                format!("G1 Z{} F{}", num(down), crate::number::fixed(feed, 1))
             }
         }
     }

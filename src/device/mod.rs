@@ -13,7 +13,7 @@
 pub mod gcode;
 mod policy;
 
-pub use policy::{pen_on_device, plotter_page, resolve};
+pub use policy::{pen_on_device, resolve};
 
 use crate::error::{Error, Location, Result};
 use crate::geom::clip::Rect;

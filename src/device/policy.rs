@@ -1,10 +1,8 @@
 //! Plotter policy shared by the CLI, scene files and library users, so that they all get the same
-//! HPGL: which device a `--device` spec names, how far the page margin must grow for a drawing to
-//! stay within the plotter's range, and which of the device's pens plots a layer.
+//! HPGL: which device a `--device` spec names and which of the device's pens plots a layer (how
+//! far a page's margin must grow for the plotter's range is [`crate::output`]'s rule).
 
-use super::{builtin, find, load_profiles, DeviceProfile, PlotterMap};
-use crate::backend::HpglOptions;
-use crate::drawing::PageSetup;
+use super::{builtin, find, load_profiles, DeviceProfile};
 use crate::error::{Error, Result};
 use std::path::Path;
 
@@ -17,39 +15,6 @@ pub fn resolve(spec: &str) -> Result<DeviceProfile> {
     match spec.split_once('@') {
         Some((name, file)) => find(&load_profiles(Path::new(file))?, name),
         None => builtin(spec),
-    }
-}
-
-/// The page setup for plotting with `hpgl`: the margin raised, if needed, until the fitted
-/// drawing lies within the plotter's range, so that a plot is never clipped by default; with a
-/// note saying so. Only a page that fits on the paper is brought within the range by its margin:
-/// a larger page (A3 on A4 paper) is the user's choice, and is clipped with a warning.
-///
-/// # Errors
-/// [`Error::Invalid`] for an unknown paper, or a raised margin that leaves no drawing area.
-pub fn plotter_page(setup: PageSetup, hpgl: &HpglOptions) -> Result<(PageSetup, Option<String>)> {
-    let paper = hpgl.device.paper(hpgl.paper.as_deref())?;
-    let (w, h) = setup.dimensions();
-    let rotate = hpgl
-        .rotate
-        .unwrap_or_else(|| PlotterMap::auto_rotate(paper, w, h));
-    let (pw, ph) = if rotate { (h, w) } else { (w, h) };
-    let fits = pw <= paper.width_mm + 1e-6 && ph <= paper.height_mm + 1e-6;
-    let needed = PlotterMap::new(&hpgl.device, paper, w, h, rotate)
-        .margin_to_fit(w, h)
-        .filter(|_| fits);
-    match needed.filter(|m| *m > setup.margin) {
-        Some(m) => {
-            let m = (m * 100.0).ceil() / 100.0;
-            let raised = setup.with_margin(m);
-            raised.validate()?;
-            let note = format!(
-                "margin raised to {m} mm to fit the {} {} range",
-                hpgl.device.name, paper.name
-            );
-            Ok((raised, Some(note)))
-        }
-        None => Ok((setup, None)),
     }
 }
 
@@ -86,7 +51,6 @@ pub fn pen_on_device(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::drawing::PaperSize;
 
     #[test]
     fn specs_name_builtin_or_file_profiles() {
@@ -108,19 +72,5 @@ mod tests {
         );
         assert_eq!(pen_on_device("b", 12, &dev).unwrap().0, 6);
         assert!(pen_on_device("c", 0, &dev).is_err());
-    }
-
-    #[test]
-    fn the_margin_grows_to_the_plotting_range() {
-        let hpgl = HpglOptions::default();
-        let a4 = PageSetup::default()
-            .with_size("A4".parse::<PaperSize>().unwrap())
-            .with_margin(0.0);
-        let (raised, note) = plotter_page(a4, &hpgl).unwrap();
-        assert!(raised.margin > 0.0, "{raised:?}");
-        assert!(note.unwrap().starts_with("margin raised to"));
-        let (kept, note) = plotter_page(a4.with_margin(40.0), &hpgl).unwrap();
-        assert_eq!(kept.margin, 40.0);
-        assert!(note.is_none());
     }
 }

@@ -370,7 +370,7 @@ impl Drawing {
     /// coordinates that print alike (say 85.99999999 and 86.00000001 at 3 decimals) compare
     /// equal, so renumbering a mesh's vertices cannot reorder lines that look the same.
     pub fn canonicalize_at(&mut self, precision: u32) {
-        let scale = 10f64.powi(precision.min(crate::backend::number::MAX_PRECISION) as i32);
+        let scale = 10f64.powi(precision.min(crate::number::MAX_PRECISION) as i32);
         let key = |p: &Point2| ((p.x * scale).round(), (p.y * scale).round());
         let cmp = |a: &Point2, b: &Point2| {
             let (ka, kb) = (key(a), key(b));

@@ -9,6 +9,12 @@ use std::str::FromStr;
 /// Paper sizes (portrait width × height in mm).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub enum PaperSize {
+    /// 841 × 1189 mm.
+    A0,
+    /// 594 × 841 mm.
+    A1,
+    /// 420 × 594 mm.
+    A2,
     /// 297 × 420 mm.
     A3,
     /// 210 × 297 mm.
@@ -34,6 +40,9 @@ impl PaperSize {
     /// Portrait `(width, height)` in mm.
     pub fn dimensions(&self) -> (f64, f64) {
         match *self {
+            PaperSize::A0 => (841.0, 1189.0),
+            PaperSize::A1 => (594.0, 841.0),
+            PaperSize::A2 => (420.0, 594.0),
             PaperSize::A3 => (297.0, 420.0),
             PaperSize::A4 => (210.0, 297.0),
             PaperSize::A5 => (148.0, 210.0),
@@ -48,9 +57,12 @@ impl PaperSize {
 impl FromStr for PaperSize {
     type Err = Error;
 
-    /// `A3`, `A4`, `A5`, `letter`, `legal`, `tabloid` (any case) or `WxH` in mm, e.g. `100x80`.
+    /// `A0` … `A5`, `letter`, `legal`, `tabloid` (any case) or `WxH` in mm, e.g. `100x80`.
     fn from_str(s: &str) -> Result<Self> {
         let size = match s.to_ascii_lowercase().as_str() {
+            "a0" => PaperSize::A0,
+            "a1" => PaperSize::A1,
+            "a2" => PaperSize::A2,
             "a3" => PaperSize::A3,
             "a4" => PaperSize::A4,
             "a5" => PaperSize::A5,
@@ -61,7 +73,7 @@ impl FromStr for PaperSize {
                 let bad = || {
                     Error::invalid(
                         "page",
-                        format!("'{s}': expected A3, A4, A5, letter, legal, tabloid or WxH in mm"),
+                        format!("'{s}': expected A0 to A5, letter, legal, tabloid or WxH in mm"),
                     )
                 };
                 let (w, h) = other.split_once('x').ok_or_else(bad)?;

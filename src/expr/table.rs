@@ -62,7 +62,7 @@ pub fn sample(
             format!("[{min}:{max}] is not finite"),
         ));
     }
-    let limit = crate::plot::MAX_SAMPLES;
+    let limit = crate::limits::MAX_SAMPLES;
     if !(2..=limit).contains(&samples) {
         return Err(Error::invalid(
             "samples",

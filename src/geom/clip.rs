@@ -16,7 +16,7 @@
 //!   consecutive visible segments share their input vertex exactly.
 //! - A polyline that leaves and re-enters comes back as several polylines, in input order.
 
-use crate::curve::CurvePoint;
+use super::CurvePoint;
 use crate::error::{Error, Result};
 use crate::geom::{Point2, Point3};
 

@@ -9,11 +9,13 @@
 //! the order the operations happen: `a.then(b)` applies `a` first.
 
 pub mod clip;
+mod coords;
 mod line2;
 mod plane;
 mod transform2;
 mod transform3;
 
+pub use coords::CurvePoint;
 pub use line2::{intersect_slope_intercept, slopes_perpendicular, Line2, Segment2};
 pub use plane::Plane;
 pub use transform2::{mat_mul, Transform2};

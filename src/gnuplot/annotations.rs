@@ -289,10 +289,7 @@ mod tests {
 
     #[test]
     fn labels_and_arrows_are_kept_by_tag() {
-        let mut s = Session::new(SessionOptions {
-            capture: true,
-            ..SessionOptions::default()
-        });
+        let mut s = Session::new(SessionOptions::default().with_capture(true));
         s.run_text(
             "t",
             "set label 2 'b' at graph 0.5, 1 right\nset label 'c' at 1,2,3\n\

@@ -123,10 +123,7 @@ impl Session {
     /// [`plot_items`](Self::plot_items) / [`splot_items`](Self::splot_items) to return,
     /// tables kept as text, `layout` for what gnuplot's pages do not have.
     pub fn front_end(page: PageSetup, layout: Layout) -> Self {
-        let mut session = Session::new(SessionOptions {
-            output: None,
-            capture: true,
-        });
+        let mut session = Session::new(SessionOptions::default().with_capture(true));
         session.sink = PageSink::kept(page);
         session.layout = layout;
         session

@@ -11,10 +11,7 @@
 //!
 //! ```
 //! use trazo::gnuplot::{Session, SessionOptions};
-//! let mut session = Session::new(SessionOptions {
-//!     capture: true,
-//!     ..SessionOptions::default()
-//! });
+//! let mut session = Session::new(SessionOptions::default().with_capture(true));
 //! session.run_text("-e", "set samples 10; set term table; plot [0:pi] sin(x)")?;
 //! let out = session.take_stdout();
 //! assert!(out.starts_with("Curve 0, 10 points\ni x=0 y=0\ni x=0.349066 y=0.34202\n"));

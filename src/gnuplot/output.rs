@@ -1,10 +1,13 @@
 //! Where pages go: the command line's `-o` pattern, or gnuplot's `set terminal` and
 //! `set output`. A page is written atomically as soon as it is made, except pages bound for one
-//! multi-page PDF, which are written when the output changes or the session ends.
+//! multi-page PDF, which are written when the output changes or the session ends. Every page is
+//! written through [`crate::output`] with the session's [`OutputOptions`], as any other drawing
+//! is: the plotter stage for HPGL, the margin rule of the plotter's range, the writer's warnings.
 
-use crate::backend::{self, write_file_atomic, Format, Options};
+use crate::backend::Format;
 use crate::drawing::{Drawing, PageSetup, PaperSize};
 use crate::error::{Error, Result};
+use crate::output::{self, OutputOptions, Report, Target};
 use std::path::{Path, PathBuf};
 
 /// The terminals trazo draws on.
@@ -87,6 +90,8 @@ pub struct PageSink {
     multiplot: Option<Multiplot>,
     /// [`PageSink::kept`]: the page every plot is laid out on, and the pages made.
     kept: Option<(PageSetup, Vec<Drawing>)>,
+    /// How pages are written.
+    writing: OutputOptions,
 }
 
 /// A page being composed by `set multiplot`: plots overlaid, or one a cell of a layout.
@@ -98,8 +103,9 @@ struct Multiplot {
 }
 
 impl PageSink {
-    /// A sink with the `-o` pattern, if any, and gnuplot's start: the svg terminal, no output.
-    pub fn new(pattern: Option<PathBuf>) -> Self {
+    /// A sink with the `-o` pattern, if any, and gnuplot's start: the svg terminal, no output;
+    /// pages written with `writing`.
+    pub fn new(pattern: Option<PathBuf>, writing: OutputOptions) -> Self {
         Self {
             pattern,
             terminal: Terminal::Svg,
@@ -111,6 +117,7 @@ impl PageSink {
             override_noted: false,
             multiplot: None,
             kept: None,
+            writing,
         }
     }
 
@@ -119,7 +126,7 @@ impl PageSink {
     pub fn kept(page: PageSetup) -> Self {
         Self {
             kept: Some((page, Vec::new())),
-            ..Self::new(None)
+            ..Self::new(None, OutputOptions::default())
         }
     }
 
@@ -216,7 +223,22 @@ impl PageSink {
         if let Some((page, _)) = &self.kept {
             return *page;
         }
-        let terminal = match (&self.pattern, self.terminal) {
+        let terminal = self.drawing_terminal();
+        let (width, height) = match (&self.pattern, self.size) {
+            (None, Some(s)) => s,
+            _ => terminal.default_size(),
+        };
+        let page = PageSetup::default()
+            .with_size(PaperSize::Custom { width, height })
+            .with_margin(2.0);
+        // On a plotter the margin grows until the page lies within its range, as for every
+        // other drawing (a bad device is reported when the page is written).
+        output::plotter_page(page, terminal.format(), &self.writing).map_or(page, |(p, _)| p)
+    }
+
+    /// The terminal pages are drawn for: the one `-o`'s extension names, else `set terminal`'s.
+    fn drawing_terminal(&self) -> Terminal {
+        match (&self.pattern, self.terminal) {
             (Some(p), _) => match Format::from_path(p) {
                 Ok(Format::Pdf) => Terminal::Pdf,
                 Ok(Format::Hpgl) => Terminal::Hpgl,
@@ -224,14 +246,7 @@ impl PageSink {
                 _ => Terminal::Svg,
             },
             (None, t) => t,
-        };
-        let (width, height) = match (&self.pattern, self.size) {
-            (None, Some(s)) => s,
-            _ => terminal.default_size(),
-        };
-        PageSetup::default()
-            .with_size(PaperSize::Custom { width, height })
-            .with_margin(2.0)
+        }
     }
 
     /// `set terminal NAME [size W,H[unit]]`; `unit` 0 is the terminal's own unit.
@@ -349,19 +364,19 @@ impl PageSink {
             let text = pattern.to_string_lossy().to_string();
             let format = Format::from_path(&pattern)?;
             if let Some(path) = numbered(&text, n) {
-                write_page(Path::new(&path), format, &drawing)?;
+                notes.extend(self.write_page(Path::new(&path), format, &drawing)?);
             } else if format == Format::Pdf {
                 self.pending_path = Some(pattern);
                 self.pending.push(drawing);
             } else if n == 1 {
-                write_page(&pattern, format, &drawing)?;
+                notes.extend(self.write_page(&pattern, format, &drawing)?);
             } else {
                 let path = insert_number(&pattern, n);
                 notes.push(format!(
                     "page {n} written to {} (give -o a %d to number pages)",
                     path.display()
                 ));
-                write_page(&path, format, &drawing)?;
+                notes.extend(self.write_page(&path, format, &drawing)?);
             }
             return Ok(notes);
         }
@@ -375,7 +390,7 @@ impl PageSink {
                 }
                 self.pending.push(drawing);
             }
-            Some(out) => write_page(Path::new(&out), format, &drawing)?,
+            Some(out) => notes.extend(self.write_page(Path::new(&out), format, &drawing)?),
             None => {
                 let ext = match format {
                     Format::Pdf => "pdf",
@@ -388,7 +403,7 @@ impl PageSink {
                     "no `set output`: page {n} written to {}",
                     path.display()
                 ));
-                write_page(&path, format, &drawing)?;
+                notes.extend(self.write_page(&path, format, &drawing)?);
             }
         }
         Ok(notes)
@@ -403,12 +418,16 @@ impl PageSink {
             .take()
             .ok_or_else(|| Error::invalid("output", "pending pages without a file"))?;
         let pages = std::mem::take(&mut self.pending);
-        let options = Options::default();
-        let bytes = backend::pdf_pages_bytes(&pages, &options.pdf)?;
-        write_file_atomic(&path, |w| {
-            w.write_all(&bytes)?;
-            Ok(())
-        })
+        output::write_pages(&pages, &Target::File(path), &self.writing)?;
+        Ok(())
+    }
+
+    /// Writes one page to `path` in `format` (the terminal's, whatever the file's name), and
+    /// returns the notes of the write: the plotter stage's figures, the writer's warnings.
+    fn write_page(&self, path: &Path, format: Format, drawing: &Drawing) -> Result<Vec<String>> {
+        let target = Target::File(path.to_path_buf());
+        let report = output::prepare_in(drawing, &target, format, &self.writing)?.commit()?;
+        Ok(report_notes(&report))
     }
 
     /// Writes what is pending.
@@ -422,12 +441,10 @@ impl PageSink {
     }
 }
 
-fn write_page(path: &Path, format: Format, drawing: &Drawing) -> Result<()> {
-    let options = Options::default();
-    write_file_atomic(path, |w| {
-        backend::write(format, drawing, &options, w)?;
-        Ok(())
-    })
+/// What a session says of a written page: the report's notes, then its warnings.
+fn report_notes(report: &Report) -> Vec<String> {
+    let warnings = report.warnings.iter().map(|w| format!("warning: {w}"));
+    report.notes().into_iter().chain(warnings).collect()
 }
 
 /// `pattern` with its first `%d` / `%0Nd` / `%Nd` replaced by `n`; `None` without one.
@@ -482,7 +499,7 @@ mod tests {
 
     #[test]
     fn terminal_sizes() {
-        let mut s = PageSink::new(None);
+        let mut s = PageSink::new(None, OutputOptions::default());
         s.set_terminal("svg", Some((800.0, 600.0, 0.0))).unwrap();
         let (w, h) = s.page_setup().dimensions();
         assert!((w - 800.0 * 25.4 / 96.0).abs() < 1e-9 && (h - 600.0 * 25.4 / 96.0).abs() < 1e-9);

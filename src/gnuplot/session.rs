@@ -7,6 +7,7 @@ use super::settings::Settings;
 use super::words::{Cursor, Kind};
 use crate::error::{Error, Result};
 use crate::expr::{format_g, Context};
+use crate::output::OutputOptions;
 use std::collections::BTreeMap;
 use std::io::Write;
 use std::path::PathBuf;
@@ -20,13 +21,40 @@ const MAX_ITERATIONS: u64 = 1_000_000;
 
 /// How a session is run.
 #[derive(Debug, Clone, Default)]
+#[non_exhaustive]
 pub struct SessionOptions {
     /// The command line's `-o`: every page goes here (`%d`, `%03d` are the page number), and the
-    /// script's `set terminal` / `set output` are ignored, except for tables.
+    /// script's `set terminal` / `set output` are ignored, except for tables. Default: `None`.
     pub output: Option<PathBuf>,
     /// Keep what would go to standard output (tables) and standard error (`print`, notes) in
-    /// memory instead: [`Session::take_stdout`], [`Session::take_stderr`].
+    /// memory instead: [`Session::take_stdout`], [`Session::take_stderr`]. Default: false.
     pub capture: bool,
+    /// How every page is written (precision, plotter stage, device …), as for any other
+    /// drawing ([`crate::output`]). Default: [`OutputOptions::default`].
+    pub writing: OutputOptions,
+}
+
+impl SessionOptions {
+    /// With every page going to `output` (see [`SessionOptions::output`]).
+    #[must_use]
+    pub fn with_output(mut self, output: Option<PathBuf>) -> Self {
+        self.output = output;
+        self
+    }
+
+    /// With standard output and standard error kept in memory.
+    #[must_use]
+    pub fn with_capture(mut self, capture: bool) -> Self {
+        self.capture = capture;
+        self
+    }
+
+    /// With the options every page is written with.
+    #[must_use]
+    pub fn with_writing(mut self, writing: OutputOptions) -> Self {
+        self.writing = writing;
+        self
+    }
 }
 
 /// Whether a script goes on after a statement.
@@ -90,7 +118,7 @@ impl Session {
             strings: BTreeMap::new(),
             datablocks: BTreeMap::new(),
             last_plot: None,
-            sink: PageSink::new(options.output),
+            sink: PageSink::new(options.output, options.writing),
             print_to: None,
             labels: BTreeMap::new(),
             arrows: BTreeMap::new(),
@@ -738,10 +766,7 @@ mod tests {
     use super::*;
 
     fn run(text: &str) -> (Result<bool>, String, String) {
-        let mut s = Session::new(SessionOptions {
-            capture: true,
-            ..Default::default()
-        });
+        let mut s = Session::new(SessionOptions::default().with_capture(true));
         let r = s.run_text("t.gp", text);
         (r, s.take_stdout(), s.take_stderr())
     }

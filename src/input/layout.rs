@@ -22,21 +22,74 @@ use crate::geom::Point2;
 
 /// Options of [`place`].
 #[derive(Debug, Clone, PartialEq, Default)]
+#[non_exhaustive]
 pub struct PlaceOptions {
     /// Page width and height, mm; `None` keeps the document's own size (default).
     pub page: Option<(f64, f64)>,
-    /// Scale the ink to fill the page inside [`PlaceOptions::margin`], centred.
+    /// Scale the ink to fill the page inside [`PlaceOptions::margin`], centred. Default: `false`.
     pub fit: bool,
-    /// Centre the ink on the page (without scaling).
+    /// Centre the ink on the page (without scaling). Default: `false`.
     pub center: bool,
-    /// Scale factor about the sheet's top-left corner; `None` for 1.
+    /// Scale factor about the sheet's top-left corner; `None` for 1. Default: `None`.
     pub scale: Option<f64>,
-    /// Turn the drawing a quarter turn clockwise.
+    /// Turn the drawing a quarter turn clockwise. Default: `false`.
     pub rotate: bool,
-    /// Margin for [`PlaceOptions::fit`], mm.
+    /// Margin for [`PlaceOptions::fit`], mm. Default: `0`.
     pub margin: f64,
-    /// Pen numbers by layer name.
+    /// Pen numbers by layer name. Default: empty.
     pub pens: Vec<(String, u32)>,
+}
+
+/// One builder a field, for the fields no other method sets.
+impl PlaceOptions {
+    /// With [`PlaceOptions::page`].
+    #[must_use]
+    pub fn with_page(mut self, page: Option<(f64, f64)>) -> Self {
+        self.page = page;
+        self
+    }
+
+    /// With [`PlaceOptions::fit`].
+    #[must_use]
+    pub fn with_fit(mut self, fit: bool) -> Self {
+        self.fit = fit;
+        self
+    }
+
+    /// With [`PlaceOptions::center`].
+    #[must_use]
+    pub fn with_center(mut self, center: bool) -> Self {
+        self.center = center;
+        self
+    }
+
+    /// With [`PlaceOptions::scale`].
+    #[must_use]
+    pub fn with_scale(mut self, scale: Option<f64>) -> Self {
+        self.scale = scale;
+        self
+    }
+
+    /// With [`PlaceOptions::rotate`].
+    #[must_use]
+    pub fn with_rotate(mut self, rotate: bool) -> Self {
+        self.rotate = rotate;
+        self
+    }
+
+    /// With [`PlaceOptions::margin`].
+    #[must_use]
+    pub fn with_margin(mut self, margin: f64) -> Self {
+        self.margin = margin;
+        self
+    }
+
+    /// With [`PlaceOptions::pens`].
+    #[must_use]
+    pub fn with_pens(mut self, pens: Vec<(String, u32)>) -> Self {
+        self.pens = pens;
+        self
+    }
 }
 
 /// The placed drawing and its warnings (ink clipped at the page border).
@@ -177,9 +230,9 @@ pub fn place(documents: &[SvgDocument], options: &PlaceOptions) -> Result<Placed
         if lost > 1e-9 {
             warnings.push(format!(
                 "layer '{name}': {} mm of ink outside the {} × {} mm page was clipped",
-                crate::backend::number::fixed(lost, 3),
-                crate::backend::number::fixed(w, 1),
-                crate::backend::number::fixed(h, 1)
+                crate::number::fixed(lost, 3),
+                crate::number::fixed(w, 1),
+                crate::number::fixed(h, 1)
             ));
         }
         removed += lost;
@@ -201,8 +254,8 @@ pub fn place(documents: &[SvgDocument], options: &PlaceOptions) -> Result<Placed
             "page",
             format!(
                 "the drawing lies entirely off the {} × {} mm page",
-                crate::backend::number::fixed(w, 1),
-                crate::backend::number::fixed(h, 1)
+                crate::number::fixed(w, 1),
+                crate::number::fixed(h, 1)
             ),
         ));
     }

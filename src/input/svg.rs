@@ -68,6 +68,7 @@ pub enum LayerMode {
 
 /// Options of [`read_svg`].
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct SvgReadOptions {
     /// Largest distance (mm on paper) between a curve and its polyline. Default 0.01.
     pub tolerance: f64,
@@ -79,6 +80,44 @@ pub struct SvgReadOptions {
     pub max_bytes: u64,
     /// Load the system's fonts for `<text>` (only done when the document has text). Default true.
     pub system_fonts: bool,
+}
+
+/// One builder a field, for the fields no other method sets.
+impl SvgReadOptions {
+    /// With [`SvgReadOptions::tolerance`].
+    #[must_use]
+    pub fn with_tolerance(mut self, tolerance: f64) -> Self {
+        self.tolerance = tolerance;
+        self
+    }
+
+    /// With [`SvgReadOptions::fill`].
+    #[must_use]
+    pub fn with_fill(mut self, fill: FillMode) -> Self {
+        self.fill = fill;
+        self
+    }
+
+    /// With [`SvgReadOptions::layers`].
+    #[must_use]
+    pub fn with_layers(mut self, layers: LayerMode) -> Self {
+        self.layers = layers;
+        self
+    }
+
+    /// With [`SvgReadOptions::max_bytes`].
+    #[must_use]
+    pub fn with_max_bytes(mut self, max_bytes: u64) -> Self {
+        self.max_bytes = max_bytes;
+        self
+    }
+
+    /// With [`SvgReadOptions::system_fonts`].
+    #[must_use]
+    pub fn with_system_fonts(mut self, system_fonts: bool) -> Self {
+        self.system_fonts = system_fonts;
+        self
+    }
 }
 
 impl Default for SvgReadOptions {

@@ -7,6 +7,7 @@ use std::path::Path;
 
 /// Options and limits for the readers. Every limit is checked before memory is reserved for it.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct LoadOptions {
     /// Weld vertices closer than this distance (model units); 0 (default) welds exactly equal
     /// positions only. See [`weld`](super::weld::weld).
@@ -22,6 +23,30 @@ pub struct LoadOptions {
     /// Drop degenerate faces (fewer than three distinct vertices, or collinear ones) instead of
     /// refusing the file (default false: refused, naming the line or triangle).
     pub skip_degenerate: bool,
+}
+
+/// One builder a field, for the fields no other method sets.
+impl LoadOptions {
+    /// With [`LoadOptions::max_vertices`].
+    #[must_use]
+    pub fn with_max_vertices(mut self, max_vertices: usize) -> Self {
+        self.max_vertices = max_vertices;
+        self
+    }
+
+    /// With [`LoadOptions::max_faces`].
+    #[must_use]
+    pub fn with_max_faces(mut self, max_faces: usize) -> Self {
+        self.max_faces = max_faces;
+        self
+    }
+
+    /// With [`LoadOptions::max_face_vertices`].
+    #[must_use]
+    pub fn with_max_face_vertices(mut self, max_face_vertices: usize) -> Self {
+        self.max_face_vertices = max_face_vertices;
+        self
+    }
 }
 
 impl Default for LoadOptions {

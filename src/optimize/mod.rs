@@ -21,6 +21,7 @@ use rayon::prelude::*;
 
 /// Options of [`optimize`].
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct OptimizeOptions {
     /// Geometric tolerance in mm. Default 0.01.
     pub tolerance: f64,

@@ -27,8 +27,7 @@ use crate::error::{Error, Result};
 use crate::geom::clip::Rect;
 use crate::geom::Point2;
 
-/// Most grid samples a curve may ask for.
-pub const MAX_SAMPLES: usize = 1_000_000;
+pub use crate::limits::MAX_SAMPLES;
 
 /// Most evaluations refinement may add to one curve; beyond this, samples are joined by chords.
 pub const MAX_REFINE_EVALS: usize = 2_000_000;

@@ -18,7 +18,7 @@
 //! A [`Plot`] keeps the page frame of a [`Drawing`] (mm, origin bottom-left, y up; the SVG's
 //! y-down frame is flipped) and lists [`Run`]s in plot order: pen-down strokes and the pen-up
 //! travel between them, exactly as the file moves the pen. [`crate::stats`] measures it and
-//! [`crate::backend::write_html`] previews it. [`Plot::from_drawing`] gives the plot of a drawing
+//! [`crate::preview::write_html`] previews it. [`Plot::from_drawing`] gives the plot of a drawing
 //! trazo has made, drawn layer by layer in order (what every backend writes).
 
 pub(crate) mod gcode;
@@ -39,6 +39,7 @@ pub const MAX_PLOT_POINTS: usize = 20_000_000;
 
 /// Options of the readers.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct ReadOptions {
     /// Largest distance between a curve or arc and its chords, mm. Default 0.01.
     pub tolerance: f64,
@@ -56,6 +57,51 @@ pub struct ReadOptions {
     /// G-code: the machine's pen lift, for files without trazo's header (see [`read_gcode`]).
     /// Default none.
     pub gcode_pen: Option<crate::device::gcode::PenLift>,
+}
+
+/// One builder a field, for the fields no other method sets.
+impl ReadOptions {
+    /// With [`ReadOptions::tolerance`].
+    #[must_use]
+    pub fn with_tolerance(mut self, tolerance: f64) -> Self {
+        self.tolerance = tolerance;
+        self
+    }
+
+    /// With [`ReadOptions::hpgl_unit_mm`].
+    #[must_use]
+    pub fn with_hpgl_unit_mm(mut self, hpgl_unit_mm: f64) -> Self {
+        self.hpgl_unit_mm = hpgl_unit_mm;
+        self
+    }
+
+    /// With [`ReadOptions::gcode_feeds`].
+    #[must_use]
+    pub fn with_gcode_feeds(mut self, gcode_feeds: (f64, f64)) -> Self {
+        self.gcode_feeds = gcode_feeds;
+        self
+    }
+
+    /// With [`ReadOptions::resolution`].
+    #[must_use]
+    pub fn with_resolution(mut self, resolution: f64) -> Self {
+        self.resolution = resolution;
+        self
+    }
+
+    /// With [`ReadOptions::outline_fills`].
+    #[must_use]
+    pub fn with_outline_fills(mut self, outline_fills: bool) -> Self {
+        self.outline_fills = outline_fills;
+        self
+    }
+
+    /// With [`ReadOptions::gcode_pen`].
+    #[must_use]
+    pub fn with_gcode_pen(mut self, gcode_pen: Option<crate::device::gcode::PenLift>) -> Self {
+        self.gcode_pen = gcode_pen;
+        self
+    }
 }
 
 impl Default for ReadOptions {

@@ -12,10 +12,12 @@
 //! - `screen`: [`ScreenScene`] and the one projection of segments and occluders.
 //! - [`project_scene`]: the line front-end for scenes of meshes and lines.
 //! - `assemble`: visible intervals → page layers (hidden pieces dashed or dropped).
+//! - [`scene_file`]: a render job as JSON (models, camera, rotation, page, hidden mode).
 
 mod assemble;
 mod edges;
 mod project;
+pub mod scene_file;
 pub(crate) mod screen;
 mod styles;
 pub(crate) mod world;
@@ -52,7 +54,7 @@ crate::choice::choices!(HiddenMode, "hidden mode", [
     HiddenMode::Remove => "remove": "Drop hidden pieces",
     HiddenMode::Dashed => "dashed": "Draw hidden pieces dashed on their own layer",
     HiddenMode::None => "none": "Draw every edge (wire frame)",
-]);
+], display);
 
 /// The view: a named preset fitted to the scene, or an explicit camera and projection.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -65,24 +67,36 @@ pub enum ViewChoice {
 
 /// Options of [`render`].
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct RenderOptions {
     /// The view (default: isometric).
     pub view: ViewChoice,
     /// Rotations about x, then y, then z, in degrees, applied to the whole scene before viewing
-    /// (LISTADO 7's order).
+    /// (LISTADO 7's order). Default: `[0.0; 3]`.
     pub rotate_degrees: [f64; 3],
-    /// Page, orientation and margins.
+    /// Page, orientation and margins. Default: `PageSetup::default()`.
     pub page: PageSetup,
-    /// Hidden-line handling.
+    /// Hidden-line handling. Default: `HiddenMode::Remove`.
     pub hidden: HiddenMode,
-    /// Cull back faces of closed models (the seed's first test).
+    /// Cull back faces of closed models (the seed's first test). Default: `false`.
     pub cull: bool,
     /// Also draw the lines where faces pierce each other (on the `intersections` layer).
+    /// Default: `false`.
     pub intersections: bool,
     /// `None` (default): fit the picture to the page. Otherwise draw it at this scale (the
     /// largest standard one that fits for [`ScaleChoice::Auto`]), model coordinates read in
     /// these units, centred on the page; too big a picture is an error.
     pub scale: Option<(ScaleChoice, Units)>,
+}
+
+/// One builder a field, for the fields no other method sets.
+impl RenderOptions {
+    /// With [`RenderOptions::rotate_degrees`].
+    #[must_use]
+    pub fn with_rotate_degrees(mut self, rotate_degrees: [f64; 3]) -> Self {
+        self.rotate_degrees = rotate_degrees;
+        self
+    }
 }
 
 impl Default for RenderOptions {

@@ -315,7 +315,7 @@ pub fn gcode_pen_up(text: &str) -> Option<String> {
         .filter(|(letter, _)| letter.eq_ignore_ascii_case(&'Z'))
         .map(|(_, z)| z)
         .reduce(f64::max)
-        .map(|z| format!("G0 Z{}", crate::backend::number::fixed(z, 3)))
+        .map(|z| format!("G0 Z{}", crate::number::fixed(z, 3)))
 }
 
 #[cfg(test)]

@@ -46,27 +46,90 @@ pub enum Flow {
     Enq,
 }
 
-/// How to send.
+/// How to send: [`SendOptions::new`] with the protocol and the port's name, then the `with_*`
+/// builders.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct SendOptions {
     /// The protocol of the commands.
     pub protocol: Protocol,
-    /// HP-GL handshake (ignored for GRBL).
+    /// HP-GL handshake (ignored for GRBL). Default: [`Flow::Enq`].
     pub flow: Flow,
-    /// Line speed, bits per second (paces Xon/Xoff).
+    /// Line speed, bits per second (paces Xon/Xoff). Default: 9600.
     pub baud: u32,
-    /// Longest wait for an answer from the device.
+    /// Longest wait for an answer from the device. Default: 5 s.
     pub timeout: Duration,
-    /// First command to send (1-based).
+    /// First command to send (1-based). Default: 1.
     pub from: usize,
-    /// Commands sent before command `from` ([`resume::preamble`]).
+    /// Commands sent before command `from` ([`resume::preamble`]). Default: none.
     pub preamble: Vec<String>,
-    /// G-code pen-up command sent after Ctrl-C (HP-GL sends `PU;`).
+    /// G-code pen-up command sent after Ctrl-C (HP-GL sends `PU;`). Default: `M3 S0`.
     pub pen_up: String,
-    /// How long to wait for GRBL's `Grbl x.y` banner before sending anyway.
+    /// How long to wait for GRBL's `Grbl x.y` banner before sending anyway. Default: 2 s.
     pub banner_wait: Duration,
     /// The port's name for messages.
     pub port_name: String,
+}
+
+impl SendOptions {
+    /// Sending `protocol` to the port called `port_name` (for messages), with the defaults of
+    /// each field.
+    pub fn new(protocol: Protocol, port_name: impl Into<String>) -> Self {
+        Self {
+            protocol,
+            flow: Flow::Enq,
+            baud: 9600,
+            timeout: Duration::from_secs(5),
+            from: 1,
+            preamble: Vec::new(),
+            pen_up: "M3 S0".into(),
+            banner_wait: Duration::from_secs(2),
+            port_name: port_name.into(),
+        }
+    }
+
+    /// With the HP-GL handshake.
+    #[must_use]
+    pub fn with_flow(mut self, flow: Flow) -> Self {
+        self.flow = flow;
+        self
+    }
+
+    /// With the line speed.
+    #[must_use]
+    pub fn with_baud(mut self, baud: u32) -> Self {
+        self.baud = baud;
+        self
+    }
+
+    /// With the longest wait for an answer.
+    #[must_use]
+    pub fn with_timeout(mut self, timeout: Duration) -> Self {
+        self.timeout = timeout;
+        self
+    }
+
+    /// Resuming at command `from` (1-based) after the `preamble` that restores the state.
+    #[must_use]
+    pub fn with_resume(mut self, from: usize, preamble: Vec<String>) -> Self {
+        self.from = from;
+        self.preamble = preamble;
+        self
+    }
+
+    /// With the G-code pen-up command sent after Ctrl-C.
+    #[must_use]
+    pub fn with_pen_up(mut self, pen_up: impl Into<String>) -> Self {
+        self.pen_up = pen_up.into();
+        self
+    }
+
+    /// With the wait for GRBL's banner.
+    #[must_use]
+    pub fn with_banner_wait(mut self, wait: Duration) -> Self {
+        self.banner_wait = wait;
+        self
+    }
 }
 
 /// Why a stream stopped before the end.

@@ -155,7 +155,7 @@ fn terminated(text: &str) -> String {
 
 /// A coordinate as HP-GL takes it: an integer when whole, else up to 4 decimals, never `-0`.
 fn hpgl_number(v: f64) -> String {
-    crate::backend::number::fixed(v, 4)
+    crate::number::fixed(v, 4)
 }
 
 fn gcode(before: &[Command], pen_up: &str) -> Resume {
@@ -197,7 +197,7 @@ fn gcode(before: &[Command], pen_up: &str) -> Resume {
         commands: vec!["G21 G90".into(), pen_up.to_string()],
         notes: Vec::new(),
     };
-    let num = |v: f64| crate::backend::number::fixed(v, 3);
+    let num = |v: f64| crate::number::fixed(v, 3);
     let travel: Vec<String> = [('X', x), ('Y', y)]
         .iter()
         .filter_map(|(l, v)| v.map(|v| format!("{l}{}", num(v))))

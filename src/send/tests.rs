@@ -172,17 +172,9 @@ impl Write for FakeDevice {
 }
 
 fn options(protocol: Protocol) -> SendOptions {
-    SendOptions {
-        protocol,
-        flow: Flow::Enq,
-        baud: 9600,
-        timeout: Duration::from_secs(1),
-        from: 1,
-        preamble: Vec::new(),
-        pen_up: "M3 S0".into(),
-        banner_wait: Duration::from_millis(10),
-        port_name: "sim".into(),
-    }
+    SendOptions::new(protocol, "sim")
+        .with_timeout(Duration::from_secs(1))
+        .with_banner_wait(Duration::from_millis(10))
 }
 
 fn gcode(n: usize) -> Vec<Command> {

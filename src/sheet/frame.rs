@@ -1,7 +1,7 @@
 //! The sheet after ISO 5457: A4 … A0 trimmed sizes, the drawing frame with a 20 mm filing
 //! margin on the left and 10 mm on the other sides, and the four centring marks.
 
-use crate::drawing::Polyline;
+use crate::drawing::{PaperSize, Polyline};
 use crate::error::{Error, Result};
 use crate::geom::Point2;
 use std::fmt;
@@ -42,22 +42,43 @@ impl SheetSize {
     }
 }
 
+impl TryFrom<PaperSize> for SheetSize {
+    type Error = Error;
+
+    /// The ISO 5457 sheet of a paper size: A0 … A4; any other paper is refused.
+    fn try_from(paper: PaperSize) -> Result<Self> {
+        match paper {
+            PaperSize::A0 => Ok(SheetSize::A0),
+            PaperSize::A1 => Ok(SheetSize::A1),
+            PaperSize::A2 => Ok(SheetSize::A2),
+            PaperSize::A3 => Ok(SheetSize::A3),
+            PaperSize::A4 => Ok(SheetSize::A4),
+            other => Err(Error::invalid(
+                "sheet size",
+                format!("'{other}': expected A4, A3, A2, A1 or A0 (ISO 5457)"),
+            )),
+        }
+    }
+}
+
 impl FromStr for SheetSize {
     type Err = Error;
 
-    /// `A0` … `A4`, any case.
+    /// `A0` … `A4`, any case: the paper names every command reads ([`PaperSize`]), of which a
+    /// sheet takes the ISO 5457 ones.
     fn from_str(s: &str) -> Result<Self> {
-        match s.to_ascii_uppercase().as_str() {
-            "A0" => Ok(SheetSize::A0),
-            "A1" => Ok(SheetSize::A1),
-            "A2" => Ok(SheetSize::A2),
-            "A3" => Ok(SheetSize::A3),
-            "A4" => Ok(SheetSize::A4),
-            _ => Err(Error::invalid(
+        let paper: PaperSize = s.parse().map_err(|_| {
+            Error::invalid(
                 "sheet size",
                 format!("'{s}': expected A4, A3, A2, A1 or A0 (ISO 5457)"),
-            )),
-        }
+            )
+        })?;
+        SheetSize::try_from(paper).map_err(|_| {
+            Error::invalid(
+                "sheet size",
+                format!("'{s}': expected A4, A3, A2, A1 or A0 (ISO 5457)"),
+            )
+        })
     }
 }
 

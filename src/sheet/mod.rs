@@ -36,24 +36,84 @@ pub const MIN_GAP: f64 = 10.0;
 
 /// Options of [`make_sheet`].
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct SheetOptions {
     /// The views, in any order (default front, top, the side view and iso).
     pub views: Vec<ViewName>,
-    /// First- or third-angle placement.
+    /// First- or third-angle placement. Default: `Method::First`.
     pub method: Method,
-    /// The scale of every view.
+    /// The scale of every view. Default: `ScaleChoice::Auto`.
     pub scale: ScaleChoice,
-    /// Units of the model's coordinates.
+    /// Units of the model's coordinates. Default: `Units::Millimetre`.
     pub units: Units,
-    /// Sheet size and orientation.
+    /// Sheet size and orientation. Default: `SheetFormat::standard(SheetSize::A3)`.
     pub format: SheetFormat,
-    /// Draw hidden edges (dashed) on the `hidden` layer.
+    /// Draw hidden edges (dashed) on the `hidden` layer. Default: `true`.
     pub hidden: bool,
-    /// The title block's fields.
+    /// The title block's fields. Default: `TitleFields::default()`.
     pub fields: TitleFields,
     /// The pictorial (isometric) view's own scale, lettered below it (ISO 5455 allows a view
-    /// its own stated scale); `None`: the scale of the other views.
+    /// its own stated scale); `None`: the scale of the other views. Default: `None`.
     pub iso_scale: Option<Scale>,
+}
+
+/// One builder a field, for the fields no other method sets.
+impl SheetOptions {
+    /// With [`SheetOptions::views`].
+    #[must_use]
+    pub fn with_views(mut self, views: Vec<ViewName>) -> Self {
+        self.views = views;
+        self
+    }
+
+    /// With [`SheetOptions::method`].
+    #[must_use]
+    pub fn with_method(mut self, method: Method) -> Self {
+        self.method = method;
+        self
+    }
+
+    /// With [`SheetOptions::scale`].
+    #[must_use]
+    pub fn with_scale(mut self, scale: ScaleChoice) -> Self {
+        self.scale = scale;
+        self
+    }
+
+    /// With [`SheetOptions::units`].
+    #[must_use]
+    pub fn with_units(mut self, units: Units) -> Self {
+        self.units = units;
+        self
+    }
+
+    /// With [`SheetOptions::format`].
+    #[must_use]
+    pub fn with_format(mut self, format: SheetFormat) -> Self {
+        self.format = format;
+        self
+    }
+
+    /// With [`SheetOptions::hidden`].
+    #[must_use]
+    pub fn with_hidden(mut self, hidden: bool) -> Self {
+        self.hidden = hidden;
+        self
+    }
+
+    /// With [`SheetOptions::fields`].
+    #[must_use]
+    pub fn with_fields(mut self, fields: TitleFields) -> Self {
+        self.fields = fields;
+        self
+    }
+
+    /// With [`SheetOptions::iso_scale`].
+    #[must_use]
+    pub fn with_iso_scale(mut self, iso_scale: Option<Scale>) -> Self {
+        self.iso_scale = iso_scale;
+        self
+    }
 }
 
 impl Default for SheetOptions {

@@ -118,30 +118,72 @@ impl FromStr for ViewPreset {
     }
 }
 
-/// `--view` lists the presets with their help (`perspective3` is an alias of `perspective`).
-#[cfg(feature = "cli")]
-impl clap::ValueEnum for ViewPreset {
-    fn value_variants<'a>() -> &'a [Self] {
+/// A command line lists the presets with their help (`perspective3` is an alias of
+/// `perspective`).
+impl crate::choice::Choice for ViewPreset {
+    fn choices() -> &'static [(Self, &'static str, &'static str)] {
         &[
-            ViewPreset::Front,
-            ViewPreset::Top,
-            ViewPreset::Side,
-            ViewPreset::Isometric,
-            ViewPreset::Dimetric,
-            ViewPreset::Trimetric,
-            ViewPreset::Cavalier,
-            ViewPreset::Cabinet,
-            ViewPreset::Perspective,
-            ViewPreset::Perspective1,
-            ViewPreset::Perspective2,
+            (
+                ViewPreset::Front,
+                "front",
+                "Orthographic from -y: x right, z up",
+            ),
+            (
+                ViewPreset::Top,
+                "top",
+                "Orthographic from +z: x right, y up",
+            ),
+            (
+                ViewPreset::Side,
+                "side",
+                "Orthographic from +x: y right, z up",
+            ),
+            (
+                ViewPreset::Isometric,
+                "isometric",
+                "Axonometric, the three axes alike",
+            ),
+            (
+                ViewPreset::Dimetric,
+                "dimetric",
+                "Axonometric 1 : 1/2 : 1 (ISO 5456-3)",
+            ),
+            (
+                ViewPreset::Trimetric,
+                "trimetric",
+                "Axonometric, the three axes unlike",
+            ),
+            (
+                ViewPreset::Cavalier,
+                "cavalier",
+                "Oblique, receding axis full length, 45°",
+            ),
+            (
+                ViewPreset::Cabinet,
+                "cabinet",
+                "Oblique, receding axis half length, 45°",
+            ),
+            (
+                ViewPreset::Perspective,
+                "perspective",
+                "Three-point perspective",
+            ),
+            (
+                ViewPreset::Perspective1,
+                "perspective1",
+                "One-point perspective",
+            ),
+            (
+                ViewPreset::Perspective2,
+                "perspective2",
+                "Two-point perspective",
+            ),
+            (
+                ViewPreset::Perspective,
+                "perspective3",
+                "Three-point perspective",
+            ),
         ]
-    }
-
-    fn to_possible_value(&self) -> Option<clap::builder::PossibleValue> {
-        let names = Self::ALL.iter().filter(|(_, v)| v == self).map(|(n, _)| *n);
-        let mut names = names.collect::<Vec<_>>().into_iter();
-        let value = clap::builder::PossibleValue::new(names.next()?);
-        Some(names.fold(value, |value, alias| value.alias(alias)))
     }
 }
 

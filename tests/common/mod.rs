@@ -40,11 +40,20 @@ pub fn scratch(name: &str) -> PathBuf {
     d
 }
 
+/// The repository's root (the tests run from the crate that owns them: the library's at the root,
+/// the command line's in `cli/`).
+pub fn repo() -> &'static Path {
+    let here = Path::new(env!("CARGO_MANIFEST_DIR"));
+    if here.join("fixtures").is_dir() {
+        here
+    } else {
+        here.parent().expect("cli/ sits in the repository")
+    }
+}
+
 /// The path of a bundled fixture.
 pub fn fixture(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("fixtures")
-        .join(name)
+    repo().join("fixtures").join(name)
 }
 
 /// Renders an SVG with rsvg-convert (`RSVG_LOG=1`, whose log — not its exit code — reports bad
@@ -224,10 +233,7 @@ pub fn ink_agreement(a: &(usize, usize, Vec<bool>), b: &(usize, usize, Vec<bool>
 
 /// Compares `text` with `tests/golden/NAME` (`TRAZO_BLESS=1` rewrites the file instead).
 pub fn golden(name: &str, text: &str) {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("tests")
-        .join("golden")
-        .join(name);
+    let path = repo().join("tests").join("golden").join(name);
     if std::env::var_os("TRAZO_BLESS").is_some() {
         std::fs::write(&path, text).unwrap();
         return;

@@ -176,31 +176,65 @@ crate::choice::choices!(ContourPlace, "contour", [
     ContourPlace::Base => "base": "On the base plane",
     ContourPlace::Surface => "surface": "On the surface, hidden where it covers them",
     ContourPlace::Both => "both": "Both",
-]);
+], display);
 
 /// Contour options.
 #[derive(Debug, Clone, PartialEq, Default)]
+#[non_exhaustive]
 pub struct ContourOptions {
-    /// Where.
+    /// Where. Default: `ContourPlace::default()`.
     pub place: ContourPlace,
     /// Which levels (default `auto 5`).
     pub levels: Levels,
     /// One layer (and pen) per level, with a key; otherwise one `contours` layer for all.
+    /// Default: `false`.
     pub per_level: bool,
     /// Smooth base contours with cubic B-splines (surface contours stay on the surface facets,
-    /// where a smoothed curve would dip under them and be hidden).
+    /// where a smoothed curve would dip under them and be hidden). Default: `false`.
     pub smooth: bool,
+}
+
+/// One builder a field, for the fields no other method sets.
+impl ContourOptions {
+    /// With [`ContourOptions::place`].
+    #[must_use]
+    pub fn with_place(mut self, place: ContourPlace) -> Self {
+        self.place = place;
+        self
+    }
+
+    /// With [`ContourOptions::levels`].
+    #[must_use]
+    pub fn with_levels(mut self, levels: Levels) -> Self {
+        self.levels = levels;
+        self
+    }
+
+    /// With [`ContourOptions::per_level`].
+    #[must_use]
+    pub fn with_per_level(mut self, per_level: bool) -> Self {
+        self.per_level = per_level;
+        self
+    }
+
+    /// With [`ContourOptions::smooth`].
+    #[must_use]
+    pub fn with_smooth(mut self, smooth: bool) -> Self {
+        self.smooth = smooth;
+        self
+    }
 }
 
 /// Options of [`splot`].
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct SplotOptions {
     /// View angles and scales (default 60, 30, 1, 1).
     pub view: GnuplotView,
     /// Central projection from this distance (in half box widths) instead of gnuplot's
-    /// orthographic one.
+    /// orthographic one. Default: `None`.
     pub perspective: Option<f64>,
-    /// Remove hidden lines (gnuplot's `set hidden3d`); off: a wire frame.
+    /// Remove hidden lines (gnuplot's `set hidden3d`); off: a wire frame. Default: `false`.
     pub hidden3d: bool,
     /// With `hidden3d`, also draw the diagonal of a cell whose two triangles show different
     /// sides to the viewer (gnuplot's `bentover`, its default): the fold of a cell that bends
@@ -208,24 +242,26 @@ pub struct SplotOptions {
     pub bentover: bool,
     /// x range of the box (default: the data's, widened to nice values).
     pub xrange: Option<(f64, f64)>,
-    /// y range of the box.
+    /// y range of the box. Default: `None`.
     pub yrange: Option<(f64, f64)>,
-    /// z range; when given, the surfaces are cut exactly at its planes.
+    /// z range; when given, the surfaces are cut exactly at its planes. Default: `None`.
     pub zrange: Option<(f64, f64)>,
     /// Base plane below the z range, in z ranges (gnuplot's default 0.5).
     pub ticslevel: f64,
     /// gnuplot's `set xyplane at z`: the base plane at this z (instead of `ticslevel`); inside
     /// the z range it cuts the box, as gnuplot draws it; above the range it is put at the top.
+    /// Default: `None`.
     pub xyplane_at: Option<f64>,
-    /// Contours, if any.
+    /// Contours, if any. Default: `None`.
     pub contour: Option<ContourOptions>,
-    /// Draw the base box, z axis, tics and labels.
+    /// Draw the base box, z axis, tics and labels. Default: `true`.
     pub axes: bool,
-    /// Page.
+    /// Page. Default: `PageSetup::default()`.
     pub page: PageSetup,
-    /// Pen of the surface lines.
+    /// Pen of the surface lines. Default: `Pen::default()`.
     pub pen: Pen,
     /// Pen for the iso lines on back-facing cells (own layer `surface back`), if any.
+    /// Default: `None`.
     pub back_pen: Option<Pen>,
     /// `None` (default): fit the plot to the page. Otherwise equal units on every axis (the box
     /// proportional to the data ranges, z times the view's `scale_z`) drawn at this scale (the
@@ -238,17 +274,19 @@ pub struct SplotOptions {
     pub frame: Option<GnuplotFrame>,
     /// Key entries (a title and a line sample each) at the top right, after the surfaces'
     /// titles ([`SurfacePlot::title`]) and above the contour levels; drawn with gnuplot's
-    /// placement ([`SplotOptions::frame`]) only.
+    /// placement ([`SplotOptions::frame`]) only. Default: `Vec::new()`.
     pub key: Vec<String>,
     /// Where and how gnuplot's key is laid out (`set key at|title|samplen|…`).
+    /// Default: `KeyLayout::default()`.
     pub key_layout: KeyLayout,
     /// `set view equal xy|xyz` (with gnuplot's placement the plot area is also made square).
+    /// Default: `ViewEqual::Off`.
     pub equal: ViewEqual,
     /// Tic settings of x, y and z (gnuplot's `set xtics` …), applied with gnuplot's placement:
-    /// off, a series, a list.
+    /// off, a series, a list. Default: `Default::default()`.
     pub tics: [AxisTics; 3],
     /// Axis labels of x, y and z (`set xlabel` …) with their offsets in characters (x right,
-    /// y up), drawn with gnuplot's placement only.
+    /// y up), drawn with gnuplot's placement only. Default: `Default::default()`.
     pub axis_labels: [Option<(String, (f64, f64))>; 3],
     /// gnuplot's `set border N` (default 31), applied with gnuplot's placement.
     pub border: u32,
@@ -257,8 +295,179 @@ pub struct SplotOptions {
     /// palette, lowest level first.
     pub contour_linetype: Option<usize>,
     /// gnuplot's `set grid` (lines on the base plane and the back walls at the tics), with
-    /// gnuplot's placement; the layer `grid`, dashed.
+    /// gnuplot's placement; the layer `grid`, dashed. Default: `crate::plot::Grid::default()`.
     pub grid: crate::plot::Grid,
+}
+
+/// One builder a field, for the fields no other method sets.
+impl SplotOptions {
+    /// With [`SplotOptions::view`].
+    #[must_use]
+    pub fn with_view(mut self, view: GnuplotView) -> Self {
+        self.view = view;
+        self
+    }
+
+    /// With [`SplotOptions::perspective`].
+    #[must_use]
+    pub fn with_perspective(mut self, perspective: Option<f64>) -> Self {
+        self.perspective = perspective;
+        self
+    }
+
+    /// With [`SplotOptions::hidden3d`].
+    #[must_use]
+    pub fn with_hidden3d(mut self, hidden3d: bool) -> Self {
+        self.hidden3d = hidden3d;
+        self
+    }
+
+    /// With [`SplotOptions::bentover`].
+    #[must_use]
+    pub fn with_bentover(mut self, bentover: bool) -> Self {
+        self.bentover = bentover;
+        self
+    }
+
+    /// With [`SplotOptions::xrange`].
+    #[must_use]
+    pub fn with_xrange(mut self, xrange: Option<(f64, f64)>) -> Self {
+        self.xrange = xrange;
+        self
+    }
+
+    /// With [`SplotOptions::yrange`].
+    #[must_use]
+    pub fn with_yrange(mut self, yrange: Option<(f64, f64)>) -> Self {
+        self.yrange = yrange;
+        self
+    }
+
+    /// With [`SplotOptions::zrange`].
+    #[must_use]
+    pub fn with_zrange(mut self, zrange: Option<(f64, f64)>) -> Self {
+        self.zrange = zrange;
+        self
+    }
+
+    /// With [`SplotOptions::ticslevel`].
+    #[must_use]
+    pub fn with_ticslevel(mut self, ticslevel: f64) -> Self {
+        self.ticslevel = ticslevel;
+        self
+    }
+
+    /// With [`SplotOptions::xyplane_at`].
+    #[must_use]
+    pub fn with_xyplane_at(mut self, xyplane_at: Option<f64>) -> Self {
+        self.xyplane_at = xyplane_at;
+        self
+    }
+
+    /// With [`SplotOptions::contour`].
+    #[must_use]
+    pub fn with_contour(mut self, contour: Option<ContourOptions>) -> Self {
+        self.contour = contour;
+        self
+    }
+
+    /// With [`SplotOptions::axes`].
+    #[must_use]
+    pub fn with_axes(mut self, axes: bool) -> Self {
+        self.axes = axes;
+        self
+    }
+
+    /// With [`SplotOptions::page`].
+    #[must_use]
+    pub fn with_page(mut self, page: PageSetup) -> Self {
+        self.page = page;
+        self
+    }
+
+    /// With [`SplotOptions::pen`].
+    #[must_use]
+    pub fn with_pen(mut self, pen: Pen) -> Self {
+        self.pen = pen;
+        self
+    }
+
+    /// With [`SplotOptions::back_pen`].
+    #[must_use]
+    pub fn with_back_pen(mut self, back_pen: Option<Pen>) -> Self {
+        self.back_pen = back_pen;
+        self
+    }
+
+    /// With [`SplotOptions::scale`].
+    #[must_use]
+    pub fn with_scale(mut self, scale: Option<(ScaleChoice, Units)>) -> Self {
+        self.scale = scale;
+        self
+    }
+
+    /// With [`SplotOptions::frame`].
+    #[must_use]
+    pub fn with_frame(mut self, frame: Option<GnuplotFrame>) -> Self {
+        self.frame = frame;
+        self
+    }
+
+    /// With [`SplotOptions::key`].
+    #[must_use]
+    pub fn with_key(mut self, key: Vec<String>) -> Self {
+        self.key = key;
+        self
+    }
+
+    /// With [`SplotOptions::key_layout`].
+    #[must_use]
+    pub fn with_key_layout(mut self, key_layout: KeyLayout) -> Self {
+        self.key_layout = key_layout;
+        self
+    }
+
+    /// With [`SplotOptions::equal`].
+    #[must_use]
+    pub fn with_equal(mut self, equal: ViewEqual) -> Self {
+        self.equal = equal;
+        self
+    }
+
+    /// With [`SplotOptions::tics`].
+    #[must_use]
+    pub fn with_tics(mut self, tics: [AxisTics; 3]) -> Self {
+        self.tics = tics;
+        self
+    }
+
+    /// With [`SplotOptions::axis_labels`].
+    #[must_use]
+    pub fn with_axis_labels(mut self, axis_labels: [Option<(String, (f64, f64))>; 3]) -> Self {
+        self.axis_labels = axis_labels;
+        self
+    }
+
+    /// With [`SplotOptions::border`].
+    #[must_use]
+    pub fn with_border(mut self, border: u32) -> Self {
+        self.border = border;
+        self
+    }
+
+    /// With [`SplotOptions::contour_linetype`].
+    #[must_use]
+    pub fn with_contour_linetype(mut self, contour_linetype: Option<usize>) -> Self {
+        self.contour_linetype = contour_linetype;
+        self
+    }
+
+    /// With [`SplotOptions::grid`].
+    #[must_use]
+    pub fn with_grid(mut self, grid: crate::plot::Grid) -> Self {
+        self.grid = grid;
+        self
+    }
 }
 
 impl Default for SplotOptions {

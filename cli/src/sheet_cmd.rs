@@ -1,5 +1,6 @@
 //! `trazo sheet MODEL -o OUT`: a technical drawing sheet with the standard views at a true scale.
 
+use crate::choices::choice;
 use crate::choices::{EdgesArg, SheetHidden};
 use crate::output::OutputArgs;
 use crate::warnings::Warnings;
@@ -8,7 +9,7 @@ use std::path::PathBuf;
 use std::time::{SystemTime, UNIX_EPOCH};
 use trazo::drawing::scale::{ScaleChoice, Units};
 use trazo::model::LoadOptions;
-use trazo::scene::file::{CameraEntry, PageEntry, SceneFile, MAX_SCENE_BYTES};
+use trazo::render::scene_file::{CameraEntry, PageEntry, SceneFile, MAX_SCENE_BYTES};
 use trazo::scene::load;
 use trazo::scene::{EdgeSelection, Scene};
 use trazo::sheet::{
@@ -28,7 +29,7 @@ pub struct SheetArgs {
     #[arg(long, default_value = "front,top,side,iso")]
     pub views: String,
     /// Projection method.
-    #[arg(long, value_enum, default_value_t = Method::First)]
+    #[arg(long, value_parser = choice::<Method>(), default_value = "first")]
     pub method: Method,
     /// Scale of the views: auto (the largest ISO 5455 scale at which they fit) or PAPER:MODEL.
     #[arg(long, default_value = "auto", allow_hyphen_values = true)]
@@ -38,7 +39,7 @@ pub struct SheetArgs {
     #[arg(long, default_value = "auto", allow_hyphen_values = true)]
     pub iso_scale: String,
     /// Units of the model's coordinates.
-    #[arg(long, value_enum, default_value_t = Units::Millimetre)]
+    #[arg(long, value_parser = choice::<Units>(), default_value_t = Units::Millimetre)]
     pub units: Units,
     /// Portrait orientation (default: A4 portrait, A3 … A0 landscape).
     #[arg(long, conflicts_with = "landscape")]
@@ -177,16 +178,15 @@ pub fn run(args: SheetArgs) -> Result<()> {
         crate::warnings::weld_flag(args.weld)
     };
     warnings.dropped_faces(&scene, &args.model, &welding)?;
-    let options = SheetOptions {
-        views,
-        method,
-        scale,
-        units,
-        format,
-        hidden,
-        fields,
-        iso_scale,
-    };
+    let options = SheetOptions::default()
+        .with_views(views)
+        .with_method(method)
+        .with_scale(scale)
+        .with_units(units)
+        .with_format(format)
+        .with_hidden(hidden)
+        .with_fields(fields)
+        .with_iso_scale(iso_scale);
     let sheet = make_sheet(&scene, &options).map_err(|e| match e {
         Error::Invalid { what, message } => {
             Error::invalid(what, format!("{}: {message}", args.model.display()))

@@ -5,9 +5,9 @@
 use crate::plot_cmd::{forward_notes, CurveArgs};
 use clap::Args;
 use std::path::PathBuf;
-use trazo::backend::write_file_atomic;
 use trazo::drawing::PageSetup;
 use trazo::gnuplot::Layout;
+use trazo::output::write_file_atomic;
 use trazo::Result;
 
 /// Arguments of `trazo table`.

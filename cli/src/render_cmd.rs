@@ -1,5 +1,6 @@
 //! `trazo render MODEL -o OUT`: a 3D model drawn with hidden lines.
 
+use crate::choices::choice;
 use crate::choices::EdgesArg;
 use crate::output::OutputArgs;
 use crate::warnings::Warnings;
@@ -11,8 +12,10 @@ use trazo::drawing::Color;
 use trazo::geom::Point3;
 use trazo::painter::render_filled;
 use trazo::painter::shade::Lighting;
+use trazo::render::scene_file::{
+    load_scene, CameraEntry, EdgesEntry, ModelEntry, PageEntry, SceneFile,
+};
 use trazo::render::{render_with_progress, HiddenMode};
-use trazo::scene::file::{load_scene, CameraEntry, EdgesEntry, ModelEntry, PageEntry, SceneFile};
 use trazo::scene::Scene;
 use trazo::view::ViewPreset;
 use trazo::{Error, Result};
@@ -24,7 +27,7 @@ pub struct RenderArgs {
     /// then sets the view, rotations, page, hidden mode and culling itself).
     pub model: PathBuf,
     /// The view (a preset fitted to the model).
-    #[arg(long, value_enum, ignore_case = true, default_value_t = ViewPreset::Isometric)]
+    #[arg(long, value_parser = choice::<ViewPreset>(), ignore_case = true, default_value_t = ViewPreset::Isometric)]
     pub view: ViewPreset,
     /// Rotation about x, degrees (applied first; LISTADO 7 asks for its angles in this order).
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
@@ -36,7 +39,7 @@ pub struct RenderArgs {
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     pub rotate_z: f64,
     /// Hidden lines.
-    #[arg(long, value_enum, default_value_t = HiddenMode::Remove)]
+    #[arg(long, value_parser = choice::<HiddenMode>(), default_value_t = HiddenMode::Remove)]
     pub hidden: HiddenMode,
     /// Edges drawn.
     #[arg(long, value_enum, default_value_t = EdgesArg::Auto)]
@@ -75,7 +78,7 @@ pub struct RenderArgs {
     #[arg(long, default_value = "fit", allow_hyphen_values = true)]
     pub scale: String,
     /// Units of the model's coordinates for --scale.
-    #[arg(long, value_enum, default_value_t = Units::Millimetre)]
+    #[arg(long, value_parser = choice::<Units>(), default_value_t = Units::Millimetre)]
     pub units: Units,
     /// Print the JSON scene this command line describes and exit (no -o needed).
     #[arg(long)]

@@ -151,22 +151,18 @@ pub fn run(args: SendArgs) -> Result<()> {
     let port_name = args.port.display().to_string();
     let mut port = open_port(&args.port, args.baud, flow)?;
     install_cancel_handler();
-    let options = SendOptions {
-        protocol,
-        flow: match flow {
+    let options = SendOptions::new(protocol, port_name.clone())
+        .with_flow(match flow {
             FlowArg::None => Flow::None,
             FlowArg::Xonxoff => Flow::XonXoff,
             FlowArg::Rtscts => Flow::RtsCts,
             FlowArg::Enq => Flow::Enq,
-        },
-        baud: args.baud,
-        timeout: Duration::from_secs_f64(args.timeout),
-        from: args.from,
-        preamble: resume.commands,
-        pen_up,
-        banner_wait: BANNER_WAIT.min(Duration::from_secs_f64(args.timeout)),
-        port_name: port_name.clone(),
-    };
+        })
+        .with_baud(args.baud)
+        .with_timeout(Duration::from_secs_f64(args.timeout))
+        .with_resume(args.from, resume.commands)
+        .with_pen_up(pen_up)
+        .with_banner_wait(BANNER_WAIT.min(Duration::from_secs_f64(args.timeout)));
     let show = args.progress || std::io::stderr().is_terminal();
     let mut bar = ProgressBar::new(show, &commands, timeline);
     let clock = send::SystemClock::new();

@@ -1,10 +1,10 @@
 //! `trazo plotter`: foreign SVG files in, an optimised plot out.
 
-use crate::output::OutputArgs;
 use clap::{Args, ValueEnum};
 use std::path::PathBuf;
 use trazo::drawing::PaperSize;
 use trazo::input::{self, FillMode, LayerMode, PlaceOptions, SvgReadOptions};
+use trazo::output::{OutputOptions, Target};
 use trazo::{Error, Result};
 
 /// What to do with filled shapes that have no stroke.
@@ -48,7 +48,7 @@ pub struct PlotterArgs {
     /// Pen for a layer, LAYER=N (repeatable).
     #[arg(long = "pen", value_name = "LAYER=N")]
     pub pens: Vec<String>,
-    /// Page: A3, A4, A5, letter, legal, tabloid or WxH in mm. Default: the SVG's own size.
+    /// Page: A0 to A5, letter, legal, tabloid or WxH in mm. Default: the SVG's own size.
     #[arg(long)]
     pub page: Option<String>,
     /// Landscape orientation of --page.
@@ -77,8 +77,8 @@ pub struct PlotterArgs {
     pub greedy_order: bool,
     /// Plotter: an HPGL profile (hp7475a, hp7550a, roland-dxy, hp7585b), for .gcode a G-code
     /// profile (grbl-servo, the default there, or grbl-z), or NAME@FILE.json.
-    #[arg(long, default_value = "hp7475a")]
-    pub device: String,
+    #[arg(long)]
+    pub device: Option<String>,
     /// HPGL paper name on the device (default: the device's first).
     #[arg(long)]
     pub paper: Option<String>,
@@ -98,19 +98,17 @@ fn parse_pen(s: &str) -> Result<(String, u32)> {
 }
 
 pub fn run(args: PlotterArgs) -> Result<()> {
-    let read = SvgReadOptions {
-        tolerance: args.tolerance,
-        fill: match args.fill {
+    let read = SvgReadOptions::default()
+        .with_tolerance(args.tolerance)
+        .with_fill(match args.fill {
             FillArg::Skip => FillMode::Skip,
             FillArg::Outline => FillMode::Outline,
-        },
-        layers: match args.layers {
+        })
+        .with_layers(match args.layers {
             LayersArg::Auto => LayerMode::Auto,
             LayersArg::ByColor => LayerMode::ByColor,
             LayersArg::Single => LayerMode::Single,
-        },
-        ..SvgReadOptions::default()
-    };
+        });
     let pens = args
         .pens
         .iter()
@@ -135,36 +133,31 @@ pub fn run(args: PlotterArgs) -> Result<()> {
     }
     let placed = input::place(
         &documents,
-        &PlaceOptions {
-            page,
-            fit: args.fit,
-            center: args.center,
-            scale: args.scale,
-            rotate: args.rotate == "90",
-            margin: args.margin,
-            pens,
-        },
+        &PlaceOptions::default()
+            .with_page(page)
+            .with_fit(args.fit)
+            .with_center(args.center)
+            .with_scale(args.scale)
+            .with_rotate(args.rotate == "90")
+            .with_margin(args.margin)
+            .with_pens(pens),
     )?;
     for w in &placed.warnings {
         eprintln!("trazo: warning: {w}");
     }
-    let out = OutputArgs {
-        output: Some(args.output),
-        page: "A4".into(),
-        landscape: false,
-        margin: 0.0,
-        precision: args.precision,
-        optimize: !args.no_optimize,
-        no_optimize: args.no_optimize,
-        device: args.device,
-        paper: args.paper,
-        relative: false,
-        max_pairs: None,
-        canonical: false,
-        dpi: 96.0,
-        improve_order: !args.greedy_order,
-    };
-    out.write(&placed.drawing)
+    // The plotter stage runs for every format here (the command's job is a plot).
+    let writing = OutputOptions::default()
+        .with_precision(args.precision)
+        .with_optimize(Some(!args.no_optimize))
+        .with_improve_order(!args.greedy_order)
+        .with_device(args.device)
+        .with_paper(args.paper);
+    crate::output::write_reported(
+        &placed.drawing,
+        &Target::from_arg(&args.output),
+        &writing,
+        crate::warnings::Warnings::new(false),
+    )
 }
 
 /// One line on standard error for each kind of element that was not drawn as asked.

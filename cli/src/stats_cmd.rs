@@ -45,11 +45,9 @@ pub struct SpeedArgs {
 impl SpeedArgs {
     /// The statistics options, checked.
     pub fn options(&self) -> Result<StatsOptions> {
-        let mut options = StatsOptions {
-            tolerance: self.tolerance,
-            outline_fills: self.fill == FillArg::Outline,
-            ..StatsOptions::default()
-        };
+        let mut options = StatsOptions::default()
+            .with_tolerance(self.tolerance)
+            .with_outline_fills(self.fill == FillArg::Outline);
         if let Some(spec) = self.device.as_deref() {
             match gcode_profile(spec) {
                 Some(p) => options = options.with_gcode_profile(&p),

@@ -1,4 +1,6 @@
-//! HTML preview backend: one self-contained page showing how a plotter will draw a plot.
+//! The HTML preview: one self-contained page showing how a plotter will draw a plot. It reads
+//! plots ([`crate::readback`]) and measures them ([`crate::stats`]), so it sits above them, not
+//! among the backends that write drawings.
 //!
 //! The page holds an inline SVG of the plot (one group per layer, the pen-up travel in a group
 //! drawn on top), the statistics of [`crate::stats`] as a table, and a little inline script:
@@ -16,10 +18,10 @@
 //! right. One millimetre of the plot is `view_px / max(width, height)` pixels, where the size is
 //! the plot's page (or, without one, the bounding box of everything the pen reaches).
 
-use super::number::push_fixed;
 use crate::drawing::Drawing;
 use crate::error::Result;
 use crate::geom::Point2;
+use crate::number::push_fixed;
 use crate::readback::Plot;
 use crate::stats::{measure, Stats, StatsOptions};
 use std::fmt::Write as _;
@@ -27,12 +29,13 @@ use std::io::Write;
 
 /// Options of the HTML preview.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct HtmlOptions {
     /// Decimals of the coordinates (mm). Default 3.
     pub precision: u32,
     /// Longer side of the drawing on the page, CSS pixels. Default 800.
     pub view_px: u32,
-    /// Speeds for the statistics table.
+    /// Speeds for the statistics table. Default: `StatsOptions::default()`.
     pub stats: StatsOptions,
     /// Title of the page. Default `trazo preview`.
     pub title: String,
@@ -46,6 +49,36 @@ impl Default for HtmlOptions {
             stats: StatsOptions::default(),
             title: "trazo preview".to_string(),
         }
+    }
+}
+
+impl HtmlOptions {
+    /// With the coordinates' decimals.
+    #[must_use]
+    pub fn with_precision(mut self, precision: u32) -> Self {
+        self.precision = precision;
+        self
+    }
+
+    /// With the longer side of the drawing on the page, CSS pixels.
+    #[must_use]
+    pub fn with_view_px(mut self, px: u32) -> Self {
+        self.view_px = px;
+        self
+    }
+
+    /// With the speeds of the statistics table.
+    #[must_use]
+    pub fn with_stats(mut self, stats: StatsOptions) -> Self {
+        self.stats = stats;
+        self
+    }
+
+    /// With the page's title.
+    #[must_use]
+    pub fn with_title(mut self, title: impl Into<String>) -> Self {
+        self.title = title.into();
+        self
     }
 }
 

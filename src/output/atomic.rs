@@ -4,8 +4,9 @@
 //!
 //! The temporary file exists only while the finished bytes are written (not while a drawing is
 //! rasterised or an optimiser runs), every error removes it and is reported under the target's
-//! name, and while it exists its path is registered so that a signal handler (the CLI installs one
-//! for SIGINT, SIGTERM and SIGHUP) can remove it with [`remove_pending_temp`] before exiting.
+//! name, and while it exists an observer, if one is installed ([`observe_temporary_files`]), knows
+//! its path: the command line installs one whose signal handler (SIGINT, SIGTERM, SIGHUP) removes
+//! the file before exiting. The library itself keeps no registry and has no unsafe code.
 //!
 //! The file is not `fsync`ed before the rename (gnuplot and vpype do not sync either): the
 //! rename is what makes the output all-or-nothing for readers, and a sync cost as much as
@@ -17,63 +18,25 @@ use crate::error::{Error, Result};
 use std::fs;
 use std::io::Write;
 use std::path::Path;
-use std::sync::atomic::{AtomicPtr, Ordering};
+use std::sync::OnceLock;
 
-/// The temporary file being written, as a leaked boxed byte slice `[len (8 bytes LE), path…]`;
-/// null when there is none.
-static PENDING: AtomicPtr<u8> = AtomicPtr::new(std::ptr::null_mut());
+/// Told the path of each temporary file when it is about to be created (`Some`), and `None` once
+/// it has been renamed over its target or removed. Files are written one at a time.
+pub type TemporaryFileObserver = fn(Option<&Path>);
 
-/// Registers `path` as the pending temporary file in `slot`.
-fn register(slot: &AtomicPtr<u8>, path: &Path) {
-    use std::os::unix::ffi::OsStrExt;
-    let bytes = path.as_os_str().as_bytes();
-    let mut record = Vec::with_capacity(8 + bytes.len());
-    record.extend_from_slice(&(bytes.len() as u64).to_le_bytes());
-    record.extend_from_slice(bytes);
-    let leaked = Box::leak(record.into_boxed_slice());
-    let old = slot.swap(leaked.as_mut_ptr(), Ordering::SeqCst);
-    free(old);
+static OBSERVER: OnceLock<TemporaryFileObserver> = OnceLock::new();
+
+/// Installs the observer of temporary files for the rest of the process (a signal handler that
+/// removes the pending one, say). Only the first call installs one; it returns whether this call
+/// did.
+pub fn observe_temporary_files(observer: TemporaryFileObserver) -> bool {
+    OBSERVER.set(observer).is_ok()
 }
 
-/// Forgets the pending temporary file in `slot` (it was renamed or removed).
-fn unregister(slot: &AtomicPtr<u8>) {
-    free(slot.swap(std::ptr::null_mut(), Ordering::SeqCst));
-}
-
-fn free(record: *mut u8) {
-    if record.is_null() {
-        return;
+fn tell_observer(path: Option<&Path>) {
+    if let Some(observer) = OBSERVER.get() {
+        observer(path);
     }
-    // SAFETY: `record` came from `register`'s leaked box, whose first 8 bytes hold the length of
-    // the rest; it was swapped out of PENDING, so nobody else holds it.
-    unsafe {
-        let len = u64::from_le_bytes(*(record as *const [u8; 8])) as usize;
-        drop(Box::from_raw(std::ptr::slice_from_raw_parts_mut(
-            record,
-            8 + len,
-        )));
-    }
-}
-
-/// Removes the temporary file being written, if any. Meant for a signal handler: it takes no
-/// lock and does not allocate for a path shorter than a few hundred bytes. The registration is
-/// leaked (the process is about to exit).
-pub fn remove_pending_temp() {
-    remove_pending(&PENDING);
-}
-
-fn remove_pending(slot: &AtomicPtr<u8>) {
-    use std::os::unix::ffi::OsStrExt;
-    let record = slot.swap(std::ptr::null_mut(), Ordering::SeqCst);
-    if record.is_null() {
-        return;
-    }
-    // SAFETY: as in `free`; the record is never freed afterwards.
-    let path = unsafe {
-        let len = u64::from_le_bytes(*(record as *const [u8; 8])) as usize;
-        std::slice::from_raw_parts(record.add(8), len)
-    };
-    let _ = fs::remove_file(std::ffi::OsStr::from_bytes(path));
 }
 
 /// The temporary name for `path`: `.NAME.PID.tmp` beside it.
@@ -120,7 +83,7 @@ pub fn write_parts_atomic(path: &Path, parts: &[impl AsRef<[u8]>]) -> Result<()>
 
 /// `parts` into the temporary file `tmp`, renamed to `path`; `tmp` removed on error.
 fn write_through(tmp: &Path, path: &Path, parts: &[impl AsRef<[u8]>]) -> Result<()> {
-    register(&PENDING, tmp);
+    tell_observer(Some(tmp));
     let result = (|| {
         let mut file = fs::File::create(tmp)?;
         for part in parts {
@@ -132,14 +95,21 @@ fn write_through(tmp: &Path, path: &Path, parts: &[impl AsRef<[u8]>]) -> Result<
     if result.is_err() {
         let _ = fs::remove_file(tmp);
     }
-    unregister(&PENDING);
+    tell_observer(None);
     result.map_err(|e| Error::io(path, e))
 }
 
 /// Bytes in memory as a list of blocks of at least [`CHUNK`] bytes: a large file is copied
 /// once, where one growing vector would copy it again at every doubling.
 #[derive(Default)]
-struct Chunks(Vec<Vec<u8>>);
+pub(super) struct Chunks(Vec<Vec<u8>>);
+
+impl Chunks {
+    /// The blocks, in order.
+    pub(super) fn into_blocks(self) -> Vec<Vec<u8>> {
+        self.0
+    }
+}
 
 /// The size of a block of [`Chunks`].
 const CHUNK: usize = 1 << 20;
@@ -225,18 +195,29 @@ mod tests {
     }
 
     #[test]
-    fn a_pending_temporary_file_can_be_removed_from_outside() {
-        let dir = std::env::temp_dir().join(format!("trazo-atomic-pending-{}", std::process::id()));
+    fn the_observer_sees_each_temporary_file_come_and_go() {
+        use std::sync::Mutex;
+        static SEEN: Mutex<Vec<Option<String>>> = Mutex::new(Vec::new());
+        fn observe(path: Option<&Path>) {
+            let name = path.map(|p| p.file_name().unwrap().to_string_lossy().to_string());
+            SEEN.lock().unwrap().push(name);
+        }
+        assert!(observe_temporary_files(observe));
+        assert!(
+            !observe_temporary_files(observe),
+            "only the first observer is installed"
+        );
+        let dir = std::env::temp_dir().join(format!("trazo-atomic-seen-{}", std::process::id()));
         fs::create_dir_all(&dir).unwrap();
-        let tmp = dir.join(".x.tmp");
-        fs::write(&tmp, b"partial").unwrap();
-        static SLOT: AtomicPtr<u8> = AtomicPtr::new(std::ptr::null_mut());
-        register(&SLOT, &tmp);
-        remove_pending(&SLOT);
-        assert!(!tmp.exists());
-        remove_pending(&SLOT); // nothing pending: no effect
-        register(&SLOT, &tmp);
-        unregister(&SLOT);
-        assert!(SLOT.load(Ordering::SeqCst).is_null());
+        write_parts_atomic(&dir.join("seen.svg"), &[b"<svg/>"]).unwrap();
+        let seen = SEEN.lock().unwrap().clone();
+        let tmp = format!(".seen.svg.{}.tmp", std::process::id());
+        // Other tests of this binary write files too: find this one's pair.
+        let at = seen
+            .iter()
+            .position(|s| s.as_deref() == Some(tmp.as_str()))
+            .unwrap();
+        assert!(seen[at + 1..].contains(&None), "{seen:?}");
+        fs::remove_dir_all(&dir).unwrap();
     }
 }

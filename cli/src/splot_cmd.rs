@@ -4,6 +4,7 @@
 //! and what gnuplot's pages do not have (the plot fitted to the page, a central projection, a
 //! drawing scale, a back pen, no axes) its [`Layout`].
 
+use crate::choices::choice;
 use crate::output::OutputArgs;
 use crate::plot_cmd::forward_notes;
 use clap::Args;
@@ -60,7 +61,7 @@ pub struct SplotArgs {
     #[arg(long, num_args = 0..=1, default_missing_value = "5")]
     pub perspective: Option<f64>,
     /// Contours (`--contour` alone: base).
-    #[arg(long, value_enum, num_args = 0..=1, default_missing_value = "base")]
+    #[arg(long, value_parser = choice::<ContourPlace>(), num_args = 0..=1, default_missing_value = "base")]
     pub contour: Option<ContourPlace>,
     /// Contour levels: auto:N, discrete:z1,z2,... or incremental:start,step,end.
     #[arg(long, default_value = "auto:5", allow_hyphen_values = true)]
@@ -86,7 +87,7 @@ pub struct SplotArgs {
     #[arg(long, default_value = "fit", allow_hyphen_values = true)]
     pub scale: String,
     /// Units of the data for --scale.
-    #[arg(long, value_enum, default_value_t = Units::Millimetre)]
+    #[arg(long, value_parser = choice::<Units>(), default_value_t = Units::Millimetre)]
     pub units: Units,
     #[command(flatten)]
     pub out: OutputArgs,

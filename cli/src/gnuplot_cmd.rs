@@ -22,14 +22,18 @@ pub struct GnuplotArgs {
     /// ignored, except for tables.
     #[arg(short, long)]
     pub output: Option<PathBuf>,
+    /// How every page is written (as every other command writes a drawing).
+    #[command(flatten)]
+    pub writer: crate::output::WriterArgs,
 }
 
 /// Runs the command.
 pub fn run(args: GnuplotArgs) -> Result<()> {
-    let mut session = Session::new(SessionOptions {
-        output: args.output.clone(),
-        capture: false,
-    });
+    let mut session = Session::new(
+        SessionOptions::default()
+            .with_output(args.output.clone())
+            .with_writing(args.writer.options()),
+    );
     let result = run_all(&mut session, &args);
     // Pages made before an error stay written, a pending multi-page PDF included.
     let finished = session.finish();

@@ -3,7 +3,8 @@
 use crate::stats_cmd::SpeedArgs;
 use clap::Args;
 use std::path::PathBuf;
-use trazo::backend::{html_string, write_file_atomic, HtmlOptions};
+use trazo::output::write_file_atomic;
+use trazo::preview::{html_string, HtmlOptions};
 use trazo::readback::read_plot_file;
 use trazo::stats::measure;
 use trazo::{Error, Result};
@@ -45,11 +46,9 @@ pub fn run(args: PreviewArgs) -> Result<()> {
         .file
         .file_name()
         .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
-    let options = HtmlOptions {
-        stats: stats_options,
-        title: format!("trazo preview: {name}"),
-        ..HtmlOptions::default()
-    };
+    let options = HtmlOptions::default()
+        .with_stats(stats_options)
+        .with_title(format!("trazo preview: {name}"));
     let page = html_string(&plot, &stats, &options);
     write_file_atomic(&output, |out| {
         out.write_all(page.as_bytes())?;

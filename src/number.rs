@@ -1,4 +1,6 @@
-//! Fixed-precision number output shared by the text backends.
+//! Fixed-precision number output: the text writers' coordinates and every figure a report or
+//! message prints. The ground floor of the crate (it imports nothing of it), so that drawings,
+//! devices, readers and writers all print numbers one way.
 //!
 //! Numbers are rounded to a fixed number of decimals, trailing zeros are dropped, and a value
 //! that rounds to zero is written `0` — never `-0`, `NaN` or `inf` (backends check the drawing
@@ -25,7 +27,7 @@ const POW10: [u64; MAX_PRECISION as usize + 1] = [
 /// from zero.
 ///
 /// This is the writers' inner loop (a drawing of 100k edges prints 600k numbers), so it avoids
-/// a libm call for the rounding and a UTF-8 check for the digits it has just written.
+/// a libm call for the rounding and formats the digits in a stack buffer.
 pub fn push_fixed(out: &mut String, value: f64, precision: u32) {
     let precision = precision.min(MAX_PRECISION) as usize;
     let scale = POW10[precision];
@@ -64,10 +66,11 @@ pub fn push_fixed(out: &mut String, value: f64, precision: u32) {
         i -= 1;
         buf[i] = b'-';
     }
-    let digits = &buf[i..];
-    debug_assert!(digits.is_ascii());
-    // SAFETY: `digits` holds only the ASCII bytes `0`–`9`, `.` and `-` written just above.
-    out.push_str(unsafe { std::str::from_utf8_unchecked(digits) });
+    // `buf[i..]` holds only the ASCII bytes `0`–`9`, `.` and `-` written just above, so the
+    // check (ASCII's fast path) always passes.
+    if let Ok(digits) = std::str::from_utf8(&buf[i..]) {
+        out.push_str(digits);
+    }
 }
 
 /// The decimal digits of 0–99, two by two.
