@@ -83,8 +83,8 @@ fn split_profile(n: usize) -> trazo::Result<()> {
     let t0 = Instant::now();
     let screen = project_scene(&scene, &RenderOptions::default().with_view(view))?;
     let t1 = Instant::now();
-    let tol = hidden::scene_tolerance(&screen.edges, &screen.triangles);
-    let visible = hidden::split_edges(&screen.edges, &screen.triangles, &tol);
+    let tol = hidden::scene_tolerance(screen.edges(), &screen.triangles);
+    let visible = hidden::split_edges(screen.edges(), &screen.triangles, &tol);
     let t2 = Instant::now();
     let pieces = visible.piece_count();
     println!(

@@ -39,7 +39,7 @@ fn main() -> trazo::Result<()> {
     let (svg_path, png_path) = (out(1, "target/shaded.svg"), out(2, "target/shaded.png"));
 
     let mesh = heightfield(n)?;
-    let mut model = Model::new("surface", mesh).with_closed(false).with_layer(
+    let mut model = Model::new("surface", mesh).open().with_layer(
         "surface",
         Pen {
             width: 0.1,

@@ -42,8 +42,9 @@ pub struct Model {
     pub edges: EdgeSelection,
     /// Whether its faces hide other lines (false: a wire model that hides nothing).
     pub hides: bool,
-    /// Whether the mesh is closed and consistently oriented, so that back faces may be culled.
-    pub closed: bool,
+    /// Whether the mesh is closed and consistently oriented, so that back faces may be culled
+    /// ([`Model::closed`]): found from the mesh, never by assumption.
+    pub(crate) closed: bool,
     /// Output layer of its visible lines.
     pub layer: String,
     /// Pen of that layer.
@@ -58,6 +59,17 @@ impl Model {
     /// A model drawing all its edges on the `visible` layer with the default pen; closed (its back
     /// faces may be culled) when the mesh is — every edge shared by exactly two faces running
     /// through it in opposite directions — never by assumption.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use trazo::model::unit_cube;
+    /// use trazo::{Model, Pen};
+    ///
+    /// let cube = Model::new("cube", unit_cube()).with_layer("part", Pen::default());
+    /// assert!(cube.closed(), "a cube's mesh is closed: its back faces may be culled");
+    /// assert_eq!(cube.layer, "part");
+    /// ```
     pub fn new(name: impl Into<String>, mesh: Mesh) -> Self {
         let closed = crate::model::is_closed(mesh.faces());
         Self {
@@ -96,11 +108,64 @@ impl Model {
         self
     }
 
-    /// Marks the mesh open (never culled) or closed.
+    /// The model treated as open: its back faces are never culled (a floor, a wire model).
     #[must_use]
-    pub fn with_closed(mut self, closed: bool) -> Self {
-        self.closed = closed;
+    pub fn open(mut self) -> Self {
+        self.closed = false;
         self
+    }
+
+    /// Whether the mesh is closed and consistently oriented (every edge shared by two faces that
+    /// run through it in opposite directions), so that its back faces may be culled.
+    pub fn closed(&self) -> bool {
+        self.closed
+    }
+
+    /// Marks the mesh open (its back faces never culled), or closed — which it must be: a
+    /// claim of closed for an open mesh would cull faces that show.
+    ///
+    /// # Errors
+    /// [`Error::Invalid`](crate::Error::Invalid) when `closed` is claimed for a mesh that is
+    /// not closed and consistently oriented.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use trazo::model::unit_cube;
+    /// use trazo::Model;
+    ///
+    /// let cube = Model::new("cube", unit_cube());
+    /// assert!(cube.closed(), "found from the mesh");
+    /// let open = cube.open();
+    /// assert!(!open.closed());
+    /// assert!(open.with_closed(true)?.closed(), "the cube is closed");
+    /// let sheet = trazo::Mesh::new(
+    ///     vec![[0.0, 0.0, 0.0].into(), [1.0, 0.0, 0.0].into(), [0.0, 1.0, 0.0].into()],
+    ///     vec![vec![0, 1, 2]],
+    ///     trazo::model::Winding::CounterClockwise,
+    /// )?;
+    /// assert!(Model::new("sheet", sheet).with_closed(true).is_err());
+    /// # Ok::<(), trazo::Error>(())
+    /// ```
+    pub fn with_closed(mut self, closed: bool) -> crate::Result<Self> {
+        self.set_closed(closed)?;
+        Ok(self)
+    }
+
+    /// [`Model::with_closed`] in place.
+    pub(crate) fn set_closed(&mut self, closed: bool) -> crate::Result<()> {
+        if closed && !crate::model::is_closed(self.mesh.faces()) {
+            return Err(crate::Error::invalid(
+                "closed",
+                format!(
+                    "model '{}': its mesh is not closed and consistently oriented, so its back \
+                     faces cannot be culled",
+                    self.name
+                ),
+            ));
+        }
+        self.closed = closed;
+        Ok(())
     }
 }
 
@@ -150,6 +215,17 @@ pub struct Scene {
 
 impl Scene {
     /// An empty scene.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use trazo::model::unit_cube;
+    /// use trazo::{Model, Scene};
+    ///
+    /// let scene = Scene::new().with_model(Model::new("cube", unit_cube()));
+    /// assert_eq!(scene.models.len(), 1);
+    /// assert!(scene.lines.is_empty());
+    /// ```
     pub fn new() -> Self {
         Self::default()
     }

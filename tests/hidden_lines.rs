@@ -171,13 +171,13 @@ fn fast_path_agrees_with_the_oracle_on_every_fixture() {
                 .with_preset(view)
                 .with_rotation([10.0, -20.0, 35.0]);
             let s = screen_of(&scene_of(name), &options);
-            assert_agree(&s.edges, &s.triangles, &format!("{name} {view}"));
+            assert_agree(s.edges(), &s.triangles, &format!("{name} {view}"));
         }
     }
     let bars = cyclic_bars();
     for view in views {
         let s = screen_of(&bars, &RenderOptions::default().with_preset(view));
-        assert_agree(&s.edges, &s.triangles, &format!("cyclic bars {view}"));
+        assert_agree(s.edges(), &s.triangles, &format!("cyclic bars {view}"));
     }
 }
 
@@ -186,11 +186,11 @@ fn fast_path_agrees_with_the_oracle_on_every_fixture() {
 
 fn visible_layer_lengths(scene: &Scene, options: &RenderOptions) -> (usize, f64) {
     let s = screen_of(scene, options);
-    let tol = scene_tolerance(&s.edges, &s.triangles);
-    let pieces = split_edges(&s.edges, &s.triangles, &tol).to_vecs();
+    let tol = scene_tolerance(s.edges(), &s.triangles);
+    let pieces = split_edges(s.edges(), &s.triangles, &tol).to_vecs();
     (
         pieces.iter().map(Vec::len).sum(),
-        total_length(&s.edges, &pieces),
+        total_length(s.edges(), &pieces),
     )
 }
 
@@ -264,21 +264,21 @@ fn triangles_piercing_each_other_are_cut_at_the_piercing_point() {
         &scene,
         &RenderOptions::default().with_preset(ViewPreset::Isometric),
     );
-    let tol = scene_tolerance(&s.edges, &s.triangles);
-    let pieces = split_edges(&s.edges, &s.triangles, &tol).to_vecs();
+    let tol = scene_tolerance(s.edges(), &s.triangles);
+    let pieces = split_edges(s.edges(), &s.triangles, &tol).to_vecs();
     let view = s.view;
     let (a, b) = (
         view.project(Point3::new(2.0, -2.0, 1.0)).unwrap(),
         view.project(Point3::new(2.0, 2.0, 1.0)).unwrap(),
     );
     let i = s
-        .edges
+        .edges()
         .iter()
         .position(|e| (e.a == a && e.b == b) || (e.a == b && e.b == a))
         .expect("the lower side of triangle 2");
     // In the edge's own direction from (2,−2,1): visible up to the piercing point, then hidden
     // behind triangle 1 until the edge leaves its outline on screen.
-    let forward_pieces: Vec<(f64, f64)> = if s.edges[i].a == a {
+    let forward_pieces: Vec<(f64, f64)> = if s.edges()[i].a == a {
         pieces[i].clone()
     } else {
         pieces[i]
@@ -344,20 +344,20 @@ fn three_bars_in_cyclic_overlap() {
     let scene = cyclic_bars();
     let options = RenderOptions::default().with_preset(ViewPreset::Top);
     let s = screen_of(&scene, &options);
-    let tol = scene_tolerance(&s.edges, &s.triangles);
-    let pieces = split_edges(&s.edges, &s.triangles, &tol).to_vecs();
+    let tol = scene_tolerance(s.edges(), &s.triangles);
+    let pieces = split_edges(s.edges(), &s.triangles, &tol).to_vecs();
     // Visible length per bar: equal by symmetry, and less than the unhidden length (each bar
     // loses a piece under its neighbour).
-    let per_model = s.edges.len() / 3;
+    let per_model = s.edges().len() / 3;
     let lengths: Vec<f64> = (0..3)
         .map(|k| {
             total_length(
-                &s.edges[k * per_model..(k + 1) * per_model],
+                &s.edges()[k * per_model..(k + 1) * per_model],
                 &pieces[k * per_model..(k + 1) * per_model],
             )
         })
         .collect();
-    let full: f64 = total_length(&s.edges[..per_model], &vec![vec![(0.0, 1.0)]; per_model]);
+    let full: f64 = total_length(&s.edges()[..per_model], &vec![vec![(0.0, 1.0)]; per_model]);
     assert!(
         (lengths[0] - lengths[1]).abs() < 1e-6 * full
             && (lengths[1] - lengths[2]).abs() < 1e-6 * full,
@@ -404,7 +404,7 @@ fn a_fine_dome_seen_from_above_loses_no_line() {
         })
         .collect();
     let mesh = Mesh::new(vertices, faces, Winding::CounterClockwise).unwrap();
-    let scene = Scene::new().with_model(Model::new("dome", mesh).with_closed(false));
+    let scene = Scene::new().with_model(Model::new("dome", mesh).open());
     let camera = trazo::view::Camera::new(
         Point3::ZERO,
         Vector3::new(0.3, -0.5, (0.34f64).sqrt() * 3.0_f64.sqrt()),
@@ -414,17 +414,17 @@ fn a_fine_dome_seen_from_above_loses_no_line() {
     .unwrap();
     let view = trazo::view::View::new(camera, trazo::view::Projection::Orthographic).unwrap();
     let s = screen_of(&scene, &RenderOptions::default().with_view(view));
-    let tol = scene_tolerance(&s.edges, &s.triangles);
-    let pieces = split_edges(&s.edges, &s.triangles, &tol).to_vecs();
+    let tol = scene_tolerance(s.edges(), &s.triangles);
+    let pieces = split_edges(s.edges(), &s.triangles, &tol).to_vecs();
     let whole = pieces
         .iter()
         .filter(|p| p.as_slice() == [(0.0, 1.0)])
         .count();
     assert_eq!(
         whole,
-        s.edges.len(),
+        s.edges().len(),
         "every one of the {} grid segments is whole",
-        s.edges.len()
+        s.edges().len()
     );
 }
 
@@ -521,9 +521,9 @@ fn intersection_lines_of_piercing_faces() {
         .position(|(l, _)| l == "intersections")
         .expect("an intersections style") as u32;
     let cuts: Vec<&ScreenEdge> = s
-        .edges
+        .edges()
         .iter()
-        .zip(&s.edge_style)
+        .zip(s.edge_styles())
         .filter(|(_, st)| **st == cut)
         .map(|(e, _)| e)
         .collect();
@@ -537,7 +537,7 @@ fn intersection_lines_of_piercing_faces() {
     let matches = |p: Point3, q: Point3| (p - e.a).length() < 1e-9 && (q - e.b).length() < 1e-9;
     assert!(matches(a, b) || matches(b, a), "{e:?}");
     // It takes part in hidden-line removal and agrees with the oracle like every other edge.
-    assert_agree(&s.edges, &s.triangles, "piercing with intersections");
+    assert_agree(s.edges(), &s.triangles, "piercing with intersections");
     let drawing = render(&scene_of("piercing.geo"), &options).unwrap().drawing;
     assert_eq!(
         drawing.layer("intersections").unwrap().polylines.len(),
@@ -570,7 +570,7 @@ fn leaving_out_the_back_faces_of_solids_changes_nothing() {
                 .with_rotation([15.0, -25.0, 40.0]);
             let solid = scene_of(name);
             let mut open = solid.clone();
-            open.models[0].closed = false;
+            open.models[0] = open.models[0].clone().open();
             let (a, b) = (screen_of(&solid, &options), screen_of(&open, &options));
             assert!(
                 a.triangles.len() < b.triangles.len(),
@@ -578,8 +578,8 @@ fn leaving_out_the_back_faces_of_solids_changes_nothing() {
             );
             let pa = trazo::render::split_screen(&a, &|_, _| {}).to_vecs();
             let pb = trazo::render::split_screen(&b, &|_, _| {}).to_vecs();
-            assert_eq!(a.edges, b.edges);
-            let (la, lb) = (total_length(&a.edges, &pa), total_length(&b.edges, &pb));
+            assert_eq!(a.edges(), b.edges());
+            let (la, lb) = (total_length(a.edges(), &pa), total_length(b.edges(), &pb));
             assert!((la - lb).abs() < 1e-9 * lb, "{name} {view}: {la} vs {lb}");
             assert_eq!(
                 pa.iter().map(Vec::len).sum::<usize>(),
@@ -606,7 +606,7 @@ fn geometry_running_past_the_eye_is_cut_to_the_field_of_view() {
     .unwrap();
     let cube = Model::new("cube", fixture("cube.geo")).with_layer("cube", Pen::default());
     let scene = Scene::new()
-        .with_model(Model::new("floor", floor).with_closed(false))
+        .with_model(Model::new("floor", floor).open())
         .with_model(cube);
     let camera = trazo::view::Camera::new(
         Point3::new(1.0, 1.0, 1.0),
@@ -618,7 +618,7 @@ fn geometry_running_past_the_eye_is_cut_to_the_field_of_view() {
     let view = trazo::view::View::new(camera, trazo::view::Projection::Perspective).unwrap();
     let options = RenderOptions::default().with_view(view);
     let s = screen_of(&scene, &options);
-    assert!(s.edges.iter().all(|e| [e.a, e.b]
+    assert!(s.edges().iter().all(|e| [e.a, e.b]
         .iter()
         .all(|p| p.x.abs() <= 12.0 + 1e-9 && p.y.abs() <= 12.0 + 1e-9)));
     let drawing = render(&scene, &options).unwrap().drawing;
@@ -739,7 +739,7 @@ fn the_whole_line_pipeline_agrees_with_the_oracle_on_raw_fixtures() {
                 .with_preset(view)
                 .with_rotation([10.0, -20.0, 35.0]);
             let screen = project_scene(&scene, &options).unwrap();
-            let fast = total_length(&screen.edges, &split_screen(&screen, &|_, _| {}).to_vecs());
+            let fast = total_length(screen.edges(), &split_screen(&screen, &|_, _| {}).to_vecs());
             let (rotation, v) = scene_view(&scene, &options).unwrap();
             let (edges, triangles) = raw_screen(&scene, rotation, &v);
             let (depth_eps, inside_eps) = oracle_tolerances(&edges, &triangles);

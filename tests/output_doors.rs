@@ -100,7 +100,7 @@ fn gnuplot_pages_go_out_as_every_other_drawing() {
     assert_eq!(stage_note(&session.take_stderr()), Some(note));
     common::check_hpgl(&dir.join("term.hpgl"));
 
-    // `--no-optimize` is taken, and writes the page as drawn: more pen-up travel, same ink.
+    // `--no-optimize` is taken, and writes the page as drawn: more pen-up travel, the same picture.
     let plain = trazo(
         &dir,
         &["gnuplot", "-e", script, "-o", "plain.hpgl", "--no-optimize"],
@@ -116,10 +116,14 @@ fn gnuplot_pages_go_out_as_every_other_drawing() {
         trazo::stats::measure(&plot, &options)
     };
     let (a, b) = (measure("plain.hpgl"), measure("term.hpgl"));
+    // The stage only drops ink drawn twice (tics along the border): a little, never more.
     assert!(
-        (a.pen_down - b.pen_down).abs() < 1e-6 * a.pen_down,
-        "same ink"
+        b.pen_down <= a.pen_down + 1e-6 && b.pen_down > 0.98 * a.pen_down,
+        "ink {} → {}",
+        a.pen_down,
+        b.pen_down
     );
+    assert_eq!(a.bounds, b.bounds);
     assert!(a.pen_up > b.pen_up, "the stage shortens travel");
     // And `--optimize` turns the stage on for SVG, as for every other command.
     let svg = trazo(

@@ -52,7 +52,7 @@ fn scene_of_faces(meshes: &[Mesh]) -> Scene {
                 mesh.winding(),
             )
             .unwrap();
-            let mut model = Model::new(format!("f{k}"), m).with_closed(false);
+            let mut model = Model::new(format!("f{k}"), m).open();
             model.fill = face_color(k);
             scene.models.push(model);
         }

@@ -81,7 +81,7 @@ fn stl_cubes_show_twelve_edges_not_their_diagonals() {
         let models = load(&fixture(name), &LoadOptions::default()).unwrap();
         assert_eq!(models.len(), 1);
         assert_eq!(models[0].edges, EdgeSelection::FEATURES);
-        assert!(models[0].closed);
+        assert!(models[0].closed());
         assert_eq!(models[0].mesh.vertices().len(), 8, "welded");
         let scene = Scene {
             models,
@@ -108,11 +108,11 @@ fn obj_groups_become_models_and_polygon_meshes_keep_all_edges() {
     assert_eq!(names, ["body", "spout", "handle"]);
     assert!(models
         .iter()
-        .all(|m| m.closed && m.edges == EdgeSelection::FEATURES));
+        .all(|m| m.closed() && m.edges == EdgeSelection::FEATURES));
     let stl = load(&fixture("teapot.stl"), &LoadOptions::default()).unwrap();
     let faces: usize = models.iter().map(|m| m.mesh.faces().len()).sum();
     assert_eq!(stl[0].mesh.faces().len(), faces);
     assert!(faces > 2000);
     let bracket = load(&fixture("bracket.obj"), &LoadOptions::default()).unwrap();
-    assert!(bracket[0].closed);
+    assert!(bracket[0].closed());
 }

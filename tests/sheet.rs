@@ -989,9 +989,9 @@ fn agree_with_oracle(scene: &trazo::scene::Scene, scale: &str) {
             .with_view(view)
             .with_hidden(HiddenMode::Dashed);
         let screen = project_scene(scene, &render_options).unwrap();
-        let tol = scene_tolerance(&screen.edges, &screen.triangles);
+        let tol = scene_tolerance(screen.edges(), &screen.triangles);
         let pieces =
-            common::oracle::oracle(&screen.edges, &screen.triangles, tol.depth, tol.inside);
+            common::oracle::oracle(screen.edges(), &screen.triangles, tol.depth, tol.inside);
         let on_paper = |e: &trazo::hidden::ScreenEdge, (s, t): (f64, f64)| -> Seg {
             let (a, b) = (e.a.truncate(), e.b.truncate());
             let p = placed.map.apply(a + (b - a) * s);
@@ -1000,7 +1000,7 @@ fn agree_with_oracle(scene: &trazo::scene::Scene, scale: &str) {
         };
         let mut visible: Vec<Seg> = Vec::new();
         let mut hidden: Vec<Seg> = Vec::new();
-        for (e, vis) in screen.edges.iter().zip(&pieces) {
+        for (e, vis) in screen.edges().iter().zip(&pieces) {
             let mut at = 0.0;
             for &(s, t) in vis {
                 if s > at {

@@ -39,6 +39,17 @@ impl Color {
     pub const WHITE: Color = Color::rgb(255, 255, 255);
 
     /// A colour from its components.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use trazo::Color;
+    ///
+    /// let red = Color::rgb(255, 0, 0);
+    /// assert_eq!(red.hex(), "#ff0000");
+    /// assert_eq!("#ff0000".parse::<Color>()?, red);
+    /// # Ok::<(), trazo::Error>(())
+    /// ```
     pub const fn rgb(r: u8, g: u8, b: u8) -> Self {
         Self { r, g, b }
     }
@@ -113,7 +124,17 @@ pub struct Polyline {
 }
 
 impl Polyline {
-    /// An open polyline.
+    /// An open polyline through `points`, in order.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use trazo::{Point2, Polyline};
+    ///
+    /// let l = Polyline::open(vec![Point2::new(0.0, 0.0), Point2::new(3.0, 0.0), Point2::new(3.0, 4.0)]);
+    /// assert_eq!(l.length(), 7.0);
+    /// assert_eq!(l.segments().count(), 2);
+    /// ```
     pub fn open(points: Vec<Point2>) -> Self {
         Self {
             points,
@@ -121,7 +142,22 @@ impl Polyline {
         }
     }
 
-    /// A closed polygon outline.
+    /// A closed polygon outline: the side from the last point back to the first is drawn.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use trazo::{Point2, Polyline};
+    ///
+    /// let square = Polyline::closed(vec![
+    ///     Point2::new(0.0, 0.0),
+    ///     Point2::new(1.0, 0.0),
+    ///     Point2::new(1.0, 1.0),
+    ///     Point2::new(0.0, 1.0),
+    /// ]);
+    /// assert_eq!(square.length(), 4.0);
+    /// assert_eq!(square.segments().count(), 4);
+    /// ```
     pub fn closed(points: Vec<Point2>) -> Self {
         Self {
             points,
@@ -190,7 +226,18 @@ pub struct Layer {
 }
 
 impl Layer {
-    /// An empty layer.
+    /// An empty layer drawn with `pen`.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use trazo::{Color, Layer, Pen};
+    ///
+    /// let red = Pen { number: 2, color: Color::rgb(200, 0, 0), width: 0.35 };
+    /// let layer = Layer::new("outline", red);
+    /// assert!(layer.polylines.is_empty() && layer.dash.is_empty());
+    /// assert_eq!(layer.pen.number, 2);
+    /// ```
     pub fn new(name: impl Into<String>, pen: Pen) -> Self {
         Self {
             name: name.into(),
@@ -253,7 +300,20 @@ pub struct Drawing {
 }
 
 impl Drawing {
-    /// An empty drawing on a page of `width × height` mm.
+    /// An empty drawing on a page of `width × height` mm (origin bottom left, y up).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use trazo::{Drawing, Pen, Point2, Polyline};
+    ///
+    /// let mut a4 = Drawing::new(210.0, 297.0);
+    /// let line = Polyline::open(vec![Point2::new(10.0, 10.0), Point2::new(200.0, 10.0)]);
+    /// a4.layer_mut("lines", Pen::default()).polylines.push(line);
+    /// assert_eq!(a4.total_length(), 190.0);
+    /// a4.validate()?;
+    /// # Ok::<(), trazo::Error>(())
+    /// ```
     pub fn new(width: f64, height: f64) -> Self {
         Self {
             page: Page { width, height },

@@ -69,6 +69,17 @@ impl Scale {
     ///
     /// # Errors
     /// [`Error::Invalid`] unless both sides are positive and finite.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use trazo::drawing::scale::Scale;
+    ///
+    /// assert_eq!(Scale::new(1.0, 2.0)?.ratio(), 0.5);
+    /// assert_eq!("2:1".parse::<Scale>()?.ratio(), 2.0);
+    /// assert!(Scale::new(0.0, 1.0).is_err());
+    /// # Ok::<(), trazo::Error>(())
+    /// ```
     pub fn new(paper: f64, model: f64) -> Result<Self> {
         let ok = |v: f64| v.is_finite() && v > 0.0 && v <= 1e9;
         if !(ok(paper) && ok(model)) {

@@ -5,7 +5,7 @@ use super::builtins::{self, Builtin, Rng};
 use super::compiled::{Compiled, Node};
 use super::lexer::{tokenize, Tok};
 use super::parser::{BinOp, Expr, ExprKind, Parser, UnOp};
-use super::program::Program;
+use super::program::{Program, Scope};
 use super::value::Value;
 use crate::error::{Error, Result};
 use std::collections::BTreeMap;
@@ -778,5 +778,28 @@ impl Expander<'_> {
                 ));
             },
         )
+    }
+}
+
+/// The compiler reads a context's definitions through [`Scope`].
+impl Scope for Context {
+    fn value_of(&self, name: &str) -> Option<Value> {
+        Context::value_of(self, name)
+    }
+
+    fn has_function(&self, name: &str) -> bool {
+        Context::has_function(self, name)
+    }
+
+    fn angles_degrees(&self) -> bool {
+        Context::angles_degrees(self)
+    }
+
+    fn function_arity(&self, name: &str) -> Option<usize> {
+        Context::function_arity(self, name)
+    }
+
+    fn function_parts(&self, name: &str) -> Option<(&[String], &Expr, &str)> {
+        Context::function_parts(self, name)
     }
 }

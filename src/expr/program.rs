@@ -15,7 +15,6 @@
 //! gives NaN (and for what it cannot express: recursion, complex constants).
 
 use super::builtins::Rng;
-use super::context::Context;
 use super::parser::{BinOp, Expr, ExprKind, UnOp};
 use super::value::{self, EvalError, Value, ValueFn};
 use crate::error::{Error, Result};
@@ -65,6 +64,21 @@ impl std::fmt::Debug for ValueFnOp {
     }
 }
 
+/// What compiling a program needs to know of the definitions in force — a gnuplot session's
+/// [`Context`](super::Context) implements it — so that the compiler depends on no context.
+pub(crate) trait Scope {
+    /// The value of the variable `name`, if one is defined.
+    fn value_of(&self, name: &str) -> Option<Value>;
+    /// Whether a user function `name` is defined.
+    fn has_function(&self, name: &str) -> bool;
+    /// Whether trigonometric functions take degrees (`set angles degrees`).
+    fn angles_degrees(&self) -> bool;
+    /// The number of parameters of the user function `name`.
+    fn function_arity(&self, name: &str) -> Option<usize>;
+    /// The user function `name`: its parameters, its body and the body's text.
+    fn function_parts(&self, name: &str) -> Option<(&[String], &Expr, &str)>;
+}
+
 /// A compiled value program (immutable, `Send + Sync`).
 #[derive(Debug, Clone)]
 pub(crate) struct Program {
@@ -75,7 +89,7 @@ pub(crate) struct Program {
 }
 
 struct Builder<'c> {
-    ctx: &'c Context,
+    ctx: &'c dyn Scope,
     code: Vec<VOp>,
     /// User functions by name: their number.
     numbers: HashMap<String, u32>,
@@ -290,7 +304,12 @@ impl Program {
     /// # Errors
     /// [`Error::Expression`]: an unknown name, a wrong number of arguments, or a chain of user
     /// functions nested deeper than gnuplot's recursion limit.
-    pub(crate) fn compile(ctx: &Context, e: &Expr, src: &str, params: &[&str]) -> Result<Program> {
+    pub(crate) fn compile(
+        ctx: &dyn Scope,
+        e: &Expr,
+        src: &str,
+        params: &[&str],
+    ) -> Result<Program> {
         let mut b = Builder {
             ctx,
             code: Vec::new(),

@@ -518,7 +518,7 @@ impl ModelEntry {
                 m.hides = h;
             }
             if let Some(c) = self.closed {
-                m.closed = c;
+                m.set_closed(c)?;
             }
         }
         Ok(models)

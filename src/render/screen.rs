@@ -22,13 +22,14 @@ pub type ScreenText = (StyleId, Vec<Vec<Point2>>);
 pub struct ScreenScene {
     /// The view everything was projected with.
     pub view: View,
-    /// Drawn edges.
-    pub edges: Vec<ScreenEdge>,
+    /// Drawn edges ([`ScreenScene::edges`]); with `edge_style` and `known_hidden` one entry an
+    /// edge, kept in step by [`ScreenScene::push_edge`] and [`ScreenScene::append_edges`].
+    pub(crate) edges: Vec<ScreenEdge>,
     /// For each edge, its style.
-    pub edge_style: Vec<StyleId>,
+    pub(crate) edge_style: Vec<StyleId>,
     /// For each edge, whether it is known to be hidden without testing (it lies between two
     /// back faces of a closed solid seen from outside).
-    pub known_hidden: Vec<bool>,
+    pub(crate) known_hidden: Vec<bool>,
     /// Occluders.
     pub triangles: Vec<ScreenTriangle>,
     /// Stroke text (tic labels, keys), placed in screen units.
@@ -38,6 +39,21 @@ pub struct ScreenScene {
 }
 
 impl ScreenScene {
+    /// The drawn edges, in order.
+    pub fn edges(&self) -> &[ScreenEdge] {
+        &self.edges
+    }
+
+    /// Each edge's style, one an edge.
+    pub fn edge_styles(&self) -> &[StyleId] {
+        &self.edge_style
+    }
+
+    /// For each edge, whether it is known to be hidden without testing.
+    pub fn known_hidden(&self) -> &[bool] {
+        &self.known_hidden
+    }
+
     /// An empty scene seen through `view`.
     pub fn new(view: View) -> Self {
         Self {

@@ -17,7 +17,7 @@
 //! use trazo::surface::{splot, SplotOptions, SurfaceGrid, SurfacePlot};
 //! let f = |x: f64, y: f64| (x * x + y * y).sin() / (x * x + y * y);
 //! let grid = SurfaceGrid::function(f, (-3.0, 3.0), (-3.0, 3.0), 30, 30)?;
-//! let options = SplotOptions { hidden3d: true, ..Default::default() };
+//! let options = SplotOptions::default().with_hidden3d(true);
 //! let plot = splot(&[SurfacePlot::new(grid)], &options)?;
 //! assert!(plot.stats.visible_pieces > 0);
 //! # Ok::<(), trazo::Error>(())

@@ -207,7 +207,7 @@ impl SurfaceGrid {
     pub fn to_model(&self, name: impl Into<String>) -> Model {
         Model::new(name, self.to_mesh())
             .with_edges(EdgeSelection::All)
-            .with_closed(false)
+            .open()
     }
 }
 
