@@ -6,6 +6,7 @@
 //! documents on a page (true size by default; fit, centre, scale, rotate) and clips to it.
 
 pub(crate) mod flatten;
+mod fonts;
 pub(crate) mod layout;
 pub(crate) mod svg;
 

@@ -275,7 +275,12 @@ pub fn read_svg(text: &str, source: &Path, options: &SvgReadOptions) -> Result<S
         ..usvg::Options::default()
     };
     if scan.texts > 0 && options.system_fonts {
-        usvg_options.fontdb_mut().load_system_fonts();
+        let fonts = usvg_options.fontdb_mut();
+        fonts.load_system_fonts();
+        // `sans-serif`, `serif`, `monospace` … name installed families, as in a browser.
+        if let Some(serif) = super::fonts::map_generic_families(fonts) {
+            usvg_options.font_family = serif;
+        }
     }
     let tree = usvg::Tree::from_xmltree(&xml, &usvg_options)
         .map_err(|e| Error::parse(at(0), format!("not a usable SVG document: {e}")))?;

@@ -291,3 +291,57 @@ fn bad_tolerance_is_refused() {
         assert!(read_svg("<svg/>", Path::new("x.svg"), &o).is_err());
     }
 }
+
+#[test]
+fn text_in_a_generic_family_is_drawn_in_an_installed_font() {
+    let mut probe = usvg::fontdb::Database::new();
+    probe.load_system_fonts();
+    if probe.faces().next().is_none() {
+        assert!(std::env::var_os("CI").is_none(), "CI installs fonts");
+        return;
+    }
+    // Inkscape's default family, the other generic ones, a family list ending in a generic
+    // one, and no family at all (the default font).
+    let families = [
+        "sans-serif",
+        "serif",
+        "monospace",
+        "cursive",
+        "fantasy",
+        "'No Such Font', sans-serif",
+    ];
+    let mut svg =
+        String::from(r#"<svg xmlns="http://www.w3.org/2000/svg" width="200" height="200">"#);
+    for (k, family) in families.iter().enumerate() {
+        svg.push_str(&format!(
+            r#"<text x="10" y="{}" font-size="12" font-family="{family}">Hola</text>"#,
+            20 + 20 * k
+        ));
+    }
+    svg.push_str(r#"<text x="10" y="180" font-size="12">Hola</text></svg>"#);
+    let d = read(&svg);
+    assert_eq!(
+        (d.report.texts, d.report.texts_without_font),
+        (families.len() + 1, 0),
+        "{:?}",
+        d.report
+    );
+    // Each text drew its glyphs' outlines: ink above each baseline (mm, y down).
+    let ys: Vec<f64> = d
+        .layers
+        .iter()
+        .flat_map(|l| &l.polylines)
+        .flat_map(|p| p.points.iter().map(|q| q.y))
+        .collect();
+    let mm = 25.4 / 96.0;
+    let baselines = (0..families.len())
+        .map(|k| 20.0 + 20.0 * k as f64)
+        .chain([180.0]);
+    for baseline in baselines {
+        let (top, bottom) = ((baseline - 12.0) * mm, (baseline + 3.0) * mm);
+        assert!(
+            ys.iter().any(|y| (top..bottom).contains(y)),
+            "no ink for the text at y = {baseline} px"
+        );
+    }
+}
