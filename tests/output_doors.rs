@@ -62,8 +62,26 @@ fn render_and_the_library_write_the_same_plot_and_report() {
 
     let cli_bytes = std::fs::read(dir.join("cli.hpgl")).unwrap();
     assert_eq!(cli_bytes, std::fs::read(dir.join("lib.hpgl")).unwrap());
-    assert_eq!(report.notes().len(), 1);
-    assert_eq!(stage_note(&cli.stderr), Some(report.notes()[0].clone()));
+    // The portrait page is turned onto the plotter's landscape paper, and both say so.
+    let notes = report.notes();
+    assert!(
+        notes
+            .iter()
+            .any(|n| n.starts_with("page turned 90° onto hp7475a")),
+        "{notes:?}"
+    );
+    for note in &notes {
+        assert!(
+            cli.stderr.contains(&format!("trazo: {note}")),
+            "{note}: {}",
+            cli.stderr
+        );
+    }
+    let stage = notes
+        .iter()
+        .find(|n| n.starts_with("plotter stage: "))
+        .cloned();
+    assert_eq!(stage_note(&cli.stderr), stage);
     common::check_hpgl(&dir.join("cli.hpgl"));
 }
 

@@ -39,6 +39,9 @@ use crate::number::{fixed, push_fixed};
 pub struct GcodeOptions {
     /// The machine. Default: the built-in `grbl-servo`.
     pub device: GcodeProfile,
+    /// Turn the page 90° onto the bed; `None` (default) turns it when it fits the bed only
+    /// turned ([`GcodeProfile::turns_page`]: a portrait page on a landscape bed).
+    pub rotate: Option<bool>,
 }
 
 impl Default for GcodeOptions {
@@ -64,7 +67,10 @@ impl Default for GcodeOptions {
                 decimals: 3,
             }
         });
-        Self { device }
+        Self {
+            device,
+            rotate: None,
+        }
     }
 }
 
@@ -74,6 +80,19 @@ impl GcodeOptions {
     pub fn with_device(mut self, device: GcodeProfile) -> Self {
         self.device = device;
         self
+    }
+
+    /// With the page turned onto the bed or not (`None`: when it fits only turned).
+    #[must_use]
+    pub fn with_rotate(mut self, rotate: Option<bool>) -> Self {
+        self.rotate = rotate;
+        self
+    }
+
+    /// Whether a `width × height` page is turned 90° onto the bed.
+    pub fn turns_page(&self, width: f64, height: f64) -> bool {
+        self.rotate
+            .unwrap_or_else(|| self.device.turns_page(width, height))
     }
 }
 
@@ -101,6 +120,16 @@ pub fn gcode_string(drawing: &Drawing, options: &GcodeOptions) -> Result<(String
     let dev = &options.device;
     dev.validate()?;
     let (w, h) = (drawing.page.width, drawing.page.height);
+    // A turned page: (x, y) on the w × h page is (y, w − x) on the h × w page on the bed.
+    let turned = options.turns_page(w, h);
+    let (bed_w, bed_h) = if turned { (h, w) } else { (w, h) };
+    let onto_bed = |p: Point2| {
+        if turned {
+            Point2::new(p.y, w - p.x)
+        } else {
+            p
+        }
+    };
     let [x0, y0, x1, y1] = dev.bed;
     let bed = Rect {
         min: Point2::new(x0, y0),
@@ -114,6 +143,9 @@ pub fn gcode_string(drawing: &Drawing, options: &GcodeOptions) -> Result<(String
     g.line(&format!("; trazo pen-down: {down}"));
     if dev.travel_feed.is_none() {
         g.line(&format!("; trazo rapid: {}", fixed(dev.rapid_feed, 1)));
+    }
+    if turned {
+        g.line("; trazo page turned 90° onto the bed");
     }
     g.line("G21 G90");
     g.pen_up();
@@ -146,7 +178,7 @@ pub fn gcode_string(drawing: &Drawing, options: &GcodeOptions) -> Result<(String
             let machine: Vec<Point2> = line
                 .points
                 .iter()
-                .map(|p| dev.to_machine(*p, w, h))
+                .map(|p| dev.to_machine(onto_bed(*p), bed_w, bed_h))
                 .collect();
             let mline = Polyline {
                 points: machine,
@@ -398,6 +430,60 @@ mod tests {
             warnings[0].contains("3 segment(s)") && warnings[0].contains("(56 mm of line removed)"),
             "{warnings:?}"
         );
+    }
+
+    #[test]
+    fn a_portrait_page_is_turned_onto_a_landscape_bed() {
+        // An A4 portrait frame 5 mm inside the page, and a mark near its top-left corner.
+        let mut d = Drawing::new(210.0, 297.0);
+        let layer = d.layer_mut("frame", Pen::default());
+        layer.polylines.push(Polyline::closed(vec![
+            Point2::new(5.0, 5.0),
+            Point2::new(205.0, 5.0),
+            Point2::new(205.0, 292.0),
+            Point2::new(5.0, 292.0),
+        ]));
+        layer.polylines.push(Polyline::open(vec![
+            Point2::new(10.0, 280.0),
+            Point2::new(20.0, 280.0),
+        ]));
+        // grbl-servo's bed is A4 landscape: the page is turned; grbl-z's is A3: it fits as is.
+        for (name, turned) in [("grbl-servo", true), ("grbl-z", false)] {
+            let options = GcodeOptions::default().with_device(profile(name));
+            assert_eq!(options.turns_page(210.0, 297.0), turned, "{name}");
+            let (text, warnings) = gcode_string(&d, &options).unwrap();
+            assert!(warnings.is_empty(), "{name}: nothing clipped: {warnings:?}");
+            assert_eq!(text.contains("; trazo page turned 90° onto the bed"), turned);
+            // Every coordinate lies on the bed.
+            let [x0, y0, x1, y1] = options.device.bed;
+            let coord = |word: &str, axis: char| word.strip_prefix(axis)?.parse::<f64>().ok();
+            for line in text
+                .lines()
+                .filter(|l| l.starts_with("G0") || l.starts_with("G1"))
+            {
+                for word in line.split_whitespace() {
+                    if let Some(x) = coord(word, 'X') {
+                        assert!((x0 - 1e-9..=x1 + 1e-9).contains(&x), "{name}: {line}");
+                    }
+                    if let Some(y) = coord(word, 'Y') {
+                        assert!((y0 - 1e-9..=y1 + 1e-9).contains(&y), "{name}: {line}");
+                    }
+                }
+            }
+        }
+        // The page is turned clockwise: the mark at the top left of the portrait page comes to
+        // the top right of the landscape bed, running down.
+        let (text, _) = gcode_string(&d, &GcodeOptions::default()).unwrap();
+        assert!(
+            text.contains("X280 Y200") && text.contains("X280 Y190"),
+            "{text}"
+        );
+        // Not turned when told so: the top of the page is clipped, with a warning.
+        let flat = GcodeOptions::default().with_rotate(Some(false));
+        let (_, warnings) = gcode_string(&d, &flat).unwrap();
+        assert_eq!(warnings.len(), 1, "{warnings:?}");
+        // A page that fits as it is stays as it is.
+        assert!(!GcodeOptions::default().turns_page(200.0, 150.0));
     }
 
     #[test]

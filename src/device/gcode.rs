@@ -221,6 +221,23 @@ impl GcodeProfile {
         Ok(())
     }
 
+    /// Whether a `width × height` page is turned 90° onto the bed: when it does not fit the bed
+    /// as it is but does turned (an A4 portrait page on an A4 landscape bed), as a plotter's
+    /// paper is loaded the other way round.
+    pub fn turns_page(&self, width: f64, height: f64) -> bool {
+        !self.page_fits(width, height) && self.page_fits(height, width)
+    }
+
+    /// Whether every corner of a `width × height` page lies on the bed (to 1 µm).
+    fn page_fits(&self, width: f64, height: f64) -> bool {
+        let [x0, y0, x1, y1] = self.bed;
+        let corners = [(0.0, 0.0), (width, 0.0), (0.0, height), (width, height)];
+        corners.iter().all(|&(x, y)| {
+            let m = self.to_machine(Point2::new(x, y), width, height);
+            (x0 - 1e-3..=x1 + 1e-3).contains(&m.x) && (y0 - 1e-3..=y1 + 1e-3).contains(&m.y)
+        })
+    }
+
     /// Maps a page point (mm, origin bottom-left, y up) on a `width × height` page to machine mm.
     pub fn to_machine(&self, p: Point2, width: f64, height: f64) -> Point2 {
         let corner = match self.origin {

@@ -105,21 +105,22 @@ pub struct Report {
     pub plotter_stage: Option<OptimizeReport>,
     /// The writer's warnings, for the user to see.
     pub warnings: Vec<String>,
+    /// How the page was put on the plotter, when it was turned 90° onto the paper or bed.
+    pub placement: Option<String>,
 }
 
 impl Report {
-    /// The notes every front end prints (without the warnings): today the plotter stage's
-    /// figures, `plotter stage: 89 → 79 paths, pen-up travel 7952.0 → 2387.0 mm`.
+    /// The notes every front end prints (without the warnings): the plotter stage's figures,
+    /// `plotter stage: 89 → 79 paths, pen-up travel 7952.0 → 2387.0 mm`, and a page turned onto
+    /// the plotter.
     pub fn notes(&self) -> Vec<String> {
-        self.plotter_stage
-            .iter()
-            .map(|r| {
-                format!(
-                    "plotter stage: {} → {} paths, pen-up travel {:.1} → {:.1} mm",
-                    r.before.paths, r.after.paths, r.before.pen_up, r.after.pen_up
-                )
-            })
-            .collect()
+        let stage = self.plotter_stage.iter().map(|r| {
+            format!(
+                "plotter stage: {} → {} paths, pen-up travel {:.1} → {:.1} mm",
+                r.before.paths, r.after.paths, r.before.pen_up, r.after.pen_up
+            )
+        });
+        stage.chain(self.placement.clone()).collect()
     }
 }
 
@@ -269,8 +270,35 @@ fn make_parts(
         format,
         plotter_stage,
         warnings,
+        placement: placement(&drawing, format, &writers)?,
     };
     Ok((parts, report))
+}
+
+/// The note for a page turned 90° onto a plotter's paper (HPGL) or bed (G-code), as the writer
+/// turns it.
+fn placement(
+    drawing: &Drawing,
+    format: Format,
+    writers: &backend::Options,
+) -> Result<Option<String>> {
+    let (w, h) = (drawing.page.width, drawing.page.height);
+    let (turned, onto) = match format {
+        Format::Gcode => (
+            writers.gcode.turns_page(w, h),
+            format!("the bed of {}", writers.gcode.device.name),
+        ),
+        Format::Hpgl => {
+            let hpgl = &writers.hpgl;
+            let paper = hpgl.device.paper(hpgl.paper.as_deref())?;
+            let turned = hpgl
+                .rotate
+                .unwrap_or_else(|| crate::device::PlotterMap::auto_rotate(paper, w, h));
+            (turned, format!("{} {} paper", hpgl.device.name, paper.name))
+        }
+        _ => (false, String::new()),
+    };
+    Ok(turned.then(|| format!("page turned 90° onto {onto}")))
 }
 
 #[cfg(test)]

@@ -34,5 +34,6 @@ pub fn write_pages(pages: &[Drawing], target: &Target, options: &OutputOptions) 
         format,
         plotter_stage: None,
         warnings: Vec::new(),
+        placement: None,
     })
 }

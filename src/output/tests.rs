@@ -192,6 +192,41 @@ fn the_plotter_margin_rule_and_the_fixed_page_check() {
 }
 
 #[test]
+fn a_portrait_page_is_turned_onto_a_landscape_bed_and_the_report_says_so() {
+    // A4 portrait, ink to 5 mm of the edges: the G-code bed (A4 landscape) takes it turned.
+    let mut d = Drawing::new(210.0, 297.0);
+    d.layer_mut("frame", Pen::default())
+        .polylines
+        .push(Polyline::closed(vec![
+            Point2::new(5.0, 5.0),
+            Point2::new(205.0, 5.0),
+            Point2::new(205.0, 292.0),
+            Point2::new(5.0, 292.0),
+        ]));
+    let (_, report) = drawing_bytes(&d, Format::Gcode, &OutputOptions::default()).unwrap();
+    assert!(
+        report.warnings.is_empty(),
+        "nothing clipped: {:?}",
+        report.warnings
+    );
+    assert_eq!(
+        report.placement.as_deref(),
+        Some("page turned 90° onto the bed of grbl-servo")
+    );
+    assert!(report.notes().contains(&report.placement.clone().unwrap()));
+    // HPGL turns it onto the plotter's landscape paper as well, and now says so.
+    let (_, report) = drawing_bytes(&d, Format::Hpgl, &OutputOptions::default()).unwrap();
+    assert_eq!(
+        report.placement.as_deref(),
+        Some("page turned 90° onto hp7475a A4 paper")
+    );
+    // A landscape page is not turned.
+    let wide = Drawing::new(297.0, 210.0);
+    let (_, report) = drawing_bytes(&wide, Format::Gcode, &OutputOptions::default()).unwrap();
+    assert_eq!(report.placement, None);
+}
+
+#[test]
 fn html_goes_through_the_preview() {
     let (html, _) = drawing_bytes(&corner(), Format::Html, &OutputOptions::default()).unwrap();
     let html = String::from_utf8(html).unwrap();
