@@ -215,9 +215,11 @@ pub fn is_closed<'a>(faces: impl IntoIterator<Item = &'a [u32]> + Clone) -> bool
     // then equals the same sum over their reverses. Most open surfaces fail that at once, in one
     // read of the faces; the exact test below decides the rest.
     let (mut forward, mut reverse) = (0u64, 0u64);
+    let mut top = None;
     for f in faces.clone() {
-        for k in 0..f.len() {
-            let (a, b) = (u64::from(f[k]), u64::from(f[(k + 1) % f.len()]));
+        for (a, b) in sides(f) {
+            top = top.max(Some(a));
+            let (a, b) = (u64::from(a), u64::from(b));
             forward = forward.wrapping_add(mix(a | b << 32));
             reverse = reverse.wrapping_add(mix(b | a << 32));
         }
@@ -225,46 +227,79 @@ pub fn is_closed<'a>(faces: impl IntoIterator<Item = &'a [u32]> + Clone) -> bool
     if forward != reverse {
         return false;
     }
-    // The directed sides, bucketed by their start vertex (a counting sort: linear time); the
-    // surface is closed when no directed side repeats and every side's reverse is present.
-    let faces = faces.into_iter();
-    // Room for triangles (more sides grow the vector).
-    let mut sides: Vec<(u32, u32)> = Vec::with_capacity(3 * faces.size_hint().0);
-    let mut top = 0u32;
-    for f in faces {
-        for k in 0..f.len() {
-            let (a, b) = (f[k], f[(k + 1) % f.len()]);
-            top = top.max(a).max(b);
-            sides.push((a, b));
+    match top {
+        None => false,
+        // Room for the direction in the low bit of a 32-bit entry (every mesh trazo reads).
+        Some(top) if top < 1 << 31 => {
+            sides_pair_up(faces, top, |upper, down| upper << 1 | u32::from(down))
         }
+        Some(top) => sides_pair_up(faces, top, |upper, down| {
+            u64::from(upper) << 1 | u64::from(down)
+        }),
     }
-    if sides.is_empty() {
-        return false;
-    }
+}
+
+/// The exact test of [`is_closed`]: every undirected side is run through exactly once each
+/// way (and a side from a vertex to itself, once).
+///
+/// The sides are bucketed by their lower vertex (a counting sort, the faces read twice: linear
+/// time, and no list of the sides besides the buckets), each entry its upper vertex and
+/// whether the side runs down to the lower one, `entry(upper, down)`; a bucket sorted then
+/// holds each upper vertex exactly twice, once each way. Every check is within one small
+/// bucket, where a search for each side's reverse in another bucket went all over memory.
+fn sides_pair_up<'a, K: Ord + Copy + Default + Into<u64>>(
+    faces: impl IntoIterator<Item = &'a [u32]> + Clone,
+    top: u32,
+    entry: impl Fn(u32, bool) -> K,
+) -> bool {
     let mut start = vec![0u32; top as usize + 2];
-    for &(a, _) in &sides {
-        start[a as usize + 1] += 1;
+    for f in faces.clone() {
+        for (a, b) in sides(f) {
+            start[a.min(b) as usize + 1] += 1;
+        }
     }
     for v in 0..=top as usize {
         start[v + 1] += start[v];
     }
-    let mut ends = vec![0u32; sides.len()];
+    let mut entries = vec![K::default(); start[top as usize + 1] as usize];
     let mut fill = start.clone();
-    for &(a, b) in &sides {
-        ends[fill[a as usize] as usize] = b;
-        fill[a as usize] += 1;
-    }
-    let bucket = |v: u32| start[v as usize] as usize..start[v as usize + 1] as usize;
-    for v in 0..=top {
-        let out = &mut ends[bucket(v)];
-        out.sort_unstable();
-        if out.windows(2).any(|w| w[0] == w[1]) {
-            return false;
+    for f in faces {
+        for (a, b) in sides(f) {
+            let slot = &mut fill[a.min(b) as usize];
+            entries[*slot as usize] = entry(a.max(b), a > b);
+            *slot += 1;
         }
     }
-    sides
-        .iter()
-        .all(|&(a, b)| ends[bucket(b)].binary_search(&a).is_ok())
+    drop(fill);
+    (0..=top).all(|v| {
+        let bucket = &mut entries[start[v as usize] as usize..start[v as usize + 1] as usize];
+        bucket.sort_unstable();
+        let to_itself = entry(v, false);
+        let mut rest = &bucket[..];
+        while let [first, ..] = *rest {
+            if first == to_itself {
+                // A side from `v` to itself: once.
+                if rest.get(1) == Some(&first) {
+                    return false;
+                }
+                rest = &rest[1..];
+                continue;
+            }
+            // Up to an upper vertex and back down from it, each once.
+            match *rest {
+                [up, down, ..] if up.into() & 1 == 0 && down.into() == up.into() + 1 => {
+                    rest = &rest[2..];
+                }
+                _ => return false,
+            }
+        }
+        true
+    })
+}
+
+/// The sides of face `f`, `(f[k], f[k + 1])` and the closing one (no division a side).
+fn sides(f: &[u32]) -> impl Iterator<Item = (u32, u32)> + '_ {
+    (0..f.len()).map(move |k| (f[k], f[if k + 1 == f.len() { 0 } else { k + 1 }]))
 }
 
 /// A 64-bit mix of `x` (the finaliser of SplitMix64): nearby keys give unrelated values.
