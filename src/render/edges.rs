@@ -22,19 +22,21 @@ pub struct MeshEdge {
 /// Every polygon edge once, with its faces, in order of first appearance. Vertices at the same
 /// position count as one (duplicated vertices neither double an edge nor break adjacency).
 ///
-/// No hash map: the faces' sides are bucketed by their lower vertex (a counting sort, reading the
-/// faces twice rather than keeping a list of sides), each small bucket is sorted into edges that
-/// remember their first side, and the edges are then put in order of that side by one parallel
-/// sort (`E log E` for `E` edges; the rest is linear). Nothing depends on the thread count.
+/// No hash map and no sort: the faces' sides are bucketed by their lower vertex (a counting
+/// sort), each bucket in side order. A third read of the faces then meets every side again, in
+/// order, at its place in its bucket: a side whose upper vertex no earlier entry of the bucket
+/// has is its edge's first, and the edge (with its faces, from the later entries of the same
+/// upper vertex) is written then — so the edges come out in order of first appearance. A bucket
+/// holds a vertex's sides to its higher neighbours, about three. Linear time; nothing depends
+/// on the thread count. (The edges were put in that order by a parallel sort before, which cost
+/// more than all the rest.)
 pub fn mesh_edges(mesh: &Mesh) -> Vec<MeshEdge> {
     let canonical = mesh.canonical_vertices();
     let vertex_count = mesh.vertices().len();
     // Side `k` of `face` as (lower, upper) canonical vertex, or `None` when its ends coincide.
     let side = |face: &[u32], k: usize| {
-        let (a, b) = (
-            canonical[face[k] as usize],
-            canonical[face[(k + 1) % face.len()] as usize],
-        );
+        let next = if k + 1 == face.len() { 0 } else { k + 1 };
+        let (a, b) = (canonical[face[k] as usize], canonical[face[next] as usize]);
         (a != b).then(|| (a.min(b), a.max(b)))
     };
     let mut start = vec![0u32; vertex_count + 1];
@@ -48,53 +50,51 @@ pub fn mesh_edges(mesh: &Mesh) -> Vec<MeshEdge> {
     for v in 0..vertex_count {
         start[v + 1] += start[v];
     }
-    // Bucket entries, in side order within a bucket: (upper vertex, side number, face).
-    let mut bucket = vec![(0u32, 0u32, 0u32); start[vertex_count] as usize];
+    // Bucket entries, in side order within a bucket: (upper vertex, face).
+    let mut bucket = vec![(0u32, 0u32); start[vertex_count] as usize];
     let mut fill = start[..vertex_count].to_vec();
-    let mut seq = 0u32;
     for (f, face) in mesh.faces().iter().enumerate() {
         for k in 0..face.len() {
             if let Some((lo, hi)) = side(face, k) {
                 let slot = &mut fill[lo as usize];
-                bucket[*slot as usize] = (hi, seq, f as u32);
+                bucket[*slot as usize] = (hi, f as u32);
                 *slot += 1;
-                seq += 1;
             }
         }
     }
-    drop((fill, canonical));
-    // Each edge with the number of its first side. A closed surface has half as many edges as
-    // sides (a guess, not a bound).
-    let mut edges: Vec<(u32, MeshEdge)> = Vec::with_capacity(bucket.len() / 2 + 1);
-    for v in 0..vertex_count {
-        let group = &mut bucket[start[v] as usize..start[v + 1] as usize];
-        group.sort_unstable();
-        for &(b, seq, face) in group.iter() {
-            match edges.last_mut() {
-                Some((_, e)) if e.a == v as u32 && e.b == b => {
-                    if e.faces[e.face_count.min(2) as usize - 1] != face {
-                        if e.face_count < 2 {
-                            e.faces[1] = face;
-                        }
-                        e.face_count += 1;
+    fill.copy_from_slice(&start[..vertex_count]);
+    // A closed surface has half as many edges as sides (a guess, not a bound).
+    let mut edges = Vec::with_capacity(bucket.len() / 2 + 1);
+    for face in mesh.faces().iter() {
+        for k in 0..face.len() {
+            let Some((lo, hi)) = side(face, k) else {
+                continue;
+            };
+            let here = fill[lo as usize] as usize;
+            fill[lo as usize] += 1;
+            let entries = &bucket[start[lo as usize] as usize..start[lo as usize + 1] as usize];
+            let at = here - start[lo as usize] as usize;
+            if entries[..at].iter().any(|&(b, _)| b == hi) {
+                continue; // not the edge's first side
+            }
+            let mut edge = MeshEdge {
+                a: lo,
+                b: hi,
+                faces: [entries[at].1, NO_FACE],
+                face_count: 1,
+            };
+            for &(_, face) in entries[at + 1..].iter().filter(|&&(b, _)| b == hi) {
+                if edge.faces[edge.face_count.min(2) as usize - 1] != face {
+                    if edge.face_count < 2 {
+                        edge.faces[1] = face;
                     }
+                    edge.face_count += 1;
                 }
-                _ => edges.push((
-                    seq,
-                    MeshEdge {
-                        a: v as u32,
-                        b,
-                        faces: [face, NO_FACE],
-                        face_count: 1,
-                    },
-                )),
             }
+            edges.push(edge);
         }
     }
-    drop((bucket, start));
-    // In order of their first side (every side belongs to one edge: the keys are distinct).
-    edges.par_sort_unstable_by_key(|(seq, _)| *seq);
-    edges.into_iter().map(|(_, e)| e).collect()
+    edges
 }
 
 /// The edges to draw under `selection`. `front[f]` tells whether face `f` faces the viewer
@@ -111,10 +111,12 @@ pub fn select_edges(
         return all;
     };
     let cos_limit = crease_degrees.to_radians().cos();
+    // In parallel, in order (rayon's collect keeps the order of the items).
     let normals: Vec<_> = (0..mesh.faces().len())
+        .into_par_iter()
         .map(|f| newell_normal(mesh.face_points(f)).normalize_or_zero())
         .collect();
-    all.into_iter()
+    all.into_par_iter()
         .filter(|e| {
             if e.face_count != 2 {
                 return true; // boundary (one face) or non-manifold (three or more)
