@@ -144,12 +144,25 @@ impl From<Vec<Vec<u32>>> for Faces {
 /// Vertices and polygon faces (a face is a list of vertex indices with at least three distinct
 /// vertices). The fields are private: every mesh has passed [`Mesh::new`]'s checks, so an index
 /// is always in range and every coordinate finite.
-#[derive(Debug, Clone, PartialEq, Default)]
+#[derive(Debug, Clone, Default)]
 pub struct Mesh {
     vertices: Vec<Point3>,
     faces: Faces,
     winding: Winding,
     dropped: Dropped,
+    /// Known to have every vertex at a position of its own (its reader welded it exactly), so
+    /// that [`Mesh::canonical_vertices`] is the identity without a look at the positions. A
+    /// cache of a fact about the vertices, not part of the mesh's value: it is not compared.
+    distinct: bool,
+}
+
+impl PartialEq for Mesh {
+    fn eq(&self, other: &Self) -> bool {
+        self.vertices == other.vertices
+            && self.faces == other.faces
+            && self.winding == other.winding
+            && self.dropped == other.dropped
+    }
 }
 
 /// The faces of the file that a reader left out of a mesh, so that a front-end can say so (a
@@ -215,6 +228,7 @@ impl Mesh {
             vertices,
             faces,
             winding,
+            distinct: false,
         })
     }
 
@@ -231,7 +245,24 @@ impl Mesh {
             faces,
             winding,
             dropped: Dropped::default(),
+            distinct: false,
         }
+    }
+
+    /// The mesh marked as having every vertex at a position of its own, which its maker knows
+    /// (an exact weld's survivors): [`Mesh::canonical_vertices`] then skips the look at the
+    /// positions — a sort of every vertex, the costliest step of finding a large mesh's edges.
+    /// Checked in debug builds.
+    pub(crate) fn with_distinct_vertices(mut self) -> Self {
+        debug_assert!(
+            super::identity::exact_map(&self.vertices)
+                .iter()
+                .enumerate()
+                .all(|(i, &first)| first as usize == i),
+            "vertices at the same position"
+        );
+        self.distinct = true;
+        self
     }
 
     /// Vertex positions.
@@ -290,6 +321,8 @@ impl Mesh {
             faces: self.faces.clone(),
             winding,
             dropped: self.dropped,
+            // Rounding may bring two positions together.
+            distinct: false,
         }
     }
 
@@ -331,6 +364,9 @@ impl Mesh {
 
     /// For each vertex, the index of the first vertex at exactly the same position.
     pub fn canonical_vertices(&self) -> Vec<u32> {
+        if self.distinct {
+            return (0..self.vertices.len() as u32).collect();
+        }
         super::identity::exact_map(&self.vertices)
     }
 

@@ -12,11 +12,13 @@
 //! ASCII errors a line. This is trazo's own reader: `stl_io` does not report where a file is
 //! wrong, and trusts the triangle count for allocation.
 
-use super::mesh::{Dropped, Mesh, Winding};
+use super::identity::ExactIndex;
+use super::mesh::{Dropped, Faces, Mesh, Winding};
 use super::options::LoadOptions;
 use super::weld::{degenerate, weld};
 use crate::error::{Error, Location, Result};
 use crate::geom::Point3;
+use rayon::prelude::*;
 use std::io::Write;
 use std::path::Path;
 
@@ -85,30 +87,16 @@ fn binary(bytes: &[u8], count: u32, source: &Path, options: &LoadOptions) -> Res
             ),
         ));
     }
+    let tolerance = options.weld_tolerance;
+    if !(tolerance > 0.0 && tolerance.is_finite()) {
+        return binary_exact(bytes, n, source, options);
+    }
     let mut vertices = Vec::with_capacity(3 * n);
     let mut faces = Vec::with_capacity(n);
     let mut skipped = 0;
     for t in 0..n {
         let base = 84 + 50 * t;
-        let mut corner = [Point3::ZERO; 3];
-        for (k, c) in corner.iter_mut().enumerate() {
-            let off = base + 12 + 12 * k;
-            let f = |i: usize| {
-                let o = off + 4 * i;
-                f32::from_le_bytes([bytes[o], bytes[o + 1], bytes[o + 2], bytes[o + 3]]) as f64
-            };
-            *c = Point3::new(f(0), f(1), f(2));
-            if !c.is_finite() {
-                return Err(Error::parse(
-                    at(),
-                    format!(
-                        "binary STL: triangle {} (byte offset {off}): vertex {} is not finite; expected three finite numbers",
-                        t + 1,
-                        k + 1
-                    ),
-                ));
-            }
-        }
+        let corner = corners(bytes, t, source)?;
         let first = vertices.len() as u32;
         vertices.extend_from_slice(&corner);
         let face = vec![first, first + 1, first + 2];
@@ -126,6 +114,94 @@ fn binary(bytes: &[u8], count: u32, source: &Path, options: &LoadOptions) -> Res
         faces.push(face);
     }
     finish(vertices, faces, skipped, source, options)
+}
+
+/// The corners of triangle `t` (counted from 0) of a binary STL whose size has been checked,
+/// as stored.
+fn stored_corners(bytes: &[u8], t: usize) -> [[f32; 3]; 3] {
+    let first = 84 + 50 * t + 12;
+    let number =
+        |o: usize| f32::from_le_bytes([bytes[o], bytes[o + 1], bytes[o + 2], bytes[o + 3]]);
+    std::array::from_fn(|k| std::array::from_fn(|i| number(first + 12 * k + 4 * i)))
+}
+
+/// The corners of triangle `t` (counted from 0) of a binary STL whose size has been checked.
+///
+/// # Errors
+/// [`Error::Parse`] naming the triangle and byte offset of a corner that is not finite.
+fn corners(bytes: &[u8], t: usize, source: &Path) -> Result<[Point3; 3]> {
+    let corner = stored_corners(bytes, t).map(|c| Point3::from(c.map(f64::from)));
+    if let Some(k) = corner.iter().position(|c| !c.is_finite()) {
+        let off = 84 + 50 * t + 12 + 12 * k;
+        return Err(Error::parse(
+            Location::new(source, 0),
+            format!(
+                "binary STL: triangle {} (byte offset {off}): vertex {} is not finite; expected three finite numbers",
+                t + 1,
+                k + 1
+            ),
+        ));
+    }
+    Ok(corner)
+}
+
+/// Triangles whose corners [`binary_exact`] numbers together.
+const BLOCK: usize = 64;
+
+/// [`binary`] under the exact weld (a tolerance of 0, the default), welded as it is read.
+///
+/// Each corner is numbered by an [`ExactIndex`] as it comes, which gives the very mesh that
+/// [`finish`] makes of the list of every corner (survivors in order of first appearance, each
+/// as first met) without that list — three times the vertices of the mesh, 94 MB for a
+/// 1.3M-triangle file — its sort, or a vector per face. No face collapses: a triangle with two
+/// corners at the same position is degenerate, refused or skipped before it is welded.
+fn binary_exact(bytes: &[u8], n: usize, source: &Path, options: &LoadOptions) -> Result<Mesh> {
+    // A closed triangle mesh has about half as many vertices as triangles.
+    let mut index = ExactIndex::with_capacity(n / 2 + 3);
+    let mut faces = Faces::with_capacity(n, 3 * n);
+    let mut skipped = 0;
+    // Which triangles are whole (finite, not degenerate), judged in parallel: the weld, which
+    // meets the corners in order, then only decodes them again.
+    let whole: Vec<bool> = (0..n)
+        .into_par_iter()
+        .map(|t| corners(bytes, t, source).is_ok_and(|c| degenerate(&[0, 1, 2], &c).is_none()))
+        .collect();
+    // The corners of a block of triangles are numbered together (`ExactIndex::index_all`).
+    let mut block: Vec<[f32; 3]> = Vec::with_capacity(3 * BLOCK);
+    let mut numbers = Vec::with_capacity(3 * BLOCK);
+    for first in (0..n).step_by(BLOCK) {
+        block.clear();
+        for (t, &whole) in whole.iter().enumerate().skip(first).take(BLOCK) {
+            if !whole {
+                // The error of a corner that is not finite, or the triangle is degenerate.
+                let corner = corners(bytes, t, source)?;
+                if let Some(why) = degenerate(&[0, 1, 2], &corner) {
+                    if options.skip_degenerate {
+                        skipped += 1;
+                        continue;
+                    }
+                    let base = 84 + 50 * t;
+                    return Err(Error::parse(
+                        Location::new(source, 0),
+                        format!("binary STL: triangle {} (byte offset {base}): {why}", t + 1),
+                    ));
+                }
+            }
+            block.extend(stored_corners(bytes, t));
+        }
+        index.index_all(&block, &mut numbers);
+        numbers.chunks_exact(3).for_each(|face| faces.push(face));
+    }
+    let dropped = Dropped {
+        collapsed: 0,
+        degenerate: skipped,
+        lines: 0,
+    };
+    Ok(
+        Mesh::from_valid_parts(index.into_vertices(), faces, Winding::CounterClockwise)
+            .with_distinct_vertices()
+            .with_dropped(dropped),
+    )
 }
 
 /// The mesh of a solid's triangles, welded; `skipped` degenerate triangles were left out.
