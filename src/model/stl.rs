@@ -120,9 +120,10 @@ fn binary(bytes: &[u8], count: u32, source: &Path, options: &LoadOptions) -> Res
 /// as stored.
 fn stored_corners(bytes: &[u8], t: usize) -> [[f32; 3]; 3] {
     let first = 84 + 50 * t + 12;
+    let record: &[u8; 36] = bytes[first..first + 36].try_into().expect("36 bytes");
     let number =
-        |o: usize| f32::from_le_bytes([bytes[o], bytes[o + 1], bytes[o + 2], bytes[o + 3]]);
-    std::array::from_fn(|k| std::array::from_fn(|i| number(first + 12 * k + 4 * i)))
+        |o: usize| f32::from_le_bytes([record[o], record[o + 1], record[o + 2], record[o + 3]]);
+    std::array::from_fn(|k| std::array::from_fn(|i| number(12 * k + 4 * i)))
 }
 
 /// The corners of triangle `t` (counted from 0) of a binary STL whose size has been checked.
@@ -148,6 +149,9 @@ fn corners(bytes: &[u8], t: usize, source: &Path) -> Result<[Point3; 3]> {
 /// Triangles whose corners [`binary_exact`] numbers together.
 const BLOCK: usize = 64;
 
+/// Triangles [`binary_exact`] judges while it welds the ones before.
+const STRETCH: usize = 16 * 1024;
+
 /// [`binary`] under the exact weld (a tolerance of 0, the default), welded as it is read.
 ///
 /// Each corner is numbered by an [`ExactIndex`] as it comes, which gives the very mesh that
@@ -155,53 +159,100 @@ const BLOCK: usize = 64;
 /// as first met) without that list — three times the vertices of the mesh, 94 MB for a
 /// 1.3M-triangle file — its sort, or a vector per face. No face collapses: a triangle with two
 /// corners at the same position is degenerate, refused or skipped before it is welded.
+///
+/// The weld is one thread's work, in order; which triangles are whole (finite, not degenerate)
+/// is judged in parallel, a stretch of triangles ahead of the weld, so that judging costs no
+/// time of its own when a second processor is free.
 fn binary_exact(bytes: &[u8], n: usize, source: &Path, options: &LoadOptions) -> Result<Mesh> {
     // A closed triangle mesh has about half as many vertices as triangles.
-    let mut index = ExactIndex::with_capacity(n / 2 + 3);
-    let mut faces = Faces::with_capacity(n, 3 * n);
-    let mut skipped = 0;
-    // Which triangles are whole (finite, not degenerate), judged in parallel: the weld, which
-    // meets the corners in order, then only decodes them again.
-    let whole: Vec<bool> = (0..n)
-        .into_par_iter()
-        .map(|t| corners(bytes, t, source).is_ok_and(|c| degenerate(&[0, 1, 2], &c).is_none()))
-        .collect();
-    // The corners of a block of triangles are numbered together (`ExactIndex::index_all`).
-    let mut block: Vec<[f32; 3]> = Vec::with_capacity(3 * BLOCK);
-    let mut numbers = Vec::with_capacity(3 * BLOCK);
-    for first in (0..n).step_by(BLOCK) {
-        block.clear();
-        for (t, &whole) in whole.iter().enumerate().skip(first).take(BLOCK) {
-            if !whole {
-                // The error of a corner that is not finite, or the triangle is degenerate.
-                let corner = corners(bytes, t, source)?;
-                if let Some(why) = degenerate(&[0, 1, 2], &corner) {
-                    if options.skip_degenerate {
-                        skipped += 1;
-                        continue;
-                    }
-                    let base = 84 + 50 * t;
-                    return Err(Error::parse(
-                        Location::new(source, 0),
-                        format!("binary STL: triangle {} (byte offset {base}): {why}", t + 1),
-                    ));
-                }
-            }
-            block.extend(stored_corners(bytes, t));
-        }
-        index.index_all(&block, &mut numbers);
-        numbers.chunks_exact(3).for_each(|face| faces.push(face));
+    let mut weld = StlWeld {
+        index: ExactIndex::with_capacity(n / 2 + 3),
+        faces: Faces::with_capacity(n, 3 * n),
+        skipped: 0,
+        block: Vec::with_capacity(3 * BLOCK),
+        numbers: Vec::with_capacity(3 * BLOCK),
+    };
+    let judge = |from: usize| -> Vec<bool> {
+        (from..n.min(from + STRETCH))
+            .into_par_iter()
+            .map(|t| corners(bytes, t, source).is_ok_and(|c| degenerate(&[0, 1, 2], &c).is_none()))
+            .collect()
+    };
+    let mut whole = judge(0);
+    for from in (0..n).step_by(STRETCH) {
+        let ahead = from + STRETCH;
+        let (next, welded) = rayon::join(
+            || if ahead < n { judge(ahead) } else { Vec::new() },
+            || weld.stretch(bytes, from, &whole, source, options),
+        );
+        welded?;
+        whole = next;
     }
     let dropped = Dropped {
         collapsed: 0,
-        degenerate: skipped,
+        degenerate: weld.skipped,
         lines: 0,
     };
-    Ok(
-        Mesh::from_valid_parts(index.into_vertices(), faces, Winding::CounterClockwise)
-            .with_distinct_vertices()
-            .with_dropped(dropped),
+    Ok(Mesh::from_valid_parts(
+        weld.index.into_vertices(),
+        weld.faces,
+        Winding::CounterClockwise,
     )
+    .with_distinct_vertices()
+    .with_dropped(dropped))
+}
+
+/// The state of [`binary_exact`]'s weld.
+struct StlWeld {
+    index: ExactIndex,
+    faces: Faces,
+    /// Degenerate triangles left out (`--skip-degenerate`).
+    skipped: usize,
+    /// The corners of a block of triangles and their numbers (`ExactIndex::index_all`).
+    block: Vec<[f32; 3]>,
+    numbers: Vec<u32>,
+}
+
+impl StlWeld {
+    /// Welds the triangles from `from` on, `whole[i]` telling whether triangle `from + i` is
+    /// whole; the first one that is not is refused (its error) or, degenerate under
+    /// `--skip-degenerate`, left out.
+    fn stretch(
+        &mut self,
+        bytes: &[u8],
+        from: usize,
+        whole: &[bool],
+        source: &Path,
+        options: &LoadOptions,
+    ) -> Result<()> {
+        for (b, judged) in whole.chunks(BLOCK).enumerate() {
+            self.block.clear();
+            for (i, &whole) in judged.iter().enumerate() {
+                let t = from + b * BLOCK + i;
+                if !whole {
+                    // The error of a corner that is not finite, or the triangle is degenerate.
+                    let corner = corners(bytes, t, source)?;
+                    if let Some(why) = degenerate(&[0, 1, 2], &corner) {
+                        if options.skip_degenerate {
+                            self.skipped += 1;
+                            continue;
+                        }
+                        let base = 84 + 50 * t;
+                        return Err(Error::parse(
+                            Location::new(source, 0),
+                            format!("binary STL: triangle {} (byte offset {base}): {why}", t + 1),
+                        ));
+                    }
+                }
+                self.block.extend(stored_corners(bytes, t));
+            }
+            self.index.index_all(&self.block, &mut self.numbers);
+            self.numbers
+                .chunks_exact(3)
+                .for_each(|face| self.faces.push(face));
+        }
+        Ok(())
+    }
 }
 
 /// The mesh of a solid's triangles, welded; `skipped` degenerate triangles were left out.
