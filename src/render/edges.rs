@@ -32,11 +32,23 @@ pub struct MeshEdge {
 /// more than all the rest.)
 pub fn mesh_edges(mesh: &Mesh) -> Vec<MeshEdge> {
     let canonical = mesh.canonical_vertices();
+    // A welded mesh has a vertex a position: its sides then need no look-up (three reads of
+    // every side).
+    if canonical.iter().enumerate().all(|(v, &c)| c as usize == v) {
+        drop(canonical);
+        edges_of(mesh, |v| v)
+    } else {
+        edges_of(mesh, |v| canonical[v as usize])
+    }
+}
+
+/// [`mesh_edges`] with vertex `v` counted as `canonical(v)`.
+fn edges_of(mesh: &Mesh, canonical: impl Fn(u32) -> u32) -> Vec<MeshEdge> {
     let vertex_count = mesh.vertices().len();
     // Side `k` of `face` as (lower, upper) canonical vertex, or `None` when its ends coincide.
     let side = |face: &[u32], k: usize| {
         let next = if k + 1 == face.len() { 0 } else { k + 1 };
-        let (a, b) = (canonical[face[k] as usize], canonical[face[next] as usize]);
+        let (a, b) = (canonical(face[k]), canonical(face[next]));
         (a != b).then(|| (a.min(b), a.max(b)))
     };
     let mut start = vec![0u32; vertex_count + 1];
