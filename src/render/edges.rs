@@ -42,70 +42,77 @@ pub fn mesh_edges(mesh: &Mesh) -> Vec<MeshEdge> {
     }
 }
 
+/// Calls `visit(face, lower, upper)` for every side of every face in order, its ends counted as
+/// `canonical(v)`; a side whose ends coincide is left out. All-triangle meshes are read three
+/// indices at a time (no face slices, no wrap-around test a side).
+fn each_side(mesh: &Mesh, canonical: &impl Fn(u32) -> u32, mut visit: impl FnMut(u32, u32, u32)) {
+    let faces = mesh.faces();
+    let mut side = |f: usize, a: u32, b: u32| {
+        if a != b {
+            visit(f as u32, a.min(b), a.max(b));
+        }
+    };
+    // Every face has at least three vertices: three indices a face means triangles only.
+    if faces.indices().len() == 3 * faces.len() {
+        for (f, t) in faces.indices().chunks_exact(3).enumerate() {
+            let (a, b, c) = (canonical(t[0]), canonical(t[1]), canonical(t[2]));
+            side(f, a, b);
+            side(f, b, c);
+            side(f, c, a);
+        }
+        return;
+    }
+    for (f, face) in faces.iter().enumerate() {
+        for (k, &v) in face.iter().enumerate() {
+            let next = face[if k + 1 == face.len() { 0 } else { k + 1 }];
+            side(f, canonical(v), canonical(next));
+        }
+    }
+}
+
 /// [`mesh_edges`] with vertex `v` counted as `canonical(v)`.
 fn edges_of(mesh: &Mesh, canonical: impl Fn(u32) -> u32) -> Vec<MeshEdge> {
     let vertex_count = mesh.vertices().len();
-    // Side `k` of `face` as (lower, upper) canonical vertex, or `None` when its ends coincide.
-    let side = |face: &[u32], k: usize| {
-        let next = if k + 1 == face.len() { 0 } else { k + 1 };
-        let (a, b) = (canonical(face[k]), canonical(face[next]));
-        (a != b).then(|| (a.min(b), a.max(b)))
-    };
     let mut start = vec![0u32; vertex_count + 1];
-    for face in mesh.faces().iter() {
-        for k in 0..face.len() {
-            if let Some((lo, _)) = side(face, k) {
-                start[lo as usize + 1] += 1;
-            }
-        }
-    }
+    each_side(mesh, &canonical, |_, lo, _| start[lo as usize + 1] += 1);
     for v in 0..vertex_count {
         start[v + 1] += start[v];
     }
     // Bucket entries, in side order within a bucket: (upper vertex, face).
     let mut bucket = vec![(0u32, 0u32); start[vertex_count] as usize];
     let mut fill = start[..vertex_count].to_vec();
-    for (f, face) in mesh.faces().iter().enumerate() {
-        for k in 0..face.len() {
-            if let Some((lo, hi)) = side(face, k) {
-                let slot = &mut fill[lo as usize];
-                bucket[*slot as usize] = (hi, f as u32);
-                *slot += 1;
-            }
-        }
-    }
+    each_side(mesh, &canonical, |f, lo, hi| {
+        let slot = &mut fill[lo as usize];
+        bucket[*slot as usize] = (hi, f);
+        *slot += 1;
+    });
     fill.copy_from_slice(&start[..vertex_count]);
     // A closed surface has half as many edges as sides (a guess, not a bound).
     let mut edges = Vec::with_capacity(bucket.len() / 2 + 1);
-    for face in mesh.faces().iter() {
-        for k in 0..face.len() {
-            let Some((lo, hi)) = side(face, k) else {
-                continue;
-            };
-            let here = fill[lo as usize] as usize;
-            fill[lo as usize] += 1;
-            let entries = &bucket[start[lo as usize] as usize..start[lo as usize + 1] as usize];
-            let at = here - start[lo as usize] as usize;
-            if entries[..at].iter().any(|&(b, _)| b == hi) {
-                continue; // not the edge's first side
-            }
-            let mut edge = MeshEdge {
-                a: lo,
-                b: hi,
-                faces: [entries[at].1, NO_FACE],
-                face_count: 1,
-            };
-            for &(_, face) in entries[at + 1..].iter().filter(|&&(b, _)| b == hi) {
-                if edge.faces[edge.face_count.min(2) as usize - 1] != face {
-                    if edge.face_count < 2 {
-                        edge.faces[1] = face;
-                    }
-                    edge.face_count += 1;
-                }
-            }
-            edges.push(edge);
+    each_side(mesh, &canonical, |_, lo, hi| {
+        let here = fill[lo as usize] as usize;
+        fill[lo as usize] += 1;
+        let entries = &bucket[start[lo as usize] as usize..start[lo as usize + 1] as usize];
+        let at = here - start[lo as usize] as usize;
+        if entries[..at].iter().any(|&(b, _)| b == hi) {
+            return; // not the edge's first side
         }
-    }
+        let mut edge = MeshEdge {
+            a: lo,
+            b: hi,
+            faces: [entries[at].1, NO_FACE],
+            face_count: 1,
+        };
+        for &(_, face) in entries[at + 1..].iter().filter(|&&(b, _)| b == hi) {
+            if edge.faces[edge.face_count.min(2) as usize - 1] != face {
+                if edge.face_count < 2 {
+                    edge.faces[1] = face;
+                }
+                edge.face_count += 1;
+            }
+        }
+        edges.push(edge);
+    });
     edges
 }
 
