@@ -87,8 +87,18 @@ fn edges_of(mesh: &Mesh, canonical: impl Fn(u32) -> u32) -> Vec<MeshEdge> {
         *slot += 1;
     });
     fill.copy_from_slice(&start[..vertex_count]);
-    // A closed surface has half as many edges as sides (a guess, not a bound).
-    let mut edges = Vec::with_capacity(bucket.len() / 2 + 1);
+    // Room for the edges exactly (an open surface has more than half as many edges as sides,
+    // and a guess of half grew the list to twice its size): a bucket holds one edge for each
+    // upper vertex it names, counted at its first entry.
+    let count = (0..vertex_count)
+        .map(|v| {
+            let entries = &bucket[start[v] as usize..start[v + 1] as usize];
+            (0..entries.len())
+                .filter(|&i| entries[..i].iter().all(|&(b, _)| b != entries[i].0))
+                .count()
+        })
+        .sum();
+    let mut edges = Vec::with_capacity(count);
     each_side(mesh, &canonical, |_, lo, hi| {
         let here = fill[lo as usize] as usize;
         fill[lo as usize] += 1;
@@ -130,12 +140,13 @@ pub fn select_edges(
         return all;
     };
     let cos_limit = crease_degrees.to_radians().cos();
-    // In parallel, in order (rayon's collect keeps the order of the items).
+    // In parallel, in order (rayon's collect keeps the order of the items). The filter below is
+    // cheap and, sequential, keeps the edges in their own allocation.
     let normals: Vec<_> = (0..mesh.faces().len())
         .into_par_iter()
         .map(|f| newell_normal(mesh.face_points(f)).normalize_or_zero())
         .collect();
-    all.into_par_iter()
+    all.into_iter()
         .filter(|e| {
             if e.face_count != 2 {
                 return true; // boundary (one face) or non-manifold (three or more)
