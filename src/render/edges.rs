@@ -22,79 +22,108 @@ pub struct MeshEdge {
 /// Every polygon edge once, with its faces, in order of first appearance. Vertices at the same
 /// position count as one (duplicated vertices neither double an edge nor break adjacency).
 ///
-/// No hash map: the faces' sides are bucketed by their lower vertex (a counting sort, reading the
-/// faces twice rather than keeping a list of sides), each small bucket is sorted into edges that
-/// remember their first side, and the edges are then put in order of that side by one parallel
-/// sort (`E log E` for `E` edges; the rest is linear). Nothing depends on the thread count.
+/// No hash map and no sort: the faces' sides are bucketed by their lower vertex (a counting
+/// sort), each bucket in side order. A third read of the faces then meets every side again, in
+/// order, at its place in its bucket: a side whose upper vertex no earlier entry of the bucket
+/// has is its edge's first, and the edge (with its faces, from the later entries of the same
+/// upper vertex) is written then — so the edges come out in order of first appearance. A bucket
+/// holds a vertex's sides to its higher neighbours, about three. Linear time; nothing depends
+/// on the thread count. (The edges were put in that order by a parallel sort before, which cost
+/// more than all the rest.)
 pub fn mesh_edges(mesh: &Mesh) -> Vec<MeshEdge> {
     let canonical = mesh.canonical_vertices();
-    let vertex_count = mesh.vertices().len();
-    // Side `k` of `face` as (lower, upper) canonical vertex, or `None` when its ends coincide.
-    let side = |face: &[u32], k: usize| {
-        let (a, b) = (
-            canonical[face[k] as usize],
-            canonical[face[(k + 1) % face.len()] as usize],
-        );
-        (a != b).then(|| (a.min(b), a.max(b)))
+    // A welded mesh has a vertex a position: its sides then need no look-up (three reads of
+    // every side).
+    if canonical.iter().enumerate().all(|(v, &c)| c as usize == v) {
+        drop(canonical);
+        edges_of(mesh, |v| v)
+    } else {
+        edges_of(mesh, |v| canonical[v as usize])
+    }
+}
+
+/// Calls `visit(face, lower, upper)` for every side of every face in order, its ends counted as
+/// `canonical(v)`; a side whose ends coincide is left out. All-triangle meshes are read three
+/// indices at a time (no face slices, no wrap-around test a side).
+fn each_side(mesh: &Mesh, canonical: &impl Fn(u32) -> u32, mut visit: impl FnMut(u32, u32, u32)) {
+    let faces = mesh.faces();
+    let mut side = |f: usize, a: u32, b: u32| {
+        if a != b {
+            visit(f as u32, a.min(b), a.max(b));
+        }
     };
-    let mut start = vec![0u32; vertex_count + 1];
-    for face in mesh.faces().iter() {
-        for k in 0..face.len() {
-            if let Some((lo, _)) = side(face, k) {
-                start[lo as usize + 1] += 1;
-            }
+    // Every face has at least three vertices: three indices a face means triangles only.
+    if faces.indices().len() == 3 * faces.len() {
+        for (f, t) in faces.indices().chunks_exact(3).enumerate() {
+            let (a, b, c) = (canonical(t[0]), canonical(t[1]), canonical(t[2]));
+            side(f, a, b);
+            side(f, b, c);
+            side(f, c, a);
+        }
+        return;
+    }
+    for (f, face) in faces.iter().enumerate() {
+        for (k, &v) in face.iter().enumerate() {
+            let next = face[if k + 1 == face.len() { 0 } else { k + 1 }];
+            side(f, canonical(v), canonical(next));
         }
     }
+}
+
+/// [`mesh_edges`] with vertex `v` counted as `canonical(v)`.
+fn edges_of(mesh: &Mesh, canonical: impl Fn(u32) -> u32) -> Vec<MeshEdge> {
+    let vertex_count = mesh.vertices().len();
+    let mut start = vec![0u32; vertex_count + 1];
+    each_side(mesh, &canonical, |_, lo, _| start[lo as usize + 1] += 1);
     for v in 0..vertex_count {
         start[v + 1] += start[v];
     }
-    // Bucket entries, in side order within a bucket: (upper vertex, side number, face).
-    let mut bucket = vec![(0u32, 0u32, 0u32); start[vertex_count] as usize];
+    // Bucket entries, in side order within a bucket: (upper vertex, face).
+    let mut bucket = vec![(0u32, 0u32); start[vertex_count] as usize];
     let mut fill = start[..vertex_count].to_vec();
-    let mut seq = 0u32;
-    for (f, face) in mesh.faces().iter().enumerate() {
-        for k in 0..face.len() {
-            if let Some((lo, hi)) = side(face, k) {
-                let slot = &mut fill[lo as usize];
-                bucket[*slot as usize] = (hi, seq, f as u32);
-                *slot += 1;
-                seq += 1;
-            }
+    each_side(mesh, &canonical, |f, lo, hi| {
+        let slot = &mut fill[lo as usize];
+        bucket[*slot as usize] = (hi, f);
+        *slot += 1;
+    });
+    fill.copy_from_slice(&start[..vertex_count]);
+    // Room for the edges exactly (an open surface has more than half as many edges as sides,
+    // and a guess of half grew the list to twice its size): a bucket holds one edge for each
+    // upper vertex it names, counted at its first entry.
+    let count = (0..vertex_count)
+        .map(|v| {
+            let entries = &bucket[start[v] as usize..start[v + 1] as usize];
+            (0..entries.len())
+                .filter(|&i| entries[..i].iter().all(|&(b, _)| b != entries[i].0))
+                .count()
+        })
+        .sum();
+    let mut edges = Vec::with_capacity(count);
+    each_side(mesh, &canonical, |_, lo, hi| {
+        let here = fill[lo as usize] as usize;
+        fill[lo as usize] += 1;
+        let entries = &bucket[start[lo as usize] as usize..start[lo as usize + 1] as usize];
+        let at = here - start[lo as usize] as usize;
+        if entries[..at].iter().any(|&(b, _)| b == hi) {
+            return; // not the edge's first side
         }
-    }
-    drop((fill, canonical));
-    // Each edge with the number of its first side. A closed surface has half as many edges as
-    // sides (a guess, not a bound).
-    let mut edges: Vec<(u32, MeshEdge)> = Vec::with_capacity(bucket.len() / 2 + 1);
-    for v in 0..vertex_count {
-        let group = &mut bucket[start[v] as usize..start[v + 1] as usize];
-        group.sort_unstable();
-        for &(b, seq, face) in group.iter() {
-            match edges.last_mut() {
-                Some((_, e)) if e.a == v as u32 && e.b == b => {
-                    if e.faces[e.face_count.min(2) as usize - 1] != face {
-                        if e.face_count < 2 {
-                            e.faces[1] = face;
-                        }
-                        e.face_count += 1;
-                    }
+        let mut edge = MeshEdge {
+            a: lo,
+            b: hi,
+            faces: [entries[at].1, NO_FACE],
+            face_count: 1,
+        };
+        for &(_, face) in entries[at + 1..].iter().filter(|&&(b, _)| b == hi) {
+            if edge.faces[edge.face_count.min(2) as usize - 1] != face {
+                if edge.face_count < 2 {
+                    edge.faces[1] = face;
                 }
-                _ => edges.push((
-                    seq,
-                    MeshEdge {
-                        a: v as u32,
-                        b,
-                        faces: [face, NO_FACE],
-                        face_count: 1,
-                    },
-                )),
+                edge.face_count += 1;
             }
         }
-    }
-    drop((bucket, start));
-    // In order of their first side (every side belongs to one edge: the keys are distinct).
-    edges.par_sort_unstable_by_key(|(seq, _)| *seq);
-    edges.into_iter().map(|(_, e)| e).collect()
+        edges.push(edge);
+    });
+    edges
 }
 
 /// The edges to draw under `selection`. `front[f]` tells whether face `f` faces the viewer
@@ -111,7 +140,10 @@ pub fn select_edges(
         return all;
     };
     let cos_limit = crease_degrees.to_radians().cos();
+    // In parallel, in order (rayon's collect keeps the order of the items). The filter below is
+    // cheap and, sequential, keeps the edges in their own allocation.
     let normals: Vec<_> = (0..mesh.faces().len())
+        .into_par_iter()
         .map(|f| newell_normal(mesh.face_points(f)).normalize_or_zero())
         .collect();
     all.into_iter()
