@@ -21,64 +21,147 @@ use std::path::Path;
 
 /// Reads G-code text into a plot; `source` names it in errors.
 ///
+/// Each line is, in turn: a trazo header comment (pen commands, rapid speed), the pen-up or
+/// pen-down command the header named, or words — the modal state they set, the pen state a
+/// servo or `Z` word gives, then the move or arc an `X`/`Y` word makes.
+///
 /// # Errors
 /// [`Error::Parse`] with the line of a malformed word, a non-finite number, a feed that is not
 /// positive or a plot over [`super::MAX_PLOT_POINTS`].
 pub fn read_gcode(text: &str, source: &Path, options: &ReadOptions) -> Result<Plot> {
-    let mut pen = Builder::new(Point2::ZERO);
-    let mut tool = 0usize;
-    let mut tool_drew = false;
-    let mut plot = Plot::default();
-    let (mut pen_up_cmd, mut pen_down_cmd) = (None::<String>, None::<String>);
-    let mut rapid = options.gcode_feeds.1;
-    let (mut absolute, mut scale) = (true, 1.0);
-    let (mut mode, mut feed) = (0u32, options.gcode_feeds.0);
-    let mut z: Option<f64> = None;
-    let mut down = false;
-    let mut time = 0.0;
-    let mut ignored = BTreeSet::new();
-    let mut uses_z = false;
-    let mut servo = false;
+    let mut reader = Reader::new(options);
     for (i, raw) in text.lines().enumerate() {
         // The line's byte offset in `text` (`lines` yields subslices of it).
-        pen.mark(raw.as_ptr() as usize - text.as_ptr() as usize);
+        reader
+            .pen
+            .mark(raw.as_ptr() as usize - text.as_ptr() as usize);
         let at = || Location::new(source, i + 1);
-        let trimmed = raw.trim();
+        if reader.header_comment(raw.trim(), at)? {
+            continue;
+        }
+        let code = normalise(&strip_comments(raw));
+        if code.is_empty() || reader.pen_command(&code) {
+            continue;
+        }
+        let words = words(&code).map_err(|m| Error::parse(at(), m))?;
+        let line = reader.modal_words(&words);
+        reader.servo_pen(&words);
+        if let Some(nz) = line.z {
+            reader.move_z(nz);
+        }
+        if line.x.is_some() || line.y.is_some() {
+            reader.move_xy(&line, at)?;
+        }
+    }
+    Ok(reader.finish())
+}
+
+/// The position words of one G-code line, in mm.
+struct LineWords {
+    x: Option<f64>,
+    y: Option<f64>,
+    z: Option<f64>,
+    /// The arc centre offset `I J` from the start point.
+    ij: (f64, f64),
+}
+
+/// The machine state while [`read_gcode`] goes through the lines: pen, modal settings, the
+/// plot so far and its time.
+struct Reader<'a> {
+    options: &'a ReadOptions,
+    pen: Builder,
+    /// The current tool (pen change count) and whether it has drawn yet.
+    tool: usize,
+    tool_drew: bool,
+    plot: Plot,
+    /// The pen commands a trazo header names, if any.
+    pen_up_cmd: Option<String>,
+    pen_down_cmd: Option<String>,
+    rapid: f64,
+    absolute: bool,
+    /// mm per unit: 25.4 after `G20`.
+    scale: f64,
+    /// The modal motion (`G0`–`G3`) and feed.
+    mode: u32,
+    feed: f64,
+    z: Option<f64>,
+    down: bool,
+    time: f64,
+    ignored: BTreeSet<String>,
+    /// Whether a `Z` word or a servo `S` word has set the pen state.
+    uses_z: bool,
+    servo: bool,
+}
+
+impl<'a> Reader<'a> {
+    fn new(options: &'a ReadOptions) -> Self {
+        Reader {
+            options,
+            pen: Builder::new(Point2::ZERO),
+            tool: 0,
+            tool_drew: false,
+            plot: Plot::default(),
+            pen_up_cmd: None,
+            pen_down_cmd: None,
+            rapid: options.gcode_feeds.1,
+            absolute: true,
+            scale: 1.0,
+            mode: 0,
+            feed: options.gcode_feeds.0,
+            z: None,
+            down: false,
+            time: 0.0,
+            ignored: BTreeSet::new(),
+            uses_z: false,
+            servo: false,
+        }
+    }
+
+    /// Takes a trazo header comment (`; trazo pen-up:`, `pen-down:`, `rapid:`) from the
+    /// trimmed line; true when the line was one.
+    fn header_comment(&mut self, trimmed: &str, at: impl Fn() -> Location) -> Result<bool> {
         if let Some(c) = trimmed.strip_prefix("; trazo pen-up:") {
-            pen_up_cmd = Some(normalise(c));
-            continue;
-        }
-        if let Some(c) = trimmed.strip_prefix("; trazo pen-down:") {
-            pen_down_cmd = Some(normalise(c));
-            continue;
-        }
-        if let Some(r) = trimmed.strip_prefix("; trazo rapid:") {
-            rapid = number(r.trim()).filter(|v| *v > 0.0).ok_or_else(|| {
+            self.pen_up_cmd = Some(normalise(c));
+        } else if let Some(c) = trimmed.strip_prefix("; trazo pen-down:") {
+            self.pen_down_cmd = Some(normalise(c));
+        } else if let Some(r) = trimmed.strip_prefix("; trazo rapid:") {
+            self.rapid = number(r.trim()).filter(|v| *v > 0.0).ok_or_else(|| {
                 Error::parse(
                     at(),
                     format!("'{}': expected a positive rapid speed", r.trim()),
                 )
             })?;
-            continue;
+        } else {
+            return Ok(false);
         }
-        let code = strip_comments(raw);
-        let code = normalise(&code);
-        if code.is_empty() {
-            continue;
+        Ok(true)
+    }
+
+    /// Applies the line when it is the header's pen-up or pen-down command; true when it was.
+    fn pen_command(&mut self, code: &str) -> bool {
+        if self.pen_up_cmd.as_deref() == Some(code) {
+            self.down = false;
+            self.pen.lift();
+            true
+        } else if self.pen_down_cmd.as_deref() == Some(code) {
+            self.down = true;
+            true
+        } else {
+            false
         }
-        if pen_up_cmd.as_deref() == Some(code.as_str()) {
-            down = false;
-            pen.lift();
-            continue;
-        }
-        if pen_down_cmd.as_deref() == Some(code.as_str()) {
-            down = true;
-            continue;
-        }
-        let words = words(&code).map_err(|m| Error::parse(at(), m))?;
-        let (mut x, mut y, mut zw, mut ij) = (None, None, None, (0.0, 0.0));
+    }
+
+    /// Applies the line's modal words (motion, dwell, units, distance mode, feed, pen change)
+    /// and returns its position words; words not taken into account go to the note.
+    fn modal_words(&mut self, words: &[(char, f64)]) -> LineWords {
+        let mut line = LineWords {
+            x: None,
+            y: None,
+            z: None,
+            ij: (0.0, 0.0),
+        };
         let mut motion = None;
-        for &(letter, value) in &words {
+        for &(letter, value) in words {
             match letter {
                 'G' => {
                     // Whole numbers only: G17.1 and the like are not taken into account.
@@ -88,134 +171,171 @@ pub fn read_gcode(text: &str, source: &Path, options: &ReadOptions) -> Result<Pl
                         Some(m @ 0..=3) => motion = Some(m),
                         Some(4) => {
                             let p = words.iter().find(|w| w.0 == 'P').map_or(0.0, |w| w.1);
-                            time += p.max(0.0);
+                            self.time += p.max(0.0);
                         }
-                        Some(20) => scale = 25.4,
-                        Some(21) => scale = 1.0,
-                        Some(90) => absolute = true,
-                        Some(91) => absolute = false,
+                        Some(20) => self.scale = 25.4,
+                        Some(21) => self.scale = 1.0,
+                        Some(90) => self.absolute = true,
+                        Some(91) => self.absolute = false,
                         Some(17 | 94) => {}
                         _ => {
-                            ignored.insert(format!("G{value}"));
+                            self.ignored.insert(format!("G{value}"));
                         }
                     }
                 }
-                'X' => x = Some(value * scale),
-                'Y' => y = Some(value * scale),
-                'Z' => zw = Some(value * scale),
-                'I' => ij.0 = value * scale,
-                'J' => ij.1 = value * scale,
-                'F' => feed = value * scale,
+                'X' => line.x = Some(value * self.scale),
+                'Y' => line.y = Some(value * self.scale),
+                'Z' => line.z = Some(value * self.scale),
+                'I' => line.ij.0 = value * self.scale,
+                'J' => line.ij.1 = value * self.scale,
+                'F' => self.feed = value * self.scale,
                 'M' if value == 0.0 || value == 1.0 => {
-                    if tool_drew {
-                        tool += 1;
-                        tool_drew = false;
+                    if self.tool_drew {
+                        self.tool += 1;
+                        self.tool_drew = false;
                     }
-                    pen.lift();
+                    self.pen.lift();
                 }
                 'M' if [2.0, 3.0, 4.0, 5.0, 30.0].contains(&value) => {}
                 'P' | 'S' | 'N' => {}
                 other => {
-                    ignored.insert(format!("{other}{value}"));
+                    self.ignored.insert(format!("{other}{value}"));
                 }
             }
         }
         if let Some(m) = motion {
-            mode = m;
+            self.mode = m;
         }
-        if let (None, Some(PenLift::Servo { up, down: s_down })) = (&pen_up_cmd, options.gcode_pen)
-        {
-            let spindle = words
-                .iter()
-                .any(|w| w.0 == 'M' && (w.1 == 3.0 || w.1 == 4.0));
-            if let Some(&(_, sv)) = words.iter().find(|w| w.0 == 'S').filter(|_| spindle) {
-                let now_down = (sv - s_down).abs() < (sv - up).abs();
-                if now_down != down {
-                    pen.lift();
-                }
-                down = now_down;
-                servo = true;
-            }
-        }
-        if let Some(nz) = zw {
-            let nz = if absolute { nz } else { z.unwrap_or(0.0) + nz };
-            uses_z = true;
-            let speed = if mode == 0 { rapid } else { feed };
-            time += (nz - z.unwrap_or(nz)).abs() / speed * 60.0;
-            z = Some(nz);
-            if pen_up_cmd.is_none() && !servo {
-                let now_down = match options.gcode_pen {
-                    Some(PenLift::Z { up, down, .. }) => (nz - down).abs() < (nz - up).abs(),
-                    _ => nz <= 0.0,
-                };
-                if now_down != down {
-                    pen.lift();
-                }
-                down = now_down;
-            }
-        }
-        if x.is_none() && y.is_none() {
-            continue;
-        }
-        let from = pen.at();
-        let to = if absolute {
-            Point2::new(x.unwrap_or(from.x), y.unwrap_or(from.y))
-        } else {
-            from + Point2::new(x.unwrap_or(0.0), y.unwrap_or(0.0))
+        line
+    }
+
+    /// Without a trazo header, a machine profile's servo sets the pen state: an `M3`/`M4 S`
+    /// value nearer the pen-down value than the pen-up one lowers the pen.
+    fn servo_pen(&mut self, words: &[(char, f64)]) {
+        let (None, Some(PenLift::Servo { up, down })) = (&self.pen_up_cmd, self.options.gcode_pen)
+        else {
+            return;
         };
-        let drawing = if pen_up_cmd.is_some() || uses_z || servo {
-            down
+        let spindle = words
+            .iter()
+            .any(|w| w.0 == 'M' && (w.1 == 3.0 || w.1 == 4.0));
+        if let Some(&(_, sv)) = words.iter().find(|w| w.0 == 'S').filter(|_| spindle) {
+            let now_down = (sv - down).abs() < (sv - up).abs();
+            if now_down != self.down {
+                self.pen.lift();
+            }
+            self.down = now_down;
+            self.servo = true;
+        }
+    }
+
+    /// A `Z` word: its travel time, and (without a header or servo) the pen state it gives —
+    /// nearer the profile's pen-down height than its pen-up one, else at or below 0.
+    fn move_z(&mut self, nz: f64) {
+        let nz = if self.absolute {
+            nz
         } else {
-            mode != 0
+            self.z.unwrap_or(0.0) + nz
         };
-        let speed = if mode == 0 { rapid } else { feed };
+        self.uses_z = true;
+        let speed = if self.mode == 0 {
+            self.rapid
+        } else {
+            self.feed
+        };
+        self.time += (nz - self.z.unwrap_or(nz)).abs() / speed * 60.0;
+        self.z = Some(nz);
+        if self.pen_up_cmd.is_none() && !self.servo {
+            let now_down = match self.options.gcode_pen {
+                Some(PenLift::Z { up, down, .. }) => (nz - down).abs() < (nz - up).abs(),
+                _ => nz <= 0.0,
+            };
+            if now_down != self.down {
+                self.pen.lift();
+            }
+            self.down = now_down;
+        }
+    }
+
+    /// An `X`/`Y` move or arc in the modal motion: its points (pen down or up), its time at
+    /// the mode's speed, and the tool's layer when it first draws.
+    fn move_xy(&mut self, line: &LineWords, at: impl Fn() -> Location) -> Result<()> {
+        let from = self.pen.at();
+        let to = if self.absolute {
+            Point2::new(line.x.unwrap_or(from.x), line.y.unwrap_or(from.y))
+        } else {
+            from + Point2::new(line.x.unwrap_or(0.0), line.y.unwrap_or(0.0))
+        };
+        let drawing = if self.pen_up_cmd.is_some() || self.uses_z || self.servo {
+            self.down
+        } else {
+            self.mode != 0
+        };
+        let speed = if self.mode == 0 {
+            self.rapid
+        } else {
+            self.feed
+        };
         if !(speed.is_finite() && speed > 0.0) {
             return Err(Error::parse(
                 at(),
                 format!("feed {speed}: expected a positive feed"),
             ));
         }
-        let points = if mode == 2 || mode == 3 {
+        let points = if self.mode == 2 || self.mode == 3 {
             arc(
                 from,
                 to,
-                from + Point2::new(ij.0, ij.1),
-                mode == 2,
-                options.tolerance,
+                from + Point2::new(line.ij.0, line.ij.1),
+                self.mode == 2,
+                self.options.tolerance,
             )
         } else {
             vec![to]
         };
-        if !pen.room_for(points.len()) {
+        if !self.pen.room_for(points.len()) {
             return Err(Builder::too_many(at()));
         }
         if drawing {
-            if !tool_drew && plot.layers.len() == tool {
-                plot.layers.push(PlotLayer {
-                    name: format!("tool {}", tool + 1),
-                    pen: tool as u32 + 1,
-                    color: super::hpgl::pen_color(tool as u32 + 1),
-                });
-            }
-            tool_drew = true;
+            self.start_tool_layer();
         }
-        let layer = tool.min(plot.layers.len().saturating_sub(1));
+        let layer = self.tool.min(self.plot.layers.len().saturating_sub(1));
         for p in points {
-            time += pen.at().distance(p) / speed * 60.0;
-            pen.move_to(layer, drawing, p);
+            self.time += self.pen.at().distance(p) / speed * 60.0;
+            self.pen.move_to(layer, drawing, p);
         }
+        Ok(())
     }
-    plot.marks = pen.take_marks();
-    plot.runs = pen.finish();
-    plot.file_time = Some(time);
-    if !ignored.is_empty() {
-        let list: Vec<_> = ignored.into_iter().collect();
-        plot.notes.push(format!(
-            "G-code words not taken into account: {}",
-            list.join(" ")
-        ));
+
+    /// Marks the tool as drawing, adding its layer (`tool N`, pen N) the first time.
+    fn start_tool_layer(&mut self) {
+        if !self.tool_drew && self.plot.layers.len() == self.tool {
+            let pen = self.tool as u32 + 1;
+            self.plot.layers.push(PlotLayer {
+                name: format!("tool {pen}"),
+                pen,
+                color: super::hpgl::pen_color(pen),
+            });
+        }
+        self.tool_drew = true;
     }
-    Ok(plot)
+
+    /// The plot: its runs and marks, the file time, and a note of the words not taken into
+    /// account.
+    fn finish(mut self) -> Plot {
+        let mut plot = self.plot;
+        plot.marks = self.pen.take_marks();
+        plot.runs = self.pen.finish();
+        plot.file_time = Some(self.time);
+        if !self.ignored.is_empty() {
+            let list: Vec<_> = self.ignored.into_iter().collect();
+            plot.notes.push(format!(
+                "G-code words not taken into account: {}",
+                list.join(" ")
+            ));
+        }
+        plot
+    }
 }
 
 /// Points after `from` along the arc to `to` about `centre` (clockwise for G2), within
