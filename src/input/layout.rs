@@ -110,35 +110,10 @@ pub fn place(documents: &[SvgDocument], options: &PlaceOptions) -> Result<Placed
     if documents.is_empty() {
         return Err(Error::invalid("input", "no SVG file given"));
     }
-    let mut layers: Vec<(String, Color, Vec<Polyline>)> = if documents.len() == 1 {
-        documents[0]
-            .layers
-            .iter()
-            .map(|l| (l.name.clone(), l.color, l.polylines.clone()))
-            .collect()
-    } else {
-        documents
-            .iter()
-            .map(|d| {
-                let color = d.layers.first().map_or(Color::BLACK, |l| l.color);
-                let lines = d.layers.iter().flat_map(|l| l.polylines.clone()).collect();
-                (d.name.clone(), color, lines)
-            })
-            .collect()
-    };
+    let mut layers = input_layers(documents);
     let mut sheet = documents.iter().fold((0.0f64, 0.0f64), |(w, h), d| {
         (w.max(d.width), h.max(d.height))
     });
-    let each_point = |layers: &mut Vec<(String, Color, Vec<Polyline>)>,
-                      f: &dyn Fn(Point2) -> Point2| {
-        for p in layers
-            .iter_mut()
-            .flat_map(|l| l.2.iter_mut())
-            .flat_map(|l| l.points.iter_mut())
-        {
-            *p = f(*p);
-        }
-    };
     if options.rotate {
         let h = sheet.1;
         each_point(&mut layers, &|p| Point2::new(h - p.y, p.x));
@@ -161,44 +136,107 @@ pub fn place(documents: &[SvgDocument], options: &PlaceOptions) -> Result<Placed
             format!("{w} × {h} mm: expected a positive width and height"),
         ));
     }
-    let bounds = layers
-        .iter()
-        .flat_map(|l| &l.2)
-        .flat_map(|l| &l.points)
-        .fold(None, |b: Option<(Point2, Point2)>, p| {
-            Some(b.map_or((*p, *p), |(lo, hi)| (lo.min(*p), hi.max(*p))))
-        });
-    let Some((lo, hi)) = bounds else {
+    let Some((lo, hi)) = ink_bounds(&layers) else {
         return Err(Error::invalid(
             "input",
             "nothing to plot: no stroked path in the input (fill-only shapes need --fill outline)",
         ));
     };
     if options.fit || options.center {
-        let m = options.margin;
-        if options.fit && !(m.is_finite() && m >= 0.0 && 2.0 * m < w.min(h)) {
-            return Err(Error::invalid(
-                "margin",
-                format!("{m} mm: expected 0 ≤ margin < {} mm", w.min(h) / 2.0),
-            ));
-        }
-        let size = hi - lo;
-        let k = if options.fit {
-            let avail = Point2::new(w - 2.0 * m, h - 2.0 * m);
-            match (size.x > 0.0, size.y > 0.0) {
-                (true, true) => (avail.x / size.x).min(avail.y / size.y),
-                (true, false) => avail.x / size.x,
-                (false, true) => avail.y / size.y,
-                (false, false) => 1.0,
-            }
-        } else {
-            1.0
-        };
-        let centre = (lo + hi) * 0.5;
-        let page_centre = Point2::new(w, h) * 0.5;
-        each_point(&mut layers, &|p| (p - centre) * k + page_centre);
+        fit_or_centre(&mut layers, (lo, hi), (w, h), options)?;
     }
     each_point(&mut layers, &|p| Point2::new(p.x, h - p.y));
+    let (drawing, warnings) = clip_to_page(layers, (w, h), options)?;
+    Ok(Placed { drawing, warnings })
+}
+
+/// One input layer before placing: its name, colour and paths (SVG coordinates, y down).
+type InputLayer = (String, Color, Vec<Polyline>);
+
+/// The layers to place: a single document's own layers, or one layer per document (named
+/// after it, in its first layer's colour) when there are several.
+fn input_layers(documents: &[SvgDocument]) -> Vec<InputLayer> {
+    if documents.len() == 1 {
+        documents[0]
+            .layers
+            .iter()
+            .map(|l| (l.name.clone(), l.color, l.polylines.clone()))
+            .collect()
+    } else {
+        documents
+            .iter()
+            .map(|d| {
+                let color = d.layers.first().map_or(Color::BLACK, |l| l.color);
+                let lines = d.layers.iter().flat_map(|l| l.polylines.clone()).collect();
+                (d.name.clone(), color, lines)
+            })
+            .collect()
+    }
+}
+
+/// Maps every point of every layer through `f`.
+fn each_point(layers: &mut [InputLayer], f: &dyn Fn(Point2) -> Point2) {
+    for p in layers
+        .iter_mut()
+        .flat_map(|l| l.2.iter_mut())
+        .flat_map(|l| l.points.iter_mut())
+    {
+        *p = f(*p);
+    }
+}
+
+/// The bounding box of all the points, if there are any.
+fn ink_bounds(layers: &[InputLayer]) -> Option<(Point2, Point2)> {
+    layers
+        .iter()
+        .flat_map(|l| &l.2)
+        .flat_map(|l| &l.points)
+        .fold(None, |b: Option<(Point2, Point2)>, p| {
+            Some(b.map_or((*p, *p), |(lo, hi)| (lo.min(*p), hi.max(*p))))
+        })
+}
+
+/// Centres the ink `(lo, hi)` on the `(w, h)` page, scaled with `--fit` to fill it within the
+/// margin (a flat drawing by its one extent, a single point not at all).
+fn fit_or_centre(
+    layers: &mut [InputLayer],
+    (lo, hi): (Point2, Point2),
+    (w, h): (f64, f64),
+    options: &PlaceOptions,
+) -> Result<()> {
+    let m = options.margin;
+    if options.fit && !(m.is_finite() && m >= 0.0 && 2.0 * m < w.min(h)) {
+        return Err(Error::invalid(
+            "margin",
+            format!("{m} mm: expected 0 ≤ margin < {} mm", w.min(h) / 2.0),
+        ));
+    }
+    let size = hi - lo;
+    let k = if options.fit {
+        let avail = Point2::new(w - 2.0 * m, h - 2.0 * m);
+        match (size.x > 0.0, size.y > 0.0) {
+            (true, true) => (avail.x / size.x).min(avail.y / size.y),
+            (true, false) => avail.x / size.x,
+            (false, true) => avail.y / size.y,
+            (false, false) => 1.0,
+        }
+    } else {
+        1.0
+    };
+    let centre = (lo + hi) * 0.5;
+    let page_centre = Point2::new(w, h) * 0.5;
+    each_point(layers, &|p| (p - centre) * k + page_centre);
+    Ok(())
+}
+
+/// The drawing: each layer with its pen (from `--pens`, else its position) and its paths
+/// clipped to the `(w, h)` page, with a warning per layer that lost ink. Errors when a pen is
+/// 0, a `--pens` name matches no layer, or no ink is left on the page.
+fn clip_to_page(
+    layers: Vec<InputLayer>,
+    (w, h): (f64, f64),
+    options: &PlaceOptions,
+) -> Result<(Drawing, Vec<String>)> {
     let page = Rect {
         min: Point2::ZERO,
         max: Point2::new(w, h),
@@ -259,7 +297,7 @@ pub fn place(documents: &[SvgDocument], options: &PlaceOptions) -> Result<Placed
             ),
         ));
     }
-    Ok(Placed { drawing, warnings })
+    Ok((drawing, warnings))
 }
 
 /// Appends the parts of `line` inside `rect` to `out` and returns the length removed.
