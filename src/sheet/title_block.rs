@@ -159,7 +159,36 @@ impl TitleBlock {
         for x in [55.0, 95.0, 125.0, 150.0] {
             out.lines.push(seg(p(x, 26.0), p(x, HEIGHT)));
         }
-        let fields = [
+        let fields = self.placed_fields(p);
+        let font = StrokeFont::roman_simplex();
+        let mut missing: Vec<char> = Vec::new();
+        for f in &fields {
+            letter_field(font, f, &mut out)?;
+            for c in f.value.chars().filter(|c| !font.has_glyph(*c)) {
+                if !missing.contains(&c) {
+                    missing.push(c);
+                }
+            }
+        }
+        if !missing.is_empty() {
+            let list: Vec<String> = missing
+                .iter()
+                .map(|c| format!("'{c}' (U+{:04X})", *c as u32))
+                .collect();
+            out.notes.push(format!(
+                "the stroke font has no glyph for {}: drawn as '?'",
+                list.join(", ")
+            ));
+        }
+        out.lines
+            .extend(projection_symbol(self.method, p(160.0, 19.0)));
+        Ok(out)
+    }
+
+    /// The eight fields, placed by `p` (block coordinates to page ones): the top row of
+    /// small fields, then title, drawing number and sheet.
+    fn placed_fields(&self, p: impl Fn(f64, f64) -> Point2) -> [Field<'_>; 8] {
+        [
             Field {
                 label: "Drawn by",
                 value: &self.fields.author,
@@ -216,82 +245,68 @@ impl TitleBlock {
                 hi: p(WIDTH, 12.0),
                 height: 3.5,
             },
-        ];
-        let font = StrokeFont::roman_simplex();
-        let mut missing: Vec<char> = Vec::new();
-        for f in &fields {
-            let label = font.layout(
-                f.label,
-                LABEL,
-                Point2::new(f.lo.x + PAD, f.hi.y - LABEL_TOP),
-                Anchor::new(crate::text::HAlign::Left, crate::text::VAlign::Top),
-                0.0,
-            )?;
-            if let Some(b) = bounds(&label) {
-                out.label_boxes.push((f.label, b));
-            }
-            out.lines.extend(label.into_iter().map(Polyline::open));
-            if f.value.is_empty() {
-                continue;
-            }
-            for c in f.value.chars().filter(|c| !font.has_glyph(*c)) {
-                if !missing.contains(&c) {
-                    missing.push(c);
-                }
-            }
-            let room = f.hi.x - f.lo.x - 2.0 * PAD;
-            let height = HEIGHTS
-                .iter()
-                .copied()
-                .filter(|h| *h <= f.height)
-                .find(|h| font.width(f.value, *h) <= room)
-                .ok_or_else(|| {
-                    Error::invalid(
-                        "title block",
-                        format!(
-                            "the {} '{}' is {:.1} mm long at 2.5 mm, longer than its {:.1} mm field",
-                            f.label.to_lowercase(),
-                            f.value,
-                            font.width(f.value, 2.5),
-                            room
-                        ),
-                    )
-                })?;
-            if height < f.height {
-                out.notes.push(format!(
-                    "the {} is lettered {height} mm high instead of {} mm to fit its field",
-                    f.label.to_lowercase(),
-                    f.height
-                ));
-            }
-            let strokes = font.layout(
-                f.value,
-                height,
-                Point2::new(f.lo.x + PAD, f.lo.y + PAD),
-                Anchor::LEFT,
-                0.0,
-            )?;
-            if let Some(b) = bounds(&strokes) {
-                out.value_boxes.push((f.label, b));
-            }
-            out.lines.extend(strokes.into_iter().map(Polyline::open));
-        }
-        if !missing.is_empty() {
-            let list: Vec<String> = missing
-                .iter()
-                .map(|c| format!("'{c}' (U+{:04X})", *c as u32))
-                .collect();
-            out.notes.push(format!(
-                "the stroke font has no glyph for {}: drawn as '?'",
-                list.join(", ")
-            ));
-        }
-        out.lines
-            .extend(projection_symbol(self.method, p(160.0, 19.0)));
-        Ok(out)
+        ]
     }
 }
 
+/// Letters one field into `out`: its label at the top left, then (when set) its value at the
+/// largest of [`HEIGHTS`] up to the field's height that fits, with a note when it had to
+/// shrink. Errors when the value does not fit even at 2.5 mm.
+fn letter_field(font: &StrokeFont, f: &Field, out: &mut DrawnBlock) -> Result<()> {
+    let label = font.layout(
+        f.label,
+        LABEL,
+        Point2::new(f.lo.x + PAD, f.hi.y - LABEL_TOP),
+        Anchor::new(crate::text::HAlign::Left, crate::text::VAlign::Top),
+        0.0,
+    )?;
+    if let Some(b) = bounds(&label) {
+        out.label_boxes.push((f.label, b));
+    }
+    out.lines.extend(label.into_iter().map(Polyline::open));
+    if f.value.is_empty() {
+        return Ok(());
+    }
+    let room = f.hi.x - f.lo.x - 2.0 * PAD;
+    let height = HEIGHTS
+        .iter()
+        .copied()
+        .filter(|h| *h <= f.height)
+        .find(|h| font.width(f.value, *h) <= room)
+        .ok_or_else(|| {
+            Error::invalid(
+                "title block",
+                format!(
+                    "the {} '{}' is {:.1} mm long at 2.5 mm, longer than its {:.1} mm field",
+                    f.label.to_lowercase(),
+                    f.value,
+                    font.width(f.value, 2.5),
+                    room
+                ),
+            )
+        })?;
+    if height < f.height {
+        out.notes.push(format!(
+            "the {} is lettered {height} mm high instead of {} mm to fit its field",
+            f.label.to_lowercase(),
+            f.height
+        ));
+    }
+    let strokes = font.layout(
+        f.value,
+        height,
+        Point2::new(f.lo.x + PAD, f.lo.y + PAD),
+        Anchor::LEFT,
+        0.0,
+    )?;
+    if let Some(b) = bounds(&strokes) {
+        out.value_boxes.push((f.label, b));
+    }
+    out.lines.extend(strokes.into_iter().map(Polyline::open));
+    Ok(())
+}
+
+/// The bounding box of a field's strokes, if it has any.
 fn bounds(strokes: &[Vec<Point2>]) -> Option<(Point2, Point2)> {
     let mut it = strokes.iter().flatten();
     let first = *it.next()?;
