@@ -30,6 +30,7 @@ use crate::error::{Error, Result};
 use crate::geom::{Point2, Point3, Transform2};
 use crate::render::{self, HiddenMode, RenderOptions, RenderStats};
 use crate::scene::Scene;
+use crate::view::View;
 
 /// Smallest gap between two views and between a view and the drawing area's edge, mm.
 pub const MIN_GAP: f64 = 10.0;
@@ -251,131 +252,16 @@ pub fn make_sheet(scene: &Scene, options: &SheetOptions) -> Result<Sheet> {
         return Err(Error::invalid("views", "no views: give at least one"));
     }
     let points = world_points(scene);
-    if points.iter().any(|p| !p.is_finite()) {
-        return Err(Error::invalid("model", "non-finite coordinates"));
-    }
-    let (lo, hi) = points
-        .iter()
-        .fold(None, |acc: Option<(Point3, Point3)>, p| {
-            Some(acc.map_or((*p, *p), |(lo, hi)| (lo.min(*p), hi.max(*p))))
-        })
-        .ok_or_else(|| {
-            Error::invalid(
-                "model",
-                "the model has no extent (it has no points): nothing to draw",
-            )
-        })?;
-    let size = hi - lo;
-    if size.max_element() <= 1e-12 * lo.abs().max(hi.abs()).max_element().max(1.0) {
-        return Err(Error::invalid(
-            "model",
-            "the model has no extent (all its points coincide): nothing to draw at a scale",
-        ));
-    }
-    // Each view, its screen box and its cell.
-    let mut planned = Vec::new();
-    for &name in &options.views {
-        let view = name.view(lo, hi)?;
-        let b = box_of(
-            points
-                .iter()
-                .filter_map(|p| view.project(*p))
-                .map(|s| s.truncate()),
-        )
-        .unwrap_or((Point2::ZERO, Point2::ZERO));
-        planned.push((
-            name,
-            view,
-            b,
-            views::cell(name, options.method, &options.views),
-        ));
-    }
+    let (lo, hi) = model_extent(&points)?;
     let (frame_lo, frame_hi) = options.format.frame();
     let area_lo = Point2::new(frame_lo.x, frame_lo.y + title_block::HEIGHT);
-    let area_hi = frame_hi;
-    let avail = area_hi - area_lo;
-    // Paper millimetres per model unit of a view when the others are drawn at `f`.
-    let iso_f = options.iso_scale.map(|s| s.mm_per_unit(options.units));
-    let factor = |name: ViewName, f: f64| match iso_f {
-        Some(k) if name.is_pictorial() => k,
-        _ => f,
+    let arrangement = Arrangement {
+        views: plan_views(&points, lo, hi, options)?,
+        iso_f: options.iso_scale.map(|s| s.mm_per_unit(options.units)),
+        area_lo,
+        area_hi: frame_hi,
     };
-    // Column widths and row heights on paper (mm) with the views at `f`.
-    let layout = |f: f64| {
-        let mut columns: Vec<(i32, f64)> = Vec::new();
-        let mut rows: Vec<(i32, f64)> = Vec::new();
-        for (name, _, (a, b), (c, r)) in &planned {
-            let k = factor(*name, f);
-            let grow = |list: &mut Vec<(i32, f64)>, key: i32, v: f64| match list
-                .iter_mut()
-                .find(|(k, _)| *k == key)
-            {
-                Some(e) => e.1 = e.1.max(v),
-                None => list.push((key, v)),
-            };
-            grow(&mut columns, *c, (b.x - a.x) * k);
-            grow(&mut rows, *r, (b.y - a.y) * k);
-        }
-        columns.sort_by_key(|(k, _)| *k);
-        rows.sort_by_key(|(k, _)| *k);
-        (columns, rows)
-    };
-    let needed = |f: f64| {
-        let (columns, rows) = layout(f);
-        let sum = |list: &[(i32, f64)]| list.iter().map(|(_, w)| w).sum::<f64>();
-        (
-            sum(&columns) + (columns.len() + 1) as f64 * MIN_GAP,
-            sum(&rows) + (rows.len() + 1) as f64 * MIN_GAP,
-        )
-    };
-    let fits = |(w, h): (f64, f64)| {
-        w <= avail.x * (1.0 + 1e-9) + 1e-9 && h <= avail.y * (1.0 + 1e-9) + 1e-9
-    };
-    let largest = scale::standard_scales()
-        .into_iter()
-        .rev()
-        .find(|s| fits(needed(s.mm_per_unit(options.units))));
-    let area_name = format!(
-        "the drawing area of {} (inside the frame, above the title block)",
-        options.format
-    );
-    let scale = match options.scale {
-        ScaleChoice::Auto => largest.ok_or_else(|| {
-            Error::invalid(
-                "scale",
-                format!("no standard scale fits the views in {area_name}"),
-            )
-        })?,
-        ScaleChoice::Fixed(s) => {
-            let need = needed(s.mm_per_unit(options.units));
-            if !fits(need) {
-                return Err(scale::too_big_error_naming(
-                    s,
-                    need,
-                    (avail.x, avail.y),
-                    &area_name,
-                    largest,
-                ));
-            }
-            s
-        }
-    };
-    let f = scale.mm_per_unit(options.units);
-    let (columns, rows) = layout(f);
-    let sum_w: f64 = columns.iter().map(|(_, w)| w).sum();
-    let sum_h: f64 = rows.iter().map(|(_, h)| h).sum();
-    let gap_x = (avail.x - sum_w) / (columns.len() + 1) as f64;
-    let gap_y = (avail.y - sum_h) / (rows.len() + 1) as f64;
-    let centre_of = |list: &[(i32, f64)], key: i32, start: f64, gap: f64, sign: f64| {
-        let mut at = start + sign * gap;
-        for (k, w) in list {
-            if *k == key {
-                return at + sign * w / 2.0;
-            }
-            at += sign * (w + gap);
-        }
-        at
-    };
+    let scale = arrangement.choose_scale(options)?;
 
     let (w, h) = options.format.dimensions();
     let mut drawing = Drawing::new(w, h);
@@ -385,43 +271,8 @@ pub fn make_sheet(scene: &Scene, options: &SheetOptions) -> Result<Sheet> {
             layer.dash = iso_dash(pen.width);
         }
     }
-    let mut placed = Vec::new();
-    let mut visible_lines: Vec<Polyline> = Vec::new();
-    let mut hidden_lines: Vec<Polyline> = Vec::new();
-    for (name, view, (a, b), cell) in planned {
-        let cx = centre_of(&columns, cell.0, area_lo.x, gap_x, 1.0);
-        let cy = centre_of(&rows, cell.1, area_hi.y, gap_y, -1.0);
-        let mid = (a + b) * 0.5;
-        let k = factor(name, f);
-        let map = Transform2::translation(-mid.x, -mid.y)
-            .then(Transform2::scale(k, k))
-            .then(Transform2::translation(cx, cy));
-        let render_options =
-            RenderOptions::default()
-                .with_view(view)
-                .with_hidden(if options.hidden {
-                    HiddenMode::Dashed
-                } else {
-                    HiddenMode::Remove
-                });
-        let screen = render::project_scene(scene, &render_options)?;
-        let visible = render::split_screen(&screen, &|_, _| {}).into();
-        let rendered = render::assemble_mapped(&screen, &visible, &render_options, &map);
-        for layer in rendered.drawing.layers {
-            if layer.name == "hidden" {
-                hidden_lines.extend(layer.polylines);
-            } else {
-                visible_lines.extend(layer.polylines);
-            }
-        }
-        placed.push(PlacedView {
-            name,
-            cell,
-            paper_box: (map.apply(a), map.apply(b)),
-            map,
-            stats: rendered.stats,
-        });
-    }
+    let (placed, visible_lines, hidden_lines) =
+        arrangement.render_views(scene, scale.mm_per_unit(options.units), options)?;
     let (hidden_lines, hidden_under_visible) =
         overlap::drop_covered(&hidden_lines, &visible_lines, 1e-3);
     let mut layer_lines = |name: &str, lines: Vec<Polyline>| {
@@ -460,6 +311,229 @@ pub fn make_sheet(scene: &Scene, options: &SheetOptions) -> Result<Sheet> {
         notes: drawn.notes,
         hidden_under_visible,
     })
+}
+
+/// The model's bounding box; errors for non-finite points, no points or no extent (all the
+/// points coincide, relative to their size).
+fn model_extent(points: &[Point3]) -> Result<(Point3, Point3)> {
+    if points.iter().any(|p| !p.is_finite()) {
+        return Err(Error::invalid("model", "non-finite coordinates"));
+    }
+    let (lo, hi) = points
+        .iter()
+        .fold(None, |acc: Option<(Point3, Point3)>, p| {
+            Some(acc.map_or((*p, *p), |(lo, hi)| (lo.min(*p), hi.max(*p))))
+        })
+        .ok_or_else(|| {
+            Error::invalid(
+                "model",
+                "the model has no extent (it has no points): nothing to draw",
+            )
+        })?;
+    let size = hi - lo;
+    if size.max_element() <= 1e-12 * lo.abs().max(hi.abs()).max_element().max(1.0) {
+        return Err(Error::invalid(
+            "model",
+            "the model has no extent (all its points coincide): nothing to draw at a scale",
+        ));
+    }
+    Ok((lo, hi))
+}
+
+/// One view before placing: which, its camera, the model's box on its screen and its cell.
+type PlannedView = (ViewName, View, (Point2, Point2), (i32, i32));
+
+/// Each view of `options.views` with its screen box (of the model's `points`) and its cell.
+fn plan_views(
+    points: &[Point3],
+    lo: Point3,
+    hi: Point3,
+    options: &SheetOptions,
+) -> Result<Vec<PlannedView>> {
+    let mut planned = Vec::new();
+    for &name in &options.views {
+        let view = name.view(lo, hi)?;
+        let b = box_of(
+            points
+                .iter()
+                .filter_map(|p| view.project(*p))
+                .map(|s| s.truncate()),
+        )
+        .unwrap_or((Point2::ZERO, Point2::ZERO));
+        planned.push((
+            name,
+            view,
+            b,
+            views::cell(name, options.method, &options.views),
+        ));
+    }
+    Ok(planned)
+}
+
+/// Column widths or row heights on paper (mm), by cell column or row, in order.
+type Bands = Vec<(i32, f64)>;
+
+/// The planned views and the drawing area they share (inside the frame, above the title
+/// block): how much room they need at a scale, and where each goes.
+struct Arrangement {
+    views: Vec<PlannedView>,
+    /// Paper mm per model unit of the pictorial views when they have their own scale.
+    iso_f: Option<f64>,
+    area_lo: Point2,
+    area_hi: Point2,
+}
+
+impl Arrangement {
+    /// Paper millimetres per model unit of view `name` when the others are drawn at `f`.
+    fn factor(&self, name: ViewName, f: f64) -> f64 {
+        match self.iso_f {
+            Some(k) if name.is_pictorial() => k,
+            _ => f,
+        }
+    }
+
+    /// Column widths and row heights on paper (mm) with the views at `f`: each the largest of
+    /// the views in it.
+    fn bands(&self, f: f64) -> (Bands, Bands) {
+        let mut columns: Bands = Vec::new();
+        let mut rows: Bands = Vec::new();
+        for (name, _, (a, b), (c, r)) in &self.views {
+            let k = self.factor(*name, f);
+            let grow =
+                |list: &mut Bands, key: i32, v: f64| match list.iter_mut().find(|(k, _)| *k == key)
+                {
+                    Some(e) => e.1 = e.1.max(v),
+                    None => list.push((key, v)),
+                };
+            grow(&mut columns, *c, (b.x - a.x) * k);
+            grow(&mut rows, *r, (b.y - a.y) * k);
+        }
+        columns.sort_by_key(|(k, _)| *k);
+        rows.sort_by_key(|(k, _)| *k);
+        (columns, rows)
+    }
+
+    /// The width and height the views need at `f`, with [`MIN_GAP`] around each band.
+    fn needed(&self, f: f64) -> (f64, f64) {
+        let (columns, rows) = self.bands(f);
+        let sum = |list: &[(i32, f64)]| list.iter().map(|(_, w)| w).sum::<f64>();
+        (
+            sum(&columns) + (columns.len() + 1) as f64 * MIN_GAP,
+            sum(&rows) + (rows.len() + 1) as f64 * MIN_GAP,
+        )
+    }
+
+    /// The drawing area's size.
+    fn avail(&self) -> Point2 {
+        self.area_hi - self.area_lo
+    }
+
+    /// Whether a needed size fits the drawing area (within rounding).
+    fn fits(&self, (w, h): (f64, f64)) -> bool {
+        let avail = self.avail();
+        w <= avail.x * (1.0 + 1e-9) + 1e-9 && h <= avail.y * (1.0 + 1e-9) + 1e-9
+    }
+
+    /// The scale: the largest standard one that fits, or the one asked for when it fits.
+    fn choose_scale(&self, options: &SheetOptions) -> Result<Scale> {
+        let largest = scale::standard_scales()
+            .into_iter()
+            .rev()
+            .find(|s| self.fits(self.needed(s.mm_per_unit(options.units))));
+        let area_name = format!(
+            "the drawing area of {} (inside the frame, above the title block)",
+            options.format
+        );
+        Ok(match options.scale {
+            ScaleChoice::Auto => largest.ok_or_else(|| {
+                Error::invalid(
+                    "scale",
+                    format!("no standard scale fits the views in {area_name}"),
+                )
+            })?,
+            ScaleChoice::Fixed(s) => {
+                let need = self.needed(s.mm_per_unit(options.units));
+                if !self.fits(need) {
+                    let avail = self.avail();
+                    return Err(scale::too_big_error_naming(
+                        s,
+                        need,
+                        (avail.x, avail.y),
+                        &area_name,
+                        largest,
+                    ));
+                }
+                s
+            }
+        })
+    }
+
+    /// Renders each view at `f` centred in its cell (the bands spread evenly over the area):
+    /// the placed views, then the visible and the hidden lines of all of them on paper.
+    fn render_views(
+        &self,
+        scene: &Scene,
+        f: f64,
+        options: &SheetOptions,
+    ) -> Result<(Vec<PlacedView>, Vec<Polyline>, Vec<Polyline>)> {
+        let (columns, rows) = self.bands(f);
+        let avail = self.avail();
+        let sum_w: f64 = columns.iter().map(|(_, w)| w).sum();
+        let sum_h: f64 = rows.iter().map(|(_, h)| h).sum();
+        let gap_x = (avail.x - sum_w) / (columns.len() + 1) as f64;
+        let gap_y = (avail.y - sum_h) / (rows.len() + 1) as f64;
+        let mut placed = Vec::new();
+        let mut visible_lines: Vec<Polyline> = Vec::new();
+        let mut hidden_lines: Vec<Polyline> = Vec::new();
+        for &(name, view, (a, b), cell) in &self.views {
+            let cx = band_centre(&columns, cell.0, self.area_lo.x, gap_x, 1.0);
+            let cy = band_centre(&rows, cell.1, self.area_hi.y, gap_y, -1.0);
+            let mid = (a + b) * 0.5;
+            let k = self.factor(name, f);
+            let map = Transform2::translation(-mid.x, -mid.y)
+                .then(Transform2::scale(k, k))
+                .then(Transform2::translation(cx, cy));
+            let render_options =
+                RenderOptions::default()
+                    .with_view(view)
+                    .with_hidden(if options.hidden {
+                        HiddenMode::Dashed
+                    } else {
+                        HiddenMode::Remove
+                    });
+            let screen = render::project_scene(scene, &render_options)?;
+            let visible = render::split_screen(&screen, &|_, _| {}).into();
+            let rendered = render::assemble_mapped(&screen, &visible, &render_options, &map);
+            for layer in rendered.drawing.layers {
+                if layer.name == "hidden" {
+                    hidden_lines.extend(layer.polylines);
+                } else {
+                    visible_lines.extend(layer.polylines);
+                }
+            }
+            placed.push(PlacedView {
+                name,
+                cell,
+                paper_box: (map.apply(a), map.apply(b)),
+                map,
+                stats: rendered.stats,
+            });
+        }
+        Ok((placed, visible_lines, hidden_lines))
+    }
+}
+
+/// The centre of band `key` in `list`, laid out from `start` in direction `sign` with `gap`
+/// before, between and after the bands.
+fn band_centre(list: &[(i32, f64)], key: i32, start: f64, gap: f64, sign: f64) -> f64 {
+    let mut at = start + sign * gap;
+    for (k, w) in list {
+        if *k == key {
+            return at + sign * w / 2.0;
+        }
+        at += sign * (w + gap);
+    }
+    at
 }
 
 #[cfg(test)]
