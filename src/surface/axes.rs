@@ -148,6 +148,9 @@ pub fn axes_with_tics(
 }
 
 /// [`axes_with_tics`] with marks drawn as `geometry` says.
+///
+/// The base outline, then the x and y tics along the base edges nearer the viewer, then the
+/// z axis at the leftmost base corner with its tics.
 pub fn axes_with_geometry(
     map: &BoxMap,
     view: &View,
@@ -157,182 +160,203 @@ pub fn axes_with_geometry(
     let zb = -(1.0 + 2.0 * map.ticslevel) * map.z_half();
     let (hx, hy) = (map.half.x, map.half.y);
     let corner = |sx: f64, sy: f64| Point3::new(sx * hx, sy * hy, zb);
-    let corners = [
-        corner(-1.0, -1.0),
-        corner(1.0, -1.0),
-        corner(1.0, 1.0),
-        corner(-1.0, 1.0),
-    ];
+    let base = Base {
+        map,
+        view,
+        geometry,
+        zb,
+        corners: [
+            corner(-1.0, -1.0),
+            corner(1.0, -1.0),
+            corner(1.0, 1.0),
+            corner(-1.0, 1.0),
+        ],
+    };
     let mut out = Axes::default();
     for k in 0..4 {
-        out.segments.push([corners[k], corners[(k + 1) % 4]]);
+        out.segments
+            .push([base.corners[k], base.corners[(k + 1) % 4]]);
     }
-    let toward = view.toward_viewer(map.centre());
-    let nearer = |a: Point3, b: Point3| {
+    base.base_tics(0, tics, &mut out);
+    base.base_tics(1, tics, &mut out);
+    base.z_axis(tics, &mut out);
+    out
+}
+
+/// The box's base plane (at `zb`, its `corners`) as [`axes_with_geometry`] draws tics on it.
+struct Base<'a> {
+    map: &'a BoxMap,
+    view: &'a View,
+    geometry: &'a TicGeometry,
+    zb: f64,
+    corners: [Point3; 4],
+}
+
+/// Whether 0 lies strictly inside the range between `lo` and `hi`.
+fn holds_zero(lo: f64, hi: f64) -> bool {
+    lo.min(hi) < 0.0 && 0.0 < lo.max(hi)
+}
+
+impl Base<'_> {
+    /// Whether the segment `a`–`b` is seen side-on enough for tics: an axis seen (nearly)
+    /// end-on would pile all its labels on one spot.
+    fn seen(&self, a: Point3, b: Point3) -> bool {
+        match (self.view.project(a), self.view.project(b)) {
+            (Some(pa), Some(pb)) => (pb - pa).truncate().length() > 0.2 * (b - a).length(),
+            _ => false,
+        }
+    }
+
+    /// Of `a` and `b`, the one nearer the viewer.
+    fn nearer(&self, a: Point3, b: Point3) -> Point3 {
+        let toward = self.view.toward_viewer(self.map.centre());
         if (a - b).dot(toward) >= 0.0 {
             a
         } else {
             b
         }
-    };
-    let screen_x = |p: Point3| view.project(p).map_or(0.0, |s| s.x);
-    // An axis seen (nearly) end-on would pile all its labels on one spot: it gets no tics.
-    let seen = |a: Point3, b: Point3| match (view.project(a), view.project(b)) {
-        (Some(pa), Some(pb)) => (pb - pa).truncate().length() > 0.2 * (b - a).length(),
-        _ => false,
-    };
-    let x_seen = seen(Point3::new(-hx, 0.0, zb), Point3::new(hx, 0.0, zb));
-    let y_seen = seen(Point3::new(0.0, -hy, zb), Point3::new(0.0, hy, zb));
-    // The mark of axis `k` at `at` reaching across the base by `across` (the vector from the
-    // tic's edge to the far one, at `edge` on the near one), minor or major; and its mirror on
-    // the far edge.
-    let marks =
-        |k: usize, at: Point3, edge: Point3, across: Vector3, minor: bool, out: &mut Axes| {
-            let look = geometry.looks[k];
-            let scale = if minor { look.scale.1 } else { look.scale.0 };
-            let sign = if look.inward { 1.0 } else { -1.0 };
-            let mark = match geometry.across {
-                Some(f) => across * (f * scale * sign),
-                None => across.normalize_or_zero() * (TIC * scale * sign),
-            };
-            if mark != Vector3::ZERO {
-                out.segments.push([at, at + mark]);
-                if geometry.mirror[k] {
-                    out.segments.push([edge + across, edge + across - mark]);
-                }
-            }
+    }
+
+    /// The mark of axis `k` at `at` reaching across the base by `across` (the vector from the
+    /// tic's edge to the far one, at `edge` on the near one), minor or major; and its mirror on
+    /// the far edge.
+    fn mark(
+        &self,
+        k: usize,
+        (at, edge): (Point3, Point3),
+        across: Vector3,
+        minor: bool,
+        out: &mut Axes,
+    ) {
+        let look = self.geometry.looks[k];
+        let scale = if minor { look.scale.1 } else { look.scale.0 };
+        let sign = if look.inward { 1.0 } else { -1.0 };
+        let mark = match self.geometry.across {
+            Some(f) => across * (f * scale * sign),
+            None => across.normalize_or_zero() * (TIC * scale * sign),
         };
-    // x tics: along the edge y = ±half.y nearer the viewer.
-    let y_edge = nearer(Point3::new(0.0, -hy, zb), Point3::new(0.0, hy, zb)).y;
-    let y_side = y_edge.signum();
-    let x_across = Vector3::new(0.0, -2.0 * y_edge, 0.0);
-    // `set xtics axis`: the marks on the line y = 0 (when inside the y range) instead.
-    let zero = map.apply(Point3::new(0.0, 0.0, 0.0));
-    let inside = |lo: f64, hi: f64| lo.min(hi) < 0.0 && 0.0 < lo.max(hi);
-    let x_line = if geometry.looks[0].on_axis && inside(map.lo.y, map.hi.y) {
-        zero.y
-    } else {
-        y_edge
-    };
-    let x_at = |v: f64| Point3::new(map.apply(Point3::new(v, map.lo.y, map.lo.z)).x, x_line, zb);
-    for (v, text) in tics(0, map.lo.x, map.hi.x).into_iter().filter(|_| x_seen) {
-        let at = x_at(v);
-        marks(
-            0,
-            at,
-            Point3::new(at.x, y_edge, zb),
-            x_across,
-            false,
-            &mut out,
-        );
-        out.labels.push(TicLabel {
-            at,
-            outward: Vector3::new(0.0, y_side, 0.0),
-            across: x_across,
-            text,
-        });
+        if mark != Vector3::ZERO {
+            out.segments.push([at, at + mark]);
+            if self.geometry.mirror[k] {
+                out.segments.push([edge + across, edge + across - mark]);
+            }
+        }
     }
-    for v in geometry.minor[0].iter().filter(|_| x_seen) {
-        let at = x_at(*v);
-        marks(
-            0,
-            at,
-            Point3::new(at.x, y_edge, zb),
-            x_across,
-            true,
-            &mut out,
-        );
+
+    /// The major (labelled) and minor tics of base axis `k` (0 for x, 1 for y): along the
+    /// base edge nearer the viewer, or with `set xtics axis` on the line through 0 of the
+    /// other axis when its range holds 0.
+    fn base_tics(
+        &self,
+        k: usize,
+        tics: &dyn Fn(usize, f64, f64) -> Vec<(f64, String)>,
+        out: &mut Axes,
+    ) {
+        let (map, zb) = (self.map, self.zb);
+        let j = 1 - k;
+        // A point of the base, and a vector in it, by their coordinates along and across axis k.
+        let on = |along: f64, other: f64| match k {
+            0 => Point3::new(along, other, zb),
+            _ => Point3::new(other, along, zb),
+        };
+        let flat = |along: f64, other: f64| match k {
+            0 => Vector3::new(along, other, 0.0),
+            _ => Vector3::new(other, along, 0.0),
+        };
+        let (h, h_other) = (map.half[k], map.half[j]);
+        let seen = self.seen(on(-h, 0.0), on(h, 0.0));
+        let edge = self.nearer(on(0.0, -h_other), on(0.0, h_other))[j];
+        let across = flat(0.0, -2.0 * edge);
+        let zero = map.apply(Point3::new(0.0, 0.0, 0.0));
+        let line = if self.geometry.looks[k].on_axis && holds_zero(map.lo[j], map.hi[j]) {
+            zero[j]
+        } else {
+            edge
+        };
+        let at = |v: f64| {
+            let mut p = map.lo;
+            p[k] = v;
+            on(map.apply(p)[k], line)
+        };
+        let ends = |v: f64| {
+            let at = at(v);
+            (at, on(at[k], edge))
+        };
+        for (v, text) in tics(k, map.lo[k], map.hi[k]).into_iter().filter(|_| seen) {
+            let (at, edge_at) = ends(v);
+            self.mark(k, (at, edge_at), across, false, out);
+            out.labels.push(TicLabel {
+                at,
+                outward: flat(0.0, edge.signum()),
+                across,
+                text,
+            });
+        }
+        for v in self.geometry.minor[k].iter().filter(|_| seen) {
+            self.mark(k, ends(*v), across, true, out);
+        }
     }
-    let x_edge = nearer(Point3::new(-hx, 0.0, zb), Point3::new(hx, 0.0, zb)).x;
-    let x_side = x_edge.signum();
-    let y_across = Vector3::new(-2.0 * x_edge, 0.0, 0.0);
-    let y_line = if geometry.looks[1].on_axis && inside(map.lo.x, map.hi.x) {
-        zero.x
-    } else {
-        x_edge
-    };
-    let y_at = |v: f64| Point3::new(y_line, map.apply(Point3::new(map.lo.x, v, map.lo.z)).y, zb);
-    for (v, text) in tics(1, map.lo.y, map.hi.y).into_iter().filter(|_| y_seen) {
-        let at = y_at(v);
-        marks(
-            1,
-            at,
-            Point3::new(x_edge, at.y, zb),
-            y_across,
-            false,
-            &mut out,
-        );
-        out.labels.push(TicLabel {
-            at,
-            outward: Vector3::new(x_side, 0.0, 0.0),
-            across: y_across,
-            text,
-        });
-    }
-    for v in geometry.minor[1].iter().filter(|_| y_seen) {
-        let at = y_at(*v);
-        marks(
-            1,
-            at,
-            Point3::new(x_edge, at.y, zb),
-            y_across,
-            true,
-            &mut out,
-        );
-    }
-    // The z axis at the leftmost base corner, from the base plane (or the bottom of the z range
-    // when the plane cuts the box) to the top of the z range.
-    let left = corners
-        .iter()
-        .copied()
-        .min_by(|a, b| screen_x(*a).total_cmp(&screen_x(*b)))
-        .unwrap_or(corners[0]);
-    let top = Point3::new(left.x, left.y, map.z_half());
-    let floor = Point3::new(left.x, left.y, zb.min(-map.z_half()));
-    out.segments.push([floor, top]);
-    let inward = Vector3::new(-left.x, -left.y, 0.0).normalize_or_zero();
-    // gnuplot's z marks run along the screen's x, into the box.
-    let z_mark = match geometry.z_right {
-        Some(length) => screen_right(view, length),
-        None => inward * TIC,
-    };
-    let z_seen = seen(left, top);
-    // `set ztics axis`: the z tics on the line x = y = 0 when both ranges hold 0.
-    let z_column =
-        if geometry.looks[2].on_axis && inside(map.lo.x, map.hi.x) && inside(map.lo.y, map.hi.y) {
+
+    /// The z axis at the leftmost base corner, from the base plane (or the bottom of the z
+    /// range when the plane cuts the box) to the top of the z range, with its major (labelled)
+    /// and minor tics — with `set ztics axis` on the line x = y = 0 when both ranges hold 0.
+    fn z_axis(&self, tics: &dyn Fn(usize, f64, f64) -> Vec<(f64, String)>, out: &mut Axes) {
+        let (map, view, geometry, zb) = (self.map, self.view, self.geometry, self.zb);
+        let screen_x = |p: Point3| view.project(p).map_or(0.0, |s| s.x);
+        let left = self
+            .corners
+            .iter()
+            .copied()
+            .min_by(|a, b| screen_x(*a).total_cmp(&screen_x(*b)))
+            .unwrap_or(self.corners[0]);
+        let top = Point3::new(left.x, left.y, map.z_half());
+        let floor = Point3::new(left.x, left.y, zb.min(-map.z_half()));
+        out.segments.push([floor, top]);
+        let inward = Vector3::new(-left.x, -left.y, 0.0).normalize_or_zero();
+        // gnuplot's z marks run along the screen's x, into the box.
+        let z_mark = match geometry.z_right {
+            Some(length) => screen_right(view, length),
+            None => inward * TIC,
+        };
+        let z_seen = self.seen(left, top);
+        let zero = map.apply(Point3::new(0.0, 0.0, 0.0));
+        let z_column = if geometry.looks[2].on_axis
+            && holds_zero(map.lo.x, map.hi.x)
+            && holds_zero(map.lo.y, map.hi.y)
+        {
             (zero.x, zero.y)
         } else {
             (left.x, left.y)
         };
-    let z_at = |v: f64| {
-        Point3::new(
-            z_column.0,
-            z_column.1,
-            map.apply(Point3::new(map.lo.x, map.lo.y, v)).z,
-        )
-    };
-    let z_mark_at = |at: Point3, minor: bool, out: &mut Axes| {
-        let look = geometry.looks[2];
-        let scale = if minor { look.scale.1 } else { look.scale.0 };
-        let sign = if look.inward { 1.0 } else { -1.0 };
-        if scale != 0.0 {
-            out.segments.push([at, at + z_mark * (scale * sign)]);
+        let z_at = |v: f64| {
+            Point3::new(
+                z_column.0,
+                z_column.1,
+                map.apply(Point3::new(map.lo.x, map.lo.y, v)).z,
+            )
+        };
+        let z_mark_at = |at: Point3, minor: bool, out: &mut Axes| {
+            let look = geometry.looks[2];
+            let scale = if minor { look.scale.1 } else { look.scale.0 };
+            let sign = if look.inward { 1.0 } else { -1.0 };
+            if scale != 0.0 {
+                out.segments.push([at, at + z_mark * (scale * sign)]);
+            }
+        };
+        for (v, text) in tics(2, map.lo.z, map.hi.z).into_iter().filter(|_| z_seen) {
+            let at = z_at(v);
+            z_mark_at(at, false, out);
+            out.labels.push(TicLabel {
+                at,
+                outward: -inward,
+                across: Vector3::ZERO,
+                text,
+            });
         }
-    };
-    for (v, text) in tics(2, map.lo.z, map.hi.z).into_iter().filter(|_| z_seen) {
-        let at = z_at(v);
-        z_mark_at(at, false, &mut out);
-        out.labels.push(TicLabel {
-            at,
-            outward: -inward,
-            across: Vector3::ZERO,
-            text,
-        });
+        for v in geometry.minor[2].iter().filter(|_| z_seen) {
+            z_mark_at(z_at(*v), true, out);
+        }
     }
-    for v in geometry.minor[2].iter().filter(|_| z_seen) {
-        z_mark_at(z_at(*v), true, &mut out);
-    }
-    out
 }
 
 /// A horizontal box-space vector (in the base plane) that projects onto the screen's +x,
