@@ -251,9 +251,34 @@ pub fn dxf_string(drawing: &Drawing, options: &DxfOptions) -> String {
         next_handle: 1,
         precision: options.precision,
     };
-    let (w, h) = (drawing.page.width, drawing.page.height);
+    let names = unique_layer_names(&drawing.layers);
+    body.pair(0, "SECTION");
+    body.pair(2, "CLASSES");
+    body.pair(0, "ENDSEC");
+    body.pair(0, "SECTION");
+    body.pair(2, "TABLES");
+    vport_table(&mut body, drawing.page.width, drawing.page.height);
+    let (layer_types, dashed) = line_types(&drawing.layers);
+    ltype_table(&mut body, &dashed);
+    layer_table(&mut body, drawing, &names, &layer_types);
+    fixed_tables(&mut body);
+    let spaces = block_record_table(&mut body);
+    body.pair(0, "ENDSEC");
+    blocks_section(&mut body, spaces);
+    entities_section(&mut body, drawing, &names, spaces.0);
+    objects_section(&mut body);
+    body.pair(0, "EOF");
+    // The header comes first but names the next free handle, known only now.
+    let mut head = header(drawing, body.next_handle, options.precision);
+    head.out.push_str(&body.out);
+    head.out
+}
+
+/// The DXF layer names: each layer's name made DXF-safe, with `_2`, `_3`, … added to tell
+/// apart names that differ only in case, and to keep off layer `0`.
+fn unique_layer_names(layers: &[Layer]) -> Vec<String> {
     let mut names: Vec<String> = Vec::new();
-    for layer in &drawing.layers {
+    for layer in layers {
         let base = layer_name(&layer.name);
         let mut name = base.clone();
         let mut k = 2;
@@ -263,95 +288,100 @@ pub fn dxf_string(drawing: &Drawing, options: &DxfOptions) -> String {
         }
         names.push(name);
     }
-    let (layer_types, dashed) = line_types(&drawing.layers);
-    // Handles of the fixed structure, allocated first.
-    let model_space_record;
-    body.pair(0, "SECTION");
-    body.pair(2, "CLASSES");
-    body.pair(0, "ENDSEC");
-    body.pair(0, "SECTION");
-    body.pair(2, "TABLES");
-    {
-        let t = body.table_start("VPORT", 1);
-        body.record("VPORT", t, "AcDbViewportTableRecord", "*ACTIVE");
-        body.point(10, 0.0, 0.0);
-        body.point(11, 1.0, 1.0);
-        body.point(12, w / 2.0, h / 2.0);
-        body.point(13, 0.0, 0.0);
-        body.point(14, 10.0, 10.0);
-        body.point(15, 10.0, 10.0);
-        body.num(16, 0.0);
-        body.num(26, 0.0);
-        body.num(36, 1.0);
-        body.num(17, 0.0);
-        body.num(27, 0.0);
-        body.num(37, 0.0);
-        body.num(40, h * 1.05);
-        body.num(41, w / h);
-        body.num(42, 50.0);
-        body.num(43, 0.0);
-        body.num(44, 0.0);
-        body.num(50, 0.0);
-        body.num(51, 0.0);
-        body.int(71, 0);
-        body.int(72, 100);
-        body.int(73, 1);
-        body.int(74, 3);
-        body.int(75, 0);
-        body.int(76, 0);
-        body.int(77, 0);
-        body.int(78, 0);
-        body.pair(0, "ENDTAB");
-    }
-    {
-        let t = body.table_start("LTYPE", 3 + dashed.len());
-        for name in ["ByBlock", "ByLayer", "Continuous"] {
-            body.record("LTYPE", t, "AcDbLinetypeTableRecord", name);
-            body.pair(
-                3,
-                if name == "Continuous" {
-                    "Solid line"
-                } else {
-                    ""
-                },
-            );
-            body.int(72, 65);
-            body.int(73, 0);
-            body.num(40, 0.0);
-        }
-        for lt in &dashed {
-            body.record("LTYPE", t, "AcDbLinetypeTableRecord", &lt.name);
-            body.pair(3, "Dashed __ __ __ __");
-            body.int(72, 65);
-            // An odd pattern repeats once more so that dashes and gaps alternate.
-            let pattern: Vec<f64> = if lt.pattern.len() % 2 == 1 {
-                lt.pattern.iter().chain(&lt.pattern).copied().collect()
+    names
+}
+
+/// The VPORT table: one active viewport showing the `w` × `h` page.
+fn vport_table(body: &mut DxfText, w: f64, h: f64) {
+    let t = body.table_start("VPORT", 1);
+    body.record("VPORT", t, "AcDbViewportTableRecord", "*ACTIVE");
+    body.point(10, 0.0, 0.0);
+    body.point(11, 1.0, 1.0);
+    body.point(12, w / 2.0, h / 2.0);
+    body.point(13, 0.0, 0.0);
+    body.point(14, 10.0, 10.0);
+    body.point(15, 10.0, 10.0);
+    body.num(16, 0.0);
+    body.num(26, 0.0);
+    body.num(36, 1.0);
+    body.num(17, 0.0);
+    body.num(27, 0.0);
+    body.num(37, 0.0);
+    body.num(40, h * 1.05);
+    body.num(41, w / h);
+    body.num(42, 50.0);
+    body.num(43, 0.0);
+    body.num(44, 0.0);
+    body.num(50, 0.0);
+    body.num(51, 0.0);
+    body.int(71, 0);
+    body.int(72, 100);
+    body.int(73, 1);
+    body.int(74, 3);
+    body.int(75, 0);
+    body.int(76, 0);
+    body.int(77, 0);
+    body.int(78, 0);
+    body.pair(0, "ENDTAB");
+}
+
+/// The LTYPE table: the three standard line types and the layers' dashes.
+fn ltype_table(body: &mut DxfText, dashed: &[LineType]) {
+    let t = body.table_start("LTYPE", 3 + dashed.len());
+    for name in ["ByBlock", "ByLayer", "Continuous"] {
+        body.record("LTYPE", t, "AcDbLinetypeTableRecord", name);
+        body.pair(
+            3,
+            if name == "Continuous" {
+                "Solid line"
             } else {
-                lt.pattern.clone()
-            };
-            body.int(73, pattern.len() as i64);
-            body.num(40, pattern.iter().sum());
-            for (i, d) in pattern.iter().enumerate() {
-                body.num(49, if i % 2 == 0 { *d } else { -*d });
-                body.int(74, 0);
-            }
-        }
-        body.pair(0, "ENDTAB");
+                ""
+            },
+        );
+        body.int(72, 65);
+        body.int(73, 0);
+        body.num(40, 0.0);
     }
-    {
-        let t = body.table_start("LAYER", 1 + drawing.layers.len());
-        body.record("LAYER", t, "AcDbLayerTableRecord", "0");
-        body.int(62, 7);
-        body.pair(6, "Continuous");
-        body.int(370, -3);
-        for (i, layer) in drawing.layers.iter().enumerate() {
-            body.record("LAYER", t, "AcDbLayerTableRecord", &names[i]);
-            body.int(62, color_index(layer.pen.color) as i64);
-            body.pair(6, &layer_types[i]);
-            body.int(370, lineweight(layer.pen.width) as i64);
+    for lt in dashed {
+        body.record("LTYPE", t, "AcDbLinetypeTableRecord", &lt.name);
+        body.pair(3, "Dashed __ __ __ __");
+        body.int(72, 65);
+        // An odd pattern repeats once more so that dashes and gaps alternate.
+        let pattern: Vec<f64> = if lt.pattern.len() % 2 == 1 {
+            lt.pattern.iter().chain(&lt.pattern).copied().collect()
+        } else {
+            lt.pattern.clone()
+        };
+        body.int(73, pattern.len() as i64);
+        body.num(40, pattern.iter().sum());
+        for (i, d) in pattern.iter().enumerate() {
+            body.num(49, if i % 2 == 0 { *d } else { -*d });
+            body.int(74, 0);
         }
-        body.pair(0, "ENDTAB");
     }
+    body.pair(0, "ENDTAB");
+}
+
+/// The LAYER table: layer `0`, then each layer (by its DXF name) with its colour, line type
+/// and line weight.
+fn layer_table(body: &mut DxfText, drawing: &Drawing, names: &[String], layer_types: &[String]) {
+    let t = body.table_start("LAYER", 1 + drawing.layers.len());
+    body.record("LAYER", t, "AcDbLayerTableRecord", "0");
+    body.int(62, 7);
+    body.pair(6, "Continuous");
+    body.int(370, -3);
+    for (i, layer) in drawing.layers.iter().enumerate() {
+        body.record("LAYER", t, "AcDbLayerTableRecord", &names[i]);
+        body.int(62, color_index(layer.pen.color) as i64);
+        body.pair(6, &layer_types[i]);
+        body.int(370, lineweight(layer.pen.width) as i64);
+    }
+    body.pair(0, "ENDTAB");
+}
+
+/// The tables whose content does not depend on the drawing: STYLE, VIEW, UCS, APPID and
+/// DIMSTYLE.
+fn fixed_tables(body: &mut DxfText) {
     {
         let t = body.table_start("STYLE", 1);
         body.record("STYLE", t, "AcDbTextStyleTableRecord", "Standard");
@@ -379,14 +409,19 @@ pub fn dxf_string(drawing: &Drawing, options: &DxfOptions) -> String {
         body.record("DIMSTYLE", t, "AcDbDimStyleTableRecord", "Standard");
         body.pair(0, "ENDTAB");
     }
-    let paper_space_record;
-    {
-        let t = body.table_start("BLOCK_RECORD", 2);
-        model_space_record = body.record("BLOCK_RECORD", t, "AcDbBlockTableRecord", "*Model_Space");
-        paper_space_record = body.record("BLOCK_RECORD", t, "AcDbBlockTableRecord", "*Paper_Space");
-        body.pair(0, "ENDTAB");
-    }
-    body.pair(0, "ENDSEC");
+}
+
+/// The BLOCK_RECORD table; returns the handles of the model space and paper space records.
+fn block_record_table(body: &mut DxfText) -> (u32, u32) {
+    let t = body.table_start("BLOCK_RECORD", 2);
+    let model_space_record = body.record("BLOCK_RECORD", t, "AcDbBlockTableRecord", "*Model_Space");
+    let paper_space_record = body.record("BLOCK_RECORD", t, "AcDbBlockTableRecord", "*Paper_Space");
+    body.pair(0, "ENDTAB");
+    (model_space_record, paper_space_record)
+}
+
+/// The BLOCKS section: the empty model space and paper space blocks.
+fn blocks_section(body: &mut DxfText, (model_space_record, paper_space_record): (u32, u32)) {
     body.pair(0, "SECTION");
     body.pair(2, "BLOCKS");
     for (record, name, paper) in [
@@ -405,9 +440,19 @@ pub fn dxf_string(drawing: &Drawing, options: &DxfOptions) -> String {
         body.pair(100, "AcDbBlockEnd");
     }
     body.pair(0, "ENDSEC");
+}
+
+/// The ENTITIES section: per layer, its fills as solid hatches (with their outline when
+/// stroked), then its paths as lightweight polylines, all in model space.
+fn entities_section(
+    body: &mut DxfText,
+    drawing: &Drawing,
+    names: &[String],
+    model_space_record: u32,
+) {
     body.pair(0, "SECTION");
     body.pair(2, "ENTITIES");
-    for (layer, name) in drawing.layers.iter().zip(&names) {
+    for (layer, name) in drawing.layers.iter().zip(names) {
         for fill in layer.fills.iter().filter(|f| f.points.len() >= 3) {
             body.pair(0, "HATCH");
             body.new_handle(5);
@@ -437,20 +482,18 @@ pub fn dxf_string(drawing: &Drawing, options: &DxfOptions) -> String {
             body.int(76, 1);
             body.int(98, 0);
             if fill.outline {
-                polyline(&mut body, model_space_record, name, &fill.points, true);
+                polyline(body, model_space_record, name, &fill.points, true);
             }
         }
         for line in layer.polylines.iter().filter(|l| !l.points.is_empty()) {
-            polyline(
-                &mut body,
-                model_space_record,
-                name,
-                &line.points,
-                line.closed,
-            );
+            polyline(body, model_space_record, name, &line.points, line.closed);
         }
     }
     body.pair(0, "ENDSEC");
+}
+
+/// The OBJECTS section: the root dictionary and its ACAD_GROUP dictionary.
+fn objects_section(body: &mut DxfText) {
     body.pair(0, "SECTION");
     body.pair(2, "OBJECTS");
     body.pair(0, "DICTIONARY");
@@ -467,12 +510,17 @@ pub fn dxf_string(drawing: &Drawing, options: &DxfOptions) -> String {
     body.pair(100, "AcDbDictionary");
     body.int(281, 1);
     body.pair(0, "ENDSEC");
-    body.pair(0, "EOF");
+}
 
+/// The HEADER section (after the `999` comment): version, code page, `$HANDSEED`
+/// `next_handle`, millimetre units, line weights shown, the extents of the ink and the limits
+/// of the page.
+fn header(drawing: &Drawing, next_handle: u32, precision: u32) -> DxfText {
+    let (w, h) = (drawing.page.width, drawing.page.height);
     let mut head = DxfText {
         out: String::new(),
-        next_handle: body.next_handle,
-        precision: options.precision,
+        next_handle,
+        precision,
     };
     let (lo, hi) = drawing
         .bounds()
@@ -485,7 +533,7 @@ pub fn dxf_string(drawing: &Drawing, options: &DxfOptions) -> String {
     head.pair(9, "$DWGCODEPAGE");
     head.pair(3, "ANSI_1252");
     head.pair(9, "$HANDSEED");
-    head.pair(5, &format!("{:X}", body.next_handle));
+    head.pair(5, &format!("{:X}", next_handle));
     head.pair(9, "$INSUNITS");
     head.int(70, 4);
     head.pair(9, "$MEASUREMENT");
@@ -505,8 +553,7 @@ pub fn dxf_string(drawing: &Drawing, options: &DxfOptions) -> String {
     head.pair(9, "$LIMMAX");
     head.point(10, w, h);
     head.pair(0, "ENDSEC");
-    head.out.push_str(&body.out);
-    head.out
+    head
 }
 
 fn polyline(
