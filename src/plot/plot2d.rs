@@ -1,17 +1,21 @@
 //! [`Plot2d`]: the builder of a 2D plot, and [`PlotDrawing`], what it builds.
 
+mod series;
+
+use series::SeriesOut;
+
 use super::axis::{tick_count, Axis};
-use super::frame::{margins, Frame, FrameStyle, KeyPlace, Labels};
+use super::frame::{margins, Frame, FrameStyle, KeyEntry, KeyPlace, Labels};
 use super::gnuplot_tics::AxisTics;
 use super::grid::Grid;
 use super::key_outside::{self, KeyOutside};
 use super::marks::{arrow_head, error_bar_caps, mark, CurveStyle};
-use super::pens::{linetype_color, PenBook};
+use super::pens::PenBook;
 use super::sampler::Sampler;
 use crate::drawing::{Color, Drawing, PageSetup, Pen, Polyline};
 use crate::error::{Error, Result};
 use crate::expr::Context;
-use crate::geom::clip::{clip_polyline, Rect};
+use crate::geom::clip::Rect;
 use crate::geom::Point2;
 
 /// gnuplot's default `xrange` for function plots.
@@ -723,11 +727,6 @@ impl Plot2d {
         let frame = self.layout(&labels)?;
         let mut drawing = Drawing::for_page(&self.page);
         let deco = frame.decorate(&self.style, &labels, self.zero_axes, self.border)?;
-        let thin = |width: f64| Pen {
-            number: 1,
-            color: Color::BLACK,
-            width,
-        };
         let mut grid = self.grid.layer();
         grid.polylines
             .extend(frame.grid_lines(&self.grid).into_iter().map(Polyline::open));
@@ -742,14 +741,48 @@ impl Plot2d {
         axes.polylines
             .extend(deco.axes.into_iter().map(Polyline::open));
         let mut text = deco.text;
-        // A curve with an empty title has no key entry (gnuplot's `notitle`).
+        let key = self.key_entries(&frame, &mut drawing, &mut text)?;
+        let mut pens = PenBook::default();
+        let mut key_slot = 0;
+        for (i, s) in self.series.iter().enumerate() {
+            // A curve with an empty title has no key entry (gnuplot's `notitle`).
+            let entry = if s.title.is_empty() {
+                None
+            } else {
+                key_slot += 1;
+                key.get(key_slot - 1)
+            };
+            let mut out = SeriesOut {
+                drawing: &mut drawing,
+                text: &mut text,
+                pens: &mut pens,
+            };
+            self.draw_series(i, s, &frame, entry, &mut out)?;
+        }
+        if self.grid.front {
+            drawing.layers.push(grid);
+        }
+        let layer = drawing.layer_mut("text", thin(0.25));
+        layer.polylines.extend(text.into_iter().map(Polyline::open));
+        drawing.layers.retain(|l| !l.is_empty());
+        Ok(PlotDrawing { drawing, frame })
+    }
+
+    /// The key's entries (label strokes and sample line of each titled curve, in order): laid
+    /// out outside the frame, as gnuplot's `set key` layout says, or at the key place. Its box
+    /// and gnuplot key lines go on the frame layer, a gnuplot key title into `text`.
+    fn key_entries(
+        &self,
+        frame: &Frame,
+        drawing: &mut Drawing,
+        text: &mut Vec<Vec<Point2>>,
+    ) -> Result<Vec<KeyEntry>> {
         let titles: Vec<&str> = self
             .series
             .iter()
             .map(|s| s.title.as_str())
             .filter(|t| !t.is_empty())
             .collect();
-        let mut key_slot = 0;
         let (key, key_box) = if let (true, Some(place)) = (self.key, self.key_outside) {
             let (w, _) = self.page.dimensions();
             let m = self.page.margin;
@@ -766,7 +799,7 @@ impl Plot2d {
         } else if let (true, Some(layout)) = (self.key, &self.key_layout) {
             let page = self.page.dimensions();
             let (entries, lines, title) =
-                super::gnuplot_key::key_2d(&self.style, &frame, &titles, layout, page)?;
+                super::gnuplot_key::key_2d(&self.style, frame, &titles, layout, page)?;
             text.extend(title);
             let mut lines = lines.into_iter();
             let outline = lines.next();
@@ -786,143 +819,7 @@ impl Plot2d {
                 .polylines
                 .push(Polyline::open(b));
         }
-        let to_page = |d: Point2| frame.to_page(d);
-        let mut pens = PenBook::default();
-        for (i, s) in self.series.iter().enumerate() {
-            let (t0, t1) = self.parameter_range(s);
-            let runs = match &s.curve {
-                Curve::Data(runs) => runs
-                    .iter()
-                    .flat_map(|r| {
-                        // A point a log axis cannot show breaks the run, as gnuplot's
-                        // undefined points do.
-                        r.split(|p| !self.on_axes(*p).is_finite())
-                            .filter(|piece| !piece.is_empty())
-                            .map(|piece| piece.iter().map(|&p| to_page(p)).collect())
-                    })
-                    .collect(),
-                Curve::Labels(labels) => {
-                    let font = crate::text::StrokeFont::roman_simplex();
-                    for (at, label) in labels {
-                        let at = to_page(*at);
-                        if frame.rect.contains(at) {
-                            let anchor = crate::text::Anchor::CENTRE;
-                            let size = self.style.font_size;
-                            text.extend(font.layout(label, size, at, anchor, 0.0)?);
-                        }
-                    }
-                    Vec::new()
-                }
-                _ if s.style == CurveStyle::Lines => {
-                    self.sampler
-                        .trace(&|t| self.at(s, t), t0, t1, &to_page, &frame.rect)?
-                }
-                _ => self.grid_runs(s, t0, t1, &to_page)?,
-            };
-            let color = s.color.unwrap_or_else(|| linetype_color(i + 1));
-            let pen = pens.pen(color, 0.35 * s.width);
-            let kind = s.point_type.unwrap_or(i + 1);
-            let name = format!("curve {}: {}", i + 1, s.title);
-            let layer = drawing.layer_mut(&name, pen.clone());
-            layer.dash.clone_from(&s.dash);
-            let mark_size = if s.style == CurveStyle::Dots {
-                0.3
-            } else {
-                self.mark_size.unwrap_or(0.45 * self.style.font_size) * s.point_size
-            };
-            // Marks are drawn solid: on the curve's layer, or on one of their own beside a
-            // dashed curve's.
-            let mut marks: Vec<Polyline> = Vec::new();
-            for run in &runs {
-                if s.style.has_lines() {
-                    let pieces = clip_polyline(run, &frame.rect);
-                    layer
-                        .polylines
-                        .extend(pieces.into_iter().map(Polyline::open));
-                }
-                if s.style.has_marks() {
-                    for &p in run.iter().filter(|p| frame.rect.contains(**p)) {
-                        marks.extend(mark(kind, p, mark_size).into_iter().map(Polyline::open));
-                    }
-                }
-                if let CurveStyle::ErrorBars { .. } = s.style {
-                    self.draw_error_bar(run, kind, mark_size, &frame.rect, &mut layer.polylines);
-                }
-                if let (CurveStyle::Vectors, [tail, tip]) = (s.style, run.as_slice()) {
-                    self.draw_arrow(*tail, *tip, &frame.rect, &mut layer.polylines);
-                }
-                if s.style == CurveStyle::Impulses {
-                    let base = frame.to_page(Point2::new(0.0, 0.0)).y;
-                    for &p in run {
-                        let foot = Point2::new(p.x, base);
-                        if let Some((a, b)) = crate::geom::clip::clip_segment(foot, p, &frame.rect)
-                        {
-                            layer.polylines.push(Polyline::open(vec![a, b]));
-                        }
-                    }
-                }
-            }
-            let entry = if s.title.is_empty() {
-                None
-            } else {
-                key_slot += 1;
-                key.get(key_slot - 1)
-            };
-            let entry = entry.filter(|(label, _)| {
-                // A labels plot's key entry is its title alone.
-                let labels = matches!(s.curve, Curve::Labels(_));
-                if labels {
-                    text.extend(label.iter().cloned());
-                }
-                !labels
-            });
-            if let Some((label, line)) = entry {
-                if s.style.has_lines() || s.style == CurveStyle::Impulses {
-                    layer.polylines.push(Polyline::open(line.clone()));
-                }
-                let (left, right) = (line[0], line[line.len() - 1]);
-                if let CurveStyle::ErrorBars { .. } = s.style {
-                    // gnuplot's sample: a line with a tic across each end, and the mark.
-                    let tic = Point2::new(0.0, 0.5 * self.style.tic_length);
-                    layer.polylines.extend(
-                        [left, right]
-                            .map(|p| Polyline::open(vec![p - tic, p + tic]))
-                            .into_iter()
-                            .chain(std::iter::once(Polyline::open(line.clone()))),
-                    );
-                    let mid = (left + right) * 0.5;
-                    layer
-                        .polylines
-                        .extend(mark(kind, mid, mark_size).into_iter().map(Polyline::open));
-                }
-                if s.style == CurveStyle::Vectors {
-                    layer.polylines.push(Polyline::open(line.clone()));
-                    layer
-                        .polylines
-                        .extend(arrow_head(left, right, self.style.tic_length).map(Polyline::open));
-                }
-                if s.style.has_marks() {
-                    let mid = (line[0] + line[line.len() - 1]) * 0.5;
-                    marks.extend(mark(kind, mid, mark_size).into_iter().map(Polyline::open));
-                }
-                text.extend(label.iter().cloned());
-            }
-            if s.dash.is_empty() {
-                layer.polylines.extend(marks);
-            } else if !marks.is_empty() {
-                drawing
-                    .layer_mut(&format!("{name} points"), pen)
-                    .polylines
-                    .extend(marks);
-            }
-        }
-        if self.grid.front {
-            drawing.layers.push(grid);
-        }
-        let layer = drawing.layer_mut("text", thin(0.25));
-        layer.polylines.extend(text.into_iter().map(Polyline::open));
-        drawing.layers.retain(|l| !l.is_empty());
-        Ok(PlotDrawing { drawing, frame })
+        Ok(key)
     }
 
     /// One error bar (`run`: the point, the low and the high end, on the page): the bar and
@@ -989,5 +886,14 @@ impl Plot2d {
         }
         runs.retain(|r| !r.is_empty());
         Ok(runs)
+    }
+}
+
+/// A black pen `width` mm wide, pen 1: the frame's, axes' and text's.
+fn thin(width: f64) -> Pen {
+    Pen {
+        number: 1,
+        color: Color::BLACK,
+        width,
     }
 }
