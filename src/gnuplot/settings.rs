@@ -3,6 +3,8 @@
 //! Options that only change decoration trazo does not draw yet (`set style`, margins, …) are accepted with a note on standard error, never silently; an option
 //! gnuplot does not have is an error at its word.
 
+mod set_options;
+
 use super::session::Session;
 use super::words::Cursor;
 use crate::error::Result;
@@ -329,6 +331,10 @@ const NOT_DRAWN: &[&str] = &[
 
 impl Session {
     /// `set OPTION …`.
+    ///
+    /// `set noOPTION` is `unset OPTION`; the tics, axes and format options have their own
+    /// parsers; the rest go in groups — the 2D page's, the 3D page's, then (after `set
+    /// terminal`) output and annotation options — and an option not drawn yet gets a note.
     pub(super) fn set(&mut self, c: &mut Cursor<'_>) -> Result<()> {
         let Some(word) = c.ident().map(str::to_string) else {
             return Err(c.error("expected an option after `set`").into());
@@ -336,21 +342,7 @@ impl Session {
         // gnuplot 4's `set noOPTION` is `unset OPTION`.
         if let Some(rest) = word.strip_prefix("no") {
             if !rest.is_empty() && !matches!(word.as_str(), "nonlinear") {
-                let mut as_unset = Cursor {
-                    script: c.script,
-                    words: c.words.clone(),
-                    pos: c.pos,
-                    start: c.start,
-                    end: c.end,
-                };
-                if let Some(w) = as_unset.words.get_mut(c.pos) {
-                    w.start += 2;
-                    w.kind = super::words::Kind::Ident(rest.to_string());
-                }
-                if unset_knows(rest) {
-                    return self.unset(&mut as_unset);
-                }
-                return Err(c.error(format!("unknown option `{word}`")).into());
+                return self.set_no_option(c, &word, rest);
             }
         }
         c.pos += 1;
@@ -363,263 +355,13 @@ impl Session {
         if super::words::abbreviates(&word, "form$at") {
             return self.set_format(c);
         }
-        let s = &mut self.settings;
-        let is = |spec: &str| super::words::abbreviates(&word, spec);
-        if is("sa$mples") {
-            let (a, b) = self.count_pair(c, "sampling rate")?;
-            self.settings.samples = (a, b);
-        } else if is("isosa$mples") {
-            let (a, b) = self.count_pair(c, "iso sampling rate")?;
-            self.settings.isosamples = (a, b);
-        } else if let Some(axis) = range_name(&word) {
-            let r = self.range(c)?;
-            while c.eat("rev$erse")
-                || c.eat("norev$erse")
-                || c.eat("wr$iteback")
-                || c.eat("nowr$iteback")
-                || c.eat("ext$end")
-                || c.eat("noext$end")
-            {}
-            let target = self.axis_range(axis);
-            *target = target.overlay(&r);
-        } else if is("tit$le") || is("xl$abel") || is("yl$abel") || is("zl$abel") {
-            let text = if c.at_end() {
-                None
-            } else {
-                Some(self.string_arg(c, "a title in quotes")?)
-            };
-            // `offset x[,y]` (in characters) moves the axis labels of 3D pages; the other
-            // placement and font options are ignored: the stroke font has one face and size.
-            let mut offset = (0.0, 0.0);
-            while !c.at_end() {
-                if c.eat("off$set") {
-                    while c.eat("ch$aracter") || c.eat("fi$rst") || c.eat("gr$aph") {}
-                    offset.0 = self.number(c, false)?;
-                    if c.eat_op(",") {
-                        while c.eat("ch$aracter") || c.eat("fi$rst") || c.eat("gr$aph") {}
-                        offset.1 = self.number(c, false)?;
-                    }
-                } else {
-                    c.pos += 1;
-                }
+        if !(self.set_plot_option(&word, c)? || self.set_3d_option(&word, c)?) {
+            if super::words::abbreviates(&word, "t$erminal") {
+                return self.terminal(c);
             }
-            let axis = ["xl$abel", "yl$abel", "zl$abel"].iter().position(|a| is(a));
-            if let Some(k) = axis {
-                self.settings.axis_label_offsets[k] = offset;
+            if !self.set_output_option(&word, c)? {
+                return self.set_other_option(&word, c);
             }
-            let s = &mut self.settings;
-            let slot = if is("tit$le") {
-                &mut s.title
-            } else if is("xl$abel") {
-                &mut s.xlabel
-            } else if is("yl$abel") {
-                &mut s.ylabel
-            } else {
-                &mut s.zlabel
-            };
-            *slot = text.filter(|t| !t.is_empty());
-        } else if is("errorb$ars") || is("bar$s") {
-            self.set_errorbars(c)?;
-        } else if is("k$ey") {
-            self.set_key(c)?;
-        } else if is("zeroa$xis") || is("xzeroa$xis") || is("yzeroa$xis") {
-            s.zero_axes = true;
-            c.rest();
-        } else if is("si$ze") {
-            let mut equal = false;
-            while !c.at_end() {
-                if c.eat("rat$io") {
-                    let v = self.number(c, false)?;
-                    equal = v == -1.0;
-                    if !equal {
-                        self.note("set size ratio: only -1 (equal units) is applied");
-                    }
-                } else if c.eat("noratio") || c.eat("nosquare") {
-                    equal = false;
-                } else if c.eat("sq$uare") {
-                    self.note("set size square: the frame keeps the page's shape");
-                } else {
-                    c.rest();
-                    self.note("set size: scale factors are not applied");
-                }
-            }
-            self.settings.equal_axes = equal;
-        } else if is("par$ametric") {
-            s.parametric = true;
-            s.dummy = ["t".into(), "y".into()];
-        } else if is("pol$ar") {
-            s.polar = true;
-            s.dummy = ["t".into(), "y".into()];
-        } else if is("bor$der") {
-            let mut border = 31;
-            if !c.at_end() && c.ident().is_none() {
-                let at = c.offset();
-                let v = self.number(c, false)?;
-                if !((0.0..4096.0).contains(&v) && v.fract() == 0.0) {
-                    return Err(c.error_at(at, "expected a border code 0 to 4095").into());
-                }
-                border = v as u32;
-            }
-            if !c.at_end() {
-                c.rest();
-                self.note("set border: line and layer options are not applied");
-            }
-            self.settings.border = border;
-        } else if is("hid$den3d") {
-            s.hidden3d = true;
-            let (_, rest) = c.rest();
-            for word in rest.split_whitespace() {
-                match word {
-                    "bentover" => s.bentover = true,
-                    "nobentover" => s.bentover = false,
-                    _ => {}
-                }
-            }
-        } else if is("su$rface") {
-            s.surface = true;
-            c.rest();
-        } else if is("cont$ours") {
-            let place = if c.at_end() || c.eat("ba$se") {
-                ContourPlace::Base
-            } else if c.eat("s$urface") {
-                ContourPlace::Surface
-            } else if c.eat("bo$th") {
-                ContourPlace::Both
-            } else {
-                return Err(c.error("expected base, surface or both").into());
-            };
-            self.settings.contour = Some(place);
-        } else if is("cntrp$aram") {
-            self.cntrparam(c)?;
-        } else if is("vi$ew") {
-            self.view(c)?;
-        } else if is("ticsl$evel") {
-            let v = self.ticslevel(c)?;
-            self.settings.ticslevel = v;
-            self.settings.axes.xyplane_at = None;
-        } else if is("xyp$lane") {
-            // `at z` (a z value), or `[relative] t` (gnuplot's ticslevel).
-            if c.eat("at") {
-                let at = c.offset();
-                let z = self.number(c, false)?;
-                if !z.is_finite() {
-                    return Err(c.error_at(at, "expected a finite z").into());
-                }
-                self.settings.axes.xyplane_at = Some(z);
-            } else {
-                c.eat("r$elative");
-                let v = self.ticslevel(c)?;
-                self.settings.ticslevel = v;
-                self.settings.axes.xyplane_at = None;
-            }
-        } else if is("du$mmy") {
-            let mut names = self.settings.dummy.clone();
-            for slot in names.iter_mut() {
-                if let Some(n) = c.ident() {
-                    *slot = n.to_string();
-                    c.pos += 1;
-                }
-                if !c.eat_op(",") {
-                    break;
-                }
-            }
-            self.settings.dummy = names;
-        } else if is("z$ero") {
-            let v = self.number(c, false)?;
-            self.settings.zero = v.abs();
-        } else if is("t$erminal") {
-            self.terminal(c)?;
-            return Ok(());
-        } else if is("o$utput") {
-            let file = if c.at_end() {
-                None
-            } else {
-                Some(self.string_arg(c, "a file name in quotes")?)
-            };
-            c.expect_end()?;
-            let notes = self.sink.set_output(file)?;
-            for n in notes {
-                self.note(&n);
-            }
-        } else if is("tab$le") {
-            let file = if c.at_end() {
-                None
-            } else {
-                Some(self.string_arg(c, "a file name in quotes")?)
-            };
-            c.rest();
-            if let Some(path) = &file {
-                // gnuplot starts the file at `set table`; each plot then adds to it.
-                std::fs::write(path, "").map_err(|e| crate::Error::io(path, e))?;
-            }
-            self.settings.table = Some(file);
-        } else if is("pr$int") {
-            let file = if c.at_end() {
-                None
-            } else {
-                Some(self.string_arg(c, "a file name in quotes")?)
-            };
-            c.rest();
-            self.print_to = file.map(Into::into);
-        } else if is("lab$el") {
-            self.set_label(c)?;
-        } else if is("ar$row") {
-            self.set_arrow(c)?;
-        } else if is("auto$scale") {
-            // `set autoscale [axes]`: the named ranges (all when none) go back to automatic.
-            let axes: Vec<char> = if c.at_end() {
-                vec!['x', 'y', 'z']
-            } else {
-                let w = c.ident().unwrap_or_default().to_string();
-                c.rest();
-                w.chars().filter(|a| matches!(a, 'x' | 'y' | 'z')).collect()
-            };
-            for a in axes {
-                *self.axis_range(a) = Range::default();
-            }
-        } else if is("multi$plot") {
-            let at = c.words[c.pos - 1].start;
-            let mut layout = None;
-            while !c.at_end() {
-                if c.eat("lay$out") {
-                    let r = self.number(c, false)?;
-                    c.expect_op(",")?;
-                    let k = self.number(c, false)?;
-                    if !(r >= 1.0 && k >= 1.0 && r * k <= 10_000.0) {
-                        return Err(c
-                            .error_at(at, "layout needs rows and columns from 1")
-                            .into());
-                    }
-                    layout = Some((r as usize, k as usize));
-                } else if c.eat("tit$le") {
-                    self.string_value(c);
-                } else {
-                    // Placement options (scale, offset, margins, spacing, order).
-                    c.pos += 1;
-                }
-            }
-            self.sink
-                .begin_multiplot(layout)
-                .map_err(|m| crate::Error::from(c.error_at(at, m)))?;
-        } else if is("st$yle") && c.eat("l$ine") {
-            self.set_style_line(c)?;
-        } else if is("st$yle") && (c.is("f$unction") || c.is("d$ata")) {
-            let data = c.is("d$ata");
-            c.pos += 1;
-            let style = self.style_word(c)?;
-            if data {
-                self.settings.data_style = style;
-            } else {
-                self.settings.function_style = style;
-            }
-        } else if NOT_DRAWN.iter().any(|spec| is(spec)) {
-            c.rest();
-            self.note(&format!("set {word}: not drawn by trazo yet; ignored"));
-            return Ok(());
-        } else {
-            return Err(c
-                .error_at(c.words[c.pos - 1].start, format!("unknown option `{word}`"))
-                .into());
         }
         c.expect_end()?;
         Ok(())
