@@ -2,24 +2,24 @@
 //! files, datablocks with `using`, `index`, `every`, `title`, `with`), then drawn with
 //! [`Plot2d`] or [`splot`], or printed as a table.
 
-use super::data::{read_columns, Column, DataFile, Every};
+mod plot_items;
+mod splot_items;
+
+use plot_items::{ItemPoints, PlotCommand};
+use splot_items::{SplotCommand, SplotScene};
+
+use super::data::{Column, DataFile, Every};
 use super::line_props::LineProps;
 use super::script::Script;
 use super::session::Session;
 use super::settings::{Range, Style};
-use super::shapes::{
-    approximated, columns_to_params, default_columns, error_bars, grid_from_blocks, matrix_grid,
-    runs_2d, shaped, smoothed, split_runs, surface_table, vectors, Smooth,
-};
+use super::shapes::{columns_to_params, Smooth};
 use super::words::{Cursor, Kind};
 use crate::error::{Error, Result};
 use crate::expr::{sample, table, Compiled};
-use crate::geom::{Point2, Point3};
-use crate::plot::{linetype_color, CurveStyle, Plot2d, Sampler, DEFAULT_X_RANGE};
-use crate::surface::{
-    splot, ContourOptions, GnuplotFrame, GnuplotView, IsoLines, SplotOptions, SurfaceGrid,
-    SurfacePlot,
-};
+use crate::geom::Point2;
+use crate::plot::DEFAULT_X_RANGE;
+use crate::surface::splot;
 use std::rc::Rc;
 
 /// What an item draws.
@@ -466,6 +466,9 @@ impl Session {
         }
     }
 
+    /// `plot`: reads the data items (their extent gives the x range when it is autoscaled),
+    /// then writes a table, or sets up a [`Plot2d`] page from the settings, adds each item as
+    /// its series and draws the page with its annotations.
     pub(super) fn draw_plot(
         &mut self,
         c: &Cursor<'_>,
@@ -480,115 +483,8 @@ impl Session {
         let yr = Self::effective(ranges, y_axis, &s.yrange);
         let tr = Self::effective(ranges, t_axis, &s.trange);
         // Data first: its x extent is the sampling range of functions when x is autoscaled.
-        let mut data: Vec<Option<Vec<Vec<Point2>>>> = Vec::new();
-        let mut data_x: Option<(f64, f64)> = None;
-        // Error bars and vectors of the items that have them: a run a point, drawn in the
-        // style given.
-        let mut bars: Vec<Option<(Vec<Vec<Point2>>, CurveStyle)>> = Vec::new();
-        // `with labels`: the points and their texts.
-        let mut labels: Vec<Option<Vec<(Point2, String)>>> = Vec::new();
-        for item in &items {
-            let bar_style = matches!(item.style, Some(Style::YErrorBars | Style::XErrorBars));
-            let vector_style = item.style == Some(Style::Vectors);
-            if item.style == Some(Style::Labels) {
-                let (points, texts) = self.label_points(c, item, 2)?;
-                for p in &points {
-                    data_x = Some(match data_x {
-                        None => (p.x, p.x),
-                        Some((a, b)) => (a.min(p.x), b.max(p.x)),
-                    });
-                }
-                labels.push(Some(
-                    points.iter().map(|p| p.truncate()).zip(texts).collect(),
-                ));
-                data.push(Some(Vec::new()));
-                bars.push(None);
-                continue;
-            }
-            labels.push(None);
-            match &item.source {
-                Source::Data {
-                    file,
-                    using,
-                    index,
-                    every,
-                    ..
-                } => {
-                    // acsplines reads its weights from a third column when the file has one.
-                    let weighted = item.smooth == Some(Smooth::ACSplines)
-                        && first_row_width(file).is_some_and(|n| n >= 3);
-                    let wanted = if vector_style {
-                        4
-                    } else if bar_style || weighted {
-                        3
-                    } else {
-                        2
-                    };
-                    let mut cols = using
-                        .clone()
-                        .unwrap_or_else(|| default_columns(file, wanted));
-                    if cols.len() == 1 {
-                        cols.insert(0, Column::Field(0));
-                    }
-                    if cols.len() < 2 {
-                        return Err(c
-                            .error_at(
-                                item.at,
-                                "plot needs two columns: using X:Y (or one: using Y)",
-                            )
-                            .into());
-                    }
-                    let blocks = read_columns(file, *index, every, &cols)
-                        .map_err(|e| c.placed(item.at, e))?;
-                    if bar_style {
-                        if cols.len() < 3 {
-                            return Err(c
-                                .error_at(item.at, "error bars need using X:Y:D or X:Y:LOW:HIGH")
-                                .into());
-                        }
-                        let vertical = item.style == Some(Style::YErrorBars);
-                        let style = CurveStyle::ErrorBars { vertical };
-                        bars.push(Some((error_bars(&blocks, vertical), style)));
-                    } else if vector_style {
-                        if cols.len() < 4 {
-                            return Err(c.error_at(item.at, "vectors need using X:Y:DX:DY").into());
-                        }
-                        bars.push(Some((vectors(&blocks), CurveStyle::Vectors)));
-                    } else {
-                        bars.push(None);
-                    }
-                    let runs = match item.smooth {
-                        Some(Smooth::ACSplines) => approximated(&blocks, self.settings.samples.0)
-                            .map_err(|e| {
-                            Error::from(c.error_at(item.at, format!("smooth acsplines: {e}")))
-                        })?,
-                        Some(kind) if kind != Smooth::None => {
-                            smoothed(kind, &runs_2d(&blocks), self.settings.samples.0)
-                                .map_err(|e| Error::from(c.error_at(item.at, e)))?
-                        }
-                        _ => runs_2d(&blocks),
-                    };
-                    let extent = bars.last().and_then(|b| b.as_ref()).map(|b| &b.0);
-                    for p in extent.unwrap_or(&runs).iter().flatten() {
-                        data_x = Some(match data_x {
-                            None => (p.x, p.x),
-                            Some((a, b)) => (a.min(p.x), b.max(p.x)),
-                        });
-                    }
-                    data.push(Some(runs));
-                }
-                Source::Functions(_) => {
-                    if bar_style || vector_style {
-                        return Err(c
-                            .error_at(item.at, "error bars and vectors are for data files")
-                            .into());
-                    }
-                    data.push(None);
-                    bars.push(None);
-                }
-            }
-        }
-        let x_range = match (xr.min, xr.max, data_x) {
+        let read = self.read_plot_data(c, &items)?;
+        let x_range = match (xr.min, xr.max, read.data_x) {
             (Some(a), Some(b), _) => (a, b),
             (a, b, Some((lo, hi))) => (a.unwrap_or(lo), b.unwrap_or(hi)),
             (a, b, None) => (
@@ -598,47 +494,9 @@ impl Session {
         };
         let t_range = tr.both().unwrap_or((-5.0, 5.0));
         if self.sink.is_table() || s.table.is_some() {
-            return self.plot_table(c, &items, &data, dummy, x_range, t_range);
+            return self.plot_table(c, &items, &read.data, dummy, x_range, t_range);
         }
-        let inside_only = crate::plot::KeyLayout {
-            left: false,
-            bottom: false,
-            boxed: false,
-            ..s.key_layout.clone()
-        };
-        if s.key && s.key_outside.is_some() && inside_only != crate::plot::KeyLayout::default() {
-            self.note("set key title/samplen/spacing/width/reverse/Left: applied to a key inside the frame; this one outside keeps trazo's layout");
-        }
-        let page = self.sink.page_setup();
-        let sampler = Sampler::default().with_samples(s.samples.0);
-        let sampler = self.layout.sampler(sampler);
-        let mut plot = Plot2d::new()
-            .with_page(page)
-            .with_sampler(sampler)
-            .with_key(s.key)
-            .with_key_place(s.key_place)
-            .with_key_outside(s.key_outside)
-            // gnuplot's key with gnuplot's tics (`trazo plot` keeps its own, as its tics).
-            .with_key_layout((!self.layout.nice_tics).then(|| s.key_layout()))
-            .with_error_bar_size(s.errorbar_size)
-            .with_border(s.border)
-            .with_tics(0, s.tics[0].clone())
-            .with_tics(1, s.tics[1].clone())
-            .with_gnuplot_tics(!self.layout.nice_tics)
-            .with_grid(s.axes.grid.clone())
-            .with_log(0, s.axes.log[0])
-            .with_log(1, s.axes.log[1])
-            .with_zero_axes(s.zero_axes)
-            .with_aspect(if s.equal_axes {
-                crate::plot::Aspect::Equal
-            } else {
-                crate::plot::Aspect::Fill
-            })
-            .with_t_range(t_range.0, t_range.1);
-        if !self.layout.nice_tics {
-            // gnuplot's mark size (`trazo plot` keeps its own, tied to its font).
-            plot = plot.with_mark_size(GNUPLOT_MARK_MM);
-        }
+        let mut plot = self.plot_page(&s, t_range);
         if !curve_param || xr.both().is_some() {
             plot = plot.with_x_range(x_range.0, x_range.1);
         }
@@ -647,109 +505,26 @@ impl Session {
         } else if yr.min.is_some() || yr.max.is_some() {
             self.note("a half-open y range is autoscaled at both ends");
         }
-        let rows = items.iter().zip(data).zip(bars).zip(labels).enumerate();
+        let command = PlotCommand {
+            c,
+            s: &s,
+            dummy,
+            x_range,
+            t_range,
+        };
+        let rows = items
+            .iter()
+            .zip(read.data)
+            .zip(read.bars)
+            .zip(read.labels)
+            .enumerate();
         for (number, (((item, points), bar), labelled)) in rows {
-            let dummy = item.dummy.as_ref().unwrap_or(dummy);
-            let title = match &item.title {
-                Some(t) => t.clone(),
-                None => default_title(item),
+            let read = ItemPoints {
+                points,
+                bar,
+                labelled,
             };
-            // The item's own colour and point type, on the series it adds.
-            let props = item.props;
-            let look = move |plot: Plot2d| {
-                let plot = match (props.color, props.linetype) {
-                    (None, None) => plot,
-                    _ => plot.with_curve_color(props.color_of(number + 1)),
-                };
-                let plot = match props.point_type {
-                    Some(kind) => plot.with_point_type(kind),
-                    None => plot,
-                };
-                plot.with_line_width(props.width_factor())
-                    .with_dash(props.dash_mm())
-                    .with_point_size(props.point_size.unwrap_or(1.0))
-            };
-            if let Some(labelled) = labelled {
-                plot = plot.with_labels(title, labelled);
-                continue;
-            }
-            if let Some((runs, style)) = bar {
-                plot = look(plot.with_data(title, runs).with_curve_style(style));
-                continue;
-            }
-            let default_style = if points.is_some() {
-                s.data_style
-            } else {
-                s.function_style
-            };
-            let style = item.style.unwrap_or(default_style);
-            let curve_style = match style {
-                Style::Curve(cs) => Some(cs),
-                Style::Labels | Style::Pm3d => {
-                    return Err(c
-                        .error_at(item.at, "this style is for splot only in trazo")
-                        .into())
-                }
-                Style::YErrorBars | Style::XErrorBars | Style::Vectors => {
-                    unreachable!("error-bar and vector items were drawn above")
-                }
-                _ => None,
-            };
-            if curve_style.is_none() {
-                // Shaped styles: the points (data, or functions at the sample grid) reshaped
-                // into lines.
-                let points = match points {
-                    Some(runs) => runs,
-                    None => {
-                        let Source::Functions(exprs) = &item.source else {
-                            unreachable!("items without points are functions")
-                        };
-                        let pts = self.function_points(c, exprs, dummy, x_range, t_range)?;
-                        split_runs(&pts)
-                    }
-                };
-                plot = look(
-                    plot.with_data(title, shaped(style, &points))
-                        .with_curve_style(crate::plot::CurveStyle::Lines),
-                );
-                continue;
-            }
-            let curve_style = curve_style.unwrap_or_default();
-            match (&item.source, points) {
-                (_, Some(runs)) => {
-                    plot = look(plot.with_data(title, runs).with_curve_style(curve_style));
-                }
-                (Source::Functions(exprs), None) => {
-                    let names = [dummy[0].as_str()];
-                    let compiled: Vec<Compiled> = exprs
-                        .iter()
-                        .map(|(t, at)| self.compile(c, t, *at, &names))
-                        .collect::<Result<_>>()?;
-                    // `rand` continues one sequence through the session's samples.
-                    let eval = |f: &Compiled| {
-                        let (f, rng) = (f.clone(), Rc::clone(&self.rng));
-                        move |t: f64| f.eval_with(&[t], &mut rng.borrow_mut())
-                    };
-                    plot = match (s.polar, compiled.as_slice()) {
-                        (true, [r]) => {
-                            let (r1, r2) = (eval(r), eval(r));
-                            // The angle t in the units of `set angles`.
-                            let k = s.axes.radians(1.0);
-                            plot.with_parametric(
-                                title,
-                                move |t| r1(t) * (k * t).cos(),
-                                move |t| r2(t) * (k * t).sin(),
-                            )
-                        }
-                        (_, [f]) => plot.with_function(title, eval(f)),
-                        (_, [fx, fy]) => plot.with_parametric(title, eval(fx), eval(fy)),
-                        _ => unreachable!("one or two expressions per 2D item"),
-                    }
-                    .with_curve_style(curve_style);
-                    plot = look(plot);
-                }
-                (Source::Data { .. }, None) => unreachable!("data items were read above"),
-            }
+            plot = self.add_plot_item(&command, plot, number, item, read)?;
         }
         if let Some(t) = &s.title {
             plot = plot.with_title(t);
@@ -888,6 +663,9 @@ impl Session {
         }
     }
 
+    /// `splot`: each item becomes surfaces (or table blocks, or text at points), then the
+    /// page's options come from the settings (log axes remapping the surfaces and ranges) and
+    /// the page is drawn with its annotations, labels and title.
     pub(super) fn draw_splot(
         &mut self,
         c: &Cursor<'_>,
@@ -900,313 +678,51 @@ impl Session {
         let xr = Self::effective(ranges, offset, &s.xrange);
         let yr = Self::effective(ranges, offset + 1, &s.yrange);
         let zr = Self::effective(ranges, offset + 2, &s.zrange);
-        let ur = Self::effective(ranges, 0, &s.urange);
-        let vr = Self::effective(ranges, 1, &s.vrange);
-        let x_fun = (
-            xr.min.unwrap_or(DEFAULT_X_RANGE.0),
-            xr.max.unwrap_or(DEFAULT_X_RANGE.1),
-        );
-        let y_fun = (
-            yr.min.unwrap_or(DEFAULT_X_RANGE.0),
-            yr.max.unwrap_or(DEFAULT_X_RANGE.1),
-        );
-        let (iu, iv) = s.isosamples;
-        let (su, sv) = s.samples;
-        let contours = s.contour.is_some();
-        let mut surfaces = Vec::new();
-        let mut any_function = false;
-        let mut table_blocks = Vec::new();
-        let mut pens = crate::plot::PenBook::default();
-        let (mut line_number, mut contour_linetype) = (1, None);
-        let mut labels_3d: Vec<(Point3, String)> = Vec::new();
+        let command = SplotCommand {
+            c,
+            s: &s,
+            dummy,
+            x_fun: (
+                xr.min.unwrap_or(DEFAULT_X_RANGE.0),
+                xr.max.unwrap_or(DEFAULT_X_RANGE.1),
+            ),
+            y_fun: (
+                yr.min.unwrap_or(DEFAULT_X_RANGE.0),
+                yr.max.unwrap_or(DEFAULT_X_RANGE.1),
+            ),
+            u: Self::effective(ranges, 0, &s.urange),
+            v: Self::effective(ranges, 1, &s.vrange),
+        };
+        let mut scene = SplotScene::default();
         for (number, item) in items.iter().enumerate() {
-            let bad = |e: Error| c.placed(item.at, e);
-            let point_labels =
-                matches!(&item.source, Source::Data { using: Some(u), .. } if u.len() >= 4);
-            if item.style == Some(Style::Labels) && point_labels {
-                // Text at data points: the points join the box's autoscaling as a surface
-                // that draws nothing; the texts are drawn on the page afterwards.
-                let (points, texts) = self.label_points(c, item, 3)?;
-                if let Some(holder) = super::labels::label_holder(&points).map_err(bad)? {
-                    let title = match &item.title {
-                        None => Some(default_title(item)),
-                        Some(t) if t.is_empty() => None,
-                        Some(t) => Some(t.clone()),
-                    };
-                    surfaces.push(holder.with_item(number + 1, title.filter(|_| s.key)));
-                }
-                labels_3d.extend(points.into_iter().zip(texts));
-                line_number += 1;
-                continue;
-            }
-            let sampler: Box<dyn Fn(usize, usize) -> Result<SurfaceGrid>> = match &item.source {
-                Source::Functions(exprs) if exprs.len() == 1 => {
-                    any_function = true;
-                    let names = [dummy[0].as_str(), dummy[1].as_str()];
-                    let (text, at) = &exprs[0];
-                    let f = self.compile(c, text, *at, &names)?;
-                    let log = [s.axes.log[0], s.axes.log[1]];
-                    Box::new(move |nx, ny| {
-                        crate::limits::check_grid(GRID, nx, ny)?;
-                        let z = |a: f64, b: f64| f.eval(&[a, b]);
-                        if log.iter().any(Option::is_some) {
-                            // gnuplot samples a log axis evenly in its logarithm.
-                            return super::log3d::log_sampled(&z, x_fun, y_fun, log, (nx, ny));
-                        }
-                        SurfaceGrid::function(z, x_fun, y_fun, nx, ny)
-                    })
-                }
-                Source::Functions(exprs) => {
-                    let names = [dummy[0].as_str(), dummy[1].as_str()];
-                    let f = exprs
-                        .iter()
-                        .map(|(t, at)| self.compile(c, t, *at, &names))
-                        .collect::<Result<Vec<_>>>()?;
-                    let u = ur.both().unwrap_or((-5.0, 5.0));
-                    let v = vr.both().unwrap_or((-5.0, 5.0));
-                    Box::new(move |nu, nv| {
-                        crate::limits::check_grid(GRID, nu, nv)?;
-                        let xyz = |a: f64, b: f64| {
-                            let args = [a, b];
-                            Point3::new(f[0].eval(&args), f[1].eval(&args), f[2].eval(&args))
-                        };
-                        SurfaceGrid::parametric(xyz, u, v, nu, nv)
-                    })
-                }
-                Source::Data {
-                    file, matrix: true, ..
-                } => {
-                    let grid = matrix_grid(file).map_err(bad)?;
-                    Box::new(move |_, _| Ok(grid.clone()))
-                }
-                Source::Data {
-                    file,
-                    using,
-                    index,
-                    every,
-                    ..
-                } => {
-                    let spherical = s.axes.mapping == super::axes_settings::Mapping::Spherical;
-                    let wanted = if spherical && first_row_width(file) == Some(2) {
-                        2
-                    } else {
-                        3
-                    };
-                    let mut cols = using
-                        .clone()
-                        .unwrap_or_else(|| default_columns(file, wanted));
-                    if cols.len() == 1 {
-                        cols.splice(0..0, [Column::Field(0), Column::Block]);
-                    }
-                    if cols.len() < 3 && !(spherical && cols.len() == 2) {
-                        return Err(c
-                            .error_at(item.at, "splot of data needs three columns: using X:Y:Z")
-                            .into());
-                    }
-                    let blocks = read_columns(file, *index, every, &cols).map_err(bad)?;
-                    let blocks = s.axes.mapped_blocks(blocks);
-                    let grid = grid_from_blocks(&blocks).map_err(bad)?;
-                    Box::new(move |_, _| Ok(grid.clone()))
-                }
-            };
-            if self.sink.is_table() || s.table.is_some() {
-                let grid = sampler(iu, iv).map_err(bad)?;
-                table_blocks.push(surface_table(table_blocks.len(), &grid, s.zero));
-                continue;
-            }
-            let is_data = matches!(item.source, Source::Data { .. });
-            match item.style {
-                Some(Style::Labels) => {
-                    self.note("with labels: contour labels are not drawn yet; item left out");
-                    continue;
-                }
-                Some(Style::Pm3d) => {
-                    self.note("with pm3d: drawn as the surface's iso lines");
-                }
-                Some(Style::Curve(_)) | None => {}
-                Some(_) => {
-                    return Err(c
-                        .error_at(
-                            item.at,
-                            "splot draws lines, points and pm3d; not this style",
-                        )
-                        .into())
-                }
-            }
-            let titled = match &item.title {
-                None => Some(default_title(item)),
-                Some(t) if t.is_empty() => None,
-                Some(t) => Some(t.clone()),
-            };
-            let titled = titled.filter(|_| s.key);
-            let style = match item.style {
-                Some(Style::Curve(cs)) => cs,
-                _ => CurveStyle::Lines,
-            };
-            let first = surfaces.len();
-            if !s.surface || item.nosurface {
-                if contours {
-                    // The grid gnuplot contours: `samples` along x without hidden3d.
-                    let nx = if s.hidden3d { iu } else { su };
-                    surfaces.push(
-                        SurfacePlot::new(sampler(nx, iv).map_err(bad)?)
-                            .with_lines(IsoLines::None)
-                            .with_hides(false),
-                    );
-                }
-            } else if s.hidden3d
-                && !is_data
-                && !s.view_map
-                && s.contour == Some(crate::surface::ContourPlace::Base)
-            {
-                // gnuplot traces a function's base contours on its samples-by-isosamples
-                // grid under hidden3d too (but on a map on its iso grid); contours on the
-                // surface stay on its own cells.
-                surfaces.push(SurfacePlot::new(sampler(iu, iv).map_err(bad)?).with_contours(false));
-                surfaces.push(
-                    SurfacePlot::new(sampler(su, iv).map_err(bad)?)
-                        .with_lines(IsoLines::None)
-                        .with_hides(false),
-                );
-            } else if s.hidden3d || is_data {
-                surfaces.push(SurfacePlot::new(sampler(iu, iv).map_err(bad)?).with_style(style));
-            } else {
-                surfaces.push(
-                    SurfacePlot::new(sampler(su, iv).map_err(bad)?)
-                        .with_lines(IsoLines::AlongU)
-                        .with_contours(false)
-                        .with_style(style),
-                );
-                surfaces.push(
-                    SurfacePlot::new(sampler(iu, sv).map_err(bad)?)
-                        .with_lines(IsoLines::AlongV)
-                        .with_contours(false)
-                        .with_style(style),
-                );
-                if contours {
-                    // gnuplot traces the contours of a function on its first iso-line family:
-                    // `samples` points along x on each of the `isosamples` lines of y.
-                    surfaces.push(
-                        SurfacePlot::new(sampler(su, iv).map_err(bad)?).with_lines(IsoLines::None),
-                    );
-                }
-            }
-            // The item's number, pens and point type on each of its surfaces (gnuplot's
-            // linetype colours; with hidden3d the underside in the next linetype's, as
-            // `set hidden3d offset 1`), its title on the first.
-            let own_line = line_number;
-            let linetype = item.props.linetype_of(own_line);
-            let width = 0.25 * item.props.width_factor();
-            let front = pens.pen(item.props.color_of(line_number), width);
-            let back = if s.hidden3d {
-                pens.pen(linetype_color(linetype + 1), width)
-            } else {
-                front.clone()
-            };
-            if contours
-                && contour_linetype.is_none()
-                && surfaces[first..].iter().any(|s| s.contours)
-            {
-                contour_linetype = Some(linetype + 1);
-            }
-            // plot3d.c: the next item's linetype is one on, one more with contours, one more
-            // with hidden3d (its underside's).
-            line_number += 1 + usize::from(contours) + usize::from(s.hidden3d);
-            for (k, surface) in surfaces.iter_mut().enumerate().skip(first) {
-                surface.item = number + 1;
-                surface.title = if k == first { titled.clone() } else { None };
-                surface.pens = (!self.layout.page_pens).then(|| (front.clone(), back.clone()));
-                surface.point_type = Some(item.props.point_type.unwrap_or(own_line));
-                surface.dash = item.props.dash_mm();
-                surface.point_size = item.props.point_size.unwrap_or(1.0);
-            }
+            self.add_splot_item(&command, &mut scene, number, item)?;
         }
         self.evaluation_errors(c)?;
-        if !table_blocks.is_empty() {
-            return self.write_table(&table_blocks.join("\n"));
+        if !scene.table_blocks.is_empty() {
+            return self.write_table(&scene.table_blocks.join("\n"));
         }
-        if surfaces.is_empty() {
+        if scene.surfaces.is_empty() {
             self.note("nothing left to draw in this splot; no page");
             return Ok(());
         }
-        // gnuplot's map view is drawn at 1.425 times `set view map scale`.
-        let view = if s.view_map {
-            GnuplotView {
-                scale: 1.425 * s.view.scale,
-                ..s.view
-            }
-        } else {
-            s.view
-        };
-        let options = SplotOptions {
-            view,
-            equal: s.view_equal,
-            tics: s.tics.clone(),
-            border: s.border,
-            axis_labels: [&s.xlabel, &s.ylabel, &s.zlabel]
-                .into_iter()
-                .zip(s.axis_label_offsets)
-                .map(|(l, offset)| l.clone().map(|l| (l, offset)))
-                .collect::<Vec<_>>()
-                .try_into()
-                .unwrap_or_default(),
-            perspective: None,
-            hidden3d: s.hidden3d,
-            bentover: s.bentover,
-            xrange: xr.both().or(any_function.then_some(x_fun)),
-            yrange: yr.both().or(any_function.then_some(y_fun)),
-            zrange: zr.both(),
-            ticslevel: s.ticslevel,
-            grid: s.axes.grid.clone(),
-            xyplane_at: s.axes.xyplane_at,
-            contour: s.contour.map(|place| ContourOptions {
-                place,
-                levels: s.levels.clone(),
-                per_level: true,
-                smooth: s.smooth_contours,
-            }),
-            axes: true,
-            page: self.sink.page_setup(),
-            frame: Some(GnuplotFrame::svg(usize::from(s.title.is_some()))),
-            contour_linetype,
-            key_layout: s.key_layout(),
-            ..SplotOptions::default()
-        };
-        if matches!(
-            s.key_layout.at,
-            Some(crate::plot::KeyAt::Graph(..) | crate::plot::KeyAt::First(..))
-        ) {
-            self.note("set key at graph|first: placed so on 2D pages; on 3D ones the key keeps its corner");
-        }
-        let mut options = self.layout.splot_options(options);
-        let log = s.axes.log;
-        if log.iter().any(Option::is_some) {
+        let ranges = [
+            xr.both().or(scene.any_function.then_some(command.x_fun)),
+            yr.both().or(scene.any_function.then_some(command.y_fun)),
+            zr.both(),
+        ];
+        let mut options = self.splot_page(&s, ranges, scene.contour_linetype);
+        let mut surfaces = scene.surfaces;
+        if s.axes.log.iter().any(Option::is_some) {
             let located = |e: Error| c.placed(c.start, e);
-            surfaces = super::log3d::log_surfaces(&surfaces, log).map_err(located)?;
-            let names = ["x range", "y range", "z range"];
-            for (k, base) in log.iter().enumerate() {
-                let Some(base) = *base else { continue };
-                let slot = match k {
-                    0 => &mut options.xrange,
-                    1 => &mut options.yrange,
-                    _ => &mut options.zrange,
-                };
-                let data =
-                    super::log3d::extent(&surfaces, k).map(|(a, b)| (base.powf(a), base.powf(b)));
-                let range =
-                    super::log3d::log_range(names[k], *slot, data, base).map_err(located)?;
-                *slot = Some(range);
-                options.tics[k] = super::log3d::log_tics(&s.tics[k], range.0, range.1, base);
-            }
-            if log[2].is_some() && s.contour.is_some() {
-                self.note("contours on a log z axis: levels are chosen in log z");
-            }
+            surfaces = self
+                .log_axes(&s, &surfaces, &mut options)
+                .map_err(located)?;
         }
         let plot = splot(&surfaces, &options).map_err(|e| c.placed(c.start, e))?;
         let mut drawing = plot.drawing.clone();
         self.annotate_3d(&mut drawing, &plot)
             .map_err(|e| c.placed(c.start, e))?;
-        super::labels::draw_labels_3d(&mut drawing, &plot, &labels_3d)
+        super::labels::draw_labels_3d(&mut drawing, &plot, &scene.labels_3d)
             .map_err(|e| c.placed(c.start, e))?;
         if let (Some(title), Some(frame)) = (&s.title, options.frame) {
             let (w, h) = options.page.dimensions();
