@@ -25,14 +25,15 @@ mod frame;
 mod grid3d;
 mod key;
 mod page;
+mod steps;
 mod styles;
 
 pub use crate::plot::KeyLayout;
 pub use frame::GnuplotFrame;
-use page::{add_axes, add_axis_labels, add_key, level_style, page_drawing, AxisLabelPlacement};
+use page::page_drawing;
 
 use crate::geom::clip::{clip_segment, ClipBox};
-use crate::geom::{Point2, Point3, Transform2, Vector3};
+use crate::geom::{Point2, Point3, Transform2};
 use crate::hidden::{ScreenEdge, ScreenTriangle, NO_FACE};
 use crate::plot::{AxisTics, CurveStyle, TicStep};
 use crate::render::screen::{project_segment, push_view_triangle};
@@ -572,87 +573,8 @@ const PALETTE: [Color; 6] = [
 /// [`Error::Invalid`] for a bad view, page, range or level list, or when no surface has a
 /// defined node.
 pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotted> {
-    options.page.validate()?;
-    options.view.validate()?;
-    if !(options.ticslevel.is_finite() && options.ticslevel >= -1.0) {
-        return Err(Error::invalid(
-            "ticslevel",
-            "expected a number ≥ -1 (-1: the base plane at the top of the z range)",
-        ));
-    }
-    if options.xyplane_at.is_some_and(|z| !z.is_finite()) {
-        return Err(Error::invalid("xyplane", "expected a finite z"));
-    }
-    let data = surfaces
-        .iter()
-        .filter_map(|s| s.grid.bounds())
-        .reduce(|(l1, h1), (l2, h2)| (l1.min(l2), h1.max(h2)))
-        .ok_or_else(|| Error::invalid("surface", "no defined point to draw"))?;
-    let gnuplot = options.frame.is_some();
-    // gnuplot's tic step comes from the range given, or else from the data's extent (before
-    // the range is widened to it).
-    let step = |given: Option<(f64, f64)>, lo: f64, hi: f64| {
-        let (a, b) = given.unwrap_or_else(|| crate::plot::widened(lo, hi));
-        TicStep::for_span(b - a)
-    };
-    let tic_steps = gnuplot.then(|| {
-        [
-            step(options.xrange, data.0.x, data.1.x),
-            step(options.yrange, data.0.y, data.1.y),
-            step(options.zrange, data.0.z, data.1.z),
-        ]
-    });
-    let x = range_of(options.xrange, data.0.x, data.1.x, "x range", gnuplot)?;
-    let y = range_of(options.yrange, data.0.y, data.1.y, "y range", gnuplot)?;
-    let z = range_of(options.zrange, data.0.z, data.1.z, "z range", gnuplot)?;
-    let ticslevel = ticslevel_of(options, z);
-    // gnuplot fits the z range and the gap below it into the box height together (a plane
-    // inside the range adds no gap).
-    let scale_z = match options.frame {
-        Some(_) => options.view.scale_z / (1.0 + ticslevel.max(0.0)),
-        None => options.view.scale_z,
-    };
-    let map = BoxMap {
-        lo: Point3::new(x.0, y.0, z.0),
-        hi: Point3::new(x.1, y.1, z.1),
-        scale_z,
-        ticslevel,
-        half: Vector3::ONE,
-    };
-    if options.scale.is_some() && options.frame.is_some() {
-        return Err(Error::invalid(
-            "scale",
-            "a true scale and gnuplot's page placement exclude each other",
-        ));
-    }
-    let map = match options.equal {
-        ViewEqual::Off => map,
-        equal => {
-            let range = map.hi - map.lo;
-            let longer = range.x.abs().max(range.y.abs());
-            let mut m = map;
-            m.half = Vector3::new(range.x.abs() / longer, range.y.abs() / longer, 1.0);
-            if equal == ViewEqual::Xyz {
-                // z at the scale of x and y, the ticslevel gap included in gnuplot's box.
-                m.scale_z = range.z.abs() / longer;
-            }
-            m
-        }
-    };
-    let (map, data_per_box_unit) = if options.scale.is_some() {
-        if options.view.scale != 1.0 {
-            return Err(Error::invalid(
-                "view",
-                format!(
-                    "scale {}: a true --scale fixes the size on paper; leave the view's scale at 1",
-                    options.view.scale
-                ),
-            ));
-        }
-        map.equal_units()
-    } else {
-        (map, 1.0)
-    };
+    check_options(options)?;
+    let planned = steps::plan_box(surfaces, options)?;
     let distance = match options.perspective {
         Some(d) if d.is_finite() && d > 1.0 => Some(d),
         Some(d) => {
@@ -663,32 +585,13 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
         }
         None => None,
     };
+    let map = planned.map;
     let view = options.view.view(map.centre(), distance)?;
-    let clip = options.zrange.map(|_| ClipBox::slab_z(z.0, z.1));
+    let clip = options
+        .zrange
+        .map(|_| ClipBox::slab_z(planned.z.0, planned.z.1));
     let mut screen = ScreenScene::new(view);
-    let front_style = screen.style(SURFACE, &options.pen);
-    let back_style = options
-        .back_pen
-        .as_ref()
-        .map(|p| screen.style(BACK, p))
-        .unwrap_or(front_style);
-    // Each surface's front and back styles: its own pens, or the options'.
-    let surface_styles: Vec<[u32; 2]> = surfaces
-        .iter()
-        .map(|s| match &s.pens {
-            Some((front, back)) => {
-                let layer = format!("{SURFACE} {}", s.item);
-                let f = screen.style(&layer, front);
-                let b = if back == front {
-                    f
-                } else {
-                    screen.style(&format!("{layer} back"), back)
-                };
-                [f, b]
-            }
-            None => [front_style, back_style],
-        })
-        .collect();
+    let (front_style, surface_styles) = steps::surface_styles(&mut screen, surfaces, options);
     let mut face_base = 0u32;
     for (s, styles) in surfaces.iter().zip(&surface_styles) {
         surface_primitives(
@@ -733,122 +636,21 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
         ..f
     });
     let (page_w, page_h) = options.page.dimensions();
-    let to_page = frame.map(|f| f.screen_to_page(page_w, page_h, options.view.scale));
-    let tic = frame.map_or(0.0, |f| f.tic);
-    let mut hidden_marks = Vec::new();
-    for (s, [front, _]) in surfaces.iter().zip(&surface_styles) {
-        match s.style {
-            CurveStyle::Points | CurveStyle::LinesPoints | CurveStyle::Dots => {
-                let hidden = options.hidden3d;
-                hidden_marks.extend(styles::add_marks(
-                    &mut screen,
-                    s,
-                    &map,
-                    clip,
-                    to_page,
-                    tic,
-                    *front,
-                    hidden,
-                ));
-            }
-            CurveStyle::Impulses => styles::add_impulses(&mut screen, s, &map, clip, *front),
-            _ => {}
-        }
-    }
-    if options.axes {
-        let gnuplot_tics = tic_steps.map(|steps| (steps, &options.tics));
-        let placement = frame.zip(to_page).map(|(f, m)| AxisLabelPlacement {
-            scalers: f.scalers(page_w, page_h),
-            tic: f.tic,
-            char: (f.char_width, f.char_height),
-            scale: options.view.scale,
-            to_page: m,
-            page: (page_w, page_h),
-        });
-        add_axes(
-            &mut screen,
-            &map,
-            &options.pen,
-            placement.as_ref(),
-            gnuplot_tics,
-        )?;
-        if let Some(steps) = tic_steps.filter(|_| options.grid.is_on()) {
-            add_grid(&mut screen, &map, &view, steps, options);
-        }
-        if let Some(placement) = &placement {
-            add_axis_labels(&mut screen, &map, &options.axis_labels, placement)?;
-        }
-        if options.frame.is_some() {
-            let style = screen.style(AXES, &options.pen);
-            let drawn = surfaces.iter().any(|s| s.lines != IsoLines::None);
-            let edges = border::border_segments(&map, &view, options.border, drawn);
-            let poles = corner_poles(surfaces, &map, &view, clip.is_some())
-                .into_iter()
-                .filter(|[p, _]| !border::has_vertical(&map, &view, options.border, (p.x, p.y)));
-            for [p, q] in edges.into_iter().chain(poles) {
-                screen.push_segment(p, q, [NO_FACE; 2], style);
-            }
-        }
-    }
-    let key_levels = match &options.contour {
-        Some(c) if c.per_level => levels.as_slice(),
-        _ => &[],
+    let scene = steps::Scene {
+        surfaces,
+        options,
+        map: &map,
+        view,
+        clip,
+        styles: &surface_styles,
+        to_page: frame.map(|f| f.screen_to_page(page_w, page_h, options.view.scale)),
     };
-    match options.frame.zip(to_page) {
-        Some((frame, m))
-            if !(key_levels.is_empty()
-                && options.key.is_empty()
-                && surfaces.iter().all(|s| s.title.is_none())) =>
-        {
-            let titles: Vec<(&str, u32, styles::KeySample)> = surfaces
-                .iter()
-                .zip(&surface_styles)
-                .filter_map(|(s, [front, _])| {
-                    let kind = s.point_type.unwrap_or(s.item);
-                    let sample = styles::KeySample::of(s, kind, frame.tic);
-                    s.title.as_deref().map(|t| (t, *front, sample))
-                })
-                .chain(
-                    options
-                        .key
-                        .iter()
-                        .map(|t| (t.as_str(), front_style, styles::KeySample::Line)),
-                )
-                .collect();
-            let (w, h) = options.page.dimensions();
-            // A map (seen from straight above) has its key in the frame's corner, as a 2D plot.
-            let bounds = if options.view.rot_x == 0.0 {
-                let (hx, hy) = (map.half.x, map.half.y);
-                let corners: Vec<Point2> = [(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)]
-                    .into_iter()
-                    .filter_map(|(x, y)| view.project(Point3::new(x, y, map.z_half())))
-                    .map(|p| m.apply(p.truncate()))
-                    .collect();
-                let lo = corners
-                    .iter()
-                    .fold(Point2::splat(f64::INFINITY), |a, p| a.min(*p));
-                let hi = corners
-                    .iter()
-                    .fold(Point2::splat(f64::NEG_INFINITY), |a, p| a.max(*p));
-                [lo.x, hi.x, lo.y, hi.y]
-            } else {
-                frame.plot_bounds(w, h)
-            };
-            let levels: Vec<(String, u32)> = key_levels
-                .iter()
-                .rev()
-                // gnuplot's contour labels: `%8.3g`.
-                .map(|&l| {
-                    let text = format!("{:>8}", crate::expr::format_g(l, 3));
-                    (text, level_style(&screen, l))
-                })
-                .collect();
-            let placing = (&options.key_layout, bounds, (w, h));
-            key::add_gnuplot_key(&mut screen, &titles, &levels, (frame, m), placing)?;
-        }
-        None if !key_levels.is_empty() => add_key(&mut screen, key_levels)?,
-        _ => {}
+    let hidden_marks = scene.add_point_styles(&mut screen, frame.map_or(0.0, |f| f.tic));
+    if options.axes {
+        scene.add_box_axes(&mut screen, frame, planned.tic_steps)?;
     }
+    scene.add_key(&mut screen, front_style, &levels)?;
+    let to_page = scene.to_page;
     let mut visible = if options.hidden3d {
         split_screen(&screen, &|_, _| {}).into()
     } else {
@@ -861,25 +663,28 @@ pub fn splot(surfaces: &[SurfacePlot], options: &SplotOptions) -> Result<Splotte
         map,
         levels,
         options,
-        data_per_box_unit,
+        planned.data_per_box_unit,
         to_page,
     )?;
-    if let Some(layer) = done.drawing.layers.iter_mut().find(|l| l.name == GRID) {
-        layer.dash = options.grid.dash.clone();
-    }
-    for s in surfaces
-        .iter()
-        .filter(|s| s.pens.is_some() && !s.dash.is_empty())
-    {
-        let own = format!("{SURFACE} {}", s.item);
-        let back = format!("{own} back");
-        for layer in done.drawing.layers.iter_mut() {
-            if layer.name == own || layer.name == back {
-                layer.dash.clone_from(&s.dash);
-            }
-        }
-    }
+    steps::dash_layers(&mut done.drawing, surfaces, options);
     Ok(done)
+}
+
+/// The checks of the options that come before anything is computed: page, view, ticslevel
+/// and `xyplane at`.
+fn check_options(options: &SplotOptions) -> Result<()> {
+    options.page.validate()?;
+    options.view.validate()?;
+    if !(options.ticslevel.is_finite() && options.ticslevel >= -1.0) {
+        return Err(Error::invalid(
+            "ticslevel",
+            "expected a number ≥ -1 (-1: the base plane at the top of the z range)",
+        ));
+    }
+    if options.xyplane_at.is_some_and(|z| !z.is_finite()) {
+        return Err(Error::invalid("xyplane", "expected a finite z"));
+    }
+    Ok(())
 }
 
 /// The base plane's place in z ranges below the z range `z` (gnuplot's `ticslevel`): given,
