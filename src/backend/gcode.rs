@@ -453,7 +453,10 @@ mod tests {
             assert_eq!(options.turns_page(210.0, 297.0), turned, "{name}");
             let (text, warnings) = gcode_string(&d, &options).unwrap();
             assert!(warnings.is_empty(), "{name}: nothing clipped: {warnings:?}");
-            assert_eq!(text.contains("; trazo page turned 90° onto the bed"), turned);
+            assert_eq!(
+                text.contains("; trazo page turned 90° onto the bed"),
+                turned
+            );
             // Every coordinate lies on the bed.
             let [x0, y0, x1, y1] = options.device.bed;
             let coord = |word: &str, axis: char| word.strip_prefix(axis)?.parse::<f64>().ok();
