@@ -126,6 +126,14 @@ impl HpglOptions {
         self.park = Some((x, y));
         self
     }
+
+    /// Whether a `width × height` page is turned 90° onto `paper`: [`HpglOptions::rotate`], or
+    /// when page and paper orientation differ ([`PlotterMap::auto_rotate`]). The writer, the
+    /// margin rule and the output's report all ask this.
+    pub fn turns_page(&self, paper: &device::PaperProfile, width: f64, height: f64) -> bool {
+        self.rotate
+            .unwrap_or_else(|| PlotterMap::auto_rotate(paper, width, height))
+    }
 }
 
 /// Writes `drawing` as HP-GL and returns the warnings (clipped geometry, ignored fills).
@@ -165,10 +173,7 @@ pub fn hpgl_string(drawing: &Drawing, options: &HpglOptions) -> Result<(String, 
         }
     }
     let (w, h) = (drawing.page.width, drawing.page.height);
-    let rotate = options
-        .rotate
-        .unwrap_or_else(|| PlotterMap::auto_rotate(paper, w, h));
-    let map = PlotterMap::new(dev, paper, w, h, rotate);
+    let map = PlotterMap::new(dev, paper, w, h, options.turns_page(paper, w, h));
     let mut warnings = Vec::new();
     let mut pen = Program::new(options);
     pen.cmd("IN");

@@ -151,17 +151,23 @@ impl Prepared {
     pub fn commit(self) -> Result<Report> {
         match &self.target {
             Target::File(path) => write_parts_atomic(path, &self.parts)?,
-            Target::Stdout => {
-                let stdout = std::io::stdout();
-                let mut lock = stdout.lock();
-                for part in &self.parts {
-                    lock.write_all(part)?;
-                }
-                lock.flush()?;
-            }
+            Target::Stdout => write_stdout(&self.parts)?,
         }
         Ok(self.report)
     }
+}
+
+/// Writes `parts` to standard output, in order, and flushes it.
+///
+/// # Errors
+/// [`crate::Error::Write`] when standard output fails (a closed pipe among them).
+fn write_stdout(parts: &[impl AsRef<[u8]>]) -> Result<()> {
+    let mut out = std::io::stdout().lock();
+    for part in parts {
+        out.write_all(part.as_ref())?;
+    }
+    out.flush()?;
+    Ok(())
 }
 
 /// Makes the bytes of `drawing` for `target` under `options` (see the module docs for the
@@ -291,9 +297,7 @@ fn placement(
         Format::Hpgl => {
             let hpgl = &writers.hpgl;
             let paper = hpgl.device.paper(hpgl.paper.as_deref())?;
-            let turned = hpgl
-                .rotate
-                .unwrap_or_else(|| crate::device::PlotterMap::auto_rotate(paper, w, h));
+            let turned = hpgl.turns_page(paper, w, h);
             (turned, format!("{} {} paper", hpgl.device.name, paper.name))
         }
         _ => (false, String::new()),

@@ -1,11 +1,10 @@
 //! Several drawings as the pages of one file: today a multi-page PDF (gnuplot's `pdf` terminal
 //! keeps every page until `set output` changes).
 
-use super::{write_file_atomic, OutputOptions, Report, Target};
+use super::{write_parts_atomic, write_stdout, OutputOptions, Report, Target};
 use crate::backend::{self, Format};
 use crate::drawing::Drawing;
 use crate::error::{Error, Result};
-use std::io::Write;
 
 /// Writes `pages` as one multi-page file at `target` (PDF only), atomically.
 ///
@@ -22,13 +21,10 @@ pub fn write_pages(pages: &[Drawing], target: &Target, options: &OutputOptions) 
     }
     let writers = options.backend_options(format)?;
     let bytes = backend::pdf_pages_bytes(pages, &writers.pdf)?;
+    // The document is made already: written as it is, not copied into another buffer.
     match target {
-        Target::File(path) => write_file_atomic(path, |w| Ok(w.write_all(&bytes)?))?,
-        Target::Stdout => {
-            let mut out = std::io::stdout().lock();
-            out.write_all(&bytes)?;
-            out.flush()?;
-        }
+        Target::File(path) => write_parts_atomic(path, &[&bytes])?,
+        Target::Stdout => write_stdout(&[&bytes])?,
     }
     Ok(Report {
         format,

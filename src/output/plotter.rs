@@ -43,10 +43,7 @@ pub fn check_fixed_page(
     let hpgl = options.backend_options(format)?.hpgl;
     let paper = hpgl.device.paper(hpgl.paper.as_deref())?;
     let (w, h) = (drawing.page.width, drawing.page.height);
-    let rotate = hpgl
-        .rotate
-        .unwrap_or_else(|| PlotterMap::auto_rotate(paper, w, h));
-    let map = PlotterMap::new(&hpgl.device, paper, w, h, rotate);
+    let map = PlotterMap::new(&hpgl.device, paper, w, h, hpgl.turns_page(paper, w, h));
     let Some((lo, hi)) = drawing.bounds() else {
         return Ok(());
     };
@@ -76,9 +73,7 @@ pub(super) fn margin_for_range(
 ) -> Result<(PageSetup, Option<String>)> {
     let paper = hpgl.device.paper(hpgl.paper.as_deref())?;
     let (w, h) = setup.dimensions();
-    let rotate = hpgl
-        .rotate
-        .unwrap_or_else(|| PlotterMap::auto_rotate(paper, w, h));
+    let rotate = hpgl.turns_page(paper, w, h);
     let (pw, ph) = if rotate { (h, w) } else { (w, h) };
     let fits = pw <= paper.width_mm + 1e-6 && ph <= paper.height_mm + 1e-6;
     let needed = PlotterMap::new(&hpgl.device, paper, w, h, rotate)

@@ -67,18 +67,14 @@ impl FromStr for SheetSize {
     /// `A0` … `A4`, any case: the paper names every command reads ([`PaperSize`]), of which a
     /// sheet takes the ISO 5457 ones.
     fn from_str(s: &str) -> Result<Self> {
-        let paper: PaperSize = s.parse().map_err(|_| {
+        let refused = || {
             Error::invalid(
                 "sheet size",
                 format!("'{s}': expected A4, A3, A2, A1 or A0 (ISO 5457)"),
             )
-        })?;
-        SheetSize::try_from(paper).map_err(|_| {
-            Error::invalid(
-                "sheet size",
-                format!("'{s}': expected A4, A3, A2, A1 or A0 (ISO 5457)"),
-            )
-        })
+        };
+        let paper: PaperSize = s.parse().map_err(|_| refused())?;
+        SheetSize::try_from(paper).map_err(|_| refused())
     }
 }
 
